@@ -1,0 +1,3 @@
+from passnav.cli import main
+
+main()

@@ -1,0 +1,283 @@
+"""PassageNavEnv: the drone, its forward camera and a corridor level behind Gymnasium's API.
+
+    import gymnasium as gym, passnav.env
+    env = gym.make("passnav/PassageNav-v0", level="levels/main")
+
+* Observation (``obs_mode="gray"``, the paper's): the last ``frame_stack`` grayscale camera
+  frames in [-1, 1], concatenated along the width, newest on the right: ``(1, 50, 50*N)``
+  float32. At reset the stack is zeros with the first frame rolled in. ``rgb`` gives
+  ``(3, 50, 50*N)`` and ``depth`` (the depth-sensor baseline) ``(1, 50, 50*N)`` with 0 m at
+  -1 and ``camera.depth_range`` at +1. The observation never contains the position.
+* Action: ``Box(-1, 1, (2,))``: lateral (y) and vertical (z) velocity as a fraction of the
+  maximum speeds; the forward speed is constant. Values outside [-1, 1] are clipped
+  (documented); NaN or a wrong shape raises ``ValueError``.
+* Reward: :mod:`passnav.reward`; each term is in ``info``.
+* End: a collision (checked at every 240 Hz physics sub-step) terminates with
+  ``info["collision"]``; crossing the exit line after the last wall terminates with
+  ``info["is_success"]``; ``max_steps`` truncates.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any, Literal
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+from pydantic import Field
+
+from passnav.config import PassnavError, StrictModel
+from passnav.level import Level, discover_all, load_level
+from passnav.noise import NoiseConfig, apply_noise
+from passnav.reward import RewardConfig, centre_reward, pass_reward
+from passnav.sim.drone import DisturbanceConfig, DroneConfig, command_velocity
+from passnav.sim.world import CameraConfig, World
+
+ENV_ID = "passnav/PassageNav-v0"
+LevelSpec = str | Path | Level | Sequence[str | Path | Level]
+
+
+class EnvConfig(StrictModel):
+    """Everything configurable about the environment; defaults follow the paper."""
+
+    frame_stack: int = Field(3, ge=1, le=5, description="Frames concatenated along the width.")
+    obs_mode: Literal["gray", "rgb", "depth"] = Field("gray", description="Observation kind.")
+    max_steps: int = Field(150, ge=1, description="Time limit in actions (truncation).")
+    randomize_start: bool = Field(True, description="Draw (y, z) from the level's start region.")
+    max_cached_levels: int = Field(64, ge=1, description="Levels kept loaded in PyBullet.")
+    drone: DroneConfig = DroneConfig()
+    camera: CameraConfig = CameraConfig()
+    reward: RewardConfig = RewardConfig()
+    noise: NoiseConfig = NoiseConfig()
+    disturbances: DisturbanceConfig = DisturbanceConfig()
+
+
+def _as_levels(level: LevelSpec) -> list[Level]:
+    items = [level] if isinstance(level, str | Path | Level) else list(level)
+    if not items:
+        raise PassnavError("level: no level given")
+    out: list[Level] = []
+    for item in items:
+        if isinstance(item, Level):
+            out.append(item)
+        else:
+            out.extend(load_level(d) for d in discover_all(item))
+    return out
+
+
+class PassageNavEnv(gym.Env):
+    """Vision-only narrow-passage flight (see the module docstring)."""
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 2}
+
+    def __init__(self, level: LevelSpec = "levels/main", config: EnvConfig | dict | None = None,
+                 render_mode: str | None = None, **overrides: Any):
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode must be one of {self.metadata['render_modes']}, "
+                             f"got {render_mode!r}")
+        if isinstance(config, EnvConfig):
+            config = config.model_dump()
+        data = {**(config or {}), **overrides}
+        from passnav.config import load_model
+
+        self.config = load_model(EnvConfig, data, "env config")
+        self.levels = _as_levels(level)
+        self.render_mode = render_mode
+        cfg = self.config
+        cam = cfg.camera
+        channels = 3 if cfg.obs_mode == "rgb" else 1
+        self.frame_shape = (channels, cam.height, cam.width)
+        self.observation_space = spaces.Box(
+            -1.0, 1.0, (channels, cam.height, cam.width * cfg.frame_stack), np.float32
+        )
+        self.action_space = spaces.Box(-1.0, 1.0, (2,), np.float32)
+        self.world = World(cfg.drone, cam, cfg.max_cached_levels)
+        self.level: Level = self.levels[0]
+        self.level_sampler: Callable[[np.random.Generator], Level] | None = None
+        self._stack = np.zeros(self.observation_space.shape, np.float32)
+        self._last_rgb: np.ndarray | None = None
+        self._last_frame: np.ndarray | None = None
+        self._steps = 0
+        self._passed = 0
+        self._gust = np.zeros(3)
+        self._gust_left = 0.0
+        self._roll = 0.0
+
+    # -- public state (for scripted controllers and logging; never in the observation) ------
+    @property
+    def drone_position(self) -> np.ndarray:
+        """True position (3,), m. Privileged: for tests and scripted baselines only."""
+        return self.world.position.copy()
+
+    @property
+    def passages_passed(self) -> int:
+        return self._passed
+
+    def set_noise(self, noise: NoiseConfig | dict) -> None:
+        """Change the image-noise model (used by :class:`ImageNoise` and robustness runs)."""
+        self.config.noise = noise if isinstance(noise, NoiseConfig) else NoiseConfig(**noise)
+
+    # -- gymnasium API ---------------------------------------------------------------------
+    def _choose_level(self, options: dict | None) -> Level:
+        choice = (options or {}).get("level")
+        if choice is None:
+            if self.level_sampler is not None:
+                return self.level_sampler(self.np_random)
+            if len(self.levels) == 1:
+                return self.levels[0]
+            return self.levels[int(self.np_random.integers(len(self.levels)))]
+        if isinstance(choice, Level):
+            return choice
+        if isinstance(choice, int | np.integer):
+            if not 0 <= choice < len(self.levels):
+                raise ValueError(f"options['level']={choice} is outside 0..{len(self.levels) - 1}")
+            return self.levels[int(choice)]
+        for lvl in self.levels:
+            if choice in (lvl.name, str(lvl.root)):
+                return lvl
+        return _as_levels(choice)[0]
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        self.level = self._choose_level(options)
+        self.world.use_level(self.level)
+        start = self.level.start
+        if self.config.randomize_start:
+            y = float(self.np_random.uniform(*start.y))
+            z = float(self.np_random.uniform(*start.z))
+        else:
+            y, z = sum(start.y) / 2, sum(start.z) / 2
+        speed = self.config.drone.forward_speed
+        self.world.reset_drone(np.array([start.x, y, z]), np.array([speed, 0.0, 0.0]))
+        self._steps = 0
+        self._passed = 0
+        self._gust[:] = 0
+        self._gust_left = 0.0
+        self._roll = 0.0
+        self._stack[:] = 0
+        self._push_frame()
+        dist = self._passage_offset()
+        return self._stack.copy(), {"level": self.level.name, "passages_passed": 0,
+                                    "distance_to_passage": float(np.hypot(dist[1], dist[2]))}
+
+    def _passage_offset(self) -> np.ndarray:
+        """(dx, dy, dz) from the drone to the current (next unpassed, else last) passage."""
+        w = self.level.walls[min(self._passed, len(self.level.walls) - 1)]
+        pos = self.world.position
+        return np.array([pos[0] - w.x, pos[1] - w.passage.y, pos[2] - w.passage.z])
+
+    def _wind(self) -> np.ndarray | None:
+        d = self.config.disturbances
+        if d.wind_accel <= 0:
+            return None
+        if self._gust_left <= 0:
+            if self.np_random.random() < d.gust_probability:
+                ang = self.np_random.uniform(0, 2 * np.pi)
+                mag = self.np_random.uniform(0.3, 1.0) * d.wind_accel
+                self._gust = np.array([0.0, mag * np.cos(ang), mag * np.sin(ang)])
+                self._gust_left = d.gust_duration
+            else:
+                self._gust[:] = 0
+        self._gust_left -= self.config.drone.action_duration
+        return self._gust
+
+    def step(self, action):
+        a = np.asarray(action, dtype=np.float64).reshape(-1)
+        if a.shape != (2,):
+            raise ValueError(f"action must have shape (2,), got {np.shape(action)}")
+        if not np.all(np.isfinite(a)):
+            raise ValueError(f"action contains NaN or inf: {a.tolist()}")
+        a = np.clip(a, -1.0, 1.0)
+        cfg = self.config
+        vy_before = self.world.velocity[1]
+        collided, _ = self.world.fly(command_velocity(a, cfg.drone), self._wind())
+        tilt = cfg.disturbances.camera_tilt_gain
+        if tilt > 0:
+            accel_y = (self.world.velocity[1] - vy_before) / cfg.drone.action_duration
+            self._roll = float(np.clip(tilt * accel_y, -cfg.disturbances.max_tilt,
+                                       cfg.disturbances.max_tilt))
+        self._steps += 1
+        walls = self.level.walls
+        r1 = 0.0
+        x = self.world.position[0]
+        while not collided and self._passed < len(walls) and x > walls[self._passed].x:
+            r1 += pass_reward(self._passed, len(walls), cfg.reward)
+            self._passed += 1
+        success = (not collided and self._passed == len(walls) and x >= self.level.exit_x)
+        d = self._passage_offset()
+        r2 = 0.0 if collided else centre_reward(float(d[0]), float(d[1]), float(d[2]), cfg.reward)
+        r3 = cfg.reward.exit_reward if success else 0.0
+        rc = cfg.reward.collision_penalty if collided else 0.0
+        reward = r1 + r2 + r3 + rc
+        terminated = bool(collided or success)
+        truncated = bool(not terminated and self._steps >= cfg.max_steps)
+        self._push_frame()
+        info = {
+            "is_success": bool(success),
+            "collision": bool(collided),
+            "passages_passed": self._passed,
+            "distance_to_passage": float(np.hypot(d[1], d[2])),
+            "r1_passage": r1, "r2_centre": r2, "r3_exit": r3, "r_collision": rc,
+            "level": self.level.name,
+        }
+        return self._stack.copy(), float(reward), terminated, truncated, info
+
+    # -- observation -----------------------------------------------------------------------
+    def _push_frame(self) -> None:
+        cfg = self.config
+        rgb, depth = self.world.render(self._roll, depth=cfg.obs_mode == "depth")
+        self._last_rgb = rgb
+        if cfg.obs_mode == "depth":
+            img = np.clip(depth / cfg.camera.depth_range, 0, 1)[None]
+        elif cfg.obs_mode == "rgb":
+            img = (rgb.astype(np.float32) / 255.0).transpose(2, 0, 1)
+        else:
+            img = (rgb.astype(np.float32) @ np.array([0.299, 0.587, 0.114], np.float32) / 255.0)
+            img = img[None]
+        if cfg.noise.strength > 0:
+            img = apply_noise(img.transpose(1, 2, 0), cfg.noise, self.np_random).transpose(2, 0, 1)
+        frame = (img * 2.0 - 1.0).astype(np.float32)
+        self._last_frame = frame
+        w = cfg.camera.width
+        self._stack = np.roll(self._stack, -w, axis=2)
+        self._stack[:, :, -w:] = frame
+
+    def render(self):
+        """``rgb_array``: the camera view (as the agent sees it) enlarged beside a chase view.
+
+        Returns (240, 480, 3) uint8: left 240x240 the last observation frame (noise included),
+        right a chase camera 1.6 m behind and 0.6 m above the drone.
+        """
+        if self.render_mode != "rgb_array":
+            return None
+        size = 240
+        frame = self._last_frame if self._last_frame is not None else np.zeros(self.frame_shape)
+        img = ((frame + 1.0) * 127.5).clip(0, 255).astype(np.uint8).transpose(1, 2, 0)
+        if img.shape[2] == 1:
+            img = np.repeat(img, 3, axis=2)
+        k = size // img.shape[0]
+        cam = np.kron(img, np.ones((k, k, 1), np.uint8))
+        cam = np.pad(cam, ((0, size - cam.shape[0]), (0, size - cam.shape[1]), (0, 0)))
+        pos = self.world.position
+        chase = self.world.render_view(pos + [-1.6, 0, 0.6], pos + [2.0, 0, 0], size, size, 70)
+        return np.concatenate([cam, chase], axis=1)
+
+    def close(self):
+        if getattr(self, "world", None) is not None:
+            self.world.close()
+            self.world = None
+
+
+class ImageNoise(gym.Wrapper):
+    """Wrapper form of the image-noise model: ``ImageNoise(env, strength=0.1)``.
+
+    The noise is drawn per frame, before stacking, from the env's ``np_random``.
+    """
+
+    def __init__(self, env: gym.Env, strength: float, **noise: Any):
+        super().__init__(env)
+        self.env.unwrapped.set_noise(NoiseConfig(strength=strength, **noise))
+
+

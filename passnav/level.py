@@ -1,0 +1,273 @@
+"""The level model: a corridor of walls, one passage per wall; load, save and validate.
+
+Coordinates (metres, right-handed, z up): the drone flies along +x from the start region
+towards the exit line. The corridor spans ``y`` in ``[-width/2, width/2]`` and ``z`` in
+``[0, height]`` (floor at 0, ceiling at ``height``) and ``x`` in ``[0, length]``. A wall is a
+slab of ``thickness`` centred on its ``x``, covering the whole cross-section, pierced by one
+passage: a square hole (``cube`` of edge ``size``) or a round hole cut by a sphere of diameter
+``size``, centred at ``(y, z)``.
+
+A level directory holds ``level.yaml`` (this model), ``level.urdf`` and ``meshes/*.obj``
+(written by :mod:`passnav.generator`, or by hand) and usually ``map.png``. A *level set* is a
+directory of level directories.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path, PurePosixPath
+from typing import Literal
+
+from pydantic import Field, PrivateAttr, field_validator, model_validator
+
+from passnav.config import PassnavError, StrictModel, dump_yaml, load_model, read_yaml
+
+FORMAT_VERSION = 1
+LEVEL_FILE = "level.yaml"
+URDF_FILE = "level.urdf"
+MAP_FILE = "map.png"
+
+#: Radius (m) of the drone's collision sphere: the drone is 0.5 m across.
+DRONE_RADIUS = 0.25
+#: A passage's opening must exceed the drone's diameter by at least this much (m).
+MIN_CLEARANCE = 0.1
+#: Solid wall left between a passage's edge and the corridor's floor, ceiling or sides (m).
+WALL_MARGIN = 0.2
+#: Minimum free gap between the faces of consecutive walls (m).
+MIN_WALL_GAP = 1.0
+
+Shape = Literal["cube", "sphere"]
+
+
+class Corridor(StrictModel):
+    """The corridor shell: floor at z=0, ceiling at z=height, side walls at y=±width/2."""
+
+    length: float = Field(gt=0, description="Extent along x from the start (x=0), m.")
+    width: float = Field(gt=0, description="Extent along y, m (side walls at ±width/2).")
+    height: float = Field(gt=0, description="Floor-to-ceiling height, m.")
+    shade: float = Field(0.55, ge=0, le=1, description="Gray level of the shell, 0..1.")
+
+
+class Appearance(StrictModel):
+    """How a wall looks. Consecutive walls get clearly different shades (see generator)."""
+
+    shade: float = Field(ge=0, le=1, description="Gray level of the wall, 0 black .. 1 white.")
+    texture_seed: int | None = Field(
+        None, description="Seed of the wall's procedural texture (stripes); None: plain."
+    )
+
+
+class Passage(StrictModel):
+    """The one opening in a wall."""
+
+    shape: Shape = Field(description="cube: square hole; sphere: round hole cut by a sphere.")
+    y: float = Field(description="Lateral centre, m.")
+    z: float = Field(description="Vertical centre, m above the floor.")
+    size: float = Field(gt=0, description="Edge of the cube or diameter of the sphere, m.")
+
+    def opening(self, thickness: float) -> float:
+        """Smallest free width (m) of the hole through a wall of ``thickness``.
+
+        A sphere of diameter ``size`` centred in the wall cuts a hole whose radius is smallest
+        at the wall's faces: ``2*sqrt(r^2 - (thickness/2)^2)``.
+        """
+        if self.shape == "cube":
+            return self.size
+        r = self.size / 2
+        half = thickness / 2
+        return 2 * math.sqrt(max(r * r - half * half, 0.0))
+
+
+class Wall(StrictModel):
+    """A wall slab with its passage, appearance and mesh file."""
+
+    x: float = Field(description="Centre of the slab along the corridor, m.")
+    thickness: float = Field(gt=0, description="Slab thickness along x, m.")
+    appearance: Appearance
+    passage: Passage
+    mesh: str = Field(description="Wall mesh (OBJ), relative to the level directory.")
+
+    @field_validator("mesh")
+    @classmethod
+    def _mesh_inside_level(cls, value: str) -> str:
+        p = PurePosixPath(value.replace("\\", "/"))
+        if p.is_absolute() or value.startswith(("/", "\\")) or (len(value) > 1 and value[1] == ":"):
+            raise ValueError(f"mesh path must be relative to the level directory, got {value!r}")
+        if ".." in p.parts:
+            raise ValueError(f"mesh path must stay inside the level directory, got {value!r}")
+        if not p.parts:
+            raise ValueError("mesh path is empty")
+        return value
+
+
+class StartRegion(StrictModel):
+    """Where an episode starts: x fixed, (y, z) drawn uniformly from the ranges."""
+
+    x: float = Field(0.0, description="Start position along the corridor, m.")
+    y: tuple[float, float] = Field((-0.5, 0.5), description="Lateral range (lo, hi), m.")
+    z: tuple[float, float] = Field((1.5, 2.5), description="Height range (lo, hi), m.")
+
+
+class Level(StrictModel):
+    """A corridor of walls, validated on construction."""
+
+    format_version: Literal[1] = FORMAT_VERSION
+    name: str = Field(min_length=1)
+    seed: int | None = Field(None, description="Generator seed, if generated.")
+    corridor: Corridor
+    start: StartRegion = StartRegion()
+    exit_x: float = Field(description="Crossing x = exit_x after the last wall is success.")
+    walls: list[Wall] = Field(min_length=1)
+
+    _root: Path | None = PrivateAttr(None)
+
+    @model_validator(mode="after")
+    def _check_geometry(self) -> Level:
+        problems = self.geometry_problems()
+        if problems:
+            raise ValueError(problems[0])
+        return self
+
+    def geometry_problems(self) -> list[str]:
+        """Every geometric rule this level breaks, each as ``field.path: message``."""
+        c = self.corridor
+        out: list[str] = []
+        min_open = 2 * DRONE_RADIUS + MIN_CLEARANCE
+        for i, w in enumerate(self.walls):
+            p = w.passage
+            where = f"walls.{i}.passage"
+            half = p.size / 2
+            if abs(p.y) + half > c.width / 2 - WALL_MARGIN + 1e-9:
+                out.append(
+                    f"{where}.y: passage (y={p.y:g}, size={p.size:g}) does not fit inside the "
+                    f"wall: |y|+size/2={abs(p.y) + half:g} > width/2-margin="
+                    f"{c.width / 2 - WALL_MARGIN:g}"
+                )
+            if p.z - half < WALL_MARGIN - 1e-9 or p.z + half > c.height - WALL_MARGIN + 1e-9:
+                out.append(
+                    f"{where}.z: passage (z={p.z:g}, size={p.size:g}) does not fit inside the "
+                    f"wall: it must lie within [{WALL_MARGIN:g}, {c.height - WALL_MARGIN:g}] m"
+                )
+            if p.opening(w.thickness) < min_open - 1e-9:
+                out.append(
+                    f"{where}.size: opening {p.opening(w.thickness):.3f} m is too narrow for the "
+                    f"drone: needs at least {min_open:g} m (diameter {2 * DRONE_RADIUS:g} + "
+                    f"clearance {MIN_CLEARANCE:g})"
+                )
+            if w.x - w.thickness / 2 <= self.start.x:
+                out.append(f"walls.{i}.x: wall at x={w.x:g} is not ahead of the start x={self.start.x:g}")
+            if w.x + w.thickness / 2 >= self.exit_x:
+                out.append(f"walls.{i}.x: wall at x={w.x:g} is not before the exit x={self.exit_x:g}")
+        for i in range(1, len(self.walls)):
+            a, b = self.walls[i - 1], self.walls[i]
+            gap = (b.x - b.thickness / 2) - (a.x + a.thickness / 2)
+            if b.x <= a.x:
+                out.append(f"walls.{i}.x: walls must be ordered by x: {b.x:g} <= {a.x:g}")
+            elif gap < MIN_WALL_GAP - 1e-9:
+                out.append(
+                    f"walls.{i}.x: gap to the previous wall is {gap:g} m; walls must not overlap "
+                    f"and keep at least {MIN_WALL_GAP:g} m apart"
+                )
+        if self.exit_x > c.length + 1e-9:
+            out.append(f"exit_x: exit x={self.exit_x:g} lies beyond the corridor length {c.length:g}")
+        for axis, (lo, hi), (bound_lo, bound_hi) in (
+            ("y", self.start.y, (-c.width / 2 + DRONE_RADIUS, c.width / 2 - DRONE_RADIUS)),
+            ("z", self.start.z, (DRONE_RADIUS, c.height - DRONE_RADIUS)),
+        ):
+            if lo > hi:
+                out.append(f"start.{axis}: range ({lo:g}, {hi:g}) has lo > hi")
+            elif lo < bound_lo - 1e-9 or hi > bound_hi + 1e-9:
+                out.append(
+                    f"start.{axis}: range ({lo:g}, {hi:g}) puts the drone outside the corridor "
+                    f"[{bound_lo:g}, {bound_hi:g}]"
+                )
+        return out
+
+    # -- files -------------------------------------------------------------------------------
+    @property
+    def root(self) -> Path:
+        """The level directory this level was loaded from or saved to."""
+        if self._root is None:
+            raise PassnavError(f"level {self.name!r} has no directory (not loaded or saved)")
+        return self._root
+
+    @property
+    def urdf_path(self) -> Path:
+        return self.root / URDF_FILE
+
+    def mesh_path(self, index: int) -> Path:
+        return self.root / self.walls[index].mesh
+
+    @property
+    def shapes(self) -> set[str]:
+        return {w.passage.shape for w in self.walls}
+
+    def to_yaml(self) -> str:
+        return dump_yaml(self.model_dump(mode="json"))
+
+
+def level_file(path: str | Path) -> Path:
+    """``path/level.yaml`` for a level directory, or ``path`` itself if it is the YAML file."""
+    path = Path(path)
+    return path if path.suffix in (".yaml", ".yml") else path / LEVEL_FILE
+
+
+def load_level(path: str | Path, check_files: bool = True) -> Level:
+    """Load and validate one level (a level directory or its ``level.yaml``).
+
+    Raises :class:`PassnavError` with a one-line message naming the file and the field on an
+    unknown key, a wrong type, broken geometry, an escaping or missing mesh path.
+    """
+    yaml_path = level_file(path)
+    if not yaml_path.parent.is_dir():
+        raise PassnavError(f"{yaml_path.parent}: level directory not found")
+    if not yaml_path.is_file():
+        raise PassnavError(f"{yaml_path}: file not found (not a level directory)")
+    level = load_model(Level, read_yaml(yaml_path), str(yaml_path))
+    root = yaml_path.parent.resolve()
+    level._root = root
+    if check_files:
+        for i, wall in enumerate(level.walls):
+            mesh = (root / wall.mesh).resolve()
+            if root not in mesh.parents:
+                raise PassnavError(f"{yaml_path}: walls.{i}.mesh: path escapes the level directory")
+            if not mesh.is_file():
+                raise PassnavError(f"{yaml_path}: walls.{i}.mesh: file not found: {wall.mesh}")
+        if not (root / URDF_FILE).is_file():
+            raise PassnavError(f"{root / URDF_FILE}: file not found")
+    return level
+
+
+def is_level_dir(path: str | Path) -> bool:
+    return (Path(path) / LEVEL_FILE).is_file()
+
+
+def discover_levels(path: str | Path) -> list[Path]:
+    """The level directories under ``path``: itself if it is a level, else its sub-levels.
+
+    A level set is a directory whose subdirectories are level directories; they are returned
+    sorted by name so that indexing a set is deterministic.
+    """
+    path = Path(path)
+    if path.is_file() and path.name == LEVEL_FILE:
+        return [path.parent]
+    if not path.exists():
+        raise PassnavError(f"{path}: no such level or level set")
+    if not path.is_dir():
+        raise PassnavError(f"{path}: not a level directory")
+    if is_level_dir(path):
+        return [path]
+    found = sorted(p for p in path.iterdir() if p.is_dir() and is_level_dir(p))
+    if not found:
+        raise PassnavError(f"{path}: no {LEVEL_FILE} here or in its subdirectories (empty level set)")
+    return found
+
+
+def discover_all(paths: list[str | Path] | str | Path) -> list[Path]:
+    """:func:`discover_levels` over one or several paths, in the order given."""
+    if isinstance(paths, str | Path):
+        paths = [paths]
+    out: list[Path] = []
+    for p in paths:
+        out.extend(discover_levels(p))
+    return out

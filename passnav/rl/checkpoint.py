@@ -1,0 +1,174 @@
+"""Checkpoints: atomic writes, ``weights_only`` loads, full training state for resume.
+
+A checkpoint is a dict of tensors and plain containers (so ``torch.load(...,
+weights_only=True)`` accepts it)::
+
+    format       "passnav-ckpt-v1"
+    model        ActorCritic state_dict
+    optimizer    Adam state_dict
+    global_step  int, env steps collected so far
+    update       int, updates completed so far
+    config       the run's resolved config (plain dict)
+    rng          torch / numpy / python RNG states (tensors + ints)
+    meta         {"stack": int, "obs_shape": [1, H, W], "torch_version": str}
+    extra        plain dict for the trainer (e.g. best evaluation so far)
+"""
+
+from __future__ import annotations
+
+import os
+import random
+import tempfile
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+import torch
+
+from passnav.rl.networks import ActorCritic
+
+if TYPE_CHECKING:
+    from passnav.rl.ppo import PPO
+
+FORMAT = "passnav-ckpt-v1"
+REQUIRED_KEYS = ("model", "optimizer", "global_step", "update", "config", "rng", "meta")
+
+
+class CheckpointError(Exception):
+    """A checkpoint is missing, unreadable, or not a passnav checkpoint."""
+
+
+def rng_state() -> dict[str, Any]:
+    """The torch, numpy and python global RNG states as tensors and ints."""
+    _, keys, pos, has_gauss, cached = np.random.get_state(legacy=True)
+    version, py_state, gauss_next = random.getstate()
+    return {
+        "torch": torch.get_rng_state(),
+        "numpy": {
+            "keys": torch.from_numpy(keys.astype(np.int64)),
+            "pos": int(pos),
+            "has_gauss": int(has_gauss),
+            "cached_gaussian": float(cached),
+        },
+        "python": {
+            "version": version,
+            "state": torch.tensor(py_state, dtype=torch.int64),
+            "gauss_next": gauss_next,
+        },
+    }
+
+
+def set_rng_state(state: dict[str, Any]) -> None:
+    """Restore the states saved by ``rng_state``."""
+    torch.set_rng_state(state["torch"])
+    np_state = state["numpy"]
+    np.random.set_state(
+        (
+            "MT19937",
+            np_state["keys"].numpy().astype(np.uint32),
+            np_state["pos"],
+            np_state["has_gauss"],
+            np_state["cached_gaussian"],
+        )
+    )
+    py = state["python"]
+    random.setstate((py["version"], tuple(int(x) for x in py["state"].tolist()), py["gauss_next"]))
+
+
+def make_checkpoint(ppo: PPO, config: dict, extra: dict | None = None) -> dict[str, Any]:
+    """The checkpoint dict for the trainer's current state."""
+    return {
+        "format": FORMAT,
+        "model": ppo.policy.state_dict(),
+        "optimizer": ppo.optimizer.state_dict(),
+        "global_step": ppo.global_step,
+        "update": ppo.update,
+        "config": config,
+        "rng": rng_state(),
+        "meta": {
+            "stack": ppo.policy.stack,
+            "obs_shape": list(ppo.policy.obs_shape),
+            "torch_version": str(torch.__version__),
+        },
+        "extra": extra or {},
+    }
+
+
+def write_checkpoint(checkpoint: dict[str, Any], path: str | Path) -> Path:
+    """Write atomically: temp file in the same directory, fsync, os.replace, fsync dir."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            torch.save(checkpoint, f)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    dir_fd = os.open(path.parent, os.O_RDONLY)
+    try:
+        os.fsync(dir_fd)
+    finally:
+        os.close(dir_fd)
+    return path
+
+
+def remove_stale_temp_files(directory: str | Path) -> None:
+    """Delete temp files a killed ``write_checkpoint`` left behind."""
+    for tmp in Path(directory).glob(".*.tmp"):
+        tmp.unlink(missing_ok=True)
+
+
+def load_checkpoint(path: str | Path, map_location: str | torch.device = "cpu") -> dict[str, Any]:
+    """Load and check a checkpoint; raises CheckpointError with a one-line message."""
+    path = Path(path)
+    if not path.is_file():
+        raise CheckpointError(f"{path}: no such checkpoint")
+    try:
+        checkpoint = torch.load(path, map_location=map_location, weights_only=True)
+    except Exception as exc:  # torch raises many types for a damaged or foreign file
+        raise CheckpointError(f"{path}: not a readable checkpoint ({_reason(exc)})") from exc
+    if not isinstance(checkpoint, dict) or checkpoint.get("format") != FORMAT:
+        found = checkpoint.get("format") if isinstance(checkpoint, dict) else type(checkpoint).__name__
+        raise CheckpointError(f"{path}: not a passnav checkpoint (format {found!r}, expected {FORMAT!r})")
+    missing = [key for key in REQUIRED_KEYS if key not in checkpoint]
+    if missing:
+        raise CheckpointError(f"{path}: checkpoint lacks {', '.join(missing)}")
+    return checkpoint
+
+
+def _reason(exc: Exception) -> str:
+    """The informative line of a torch.load error, shortened."""
+    lines = [line.strip() for line in str(exc).splitlines() if line.strip()]
+    line = next((x for x in lines if "WeightsUnpickler error" in x), lines[0] if lines else "")
+    return (line or type(exc).__name__)[:160]
+
+
+def restore(ppo: PPO, checkpoint: dict[str, Any], path: str | Path = "checkpoint") -> None:
+    """Load model, optimizer, counters and RNG states into ``ppo`` (for resume)."""
+    if tuple(checkpoint["meta"]["obs_shape"]) != tuple(ppo.policy.obs_shape):
+        raise CheckpointError(
+            f"{path}: checkpoint is for observations {tuple(checkpoint['meta']['obs_shape'])}, "
+            f"the env gives {tuple(ppo.policy.obs_shape)}"
+        )
+    ppo.policy.load_state_dict(checkpoint["model"])
+    ppo.optimizer.load_state_dict(checkpoint["optimizer"])
+    ppo.global_step = int(checkpoint["global_step"])
+    ppo.update = int(checkpoint["update"])
+    set_rng_state(checkpoint["rng"])
+
+
+def load_policy(path: str | Path, device: str | torch.device = "cpu") -> ActorCritic:
+    """An ActorCritic with the weights of a checkpoint, in eval mode (for evaluation)."""
+    checkpoint = load_checkpoint(path, map_location=device)
+    _, height, width = checkpoint["meta"]["obs_shape"]
+    stack = checkpoint["meta"]["stack"]
+    policy = ActorCritic(stack=stack, height=height, width_per_frame=width // stack)
+    try:
+        policy.load_state_dict(checkpoint["model"])
+    except RuntimeError as exc:
+        raise CheckpointError(f"{path}: weights do not fit the network ({exc})") from exc
+    return policy.to(device).eval()

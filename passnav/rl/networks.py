@@ -1,0 +1,134 @@
+"""The paper's actor-critic: a shared Nature-CNN trunk, tanh MLP heads, a Normal policy.
+
+Observation: the last ``stack`` grayscale frames concatenated along the WIDTH, shape
+``(B, 1, height, width_per_frame * stack)``, float32 in [-1, 1]. With the paper's 50x50
+frames the parameter counts (without ``log_std``) are 277,603 / 736,355 / 1,129,571 /
+1,522,787 / 1,916,003 for stacks 1..5 (paper Table 3).
+"""
+
+from __future__ import annotations
+
+import math
+
+import torch
+from torch import nn
+from torch.distributions import Normal
+
+ACTION_DIM = 2
+FEATURES_DIM = 512
+HIDDEN_DIM = 64
+LOG_STD_INIT = 0.0  # sigma = 1 at the start, as in Stable-Baselines3
+
+
+def layer_init(layer: nn.Module, gain: float) -> nn.Module:
+    """Orthogonal weights with ``gain``, zero bias (the paper's "constant bias init")."""
+    nn.init.orthogonal_(layer.weight, gain)
+    nn.init.constant_(layer.bias, 0.0)
+    return layer
+
+
+def _conv_out(size: int, kernel: int, stride: int) -> int:
+    return (size - kernel) // stride + 1
+
+
+def flat_features(height: int, width: int) -> int:
+    """Size of the flattened conv output for a (1, height, width) input."""
+    for kernel, stride in ((8, 4), (4, 2), (3, 1)):
+        height, width = _conv_out(height, kernel, stride), _conv_out(width, kernel, stride)
+    if height < 1 or width < 1:
+        raise ValueError("input too small for the 8x8/4, 4x4/2, 3x3/1 conv stack")
+    return 64 * height * width
+
+
+class ActorCritic(nn.Module):
+    """Shared CNN features, a tanh actor head (Normal mean) and a tanh critic head.
+
+    Args:
+        stack: number of frames concatenated along the width.
+        height: frame height in pixels (50 in the paper).
+        width_per_frame: frame width in pixels (50 in the paper).
+    """
+
+    def __init__(self, stack: int, height: int = 50, width_per_frame: int = 50) -> None:
+        super().__init__()
+        if stack < 1:
+            raise ValueError(f"stack must be >= 1, got {stack}")
+        self.stack, self.height, self.width_per_frame = stack, height, width_per_frame
+        relu_gain = math.sqrt(2)
+        self.features = nn.Sequential(
+            layer_init(nn.Conv2d(1, 32, kernel_size=8, stride=4), relu_gain),
+            nn.ReLU(),
+            layer_init(nn.Conv2d(32, 64, kernel_size=4, stride=2), relu_gain),
+            nn.ReLU(),
+            layer_init(nn.Conv2d(64, 64, kernel_size=3, stride=1), relu_gain),
+            nn.ReLU(),
+            nn.Flatten(),
+            layer_init(nn.Linear(flat_features(height, width_per_frame * stack), FEATURES_DIM), relu_gain),
+            nn.ReLU(),
+        )
+        self.actor_mean = nn.Sequential(
+            layer_init(nn.Linear(FEATURES_DIM, HIDDEN_DIM), relu_gain),
+            nn.Tanh(),
+            layer_init(nn.Linear(HIDDEN_DIM, HIDDEN_DIM), relu_gain),
+            nn.Tanh(),
+            layer_init(nn.Linear(HIDDEN_DIM, ACTION_DIM), 0.01),
+        )
+        self.critic = nn.Sequential(
+            layer_init(nn.Linear(FEATURES_DIM, HIDDEN_DIM), relu_gain),
+            nn.Tanh(),
+            layer_init(nn.Linear(HIDDEN_DIM, HIDDEN_DIM), relu_gain),
+            nn.Tanh(),
+            layer_init(nn.Linear(HIDDEN_DIM, 1), 1.0),
+        )
+        self.log_std = nn.Parameter(torch.full((ACTION_DIM,), LOG_STD_INIT))
+
+    @property
+    def obs_shape(self) -> tuple[int, int, int]:
+        """The expected observation shape (1, height, width_per_frame * stack)."""
+        return (1, self.height, self.width_per_frame * self.stack)
+
+    def get_value(self, obs: torch.Tensor) -> torch.Tensor:
+        """obs (B, 1, H, W*stack) -> value (B,)."""
+        return self.critic(self.features(obs)).squeeze(-1)
+
+    def distribution(self, features: torch.Tensor) -> Normal:
+        """features (B, 512) -> Normal over actions with batch shape (B, 2)."""
+        mean = self.actor_mean(features)
+        return Normal(mean, self.log_std.exp().expand_as(mean))
+
+    def get_action_and_value(
+        self, obs: torch.Tensor, action: torch.Tensor | None = None
+    ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, torch.Tensor]:
+        """Sample (or score a given) action.
+
+        Args:
+            obs: (B, 1, H, W*stack) float32 in [-1, 1].
+            action: optional (B, 2); sampled when None.
+
+        Returns:
+            action (B, 2), log_prob (B,), entropy (B,), value (B,).
+        """
+        features = self.features(obs)
+        dist = self.distribution(features)
+        if action is None:
+            action = dist.sample()
+        value = self.critic(features).squeeze(-1)
+        return action, dist.log_prob(action).sum(-1), dist.entropy().sum(-1), value
+
+    @torch.no_grad()
+    def act(self, obs: torch.Tensor, deterministic: bool = True) -> torch.Tensor:
+        """Evaluation action: obs (B, 1, H, W*stack) -> action (B, 2), unclipped.
+
+        Deterministic returns the Normal mean; otherwise a sample.
+        """
+        dist = self.distribution(self.features(obs))
+        return dist.mean if deterministic else dist.sample()
+
+
+def count_parameters(model: nn.Module, include_log_std: bool = False) -> int:
+    """Number of trainable parameters, by default without the ``log_std`` vector."""
+    return sum(
+        p.numel()
+        for name, p in model.named_parameters()
+        if p.requires_grad and (include_log_std or name != "log_std")
+    )

@@ -1,0 +1,463 @@
+"""PPO as in the paper's Algorithm 1, written CleanRL-style: read it top to bottom.
+
+One update = collect a rollout of ``n_steps`` transitions (in total, across all envs),
+compute GAE advantages (eq. 6), then ``n_epochs`` passes of shuffled minibatches over the
+clipped surrogate (eq. 11) plus an unclipped value MSE (the paper dropped value clipping),
+total loss eq. 17: ``pg_loss - ent_coef * entropy + vf_coef * v_loss``.
+
+Episodes end in two different ways and they are kept apart:
+
+* ``terminated`` (collision, exit reached): the return stops, no bootstrap;
+* ``truncated`` (time limit): the return is bootstrapped with V(final observation).
+
+The vector env must use ``AutoresetMode.SAME_STEP``: the env that finished is reset inside
+the same ``step`` call, and its last observation and info come back in
+``infos["final_obs"]`` / ``infos["final_info"]`` (masked by ``infos["_final_obs"]``).
+``make_vector_env`` builds such an env.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import gymnasium as gym
+import numpy as np
+import torch
+from gymnasium.vector import AsyncVectorEnv, AutoresetMode, SyncVectorEnv, VectorEnv
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+from torch import nn
+
+from passnav.rl.networks import ActorCritic
+
+
+class PPOConfig(BaseModel):
+    """PPO hyperparameters; the defaults are the paper's Table 1 (the ``paper`` preset)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    seed: int = Field(2024, description="Seed for torch, numpy, python and the envs.")
+    learning_rate: float = Field(7e-5, gt=0, description="Adam learning rate (constant).")
+    n_steps: int = Field(
+        2048,
+        ge=1,
+        description="Rollout size T per update, in TOTAL across envs; each of the n_envs "
+        "envs collects n_steps // n_envs steps (must divide evenly).",
+    )
+    batch_size: int = Field(128, ge=1, description="Minibatch size (a last partial one is kept).")
+    n_epochs: int = Field(30, ge=1, description="Passes over the rollout per update (K).")
+    gamma: float = Field(0.99, ge=0, le=1, description="Discount factor.")
+    gae_lambda: float = Field(0.7, ge=0, le=1, description="GAE lambda (eq. 6).")
+    max_grad_norm: float = Field(0.5, gt=0, description="Global gradient-norm clip.")
+    clip_start: float = Field(0.3, gt=0, lt=1, description="Clip range at the start (eq. 16).")
+    clip_end: float = Field(0.05, gt=0, lt=1, description="Clip range at the end (eq. 16).")
+    ent_coef: float = Field(0.0, ge=0, description="Entropy coefficient c2 (eq. 17).")
+    vf_coef: float = Field(1.0, ge=0, description="Value-loss coefficient c1 (eq. 17).")
+    total_timesteps: int = Field(
+        100_000,
+        ge=1,
+        description="Training budget; runs ceil(total / n_steps) updates, so the last "
+        "update may overshoot (100k -> 49 updates, 100,352 steps, as Stable-Baselines3).",
+    )
+    norm_adv: bool = Field(
+        True,
+        description="Normalise advantages per minibatch to zero mean and unit std. The paper "
+        "does not say; Stable-Baselines3 (which it follows) and CleanRL do this by default.",
+    )
+    adam_eps: float = Field(1e-5, gt=0, description="Adam epsilon (the SB3 / CleanRL value).")
+    torch_threads: int | None = Field(
+        None, ge=1, description="torch.set_num_threads; None keeps torch's default."
+    )
+
+    @model_validator(mode="after")
+    def _check_consistency(self) -> PPOConfig:
+        if self.batch_size > self.n_steps:
+            raise ValueError(
+                f"batch_size ({self.batch_size}) must be <= n_steps ({self.n_steps}), "
+                "the minibatch cannot exceed the rollout"
+            )
+        return self
+
+
+PAPER_PRESET: dict = PPOConfig().model_dump()
+PRESETS: dict[str, dict] = {
+    # Table 1 of the paper, exactly.
+    "paper": PAPER_PRESET,
+    # NOT the paper: a larger step and 3x fewer epochs, so an update costs a third.
+    "fast": {**PAPER_PRESET, "learning_rate": 3e-4, "n_epochs": 10},
+}
+
+# Keys of the dict passed to callbacks after each update (and written to metrics.csv).
+LOG_KEYS = (
+    "update",
+    "global_step",
+    "episodes",
+    "ep_reward_mean",
+    "ep_length_mean",
+    "success_rate",
+    "collision_rate",
+    "policy_loss",
+    "value_loss",
+    "entropy",
+    "approx_kl",
+    "clip_fraction",
+    "explained_variance",
+    "clip_range",
+    "learning_rate",
+    "steps_per_s",
+    "rollout_s",
+    "optimize_s",
+)
+
+
+class TrainingDiverged(RuntimeError):
+    """The loss or the gradient became NaN/inf; the weights of this update are unusable."""
+
+
+class Callback:
+    """Called after every update; return False from ``on_update`` to stop training."""
+
+    def on_update(self, ppo: PPO, logs: dict[str, float]) -> bool:
+        return True
+
+
+def seed_everything(seed: int) -> None:
+    """Seed python, numpy and torch."""
+    random.seed(seed)
+    np.random.seed(seed)
+    torch.manual_seed(seed)
+
+
+def clip_range_at(progress: float, start: float, end: float) -> float:
+    """Eq. 16: linear decay from ``start`` (progress 0) to ``end`` (progress 1).
+
+    ``progress`` = t / T, the fraction of the training budget already collected before
+    this update. Eq. 16 as printed, ``start + (end - start) * (1 - t/T)``, would go from
+    ``end`` to ``start``, contradicting the text ("decaying"); we implement the decay.
+    """
+    progress = min(max(progress, 0.0), 1.0)
+    return start + (end - start) * progress
+
+
+def compute_gae(
+    rewards: torch.Tensor,
+    values: torch.Tensor,
+    next_values: torch.Tensor,
+    terminated: torch.Tensor,
+    truncated: torch.Tensor,
+    gamma: float,
+    gae_lambda: float,
+) -> tuple[torch.Tensor, torch.Tensor]:
+    """Generalised advantage estimation (eq. 6) with termination and truncation apart.
+
+    All inputs have shape (T, N) (time, env).
+
+    Args:
+        rewards: r_t.
+        values: V(s_t).
+        next_values: V(s_{t+1}) of the SAME episode: the value of the next observation, or,
+            where the episode ended at t, of its final observation (only used if truncated).
+        terminated: bool; true end of the episode, no bootstrap.
+        truncated: bool; time limit, bootstrap from ``next_values``.
+
+    Returns:
+        advantages (T, N) and returns (T, N) = advantages + values.
+
+    delta_t = r_t + gamma * (1 - terminated_t) * next_values_t - values_t
+    A_t     = delta_t + gamma * lambda * (1 - (terminated_t or truncated_t)) * A_{t+1}
+    """
+    not_terminated = 1.0 - terminated.float()
+    not_done = 1.0 - (terminated | truncated).float()
+    advantages = torch.zeros_like(rewards)
+    running = torch.zeros_like(rewards[0])
+    for t in reversed(range(rewards.shape[0])):
+        delta = rewards[t] + gamma * not_terminated[t] * next_values[t] - values[t]
+        running = delta + gamma * gae_lambda * not_done[t] * running
+        advantages[t] = running
+    return advantages, advantages + values
+
+
+def explained_variance(predicted: torch.Tensor, target: torch.Tensor) -> float:
+    """1 - Var(target - predicted) / Var(target); NaN when the target is constant."""
+    var = target.var()
+    return float("nan") if var == 0 else float(1 - (target - predicted).var() / var)
+
+
+def make_vector_env(env_fns: Sequence[Callable[[], gym.Env]]) -> VectorEnv:
+    """SyncVectorEnv for one env, AsyncVectorEnv (subprocesses) for more; SAME_STEP autoreset."""
+    cls = SyncVectorEnv if len(env_fns) == 1 else AsyncVectorEnv
+    return cls(list(env_fns), autoreset_mode=AutoresetMode.SAME_STEP)
+
+
+@dataclass
+class Rollout:
+    """One rollout; every tensor is (T, N, ...) with T = steps per env, N = envs."""
+
+    obs: torch.Tensor  # (T, N, 1, H, W*stack)
+    actions: torch.Tensor  # (T, N, 2), as sampled (before clipping to the action space)
+    log_probs: torch.Tensor  # (T, N)
+    values: torch.Tensor  # (T, N)
+    rewards: torch.Tensor  # (T, N)
+    next_values: torch.Tensor  # (T, N), see compute_gae
+    terminated: torch.Tensor  # (T, N) bool
+    truncated: torch.Tensor  # (T, N) bool
+
+
+def _final_flag(final_info: dict, key: str, env_index: int) -> bool:
+    """A boolean from the info of an episode that just ended; False when the env omits it."""
+    mask = final_info.get(f"_{key}")
+    return bool(mask is not None and mask[env_index] and final_info[key][env_index])
+
+
+class PPO:
+    """PPO trainer on a gymnasium VectorEnv with SAME_STEP autoreset.
+
+    Args:
+        vec_env: N envs, observation (1, H, W*stack) float32 in [-1, 1], 2-D Box actions.
+        config: hyperparameters.
+        policy: an ActorCritic; built from the observation space when None (frames are
+            assumed square, so stack = W_total // H).
+        device: torch device.
+
+    State that a checkpoint restores: ``policy``, ``optimizer``, ``global_step``, ``update``.
+    """
+
+    def __init__(
+        self,
+        vec_env: VectorEnv,
+        config: PPOConfig,
+        policy: ActorCritic | None = None,
+        device: str | torch.device = "cpu",
+    ) -> None:
+        if vec_env.metadata.get("autoreset_mode") != AutoresetMode.SAME_STEP:
+            raise ValueError(
+                "PPO needs a vector env with autoreset_mode=AutoresetMode.SAME_STEP "
+                "(use passnav.rl.ppo.make_vector_env)"
+            )
+        self.n_envs = vec_env.num_envs
+        if config.n_steps % self.n_envs:
+            raise ValueError(
+                f"n_steps ({config.n_steps}) must be divisible by the number of envs "
+                f"({self.n_envs})"
+            )
+        if config.torch_threads is not None:
+            torch.set_num_threads(config.torch_threads)
+        self.env, self.config, self.device = vec_env, config, torch.device(device)
+        self.steps_per_env = config.n_steps // self.n_envs
+        self.obs_shape = tuple(vec_env.single_observation_space.shape)
+        if policy is None:
+            _, height, width = self.obs_shape
+            policy = ActorCritic(stack=width // height, height=height, width_per_frame=height)
+        if tuple(policy.obs_shape) != self.obs_shape:
+            raise ValueError(f"policy expects obs {policy.obs_shape}, env gives {self.obs_shape}")
+        self.policy = policy.to(self.device)
+        self.optimizer = torch.optim.Adam(
+            self.policy.parameters(), lr=config.learning_rate, eps=config.adam_eps
+        )
+        space = vec_env.single_action_space
+        self.action_low, self.action_high = space.low, space.high
+        self.global_step = 0
+        self.update = 0
+        self._next_obs: torch.Tensor | None = None
+        self._ep_return = np.zeros(self.n_envs)
+        self._ep_length = np.zeros(self.n_envs, dtype=np.int64)
+
+    # ----------------------------------------------------------------- rollout
+
+    def _obs_tensor(self, obs: np.ndarray) -> torch.Tensor:
+        return torch.as_tensor(np.asarray(obs), dtype=torch.float32, device=self.device)
+
+    def _reset_envs(self) -> None:
+        """Seed env i with seed + update * N + i: fresh starts and resumes never share seeds."""
+        obs, _ = self.env.reset(seed=self.config.seed + self.update * self.n_envs)
+        self._next_obs = self._obs_tensor(obs)
+        self._ep_return[:] = 0
+        self._ep_length[:] = 0
+
+    @torch.no_grad()
+    def collect_rollout(
+        self, on_step: Callable[[int], None] | None = None
+    ) -> tuple[Rollout, list[dict[str, float]]]:
+        """Run the policy for ``steps_per_env`` vector steps.
+
+        Returns the rollout and one dict per finished episode
+        (reward, length, success, collision).
+        """
+        T, N = self.steps_per_env, self.n_envs
+        zeros = lambda *shape, dtype=torch.float32: torch.zeros(  # noqa: E731
+            (T, N, *shape), dtype=dtype, device=self.device
+        )
+        ro = Rollout(
+            obs=zeros(*self.obs_shape),
+            actions=zeros(self.action_low.shape[0]),
+            log_probs=zeros(),
+            values=zeros(),
+            rewards=zeros(),
+            next_values=zeros(),
+            terminated=zeros(dtype=torch.bool),
+            truncated=zeros(dtype=torch.bool),
+        )
+        final_values = zeros()  # V(final obs) where truncated, else 0
+        episodes: list[dict[str, float]] = []
+        for t in range(T):
+            ro.obs[t] = self._next_obs
+            action, log_prob, _, value = self.policy.get_action_and_value(self._next_obs)
+            ro.actions[t], ro.log_probs[t], ro.values[t] = action, log_prob, value
+            env_action = np.clip(action.cpu().numpy(), self.action_low, self.action_high)
+            obs, reward, terminated, truncated, infos = self.env.step(env_action)
+            self._next_obs = self._obs_tensor(obs)
+            ro.rewards[t] = torch.as_tensor(reward, dtype=torch.float32, device=self.device)
+            ro.terminated[t] = torch.as_tensor(terminated, device=self.device)
+            ro.truncated[t] = torch.as_tensor(truncated, device=self.device)
+            self._ep_return += reward
+            self._ep_length += 1
+            final_info = infos.get("final_info", {})
+            for i in np.flatnonzero(np.logical_or(terminated, truncated)):
+                if truncated[i] and not terminated[i]:
+                    final_obs = self._obs_tensor(infos["final_obs"][i])[None]
+                    final_values[t, i] = self.policy.get_value(final_obs)[0]
+                episodes.append(
+                    {
+                        "reward": float(self._ep_return[i]),
+                        "length": int(self._ep_length[i]),
+                        "success": _final_flag(final_info, "is_success", i),
+                        "collision": _final_flag(final_info, "collision", i),
+                    }
+                )
+                self._ep_return[i], self._ep_length[i] = 0.0, 0
+            self.global_step += N
+            if on_step is not None:
+                on_step(self.global_step)
+        # V(s_{t+1}) is the next row's value, or the value after the last step; where the
+        # episode ended at t, the next row belongs to a new episode: use V(final obs).
+        bootstrap = self.policy.get_value(self._next_obs)[None]
+        ro.next_values = torch.cat([ro.values[1:], bootstrap])
+        ended = ro.terminated | ro.truncated
+        ro.next_values = torch.where(ended, final_values, ro.next_values)
+        return ro, episodes
+
+    # ------------------------------------------------------------ optimisation
+
+    def optimize(self, ro: Rollout, clip_range: float) -> dict[str, float]:
+        """K epochs of minibatch updates on one rollout; returns mean losses and stats."""
+        cfg = self.config
+        advantages, returns = compute_gae(
+            ro.rewards, ro.values, ro.next_values, ro.terminated, ro.truncated,
+            cfg.gamma, cfg.gae_lambda,
+        )
+        b_obs = ro.obs.reshape(-1, *self.obs_shape)
+        b_actions = ro.actions.reshape(-1, ro.actions.shape[-1])
+        b_log_probs, b_adv = ro.log_probs.reshape(-1), advantages.reshape(-1)
+        b_returns, b_values = returns.reshape(-1), ro.values.reshape(-1)
+        size = b_obs.shape[0]
+        sums = dict.fromkeys(("policy_loss", "value_loss", "entropy", "approx_kl", "clip_fraction"), 0.0)
+        n_minibatches = 0
+        for epoch in range(cfg.n_epochs):
+            order = torch.randperm(size, device=self.device)
+            for start in range(0, size, cfg.batch_size):
+                idx = order[start : start + cfg.batch_size]
+                _, log_prob, entropy, value = self.policy.get_action_and_value(
+                    b_obs[idx], b_actions[idx]
+                )
+                log_ratio = log_prob - b_log_probs[idx]
+                ratio = log_ratio.exp()
+                mb_adv = b_adv[idx]
+                if cfg.norm_adv and len(idx) > 1:
+                    mb_adv = (mb_adv - mb_adv.mean()) / (mb_adv.std() + 1e-8)
+                # eq. 11, as a loss to minimise
+                pg_loss = torch.max(
+                    -mb_adv * ratio, -mb_adv * ratio.clamp(1 - clip_range, 1 + clip_range)
+                ).mean()
+                v_loss = ((value - b_returns[idx]) ** 2).mean()  # no value clipping
+                entropy_mean = entropy.mean()
+                loss = pg_loss - cfg.ent_coef * entropy_mean + cfg.vf_coef * v_loss  # eq. 17
+                self._check_finite("loss", loss, epoch)
+                self.optimizer.zero_grad(set_to_none=True)
+                loss.backward()
+                grad_norm = nn.utils.clip_grad_norm_(self.policy.parameters(), cfg.max_grad_norm)
+                self._check_finite("gradient norm", grad_norm, epoch)
+                self.optimizer.step()
+                with torch.no_grad():
+                    sums["approx_kl"] += ((ratio - 1) - log_ratio).mean().item()
+                    sums["clip_fraction"] += ((ratio - 1).abs() > clip_range).float().mean().item()
+                sums["policy_loss"] += pg_loss.item()
+                sums["value_loss"] += v_loss.item()
+                sums["entropy"] += entropy_mean.item()
+                n_minibatches += 1
+        stats = {key: total / n_minibatches for key, total in sums.items()}
+        stats["explained_variance"] = explained_variance(b_values, b_returns)
+        return stats
+
+    def _check_finite(self, what: str, value: torch.Tensor, epoch: int) -> None:
+        value = value.detach()
+        if not torch.isfinite(value):
+            raise TrainingDiverged(
+                f"{what} became {value.item()} in update {self.update + 1} (epoch {epoch + 1}, "
+                f"global step {self.global_step}); the weights of this update were discarded"
+            )
+
+    # -------------------------------------------------------------------- loop
+
+    def n_updates(self, total_timesteps: int) -> int:
+        """Number of updates a budget needs: ceil(total / n_steps)."""
+        return math.ceil(total_timesteps / self.config.n_steps)
+
+    def learn(
+        self,
+        total_timesteps: int | None = None,
+        callback: Callback | None = None,
+        progress: Callable[[int], None] | None = None,
+    ) -> PPO:
+        """Train until ``n_updates(total_timesteps)`` updates are done (counting any restored).
+
+        Args:
+            total_timesteps: budget; ``config.total_timesteps`` when None.
+            callback: ``on_update(ppo, logs)`` after each update; False stops training.
+            progress: called with the global step after every vector-env step.
+
+        Raises:
+            TrainingDiverged: the loss or gradient became non-finite.
+        """
+        total = total_timesteps or self.config.total_timesteps
+        n_updates = self.n_updates(total)
+        if self._next_obs is None:
+            self._reset_envs()
+        while self.update < n_updates:
+            clip_range = clip_range_at(self.global_step / total, self.config.clip_start, self.config.clip_end)
+            t0 = time.perf_counter()
+            rollout, episodes = self.collect_rollout(progress)
+            t1 = time.perf_counter()
+            stats = self.optimize(rollout, clip_range)
+            t2 = time.perf_counter()
+            self.update += 1
+            logs = {
+                "update": self.update,
+                "global_step": self.global_step,
+                **episode_stats(episodes),
+                **stats,
+                "clip_range": clip_range,
+                "learning_rate": self.config.learning_rate,
+                "steps_per_s": self.config.n_steps / (t2 - t0),
+                "rollout_s": t1 - t0,
+                "optimize_s": t2 - t1,
+            }
+            if callback is not None and not callback.on_update(self, logs):
+                break
+        return self
+
+
+def episode_stats(episodes: list[dict[str, float]]) -> dict[str, float]:
+    """Means over the episodes that ended in one rollout (NaN when none ended)."""
+    def mean(key: str) -> float:
+        return float(np.mean([e[key] for e in episodes])) if episodes else float("nan")
+
+    return {
+        "episodes": len(episodes),
+        "ep_reward_mean": mean("reward"),
+        "ep_length_mean": mean("length"),
+        "success_rate": mean("success"),
+        "collision_rate": mean("collision"),
+    }

@@ -1,0 +1,235 @@
+"""One PyBullet DIRECT client holding the drone and a cache of built levels.
+
+Every PyBullet call passes ``physicsClientId``, so several worlds live in one process. Levels
+are loaded once and *parked* far below the scene when another level is active; switching
+levels never reconnects and never adds bodies beyond the cache (least-recently-used levels are
+removed when the cache is full).
+"""
+
+from __future__ import annotations
+
+import math
+import tempfile
+from collections import OrderedDict
+from pathlib import Path
+
+import numpy as np
+import pybullet as pb
+from pydantic import Field
+
+from passnav.config import PassnavError, StrictModel
+from passnav.level import Level
+from passnav.sim.drone import GRAVITY, DroneConfig
+
+PARK_DEPTH = -1000.0  # z of parked levels, far outside the camera's far plane
+
+
+class CameraConfig(StrictModel):
+    """The forward monocular camera at the drone's nose (paper: 90 deg FOV, 50x50)."""
+
+    width: int = Field(50, ge=8, le=512, description="Image width, px.")
+    height: int = Field(50, ge=8, le=512, description="Image height, px.")
+    fov: float = Field(90.0, gt=10, lt=170, description="Vertical field of view, degrees.")
+    near: float = Field(0.05, gt=0, description="Near clip plane, m.")
+    far: float = Field(30.0, gt=0, description="Far clip plane, m.")
+    depth_range: float = Field(
+        10.0, gt=0, description="Depth mapped to +1 in depth observations, m."
+    )
+
+
+def texture_image(shade: float, seed: int, size: int = 64) -> np.ndarray:
+    """A soft stripe texture (size, size, 3) uint8 around ``shade``, from ``seed``.
+
+    Low contrast (+-0.07) so the wall keeps its shade band; it gives the frame stack motion
+    cues as the drone moves.
+    """
+    rng = np.random.default_rng(seed)
+    u = np.linspace(0, 2 * np.pi, size, endpoint=False)
+    fu, fv = rng.integers(2, 7, size=2)
+    pu, pv = rng.uniform(0, 2 * np.pi, size=2)
+    pattern = 0.5 * np.sin(fu * u + pu)[None, :] + 0.5 * np.sin(fv * u + pv)[:, None]
+    gray = np.clip(shade + 0.07 * pattern, 0, 1)
+    return np.repeat((gray * 255).astype(np.uint8)[..., None], 3, axis=2)
+
+
+class World:
+    """The PyBullet scene: drone + active level (+ parked cached levels).
+
+    Args:
+        drone: drone size and dynamics.
+        camera: camera intrinsics.
+        max_cached_levels: levels kept loaded; the least recently used is removed beyond it.
+    """
+
+    def __init__(self, drone: DroneConfig, camera: CameraConfig, max_cached_levels: int = 64):
+        self.drone_cfg = drone
+        self.camera = camera
+        self.max_cached = max_cached_levels
+        self.client = pb.connect(pb.DIRECT)
+        self._cid = {"physicsClientId": self.client}
+        pb.setGravity(0, 0, -GRAVITY, **self._cid)
+        pb.setTimeStep(1.0 / drone.physics_hz, **self._cid)
+        self._levels: OrderedDict[str, int] = OrderedDict()
+        self._texture_dir: tempfile.TemporaryDirectory | None = None
+        self._textures: dict[tuple[float, int], int] = {}
+        self.active_key: str | None = None
+        self.active_body: int | None = None
+        shape = pb.createCollisionShape(pb.GEOM_SPHERE, radius=drone.radius, **self._cid)
+        visual = pb.createVisualShape(pb.GEOM_SPHERE, radius=drone.radius,
+                                      rgbaColor=[0.9, 0.3, 0.1, 1], **self._cid)
+        self.drone = pb.createMultiBody(drone.mass, shape, visual, basePosition=[0, 0, 2],
+                                        **self._cid)
+        pb.changeDynamics(self.drone, -1, linearDamping=0.0, angularDamping=0.0, **self._cid)
+        self._proj = pb.computeProjectionMatrixFOV(camera.fov, camera.width / camera.height,
+                                                   camera.near, camera.far)
+        self.position = np.zeros(3)
+        self.velocity = np.zeros(3)
+
+    # -- levels ----------------------------------------------------------------------------
+    @staticmethod
+    def level_key(level: Level) -> str:
+        return str(level.urdf_path)
+
+    def use_level(self, level: Level) -> None:
+        """Make ``level`` the active scene; load it on first use, park the previous one."""
+        key = self.level_key(level)
+        if key == self.active_key:
+            return
+        if self.active_body is not None:
+            pb.resetBasePositionAndOrientation(self.active_body, [0, 0, PARK_DEPTH], [0, 0, 0, 1],
+                                               **self._cid)
+        body = self._levels.get(key)
+        if body is None:
+            body = self._load(level)
+            self._levels[key] = body
+            while len(self._levels) > self.max_cached:
+                _, old = self._levels.popitem(last=False)
+                pb.removeBody(old, **self._cid)
+        else:
+            self._levels.move_to_end(key)
+            pb.resetBasePositionAndOrientation(body, [0, 0, 0], [0, 0, 0, 1], **self._cid)
+        self.active_key, self.active_body = key, body
+
+    def _load(self, level: Level) -> int:
+        try:
+            body = pb.loadURDF(str(level.urdf_path), useFixedBase=True, **self._cid)
+        except pb.error:
+            raise PassnavError(f"{level.urdf_path}: PyBullet cannot load this URDF") from None
+        n = pb.getNumJoints(body, **self._cid)
+        if n != len(level.walls):
+            pb.removeBody(body, **self._cid)
+            raise PassnavError(
+                f"{level.urdf_path}: has {n} wall links, level.yaml lists {len(level.walls)} walls"
+            )
+        for i, wall in enumerate(level.walls):
+            if wall.appearance.texture_seed is not None:
+                tex = self._texture(wall.appearance.shade, wall.appearance.texture_seed)
+                pb.changeVisualShape(body, i, textureUniqueId=tex, rgbaColor=[1, 1, 1, 1],
+                                     **self._cid)
+        return body
+
+    def _texture(self, shade: float, seed: int) -> int:
+        key = (shade, seed)
+        if key not in self._textures:
+            import matplotlib.image
+
+            if self._texture_dir is None:
+                self._texture_dir = tempfile.TemporaryDirectory(prefix="passnav-tex-")
+            path = Path(self._texture_dir.name) / f"tex_{seed}_{shade:.4f}.png"
+            matplotlib.image.imsave(path, texture_image(shade, seed))
+            self._textures[key] = pb.loadTexture(str(path), **self._cid)
+        return self._textures[key]
+
+    @property
+    def num_bodies(self) -> int:
+        return pb.getNumBodies(**self._cid)
+
+    # -- drone -----------------------------------------------------------------------------
+    def reset_drone(self, position: np.ndarray, velocity: np.ndarray) -> None:
+        self.position = np.asarray(position, dtype=float).copy()
+        self.velocity = np.asarray(velocity, dtype=float).copy()
+        pb.resetBasePositionAndOrientation(self.drone, self.position.tolist(), [0, 0, 0, 1],
+                                           **self._cid)
+        pb.resetBaseVelocity(self.drone, self.velocity.tolist(), [0, 0, 0], **self._cid)
+
+    def fly(self, v_cmd: np.ndarray, extra_accel: np.ndarray | None = None) -> tuple[bool, int]:
+        """Hold velocity command ``v_cmd`` (3,) for one action; check contacts every sub-step.
+
+        ``extra_accel`` (3,) is a disturbance (wind) acceleration during the action.
+        Returns ``(collided, substeps_run)``; flight stops at the first contact.
+        """
+        cfg = self.drone_cfg
+        dt = 1.0 / cfg.physics_hz
+        m, tau, amax = cfg.mass, cfg.response_time, cfg.max_accel
+        # Plain floats: this loop runs 120 times an action, numpy would triple its cost.
+        vx, vy, vz = (float(c) for c in self.velocity)
+        cx, cy, cz = (float(c) for c in v_cmd)
+        wx, wy, wz = (0.0, 0.0, 0.0) if extra_accel is None else (float(c) for c in extra_accel)
+        apply, step, contacts = pb.applyExternalForce, pb.stepSimulation, pb.getContactPoints
+        drone, frame, origin, cid = self.drone, pb.LINK_FRAME, (0.0, 0.0, 0.0), self._cid
+        collided = False
+        k = 0
+        for k in range(1, cfg.substeps + 1):
+            ax = min(max((cx - vx) / tau, -amax), amax) + wx
+            ay = min(max((cy - vy) / tau, -amax), amax) + wy
+            az = min(max((cz - vz) / tau, -amax), amax) + wz
+            apply(drone, -1, (m * ax, m * ay, m * (az + GRAVITY)), origin, frame, **cid)
+            step(**cid)
+            vx, vy, vz = vx + ax * dt, vy + ay * dt, vz + az * dt
+            if contacts(bodyA=drone, **cid):
+                collided = True
+                break
+        pos, _ = pb.getBasePositionAndOrientation(self.drone, **self._cid)
+        lin, _ = pb.getBaseVelocity(self.drone, **self._cid)
+        self.position = np.array(pos)
+        self.velocity = np.array(lin)
+        return collided, k
+
+    # -- camera ----------------------------------------------------------------------------
+    def render(self, roll: float = 0.0, depth: bool = False,
+               position: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray | None]:
+        """Render the nose camera. Returns rgb (H, W, 3) uint8 and, if asked, depth (H, W) m."""
+        cam = self.camera
+        pos = self.position if position is None else position
+        eye = [pos[0] + self.drone_cfg.radius * 1.05, pos[1], pos[2]]
+        target = [eye[0] + 1.0, eye[1], eye[2]]
+        up = [0.0, -math.sin(roll), math.cos(roll)]
+        view = pb.computeViewMatrix(eye, target, up)
+        flags = pb.ER_NO_SEGMENTATION_MASK
+        _, _, rgba, zbuf, _ = pb.getCameraImage(
+            cam.width, cam.height, view, self._proj, shadow=0, renderer=pb.ER_TINY_RENDERER,
+            flags=flags, **self._cid,
+        )
+        rgb = np.reshape(np.asarray(rgba, dtype=np.uint8), (cam.height, cam.width, 4))[..., :3]
+        dist = None
+        if depth:
+            z = np.reshape(np.asarray(zbuf, dtype=np.float32), (cam.height, cam.width))
+            n, f = cam.near, cam.far
+            dist = f * n / (f - (f - n) * z)
+        return rgb, dist
+
+    def render_view(self, eye, target, width: int, height: int, fov: float = 60.0) -> np.ndarray:
+        """Render an arbitrary view (e.g. a chase camera). Returns rgb (H, W, 3) uint8."""
+        view = pb.computeViewMatrix(list(eye), list(target), [0, 0, 1])
+        proj = pb.computeProjectionMatrixFOV(fov, width / height, 0.05, 60.0)
+        _, _, rgba, _, _ = pb.getCameraImage(width, height, view, proj, shadow=0,
+                                             renderer=pb.ER_TINY_RENDERER,
+                                             flags=pb.ER_NO_SEGMENTATION_MASK, **self._cid)
+        return np.reshape(np.asarray(rgba, dtype=np.uint8), (height, width, 4))[..., :3]
+
+    def close(self) -> None:
+        if self.client is not None and self.client >= 0:
+            try:
+                pb.disconnect(**self._cid)
+            except pb.error:
+                pass
+            self.client = -1
+        if self._texture_dir is not None:
+            self._texture_dir.cleanup()
+            self._texture_dir = None
+
+    def __del__(self):  # pragma: no cover - best effort
+        try:
+            self.close()
+        except Exception:
+            pass

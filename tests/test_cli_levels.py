@@ -1,0 +1,87 @@
+"""`passnav generate` and `passnav levels ...` from the command line, as a user runs them."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+from tests.conftest import EXAMPLES, LEVELS, ROOT
+
+
+def passnav(*args, cwd=ROOT) -> subprocess.CompletedProcess:
+    env = {**os.environ, "COLUMNS": "200"}
+    return subprocess.run([sys.executable, "-m", "passnav", *map(str, args)], cwd=cwd,
+                          capture_output=True, text=True, env=env, timeout=300)
+
+
+def tree(root: Path) -> dict[str, bytes]:
+    return {str(p.relative_to(root)): p.read_bytes() for p in sorted(root.rglob("*")) if p.is_file()}
+
+
+def test_generate_twice_gives_identical_bytes_and_valid_levels(tmp_path):
+    out = tmp_path / "x"
+    r = passnav("generate", "--shape", "sphere", "--count", 3, "--seed", 7, "--out", out)
+    assert r.returncode == 0, r.stderr
+    assert "level_002" in r.stdout
+    first = tree(out)
+    r = passnav("generate", "--shape", "sphere", "--count", 3, "--seed", 7, "--out", out)
+    assert r.returncode == 2 and "--force" in r.stderr and "Traceback" not in r.stderr
+    r = passnav("generate", "--shape", "sphere", "--count", 3, "--seed", 7, "--out", out,
+                "--force")
+    assert r.returncode == 0, r.stderr
+    assert tree(out) == first
+    r = passnav("levels", "validate", out)
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert r.stdout.count(" ok ") == 3
+
+
+def test_generate_from_config_file_with_flag_override(tmp_path):
+    cfg = tmp_path / "gen.yaml"
+    cfg.write_text("shape: mixed\nwalls: 3\nseed: 4\n")
+    r = passnav("generate", "--config", cfg, "--walls", 2, "--out", tmp_path / "o")
+    assert r.returncode == 0, r.stderr
+    assert len(list((tmp_path / "o" / "level_000" / "meshes").iterdir())) == 2
+
+
+def test_bad_generator_input_is_one_line_error(tmp_path):
+    cfg = tmp_path / "gen.yaml"
+    cfg.write_text("shape: cube\nwals: 3\n")
+    r = passnav("generate", "--config", cfg, "--out", tmp_path / "o")
+    assert r.returncode == 2
+    assert "gen.yaml" in r.stderr and "wals" in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1
+    r = passnav("generate", "--shape", "hexagon", "--out", tmp_path / "o")
+    assert r.returncode == 2 and "shape" in r.stderr and "hexagon" in r.stderr
+    assert not (tmp_path / "o").exists()
+
+
+def test_validate_reports_a_broken_level(tmp_path):
+    import shutil
+
+    bad = tmp_path / "bad"
+    shutil.copytree(LEVELS / "main" / "level_003", bad)
+    (bad / "meshes" / "wall_02.obj").unlink()
+    r = passnav("levels", "validate", bad)
+    assert r.returncode == 1
+    assert "walls.2.mesh" in r.stdout.replace("\n", "")
+    r = passnav("levels", "validate", tmp_path / "missing")
+    assert r.returncode == 2 and "no such level" in r.stderr
+
+
+def test_show_prints_summary_and_map_path():
+    r = passnav("levels", "show", EXAMPLES / "hand_written")
+    assert r.returncode == 0, r.stderr
+    assert "hand_written" in r.stdout and "map.png" in r.stdout
+
+
+def test_build_hand_written_level(tmp_path):
+    import shutil
+
+    d = tmp_path / "hw"
+    d.mkdir()
+    shutil.copy(EXAMPLES / "hand_written" / "level.yaml", d / "level.yaml")
+    r = passnav("levels", "build", d)
+    assert r.returncode == 0, r.stderr
+    assert tree(d) == tree(EXAMPLES / "hand_written")

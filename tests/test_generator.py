@@ -1,0 +1,158 @@
+"""The procedural generator: valid levels, watertight meshes, determinism, atomic output."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import pybullet as pb
+import pytest
+import trimesh
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from passnav.config import PassnavError
+from passnav.generator import GeneratorConfig, generate_set, layout, level_files, wall_mesh
+from passnav.level import DRONE_RADIUS, load_level
+from passnav.sim.checks import check_level, solid_point
+
+
+def tree_bytes(root: Path) -> dict[str, bytes]:
+    return {str(p.relative_to(root)): p.read_bytes() for p in sorted(root.rglob("*")) if p.is_file()}
+
+
+def test_same_seed_gives_identical_bytes(tmp_path, sphere_set):
+    again = tmp_path / "again"
+    generate_set(GeneratorConfig(shape="sphere", seed=7), again, 3)
+    a, b = tree_bytes(sphere_set), tree_bytes(again)
+    assert a.keys() == b.keys() and len(a) == 3 * 8  # yaml, urdf, map, 5 meshes per level
+    assert a == b
+    other = tmp_path / "other"
+    generate_set(GeneratorConfig(shape="sphere", seed=8), other, 1, with_map=False)
+    assert tree_bytes(other)["level_000/level.yaml"] != a["level_000/level.yaml"]
+
+
+def test_generated_set_validates_end_to_end(sphere_set):
+    for d in sorted(sphere_set.iterdir()):
+        report = check_level(d)
+        assert report.ok, report.problems
+        assert report.checks >= 20
+
+
+def test_wall_meshes_are_watertight_with_a_hole(sphere_set):
+    lvl = load_level(sphere_set / "level_000")
+    for i, w in enumerate(lvl.walls):
+        mesh = trimesh.load(lvl.mesh_path(i), force="mesh")
+        assert mesh.is_watertight
+        slab = w.thickness * lvl.corridor.width * lvl.corridor.height
+        hole = 4 / 3 * 3.14159 * (w.passage.size / 2) ** 3
+        assert mesh.volume < slab - 0.5 * hole * w.thickness  # something was cut out
+
+
+def test_raycast_passes_through_passages_and_hits_solid_wall(sphere_set):
+    lvl = load_level(sphere_set / "level_001")
+    c = pb.connect(pb.DIRECT)
+    try:
+        body = pb.loadURDF(str(lvl.urdf_path), useFixedBase=True, physicsClientId=c)
+        for i, w in enumerate(lvl.walls):
+            p = w.passage
+            hit = pb.rayTest([w.x - 1, p.y, p.z], [w.x + 1, p.y, p.z], physicsClientId=c)[0]
+            assert hit[0] == -1, f"wall {i}: ray through passage centre hit {hit}"
+            sy, sz = solid_point(lvl, i)
+            hit = pb.rayTest([w.x - 1, sy, sz], [w.x + 1, sy, sz], physicsClientId=c)[0]
+            assert hit[0] == body and hit[1] == i, f"wall {i}: ray through solid wall missed"
+    finally:
+        pb.disconnect(c)
+
+
+def test_collision_is_concave_not_convex_hull(sphere_set):
+    """A drone-sized sphere in the hole touches nothing; a convex hull would fill the hole."""
+    lvl = load_level(sphere_set / "level_002")
+    c = pb.connect(pb.DIRECT)
+    try:
+        body = pb.loadURDF(str(lvl.urdf_path), useFixedBase=True, physicsClientId=c)
+        shape = pb.createCollisionShape(pb.GEOM_SPHERE, radius=DRONE_RADIUS, physicsClientId=c)
+        for w in lvl.walls:
+            probe = pb.createMultiBody(0, shape, basePosition=[w.x, w.passage.y, w.passage.z],
+                                       physicsClientId=c)
+            assert not pb.getClosestPoints(probe, body, 0.0, physicsClientId=c)
+            pb.resetBasePositionAndOrientation(probe, [w.x, w.passage.y + w.passage.size / 2,
+                                                       w.passage.z], [0, 0, 0, 1],
+                                               physicsClientId=c)
+            assert pb.getClosestPoints(probe, body, 0.0, physicsClientId=c)  # on the rim
+            pb.removeBody(probe, physicsClientId=c)
+    finally:
+        pb.disconnect(c)
+
+
+def test_default_layout_takes_about_98_actions():
+    lvl = layout(GeneratorConfig())
+    actions = (lvl.exit_x - lvl.start.x) / (0.4 * 0.5)
+    assert 95 <= actions <= 105
+
+
+def test_consecutive_walls_have_distinct_shades():
+    lvl = layout(GeneratorConfig(seed=3))
+    shades = [w.appearance.shade for w in lvl.walls]
+    assert all(abs(a - b) > 0.2 for a, b in zip(shades, shades[1:]))
+
+
+def test_generation_is_fast_enough_for_training():
+    for shape in ("cube", "sphere"):
+        cfg = GeneratorConfig(shape=shape, seed=1)
+        t = time.perf_counter()
+        for i in range(5):
+            level_files(layout(cfg, i))
+        per_level = (time.perf_counter() - t) / 5
+        assert per_level < 0.1, f"{shape}: {per_level * 1e3:.0f} ms a level"
+
+
+def test_refuses_non_empty_output_and_leaves_nothing_partial(tmp_path, monkeypatch):
+    out = tmp_path / "set"
+    out.mkdir()
+    (out / "keep.txt").write_text("user data")
+    with pytest.raises(PassnavError, match="--force"):
+        generate_set(GeneratorConfig(), out, 2)
+    assert (out / "keep.txt").read_text() == "user data"
+
+    import passnav.generator as gen
+
+    def boom(*a, **k):
+        raise RuntimeError("disk full")
+
+    monkeypatch.setattr(gen, "wall_mesh", boom)
+    fresh = tmp_path / "fresh"
+    with pytest.raises(RuntimeError):
+        generate_set(GeneratorConfig(), fresh, 2, with_map=False)
+    assert not fresh.exists()
+    assert [p.name for p in tmp_path.iterdir()] == ["set"]  # no temp directory left behind
+
+
+offsets = st.tuples(st.floats(-3, 3), st.floats(-3, 3)).map(lambda t: (min(t), max(t)))
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    shape=st.sampled_from(["cube", "sphere", "mixed"]),
+    walls=st.integers(1, 8),
+    size=st.tuples(st.floats(0.3, 4.5), st.floats(0.3, 4.5)).map(lambda t: (min(t), max(t))),
+    lat=offsets,
+    vert=offsets,
+    spacing=st.tuples(st.floats(0.5, 6), st.floats(0.5, 6)).map(lambda t: (min(t), max(t))),
+    thickness=st.floats(0.05, 1.0),
+    seed=st.integers(0, 2**16),
+)
+def test_any_config_gives_a_valid_level_or_a_clear_refusal(shape, walls, size, lat, vert,
+                                                           spacing, thickness, seed):
+    try:
+        cfg = GeneratorConfig(shape=shape, walls=walls, passage_size=size, lateral_offset=lat,
+                              vertical_offset=vert, spacing=spacing, wall_thickness=thickness,
+                              seed=seed)
+        lvl = layout(cfg)
+    except (PassnavError, ValueError) as exc:
+        msg = str(exc).strip().splitlines()[-1]
+        assert msg and "Traceback" not in msg
+        return
+    assert not lvl.geometry_problems()
+    for i in range(len(lvl.walls)):
+        assert wall_mesh(lvl, i).is_watertight

@@ -1,0 +1,159 @@
+"""PPO pieces: GAE with termination vs truncation, clip schedule, autoreset, learning."""
+
+from functools import partial
+
+import gymnasium as gym
+import numpy as np
+import pytest
+import torch
+from gymnasium.vector import AutoresetMode, SyncVectorEnv
+from pydantic import ValidationError
+from rl_toy_env import ToyTargetEnv, make_toy_env
+
+from passnav.rl.ppo import (
+    PPO,
+    PRESETS,
+    PPOConfig,
+    TrainingDiverged,
+    clip_range_at,
+    compute_gae,
+    make_vector_env,
+    seed_everything,
+)
+from passnav.train import evaluate
+
+TINY = dict(n_steps=64, batch_size=32, n_epochs=2, total_timesteps=128)
+
+
+def test_gae_hand_computed():
+    # gamma 0.9, lambda 0.5 (gamma * lambda = 0.45). Env 0: step 1 terminates, step 3 is
+    # truncated and bootstraps from V(final obs) = 10. Env 1: same rewards, but step 3
+    # terminates, so the 10 must be ignored.
+    rewards = torch.tensor([[1.0, 1.0], [2.0, 2.0], [3.0, 3.0], [4.0, 4.0]])
+    values = torch.tensor([[0.5, 0.5], [1.0, 1.0], [1.5, 1.5], [2.0, 2.0]])
+    next_values = torch.tensor([[1.0, 1.0], [99.0, 99.0], [2.0, 2.0], [10.0, 10.0]])
+    terminated = torch.tensor([[False, False], [True, True], [False, False], [False, True]])
+    truncated = torch.tensor([[False, False], [False, False], [False, False], [True, False]])
+    adv, ret = compute_gae(rewards, values, next_values, terminated, truncated, 0.9, 0.5)
+    # env 0: d3 = 4 + 0.9*10 - 2 = 11      A3 = 11
+    #        d2 = 3 + 0.9*2 - 1.5 = 3.3    A2 = 3.3 + 0.45*11 = 8.25
+    #        d1 = 2 - 1 = 1 (terminated)   A1 = 1 (no look-ahead past the end)
+    #        d0 = 1 + 0.9*1 - 0.5 = 1.4    A0 = 1.4 + 0.45*1 = 1.85
+    # env 1: d3 = 4 - 2 = 2                A3 = 2
+    #        A2 = 3.3 + 0.45*2 = 4.2, A1 = 1, A0 = 1.85
+    expected = torch.tensor([[1.85, 1.85], [1.0, 1.0], [8.25, 4.2], [11.0, 2.0]])
+    assert torch.allclose(adv, expected)
+    assert torch.allclose(ret, expected + values)
+
+
+def test_clip_schedule():
+    assert clip_range_at(0.0, 0.3, 0.05) == pytest.approx(0.3)
+    assert clip_range_at(0.5, 0.3, 0.05) == pytest.approx(0.175)
+    assert clip_range_at(1.0, 0.3, 0.05) == pytest.approx(0.05)
+    assert clip_range_at(1.2, 0.3, 0.05) == pytest.approx(0.05)
+
+
+def test_paper_preset_is_table_1():
+    paper = PPOConfig(**PRESETS["paper"])
+    assert (paper.seed, paper.learning_rate, paper.n_steps, paper.batch_size) == (2024, 7e-5, 2048, 128)
+    assert (paper.n_epochs, paper.gamma, paper.gae_lambda, paper.max_grad_norm) == (30, 0.99, 0.7, 0.5)
+    assert (paper.clip_start, paper.clip_end, paper.ent_coef, paper.vf_coef) == (0.3, 0.05, 0.0, 1.0)
+    assert paper.total_timesteps == 100_000
+    assert PPOConfig(**PRESETS["fast"]).learning_rate == 3e-4
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "field"),
+    [
+        ({"learning_rate": -1e-4}, "learning_rate"),
+        ({"batch_size": 256, "n_steps": 128}, "batch_size"),
+        ({"clip_start": 1.5}, "clip_start"),
+        ({"bogus": 1}, "bogus"),
+    ],
+)
+def test_config_validation(kwargs, field):
+    with pytest.raises(ValidationError, match=field):
+        PPOConfig(**kwargs)
+
+
+class CountEnv(gym.Env):
+    """Observation filled with 0.1 * steps since reset; truncated after ``limit`` steps."""
+
+    observation_space = gym.spaces.Box(-1.0, 1.0, (1, 50, 50), np.float32)
+    action_space = gym.spaces.Box(-1.0, 1.0, (2,), np.float32)
+
+    def __init__(self, limit):
+        self.limit = limit
+
+    def _obs(self):
+        return np.full((1, 50, 50), 0.1 * self.t, dtype=np.float32)
+
+    def reset(self, *, seed=None, options=None):
+        super().reset(seed=seed)
+        self.t = 0
+        return self._obs(), {}
+
+    def step(self, action):
+        self.t += 1
+        return self._obs(), 0.0, False, self.t >= self.limit, {"is_success": self.t == 2}
+
+
+def test_truncation_bootstraps_from_final_obs():
+    env = SyncVectorEnv(
+        [partial(CountEnv, 3), partial(CountEnv, 2)], autoreset_mode=AutoresetMode.SAME_STEP
+    )
+    ppo = PPO(env, PPOConfig(n_steps=8, batch_size=4))
+    ppo._reset_envs()
+    ro, episodes = ppo.collect_rollout()
+    value_of = lambda t: ppo.policy.get_value(torch.full((1, 1, 50, 50), 0.1 * t))[0]  # noqa: E731
+    # env 0 truncates at rows 2 (obs 0.3 is the final obs, the next row is the reset obs 0.0)
+    assert torch.allclose(ro.obs[3, 0], torch.zeros(1, 50, 50))
+    assert ro.truncated[2, 0] and not ro.terminated[2, 0]
+    assert torch.allclose(ro.next_values[2, 0], value_of(3), atol=1e-6)
+    # inside an episode the next value is the next row's value
+    assert torch.allclose(ro.next_values[0, 0], ro.values[1, 0])
+    assert torch.allclose(ro.next_values[1, 1], value_of(2), atol=1e-6)
+    assert len(episodes) == 1 + 2  # env 0 ends once in 4 steps, env 1 twice
+    assert [e["success"] for e in episodes if e["length"] == 2] == [True, True]
+
+
+def test_rejects_next_step_autoreset():
+    env = SyncVectorEnv([partial(CountEnv, 3)])
+    with pytest.raises(ValueError, match="SAME_STEP"):
+        PPO(env, PPOConfig(**TINY))
+
+
+def test_rejects_rollout_not_divisible_by_envs():
+    env = SyncVectorEnv(
+        [partial(CountEnv, 3)] * 3, autoreset_mode=AutoresetMode.SAME_STEP
+    )
+    with pytest.raises(ValueError, match="divisible"):
+        PPO(env, PPOConfig(**TINY))
+
+
+def test_nan_loss_raises_training_diverged():
+    seed_everything(0)
+    env = make_vector_env([partial(ToyTargetEnv, nan_after=80)])
+    ppo = PPO(env, PPOConfig(**{**TINY, "total_timesteps": 256}))
+    with pytest.raises(TrainingDiverged, match="update 2"):
+        ppo.learn()
+    assert ppo.update == 1
+
+
+def test_ppo_learns_toy_env():
+    seed_everything(1)
+    env = make_vector_env([partial(make_toy_env, 0, 0)])
+    config = PPOConfig(
+        learning_rate=3e-4, n_steps=256, batch_size=64, n_epochs=4, gae_lambda=0.9,
+        total_timesteps=2048, seed=1,
+    )
+    ppo = PPO(env, config)
+    eval_env = ToyTargetEnv()
+    before = evaluate(ppo.policy, eval_env, episodes=40, seed=123)
+    logs = []
+    ppo.learn(callback=type("Log", (), {"on_update": lambda self, p, row: logs.append(row) or True})())
+    after = evaluate(ppo.policy, eval_env, episodes=40, seed=123)
+    env.close()
+    assert logs[-1]["success_rate"] > logs[0]["success_rate"] + 0.3
+    assert after["eval_success_rate"] >= 0.9 > before["eval_success_rate"]
+    assert after["eval_reward_mean"] > before["eval_reward_mean"] + 0.5

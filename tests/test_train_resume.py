@@ -1,0 +1,189 @@
+"""Run directories: kill-and-resume, checkpoint integrity, divergence, config errors."""
+
+import csv
+import json
+import os
+import random
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from functools import partial
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+from rl_toy_env import make_toy_env
+
+from passnav.rl.checkpoint import CheckpointError, load_checkpoint, load_policy, rng_state, set_rng_state
+from passnav.rl.ppo import TrainingDiverged
+from passnav.train import ConfigError, RunExistsError, TrainConfig, resolve_config, train
+
+REPO = Path(__file__).resolve().parents[1]
+TESTS = Path(__file__).resolve().parent
+TINY = {
+    "ppo.n_steps": 64, "ppo.batch_size": 32, "ppo.n_epochs": 2, "ppo.learning_rate": 3e-4,
+    "ppo.total_timesteps": 128, "eval_every_updates": 0,
+}
+
+
+def tiny_config(**overrides) -> TrainConfig:
+    return resolve_config("paper", overrides={**TINY, **overrides})
+
+
+def metrics_updates(run: Path) -> list[int]:
+    with (run / "metrics.csv").open() as f:
+        return [int(row["update"]) for row in csv.DictReader(f)]
+
+
+SUBPROCESS = """
+import json, sys
+sys.path[:0] = sys.argv[3:5]
+from functools import partial
+from rl_toy_env import make_toy_env
+from passnav.train import TrainConfig, train
+cfg = TrainConfig.model_validate(json.loads(sys.argv[1]))
+train(cfg, sys.argv[2], make_env=partial(make_toy_env, step_sleep=0.01), progress=False)
+"""
+
+
+def test_kill_and_resume(tmp_path):
+    cfg = tiny_config(**{"ppo.total_timesteps": 64 * 12})
+    run = tmp_path / "run"
+    proc = subprocess.Popen(
+        [sys.executable, "-c", SUBPROCESS, cfg.model_dump_json(), str(run), str(REPO), str(TESTS)],
+        cwd=REPO,
+    )
+    last = run / "checkpoints" / "last.pt"
+    deadline = time.monotonic() + 60
+    while not last.exists() and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.02)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    assert last.exists(), "no checkpoint appeared"
+    assert not (run / "checkpoints" / "final.pt").exists(), "run finished before the kill"
+    killed_at = load_checkpoint(last)
+    assert 1 <= killed_at["update"] < 12
+    assert killed_at["global_step"] == 64 * killed_at["update"]
+
+    twin = tmp_path / "twin"
+    shutil.copytree(run, twin)
+    result = train(None, run, resume=True, make_env=make_toy_env, progress=False)
+    assert result.global_step == 64 * 12 and result.updates == 12
+    assert metrics_updates(run) == list(range(1, 13))  # no duplicates, no gaps
+    final = load_checkpoint(run / "checkpoints" / "final.pt")
+    # Adam's step counters carried on: 12 updates x 2 epochs x 2 minibatches
+    assert all(int(s["step"]) == 12 * 2 * 2 for s in final["optimizer"]["state"].values())
+    assert (run / "training_curves.png").stat().st_size > 0
+
+    # continuation is a deterministic function of the checkpoint (restored RNG states)
+    train(None, twin, resume=True, make_env=make_toy_env, progress=False)
+    twin_final = load_checkpoint(twin / "checkpoints" / "final.pt")
+    for key, tensor in final["model"].items():
+        assert torch.equal(tensor, twin_final["model"][key]), key
+
+
+def test_resume_restores_weights_and_refuses_other_config(tmp_path):
+    run = tmp_path / "run"
+    train(tiny_config(**{"ppo.total_timesteps": 128}), run, make_env=make_toy_env, progress=False)
+    before = load_checkpoint(run / "checkpoints" / "last.pt")
+    with pytest.raises(ConfigError, match="learning_rate"):
+        train(tiny_config(**{"ppo.learning_rate": 1e-3}), run, resume=True, make_env=make_toy_env)
+    longer = tiny_config(**{"ppo.total_timesteps": 192})
+    result = train(longer, run, resume=True, make_env=make_toy_env, progress=False)
+    assert result.global_step == 192
+    assert metrics_updates(run) == [1, 2, 3]
+    assert before["update"] == 2
+
+
+def test_refuses_existing_run(tmp_path):
+    (tmp_path / "something").write_text("x")
+    with pytest.raises(RunExistsError, match="resume"):
+        train(tiny_config(), tmp_path, make_env=make_toy_env, progress=False)
+
+
+def test_best_checkpoint_and_eval(tmp_path):
+    cfg = tiny_config(**{"ppo.total_timesteps": 128, "eval_every_updates": 1, "eval_episodes": 3})
+    result = train(cfg, tmp_path / "run", make_env=make_toy_env, progress=False)
+    assert (tmp_path / "run" / "checkpoints" / "best.pt").exists()
+    assert result.best_eval is not None and 0.0 <= result.best_eval["eval_success_rate"] <= 1.0
+    policy = load_policy(tmp_path / "run" / "checkpoints" / "best.pt")
+    assert policy.stack == 1
+
+
+def test_corrupt_and_foreign_checkpoints(tmp_path):
+    run = tmp_path / "run"
+    train(tiny_config(), run, make_env=make_toy_env, progress=False)
+    good = (run / "checkpoints" / "last.pt").read_bytes()
+    corrupt = tmp_path / "corrupt.pt"
+    corrupt.write_bytes(good[: len(good) // 2])
+    with pytest.raises(CheckpointError, match="corrupt.pt"):
+        load_checkpoint(corrupt)
+    foreign = tmp_path / "foreign.pt"
+    torch.save({"state_dict": {"w": torch.zeros(2)}}, foreign)
+    with pytest.raises(CheckpointError, match="not a passnav checkpoint"):
+        load_checkpoint(foreign)
+    with pytest.raises(CheckpointError, match="no such"):
+        load_checkpoint(tmp_path / "missing.pt")
+    for message in (str(e) for e in [CheckpointError("x")]):
+        assert "\n" not in message
+
+
+def test_nan_keeps_last_good_checkpoint(tmp_path):
+    run = tmp_path / "run"
+    cfg = tiny_config(**{"ppo.total_timesteps": 64 * 4})
+    with pytest.raises(TrainingDiverged):
+        train(cfg, run, make_env=partial(make_toy_env, nan_after=100), progress=False)
+    last = load_checkpoint(run / "checkpoints" / "last.pt")
+    assert last["update"] == 1
+    assert all(torch.isfinite(t).all() for t in last["model"].values())
+    assert not (run / "checkpoints" / "final.pt").exists()
+
+
+def test_rng_state_round_trip(tmp_path):
+    state = rng_state()
+    draws = (torch.rand(3), np.random.rand(3), random.random())
+    path = tmp_path / "rng.pt"
+    torch.save(state, path)
+    set_rng_state(torch.load(path, weights_only=True))
+    again = (torch.rand(3), np.random.rand(3), random.random())
+    assert torch.equal(draws[0], again[0]) and np.array_equal(draws[1], again[1])
+    assert draws[2] == again[2]
+
+
+def test_config_errors_name_source_field_and_value(tmp_path):
+    yaml_file = tmp_path / "run.yaml"
+    yaml_file.write_text("ppo:\n  learning_rat: 0.001\n")
+    with pytest.raises(ConfigError, match=r"run\.yaml: ppo\.learning_rat = 0\.001"):
+        resolve_config(yaml_path=yaml_file)
+    with pytest.raises(ConfigError, match=r"command line: ppo\.learning_rate = -0\.1"):
+        resolve_config(overrides={"ppo.learning_rate": -0.1})
+    with pytest.raises(ConfigError, match=r"batch_size \(4096\) must be <= n_steps"):
+        resolve_config(overrides={"ppo.batch_size": 4096})
+    with pytest.raises(ConfigError, match="n_envs"):
+        resolve_config(overrides={"n_envs": 3})
+    with pytest.raises(ConfigError, match="unknown preset"):
+        resolve_config(preset="nope")
+    yaml_file.write_text("ppo: [1, 2\n")
+    with pytest.raises(ConfigError, match="invalid YAML"):
+        resolve_config(yaml_path=yaml_file)
+
+
+def test_precedence_flags_over_yaml_over_preset(tmp_path):
+    yaml_file = tmp_path / "run.yaml"
+    yaml_file.write_text("ppo:\n  n_epochs: 5\n  gamma: 0.9\nn_envs: 2\n")
+    cfg = resolve_config("fast", yaml_file, {"ppo.gamma": 0.95})
+    assert cfg.ppo.learning_rate == 3e-4  # preset
+    assert cfg.ppo.n_epochs == 5 and cfg.n_envs == 2  # yaml
+    assert cfg.ppo.gamma == 0.95  # flag
+
+
+def test_two_envs_async(tmp_path):
+    cfg = tiny_config(**{"n_envs": 2, "ppo.total_timesteps": 128})
+    result = train(cfg, tmp_path / "run", make_env=make_toy_env, progress=False)
+    assert result.global_step == 128
+    saved = json.loads(json.dumps(load_checkpoint(result.final_checkpoint)["config"]))
+    assert saved["n_envs"] == 2
+    assert os.path.exists(tmp_path / "run" / "config.yaml")
