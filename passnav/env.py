@@ -46,7 +46,11 @@ class EnvConfig(StrictModel):
     obs_mode: Literal["gray", "rgb", "depth"] = Field("gray", description="Observation kind.")
     max_steps: int = Field(150, ge=1, description="Time limit in actions (truncation).")
     randomize_start: bool = Field(True, description="Draw (y, z) from the level's start region.")
-    max_cached_levels: int = Field(64, ge=1, description="Levels kept loaded in PyBullet.")
+    max_cached_levels: int = Field(
+        1, ge=1,
+        description="Level bodies kept loaded in PyBullet. TinyRenderer draws parked levels "
+        "too (5.4 ms a frame with 20 parked vs 1.6 ms with 1), while reloading a level costs "
+        "~6 ms once per episode, so the default keeps only the active one.")
     drone: DroneConfig = DroneConfig()
     camera: CameraConfig = CameraConfig()
     reward: RewardConfig = RewardConfig()
@@ -247,12 +251,12 @@ class PassageNavEnv(gym.Env):
     def render(self):
         """``rgb_array``: the camera view (as the agent sees it) enlarged beside a chase view.
 
-        Returns (240, 480, 3) uint8: left 240x240 the last observation frame (noise included),
-        right a chase camera 1.6 m behind and 0.6 m above the drone.
+        Returns (250, 500, 3) uint8: left 250x250 the last observation frame (noise included),
+        right a chase camera 0.9 m behind and 0.4 m above the drone.
         """
         if self.render_mode != "rgb_array":
             return None
-        size = 240
+        size = 250
         frame = self._last_frame if self._last_frame is not None else np.zeros(self.frame_shape)
         img = ((frame + 1.0) * 127.5).clip(0, 255).astype(np.uint8).transpose(1, 2, 0)
         if img.shape[2] == 1:
@@ -261,7 +265,7 @@ class PassageNavEnv(gym.Env):
         cam = np.kron(img, np.ones((k, k, 1), np.uint8))
         cam = np.pad(cam, ((0, size - cam.shape[0]), (0, size - cam.shape[1]), (0, 0)))
         pos = self.world.position
-        chase = self.world.render_view(pos + [-1.6, 0, 0.6], pos + [2.0, 0, 0], size, size, 70)
+        chase = self.world.render_view(pos + [-0.9, 0, 0.4], pos + [2.0, 0, 0], size, size, 75)
         return np.concatenate([cam, chase], axis=1)
 
     def close(self):

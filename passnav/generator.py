@@ -92,7 +92,7 @@ class GeneratorConfig(StrictModel):
 
 #: Two shade bands; consecutive walls alternate so a passage always reads against the wall
 #: behind it in grayscale (TinyRenderer shades parallel faces identically).
-DARK_BAND = (0.18, 0.38)
+DARK_BAND = (0.12, 0.32)
 LIGHT_BAND = (0.62, 0.85)
 
 

@@ -1,9 +1,9 @@
 """One PyBullet DIRECT client holding the drone and a cache of built levels.
 
 Every PyBullet call passes ``physicsClientId``, so several worlds live in one process. Levels
-are loaded once and *parked* far below the scene when another level is active; switching
-levels never reconnects and never adds bodies beyond the cache (least-recently-used levels are
-removed when the cache is full).
+are loaded on first use and, while the cache has room, *parked* far below the scene when another
+level is active; least-recently-used levels are removed when the cache is full. Switching levels
+never reconnects and never keeps more than ``max_cached_levels`` level bodies.
 """
 
 from __future__ import annotations
@@ -22,6 +22,12 @@ from passnav.level import Level
 from passnav.sim.drone import GRAVITY, DroneConfig
 
 PARK_DEPTH = -1000.0  # z of parked levels, far outside the camera's far plane
+LEVEL_GROUP, DRONE_GROUP = 1, 2  # collision filter groups
+#: TinyRenderer lighting: mostly ambient, a little diffuse from behind-above the camera, no
+#: specular, so a surface's gray level stays close to its shade and walls of the two shade
+#: bands, the corridor shell and what shows through a passage stay distinguishable.
+LIGHTING = {"lightDirection": [-1.0, 0.3, 0.6], "lightAmbientCoeff": 0.8,
+            "lightDiffuseCoeff": 0.2, "lightSpecularCoeff": 0.0}
 
 
 class CameraConfig(StrictModel):
@@ -61,7 +67,7 @@ class World:
         max_cached_levels: levels kept loaded; the least recently used is removed beyond it.
     """
 
-    def __init__(self, drone: DroneConfig, camera: CameraConfig, max_cached_levels: int = 64):
+    def __init__(self, drone: DroneConfig, camera: CameraConfig, max_cached_levels: int = 1):
         self.drone_cfg = drone
         self.camera = camera
         self.max_cached = max_cached_levels
@@ -70,7 +76,6 @@ class World:
         pb.setGravity(0, 0, -GRAVITY, **self._cid)
         pb.setTimeStep(1.0 / drone.physics_hz, **self._cid)
         self._levels: OrderedDict[str, int] = OrderedDict()
-        self._texture_dir: tempfile.TemporaryDirectory | None = None
         self._textures: dict[tuple[float, int], int] = {}
         self.active_key: str | None = None
         self.active_body: int | None = None
@@ -80,6 +85,7 @@ class World:
         self.drone = pb.createMultiBody(drone.mass, shape, visual, basePosition=[0, 0, 2],
                                         **self._cid)
         pb.changeDynamics(self.drone, -1, linearDamping=0.0, angularDamping=0.0, **self._cid)
+        pb.setCollisionFilterGroupMask(self.drone, -1, DRONE_GROUP, LEVEL_GROUP, **self._cid)
         self._proj = pb.computeProjectionMatrixFOV(camera.fov, camera.width / camera.height,
                                                    camera.near, camera.far)
         self.position = np.zeros(3)
@@ -121,6 +127,10 @@ class World:
             raise PassnavError(
                 f"{level.urdf_path}: has {n} wall links, level.yaml lists {len(level.walls)} walls"
             )
+        # Level bodies collide with the drone only: parked levels overlap each other, and
+        # static concave meshes tested against each other would cost ~50 ms a step.
+        for link in range(-1, n):
+            pb.setCollisionFilterGroupMask(body, link, LEVEL_GROUP, DRONE_GROUP, **self._cid)
         for i, wall in enumerate(level.walls):
             if wall.appearance.texture_seed is not None:
                 tex = self._texture(wall.appearance.shade, wall.appearance.texture_seed)
@@ -133,11 +143,11 @@ class World:
         if key not in self._textures:
             import matplotlib.image
 
-            if self._texture_dir is None:
-                self._texture_dir = tempfile.TemporaryDirectory(prefix="passnav-tex-")
-            path = Path(self._texture_dir.name) / f"tex_{seed}_{shade:.4f}.png"
-            matplotlib.image.imsave(path, texture_image(shade, seed))
-            self._textures[key] = pb.loadTexture(str(path), **self._cid)
+            # PyBullet loads textures from files only; the file is read at once, then removed.
+            with tempfile.TemporaryDirectory(prefix="passnav-tex-") as tmp:
+                path = Path(tmp) / "texture.png"
+                matplotlib.image.imsave(path, texture_image(shade, seed))
+                self._textures[key] = pb.loadTexture(str(path), **self._cid)
         return self._textures[key]
 
     @property
@@ -198,7 +208,7 @@ class World:
         flags = pb.ER_NO_SEGMENTATION_MASK
         _, _, rgba, zbuf, _ = pb.getCameraImage(
             cam.width, cam.height, view, self._proj, shadow=0, renderer=pb.ER_TINY_RENDERER,
-            flags=flags, **self._cid,
+            flags=flags, **LIGHTING, **self._cid,
         )
         rgb = np.reshape(np.asarray(rgba, dtype=np.uint8), (cam.height, cam.width, 4))[..., :3]
         dist = None
@@ -214,7 +224,8 @@ class World:
         proj = pb.computeProjectionMatrixFOV(fov, width / height, 0.05, 60.0)
         _, _, rgba, _, _ = pb.getCameraImage(width, height, view, proj, shadow=0,
                                              renderer=pb.ER_TINY_RENDERER,
-                                             flags=pb.ER_NO_SEGMENTATION_MASK, **self._cid)
+                                             flags=pb.ER_NO_SEGMENTATION_MASK, **LIGHTING,
+                                             **self._cid)
         return np.reshape(np.asarray(rgba, dtype=np.uint8), (height, width, 4))[..., :3]
 
     def close(self) -> None:
@@ -224,9 +235,6 @@ class World:
             except pb.error:
                 pass
             self.client = -1
-        if self._texture_dir is not None:
-            self._texture_dir.cleanup()
-            self._texture_dir = None
 
     def __del__(self):  # pragma: no cover - best effort
         try:

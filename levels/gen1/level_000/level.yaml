@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2813, texture_seed: 972233924}
+  appearance: {shade: 0.2213, texture_seed: 972233924}
   passage: {shape: cube, y: 0.4693, z: 1.2433, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.1805, texture_seed: 1885044316}
+  appearance: {shade: 0.1205, texture_seed: 1885044316}
   passage: {shape: cube, y: -0.4312, z: 2.1289, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2711, texture_seed: 912252074}
+  appearance: {shade: 0.2111, texture_seed: 912252074}
   passage: {shape: cube, y: -0.4801, z: 2.3166, size: 2.0}
   mesh: meshes/wall_04.obj

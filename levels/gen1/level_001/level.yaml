@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.3195, texture_seed: 2031925423}
+  appearance: {shade: 0.2595, texture_seed: 2031925423}
   passage: {shape: cube, y: -0.998, z: 2.7469, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.1917, texture_seed: 1021274248}
+  appearance: {shade: 0.1317, texture_seed: 1021274248}
   passage: {shape: cube, y: 0.5761, z: 1.2678, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.3327, texture_seed: 781578845}
+  appearance: {shade: 0.2727, texture_seed: 781578845}
   passage: {shape: cube, y: -0.4516, z: 1.7851, size: 2.0}
   mesh: meshes/wall_04.obj

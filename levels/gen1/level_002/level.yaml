@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2221, texture_seed: 609868946}
+  appearance: {shade: 0.1621, texture_seed: 609868946}
   passage: {shape: cube, y: -1.1047, z: 2.533, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.3389, texture_seed: 1831879051}
+  appearance: {shade: 0.2789, texture_seed: 1831879051}
   passage: {shape: cube, y: -0.8016, z: 2.3678, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2584, texture_seed: 1394026675}
+  appearance: {shade: 0.1984, texture_seed: 1394026675}
   passage: {shape: cube, y: 1.0355, z: 1.3234, size: 2.0}
   mesh: meshes/wall_04.obj

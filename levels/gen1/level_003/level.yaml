@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2957, texture_seed: 444828474}
+  appearance: {shade: 0.2357, texture_seed: 444828474}
   passage: {shape: cube, y: 0.6717, z: 1.3223, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2844, texture_seed: 19906960}
+  appearance: {shade: 0.2244, texture_seed: 19906960}
   passage: {shape: cube, y: 1.0463, z: 1.4808, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.196, texture_seed: 806046246}
+  appearance: {shade: 0.136, texture_seed: 806046246}
   passage: {shape: cube, y: 0.7295, z: 2.0933, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.1907, texture_seed: 2033936565}
+  appearance: {shade: 0.1307, texture_seed: 2033936565}
   passage: {shape: cube, y: 0.3564, z: 1.8807, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.3111, texture_seed: 895935597}
+  appearance: {shade: 0.2511, texture_seed: 895935597}
   passage: {shape: cube, y: 0.4092, z: 1.8856, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2462, texture_seed: 469358838}
+  appearance: {shade: 0.1862, texture_seed: 469358838}
   passage: {shape: cube, y: -0.5615, z: 2.0251, size: 2.0}
   mesh: meshes/wall_04.obj

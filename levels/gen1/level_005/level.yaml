@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.3082, texture_seed: 433029731}
+  appearance: {shade: 0.2482, texture_seed: 433029731}
   passage: {shape: cube, y: -1.3835, z: 1.415, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.1845, texture_seed: 216212147}
+  appearance: {shade: 0.1245, texture_seed: 216212147}
   passage: {shape: cube, y: -0.6987, z: 1.9856, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.229, texture_seed: 1762255974}
+  appearance: {shade: 0.169, texture_seed: 1762255974}
   passage: {shape: cube, y: -1.4024, z: 2.047, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.3598, texture_seed: 177053527}
+  appearance: {shade: 0.2998, texture_seed: 177053527}
   passage: {shape: cube, y: -0.1216, z: 2.4009, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2168, texture_seed: 97233631}
+  appearance: {shade: 0.1568, texture_seed: 97233631}
   passage: {shape: cube, y: 0.1835, z: 1.6785, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2479, texture_seed: 728131448}
+  appearance: {shade: 0.1879, texture_seed: 728131448}
   passage: {shape: cube, y: -0.0692, z: 1.8695, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.231, texture_seed: 1549539443}
+  appearance: {shade: 0.171, texture_seed: 1549539443}
   passage: {shape: cube, y: -0.6084, z: 2.6191, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2415, texture_seed: 153366021}
+  appearance: {shade: 0.1815, texture_seed: 153366021}
   passage: {shape: cube, y: -0.4184, z: 2.4879, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2798, texture_seed: 1104792860}
+  appearance: {shade: 0.2198, texture_seed: 1104792860}
   passage: {shape: cube, y: -0.1127, z: 2.6509, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.3792, texture_seed: 664110152}
+  appearance: {shade: 0.3192, texture_seed: 664110152}
   passage: {shape: cube, y: 1.1212, z: 1.4208, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.3688, texture_seed: 2047313632}
+  appearance: {shade: 0.3088, texture_seed: 2047313632}
   passage: {shape: cube, y: 1.4503, z: 1.6269, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2615, texture_seed: 641782645}
+  appearance: {shade: 0.2015, texture_seed: 641782645}
   passage: {shape: cube, y: -0.5174, z: 2.6564, size: 2.0}
   mesh: meshes/wall_04.obj

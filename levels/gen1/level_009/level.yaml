@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.194, texture_seed: 420064464}
+  appearance: {shade: 0.134, texture_seed: 420064464}
   passage: {shape: cube, y: -0.1081, z: 2.1911, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2656, texture_seed: 1831049809}
+  appearance: {shade: 0.2056, texture_seed: 1831049809}
   passage: {shape: cube, y: 0.5863, z: 1.4829, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2867, texture_seed: 949426780}
+  appearance: {shade: 0.2267, texture_seed: 949426780}
   passage: {shape: cube, y: 0.7418, z: 1.6516, size: 2.0}
   mesh: meshes/wall_04.obj

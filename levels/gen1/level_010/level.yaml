@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2762, texture_seed: 764093289}
+  appearance: {shade: 0.2162, texture_seed: 764093289}
   passage: {shape: cube, y: 0.4826, z: 1.7884, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.3635, texture_seed: 1198304595}
+  appearance: {shade: 0.3035, texture_seed: 1198304595}
   passage: {shape: cube, y: 0.3901, z: 2.6457, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.3218, texture_seed: 1488670330}
+  appearance: {shade: 0.2618, texture_seed: 1488670330}
   passage: {shape: cube, y: -0.2032, z: 2.689, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.33, texture_seed: 1166852627}
+  appearance: {shade: 0.27, texture_seed: 1166852627}
   passage: {shape: cube, y: 0.2181, z: 2.2934, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.1816, texture_seed: 61892725}
+  appearance: {shade: 0.1216, texture_seed: 61892725}
   passage: {shape: cube, y: 0.2149, z: 2.1431, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2824, texture_seed: 436768530}
+  appearance: {shade: 0.2224, texture_seed: 436768530}
   passage: {shape: cube, y: -0.0391, z: 2.7213, size: 2.0}
   mesh: meshes/wall_04.obj

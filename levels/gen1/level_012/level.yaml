@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.3478, texture_seed: 1325984965}
+  appearance: {shade: 0.2878, texture_seed: 1325984965}
   passage: {shape: cube, y: -0.8685, z: 2.5769, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2931, texture_seed: 869162633}
+  appearance: {shade: 0.2331, texture_seed: 869162633}
   passage: {shape: cube, y: -0.5313, z: 2.0739, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2105, texture_seed: 1202394170}
+  appearance: {shade: 0.1505, texture_seed: 1202394170}
   passage: {shape: cube, y: -1.4098, z: 2.4407, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2715, texture_seed: 2109734065}
+  appearance: {shade: 0.2115, texture_seed: 2109734065}
   passage: {shape: cube, y: 1.0105, z: 2.2972, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2052, texture_seed: 980251713}
+  appearance: {shade: 0.1452, texture_seed: 980251713}
   passage: {shape: cube, y: 0.3288, z: 2.6203, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2809, texture_seed: 1975668937}
+  appearance: {shade: 0.2209, texture_seed: 1975668937}
   passage: {shape: cube, y: 0.8746, z: 1.7133, size: 2.0}
   mesh: meshes/wall_04.obj

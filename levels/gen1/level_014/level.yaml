@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.3339, texture_seed: 1079488990}
+  appearance: {shade: 0.2739, texture_seed: 1079488990}
   passage: {shape: cube, y: -0.1779, z: 2.7589, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.1907, texture_seed: 1421433599}
+  appearance: {shade: 0.1307, texture_seed: 1421433599}
   passage: {shape: cube, y: 0.0798, z: 2.2281, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.3175, texture_seed: 966813606}
+  appearance: {shade: 0.2575, texture_seed: 966813606}
   passage: {shape: cube, y: -0.9318, z: 1.404, size: 2.0}
   mesh: meshes/wall_04.obj

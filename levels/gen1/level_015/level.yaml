@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2654, texture_seed: 1783329607}
+  appearance: {shade: 0.2054, texture_seed: 1783329607}
   passage: {shape: cube, y: -0.1335, z: 1.2161, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.341, texture_seed: 1710002116}
+  appearance: {shade: 0.281, texture_seed: 1710002116}
   passage: {shape: cube, y: -1.2586, z: 1.6202, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.3272, texture_seed: 1821530249}
+  appearance: {shade: 0.2672, texture_seed: 1821530249}
   passage: {shape: cube, y: -0.7234, z: 2.0005, size: 2.0}
   mesh: meshes/wall_04.obj

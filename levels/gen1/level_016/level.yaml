@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2907, texture_seed: 920938163}
+  appearance: {shade: 0.2307, texture_seed: 920938163}
   passage: {shape: cube, y: -0.9298, z: 1.4196, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2631, texture_seed: 1603152996}
+  appearance: {shade: 0.2031, texture_seed: 1603152996}
   passage: {shape: cube, y: -0.9164, z: 1.4601, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.3144, texture_seed: 298482708}
+  appearance: {shade: 0.2544, texture_seed: 298482708}
   passage: {shape: cube, y: -1.2565, z: 2.1861, size: 2.0}
   mesh: meshes/wall_04.obj

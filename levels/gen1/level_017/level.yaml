@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2893, texture_seed: 666694081}
+  appearance: {shade: 0.2293, texture_seed: 666694081}
   passage: {shape: cube, y: 0.1843, z: 2.7746, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2205, texture_seed: 892148845}
+  appearance: {shade: 0.1605, texture_seed: 892148845}
   passage: {shape: cube, y: -0.0034, z: 2.5207, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.3533, texture_seed: 341315484}
+  appearance: {shade: 0.2933, texture_seed: 341315484}
   passage: {shape: cube, y: 1.1354, z: 2.6521, size: 2.0}
   mesh: meshes/wall_04.obj

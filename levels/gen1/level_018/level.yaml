@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2691, texture_seed: 1848266192}
+  appearance: {shade: 0.2091, texture_seed: 1848266192}
   passage: {shape: cube, y: -1.2396, z: 1.7458, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.3244, texture_seed: 471030323}
+  appearance: {shade: 0.2644, texture_seed: 471030323}
   passage: {shape: cube, y: 0.2245, z: 1.9916, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2188, texture_seed: 473083385}
+  appearance: {shade: 0.1588, texture_seed: 473083385}
   passage: {shape: cube, y: -0.8321, z: 2.7676, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2437, texture_seed: 1472600145}
+  appearance: {shade: 0.1837, texture_seed: 1472600145}
   passage: {shape: cube, y: -0.3924, z: 1.261, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2679, texture_seed: 432635401}
+  appearance: {shade: 0.2079, texture_seed: 432635401}
   passage: {shape: cube, y: -0.6486, z: 2.3247, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.269, texture_seed: 1698432452}
+  appearance: {shade: 0.209, texture_seed: 1698432452}
   passage: {shape: cube, y: -0.4952, z: 2.529, size: 2.0}
   mesh: meshes/wall_04.obj

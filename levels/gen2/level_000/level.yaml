@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2188, texture_seed: 1721959164}
+  appearance: {shade: 0.1588, texture_seed: 1721959164}
   passage: {shape: sphere, y: -0.5158, z: 1.8738, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2023, texture_seed: 128099420}
+  appearance: {shade: 0.1423, texture_seed: 128099420}
   passage: {shape: sphere, y: -0.6524, z: 1.5815, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.251, texture_seed: 2003922517}
+  appearance: {shade: 0.191, texture_seed: 2003922517}
   passage: {shape: sphere, y: -0.0646, z: 1.2617, size: 2.0}
   mesh: meshes/wall_04.obj

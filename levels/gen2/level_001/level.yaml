@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2491, texture_seed: 2048482389}
+  appearance: {shade: 0.1891, texture_seed: 2048482389}
   passage: {shape: sphere, y: -0.0508, z: 2.1724, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2907, texture_seed: 1809341128}
+  appearance: {shade: 0.2307, texture_seed: 1809341128}
   passage: {shape: sphere, y: -0.4593, z: 2.1084, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.3199, texture_seed: 164867593}
+  appearance: {shade: 0.2599, texture_seed: 164867593}
   passage: {shape: sphere, y: -0.945, z: 1.9884, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.1911, texture_seed: 1873382246}
+  appearance: {shade: 0.1311, texture_seed: 1873382246}
   passage: {shape: sphere, y: -0.2451, z: 1.27, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.3691, texture_seed: 997541785}
+  appearance: {shade: 0.3091, texture_seed: 997541785}
   passage: {shape: sphere, y: -0.5779, z: 2.2714, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.1843, texture_seed: 1062933122}
+  appearance: {shade: 0.1243, texture_seed: 1062933122}
   passage: {shape: sphere, y: -1.4141, z: 1.4205, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2667, texture_seed: 1068075457}
+  appearance: {shade: 0.2067, texture_seed: 1068075457}
   passage: {shape: sphere, y: -0.7224, z: 2.3063, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2684, texture_seed: 172483222}
+  appearance: {shade: 0.2084, texture_seed: 172483222}
   passage: {shape: sphere, y: 0.1893, z: 2.3255, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.3575, texture_seed: 1850649760}
+  appearance: {shade: 0.2975, texture_seed: 1850649760}
   passage: {shape: sphere, y: -0.5016, z: 2.1715, size: 2.0}
   mesh: meshes/wall_04.obj

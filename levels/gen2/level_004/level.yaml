@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.1871, texture_seed: 140892045}
+  appearance: {shade: 0.1271, texture_seed: 140892045}
   passage: {shape: sphere, y: -0.4333, z: 1.3483, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.3765, texture_seed: 993657904}
+  appearance: {shade: 0.3165, texture_seed: 993657904}
   passage: {shape: sphere, y: -0.1644, z: 1.9817, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.3099, texture_seed: 1765158138}
+  appearance: {shade: 0.2499, texture_seed: 1765158138}
   passage: {shape: sphere, y: 1.4588, z: 1.5081, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.3113, texture_seed: 1673246476}
+  appearance: {shade: 0.2513, texture_seed: 1673246476}
   passage: {shape: sphere, y: 0.8653, z: 1.2739, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.3239, texture_seed: 2011553999}
+  appearance: {shade: 0.2639, texture_seed: 2011553999}
   passage: {shape: sphere, y: 0.7288, z: 1.4404, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2126, texture_seed: 1338898028}
+  appearance: {shade: 0.1526, texture_seed: 1338898028}
   passage: {shape: sphere, y: -0.046, z: 1.5088, size: 2.0}
   mesh: meshes/wall_04.obj

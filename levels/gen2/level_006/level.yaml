@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.3084, texture_seed: 1240725193}
+  appearance: {shade: 0.2484, texture_seed: 1240725193}
   passage: {shape: sphere, y: -1.1003, z: 1.8544, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.3327, texture_seed: 113648112}
+  appearance: {shade: 0.2727, texture_seed: 113648112}
   passage: {shape: sphere, y: -0.5617, z: 1.2138, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2583, texture_seed: 178577918}
+  appearance: {shade: 0.1983, texture_seed: 178577918}
   passage: {shape: sphere, y: -0.4136, z: 2.2765, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.3439, texture_seed: 1065221067}
+  appearance: {shade: 0.2839, texture_seed: 1065221067}
   passage: {shape: sphere, y: -0.9138, z: 1.5798, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.3257, texture_seed: 146691921}
+  appearance: {shade: 0.2657, texture_seed: 146691921}
   passage: {shape: sphere, y: 0.8294, z: 1.4804, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2974, texture_seed: 2032860387}
+  appearance: {shade: 0.2374, texture_seed: 2032860387}
   passage: {shape: sphere, y: 1.0334, z: 1.4752, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2097, texture_seed: 1506584142}
+  appearance: {shade: 0.1497, texture_seed: 1506584142}
   passage: {shape: sphere, y: 0.065, z: 1.3929, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.3687, texture_seed: 1105800997}
+  appearance: {shade: 0.3087, texture_seed: 1105800997}
   passage: {shape: sphere, y: -0.1009, z: 1.5912, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2573, texture_seed: 252064870}
+  appearance: {shade: 0.1973, texture_seed: 252064870}
   passage: {shape: sphere, y: -1.3125, z: 2.2375, size: 2.0}
   mesh: meshes/wall_04.obj

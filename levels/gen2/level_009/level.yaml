@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2199, texture_seed: 1216754050}
+  appearance: {shade: 0.1599, texture_seed: 1216754050}
   passage: {shape: sphere, y: 0.685, z: 2.27, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2159, texture_seed: 567321235}
+  appearance: {shade: 0.1559, texture_seed: 567321235}
   passage: {shape: sphere, y: 1.3332, z: 2.6895, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2401, texture_seed: 613986013}
+  appearance: {shade: 0.1801, texture_seed: 613986013}
   passage: {shape: sphere, y: 1.2271, z: 2.5127, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2245, texture_seed: 1822693441}
+  appearance: {shade: 0.1645, texture_seed: 1822693441}
   passage: {shape: sphere, y: -0.9911, z: 1.8445, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2996, texture_seed: 475040354}
+  appearance: {shade: 0.2396, texture_seed: 475040354}
   passage: {shape: sphere, y: 0.2285, z: 1.2499, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.1884, texture_seed: 358814454}
+  appearance: {shade: 0.1284, texture_seed: 358814454}
   passage: {shape: sphere, y: -0.0515, z: 1.3626, size: 2.0}
   mesh: meshes/wall_04.obj

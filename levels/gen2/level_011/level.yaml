@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.1813, texture_seed: 191285428}
+  appearance: {shade: 0.1213, texture_seed: 191285428}
   passage: {shape: sphere, y: 1.2732, z: 2.0746, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2735, texture_seed: 17874990}
+  appearance: {shade: 0.2135, texture_seed: 17874990}
   passage: {shape: sphere, y: -0.5944, z: 1.5444, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.3003, texture_seed: 1494695968}
+  appearance: {shade: 0.2403, texture_seed: 1494695968}
   passage: {shape: sphere, y: -0.0203, z: 1.4536, size: 2.0}
   mesh: meshes/wall_04.obj

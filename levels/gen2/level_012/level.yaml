@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.3142, texture_seed: 1533056679}
+  appearance: {shade: 0.2542, texture_seed: 1533056679}
   passage: {shape: sphere, y: 0.1638, z: 2.7847, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2353, texture_seed: 1470990800}
+  appearance: {shade: 0.1753, texture_seed: 1470990800}
   passage: {shape: sphere, y: -0.8856, z: 2.4847, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.3057, texture_seed: 1909027106}
+  appearance: {shade: 0.2457, texture_seed: 1909027106}
   passage: {shape: sphere, y: -0.4832, z: 2.7258, size: 2.0}
   mesh: meshes/wall_04.obj

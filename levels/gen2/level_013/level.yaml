@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2566, texture_seed: 42191294}
+  appearance: {shade: 0.1966, texture_seed: 42191294}
   passage: {shape: sphere, y: -0.5469, z: 1.7083, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.1946, texture_seed: 916878468}
+  appearance: {shade: 0.1346, texture_seed: 916878468}
   passage: {shape: sphere, y: -0.2032, z: 1.6697, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.356, texture_seed: 308791067}
+  appearance: {shade: 0.296, texture_seed: 308791067}
   passage: {shape: sphere, y: -1.1535, z: 1.2309, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.3487, texture_seed: 2060480548}
+  appearance: {shade: 0.2887, texture_seed: 2060480548}
   passage: {shape: sphere, y: 1.2635, z: 1.8079, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.3345, texture_seed: 984985237}
+  appearance: {shade: 0.2745, texture_seed: 984985237}
   passage: {shape: sphere, y: 0.6609, z: 1.792, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2346, texture_seed: 111634560}
+  appearance: {shade: 0.1746, texture_seed: 111634560}
   passage: {shape: sphere, y: 1.0051, z: 2.2234, size: 2.0}
   mesh: meshes/wall_04.obj

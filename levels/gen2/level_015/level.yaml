@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.274, texture_seed: 1495271914}
+  appearance: {shade: 0.214, texture_seed: 1495271914}
   passage: {shape: sphere, y: -0.6113, z: 2.1588, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2347, texture_seed: 1334597481}
+  appearance: {shade: 0.1747, texture_seed: 1334597481}
   passage: {shape: sphere, y: -0.9865, z: 1.9384, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2674, texture_seed: 1498645806}
+  appearance: {shade: 0.2074, texture_seed: 1498645806}
   passage: {shape: sphere, y: -0.334, z: 2.7014, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2203, texture_seed: 1707402282}
+  appearance: {shade: 0.1603, texture_seed: 1707402282}
   passage: {shape: sphere, y: 0.0294, z: 2.0223, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2768, texture_seed: 502059887}
+  appearance: {shade: 0.2168, texture_seed: 502059887}
   passage: {shape: sphere, y: -0.0122, z: 2.4636, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.3056, texture_seed: 705038416}
+  appearance: {shade: 0.2456, texture_seed: 705038416}
   passage: {shape: sphere, y: 0.3002, z: 2.3415, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.3121, texture_seed: 1383068105}
+  appearance: {shade: 0.2521, texture_seed: 1383068105}
   passage: {shape: sphere, y: 1.0159, z: 2.0538, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.3374, texture_seed: 1603615327}
+  appearance: {shade: 0.2774, texture_seed: 1603615327}
   passage: {shape: sphere, y: -1.0404, z: 1.8871, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.3539, texture_seed: 117701261}
+  appearance: {shade: 0.2939, texture_seed: 117701261}
   passage: {shape: sphere, y: -0.6621, z: 1.9073, size: 2.0}
   mesh: meshes/wall_04.obj

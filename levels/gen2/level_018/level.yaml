@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.3572, texture_seed: 946266950}
+  appearance: {shade: 0.2972, texture_seed: 946266950}
   passage: {shape: sphere, y: -0.3214, z: 2.1809, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.3099, texture_seed: 1524843118}
+  appearance: {shade: 0.2499, texture_seed: 1524843118}
   passage: {shape: sphere, y: 0.2889, z: 2.1681, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.202, texture_seed: 929622032}
+  appearance: {shade: 0.142, texture_seed: 929622032}
   passage: {shape: sphere, y: 1.1122, z: 1.5093, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2611, texture_seed: 17031661}
+  appearance: {shade: 0.2011, texture_seed: 17031661}
   passage: {shape: sphere, y: 1.3724, z: 1.6532, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2108, texture_seed: 1126817087}
+  appearance: {shade: 0.1508, texture_seed: 1126817087}
   passage: {shape: sphere, y: 1.0871, z: 1.6664, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.3718, texture_seed: 1088168549}
+  appearance: {shade: 0.3118, texture_seed: 1088168549}
   passage: {shape: sphere, y: 0.6581, z: 1.5733, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2206, texture_seed: 1080082184}
+  appearance: {shade: 0.1606, texture_seed: 1080082184}
   passage: {shape: cube, y: 0.3115, z: 1.9535, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.314, texture_seed: 255174143}
+  appearance: {shade: 0.254, texture_seed: 255174143}
   passage: {shape: cube, y: 0.0512, z: 2.7753, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2382, texture_seed: 2117430385}
+  appearance: {shade: 0.1782, texture_seed: 2117430385}
   passage: {shape: cube, y: 0.2383, z: 1.932, size: 2.0}
   mesh: meshes/wall_04.obj

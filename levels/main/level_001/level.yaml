@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.3059, texture_seed: 1313979142}
+  appearance: {shade: 0.2459, texture_seed: 1313979142}
   passage: {shape: cube, y: -1.2905, z: 1.7192, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2149, texture_seed: 280235945}
+  appearance: {shade: 0.1549, texture_seed: 280235945}
   passage: {shape: cube, y: -1.2229, z: 2.1477, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.1807, texture_seed: 1117280618}
+  appearance: {shade: 0.1207, texture_seed: 1117280618}
   passage: {shape: cube, y: -0.8923, z: 1.8083, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.379, texture_seed: 365788555}
+  appearance: {shade: 0.319, texture_seed: 365788555}
   passage: {shape: cube, y: 1.2384, z: 1.7339, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.3581, texture_seed: 265047282}
+  appearance: {shade: 0.2981, texture_seed: 265047282}
   passage: {shape: cube, y: 1.1636, z: 1.9714, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2741, texture_seed: 1761416939}
+  appearance: {shade: 0.2141, texture_seed: 1761416939}
   passage: {shape: cube, y: 0.3168, z: 1.5281, size: 2.0}
   mesh: meshes/wall_04.obj

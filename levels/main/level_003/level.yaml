@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2274, texture_seed: 1870701798}
+  appearance: {shade: 0.1674, texture_seed: 1870701798}
   passage: {shape: cube, y: -1.2316, z: 1.2898, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.1948, texture_seed: 2023343745}
+  appearance: {shade: 0.1348, texture_seed: 2023343745}
   passage: {shape: cube, y: -0.7914, z: 1.7169, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2075, texture_seed: 436045324}
+  appearance: {shade: 0.1475, texture_seed: 436045324}
   passage: {shape: cube, y: 0.0689, z: 2.5128, size: 2.0}
   mesh: meshes/wall_04.obj

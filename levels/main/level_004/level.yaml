@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2973, texture_seed: 1333119463}
+  appearance: {shade: 0.2373, texture_seed: 1333119463}
   passage: {shape: cube, y: 0.5668, z: 2.0586, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.3754, texture_seed: 569377822}
+  appearance: {shade: 0.3154, texture_seed: 569377822}
   passage: {shape: cube, y: 1.13, z: 1.6302, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.3457, texture_seed: 911891921}
+  appearance: {shade: 0.2857, texture_seed: 911891921}
   passage: {shape: cube, y: 1.1803, z: 2.7801, size: 2.0}
   mesh: meshes/wall_04.obj

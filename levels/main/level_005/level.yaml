@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2511, texture_seed: 542053551}
+  appearance: {shade: 0.1911, texture_seed: 542053551}
   passage: {shape: cube, y: -0.6244, z: 1.4664, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2371, texture_seed: 1216959398}
+  appearance: {shade: 0.1771, texture_seed: 1216959398}
   passage: {shape: cube, y: -1.1581, z: 1.9163, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2489, texture_seed: 1843073783}
+  appearance: {shade: 0.1889, texture_seed: 1843073783}
   passage: {shape: cube, y: -0.4607, z: 2.0809, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2131, texture_seed: 1668112928}
+  appearance: {shade: 0.1531, texture_seed: 1668112928}
   passage: {shape: cube, y: 0.8002, z: 1.7628, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2303, texture_seed: 897910501}
+  appearance: {shade: 0.1703, texture_seed: 897910501}
   passage: {shape: cube, y: 0.7561, z: 2.2278, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.337, texture_seed: 1857731006}
+  appearance: {shade: 0.277, texture_seed: 1857731006}
   passage: {shape: cube, y: -0.6042, z: 1.8259, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.3359, texture_seed: 1103231077}
+  appearance: {shade: 0.2759, texture_seed: 1103231077}
   passage: {shape: cube, y: 1.1, z: 2.7262, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2621, texture_seed: 77727679}
+  appearance: {shade: 0.2021, texture_seed: 77727679}
   passage: {shape: cube, y: 1.2596, z: 2.6954, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.1998, texture_seed: 1047000698}
+  appearance: {shade: 0.1398, texture_seed: 1047000698}
   passage: {shape: cube, y: 0.3153, z: 2.6069, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2414, texture_seed: 1520983978}
+  appearance: {shade: 0.1814, texture_seed: 1520983978}
   passage: {shape: cube, y: 1.4158, z: 2.3743, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2863, texture_seed: 798009908}
+  appearance: {shade: 0.2263, texture_seed: 798009908}
   passage: {shape: cube, y: 1.1182, z: 1.6118, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2787, texture_seed: 24524074}
+  appearance: {shade: 0.2187, texture_seed: 24524074}
   passage: {shape: cube, y: -0.1451, z: 1.3468, size: 2.0}
   mesh: meshes/wall_04.obj

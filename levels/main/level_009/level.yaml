@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.3002, texture_seed: 548636150}
+  appearance: {shade: 0.2402, texture_seed: 548636150}
   passage: {shape: cube, y: 1.4702, z: 2.5479, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.1968, texture_seed: 554179776}
+  appearance: {shade: 0.1368, texture_seed: 554179776}
   passage: {shape: cube, y: 1.1263, z: 1.7046, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.3653, texture_seed: 1585666696}
+  appearance: {shade: 0.3053, texture_seed: 1585666696}
   passage: {shape: cube, y: 0.511, z: 2.7359, size: 2.0}
   mesh: meshes/wall_04.obj

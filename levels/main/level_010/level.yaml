@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.3135, texture_seed: 457633730}
+  appearance: {shade: 0.2535, texture_seed: 457633730}
   passage: {shape: cube, y: 0.4549, z: 2.4772, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.3688, texture_seed: 81415540}
+  appearance: {shade: 0.3088, texture_seed: 81415540}
   passage: {shape: cube, y: 0.7548, z: 2.6671, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2605, texture_seed: 1953815290}
+  appearance: {shade: 0.2005, texture_seed: 1953815290}
   passage: {shape: cube, y: -0.0877, z: 1.9754, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2398, texture_seed: 1152535279}
+  appearance: {shade: 0.1798, texture_seed: 1152535279}
   passage: {shape: cube, y: 0.6303, z: 1.8478, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.3322, texture_seed: 619571234}
+  appearance: {shade: 0.2722, texture_seed: 619571234}
   passage: {shape: cube, y: 0.2754, z: 1.2563, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2481, texture_seed: 721221750}
+  appearance: {shade: 0.1881, texture_seed: 721221750}
   passage: {shape: cube, y: 0.3924, z: 1.5844, size: 2.0}
   mesh: meshes/wall_04.obj

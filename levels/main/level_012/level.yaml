@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2795, texture_seed: 362920308}
+  appearance: {shade: 0.2195, texture_seed: 362920308}
   passage: {shape: cube, y: -0.6757, z: 1.4939, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2258, texture_seed: 1868754930}
+  appearance: {shade: 0.1658, texture_seed: 1868754930}
   passage: {shape: cube, y: -1.2314, z: 1.8967, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.3502, texture_seed: 2088808839}
+  appearance: {shade: 0.2902, texture_seed: 2088808839}
   passage: {shape: cube, y: -0.515, z: 2.6451, size: 2.0}
   mesh: meshes/wall_04.obj

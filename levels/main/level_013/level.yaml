@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.3586, texture_seed: 881126600}
+  appearance: {shade: 0.2986, texture_seed: 881126600}
   passage: {shape: cube, y: -0.6454, z: 1.647, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.1894, texture_seed: 1665353503}
+  appearance: {shade: 0.1294, texture_seed: 1665353503}
   passage: {shape: cube, y: -0.4683, z: 2.7493, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2085, texture_seed: 1490376972}
+  appearance: {shade: 0.1485, texture_seed: 1490376972}
   passage: {shape: cube, y: 0.6786, z: 2.1214, size: 2.0}
   mesh: meshes/wall_04.obj

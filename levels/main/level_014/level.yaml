@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2753, texture_seed: 1439463690}
+  appearance: {shade: 0.2153, texture_seed: 1439463690}
   passage: {shape: cube, y: -1.1692, z: 1.6823, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.252, texture_seed: 1549740196}
+  appearance: {shade: 0.192, texture_seed: 1549740196}
   passage: {shape: cube, y: -0.9974, z: 1.9353, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2325, texture_seed: 901358394}
+  appearance: {shade: 0.1725, texture_seed: 901358394}
   passage: {shape: cube, y: -0.8909, z: 2.3802, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.3048, texture_seed: 1436561445}
+  appearance: {shade: 0.2448, texture_seed: 1436561445}
   passage: {shape: cube, y: 0.0025, z: 2.4567, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.3523, texture_seed: 981342336}
+  appearance: {shade: 0.2923, texture_seed: 981342336}
   passage: {shape: cube, y: -1.29, z: 1.8924, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.3734, texture_seed: 277773505}
+  appearance: {shade: 0.3134, texture_seed: 277773505}
   passage: {shape: cube, y: -0.5626, z: 2.4674, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2072, texture_seed: 23507002}
+  appearance: {shade: 0.1472, texture_seed: 23507002}
   passage: {shape: cube, y: 0.9836, z: 1.4121, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2068, texture_seed: 1458998179}
+  appearance: {shade: 0.1468, texture_seed: 1458998179}
   passage: {shape: cube, y: 0.2948, z: 1.9707, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.337, texture_seed: 1994652845}
+  appearance: {shade: 0.277, texture_seed: 1994652845}
   passage: {shape: cube, y: 0.4895, z: 1.924, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.3479, texture_seed: 1447537385}
+  appearance: {shade: 0.2879, texture_seed: 1447537385}
   passage: {shape: cube, y: -0.6597, z: 2.5508, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2355, texture_seed: 327105438}
+  appearance: {shade: 0.1755, texture_seed: 327105438}
   passage: {shape: cube, y: -0.3695, z: 1.3326, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2856, texture_seed: 705131539}
+  appearance: {shade: 0.2256, texture_seed: 705131539}
   passage: {shape: cube, y: 0.9206, z: 2.6794, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2764, texture_seed: 1075911033}
+  appearance: {shade: 0.2164, texture_seed: 1075911033}
   passage: {shape: cube, y: 1.1066, z: 1.278, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2483, texture_seed: 1053683792}
+  appearance: {shade: 0.1883, texture_seed: 1053683792}
   passage: {shape: cube, y: -1.1638, z: 2.2064, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.3351, texture_seed: 425496192}
+  appearance: {shade: 0.2751, texture_seed: 425496192}
   passage: {shape: cube, y: 0.0123, z: 1.5019, size: 2.0}
   mesh: meshes/wall_04.obj

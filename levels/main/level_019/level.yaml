@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.3336, texture_seed: 907402226}
+  appearance: {shade: 0.2736, texture_seed: 907402226}
   passage: {shape: cube, y: -0.3557, z: 2.2907, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.3006, texture_seed: 2106593256}
+  appearance: {shade: 0.2406, texture_seed: 2106593256}
   passage: {shape: cube, y: -0.2953, z: 2.312, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.2333, texture_seed: 2084277344}
+  appearance: {shade: 0.1733, texture_seed: 2084277344}
   passage: {shape: cube, y: -0.3716, z: 1.6206, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.1908, texture_seed: 613753789}
+  appearance: {shade: 0.1308, texture_seed: 613753789}
   passage: {shape: sphere, y: 0.9238, z: 2.0245, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2585, texture_seed: 1812972347}
+  appearance: {shade: 0.1985, texture_seed: 1812972347}
   passage: {shape: sphere, y: 0.9423, z: 2.0091, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.3544, texture_seed: 1922960450}
+  appearance: {shade: 0.2944, texture_seed: 1922960450}
   passage: {shape: sphere, y: 0.7374, z: 1.6356, size: 2.0}
   mesh: meshes/wall_04.obj

@@ -10,7 +10,7 @@ exit_x: 20.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.2876, texture_seed: 1753501241}
+  appearance: {shade: 0.2276, texture_seed: 1753501241}
   passage: {shape: sphere, y: -0.0878, z: 2.3134, size: 2.0}
   mesh: meshes/wall_00.obj
 - x: 7.6
@@ -20,7 +20,7 @@ walls:
   mesh: meshes/wall_01.obj
 - x: 11.6
   thickness: 0.3
-  appearance: {shade: 0.2211, texture_seed: 1051501977}
+  appearance: {shade: 0.1611, texture_seed: 1051501977}
   passage: {shape: cube, y: -1.4065, z: 1.9587, size: 2.0}
   mesh: meshes/wall_02.obj
 - x: 15.6
@@ -30,6 +30,6 @@ walls:
   mesh: meshes/wall_03.obj
 - x: 19.6
   thickness: 0.3
-  appearance: {shade: 0.3165, texture_seed: 1526731044}
+  appearance: {shade: 0.2565, texture_seed: 1526731044}
   passage: {shape: sphere, y: -0.446, z: 1.5549, size: 2.0}
   mesh: meshes/wall_04.obj

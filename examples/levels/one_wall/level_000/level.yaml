@@ -10,6 +10,6 @@ exit_x: 4.15
 walls:
 - x: 3.6
   thickness: 0.3
-  appearance: {shade: 0.3701, texture_seed: 74845286}
+  appearance: {shade: 0.3101, texture_seed: 74845286}
   passage: {shape: cube, y: 0.0, z: 2.0, size: 2.0}
   mesh: meshes/wall_00.obj
