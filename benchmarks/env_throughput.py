@@ -13,7 +13,9 @@ from __future__ import annotations
 import argparse
 import json
 import platform
+import os
 import statistics
+import sys
 import time
 
 import numpy as np
@@ -71,8 +73,11 @@ def main() -> None:
     print(f"  physics + rendering     {med['physics'] + med['render']:8.1%}   (target >= 70%)")
     print(f"  target >= 400 steps/s:  {'met' if med['steps_per_s'] >= 400 else 'NOT met'}")
     if args.json:
+        os.makedirs(os.path.dirname(args.json) or ".", exist_ok=True)
         with open(args.json, "w") as fh:
-            json.dump({"median": med, "runs": runs, "machine": platform.platform(),
+            json.dump({"median": med, "runs": runs, "machine": f"{platform.platform()}, {os.cpu_count()} cores",
+                       "date": time.strftime("%Y-%m-%d"),
+                       "command": "python benchmarks/env_throughput.py " + " ".join(sys.argv[1:]),
                        "levels": args.levels, "steps": args.steps}, fh, indent=2)
 
 

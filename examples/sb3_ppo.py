@@ -15,6 +15,7 @@ import gymnasium as gym
 from stable_baselines3 import PPO
 from stable_baselines3.common.env_util import make_vec_env
 from stable_baselines3.common.evaluation import evaluate_policy
+from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import SubprocVecEnv
 
 import passnav  # noqa: F401  (registers passnav/PassageNav-v0)
@@ -34,7 +35,7 @@ def main() -> None:
                 policy_kwargs={"normalize_images": False}, seed=args.seed, verbose=0)
     model.learn(args.steps, progress_bar=False)
     venv.close()
-    env = gym.make("passnav/PassageNav-v0", level=args.levels)
+    env = Monitor(gym.make("passnav/PassageNav-v0", level=args.levels))
     successes = []
 
     def on_step(locals_, globals_):
