@@ -12,8 +12,8 @@ from __future__ import annotations
 
 import argparse
 import json
-import platform
 import os
+import platform
 import statistics
 import sys
 import time
@@ -75,7 +75,8 @@ def main() -> None:
     if args.json:
         os.makedirs(os.path.dirname(args.json) or ".", exist_ok=True)
         with open(args.json, "w") as fh:
-            json.dump({"median": med, "runs": runs, "machine": f"{platform.platform()}, {os.cpu_count()} cores",
+            machine = f"{platform.platform()}, {os.cpu_count()} cores"
+            json.dump({"median": med, "runs": runs, "machine": machine,
                        "date": time.strftime("%Y-%m-%d"),
                        "command": "python benchmarks/env_throughput.py " + " ".join(sys.argv[1:]),
                        "levels": args.levels, "steps": args.steps}, fh, indent=2)

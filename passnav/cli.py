@@ -6,6 +6,7 @@ A :class:`~passnav.config.PassnavError` (bad input) is printed as one line and e
 
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 from typing import Optional
@@ -24,8 +25,10 @@ app = typer.Typer(
 )
 levels_app = typer.Typer(no_args_is_help=True, help="Inspect and validate level directories.")
 app.add_typer(levels_app, name="levels")
-console = Console()
-err_console = Console(stderr=True)
+# Tables stay readable when output goes to a file or pipe (rich would assume 80 columns).
+_WIDTH = None if sys.stdout.isatty() else int(os.environ.get("COLUMNS", 120))
+console = Console(width=_WIDTH)
+err_console = Console(stderr=True, width=_WIDTH)
 
 
 def fail(message: str, code: int = 2) -> None:
@@ -135,12 +138,127 @@ def levels_show(path: Path = typer.Argument(..., help="A level directory or a le
         console.print(f"{lvl.name}: map {m if m.exists() else '(none: generated with --no-map)'}")
 
 
+@app.command("train")
+def train_cmd(
+    config: Optional[Path] = typer.Option(None, "--config", "-c",
+                                          help="Run YAML (ppo:, levels:, n_envs:, env:)."),
+    preset: str = typer.Option("paper", help="Base hyperparameters: paper (Table 1) | fast."),
+    stack: Optional[int] = typer.Option(None, help="Frames in the stack, 1-5 (paper: 3)."),
+    steps: Optional[int] = typer.Option(None, help="Total env steps (paper: 100000)."),
+    seed: Optional[int] = typer.Option(None, help="Seed (paper: 2024)."),
+    levels: Optional[list[Path]] = typer.Option(None, help="Level dirs/sets (repeatable)."),
+    envs: Optional[int] = typer.Option(None, help="Parallel envs (subprocesses when > 1)."),
+    out: Path = typer.Option(Path("runs/paper"), "--out", "-o", help="Run directory."),
+    resume: bool = typer.Option(False, "--resume", help="Continue the run in --out."),
+    progress: bool = typer.Option(True, "--progress/--no-progress", help="Progress bar."),
+) -> None:
+    """Train the paper's PPO pilot. Flags override the YAML, the YAML overrides the preset.
+
+    Writes config.yaml, metrics.csv, checkpoints/{last,best,final}.pt and
+    training_curves.png into --out. --resume continues an interrupted run (even a killed one)
+    from checkpoints/last.pt with the same step count, optimiser and RNG state.
+    """
+    from passnav.rl.ppo import TrainingDiverged
+    from passnav.train import resolve_config, train
+
+    overrides = {"ppo.total_timesteps": steps, "ppo.seed": seed, "env.frame_stack": stack,
+                 "n_envs": envs, "levels": [str(p) for p in levels] if levels else None}
+    overrides = {k: v for k, v in overrides.items() if v is not None}
+    # On --resume without options the run's own config is used.
+    cfg = resolve_config(preset, config, overrides) if not resume or config or overrides else None
+    try:
+        result = train(cfg, out, resume=resume, progress=progress)
+    except TrainingDiverged as exc:
+        fail(f"training stopped: {exc} (the last good checkpoint is kept in {out}/checkpoints)")
+    console.print(f"[green]done[/]: {result.global_step} steps in {result.updates} updates; "
+                  f"final checkpoint {result.final_checkpoint}; curves {out}/training_curves.png")
+
+
+DEFAULT_POLICY = Path(__file__).resolve().parent.parent / "policies" / "paper_s2024" / "policy.pt"
+
+
+@app.command("eval")
+def eval_cmd(
+    levels: list[Path] = typer.Option([Path("levels/main"), Path("levels/gen1"),
+                                       Path("levels/gen2")], help="Level dirs/sets (repeatable)."),
+    policy: Path = typer.Option(DEFAULT_POLICY, help="Checkpoint or policy file."),
+    sets: int = typer.Option(10, min=1, help="Sets of episodes (paper: 25)."),
+    episodes: int = typer.Option(100, min=1, help="Episodes per set (paper: 100)."),
+    seed: int = typer.Option(0, help="Seed of episode k is seed + k."),
+    stochastic: bool = typer.Option(False, "--stochastic", help="Sample actions."),
+    workers: int = typer.Option(os.cpu_count() or 1, min=1, help="Worker processes."),
+    noise: float = typer.Option(0.0, help="Image-noise strength in [0, 1]."),
+    out: Optional[Path] = typer.Option(None, help="Write OUT.json and OUT.csv."),
+    video: Optional[Path] = typer.Option(None, help="Also record one episode per level dir "
+                                         "as an animated GIF (camera view beside chase view)."),
+) -> None:
+    """Evaluate a policy on level sets: length, reward, success, collision (mean ± std over sets).
+
+    Example: passnav eval --levels levels/main --levels levels/gen1 --sets 25 --episodes 100
+    """
+    from rich.progress import Progress
+
+    from passnav.evaluate import (
+        EvalRequest,
+        PolicySpec,
+        check_policy_matches,
+        evaluate,
+        fmt,
+        write_reports,
+    )
+
+    if not 0.0 <= noise <= 1.0:
+        fail(f"--noise must be within [0, 1], got {noise}")
+    env = check_policy_matches(str(policy), {"noise": {"strength": noise}} if noise else {})
+    summaries = []
+    with Progress(console=err_console, transient=True) as bar:
+        for lv in levels:
+            task = bar.add_task(str(lv), total=sets * episodes)
+            req = EvalRequest(PolicySpec(checkpoint=str(policy)), str(lv), sets, episodes, seed,
+                              stochastic, workers, env)
+            summary, _ = evaluate(req, progress=lambda n, t=task: bar.advance(t, n))
+            summaries.append(summary)
+    table = Table(title=f"{policy} · {sets}×{episodes} episodes · "
+                        f"{'stochastic' if stochastic else 'deterministic'}"
+                        + (f" · noise {noise:g}" if noise else ""))
+    for col in ("levels", "avg length", "avg reward", "success", "collision", "timeout"):
+        table.add_column(col)
+    for s in summaries:
+        table.add_row(s["levels"], fmt(s["length"], 1), fmt(s["reward"], 1), fmt(s["success"]),
+                      fmt(s["collision"]), fmt(s["timeout"]))
+    console.print(table)
+    if video:
+        from passnav.evaluate import record_video
+
+        for i, lv in enumerate(levels):
+            path = video if len(levels) == 1 else video.with_name(f"{video.stem}_{i}{video.suffix}")
+            rec = record_video(PolicySpec(checkpoint=str(policy)), str(lv), env, path, seed=seed)
+            console.print(f"wrote {rec['video']} ({rec['frames']} frames, {rec['episodes']})")
+    if out:
+        meta = {"policy": str(policy), "sets": sets, "episodes": episodes, "seed": seed,
+                "stochastic": stochastic, "noise": noise, "command": " ".join(sys.argv)}
+        for p in write_reports(summaries, out, meta):
+            console.print(f"wrote {p}")
+
+
+@app.command()
+def plot(run_dir: Path = typer.Argument(..., help="A run directory with metrics.csv.")) -> None:
+    """Redraw training_curves.png of a run from its metrics.csv."""
+    from passnav.plots import plot_training_curves
+
+    metrics = run_dir / "metrics.csv"
+    if not metrics.is_file():
+        fail(f"{metrics}: file not found (not a run directory)")
+    console.print(f"wrote {plot_training_curves(metrics, run_dir / 'training_curves.png')}")
+
+
 @app.command()
 def demo(
     out: Path = typer.Option(Path("runs/demo"), "--out", "-o", help="Where the demo writes."),
     force: bool = typer.Option(False, "--force", help="Replace a previous demo output."),
 ):
-    """The main job on the shipped defaults: generate default levels and validate them all."""
+    """The main job on the shipped defaults: generate and validate the default levels, then fly
+    the shipped policy on main, gen1 and gen2 and record a GIF of one episode."""
     from passnav.generator import GeneratorConfig, generate_set
     from passnav.level import discover_all
     from passnav.sim.checks import check_level
@@ -157,6 +275,24 @@ def demo(
         fail(f"{len(bad)} of {len(dirs)} levels failed validation", code=1)
     console.print(f"[green]all {len(dirs)} levels valid[/] (generated + shipped main/gen1/gen2); "
                   f"map: {levels[0].root / 'map.png'}")
+    if not DEFAULT_POLICY.is_file():
+        console.print(f"no shipped policy at {DEFAULT_POLICY}; train one with `passnav train`")
+        return
+    from passnav.evaluate import EvalRequest, PolicySpec, check_policy_matches, evaluate, fmt, record_video
+
+    spec = PolicySpec(checkpoint=str(DEFAULT_POLICY))
+    env = check_policy_matches(str(DEFAULT_POLICY), {})
+    table = Table(title=f"shipped policy {DEFAULT_POLICY.parent.name}: 1 set of 20 episodes")
+    for col in ("levels", "avg length", "success", "collision"):
+        table.add_column(col)
+    with console.status("flying the shipped policy"):
+        for lv in ("levels/main", "levels/gen1", "levels/gen2"):
+            s, _ = evaluate(EvalRequest(spec, lv, sets=1, episodes=20, env=env))
+            table.add_row(lv, fmt(s["length"], 1), fmt(s["success"]), fmt(s["collision"]))
+        rec = record_video(spec, "levels/main", env, out / "demo.gif")
+    console.print(table)
+    console.print(f"video of one episode: {rec['video']} ({rec['episodes'][0]})")
+    console.print("full tables: `passnav eval --sets 25 --episodes 100` (docs/results.md)")
 
 
 def main() -> None:

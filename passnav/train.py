@@ -31,8 +31,17 @@ import gymnasium as gym
 import numpy as np
 import torch
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
 
+from passnav.config import PassnavError
+from passnav.plots import plot_training_curves, read_metrics  # noqa: F401  (re-exported)
 from passnav.rl.checkpoint import (
     CheckpointError,
     load_checkpoint,
@@ -62,11 +71,11 @@ METRICS_COLUMNS = (*LOG_KEYS, *EVAL_KEYS)
 EVAL_SEED_OFFSET = 1_000_000  # eval episodes never share seeds with training envs
 
 
-class ConfigError(ValueError):
+class ConfigError(PassnavError, ValueError):
     """An invalid configuration; the message is one line naming source, field and value."""
 
 
-class RunExistsError(FileExistsError):
+class RunExistsError(PassnavError, FileExistsError):
     """The output directory already holds a run and ``resume`` was not asked for."""
 
 
@@ -87,6 +96,14 @@ class TrainConfig(BaseModel):
     )
     eval_episodes: int = Field(10, ge=1, description="Episodes per evaluation.")
     checkpoint_every_updates: int = Field(1, ge=1, description="Write last.pt every k updates.")
+
+    @field_validator("env")
+    @classmethod
+    def _env_is_valid(cls, value: dict[str, Any]) -> dict[str, Any]:
+        from passnav.env import EnvConfig
+
+        EnvConfig.model_validate(value)  # a typo in env: fails here, before any training
+        return value
 
     @model_validator(mode="after")
     def _check_envs(self) -> TrainConfig:
@@ -152,8 +169,9 @@ def _describe(exc: ValidationError, layers: list[tuple[str, dict]]) -> str:
     for error in exc.errors():
         loc = tuple(error["loc"])
         field = ".".join(str(p) for p in loc) or "config"
-        source = next((name for name, layer in reversed(layers) if _lookup(layer, loc)[0]),
-                      layers[-1][0])
+        source = next(
+            (name for name, layer in reversed(layers) if _lookup(layer, loc)[0]), layers[-1][0]
+        )
         found, value = _lookup(_merged(layers), loc)
         shown = f" = {value!r}" if found and not isinstance(value, Mapping) else ""
         parts.append(f"{source}: {field}{shown}: {error['msg']}")
@@ -247,7 +265,9 @@ def evaluate(
         while not done:
             obs_t = torch.as_tensor(np.asarray(obs), dtype=torch.float32, device=device)[None]
             action = policy.act(obs_t, deterministic=True)[0].cpu().numpy()
-            obs, reward, terminated, truncated, info = env.step(np.clip(action, space.low, space.high))
+            obs, reward, terminated, truncated, info = env.step(
+                np.clip(action, space.low, space.high)
+            )
             total, length, done = total + float(reward), length + 1, terminated or truncated
         results.append(
             {
@@ -279,7 +299,9 @@ class MetricsCSV:
             self._truncate(keep_up_to_update)
         new = not path.exists() or path.stat().st_size == 0
         self._file = path.open("a", newline="")
-        self._writer = csv.DictWriter(self._file, METRICS_COLUMNS, restval="", extrasaction="ignore")
+        self._writer = csv.DictWriter(
+            self._file, METRICS_COLUMNS, restval="", extrasaction="ignore"
+        )
         if new:
             self._writer.writeheader()
             self._file.flush()
@@ -288,8 +310,10 @@ class MetricsCSV:
         """Keep complete rows with update <= last_update (a killed run may leave more)."""
         with self.path.open(newline="") as f:
             rows = [
-                row for row in csv.DictReader(f)
-                if None not in row.values() and row["update"].isdigit()
+                row
+                for row in csv.DictReader(f)
+                if None not in row.values()
+                and row["update"].isdigit()
                 and int(row["update"]) <= last_update
             ]
         tmp = self.path.with_suffix(".csv.tmp")
@@ -307,42 +331,6 @@ class MetricsCSV:
 
     def close(self) -> None:
         self._file.close()
-
-
-def read_metrics(path: str | Path) -> list[dict[str, float]]:
-    """metrics.csv rows as floats (empty cells -> NaN)."""
-    with Path(path).open(newline="") as f:
-        return [
-            {key: float(value) if value not in ("", None) else math.nan for key, value in row.items()}
-            for row in csv.DictReader(f)
-        ]
-
-
-def plot_training_curves(metrics_csv: str | Path, out_png: str | Path) -> Path:
-    """Episode reward, length, success and collision rate vs steps (the paper's Fig. 7)."""
-    from matplotlib.figure import Figure
-
-    rows = read_metrics(metrics_csv)
-    steps = [row["global_step"] for row in rows]
-    fig = Figure(figsize=(10, 7), layout="constrained")
-    panels = (
-        ("ep_reward_mean", "episode reward"),
-        ("ep_length_mean", "episode length"),
-        ("success_rate", "success rate"),
-        ("collision_rate", "collision rate"),
-    )
-    for ax, (key, title) in zip(fig.subplots(2, 2).flat, panels, strict=True):
-        ax.plot(steps, [row[key] for row in rows], label="rollout")
-        eval_key = {"success_rate": "eval_success_rate", "collision_rate": "eval_collision_rate"}.get(key)
-        if eval_key and any(not math.isnan(row[eval_key]) for row in rows):
-            points = [(s, row[eval_key]) for s, row in zip(steps, rows, strict=True)
-                      if not math.isnan(row[eval_key])]
-            ax.plot(*zip(*points, strict=True), "o--", label="eval (deterministic)")
-            ax.legend()
-        ax.set(title=title, xlabel="steps")
-        ax.grid(alpha=0.3)
-    fig.savefig(out_png, dpi=100)
-    return Path(out_png)
 
 
 def _tensorboard_writer(log_dir: Path):
@@ -387,6 +375,10 @@ class TrainResult:
     best_eval: dict[str, float] | None
 
 
+def _fmt(value: float) -> str:
+    return "-" if math.isnan(value) else f"{value:.2f}"
+
+
 class _RunCallback(Callback):
     """After each update: evaluate (if due), log a row, write checkpoints, show progress."""
 
@@ -417,15 +409,20 @@ class _RunCallback(Callback):
         )
         if improved:
             self.best = {**evaluation, "update": ppo.update}
-        checkpoint = make_checkpoint(ppo, self.cfg.model_dump(mode="json"), {"best_eval": self.best})
-        if ppo.update % self.cfg.checkpoint_every_updates == 0 or last:
-            write_checkpoint(checkpoint, self.ckpt_dir / "last.pt")
-        if improved:
-            write_checkpoint(checkpoint, self.ckpt_dir / "best.pt")
-        fmt = lambda v: "  -  " if math.isnan(v) else f"{v:.2f}"  # noqa: E731
+        due = ppo.update % self.cfg.checkpoint_every_updates == 0 or last
+        if due or improved:
+            config = self.cfg.model_dump(mode="json")
+            checkpoint = make_checkpoint(ppo, config, {"best_eval": self.best})
+            if due:
+                write_checkpoint(checkpoint, self.ckpt_dir / "last.pt")
+            if improved:
+                write_checkpoint(checkpoint, self.ckpt_dir / "best.pt")
         self.bar.update(
-            self.task, completed=ppo.global_step, sps=f"{logs['steps_per_s']:.0f}",
-            success=fmt(logs["success_rate"]), reward=fmt(logs["ep_reward_mean"]),
+            self.task,
+            completed=ppo.global_step,
+            sps=f"{logs['steps_per_s']:.0f}",
+            success=_fmt(logs["success_rate"]),
+            reward=_fmt(logs["ep_reward_mean"]),
         )
         return True
 
@@ -483,7 +480,9 @@ def train(
         raise ValueError("train() needs a TrainConfig unless resuming")
     else:
         _prepare_new_run(out_dir)
-    (out_dir / "config.yaml").write_text(yaml.safe_dump(cfg.model_dump(mode="json"), sort_keys=False))
+    (out_dir / "config.yaml").write_text(
+        yaml.safe_dump(cfg.model_dump(mode="json"), sort_keys=False)
+    )
 
     make_env = make_env or default_env_factory(cfg)
     seed = cfg.ppo.seed
@@ -497,16 +496,29 @@ def train(
             restore(ppo, checkpoint, ckpt_dir / "last.pt")
             best = checkpoint.get("extra", {}).get("best_eval")
         n_updates = ppo.n_updates(cfg.ppo.total_timesteps)
-        metrics = MetricsCSV(out_dir / "metrics.csv", keep_up_to_update=ppo.update if resume else None)
+        metrics = MetricsCSV(
+            out_dir / "metrics.csv", keep_up_to_update=ppo.update if resume else None
+        )
         tb = _tensorboard_writer(out_dir / "tensorboard")
         with _progress_bar(progress) as bar:
             task = bar.add_task(
-                "train", total=n_updates * cfg.ppo.n_steps, completed=ppo.global_step,
-                sps="-", success="-", reward="-",
+                "train",
+                total=n_updates * cfg.ppo.n_steps,
+                completed=ppo.global_step,
+                sps="-",
+                success="-",
+                reward="-",
             )
             run_cb = _RunCallback(
-                cfg, out_dir, n_updates, metrics, tb, bar, task,
-                partial(make_env, cfg.n_envs, seed + EVAL_SEED_OFFSET), best,
+                cfg,
+                out_dir,
+                n_updates,
+                metrics,
+                tb,
+                bar,
+                task,
+                partial(make_env, cfg.n_envs, seed + EVAL_SEED_OFFSET),
+                best,
             )
             ppo.learn(
                 cfg.ppo.total_timesteps,

@@ -71,7 +71,7 @@ def test_flying_straight_from_a_misaligned_start_collides():
     env = PassageNavEnv(level=lvl, randomize_start=False)
     env.reset(seed=0)
     env.unwrapped.world.reset_drone(np.array([0.0, -1.0, 2.0]), np.array([0.4, 0, 0]))
-    for steps in range(1, 60):
+    for _ in range(60):
         _, r, term, trunc, info = env.step(np.zeros(2))
         if term or trunc:
             break
@@ -114,12 +114,6 @@ def test_passage_is_visible_where_the_level_puts_it():
         depth = w.x - w.thickness / 2 - (pos[0] + env.config.drone.radius * 1.05)
         f = 25 / np.tan(np.radians(45))  # pixels per unit of tangent (90 deg FOV, 50 px)
 
-        def col(y):
-            return 25 - (y - pos[1]) / depth * f  # image column; world +y is image left
-
-        def row(z):
-            return 25 - (z - pos[2]) / depth * f
-
         rr, cc = np.mgrid[0:50, 0:50] + 0.5
         # world (y, z) of each pixel on the wall plane
         y = pos[1] - (cc - 25) / f * depth
@@ -134,7 +128,9 @@ def test_passage_is_visible_where_the_level_puts_it():
         contrast = np.abs(img[inside] - wall_shade) > 0.08
         assert contrast.mean() > 0.6, (i, wall_shade, contrast.mean())
         assert (np.abs(img[ring] - wall_shade) < 0.08).mean() > 0.8
-        assert 0 <= col(w.passage.y) < 50 and 0 <= row(w.passage.z) < 50
+        # the passage centre projects into the image (world +y is image left, z is up)
+        assert 0 <= 25 - (w.passage.y - pos[1]) / depth * f < 50
+        assert 0 <= 25 - (w.passage.z - pos[2]) / depth * f < 50
     env.close()
 
 

@@ -13,6 +13,7 @@ from rl_toy_env import ToyTargetEnv, make_toy_env
 from passnav.rl.ppo import (
     PPO,
     PRESETS,
+    Callback,
     PPOConfig,
     TrainingDiverged,
     clip_range_at,
@@ -22,7 +23,7 @@ from passnav.rl.ppo import (
 )
 from passnav.train import evaluate
 
-TINY = dict(n_steps=64, batch_size=32, n_epochs=2, total_timesteps=128)
+TINY = dict(n_steps=64, batch_size=32, n_epochs=2, total_timesteps=128, torch_threads=1)
 
 
 def test_gae_hand_computed():
@@ -55,9 +56,24 @@ def test_clip_schedule():
 
 def test_paper_preset_is_table_1():
     paper = PPOConfig(**PRESETS["paper"])
-    assert (paper.seed, paper.learning_rate, paper.n_steps, paper.batch_size) == (2024, 7e-5, 2048, 128)
-    assert (paper.n_epochs, paper.gamma, paper.gae_lambda, paper.max_grad_norm) == (30, 0.99, 0.7, 0.5)
-    assert (paper.clip_start, paper.clip_end, paper.ent_coef, paper.vf_coef) == (0.3, 0.05, 0.0, 1.0)
+    assert (paper.seed, paper.learning_rate, paper.n_steps, paper.batch_size) == (
+        2024,
+        7e-5,
+        2048,
+        128,
+    )
+    assert (paper.n_epochs, paper.gamma, paper.gae_lambda, paper.max_grad_norm) == (
+        30,
+        0.99,
+        0.7,
+        0.5,
+    )
+    assert (paper.clip_start, paper.clip_end, paper.ent_coef, paper.vf_coef) == (
+        0.3,
+        0.05,
+        0.0,
+        1.0,
+    )
     assert paper.total_timesteps == 100_000
     assert PPOConfig(**PRESETS["fast"]).learning_rate == 3e-4
 
@@ -105,7 +121,10 @@ def test_truncation_bootstraps_from_final_obs():
     ppo = PPO(env, PPOConfig(n_steps=8, batch_size=4))
     ppo._reset_envs()
     ro, episodes = ppo.collect_rollout()
-    value_of = lambda t: ppo.policy.get_value(torch.full((1, 1, 50, 50), 0.1 * t))[0]  # noqa: E731
+
+    def value_of(t):
+        return ppo.policy.get_value(torch.full((1, 1, 50, 50), 0.1 * t))[0]
+
     # env 0 truncates at rows 2 (obs 0.3 is the final obs, the next row is the reset obs 0.0)
     assert torch.allclose(ro.obs[3, 0], torch.zeros(1, 50, 50))
     assert ro.truncated[2, 0] and not ro.terminated[2, 0]
@@ -124,9 +143,7 @@ def test_rejects_next_step_autoreset():
 
 
 def test_rejects_rollout_not_divisible_by_envs():
-    env = SyncVectorEnv(
-        [partial(CountEnv, 3)] * 3, autoreset_mode=AutoresetMode.SAME_STEP
-    )
+    env = SyncVectorEnv([partial(CountEnv, 3)] * 3, autoreset_mode=AutoresetMode.SAME_STEP)
     with pytest.raises(ValueError, match="divisible"):
         PPO(env, PPOConfig(**TINY))
 
@@ -140,18 +157,34 @@ def test_nan_loss_raises_training_diverged():
     assert ppo.update == 1
 
 
+class Recorder(Callback):
+    def __init__(self):
+        self.logs = []
+
+    def on_update(self, ppo, logs):
+        self.logs.append(logs)
+        return True
+
+
 def test_ppo_learns_toy_env():
     seed_everything(1)
     env = make_vector_env([partial(make_toy_env, 0, 0)])
     config = PPOConfig(
-        learning_rate=3e-4, n_steps=256, batch_size=64, n_epochs=4, gae_lambda=0.9,
-        total_timesteps=2048, seed=1,
+        learning_rate=3e-4,
+        n_steps=256,
+        batch_size=64,
+        n_epochs=4,
+        gae_lambda=0.9,
+        total_timesteps=2048,
+        seed=1,
+        torch_threads=1,
     )
     ppo = PPO(env, config)
     eval_env = ToyTargetEnv()
     before = evaluate(ppo.policy, eval_env, episodes=40, seed=123)
-    logs = []
-    ppo.learn(callback=type("Log", (), {"on_update": lambda self, p, row: logs.append(row) or True})())
+    recorder = Recorder()
+    ppo.learn(callback=recorder)
+    logs = recorder.logs
     after = evaluate(ppo.policy, eval_env, episodes=40, seed=123)
     env.close()
     assert logs[-1]["success_rate"] > logs[0]["success_rate"] + 0.3

@@ -17,15 +17,26 @@ import pytest
 import torch
 from rl_toy_env import make_toy_env
 
-from passnav.rl.checkpoint import CheckpointError, load_checkpoint, load_policy, rng_state, set_rng_state
+from passnav.rl.checkpoint import (
+    CheckpointError,
+    load_checkpoint,
+    load_policy,
+    rng_state,
+    set_rng_state,
+)
 from passnav.rl.ppo import TrainingDiverged
 from passnav.train import ConfigError, RunExistsError, TrainConfig, resolve_config, train
 
 REPO = Path(__file__).resolve().parents[1]
 TESTS = Path(__file__).resolve().parent
 TINY = {
-    "ppo.n_steps": 64, "ppo.batch_size": 32, "ppo.n_epochs": 2, "ppo.learning_rate": 3e-4,
-    "ppo.total_timesteps": 128, "eval_every_updates": 0,
+    "ppo.n_steps": 64,
+    "ppo.batch_size": 32,
+    "ppo.n_epochs": 2,
+    "ppo.learning_rate": 3e-4,
+    "ppo.total_timesteps": 128,
+    "ppo.torch_threads": 1,
+    "eval_every_updates": 0,
 }
 
 
@@ -119,16 +130,21 @@ def test_corrupt_and_foreign_checkpoints(tmp_path):
     good = (run / "checkpoints" / "last.pt").read_bytes()
     corrupt = tmp_path / "corrupt.pt"
     corrupt.write_bytes(good[: len(good) // 2])
-    with pytest.raises(CheckpointError, match="corrupt.pt"):
+    with pytest.raises(CheckpointError, match="corrupt.pt") as caught:
         load_checkpoint(corrupt)
+    assert "\n" not in str(caught.value)
     foreign = tmp_path / "foreign.pt"
     torch.save({"state_dict": {"w": torch.zeros(2)}}, foreign)
     with pytest.raises(CheckpointError, match="not a passnav checkpoint"):
         load_checkpoint(foreign)
+    torch.save({"format": Path("not allowed by weights_only")}, foreign)
+    with pytest.raises(CheckpointError, match="not a readable checkpoint"):
+        load_checkpoint(foreign)
+    foreign.write_text("model: yes\n")
+    with pytest.raises(CheckpointError, match="foreign.pt"):
+        load_checkpoint(foreign)
     with pytest.raises(CheckpointError, match="no such"):
         load_checkpoint(tmp_path / "missing.pt")
-    for message in (str(e) for e in [CheckpointError("x")]):
-        assert "\n" not in message
 
 
 def test_nan_keeps_last_good_checkpoint(tmp_path):

@@ -16,15 +16,15 @@ weights_only=True)`` accepts it)::
 
 from __future__ import annotations
 
-import os
+import io
 import random
-import tempfile
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import torch
 
+from passnav.config import PassnavError, atomic_write_bytes
 from passnav.rl.networks import ActorCritic
 
 if TYPE_CHECKING:
@@ -32,9 +32,13 @@ if TYPE_CHECKING:
 
 FORMAT = "passnav-ckpt-v1"
 REQUIRED_KEYS = ("model", "optimizer", "global_step", "update", "config", "rng", "meta")
+#: A policy file: the weights, config and meta of a checkpoint without the optimiser and RNG
+#: state (a third of the size); what ``passnav eval`` needs and what the project ships.
+POLICY_FORMAT = "passnav-policy-v1"
+POLICY_KEYS = ("model", "global_step", "config", "meta")
 
 
-class CheckpointError(Exception):
+class CheckpointError(PassnavError):
     """A checkpoint is missing, unreadable, or not a passnav checkpoint."""
 
 
@@ -96,24 +100,10 @@ def make_checkpoint(ppo: PPO, config: dict, extra: dict | None = None) -> dict[s
 
 def write_checkpoint(checkpoint: dict[str, Any], path: str | Path) -> Path:
     """Write atomically: temp file in the same directory, fsync, os.replace, fsync dir."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            torch.save(checkpoint, f)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    dir_fd = os.open(path.parent, os.O_RDONLY)
-    try:
-        os.fsync(dir_fd)
-    finally:
-        os.close(dir_fd)
-    return path
+    buf = io.BytesIO()
+    torch.save(checkpoint, buf)
+    atomic_write_bytes(path, buf.getvalue())
+    return Path(path)
 
 
 def remove_stale_temp_files(directory: str | Path) -> None:
@@ -122,8 +112,13 @@ def remove_stale_temp_files(directory: str | Path) -> None:
         tmp.unlink(missing_ok=True)
 
 
-def load_checkpoint(path: str | Path, map_location: str | torch.device = "cpu") -> dict[str, Any]:
-    """Load and check a checkpoint; raises CheckpointError with a one-line message."""
+def load_checkpoint(path: str | Path, map_location: str | torch.device = "cpu",
+                    formats: tuple[str, ...] = (FORMAT,)) -> dict[str, Any]:
+    """Load and check a checkpoint; raises CheckpointError with a one-line message.
+
+    ``formats`` lists the accepted kinds: training checkpoints (resume) by default; policy
+    files too for evaluation.
+    """
     path = Path(path)
     if not path.is_file():
         raise CheckpointError(f"{path}: no such checkpoint")
@@ -131,10 +126,16 @@ def load_checkpoint(path: str | Path, map_location: str | torch.device = "cpu") 
         checkpoint = torch.load(path, map_location=map_location, weights_only=True)
     except Exception as exc:  # torch raises many types for a damaged or foreign file
         raise CheckpointError(f"{path}: not a readable checkpoint ({_reason(exc)})") from exc
-    if not isinstance(checkpoint, dict) or checkpoint.get("format") != FORMAT:
-        found = checkpoint.get("format") if isinstance(checkpoint, dict) else type(checkpoint).__name__
-        raise CheckpointError(f"{path}: not a passnav checkpoint (format {found!r}, expected {FORMAT!r})")
-    missing = [key for key in REQUIRED_KEYS if key not in checkpoint]
+    if not isinstance(checkpoint, dict) or checkpoint.get("format") not in formats:
+        found = (
+            checkpoint.get("format") if isinstance(checkpoint, dict) else type(checkpoint).__name__
+        )
+        raise CheckpointError(
+            f"{path}: not a passnav checkpoint (format {found!r}, expected "
+            f"{' or '.join(map(repr, formats))})"
+        )
+    required = POLICY_KEYS if checkpoint["format"] == POLICY_FORMAT else REQUIRED_KEYS
+    missing = [key for key in required if key not in checkpoint]
     if missing:
         raise CheckpointError(f"{path}: checkpoint lacks {', '.join(missing)}")
     return checkpoint
@@ -144,7 +145,7 @@ def _reason(exc: Exception) -> str:
     """The informative line of a torch.load error, shortened."""
     lines = [line.strip() for line in str(exc).splitlines() if line.strip()]
     line = next((x for x in lines if "WeightsUnpickler error" in x), lines[0] if lines else "")
-    return (line or type(exc).__name__)[:160]
+    return f"{type(exc).__name__}: {line}"[:160]
 
 
 def restore(ppo: PPO, checkpoint: dict[str, Any], path: str | Path = "checkpoint") -> None:
@@ -163,7 +164,7 @@ def restore(ppo: PPO, checkpoint: dict[str, Any], path: str | Path = "checkpoint
 
 def load_policy(path: str | Path, device: str | torch.device = "cpu") -> ActorCritic:
     """An ActorCritic with the weights of a checkpoint, in eval mode (for evaluation)."""
-    checkpoint = load_checkpoint(path, map_location=device)
+    checkpoint = load_checkpoint(path, map_location=device, formats=(FORMAT, POLICY_FORMAT))
     _, height, width = checkpoint["meta"]["obs_shape"]
     stack = checkpoint["meta"]["stack"]
     policy = ActorCritic(stack=stack, height=height, width_per_frame=width // stack)
@@ -172,3 +173,15 @@ def load_policy(path: str | Path, device: str | torch.device = "cpu") -> ActorCr
     except RuntimeError as exc:
         raise CheckpointError(f"{path}: weights do not fit the network ({exc})") from exc
     return policy.to(device).eval()
+
+
+def write_policy(checkpoint_path: str | Path, out: str | Path) -> Path:
+    """Write the policy file (weights, config, meta) of a training checkpoint, atomically."""
+    ckpt = load_checkpoint(checkpoint_path)
+    policy = {"format": POLICY_FORMAT, **{key: ckpt[key] for key in POLICY_KEYS}}
+    return write_checkpoint(policy, out)
+
+
+def policy_config(path: str | Path) -> dict[str, Any]:
+    """The training config stored in a checkpoint or policy file."""
+    return load_checkpoint(path, formats=(FORMAT, POLICY_FORMAT))["config"]

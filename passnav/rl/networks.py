@@ -63,7 +63,9 @@ class ActorCritic(nn.Module):
             layer_init(nn.Conv2d(64, 64, kernel_size=3, stride=1), relu_gain),
             nn.ReLU(),
             nn.Flatten(),
-            layer_init(nn.Linear(flat_features(height, width_per_frame * stack), FEATURES_DIM), relu_gain),
+            layer_init(
+                nn.Linear(flat_features(height, width_per_frame * stack), FEATURES_DIM), relu_gain
+            ),
             nn.ReLU(),
         )
         self.actor_mean = nn.Sequential(

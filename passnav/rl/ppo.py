@@ -287,9 +287,10 @@ class PPO:
         (reward, length, success, collision).
         """
         T, N = self.steps_per_env, self.n_envs
-        zeros = lambda *shape, dtype=torch.float32: torch.zeros(  # noqa: E731
-            (T, N, *shape), dtype=dtype, device=self.device
-        )
+
+        def zeros(*shape: int, dtype: torch.dtype = torch.float32) -> torch.Tensor:
+            return torch.zeros((T, N, *shape), dtype=dtype, device=self.device)
+
         ro = Rollout(
             obs=zeros(*self.obs_shape),
             actions=zeros(self.action_low.shape[0]),
@@ -345,15 +346,22 @@ class PPO:
         """K epochs of minibatch updates on one rollout; returns mean losses and stats."""
         cfg = self.config
         advantages, returns = compute_gae(
-            ro.rewards, ro.values, ro.next_values, ro.terminated, ro.truncated,
-            cfg.gamma, cfg.gae_lambda,
+            ro.rewards,
+            ro.values,
+            ro.next_values,
+            ro.terminated,
+            ro.truncated,
+            cfg.gamma,
+            cfg.gae_lambda,
         )
         b_obs = ro.obs.reshape(-1, *self.obs_shape)
         b_actions = ro.actions.reshape(-1, ro.actions.shape[-1])
         b_log_probs, b_adv = ro.log_probs.reshape(-1), advantages.reshape(-1)
         b_returns, b_values = returns.reshape(-1), ro.values.reshape(-1)
         size = b_obs.shape[0]
-        sums = dict.fromkeys(("policy_loss", "value_loss", "entropy", "approx_kl", "clip_fraction"), 0.0)
+        sums = dict.fromkeys(
+            ("policy_loss", "value_loss", "entropy", "approx_kl", "clip_fraction"), 0.0
+        )
         n_minibatches = 0
         for epoch in range(cfg.n_epochs):
             order = torch.randperm(size, device=self.device)
@@ -426,7 +434,9 @@ class PPO:
         if self._next_obs is None:
             self._reset_envs()
         while self.update < n_updates:
-            clip_range = clip_range_at(self.global_step / total, self.config.clip_start, self.config.clip_end)
+            clip_range = clip_range_at(
+                self.global_step / total, self.config.clip_start, self.config.clip_end
+            )
             t0 = time.perf_counter()
             rollout, episodes = self.collect_rollout(progress)
             t1 = time.perf_counter()
@@ -451,6 +461,7 @@ class PPO:
 
 def episode_stats(episodes: list[dict[str, float]]) -> dict[str, float]:
     """Means over the episodes that ended in one rollout (NaN when none ended)."""
+
     def mean(key: str) -> float:
         return float(np.mean([e[key] for e in episodes])) if episodes else float("nan")
 

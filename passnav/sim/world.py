@@ -179,7 +179,7 @@ class World:
         drone, frame, origin, cid = self.drone, pb.LINK_FRAME, (0.0, 0.0, 0.0), self._cid
         collided = False
         k = 0
-        for k in range(1, cfg.substeps + 1):
+        for k in range(1, cfg.substeps + 1):  # noqa: B007 (k is returned)
             ax = min(max((cx - vx) / tau, -amax), amax) + wx
             ay = min(max((cy - vy) / tau, -amax), amax) + wy
             az = min(max((cz - vz) / tau, -amax), amax) + wz

@@ -1,0 +1,51 @@
+"""Evaluation: metrics on policies with known outcomes, worker-count independence, bad input."""
+
+from __future__ import annotations
+
+import pytest
+
+from passnav.config import PassnavError
+from passnav.evaluate import Episode, EvalRequest, PolicySpec, evaluate, summarize
+from tests.conftest import EXAMPLES, LEVELS
+
+ONE_WALL = str(EXAMPLES / "one_wall")
+
+
+def test_a_policy_that_always_collides_has_collision_rate_one():
+    req = EvalRequest(PolicySpec(scripted="collide"), str(LEVELS / "main"), sets=2, episodes=3,
+                      workers=1)
+    summary, episodes = evaluate(req)
+    assert summary["collision"] == {"mean": 1.0, "std": 0.0}
+    assert summary["success"]["mean"] == 0.0 and summary["timeout"]["mean"] == 0.0
+    assert all(e.collision and not e.success for e in episodes)
+
+
+def test_flying_straight_through_a_centred_passage_always_succeeds():
+    req = EvalRequest(PolicySpec(scripted="straight"), ONE_WALL, sets=2, episodes=2, workers=1)
+    summary, episodes = evaluate(req)
+    assert summary["success"]["mean"] == 1.0 and summary["collision"]["mean"] == 0.0
+    assert summary["length"]["mean"] == pytest.approx(episodes[0].length)
+
+
+def test_summary_is_mean_and_std_across_sets():
+    eps = [Episode(i, "l", reward=float(i), length=10, success=i < 2, collision=i >= 2,
+                   timeout=False) for i in range(4)]
+    s = summarize(eps, sets=2)
+    assert s["success"] == {"mean": 0.5, "std": 0.5}
+    assert s["reward"]["mean"] == pytest.approx(1.5) and s["reward"]["std"] == pytest.approx(1.0)
+
+
+def test_results_do_not_depend_on_the_worker_count():
+    base = dict(spec=PolicySpec(scripted="random"), levels=str(LEVELS / "gen1"), sets=2,
+                episodes=3, seed=11, stochastic=True)
+    one, _ = evaluate(EvalRequest(workers=1, **base))
+    two, _ = evaluate(EvalRequest(workers=2, **base))
+    assert one == two
+    assert 0 < one["length"]["mean"] < 101
+
+
+def test_empty_or_missing_level_directory_is_refused(tmp_path):
+    with pytest.raises(PassnavError, match="empty level set"):
+        evaluate(EvalRequest(PolicySpec(scripted="straight"), str(tmp_path), workers=1))
+    with pytest.raises(PassnavError, match="no such level"):
+        evaluate(EvalRequest(PolicySpec(scripted="straight"), str(tmp_path / "x"), workers=1))
