@@ -242,6 +242,116 @@ def eval_cmd(
 
 
 @app.command()
+def robustness(
+    noise: list[float] = typer.Option([0.05, 0.10, 0.15], help="Noise strengths (repeatable)."),
+    levels: Path = typer.Option(Path("levels/main"), help="Level dir or set."),
+    policy: Path = typer.Option(DEFAULT_POLICY, help="Checkpoint or policy file."),
+    sets: int = typer.Option(10, min=1, help="Sets of episodes (paper: 10)."),
+    episodes: int = typer.Option(100, min=1, help="Episodes per set (paper: 100)."),
+    seed: int = typer.Option(0, help="Seed of episode k is seed + k."),
+    workers: int = typer.Option(os.cpu_count() or 1, min=1, help="Worker processes."),
+    out: Path = typer.Option(Path("runs/robustness"), help="Folder for tables and figures."),
+) -> None:
+    """Evaluate under image noise (Table 4) and draw the action distributions (Figs. 12-14).
+
+    Example: passnav robustness --noise 0.05 --noise 0.1 --noise 0.15
+    """
+    from rich.progress import Progress
+
+    from passnav.config import atomic_write_bytes
+    from passnav.evaluate import PolicySpec, check_policy_matches, fmt, write_reports
+    from passnav.evaluate import robustness as run_robustness
+    from passnav.plots import action_gaussians_png, action_histograms_png, noise_summary_png
+
+    bad = [s for s in noise if not 0.0 <= s <= 1.0]
+    if bad:
+        fail(f"--noise must be within [0, 1], got {bad[0]}")
+    env = check_policy_matches(str(policy), {})
+    with Progress(console=err_console, transient=True) as bar:
+        task = bar.add_task("robustness", total=len(noise) * sets * episodes)
+        summaries, actions = run_robustness(PolicySpec(checkpoint=str(policy)), str(levels),
+                                            noise, env, sets, episodes, seed, workers,
+                                            progress=lambda n: bar.advance(task, n))
+    table = Table(title=f"{policy} on {levels} · {sets}×{episodes} episodes per noise level")
+    for col in ("noise", "avg length", "avg reward", "success", "collision"):
+        table.add_column(col)
+    for s in summaries:
+        table.add_row(f"{s['noise']:.0%}", fmt(s["length"], 1), fmt(s["reward"], 1),
+                      fmt(s["success"]), fmt(s["collision"]))
+    console.print(table)
+    meta = {"policy": str(policy), "levels": str(levels), "sets": sets, "episodes": episodes,
+            "seed": seed, "command": " ".join(sys.argv)}
+    written = write_reports(summaries, out / "robustness", meta)
+    for name, png in (("action_gaussians.png", action_gaussians_png(actions)),
+                      ("action_histograms.png", action_histograms_png(actions)),
+                      ("noise_summary.png", noise_summary_png(summaries))):
+        atomic_write_bytes(out / name, png)
+        written.append(out / name)
+    console.print("wrote " + ", ".join(map(str, written)))
+
+
+@app.command()
+def bench(
+    stacks: list[int] = typer.Option([1, 2, 3, 4, 5], "--stack", help="Stack sizes (repeatable)."),
+    calls: int = typer.Option(1000, min=10, help="Inference calls per stack (median)."),
+    decisions: int = typer.Option(300, min=10, help="Env+policy steps for decisions/s."),
+    device: str = typer.Option("cpu", help="cpu or cuda."),
+    out: Optional[Path] = typer.Option(None, help="Write OUT.json and OUT.csv."),
+) -> None:
+    """Computational cost per stack size: inference ms, decisions/s, parameters, memory."""
+    import json
+
+    from passnav.bench import PAPER, bench_stack
+    from passnav.config import atomic_write_bytes
+
+    if device.startswith("cuda"):
+        import torch
+
+        if not torch.cuda.is_available():
+            fail("--device cuda: no CUDA device is available here")
+    rows = []
+    with console.status("benchmarking") as status:
+        for k in stacks:
+            if not 1 <= k <= 5:
+                fail(f"--stack must be within 1-5, got {k}")
+            status.update(f"benchmarking stack {k}")
+            rows.append(bench_stack(k, calls, decisions, device))
+    table = Table(title=f"cost per stack size on {device} (median of {calls} calls, batch 1)")
+    for col in ("stack", "params", "paper params", "torch ms", "ONNX ms", "decisions/s",
+                "memory MB"):
+        table.add_column(col)
+    for r in rows:
+        table.add_row(str(r["stack"]), f"{r['params']:,}", f"{PAPER[r['stack']]['params']:,}",
+                      f"{r['inference_ms']:.3f}", f"{r.get('onnx_ms', float('nan')):.3f}",
+                      f"{r['decisions_per_s']:.1f}", f"{r['memory_mb']:.2f}")
+    console.print(table)
+    console.print("paper (GTX 960M, 3-stack): 20.55 ms, 16.58 decisions/s, 12.95 MB VRAM")
+    if out:
+        import csv
+        import io
+
+        atomic_write_bytes(out.with_suffix(".json"), json.dumps(
+            {"command": " ".join(sys.argv), "rows": rows, "paper": PAPER}, indent=2).encode())
+        buf = io.StringIO()
+        w = csv.DictWriter(buf, fieldnames=sorted({k for r in rows for k in r}))
+        w.writeheader()
+        w.writerows(rows)
+        atomic_write_bytes(out.with_suffix(".csv"), buf.getvalue().encode())
+        console.print(f"wrote {out.with_suffix('.json')}, {out.with_suffix('.csv')}")
+
+
+@app.command()
+def export(
+    policy: Path = typer.Option(DEFAULT_POLICY, help="Checkpoint or policy file."),
+    onnx: Path = typer.Option(..., "--onnx", help="Output .onnx file (the deterministic actor)."),
+) -> None:
+    """Export the actor (observation -> mean action) as ONNX for onboard deployment."""
+    from passnav.export import export_onnx
+
+    console.print(f"wrote {export_onnx(policy, onnx)}")
+
+
+@app.command()
 def plot(run_dir: Path = typer.Argument(..., help="A run directory with metrics.csv.")) -> None:
     """Redraw training_curves.png of a run from its metrics.csv."""
     from passnav.plots import plot_training_curves

@@ -11,7 +11,7 @@ extras=""
 for arg in "$@"; do
   case "$arg" in
     --dev) extras="[dev]" ;;
-    --all) extras="[dev,baselines]" ;;
+    --all) extras="[dev,baselines,export]" ;;
     *) echo "setup.sh: unknown option $arg (use --dev or --all)" >&2; exit 2 ;;
   esac
 done

@@ -1,0 +1,67 @@
+"""Deployment: the actor (observation -> mean action) as ONNX, for an onboard computer.
+
+Needs the optional packages ``onnx`` (export) and ``onnxruntime`` (running it); they are
+imported only here, so the rest of passnav works without them (``pip install
+"passnav[export]"``).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch import nn
+
+from passnav.config import PassnavError, atomic_write_bytes
+from passnav.rl.checkpoint import load_policy
+from passnav.rl.networks import ActorCritic
+
+
+class DeterministicActor(nn.Module):
+    """obs (B, 1, H, W*stack) float32 -> mean action (B, 2), clipped to [-1, 1]."""
+
+    def __init__(self, policy: ActorCritic):
+        super().__init__()
+        self.features, self.actor_mean = policy.features, policy.actor_mean
+
+    def forward(self, obs: torch.Tensor) -> torch.Tensor:
+        return self.actor_mean(self.features(obs)).clamp(-1.0, 1.0)
+
+
+def _require(module: str):
+    try:
+        return __import__(module)
+    except ImportError:
+        raise PassnavError(f"{module} is not installed: pip install \"passnav[export]\"") from None
+
+
+def export_onnx(policy: ActorCritic | str | Path, out: str | Path, opset: int = 17) -> Path:
+    """Write the deterministic actor of ``policy`` (or a checkpoint path) to ``out`` (.onnx)."""
+    _require("onnx")
+    if not isinstance(policy, ActorCritic):
+        policy = load_policy(policy)
+    actor = DeterministicActor(policy).eval()
+    dummy = torch.zeros((1, *policy.obs_shape))
+    import io
+
+    buf = io.BytesIO()
+    torch.onnx.export(actor, (dummy,), buf, input_names=["obs"], output_names=["action"],
+                      dynamic_axes={"obs": {0: "batch"}, "action": {0: "batch"}},
+                      opset_version=opset, dynamo=False)
+    atomic_write_bytes(out, buf.getvalue())
+    return Path(out)
+
+
+def onnx_session(path: str | Path):
+    """An onnxruntime InferenceSession (one thread) for an exported actor."""
+    ort = _require("onnxruntime")
+    opts = ort.SessionOptions()
+    opts.intra_op_num_threads = 1
+    opts.inter_op_num_threads = 1
+    return ort.InferenceSession(str(path), opts, providers=["CPUExecutionProvider"])
+
+
+def onnx_act(session, obs: np.ndarray) -> np.ndarray:
+    """Actions (B, 2) for observations (B, 1, H, W*stack) float32."""
+    return session.run(["action"], {"obs": obs.astype(np.float32)})[0]

@@ -1,0 +1,59 @@
+"""ONNX export parity, the cost benchmark and the robustness sweep on tiny budgets."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+
+from passnav.evaluate import PolicySpec, robustness
+from passnav.plots import action_gaussians_png, action_histograms_png, noise_summary_png
+from passnav.rl.networks import ActorCritic
+from tests.conftest import EXAMPLES
+
+
+def test_onnx_actor_gives_the_same_actions():
+    pytest.importorskip("onnxruntime")
+    from passnav.export import DeterministicActor, export_onnx, onnx_act, onnx_session
+
+    torch.manual_seed(0)
+    policy = ActorCritic(3)
+    with torch.no_grad():  # make actions non-trivial (the init keeps them near 0)
+        policy.actor_mean[-1].weight.mul_(100)
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        session = onnx_session(export_onnx(policy, f"{tmp}/actor.onnx"))
+        obs = np.random.default_rng(0).uniform(-1, 1, (8, 1, 50, 150)).astype(np.float32)
+        ours = DeterministicActor(policy)(torch.as_tensor(obs)).detach().numpy()
+        theirs = onnx_act(session, obs)
+    assert np.abs(ours).max() > 0.05
+    np.testing.assert_allclose(theirs, ours, atol=1e-4)
+
+
+def test_bench_reports_the_paper_parameter_counts():
+    from passnav.bench import PAPER, bench_stack
+
+    row = bench_stack(2, calls=20, decisions=20, levels=str(EXAMPLES / "hand_written"),
+                      onnx=False)
+    assert row["params"] == PAPER[2]["params"]
+    assert row["inference_ms"] > 0 and row["decisions_per_s"] > 0 and row["memory_mb"] > 2.8
+
+
+def test_robustness_sweep_and_figures():
+    summaries, actions = robustness(PolicySpec(scripted="straight"), str(EXAMPLES / "one_wall"),
+                                    [0.0, 0.15], {}, sets=1, episodes=2, workers=1)
+    assert [s["noise"] for s in summaries] == [0.0, 0.15]
+    assert all(s["success"]["mean"] == 1.0 for s in summaries)  # flying straight ignores noise
+    assert actions[0.15].shape[1] == 2 and len(actions[0.15]) == 2 * summaries[1]["length"]["mean"]
+    for png in (action_gaussians_png(actions), action_histograms_png(actions),
+                noise_summary_png(summaries)):
+        assert png[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_noise_outside_unit_interval_is_refused():
+    from passnav.config import PassnavError
+
+    with pytest.raises(PassnavError, match="noise"):
+        robustness(PolicySpec(scripted="straight"), str(EXAMPLES / "one_wall"), [1.5], {},
+                   sets=1, episodes=1)
