@@ -15,8 +15,10 @@ Reports
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import os
+import platform
 import sys
 import time
 from functools import partial
@@ -164,6 +166,7 @@ def main() -> None:
     parser.add_argument("--batch", type=int, default=128)
     parser.add_argument("--threads", type=int, default=torch.get_num_threads())
     parser.add_argument("--skip-sb3", action="store_true")
+    parser.add_argument("--json", help="also write the figures to this JSON file")
     args = parser.parse_args()
 
     torch.set_num_threads(args.threads)
@@ -202,15 +205,25 @@ def main() -> None:
     print(f"optimisation, ours          {optimize_s:10.2f} s/update")
     print(f"  raw fwd+bwd+Adam          {raw_s:10.2f} s   ratio ours/raw {optimize_s / raw_s:.2f}")
     print(f"ours  per 10k steps         {ours_s / steps * 1e4:10.1f} s  ({steps} steps run)")
-    if args.skip_sb3:
-        return
-    sb3 = run_sb3(warmed_env(make_env, config.seed)[0], config)
-    if sb3 is not None:
-        sb3_s, sb3_params = sb3
-        print(
-            f"SB3   per 10k steps         {sb3_s / steps * 1e4:10.1f} s  "
-            f"ratio ours/SB3 {ours_s / sb3_s:.2f}  (SB3 params without log_std {sb3_params:,})"
-        )
+    result = {"command": "python benchmarks/train_throughput.py " + " ".join(sys.argv[1:]),
+              "date": time.strftime("%Y-%m-%d"), "machine": f"{platform.platform()}, "
+              f"{os.cpu_count()} cores", "env": env_name, "steps": steps,
+              "env_steps_per_s": env_sps, "collection_steps_per_s": args.n_steps / rollout_s,
+              "update_s_ours": optimize_s, "update_s_raw": raw_s,
+              "ratio_ours_over_raw": optimize_s / raw_s,
+              "ours_s_per_10k": ours_s / steps * 1e4}
+    if not args.skip_sb3:
+        sb3 = run_sb3(warmed_env(make_env, config.seed)[0], config)
+        if sb3 is not None:
+            sb3_s, sb3_params = sb3
+            print(
+                f"SB3   per 10k steps         {sb3_s / steps * 1e4:10.1f} s  "
+                f"ratio ours/SB3 {ours_s / sb3_s:.2f}  (SB3 params without log_std {sb3_params:,})"
+            )
+            result.update(sb3_s_per_10k=sb3_s / steps * 1e4, ratio_ours_over_sb3=ours_s / sb3_s)
+    if args.json:
+        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+        Path(args.json).write_text(json.dumps(result, indent=2) + "\n")
 
 
 if __name__ == "__main__":
