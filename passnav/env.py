@@ -103,6 +103,7 @@ class PassageNavEnv(gym.Env):
         self._stack = np.zeros(self.observation_space.shape, np.float32)
         self._last_rgb: np.ndarray | None = None
         self._last_frame: np.ndarray | None = None
+        self._last_clean: np.ndarray | None = None
         self._steps = 0
         self._passed = 0
         self._gust = np.zeros(3)
@@ -240,6 +241,7 @@ class PassageNavEnv(gym.Env):
         else:
             img = (rgb.astype(np.float32) @ np.array([0.299, 0.587, 0.114], np.float32) / 255.0)
             img = img[None]
+        self._last_clean = img
         if cfg.noise.strength > 0:
             img = apply_noise(img.transpose(1, 2, 0), cfg.noise, self.np_random).transpose(2, 0, 1)
         frame = (img * 2.0 - 1.0).astype(np.float32)
@@ -249,24 +251,34 @@ class PassageNavEnv(gym.Env):
         self._stack[:, :, -w:] = frame
 
     def render(self):
-        """``rgb_array``: the camera view (as the agent sees it) enlarged beside a chase view.
+        """``rgb_array``: the camera view as the agent sees it, enlarged, beside a chase view.
 
-        Returns (250, 500, 3) uint8: left 250x250 the last observation frame (noise included),
-        right a chase camera 0.9 m behind and 0.4 m above the drone.
+        Returns (250, 500, 3) uint8: left 250x250 the last observation frame, right a chase
+        camera 0.9 m behind and 0.4 m above the drone. With image noise on, the clean view is
+        added in the middle: (250, 750, 3), noisy | clean | chase.
         """
         if self.render_mode != "rgb_array":
             return None
         size = 250
-        frame = self._last_frame if self._last_frame is not None else np.zeros(self.frame_shape)
-        img = ((frame + 1.0) * 127.5).clip(0, 255).astype(np.uint8).transpose(1, 2, 0)
+        if self._last_frame is None:
+            return np.zeros((size, 2 * size, 3), np.uint8)
+        panels = [self._panel((self._last_frame + 1.0) / 2.0, size)]
+        if self.config.noise.strength > 0:
+            panels.append(self._panel(self._last_clean, size))
+        pos = self.world.position
+        panels.append(self.world.render_view(pos + [-0.9, 0, 0.4], pos + [2.0, 0, 0], size, size,
+                                             75))
+        return np.concatenate(panels, axis=1)
+
+    @staticmethod
+    def _panel(img: np.ndarray, size: int) -> np.ndarray:
+        """(C, H, W) in [0, 1] -> (size, size, 3) uint8, nearest-neighbour enlarged."""
+        img = (img * 255.0).clip(0, 255).astype(np.uint8).transpose(1, 2, 0)
         if img.shape[2] == 1:
             img = np.repeat(img, 3, axis=2)
         k = size // img.shape[0]
-        cam = np.kron(img, np.ones((k, k, 1), np.uint8))
-        cam = np.pad(cam, ((0, size - cam.shape[0]), (0, size - cam.shape[1]), (0, 0)))
-        pos = self.world.position
-        chase = self.world.render_view(pos + [-0.9, 0, 0.4], pos + [2.0, 0, 0], size, size, 75)
-        return np.concatenate([cam, chase], axis=1)
+        big = np.kron(img, np.ones((k, k, 1), np.uint8))
+        return np.pad(big, ((0, size - big.shape[0]), (0, size - big.shape[1]), (0, 0)))
 
     def close(self):
         if getattr(self, "world", None) is not None:

@@ -37,6 +37,7 @@ class Episode:
     success: bool
     collision: bool
     timeout: bool
+    passages: int = 0
     actions: list[list[float]] = field(default_factory=list)
 
 
@@ -112,7 +113,8 @@ def run_episodes(spec: PolicySpec, levels: list[str], env_kwargs: dict, indices:
                 if term or trunc:
                     break
             out.append(Episode(k, info["level"], total, steps, bool(info["is_success"]),
-                               bool(info["collision"]), bool(trunc and not term), actions))
+                               bool(info["collision"]), bool(trunc and not term),
+                               int(info["passages_passed"]), actions))
     finally:
         env.close()
     return out
@@ -201,6 +203,8 @@ def evaluate(req: EvalRequest, progress: Callable[[int], None] | None = None
                                  req.seed, req.stochastic, req.workers, req.record_actions,
                                  progress)
     summary = summarize(episodes, req.sets)
+    passed = np.bincount([e.passages for e in episodes], minlength=1)
+    summary["passages_passed_histogram"] = passed.tolist()  # episodes ending after k passages
     summary.update(levels=req.levels, seed=req.seed, stochastic=req.stochastic,
                    policy=req.spec.checkpoint or f"scripted:{req.spec.scripted}")
     return summary, episodes

@@ -229,6 +229,13 @@ def test_render_rgb_array_shows_camera_and_chase_view():
     assert frame.shape == (250, 500, 3) and frame.dtype == np.uint8
     assert frame[:, :250].std() > 5 and frame[:, 250:].std() > 5
     env.close()
+    env = PassageNavEnv(level=EXAMPLES / "hand_written", render_mode="rgb_array",
+                        noise={"strength": 0.15})
+    env.reset(seed=0)
+    frame = env.render()
+    assert frame.shape == (250, 750, 3)  # noisy | clean | chase
+    assert np.abs(frame[:, :250].astype(int) - frame[:, 250:500]).mean() > 2
+    env.close()
 
 
 def test_reward_terms_in_info_sum_to_reward(main_env):
