@@ -206,6 +206,7 @@ class PassageNavEnv(gym.Env):
         self._steps += 1
         walls = self.level.walls
         r1 = 0.0
+        k = cfg.reward.scale
         x = self.world.position[0]
         while not collided and self._passed < len(walls) and x > walls[self._passed].x:
             r1 += pass_reward(self._passed, len(walls), cfg.reward)
@@ -215,6 +216,7 @@ class PassageNavEnv(gym.Env):
         r2 = 0.0 if collided else centre_reward(float(d[0]), float(d[1]), float(d[2]), cfg.reward)
         r3 = cfg.reward.exit_reward if success else 0.0
         rc = cfg.reward.collision_penalty if collided else 0.0
+        r1, r2, r3, rc = r1 * k, r2 * k, r3 * k, rc * k
         reward = r1 + r2 + r3 + rc
         terminated = bool(collided or success)
         truncated = bool(not terminated and self._steps >= cfg.max_steps)

@@ -15,6 +15,7 @@
   no r2.
 
 The paper says its constants were "determined empirically"; ours are DESIGN.md's probe values.
+``scale`` multiplies every term (default 1).
 """
 
 from __future__ import annotations
@@ -38,6 +39,10 @@ class RewardConfig(StrictModel):
     outside_scale: float = Field(1.0, ge=0, description="Scale of -sqrt(distance) outside.")
     exit_reward: float = Field(100.0, description="r3: reward for passing every passage.")
     collision_penalty: float = Field(-50.0, le=0, description="Reward on a collision.")
+    scale: float = Field(
+        1.0, gt=0, description="Every term is multiplied by this (1: the paper's reading). "
+        "A positive scale leaves the optimal policy unchanged but shrinks returns, and so "
+        "the value loss that shares the CNN and the gradient-norm clip with the policy.")
 
 
 def pass_reward(index: int, n_passages: int, cfg: RewardConfig) -> float:

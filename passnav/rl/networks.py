@@ -47,9 +47,11 @@ class ActorCritic(nn.Module):
         stack: number of frames concatenated along the width.
         height: frame height in pixels (50 in the paper).
         width_per_frame: frame width in pixels (50 in the paper).
+        log_std_init: initial log standard deviation of the action distribution.
     """
 
-    def __init__(self, stack: int, height: int = 50, width_per_frame: int = 50) -> None:
+    def __init__(self, stack: int, height: int = 50, width_per_frame: int = 50,
+                 log_std_init: float = LOG_STD_INIT) -> None:
         super().__init__()
         if stack < 1:
             raise ValueError(f"stack must be >= 1, got {stack}")
@@ -82,7 +84,7 @@ class ActorCritic(nn.Module):
             nn.Tanh(),
             layer_init(nn.Linear(HIDDEN_DIM, 1), 1.0),
         )
-        self.log_std = nn.Parameter(torch.full((ACTION_DIM,), LOG_STD_INIT))
+        self.log_std = nn.Parameter(torch.full((ACTION_DIM,), float(log_std_init)))
 
     @property
     def obs_shape(self) -> tuple[int, int, int]:

@@ -68,6 +68,9 @@ class PPOConfig(BaseModel):
         "does not say; Stable-Baselines3 (which it follows) and CleanRL do this by default.",
     )
     adam_eps: float = Field(1e-5, gt=0, description="Adam epsilon (the SB3 / CleanRL value).")
+    log_std_init: float = Field(
+        0.0, ge=-5, le=2, description="Initial log-std of the action Normal (0: sigma 1, as "
+        "SB3; the paper does not say).")
     torch_threads: int | None = Field(
         None, ge=1, description="torch.set_num_threads; None keeps torch's default."
     )
@@ -250,7 +253,8 @@ class PPO:
         self.obs_shape = tuple(vec_env.single_observation_space.shape)
         if policy is None:
             _, height, width = self.obs_shape
-            policy = ActorCritic(stack=width // height, height=height, width_per_frame=height)
+            policy = ActorCritic(stack=width // height, height=height, width_per_frame=height,
+                                 log_std_init=config.log_std_init)
         if tuple(policy.obs_shape) != self.obs_shape:
             raise ValueError(f"policy expects obs {policy.obs_shape}, env gives {self.obs_shape}")
         self.policy = policy.to(self.device)
