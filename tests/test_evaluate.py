@@ -49,3 +49,13 @@ def test_empty_or_missing_level_directory_is_refused(tmp_path):
         evaluate(EvalRequest(PolicySpec(scripted="straight"), str(tmp_path), workers=1))
     with pytest.raises(PassnavError, match="no such level"):
         evaluate(EvalRequest(PolicySpec(scripted="straight"), str(tmp_path / "x"), workers=1))
+
+
+def test_a_policy_is_refused_for_an_env_with_another_stack_size():
+    from passnav.evaluate import check_policy_matches
+    from tests.conftest import ROOT
+
+    shipped = str(ROOT / "policies" / "paper_s2024" / "policy.pt")
+    assert check_policy_matches(shipped, {})["frame_stack"] == 3
+    with pytest.raises(PassnavError, match="frame_stack=3"):
+        check_policy_matches(shipped, {"frame_stack": 2})
