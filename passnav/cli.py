@@ -397,9 +397,11 @@ def demo(
         table.add_column(col)
     with console.status("flying the shipped policy"):
         for lv in ("levels/main", "levels/gen1", "levels/gen2"):
-            s, _ = evaluate(EvalRequest(spec, lv, sets=1, episodes=20, env=env))
+            s, eps = evaluate(EvalRequest(spec, lv, sets=1, episodes=20, env=env))
             table.add_row(lv, fmt(s["length"], 1), fmt(s["success"]), fmt(s["collision"]))
-        rec = record_video(spec, "levels/main", env, out / "demo.gif")
+            if lv == "levels/main":  # film the first successful episode (else episode 0)
+                shown = next((e.index for e in eps if e.success), 0)
+        rec = record_video(spec, "levels/main", env, out / "demo.gif", seed=shown)
     console.print(table)
     console.print(f"video of one episode: {rec['video']} ({rec['episodes'][0]})")
     console.print("full tables: `passnav eval --sets 25 --episodes 100` (docs/results.md)")
