@@ -40,7 +40,7 @@ from pydantic import (
     model_validator,
 )
 
-from passnav.config import PassnavError
+from passnav.config import PassnavError, read_yaml
 from passnav.plots import plot_training_curves, read_metrics  # noqa: F401  (re-exported)
 from passnav.rl.checkpoint import (
     CheckpointError,
@@ -119,13 +119,9 @@ class TrainConfig(BaseModel):
 
 def _read_yaml(path: Path) -> dict[str, Any]:
     try:
-        data = yaml.safe_load(path.read_text())
-    except FileNotFoundError:
-        raise ConfigError(f"{path}: no such file") from None
-    except yaml.YAMLError as exc:
-        where = getattr(exc, "problem_mark", None)
-        line = f" at line {where.line + 1}" if where is not None else ""
-        raise ConfigError(f"{path}: invalid YAML{line}") from None
+        data = read_yaml(path)  # safe_load; one-line errors naming the file
+    except PassnavError as exc:
+        raise ConfigError(str(exc)) from None
     if data is None:
         return {}
     if not isinstance(data, dict):

@@ -22,26 +22,23 @@ def pm(stat, d=3):
 def main() -> None:
     kind, path = sys.argv[1], Path(sys.argv[2])
     data = json.loads(path.read_text())
-    if kind == "eval":
-        print("| levels | sets × episodes | avg length | avg reward | success | collision | "
-              "timeout | paper success |")
-        print("|---|---|---|---|---|---|---|---|")
+    if kind in ("eval", "noise"):
+        first = "levels" if kind == "eval" else "noise"
+        timeout = " timeout |" if kind == "eval" else ""
+        print(f"| {first} | sets × episodes | avg length | avg reward | success | collision |"
+              f"{timeout} paper success |")
+        print("|---" * (8 if kind == "eval" else 7) + "|")
         for r in data["results"]:
-            name = Path(r["levels"]).name
-            paper = PAPER_T3.get(name)
-            ps = f"{paper[0]:.3f} ± {paper[1]:.3f}" if paper else "–"
-            print(f"| `{r['levels']}` | {r['sets']} × {r['episodes_per_set']} | "
-                  f"{pm(r['length'], 1)} | {pm(r['reward'], 1)} | **{pm(r['success'])}** | "
-                  f"{pm(r['collision'])} | {pm(r['timeout'])} | {ps} |")
-    elif kind == "noise":
-        print("| noise | sets × episodes | avg length | avg reward | success | collision | "
-              "paper success |")
-        print("|---|---|---|---|---|---|---|")
-        for r in data["results"]:
-            paper = PAPER_T4.get(round(r["noise"], 2), float("nan"))
-            print(f"| {r['noise']:.0%} | {r['sets']} × {r['episodes_per_set']} | "
-                  f"{pm(r['length'], 1)} | {pm(r['reward'], 1)} | **{pm(r['success'])}** | "
-                  f"{pm(r['collision'])} | {paper:.3f} |")
+            if kind == "eval":
+                label, paper = f"`{r['levels']}`", PAPER_T3.get(Path(r["levels"]).name)
+                ps = f"{paper[0]:.3f} ± {paper[1]:.3f}" if paper else "–"
+                extra = f" {pm(r['timeout'])} |"
+            else:
+                label, extra = f"{r['noise']:.0%}", ""
+                ps = f"{PAPER_T4.get(round(r['noise'], 2), float('nan')):.3f}"
+            print(f"| {label} | {r['sets']} × {r['episodes_per_set']} | {pm(r['length'], 1)} | "
+                  f"{pm(r['reward'], 1)} | **{pm(r['success'])}** | {pm(r['collision'])} |"
+                  f"{extra} {ps} |")
     elif kind == "bench":
         print("| stack | parameters (= paper) | torch ms, batch 1 | ONNX ms | decisions/s "
               "(with rendering) | memory MB (params + activations) |")
