@@ -151,8 +151,19 @@ def train_cmd(
     out: Path = typer.Option(Path("runs/paper"), "--out", "-o", help="Run directory."),
     resume: bool = typer.Option(False, "--resume", help="Continue the run in --out."),
     progress: bool = typer.Option(True, "--progress/--no-progress", help="Progress bar."),
+    curriculum: Optional[str] = typer.Option(
+        None, help="Train on generated levels chosen by a scheduler: ladder (difficulty stages, "
+        "default levels/curriculum/ladder.yaml) | plr (prioritized level replay) | random "
+        "(a new random corridor every episode). --levels is then the evaluation set."),
+    curriculum_config: Optional[Path] = typer.Option(
+        None, help="YAML for the scheduler: a ladder (stages:, window:, ...), PLR settings "
+        "(buffer_size:, temperature:, ...) or, for random, a generator config."),
 ) -> None:
     """Train the paper's PPO pilot. Flags override the YAML, the YAML overrides the preset.
+
+    With --curriculum the levels come from a scheduler; the stage (ladder) or the replay
+    buffer (plr) is shown in the progress bar, logged to metrics.csv (cur_* columns) and kept
+    in the run directory, so --resume continues the curriculum where it stopped.
 
     Writes config.yaml, metrics.csv, checkpoints/{last,best,final}.pt and
     training_curves.png into --out. --resume continues an interrupted run (even a killed one)
@@ -164,6 +175,16 @@ def train_cmd(
     overrides = {"ppo.total_timesteps": steps, "ppo.seed": seed, "env.frame_stack": stack,
                  "n_envs": envs, "levels": [str(p) for p in levels] if levels else None}
     overrides = {k: v for k, v in overrides.items() if v is not None}
+    if curriculum is not None or curriculum_config is not None:
+        from passnav.level_feed import load_curriculum_file
+
+        kinds = ("ladder", "plr", "random")
+        if curriculum not in kinds:
+            fail(f"--curriculum: expected one of {', '.join(kinds)}, got {curriculum!r}")
+        overrides["curriculum.kind"] = curriculum
+        if curriculum_config is not None:
+            section = load_curriculum_file(curriculum, curriculum_config)
+            overrides[f"curriculum.{curriculum}"] = section[curriculum]
     # On --resume without options the run's own config is used.
     cfg = resolve_config(preset, config, overrides) if not resume or config or overrides else None
     try:

@@ -17,8 +17,8 @@ One small interface, :class:`Scheduler`: ``sample() -> LevelChoice`` and
 Levels are generated on demand by :mod:`passnav.generator` into a cache directory (about
 25 ms a level, no map), so generation never stalls collection.
 
-Status: the schedulers and their state round trip are implemented and unit-tested; wiring
-into ``passnav train --curriculum`` (vector-env result flow) is the next step (issue 6).
+:mod:`passnav.level_feed` connects a scheduler to PPO's vector env
+(``passnav train --curriculum ladder|plr|random``).
 """
 
 from __future__ import annotations
@@ -53,8 +53,8 @@ class LevelChoice:
     level_id: str
     config: GeneratorConfig
     index: int
-    noise: float = 0.0
-    wind: float = 0.0
+    noise: float | None = None  # image-noise strength for this episode (None: the env's own)
+    wind: float | None = None  # wind gust acceleration, m/s^2 (None: the env's own)
 
 
 class Scheduler:

@@ -100,6 +100,14 @@ class PassageNavEnv(gym.Env):
         self.world = World(cfg.drone, cam, cfg.max_cached_levels)
         self.level: Level = self.levels[0]
         self.level_sampler: Callable[[np.random.Generator], Level] | None = None
+        #: Level of the next reset without ``options["level"]``, set by a curriculum from the
+        #: main process (``VectorEnv.set_attr("pending_level", [...])``): a dict with ``id``,
+        #: ``path`` (a level directory) and optional ``noise`` / ``wind`` (stage domain
+        #: randomisation). It stays until replaced, so a late update replays the last level.
+        self.pending_level: dict[str, Any] | None = None
+        self.level_id = ""
+        self._base_noise = self.config.noise.strength
+        self._base_wind = self.config.disturbances.wind_accel
         self._stack = np.zeros(self.observation_space.shape, np.float32)
         self._last_rgb: np.ndarray | None = None
         self._last_frame: np.ndarray | None = None
@@ -123,6 +131,7 @@ class PassageNavEnv(gym.Env):
     def set_noise(self, noise: NoiseConfig | dict) -> None:
         """Change the image-noise model (used by :class:`ImageNoise` and robustness runs)."""
         self.config.noise = noise if isinstance(noise, NoiseConfig) else NoiseConfig(**noise)
+        self._base_noise = self.config.noise.strength
 
     # -- gymnasium API ---------------------------------------------------------------------
     def _choose_level(self, options: dict | None) -> Level:
@@ -144,9 +153,24 @@ class PassageNavEnv(gym.Env):
                 return lvl
         return _as_levels(choice)[0]
 
+    def _apply_pending(self) -> Level:
+        spec = self.pending_level
+        missing = {"id", "path"} - set(spec)
+        if missing:
+            raise ValueError(f"pending_level lacks {sorted(missing)}: {spec!r}")
+        noise, wind = spec.get("noise"), spec.get("wind")
+        self.config.noise.strength = self._base_noise if noise is None else float(noise)
+        self.config.disturbances.wind_accel = self._base_wind if wind is None else float(wind)
+        self.level_id = str(spec["id"])
+        return load_level(spec["path"])
+
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
-        self.level = self._choose_level(options)
+        if (options or {}).get("level") is None and self.pending_level is not None:
+            self.level = self._apply_pending()
+        else:
+            self.level = self._choose_level(options)
+            self.level_id = self.level.name
         self.world.use_level(self.level)
         start = self.level.start
         if self.config.randomize_start:
@@ -164,7 +188,8 @@ class PassageNavEnv(gym.Env):
         self._stack[:] = 0
         self._push_frame()
         dist = self._passage_offset()
-        return self._stack.copy(), {"level": self.level.name, "passages_passed": 0,
+        return self._stack.copy(), {"level": self.level.name, "level_id": self.level_id,
+                                    "passages_passed": 0,
                                     "distance_to_passage": float(np.hypot(dist[1], dist[2]))}
 
     def _passage_offset(self) -> np.ndarray:
@@ -228,6 +253,7 @@ class PassageNavEnv(gym.Env):
             "distance_to_passage": float(np.hypot(d[1], d[2])),
             "r1_passage": r1, "r2_centre": r2, "r3_exit": r3, "r_collision": rc,
             "level": self.level.name,
+            "level_id": self.level_id,
         }
         return self._stack.copy(), float(reward), terminated, truncated, info
 

@@ -8,12 +8,15 @@ A run directory holds::
     checkpoints/best.pt    best periodic deterministic evaluation (success, then reward)
     checkpoints/final.pt   when the budget is done
     training_curves.png    reward, length, success and collision rate vs steps (Fig. 7)
+    curriculum_state.json  the scheduler state at the last checkpoint (curriculum runs)
+    level_cache/           generated training levels (curriculum runs; at most cache_size)
     tensorboard/           only when tensorboard is installed
 
 ``train(..., resume=True)`` continues from ``last.pt``: same weights, optimizer state,
 global step, update index and RNG states; metrics rows written after that checkpoint are
 dropped so none is duplicated. The envs restart their episodes (a simulator's mid-episode
-state is not checkpointed) with fresh seeds, ``seed + update * n_envs + rank``.
+state is not checkpointed) with fresh seeds, ``seed + update * n_envs + rank``. A curriculum
+run also restores its scheduler (stage, window, PLR buffer, RNG) from the checkpoint.
 """
 
 from __future__ import annotations
@@ -41,6 +44,14 @@ from pydantic import (
 )
 
 from passnav.config import PassnavError, read_yaml
+from passnav.level_feed import (
+    CURRICULUM_KEYS,
+    CurriculumSettings,
+    CurriculumVecEnv,
+    LevelCache,
+    describe,
+    make_scheduler,
+)
 from passnav.plots import plot_training_curves, read_metrics  # noqa: F401  (re-exported)
 from passnav.rl.checkpoint import (
     CheckpointError,
@@ -67,7 +78,7 @@ EnvFactory = Callable[[int, int], gym.Env]
 
 ENV_ID = "passnav/PassageNav-v0"
 EVAL_KEYS = ("eval_success_rate", "eval_collision_rate", "eval_reward_mean", "eval_length_mean")
-METRICS_COLUMNS = (*LOG_KEYS, *EVAL_KEYS)
+METRICS_COLUMNS = (*LOG_KEYS, *EVAL_KEYS, *CURRICULUM_KEYS)
 EVAL_SEED_OFFSET = 1_000_000  # eval episodes never share seeds with training envs
 
 
@@ -96,6 +107,11 @@ class TrainConfig(BaseModel):
     )
     eval_episodes: int = Field(10, ge=1, description="Episodes per evaluation.")
     checkpoint_every_updates: int = Field(1, ge=1, description="Write last.pt every k updates.")
+    curriculum: CurriculumSettings = Field(
+        default_factory=CurriculumSettings,
+        description="Training levels from a scheduler (ladder | plr | random); `levels` is then "
+        "the evaluation set only.",
+    )
 
     @field_validator("env")
     @classmethod
@@ -355,6 +371,7 @@ def _progress_bar(enabled: bool):
         TextColumn("{task.fields[sps]} steps/s"),
         TextColumn("success {task.fields[success]}"),
         TextColumn("reward {task.fields[reward]}"),
+        TextColumn("{task.fields[cur]}"),
         TimeRemainingColumn(),
         disable=not enabled,
     )
@@ -378,8 +395,10 @@ def _fmt(value: float) -> str:
 class _RunCallback(Callback):
     """After each update: evaluate (if due), log a row, write checkpoints, show progress."""
 
-    def __init__(self, cfg, out_dir, n_updates, metrics, tb, bar, task, eval_env_fn, best):
+    def __init__(self, cfg, out_dir, n_updates, metrics, tb, bar, task, eval_env_fn, best,
+                 feed: CurriculumVecEnv | None = None):
         self.cfg, self.ckpt_dir, self.n_updates = cfg, out_dir / "checkpoints", n_updates
+        self.out_dir, self.feed = out_dir, feed
         self.metrics, self.tb, self.bar, self.task = metrics, tb, bar, task
         self.eval_env_fn, self.eval_env, self.best = eval_env_fn, None, best
 
@@ -393,7 +412,8 @@ class _RunCallback(Callback):
         last = ppo.update >= self.n_updates
         every = self.cfg.eval_every_updates
         evaluation = self._evaluate(ppo) if every and (ppo.update % every == 0 or last) else {}
-        row = {**logs, **evaluation}
+        curriculum = self.feed.flush(ppo.last_advantages) if self.feed is not None else {}
+        row = {**logs, **evaluation, **curriculum}
         self.metrics.append(row)
         if self.tb is not None:
             for key, value in row.items():
@@ -408,9 +428,11 @@ class _RunCallback(Callback):
         due = ppo.update % self.cfg.checkpoint_every_updates == 0 or last
         if due or improved:
             config = self.cfg.model_dump(mode="json")
-            checkpoint = make_checkpoint(ppo, config, {"best_eval": self.best})
+            checkpoint = make_checkpoint(ppo, config, self.extra())
             if due:
                 write_checkpoint(checkpoint, self.ckpt_dir / "last.pt")
+                if self.feed is not None:
+                    self.feed.scheduler.save(self.out_dir / "curriculum_state.json")
             if improved:
                 write_checkpoint(checkpoint, self.ckpt_dir / "best.pt")
         self.bar.update(
@@ -419,8 +441,16 @@ class _RunCallback(Callback):
             sps=f"{logs['steps_per_s']:.0f}",
             success=_fmt(logs["success_rate"]),
             reward=_fmt(logs["ep_reward_mean"]),
+            cur=describe(self.feed.scheduler) if self.feed is not None else "",
         )
         return True
+
+    def extra(self) -> dict[str, Any]:
+        """Checkpoint extras: the best evaluation and the scheduler state."""
+        extra: dict[str, Any] = {"best_eval": self.best}
+        if self.feed is not None:
+            extra["curriculum"] = self.feed.scheduler.state()
+        return extra
 
     def close(self) -> None:
         if self.eval_env is not None:
@@ -484,6 +514,17 @@ def train(
     seed = cfg.ppo.seed
     seed_everything(seed)
     vec_env = make_vector_env([partial(make_env, rank, seed + rank) for rank in range(cfg.n_envs)])
+    feed = None
+    if cfg.curriculum.kind != "none":
+        scheduler = make_scheduler(cfg.curriculum, seed)
+        state = (checkpoint or {}).get("extra", {}).get("curriculum")
+        if state is not None:
+            scheduler.load_state(state)
+        plr = cfg.curriculum.plr
+        feed = vec_env = CurriculumVecEnv(
+            vec_env, scheduler, LevelCache(out_dir / "level_cache", cfg.curriculum.cache_size),
+            score=plr.score if plr is not None else "abs_gae",
+        )
     metrics = tb = run_cb = None
     try:
         ppo = PPO(vec_env, cfg.ppo, device=device)
@@ -504,6 +545,7 @@ def train(
                 sps="-",
                 success="-",
                 reward="-",
+                cur=describe(feed.scheduler) if feed is not None else "",
             )
             run_cb = _RunCallback(
                 cfg,
@@ -515,6 +557,7 @@ def train(
                 task,
                 partial(make_env, cfg.n_envs, seed + EVAL_SEED_OFFSET),
                 best,
+                feed,
             )
             ppo.learn(
                 cfg.ppo.total_timesteps,
@@ -522,7 +565,7 @@ def train(
                 progress=lambda step: bar.update(task, completed=step),
             )
         final = write_checkpoint(
-            make_checkpoint(ppo, cfg.model_dump(mode="json"), {"best_eval": run_cb.best}),
+            make_checkpoint(ppo, cfg.model_dump(mode="json"), run_cb.extra()),
             ckpt_dir / "final.pt",
         )
     finally:

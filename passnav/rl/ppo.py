@@ -266,6 +266,7 @@ class PPO:
         self.global_step = 0
         self.update = 0
         self._next_obs: torch.Tensor | None = None
+        self.last_advantages: np.ndarray | None = None
         self._ep_return = np.zeros(self.n_envs)
         self._ep_length = np.zeros(self.n_envs, dtype=np.int64)
 
@@ -358,6 +359,7 @@ class PPO:
             cfg.gamma,
             cfg.gae_lambda,
         )
+        self.last_advantages = advantages.detach().cpu().numpy()  # (T, N), for curricula
         b_obs = ro.obs.reshape(-1, *self.obs_shape)
         b_actions = ro.actions.reshape(-1, ro.actions.shape[-1])
         b_log_probs, b_adv = ro.log_probs.reshape(-1), advantages.reshape(-1)

@@ -1,0 +1,372 @@
+"""Feeding curriculum levels to vector-env workers while PPO collects.
+
+The scheduler (:mod:`passnav.curriculum`) lives in the main process. Results flow from the
+workers to it, and levels flow back to the workers at their resets:
+
+* :class:`LevelCache` turns a :class:`~passnav.curriculum.LevelChoice` (generator config +
+  index) into a level directory under ``root`` (a run's ``level_cache/``). Generation runs on
+  a background thread (about 25 ms a level, no map image); at most ``capacity`` level
+  directories are kept on disk (least recently used go first; a miss simply regenerates the
+  same bytes, since a level is a pure function of config and index).
+* :class:`CurriculumVecEnv` wraps a SAME_STEP-autoreset vector env. Each worker holds one
+  *pending* level (``PassageNavEnv.pending_level``) that its next autoreset uses. When worker
+  i ends an episode it has just reset into its pending level; the wrapper then hands it the
+  level sampled one episode earlier (already generated in the background) and samples the
+  next one. So the level of reset k was sampled at the end of episode k-2: generation never
+  blocks collection unless it takes longer than a whole episode (``wait_ms`` in the logs),
+  and the order of ``sample()`` calls, hence training, is deterministic for a seed.
+* :meth:`CurriculumVecEnv.flush` reports the finished episodes of a rollout to the
+  scheduler after PPO has computed its GAE advantages, so PLR can score each episode by the
+  mean |advantage| of its steps in that rollout.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import shutil
+import time
+from collections import OrderedDict
+from concurrent.futures import Future, ThreadPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Literal
+
+import numpy as np
+from gymnasium.vector import VectorEnv, VectorWrapper
+from pydantic import Field, model_validator
+
+from passnav.config import PassnavError, StrictModel, load_yaml_model
+from passnav.curriculum import (
+    EpisodeResult,
+    LadderConfig,
+    LadderScheduler,
+    LevelChoice,
+    PLRConfig,
+    PLRScheduler,
+    Scheduler,
+    UniformScheduler,
+    episode_score,
+)
+from passnav.generator import GeneratorConfig, layout, write_level
+from passnav.level import LEVEL_FILE
+
+CurriculumKind = Literal["none", "ladder", "plr", "random"]
+DEFAULT_LADDER = Path(__file__).resolve().parent.parent / "levels" / "curriculum" / "ladder.yaml"
+
+#: Columns that a curriculum run adds to metrics.csv (empty for fixed-level runs).
+CURRICULUM_KEYS = (
+    "cur_stage",        # ladder: stage index after this update
+    "cur_episodes",     # episodes reported to the scheduler in this update
+    "cur_new_frac",     # fraction of those episodes played on a level seen for the first time
+    "cur_sphere_frac",  # fraction of sphere passages over the walls of those episodes' levels
+    "cur_buffer",       # PLR: levels in the replay buffer
+    "cur_score_mean",   # mean PLR score (|GAE advantage|) of those episodes
+    "cur_levels",       # distinct levels generated so far
+    "cur_gen_ms",       # mean generation time of a level in this update, ms (background thread)
+    "cur_wait_ms",      # time collection waited for a level in this update, ms
+)
+
+
+class CurriculumSettings(StrictModel):
+    """``TrainConfig.curriculum``: where training levels come from.
+
+    ``kind`` none trains on ``TrainConfig.levels``; otherwise those levels are only the
+    evaluation set, and the scheduler's levels are generated with generator seed
+    ``(its seed) + ppo.seed``, so two training seeds see different corridors.
+    """
+
+    kind: CurriculumKind = Field("none", description="none | ladder | plr | random.")
+    ladder: LadderConfig | None = Field(None, description="Stages and thresholds (kind ladder).")
+    plr: PLRConfig | None = Field(None, description="Replay settings (kind plr).")
+    random: GeneratorConfig | None = Field(None, description="Level distribution (kind random).")
+    cache_size: int = Field(256, ge=4, description="Level directories kept in level_cache/.")
+
+    @model_validator(mode="after")
+    def _defaults(self) -> CurriculumSettings:
+        if self.kind == "ladder" and self.ladder is None:
+            self.ladder = load_yaml_model(LadderConfig, DEFAULT_LADDER)
+        if self.kind == "plr" and self.plr is None:
+            self.plr = PLRConfig(generator={"shape": "mixed"})
+        if self.kind == "random" and self.random is None:
+            self.random = GeneratorConfig(shape="mixed")
+        return self
+
+
+def load_curriculum_file(kind: CurriculumKind, path: str | Path) -> dict[str, Any]:
+    """The ``curriculum`` section for ``kind`` from a YAML file (validated, one-line errors).
+
+    The file holds a LadderConfig (ladder), a PLRConfig (plr) or a GeneratorConfig (random).
+    """
+    models = {"ladder": LadderConfig, "plr": PLRConfig, "random": GeneratorConfig}
+    if kind not in models:
+        raise PassnavError(f"--curriculum-config needs --curriculum ladder|plr|random, got {kind!r}")
+    model = load_yaml_model(models[kind], path)
+    return {"kind": kind, kind: model.model_dump(mode="json")}
+
+
+def make_scheduler(settings: CurriculumSettings, seed: int) -> Scheduler:
+    """The scheduler of ``settings``, its level seed offset by the run's ``seed``."""
+    if settings.kind == "ladder":
+        cfg = settings.ladder
+        return LadderScheduler(cfg.model_copy(update={"seed": cfg.seed + seed}))
+    if settings.kind == "plr":
+        cfg = settings.plr
+        return PLRScheduler(cfg.model_copy(update={"seed": cfg.seed + seed}))
+    if settings.kind == "random":
+        cfg = settings.random
+        return UniformScheduler(cfg.model_copy(update={"seed": cfg.seed + seed}))
+    raise ValueError(f"no scheduler for curriculum kind {settings.kind!r}")
+
+
+def describe(scheduler: Scheduler) -> str:
+    """A short status for the progress bar: the stage, or the buffer statistics."""
+    if isinstance(scheduler, LadderScheduler):
+        stages = scheduler.config.stages
+        return f"stage {scheduler.stage + 1}/{len(stages)} {stages[scheduler.stage].name}"
+    if isinstance(scheduler, PLRScheduler):
+        scores = [e.score for e in scheduler.buffer.values()]
+        mean = f"{np.mean(scores):.3f}" if scores else "-"
+        return f"buffer {len(scores)}/{scheduler.config.buffer_size} score {mean}"
+    if isinstance(scheduler, UniformScheduler):
+        return f"random {scheduler.count} levels"
+    return "-"
+
+
+# ------------------------------------------------------------------------ level cache
+
+
+def _config_key(config: GeneratorConfig) -> str:
+    text = json.dumps(config.model_dump(mode="json"), sort_keys=True)
+    return hashlib.sha1(text.encode()).hexdigest()[:10]
+
+
+@dataclass
+class _Generated:
+    path: Path
+    sphere_frac: float
+    seconds: float  # 0 when the directory was already on disk
+
+
+class LevelCache:
+    """Level directories for LevelChoices, generated on a background thread.
+
+    Args:
+        root: cache directory (created); ``root/<config hash>-<index>/`` per level.
+        capacity: level directories kept; the least recently used unprotected ones go.
+    """
+
+    def __init__(self, root: str | Path, capacity: int = 256) -> None:
+        self.root = Path(root)
+        self.root.mkdir(parents=True, exist_ok=True)
+        self.capacity = capacity
+        self._lru: OrderedDict[str, None] = OrderedDict()
+        existing = sorted(
+            (p for p in self.root.iterdir() if (p / LEVEL_FILE).exists()),
+            key=lambda p: p.stat().st_mtime,
+        )
+        for p in existing:
+            self._lru[p.name] = None
+        for p in self.root.glob(".*.tmp-*"):  # a generation interrupted by a kill
+            shutil.rmtree(p, ignore_errors=True)
+        self._pool = ThreadPoolExecutor(1, thread_name_prefix="passnav-levels")
+        self.generated = 0
+
+    def key(self, choice: LevelChoice) -> str:
+        return f"{_config_key(choice.config)}-{choice.index:06d}"
+
+    def _make(self, choice: LevelChoice) -> _Generated:
+        out = self.root / self.key(choice)
+        level = layout(choice.config, choice.index, name=out.name)
+        sphere = float(np.mean([w.passage.shape == "sphere" for w in level.walls]))
+        if (out / LEVEL_FILE).exists():
+            return _Generated(out, sphere, 0.0)
+        t0 = time.perf_counter()
+        write_level(level, out, force=True, with_map=False,
+                    sphere_subdivisions=choice.config.sphere_subdivisions)
+        return _Generated(out, sphere, time.perf_counter() - t0)
+
+    def submit(self, choice: LevelChoice) -> Future:
+        """Start generating ``choice``; the future gives a ``_Generated``."""
+        return self._pool.submit(self._make, choice)
+
+    def register(self, generated: _Generated, protected: set[str]) -> None:
+        """Mark a level as used now, then evict beyond ``capacity`` (sparing ``protected``)."""
+        name = generated.path.name
+        if name not in self._lru and generated.seconds > 0:
+            self.generated += 1
+        self._lru[name] = None
+        self._lru.move_to_end(name)
+        for old in list(self._lru):
+            if len(self._lru) <= self.capacity:
+                break
+            if old not in protected:
+                del self._lru[old]
+                shutil.rmtree(self.root / old, ignore_errors=True)
+
+    def close(self) -> None:
+        self._pool.shutdown(wait=True, cancel_futures=True)
+
+
+# ------------------------------------------------------------------- vector wrapper
+
+
+@dataclass
+class _Slot:
+    choice: LevelChoice
+    generated: _Generated
+
+
+@dataclass
+class _Finished:
+    env: int
+    choice: LevelChoice
+    start: int  # vector step count at the episode's reset
+    end: int  # vector step count after its last step
+    episode_return: float
+    success: bool
+    sphere_frac: float
+    new: bool
+
+
+def _final_flag(final_info: dict, key: str, i: int) -> bool:
+    mask = final_info.get(f"_{key}")
+    return bool(mask is not None and mask[i] and final_info[key][i])
+
+
+class CurriculumVecEnv(VectorWrapper):
+    """Plays the levels a scheduler chooses on a SAME_STEP vector env of PassageNavEnvs.
+
+    Args:
+        env: vector env whose sub-envs have ``pending_level`` (PassageNavEnv).
+        scheduler: chooses levels; updated by :meth:`flush`.
+        cache: makes level directories.
+        score: PLR score kind for :func:`passnav.curriculum.episode_score`.
+    """
+
+    def __init__(self, env: VectorEnv, scheduler: Scheduler, cache: LevelCache,
+                 score: str = "abs_gae") -> None:
+        super().__init__(env)
+        self.scheduler, self.cache, self.score_kind = scheduler, cache, score
+        n = env.num_envs
+        self.steps = 0
+        self.current: list[_Slot | None] = [None] * n  # being played
+        self.sent: list[_Slot | None] = [None] * n  # the worker's pending level
+        self.next: list[tuple[LevelChoice, Future] | None] = [None] * n
+        self.ep_start = np.zeros(n, dtype=np.int64)
+        self.ep_return = np.zeros(n)
+        self.finished: list[_Finished] = []
+        self.seen: set[str] = set()
+        self.wait_s = 0.0
+        self.gen_times: list[float] = []
+
+    # -- levels -------------------------------------------------------------------------
+    def _protected(self) -> set[str]:
+        keys = {s.generated.path.name for s in self.current + self.sent if s is not None}
+        keys |= {self.cache.key(n[0]) for n in self.next if n is not None}
+        return keys
+
+    def _resolve(self, choice: LevelChoice, future: Future) -> _Slot:
+        t0 = time.perf_counter()
+        generated = future.result()
+        self.wait_s += time.perf_counter() - t0
+        if generated.seconds > 0:
+            self.gen_times.append(generated.seconds)
+        self.cache.register(generated, self._protected() | {generated.path.name})
+        return _Slot(choice, generated)
+
+    def _sample(self) -> tuple[LevelChoice, Future]:
+        choice = self.scheduler.sample()
+        return choice, self.cache.submit(choice)
+
+    @staticmethod
+    def _spec(slot: _Slot) -> dict[str, Any]:
+        c = slot.choice
+        return {"id": c.level_id, "path": str(slot.generated.path), "noise": c.noise,
+                "wind": c.wind}
+
+    def _send(self) -> None:
+        self.env.set_attr("pending_level", [self._spec(s) for s in self.sent])
+
+    # -- gymnasium ----------------------------------------------------------------------
+    def reset(self, *, seed: int | list[int] | None = None, options: dict | None = None):
+        """Reset every worker onto a freshly sampled level (unfinished episodes are dropped)."""
+        n = self.num_envs
+        self.sent = [self._resolve(*self._sample()) for _ in range(n)]
+        self._send()
+        obs, infos = self.env.reset(seed=seed, options=options)
+        self.current = list(self.sent)
+        self.sent = [self._resolve(*self._sample()) for _ in range(n)]
+        self._send()
+        self.next = [self._sample() for _ in range(n)]
+        self.ep_start[:] = self.steps
+        self.ep_return[:] = 0
+        return obs, infos
+
+    def step(self, actions):
+        obs, rewards, terminated, truncated, infos = self.env.step(actions)
+        self.steps += 1
+        self.ep_return += rewards
+        ended = np.flatnonzero(np.logical_or(terminated, truncated))
+        if len(ended):
+            final_info = infos.get("final_info", {})
+            for i in ended:
+                slot = self.current[i]
+                played = final_info.get("level_id", [None] * self.num_envs)[i]
+                if played is not None and played != slot.choice.level_id:
+                    raise RuntimeError(f"curriculum feed out of sync: env {i} played {played!r}, "
+                                       f"expected {slot.choice.level_id!r}")
+                key = slot.generated.path.name
+                self.finished.append(_Finished(
+                    int(i), slot.choice, int(self.ep_start[i]), self.steps,
+                    float(self.ep_return[i]), _final_flag(final_info, "is_success", i),
+                    slot.generated.sphere_frac, key not in self.seen))
+                self.seen.add(key)
+                self.current[i] = self.sent[i]  # the worker has just reset into it
+                self.sent[i] = self._resolve(*self.next[i])
+                self.next[i] = self._sample()
+                self.ep_start[i], self.ep_return[i] = self.steps, 0.0
+            self._send()
+        return obs, rewards, terminated, truncated, infos
+
+    def flush(self, advantages: np.ndarray | None = None) -> dict[str, float]:
+        """Report the episodes finished since the last flush to the scheduler.
+
+        Args:
+            advantages: (T, N) GAE advantages of the rollout that ended at the current step
+                (PLR scores); None scores every episode 0.
+
+        Returns:
+            The :data:`CURRICULUM_KEYS` statistics of these episodes.
+        """
+        t = 0 if advantages is None else advantages.shape[0]
+        first = self.steps - t
+        scores = []
+        for ep in self.finished:
+            score = 0.0
+            if advantages is not None:
+                rows = advantages[max(ep.start, first) - first: ep.end - first, ep.env]
+                score = episode_score(rows, self.score_kind) if len(rows) else 0.0
+            scores.append(score)
+            self.scheduler.update(ep.choice.level_id, EpisodeResult(
+                ep.success, ep.episode_return, ep.end - ep.start, score))
+        eps, self.finished = self.finished, []
+        stats: dict[str, float] = {
+            "cur_episodes": len(eps),
+            "cur_new_frac": float(np.mean([e.new for e in eps])) if eps else float("nan"),
+            "cur_sphere_frac": float(np.mean([e.sphere_frac for e in eps])) if eps else float("nan"),
+            "cur_score_mean": float(np.mean(scores)) if scores else float("nan"),
+            "cur_levels": self.cache.generated,
+            "cur_gen_ms": 1000 * float(np.mean(self.gen_times)) if self.gen_times else float("nan"),
+            "cur_wait_ms": 1000 * self.wait_s,
+        }
+        if isinstance(self.scheduler, LadderScheduler):
+            stats["cur_stage"] = self.scheduler.stage
+        if isinstance(self.scheduler, PLRScheduler):
+            stats["cur_buffer"] = len(self.scheduler.buffer)
+        self.gen_times, self.wait_s = [], 0.0
+        return stats
+
+    def close(self, **kwargs: Any) -> None:
+        self.cache.close()
+        super().close(**kwargs)

@@ -1,0 +1,158 @@
+"""The curriculum wired into training: level feed, PLR scoring, resume, CLI (issue 6)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from gymnasium.vector import AutoresetMode, SyncVectorEnv
+
+from passnav.curriculum import LadderConfig, LadderScheduler, PLRConfig, PLRScheduler, UniformScheduler
+from passnav.env import PassageNavEnv
+from passnav.generator import GeneratorConfig
+from passnav.level_feed import (
+    CurriculumSettings,
+    CurriculumVecEnv,
+    LevelCache,
+    _Finished,
+    load_curriculum_file,
+)
+from passnav.train import resolve_config, train
+from tests.conftest import LEVELS
+
+EASY = {"walls": 1, "shape": "mixed"}
+
+
+def feed(tmp_path, scheduler, n=2, capacity=64):
+    vec = SyncVectorEnv([lambda: PassageNavEnv(LEVELS / "main" / "level_000", max_steps=12)
+                         for _ in range(n)], autoreset_mode=AutoresetMode.SAME_STEP)
+    return CurriculumVecEnv(vec, scheduler, LevelCache(tmp_path / "cache", capacity))
+
+
+def play(env, steps, seed=0):
+    rng = np.random.default_rng(seed)
+    env.reset(seed=seed)
+    played = []
+    for _ in range(steps):
+        _, _, term, trunc, infos = env.step(rng.uniform(-1, 1, (env.num_envs, 2)))
+        for i in np.flatnonzero(term | trunc):
+            played.append((int(i), infos["final_info"]["level_id"][i]))
+    return played
+
+
+def test_feed_plays_the_sampled_levels_in_order(tmp_path):
+    sched = UniformScheduler(GeneratorConfig(**EASY, seed=5))
+    env = feed(tmp_path, sched, capacity=4)
+    played = play(env, 60)
+    assert len(played) >= 6
+    # every finished episode was reported with the level the worker really played (the feed
+    # raises if they differ); level ids of reset k were sampled two episodes earlier
+    ids = [ep.choice.level_id for ep in env.finished]
+    assert ids == [pid for _, pid in played]
+    assert len(set(ids)) == len(ids)  # random: a new level every episode
+    stats = env.flush()
+    assert stats["cur_episodes"] == len(played) and stats["cur_new_frac"] == 1.0
+    assert 0 <= stats["cur_sphere_frac"] <= 1 and stats["cur_gen_ms"] > 0
+    # the cache evicted old levels but kept every level still in play
+    dirs = {p.name for p in (tmp_path / "cache").iterdir()}
+    assert len(dirs) <= 4 + 2 * 3
+    for slot in env.current + env.sent:
+        assert (slot.generated.path / "level.yaml").exists()
+    env.close()
+
+
+def test_feed_is_deterministic(tmp_path):
+    runs = []
+    for k in range(2):
+        env = feed(tmp_path / str(k), UniformScheduler(GeneratorConfig(**EASY, seed=5)))
+        runs.append(play(env, 40, seed=3))
+        env.close()
+    assert runs[0] == runs[1]
+    files = [sorted(p.name for p in (tmp_path / str(k) / "cache").iterdir()) for k in range(2)]
+    assert files[0] == files[1]
+
+
+def test_ladder_stage_noise_reaches_the_env(tmp_path):
+    ladder = LadderConfig(stages=[{"name": "noisy", "generator": EASY, "noise": 0.15, "wind": 0.5}])
+    env = feed(tmp_path, LadderScheduler(ladder), n=1)
+    env.reset(seed=0)
+    inner = env.env.envs[0]
+    assert inner.config.noise.strength == 0.15 and inner.config.disturbances.wind_accel == 0.5
+    inner.pending_level = None
+    inner.reset(seed=0)  # a plain reset goes back to the env's own level and settings
+    assert inner.level_id == inner.level.name
+    env.close()
+
+
+def test_plr_scores_episodes_by_mean_abs_advantage_of_their_rollout_rows(tmp_path):
+    sched = PLRScheduler(PLRConfig(buffer_size=4, replay_probability=0.0, generator=EASY))
+    env = feed(tmp_path, sched, n=2)
+    env.reset(seed=0)
+    a, b = sched.sample(), sched.sample()
+    env.steps = 10  # a rollout of T=4 rows covered vector steps 6..9
+    env.finished = [
+        _Finished(0, a, start=3, end=8, episode_return=1.0, success=False, sphere_frac=0, new=True),
+        _Finished(1, b, start=7, end=10, episode_return=2.0, success=True, sphere_frac=1, new=True),
+    ]
+    adv = np.array([[1.0, -5.0], [-3.0, 2.0], [9.0, -4.0], [9.0, 6.0]])  # (T=4, N=2)
+    stats = env.flush(adv)
+    # env 0 played rows 0-1 of this rollout (steps 6, 7): mean(|1|, |-3|) = 2
+    # env 1 played rows 1-3 (steps 7..9): mean(|2|, |-4|, |6|) = 4
+    assert sched.buffer[a.level_id].score == pytest.approx(2.0)
+    assert sched.buffer[b.level_id].score == pytest.approx(4.0)
+    assert stats["cur_score_mean"] == pytest.approx(3.0) and stats["cur_buffer"] >= 2
+    env.close()
+
+
+def tiny(tmp_path, kind, steps=128, **extra):
+    overrides = {"ppo.total_timesteps": steps, "ppo.n_steps": 64, "ppo.batch_size": 32,
+                 "ppo.n_epochs": 1, "eval_every_updates": 0, "levels": [str(LEVELS / "main" / "level_000")],
+                 "env.max_steps": 20, "curriculum.kind": kind, **extra}
+    return resolve_config("fast", None, overrides)
+
+
+def test_short_ladder_run_logs_stage_and_resumes_the_curriculum(tmp_path):
+    ladder = {"window": 2, "promote_above": 0.0, "demote_below": 0.0, "stages": [
+        {"name": "a", "generator": EASY}, {"name": "b", "generator": EASY},
+        {"name": "c", "generator": EASY}]}
+    out = tmp_path / "run"
+    train(tiny(tmp_path, "ladder", **{"curriculum.ladder": ladder}), out, progress=False)
+    rows = (out / "metrics.csv").read_text().splitlines()
+    header = rows[0].split(",")
+    stage = [r.split(",")[header.index("cur_stage")] for r in rows[1:]]
+    assert stage and all(s != "" for s in stage)
+    state = json.loads((out / "curriculum_state.json").read_text())
+    assert state["stage"] >= 1 and state["count"] > 0  # promote_above 0: it climbed
+    # resume with a larger budget: the scheduler continues from its saved state
+    train(tiny(tmp_path, "ladder", steps=256, **{"curriculum.ladder": ladder}), out,
+          resume=True, progress=False)
+    after = json.loads((out / "curriculum_state.json").read_text())
+    assert after["count"] > state["count"] and after["stage"] >= state["stage"]
+    assert after["history"][: len(state["history"])] == state["history"]
+
+
+def test_plr_run_keeps_a_buffer(tmp_path):
+    out = tmp_path / "plr"
+    train(tiny(tmp_path, "plr", **{"curriculum.plr": {"buffer_size": 3, "generator": EASY}}),
+          out, progress=False)
+    state = json.loads((out / "curriculum_state.json").read_text())
+    assert 1 <= len(state["buffer"]) <= 3
+    assert all(e["score"] > 0 for e in state["buffer"].values())
+
+
+def test_curriculum_settings_and_files_fail_loudly(tmp_path):
+    assert len(CurriculumSettings(kind="ladder").ladder.stages) >= 3  # the shipped ladder
+    bad = tmp_path / "ladder.yaml"
+    bad.write_text("stages: [{name: a, generator: {walls: 1}}]\nwindw: 3\n")
+    with pytest.raises(Exception, match="windw"):
+        load_curriculum_file("ladder", bad)
+    cli = [sys.executable, "-m", "passnav", "train", "--out", str(tmp_path / "x")]
+    r = subprocess.run([*cli, "--curriculum", "ladderr"], capture_output=True, text=True)
+    assert r.returncode == 2 and "ladderr" in r.stderr and "Traceback" not in r.stderr
+    r = subprocess.run([*cli, "--curriculum", "ladder", "--curriculum-config", str(bad)],
+                       capture_output=True, text=True)
+    assert r.returncode == 2 and "windw" in r.stderr and "Traceback" not in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1
