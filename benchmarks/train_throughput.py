@@ -108,21 +108,11 @@ def run_ours(env: gym.Env, config: PPOConfig) -> tuple[float, list[dict]]:
 def run_sb3(env: gym.Env, config: PPOConfig) -> tuple[float, int] | None:
     try:
         from stable_baselines3 import PPO as SB3PPO
-        from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
+
+        from passnav.rl.sb3_features import PaperFeatures
     except ImportError:
         print("stable-baselines3 not installed; skipping the comparison")
         return None
-
-    class PaperFeatures(BaseFeaturesExtractor):
-        """The paper's conv trunk + Linear(512), taken from our ActorCritic."""
-
-        def __init__(self, observation_space: gym.spaces.Box) -> None:
-            super().__init__(observation_space, features_dim=512)
-            _, height, width = observation_space.shape
-            self.net = ActorCritic(width // height, height, height).features
-
-        def forward(self, obs: torch.Tensor) -> torch.Tensor:
-            return self.net(obs)
 
     start, end = config.clip_start, config.clip_end
     model = SB3PPO(

@@ -151,6 +151,11 @@ def train_cmd(
     out: Path = typer.Option(Path("runs/paper"), "--out", "-o", help="Run directory."),
     resume: bool = typer.Option(False, "--resume", help="Continue the run in --out."),
     progress: bool = typer.Option(True, "--progress/--no-progress", help="Progress bar."),
+    algo: Optional[str] = typer.Option(
+        None, help="ppo (ours, default) | sac | td3 | ddpg (Stable-Baselines3 baselines, "
+        "passnav[baselines]); same env, budget and run directory layout."),
+    obs: Optional[str] = typer.Option(
+        None, help="Observation: gray (paper) | depth (the depth-sensor baseline) | rgb."),
     curriculum: Optional[str] = typer.Option(
         None, help="Train on generated levels chosen by a scheduler: ladder (difficulty stages, "
         "default levels/curriculum/ladder.yaml) | plr (prioritized level replay) | random "
@@ -173,7 +178,8 @@ def train_cmd(
     from passnav.train import resolve_config, train
 
     overrides = {"ppo.total_timesteps": steps, "ppo.seed": seed, "env.frame_stack": stack,
-                 "n_envs": envs, "levels": [str(p) for p in levels] if levels else None}
+                 "n_envs": envs, "levels": [str(p) for p in levels] if levels else None,
+                 "algo": algo, "env.obs_mode": obs}
     overrides = {k: v for k, v in overrides.items() if v is not None}
     if curriculum is not None or curriculum_config is not None:
         from passnav.level_feed import load_curriculum_file
@@ -309,6 +315,89 @@ def robustness(
         atomic_write_bytes(out / name, png)
         written.append(out / name)
     console.print("wrote " + ", ".join(map(str, written)))
+
+
+def _sweep_config(config: Path, backend: Optional[str], address: Optional[str],
+                  workers: Optional[int]):
+    from passnav.sweep import load_sweep_config
+
+    cfg = load_sweep_config(config)
+    update = {"backend": backend, "address": address, "workers": workers}
+    update = {k: v for k, v in update.items() if v is not None}
+    if "backend" in update and update["backend"] not in ("local", "ray"):
+        fail(f"--backend: expected local or ray, got {update['backend']!r}")
+    return cfg.model_copy(update=update)
+
+
+def _run_sweep_with_progress(cfg, out: Path):
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
+
+    from passnav.sweep import expand, run_sweep
+
+    total = len(expand(cfg, out))
+    with Progress(TextColumn("[bold]sweep"), BarColumn(), MofNCompleteColumn(),
+                  TextColumn("{task.fields[last]}"), console=console) as bar:
+        task = bar.add_task("sweep", total=total, last="")
+
+        def on_result(r):
+            status = "ok" if r["status"] == "ok" else f"[red]failed[/] ({r.get('error', '')})"
+            bar.update(task, advance=1, last=f"{r['name']}: {status}")
+
+        results = run_sweep(cfg, out, on_result)
+    failed = [r for r in results if r["status"] != "ok"]
+    for r in failed:
+        err_console.print(f"[red]run {r['name']} failed twice[/]: {r.get('error')}")
+    return results, failed
+
+
+@app.command("sweep")
+def sweep_cmd(
+    config: Path = typer.Option(..., "--config", "-c", help="Sweep YAML (preset:, base:, grid:, "
+                                "rows:, seeds:, steps:, eval:, backend:)."),
+    out: Path = typer.Option(Path("runs/sweep"), "--out", "-o", help="Sweep directory."),
+    backend: Optional[str] = typer.Option(None, help="local (processes here) | ray."),
+    address: Optional[str] = typer.Option(None, help="Ray cluster address (backend ray)."),
+    workers: Optional[int] = typer.Option(None, min=1, help="Runs at a time (default: cores)."),
+) -> None:
+    """Train and evaluate a grid of config overrides x seeds, locally or on Ray.
+
+    Each run is OUT/runs/NAME_sSEED (complete and resumable); finished runs are skipped on a
+    rerun. A failed run is retried once and reported; it never stops the sweep. Writes
+    OUT/sweep.json and OUT/sweep.csv. Exit code 1 if any run failed twice.
+    """
+    cfg = _sweep_config(config, backend, address, workers)
+    results, failed = _run_sweep_with_progress(cfg, out)
+    console.print(f"[green]done[/]: {len(results) - len(failed)}/{len(results)} runs ok; "
+                  f"{out}/sweep.csv")
+    if failed:
+        raise typer.Exit(1)
+
+
+@app.command("compare")
+def compare_cmd(
+    config: Path = typer.Option(..., "--config", "-c", help="Sweep YAML whose rows: are the "
+                                "table rows (e.g. examples/configs/compare_table2.yaml)."),
+    out: Path = typer.Option(Path("runs/compare"), "--out", "-o", help="Output directory."),
+    backend: Optional[str] = typer.Option(None, help="local | ray."),
+    address: Optional[str] = typer.Option(None, help="Ray cluster address (backend ray)."),
+    workers: Optional[int] = typer.Option(None, min=1, help="Runs at a time (default: cores)."),
+) -> None:
+    """The paper's Table 2: rows (algorithm x stack size) x seeds, trained and evaluated.
+
+    Writes OUT/compare.{csv,json,md} (length, reward, success, collision, final loss as
+    mean ± std over seeds) and OUT/compare_curves.png (learning curves, like Fig. 7).
+    """
+    from passnav.compare import aggregate, plot_curves, write_table
+
+    cfg = _sweep_config(config, backend, address, workers)
+    results, failed = _run_sweep_with_progress(cfg, out)
+    table = aggregate(results)
+    _, csv_path, md = write_table(table, out / "compare")
+    plot_curves(results, out / "compare_curves.png")
+    console.print(md.read_text())
+    console.print(f"[green]done[/]: {csv_path}, {out}/compare_curves.png")
+    if failed:
+        raise typer.Exit(1)
 
 
 @app.command()

@@ -67,6 +67,8 @@ def _load_actor(spec: PolicySpec):
     from passnav.rl.checkpoint import load_policy
 
     torch.set_num_threads(1)
+    if str(spec.checkpoint).endswith(".zip"):
+        return _sb3_actor(spec.checkpoint)
     policy = load_policy(spec.checkpoint)
 
     def act(obs, gen):
@@ -76,6 +78,32 @@ def _load_actor(spec: PolicySpec):
                 return policy.act(x, deterministic=True)[0].numpy()
             dist = policy.distribution(policy.features(x))
             return torch.normal(dist.mean, dist.stddev, generator=gen)[0].numpy()
+
+    return act
+
+
+def sb3_run_config(checkpoint: str | Path) -> dict:
+    """The TrainConfig of the run an SB3 ``.zip`` checkpoint belongs to (RUN/checkpoints/X.zip)."""
+    from passnav.config import read_yaml
+
+    cfg_path = Path(checkpoint).resolve().parent.parent / "config.yaml"
+    if not Path(checkpoint).exists():
+        raise PassnavError(f"{checkpoint}: no such checkpoint")
+    if not cfg_path.exists():
+        raise PassnavError(f"{checkpoint}: an SB3 checkpoint must sit in its run directory "
+                           f"(RUN/checkpoints/*.zip beside RUN/config.yaml); {cfg_path} is missing")
+    return read_yaml(cfg_path) or {}
+
+
+def _sb3_actor(checkpoint: str):
+    """Deterministic ``act`` of an SB3 SAC/TD3/DDPG checkpoint (stochastic: SB3's sampling)."""
+    from passnav.rl.baselines import load_model
+
+    algo = sb3_run_config(checkpoint).get("algo", "sac")
+    model = load_model(algo, checkpoint)
+
+    def act(obs, gen):
+        return model.predict(obs, deterministic=gen is None)[0]
 
     return act
 
@@ -238,9 +266,13 @@ def check_policy_matches(checkpoint: str, env_kwargs: dict) -> dict:
     stack size the network was not built for."""
     from passnav.rl.checkpoint import load_checkpoint
 
-    ckpt = load_checkpoint(checkpoint, formats=("passnav-ckpt-v1", "passnav-policy-v1"))
-    trained = dict(ckpt["config"].get("env", {}))
-    stack = int(ckpt["meta"]["stack"])
+    if str(checkpoint).endswith(".zip"):
+        trained = dict(sb3_run_config(checkpoint).get("env", {}))
+        stack = int(trained.get("frame_stack", 3))
+    else:
+        ckpt = load_checkpoint(checkpoint, formats=("passnav-ckpt-v1", "passnav-policy-v1"))
+        trained = dict(ckpt["config"].get("env", {}))
+        stack = int(ckpt["meta"]["stack"])
     merged = {**trained, **env_kwargs}
     want = merged.get("frame_stack", 3)
     if want != stack:

@@ -28,7 +28,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from functools import partial
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 import gymnasium as gym
 import numpy as np
@@ -53,6 +53,7 @@ from passnav.level_feed import (
     make_scheduler,
 )
 from passnav.plots import plot_training_curves, read_metrics  # noqa: F401  (re-exported)
+from passnav.rl.baselines import OffPolicyConfig
 from passnav.rl.checkpoint import (
     CheckpointError,
     load_checkpoint,
@@ -107,6 +108,11 @@ class TrainConfig(BaseModel):
     )
     eval_episodes: int = Field(10, ge=1, description="Episodes per evaluation.")
     checkpoint_every_updates: int = Field(1, ge=1, description="Write last.pt every k updates.")
+    algo: Literal["ppo", "sac", "td3", "ddpg"] = Field(
+        "ppo", description="ppo (ours, the paper's) or an SB3 off-policy baseline; every algo "
+        "uses ppo.total_timesteps as its budget and ppo.seed as its seed.")
+    offpolicy: OffPolicyConfig = Field(
+        default_factory=OffPolicyConfig, description="SAC/TD3/DDPG settings (algo != ppo).")
     curriculum: CurriculumSettings = Field(
         default_factory=CurriculumSettings,
         description="Training levels from a scheduler (ladder | plr | random); `levels` is then "
@@ -263,20 +269,29 @@ def _make_passnav_env(rank: int, seed: int, levels: list[str], env_kwargs: dict)
 
 
 def evaluate(
-    policy: ActorCritic, env: gym.Env, episodes: int, seed: int, device: str = "cpu"
+    policy: ActorCritic | Callable[[np.ndarray], np.ndarray], env: gym.Env, episodes: int,
+    seed: int, device: str = "cpu"
 ) -> dict[str, float]:
-    """Deterministic (mean action) episodes on one env, seeded ``seed`` at the first reset.
+    """Deterministic episodes on one env, seeded ``seed`` at the first reset.
 
-    Returns eval_success_rate, eval_collision_rate, eval_reward_mean, eval_length_mean.
+    ``policy`` is an ActorCritic (its mean action) or ``act(obs) -> action`` (e.g. an SB3
+    model's deterministic ``predict``). Returns eval_success_rate, eval_collision_rate,
+    eval_reward_mean, eval_length_mean.
     """
+    if isinstance(policy, ActorCritic):
+        net = policy
+
+        def policy(obs: np.ndarray) -> np.ndarray:
+            obs_t = torch.as_tensor(np.asarray(obs), dtype=torch.float32, device=device)[None]
+            return net.act(obs_t, deterministic=True)[0].cpu().numpy()
+
     space = env.action_space
     results = []
     obs, _ = env.reset(seed=seed)
     for _ in range(episodes):
         total, length, done, info = 0.0, 0, False, {}
         while not done:
-            obs_t = torch.as_tensor(np.asarray(obs), dtype=torch.float32, device=device)[None]
-            action = policy.act(obs_t, deterministic=True)[0].cpu().numpy()
+            action = policy(obs)
             obs, reward, terminated, truncated, info = env.step(
                 np.clip(action, space.low, space.high)
             )
@@ -457,6 +472,19 @@ class _RunCallback(Callback):
             self.eval_env.close()
 
 
+def _train_offpolicy(cfg: TrainConfig, out_dir: Path, resume: bool,
+                     make_env: EnvFactory | None, progress: bool) -> TrainResult:
+    from passnav.train_offpolicy import train_offpolicy
+
+    if cfg.curriculum.kind != "none":
+        raise ConfigError(f"curriculum.kind = {cfg.curriculum.kind!r}: curricula drive PPO only "
+                          f"(algo = {cfg.algo!r})")
+    (out_dir / "config.yaml").write_text(
+        yaml.safe_dump(cfg.model_dump(mode="json"), sort_keys=False))
+    seed_everything(cfg.ppo.seed)
+    return train_offpolicy(cfg, out_dir, resume, make_env or default_env_factory(cfg), progress)
+
+
 def _prepare_new_run(out_dir: Path) -> None:
     if out_dir.exists() and any(out_dir.iterdir()):
         raise RunExistsError(
@@ -492,6 +520,12 @@ def train(
     out_dir = Path(out_dir)
     ckpt_dir = out_dir / "checkpoints"
     checkpoint = None
+    if resume and (ckpt_dir / "last.zip").exists() and not (ckpt_dir / "last.pt").exists():
+        saved = TrainConfig.model_validate(read_yaml(out_dir / "config.yaml"))
+        return _train_offpolicy(_resume_config(saved, cfg), out_dir, True, make_env, progress)
+    if not resume and cfg is not None and cfg.algo != "ppo":
+        _prepare_new_run(out_dir)
+        return _train_offpolicy(cfg, out_dir, False, make_env, progress)
     if resume:
         last = ckpt_dir / "last.pt"
         if not last.exists():

@@ -10,7 +10,7 @@ weights_only=True)`` accepts it)::
     update       int, updates completed so far
     config       the run's resolved config (plain dict)
     rng          torch / numpy / python RNG states (tensors + ints)
-    meta         {"stack": int, "obs_shape": [1, H, W], "torch_version": str}
+    meta         {"stack": int, "obs_shape": [C, H, W], "torch_version": str}
     extra        plain dict for the trainer (e.g. best evaluation so far)
 """
 
@@ -165,9 +165,10 @@ def restore(ppo: PPO, checkpoint: dict[str, Any], path: str | Path = "checkpoint
 def load_policy(path: str | Path, device: str | torch.device = "cpu") -> ActorCritic:
     """An ActorCritic with the weights of a checkpoint, in eval mode (for evaluation)."""
     checkpoint = load_checkpoint(path, map_location=device, formats=(FORMAT, POLICY_FORMAT))
-    _, height, width = checkpoint["meta"]["obs_shape"]
+    channels, height, width = checkpoint["meta"]["obs_shape"]
     stack = checkpoint["meta"]["stack"]
-    policy = ActorCritic(stack=stack, height=height, width_per_frame=width // stack)
+    policy = ActorCritic(stack=stack, height=height, width_per_frame=width // stack,
+                         channels=channels)
     try:
         policy.load_state_dict(checkpoint["model"])
     except RuntimeError as exc:

@@ -40,6 +40,26 @@ def flat_features(height: int, width: int) -> int:
     return 64 * height * width
 
 
+def cnn_trunk(channels: int, height: int, width: int) -> nn.Sequential:
+    """The paper's feature CNN: 3 convolutions and a 512-unit layer, orthogonally initialised.
+
+    Input (B, channels, height, width) -> features (B, 512). Shared by :class:`ActorCritic`
+    and the Stable-Baselines3 feature extractor of :mod:`passnav.rl.baselines`.
+    """
+    relu_gain = math.sqrt(2)
+    return nn.Sequential(
+        layer_init(nn.Conv2d(channels, 32, kernel_size=8, stride=4), relu_gain),
+        nn.ReLU(),
+        layer_init(nn.Conv2d(32, 64, kernel_size=4, stride=2), relu_gain),
+        nn.ReLU(),
+        layer_init(nn.Conv2d(64, 64, kernel_size=3, stride=1), relu_gain),
+        nn.ReLU(),
+        nn.Flatten(),
+        layer_init(nn.Linear(flat_features(height, width), FEATURES_DIM), relu_gain),
+        nn.ReLU(),
+    )
+
+
 class ActorCritic(nn.Module):
     """Shared CNN features, a tanh actor head (Normal mean) and a tanh critic head.
 
@@ -48,28 +68,18 @@ class ActorCritic(nn.Module):
         height: frame height in pixels (50 in the paper).
         width_per_frame: frame width in pixels (50 in the paper).
         log_std_init: initial log standard deviation of the action distribution.
+        channels: image channels (1 for gray and depth, the paper's; 3 for rgb).
     """
 
     def __init__(self, stack: int, height: int = 50, width_per_frame: int = 50,
-                 log_std_init: float = LOG_STD_INIT) -> None:
+                 log_std_init: float = LOG_STD_INIT, channels: int = 1) -> None:
         super().__init__()
         if stack < 1:
             raise ValueError(f"stack must be >= 1, got {stack}")
         self.stack, self.height, self.width_per_frame = stack, height, width_per_frame
+        self.channels = channels
         relu_gain = math.sqrt(2)
-        self.features = nn.Sequential(
-            layer_init(nn.Conv2d(1, 32, kernel_size=8, stride=4), relu_gain),
-            nn.ReLU(),
-            layer_init(nn.Conv2d(32, 64, kernel_size=4, stride=2), relu_gain),
-            nn.ReLU(),
-            layer_init(nn.Conv2d(64, 64, kernel_size=3, stride=1), relu_gain),
-            nn.ReLU(),
-            nn.Flatten(),
-            layer_init(
-                nn.Linear(flat_features(height, width_per_frame * stack), FEATURES_DIM), relu_gain
-            ),
-            nn.ReLU(),
-        )
+        self.features = cnn_trunk(channels, height, width_per_frame * stack)
         self.actor_mean = nn.Sequential(
             layer_init(nn.Linear(FEATURES_DIM, HIDDEN_DIM), relu_gain),
             nn.Tanh(),
@@ -88,8 +98,8 @@ class ActorCritic(nn.Module):
 
     @property
     def obs_shape(self) -> tuple[int, int, int]:
-        """The expected observation shape (1, height, width_per_frame * stack)."""
-        return (1, self.height, self.width_per_frame * self.stack)
+        """The expected observation shape (channels, height, width_per_frame * stack)."""
+        return (self.channels, self.height, self.width_per_frame * self.stack)
 
     def get_value(self, obs: torch.Tensor) -> torch.Tensor:
         """obs (B, 1, H, W*stack) -> value (B,)."""

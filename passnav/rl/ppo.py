@@ -252,9 +252,9 @@ class PPO:
         self.steps_per_env = config.n_steps // self.n_envs
         self.obs_shape = tuple(vec_env.single_observation_space.shape)
         if policy is None:
-            _, height, width = self.obs_shape
+            channels, height, width = self.obs_shape
             policy = ActorCritic(stack=width // height, height=height, width_per_frame=height,
-                                 log_std_init=config.log_std_init)
+                                 log_std_init=config.log_std_init, channels=channels)
         if tuple(policy.obs_shape) != self.obs_shape:
             raise ValueError(f"policy expects obs {policy.obs_shape}, env gives {self.obs_shape}")
         self.policy = policy.to(self.device)

@@ -1,0 +1,107 @@
+"""``passnav compare``: the paper's Table 2 as a sweep of algorithm x stack size x seed.
+
+The config is a :class:`passnav.sweep.SweepConfig` whose ``rows`` are the table rows (e.g.
+``{name: SAC, overrides: {algo: sac}}``). After the sweep, :func:`aggregate` gives, per row
+and evaluation level set, the Table 2 columns as mean ± std over seeds: average episode
+length, reward, success rate, collision rate and final training loss (policy + value loss
+of the last logged update). :func:`plot_curves` draws the rows' mean learning curves (the
+paper's Fig. 7) from the runs' ``metrics.csv``.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from passnav.config import atomic_write_bytes
+
+COLUMNS = ("length", "reward", "success_rate", "collision_rate", "final_loss")
+
+
+def _loss(r: dict[str, Any]) -> float:
+    parts = [r.get("final_policy_loss"), r.get("final_value_loss")]
+    vals = [float(p) for p in parts if p is not None and not math.isnan(float(p))]
+    return float(sum(vals)) if vals else math.nan
+
+
+def aggregate(results: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """One row per (table row, level set): mean and std over seeds of :data:`COLUMNS`."""
+    groups: dict[tuple[str, str], list[dict[str, float]]] = {}
+    failed: dict[str, int] = {}
+    for r in results:
+        if r["status"] != "ok":
+            failed[r["row"]] = failed.get(r["row"], 0) + 1
+            continue
+        for levels, ev in r["eval"].items():
+            groups.setdefault((r["row"], levels), []).append({**ev, "final_loss": _loss(r)})
+    table = []
+    for (row, levels), runs in groups.items():
+        entry: dict[str, Any] = {"row": row, "levels": levels, "seeds": len(runs),
+                                 "failed_runs": failed.get(row, 0)}
+        for col in COLUMNS:
+            vals = np.array([x[col] for x in runs], float)
+            entry[col] = {"mean": float(np.nanmean(vals)) if np.isfinite(vals).any() else math.nan,
+                          "std": float(np.nanstd(vals)) if np.isfinite(vals).any() else math.nan}
+        table.append(entry)
+    return table
+
+
+def write_table(table: list[dict[str, Any]], out: str | Path) -> tuple[Path, Path, Path]:
+    """``out.json``, ``out.csv`` and a markdown ``out.md`` of :func:`aggregate`'s table."""
+    out = Path(out)
+    js, cs, md = (out.with_suffix(s) for s in (".json", ".csv", ".md"))
+    atomic_write_bytes(js, json.dumps(table, indent=1).encode())
+    buf = io.StringIO()
+    w = csv.writer(buf)
+    w.writerow(["row", "levels", "seeds", *(f"{c}_{s}" for c in COLUMNS for s in ("mean", "std"))])
+    for e in table:
+        w.writerow([e["row"], e["levels"], e["seeds"],
+                    *(e[c][s] for c in COLUMNS for s in ("mean", "std"))])
+    atomic_write_bytes(cs, buf.getvalue().encode())
+    lines = ["| row | levels | seeds | length | reward | success | collision | final loss |",
+             "|---|---|---|---|---|---|---|---|"]
+    for e in table:
+        cells = [f"{e[c]['mean']:.3g} ± {e[c]['std']:.2g}" for c in COLUMNS]
+        lines.append(f"| {e['row']} | {e['levels']} | {e['seeds']} | " + " | ".join(cells) + " |")
+    atomic_write_bytes(md, ("\n".join(lines) + "\n").encode())
+    return js, cs, md
+
+
+def plot_curves(results: list[dict[str, Any]], out_png: str | Path) -> Path:
+    """Mean (over seeds) rollout success and episode reward vs steps, one line per row."""
+    from matplotlib.figure import Figure
+
+    from passnav.plots import read_metrics
+
+    fig = Figure(figsize=(11, 4), layout="constrained")
+    axes = fig.subplots(1, 2)
+    rows: dict[str, list[list[dict[str, float]]]] = {}
+    for r in results:
+        metrics = Path(r.get("out", "")) / "metrics.csv"
+        if r["status"] == "ok" and metrics.exists():
+            rows.setdefault(r["row"], []).append(read_metrics(metrics))
+    for row, runs in rows.items():
+        n = min(len(m) for m in runs)
+        if n == 0:
+            continue
+        steps = [runs[0][i]["global_step"] for i in range(n)]
+        for ax, key in zip(axes, ("success_rate", "ep_reward_mean"), strict=True):
+            vals = np.array([[m[i][key] for i in range(n)] for m in runs], float)
+            ax.plot(steps, np.nanmean(vals, axis=0) if np.isfinite(vals).any() else vals[0],
+                    label=f"{row} ({len(runs)} seeds)")
+    for ax, title in zip(axes, ("rollout success rate", "episode reward"), strict=True):
+        ax.set_title(title)
+        ax.set_xlabel("env steps")
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8)
+    out_png = Path(out_png)
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=110)
+    atomic_write_bytes(out_png, buf.getvalue())
+    return out_png

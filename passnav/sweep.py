@@ -1,0 +1,271 @@
+"""Sweeps: many training runs from one config, on this machine or a Ray cluster.
+
+A :class:`SweepConfig` names a base (preset, run YAML, dotted overrides), the runs (a
+cartesian ``grid`` of dotted overrides and/or an explicit list of ``rows``), the ``seeds``
+and a step budget. Every (row, seed) is one run directory ``OUT/runs/NAME_sSEED``, trained
+with :func:`passnav.train.train` and then evaluated deterministically with
+:func:`passnav.evaluate.evaluate` on ``eval.levels``; its summary goes to ``result.json`` in
+the run directory and into ``OUT/sweep.json`` / ``OUT/sweep.csv``.
+
+* Each run is complete and resumable on its own: a run with ``result.json`` is skipped, one
+  with a checkpoint is resumed, others start fresh.
+* A run that raises is reported and retried once (resuming where it can); a run that fails
+  twice is recorded with its error and never stops the others.
+* Backends: ``local`` (one process per run, ``workers`` at a time, default one per core) and
+  ``ray`` (``ray.remote`` tasks of one CPU each; ``address`` joins a running cluster, else a
+  local Ray instance is started). Every run uses one torch thread and one env, so its
+  numbers do not depend on the backend.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import itertools
+import json
+import os
+import re
+import traceback
+from collections.abc import Callable
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from dataclasses import dataclass
+from multiprocessing import get_context
+from pathlib import Path
+from typing import Any, Literal
+
+from pydantic import Field, model_validator
+
+from passnav.config import PassnavError, StrictModel, atomic_write_bytes, load_yaml_model
+
+
+class SweepEval(StrictModel):
+    """Deterministic evaluation of every finished run."""
+
+    levels: list[str] = Field(default_factory=lambda: ["levels/main"],
+                              description="Level dirs/sets; each is one evaluation.")
+    episodes: int = Field(100, ge=1, description="Episodes per level set.")
+    seed: int = Field(0, ge=0, description="Seed of episode k is seed + k.")
+
+
+class SweepRow(StrictModel):
+    """One row of an explicit run list: a name and its dotted TrainConfig overrides."""
+
+    name: str = Field(min_length=1)
+    overrides: dict[str, Any] = Field(default_factory=dict)
+
+
+class SweepConfig(StrictModel):
+    """A grid of training runs (see the module docstring)."""
+
+    preset: str = Field("paper", description="Base PPO preset (paper | fast).")
+    config: str | None = Field(None, description="Run YAML applied over the preset.")
+    base: dict[str, Any] = Field(default_factory=dict,
+                                 description="Dotted overrides for every run.")
+    grid: dict[str, list[Any]] = Field(default_factory=dict,
+                                       description="Dotted key -> values; the cartesian product.")
+    rows: list[SweepRow] = Field(default_factory=list,
+                                 description="Explicit runs (combined with the grid).")
+    seeds: list[int] = Field(default_factory=lambda: [2024, 2025], min_length=1)
+    steps: int | None = Field(None, ge=1, description="Env steps per run (ppo.total_timesteps).")
+    eval: SweepEval = Field(default_factory=SweepEval)
+    backend: Literal["local", "ray"] = Field("local")
+    workers: int | None = Field(None, ge=1, description="Runs at a time (default: CPU count).")
+    address: str | None = Field(None, description="Ray cluster address (backend ray).")
+    retries: int = Field(1, ge=0, description="Retries of a failed run.")
+
+    @model_validator(mode="after")
+    def _names_unique(self) -> SweepConfig:
+        names = [r.name for r in self.rows]
+        if len(set(names)) != len(names):
+            raise ValueError(f"rows: duplicate names in {names}")
+        for key, values in self.grid.items():
+            if not values:
+                raise ValueError(f"grid.{key}: no values")
+        return self
+
+
+@dataclass
+class RunSpec:
+    """One run of a sweep (picklable; sent to a worker process or a Ray task)."""
+
+    name: str
+    row: str
+    seed: int
+    out: str
+    preset: str
+    config: str | None
+    overrides: dict[str, Any]
+    eval: dict[str, Any]
+
+
+def _slug(text: str) -> str:
+    return re.sub(r"[^A-Za-z0-9.=-]+", "_", text).strip("_") or "run"
+
+
+def expand(cfg: SweepConfig, out: str | Path) -> list[RunSpec]:
+    """The runs of a sweep, in a fixed order: rows x grid product x seeds."""
+    rows = [(r.name, dict(r.overrides)) for r in cfg.rows] or [("base", {})]
+    keys = list(cfg.grid)
+    combos = list(itertools.product(*(cfg.grid[k] for k in keys))) if keys else [()]
+    specs = []
+    for (row_name, row_over), combo in itertools.product(rows, combos):
+        grid_over = dict(zip(keys, combo, strict=True))
+        label = ",".join([*([row_name] if cfg.rows else []),
+                          *(f"{k.split('.')[-1]}={v}" for k, v in grid_over.items())]) or "base"
+        for seed in cfg.seeds:
+            overrides = {**cfg.base, **row_over, **grid_over, "ppo.seed": seed}
+            if cfg.steps is not None:
+                overrides["ppo.total_timesteps"] = cfg.steps
+            overrides.setdefault("ppo.torch_threads", 1)
+            name = f"{_slug(label)}_s{seed}"
+            specs.append(RunSpec(name, label, seed, str(Path(out) / "runs" / name), cfg.preset,
+                                 cfg.config, overrides, cfg.eval.model_dump()))
+    names = [s.name for s in specs]
+    if len(set(names)) != len(names):
+        raise PassnavError("sweep: two runs get the same directory name; rename the rows")
+    return specs
+
+
+def run_one(spec: RunSpec) -> dict[str, Any]:
+    """Train (or resume, or skip) one run, evaluate it, write ``result.json``; in a worker."""
+    import torch
+
+    from passnav.evaluate import EvalRequest, PolicySpec, check_policy_matches, evaluate
+    from passnav.plots import read_metrics
+    from passnav.train import resolve_config, train
+
+    torch.set_num_threads(1)
+    out = Path(spec.out)
+    result_path = out / "result.json"
+    if result_path.exists():
+        return json.loads(result_path.read_text())
+    cfg = resolve_config(spec.preset, spec.config, spec.overrides)
+    ckpt = out / "checkpoints"
+    final = ckpt / ("final.pt" if cfg.algo == "ppo" else "final.zip")
+    if not final.exists():
+        resumable = (ckpt / "last.pt").exists() or (ckpt / "last.zip").exists()
+        if out.exists() and not resumable:
+            import shutil
+
+            shutil.rmtree(out)  # started but never checkpointed: nothing to keep
+        train(cfg if not resumable else None, out, resume=resumable, progress=False)
+    rows = read_metrics(out / "metrics.csv")
+    last = rows[-1] if rows else {}
+    evals = {}
+    env = check_policy_matches(str(final), {})
+    for levels in spec.eval["levels"]:
+        summary, _ = evaluate(EvalRequest(PolicySpec(str(final)), levels, sets=1,
+                                          episodes=spec.eval["episodes"], seed=spec.eval["seed"],
+                                          workers=1, env=env))
+        evals[levels] = {"success_rate": summary["success"]["mean"],
+                         "collision_rate": summary["collision"]["mean"],
+                         "reward": summary["reward"]["mean"], "length": summary["length"]["mean"]}
+    result = {
+        "name": spec.name, "row": spec.row, "seed": spec.seed, "status": "ok",
+        "algo": cfg.algo, "frame_stack": cfg.env.get("frame_stack", 3),
+        "obs_mode": cfg.env.get("obs_mode", "gray"), "steps": int(last.get("global_step", 0)),
+        "final_policy_loss": last.get("policy_loss"), "final_value_loss": last.get("value_loss"),
+        "eval": evals, "out": str(out),
+    }
+    atomic_write_bytes(result_path, json.dumps(result, indent=1).encode())
+    return result
+
+
+def _safe(spec: RunSpec) -> dict[str, Any]:
+    """run_one, turning an exception into a failed result (so a worker never dies)."""
+    try:
+        return run_one(spec)
+    except BaseException as exc:  # noqa: BLE001  (report every failure, then carry on)
+        return {"name": spec.name, "row": spec.row, "seed": spec.seed, "status": "failed",
+                "error": f"{type(exc).__name__}: {exc}",
+                "traceback": "".join(traceback.format_exception(exc))[-4000:]}
+
+
+def _local(specs: list[RunSpec], workers: int, submit_done: Callable) -> None:
+    ctx = get_context("spawn")
+    with ProcessPoolExecutor(workers, mp_context=ctx) as pool:
+        pending = {pool.submit(_safe, s): s for s in specs}
+        while pending:
+            done, _ = wait(pending, return_when=FIRST_COMPLETED)
+            for fut in done:
+                spec = pending.pop(fut)
+                retry = submit_done(spec, fut.result())
+                if retry:
+                    pending[pool.submit(_safe, spec)] = spec
+
+
+def _ray(specs: list[RunSpec], workers: int, address: str | None, submit_done: Callable) -> None:
+    try:
+        import ray
+    except ImportError:
+        raise PassnavError("backend ray needs Ray: pip install 'passnav[ray]'") from None
+    if not ray.is_initialized():
+        ray.init(address=address, num_cpus=None if address else workers,
+                 include_dashboard=False, log_to_driver=False)
+    task = ray.remote(num_cpus=1, max_retries=0)(_safe)
+    pending = {task.remote(s): s for s in specs}
+    while pending:
+        done, _ = ray.wait(list(pending), num_returns=1)
+        for ref in done:
+            spec = pending.pop(ref)
+            retry = submit_done(spec, ray.get(ref))
+            if retry:
+                pending[task.remote(spec)] = spec
+
+
+CSV_COLUMNS = ("name", "row", "seed", "status", "algo", "frame_stack", "obs_mode", "steps",
+               "levels", "success_rate", "collision_rate", "reward", "length",
+               "final_policy_loss", "final_value_loss", "attempts", "error")
+
+
+def run_sweep(cfg: SweepConfig, out: str | Path,
+              on_result: Callable[[dict[str, Any]], None] | None = None) -> list[dict[str, Any]]:
+    """Run every run of ``cfg`` on its backend; returns the results in run order.
+
+    Writes ``OUT/sweep.json`` and ``OUT/sweep.csv`` (one row per run and level set) after
+    every finished run, atomically, so an interrupted sweep leaves a readable summary.
+    """
+    out = Path(out)
+    specs = expand(cfg, out)
+    out.mkdir(parents=True, exist_ok=True)
+    results: dict[str, dict[str, Any]] = {}
+    attempts: dict[str, int] = {}
+
+    def done(spec: RunSpec, result: dict[str, Any]) -> bool:
+        attempts[spec.name] = attempts.get(spec.name, 0) + 1
+        result["attempts"] = attempts[spec.name]
+        if result["status"] != "ok" and attempts[spec.name] <= cfg.retries:
+            return True
+        results[spec.name] = result
+        _write_summary(out, [results[s.name] for s in specs if s.name in results])
+        if on_result is not None:
+            on_result(result)
+        return False
+
+    workers = cfg.workers or os.cpu_count() or 1
+    if cfg.backend == "local":
+        _local(specs, workers, done)
+    else:
+        _ray(specs, workers, cfg.address, done)
+    ordered = [results[s.name] for s in specs]
+    _write_summary(out, ordered)
+    return ordered
+
+
+def _write_summary(out: Path, results: list[dict[str, Any]]) -> None:
+    atomic_write_bytes(out / "sweep.json", json.dumps(results, indent=1).encode())
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, CSV_COLUMNS, extrasaction="ignore")
+    w.writeheader()
+    for r in results:
+        if r["status"] != "ok":
+            w.writerow(r)
+            continue
+        for levels, ev in r["eval"].items():
+            w.writerow({**r, "levels": levels, **ev})
+    atomic_write_bytes(out / "sweep.csv", buf.getvalue().encode())
+
+
+def load_sweep_config(path: str | Path) -> SweepConfig:
+    """A SweepConfig from YAML (unknown keys and bad values fail with one line)."""
+    return load_yaml_model(SweepConfig, path)

@@ -1,0 +1,164 @@
+"""Runs of the off-policy baselines (``passnav train --algo sac|td3|ddpg``).
+
+The run directory mirrors a PPO run (see :mod:`passnav.train`): ``config.yaml``,
+``metrics.csv`` (one row per ``ppo.n_steps`` env steps, the same columns; ``policy_loss``
+is SB3's actor loss and ``value_loss`` its critic loss), ``training_curves.png`` and
+``checkpoints/{last,best,final}.zip`` plus ``checkpoints/replay_buffer.pkl``. Checkpoints are
+written to a temp file and renamed. ``resume`` reloads ``last.zip`` and the replay buffer and
+continues with the same step count; metrics rows after that checkpoint are dropped.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import time
+from functools import partial
+from pathlib import Path
+
+import numpy as np
+
+from passnav.config import atomic_write_bytes
+from passnav.rl.checkpoint import CheckpointError
+
+
+def _atomic_save(save, path: Path) -> Path:
+    """``save(tmp)`` then rename onto ``path`` (SB3 writes .zip / .pkl itself)."""
+    tmp = path.with_name(f".{path.stem}.tmp{path.suffix}")
+    save(tmp)
+    os.replace(tmp, path)
+    return path
+
+
+def _vec_env(cfg, make_env):
+    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
+
+    fns = [partial(make_env, rank, cfg.ppo.seed + rank) for rank in range(cfg.n_envs)]
+    if cfg.n_envs == 1:
+        return DummyVecEnv(fns)
+    return SubprocVecEnv(fns, start_method="spawn")
+
+
+def _callback(cfg, out_dir, metrics, bar, task, eval_env_fn, best, first_update):
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    from passnav.rl.ppo import episode_stats
+    from passnav.train import EVAL_SEED_OFFSET, _fmt, evaluate
+
+    ckpt = out_dir / "checkpoints"
+    off = cfg.offpolicy
+
+    class RunCallback(BaseCallback):
+        """Episode stats, metrics rows, evaluation, checkpoints and the progress bar."""
+
+        def _on_training_start(self) -> None:
+            n = self.training_env.num_envs
+            self.ret, self.len = np.zeros(n), np.zeros(n, dtype=int)
+            self.episodes: list[dict] = []
+            self.losses: dict[str, float] = {}
+            self.update, self.best, self.eval_env = first_update, best, None
+            self.t0, self.step0 = time.perf_counter(), self.num_timesteps
+            self.last_ckpt = self.num_timesteps
+
+        def _on_step(self) -> bool:
+            for key in ("train/actor_loss", "train/critic_loss", "train/ent_coef"):
+                if key in self.model.logger.name_to_value:
+                    self.losses[key] = float(self.model.logger.name_to_value[key])
+            self.ret += self.locals["rewards"]
+            self.len += 1
+            for i in np.flatnonzero(self.locals["dones"]):
+                info = self.locals["infos"][i]
+                self.episodes.append({"reward": float(self.ret[i]), "length": int(self.len[i]),
+                                      "success": bool(info.get("is_success", False)),
+                                      "collision": bool(info.get("collision", False))})
+                self.ret[i], self.len[i] = 0.0, 0
+            bar.update(task, completed=self.num_timesteps)
+            if self.num_timesteps - self.last_ckpt >= off.checkpoint_every:
+                self.save("last")
+            if self.num_timesteps // cfg.ppo.n_steps > self.update:
+                self.log_row()
+            return True
+
+        def act(self, obs):
+            return self.model.predict(obs, deterministic=True)[0]
+
+        def save(self, name: str) -> None:
+            _atomic_save(self.model.save, ckpt / f"{name}.zip")
+            if name == "last":
+                _atomic_save(self.model.save_replay_buffer, ckpt / "replay_buffer.pkl")
+                atomic_write_bytes(ckpt / "last_update.txt", str(self.update).encode())
+                self.last_ckpt = self.num_timesteps
+
+        def log_row(self) -> None:
+            self.update = self.num_timesteps // cfg.ppo.n_steps
+            elapsed = time.perf_counter() - self.t0
+            row = {"update": self.update, "global_step": self.num_timesteps,
+                   **episode_stats(self.episodes),
+                   "policy_loss": self.losses.get("train/actor_loss", math.nan),
+                   "value_loss": self.losses.get("train/critic_loss", math.nan),
+                   "learning_rate": off.learning_rate,
+                   "steps_per_s": (self.num_timesteps - self.step0) / max(elapsed, 1e-9)}
+            every = cfg.eval_every_updates
+            if every and self.update % every == 0:
+                if self.eval_env is None:
+                    self.eval_env = eval_env_fn()
+                ev = evaluate(self.act, self.eval_env, cfg.eval_episodes,
+                              cfg.ppo.seed + EVAL_SEED_OFFSET)
+                row.update(ev)
+                if self.best is None or ((ev["eval_success_rate"], ev["eval_reward_mean"])
+                                         > (self.best["eval_success_rate"],
+                                            self.best["eval_reward_mean"])):
+                    self.best = {**ev, "update": self.update}
+                    self.save("best")
+            metrics.append(row)
+            bar.update(task, sps=f"{row['steps_per_s']:.0f}", success=_fmt(row["success_rate"]),
+                       reward=_fmt(row["ep_reward_mean"]))
+            self.episodes, self.t0, self.step0 = [], time.perf_counter(), self.num_timesteps
+
+        def _on_training_end(self) -> None:
+            if self.eval_env is not None:
+                self.eval_env.close()
+
+    return RunCallback()
+
+
+def train_offpolicy(cfg, out_dir: Path, resume: bool, make_env, progress: bool):
+    """Train ``cfg.algo`` (sac | td3 | ddpg) into ``out_dir``; returns a TrainResult."""
+    from passnav.rl.baselines import build_model, load_model
+    from passnav.train import EVAL_SEED_OFFSET, MetricsCSV, TrainResult, _progress_bar
+
+    ckpt = out_dir / "checkpoints"
+    env = _vec_env(cfg, make_env)
+    metrics = None
+    try:
+        first_update = 0
+        if resume:
+            last = ckpt / "last.zip"
+            if not last.exists():
+                raise CheckpointError(f"{last}: nothing to resume (no checkpoint yet; delete the "
+                                      "directory and start again)")
+            model = load_model(cfg.algo, last, env=env)
+            model.load_replay_buffer(ckpt / "replay_buffer.pkl")
+            first_update = int((ckpt / "last_update.txt").read_text())
+        else:
+            model = build_model(cfg.algo, env, cfg.offpolicy, cfg.ppo.seed)
+        metrics = MetricsCSV(out_dir / "metrics.csv",
+                             keep_up_to_update=first_update if resume else None)
+        total = cfg.ppo.total_timesteps
+        with _progress_bar(progress) as bar:
+            task = bar.add_task("train", total=total, completed=model.num_timesteps, sps="-",
+                                success="-", reward="-", cur=cfg.algo)
+            cb = _callback(cfg, out_dir, metrics, bar, task,
+                           partial(make_env, cfg.n_envs, cfg.ppo.seed + EVAL_SEED_OFFSET),
+                           None, first_update)
+            model.learn(total - model.num_timesteps, callback=cb, reset_num_timesteps=not resume)
+        cb.save("last")
+        final = _atomic_save(model.save, ckpt / "final.zip")
+    finally:
+        env.close()
+        if metrics is not None:
+            metrics.close()
+    from passnav.plots import plot_training_curves
+
+    plot_training_curves(out_dir / "metrics.csv", out_dir / "training_curves.png")
+    return TrainResult(out_dir, model.num_timesteps, cb.update, final, cb.best)

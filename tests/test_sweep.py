@@ -1,0 +1,77 @@
+"""passnav sweep / compare: expansion, local and Ray backends, failure handling (issue 7)."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from passnav.compare import aggregate, plot_curves, write_table
+from passnav.config import PassnavError
+from passnav.sweep import SweepConfig, expand, run_sweep
+from tests.conftest import LEVELS
+
+LEVEL = str(LEVELS / "main" / "level_000")
+TINY = {"ppo.n_steps": 32, "ppo.batch_size": 16, "ppo.n_epochs": 1, "eval_every_updates": 0,
+        "levels": [LEVEL], "env.max_steps": 10}
+
+
+def tiny_sweep(**extra) -> SweepConfig:
+    data = {"preset": "fast", "base": TINY, "steps": 32, "seeds": [1, 2],
+            "eval": {"levels": [LEVEL], "episodes": 2}, "workers": 2, **extra}
+    return SweepConfig.model_validate(data)
+
+
+def test_expand_grid_rows_and_seeds(tmp_path):
+    cfg = SweepConfig.model_validate({
+        "rows": [{"name": "PPO", "overrides": {"algo": "ppo"}}, {"name": "SAC", "overrides": {"algo": "sac"}}],
+        "grid": {"env.frame_stack": [1, 3]}, "seeds": [7, 8], "steps": 100})
+    specs = expand(cfg, tmp_path)
+    assert len(specs) == 2 * 2 * 2
+    assert specs[0].name == "PPO_frame_stack=1_s7" and specs[0].overrides["env.frame_stack"] == 1
+    assert all(s.overrides["ppo.total_timesteps"] == 100 for s in specs)
+    assert len({s.out for s in specs}) == 8
+    with pytest.raises(ValueError, match="duplicate"):
+        SweepConfig.model_validate({"rows": [{"name": "a"}, {"name": "a"}]})
+    with pytest.raises(PassnavError, match="same directory"):
+        expand(SweepConfig.model_validate({"rows": [{"name": "a b"}, {"name": "a_b"}]}), tmp_path)
+
+
+def _numbers(results):
+    return [(r["name"], r["eval"], r["final_policy_loss"], r["final_value_loss"], r["steps"])
+            for r in results]
+
+
+def test_local_and_ray_backends_give_the_same_results(tmp_path):
+    ray = pytest.importorskip("ray")
+    local = run_sweep(tiny_sweep(), tmp_path / "local")
+    assert [r["status"] for r in local] == ["ok", "ok"]
+    assert (tmp_path / "local" / "sweep.csv").read_text().count("\n") == 3
+    # a rerun skips finished runs and returns the same numbers
+    assert _numbers(run_sweep(tiny_sweep(), tmp_path / "local")) == _numbers(local)
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    try:
+        remote = run_sweep(tiny_sweep(backend="ray"), tmp_path / "ray")
+    finally:
+        ray.shutdown()
+    assert _numbers(remote) == _numbers(local)
+    # each run directory is complete
+    run = tmp_path / "ray" / "runs" / "base_s1"
+    for name in ("config.yaml", "metrics.csv", "result.json", "checkpoints/final.pt"):
+        assert (run / name).exists(), name
+
+
+def test_a_failed_run_is_retried_once_and_does_not_stop_the_sweep(tmp_path):
+    cfg = tiny_sweep(rows=[{"name": "good"},
+                           {"name": "bad", "overrides": {"levels": [str(tmp_path / "missing")]}}],
+                     seeds=[1])
+    results = run_sweep(cfg, tmp_path / "s")
+    by = {r["row"]: r for r in results}
+    assert by["good"]["status"] == "ok" and by["good"]["attempts"] == 1
+    assert by["bad"]["status"] == "failed" and by["bad"]["attempts"] == 2
+    assert "missing" in by["bad"]["error"]
+    table = aggregate(results)
+    assert [t["row"] for t in table] == ["good"]
+    js, cs, md = write_table(table, tmp_path / "s" / "compare")
+    assert json.loads(js.read_text())[0]["seeds"] == 1 and "good" in md.read_text()
+    assert plot_curves(results, tmp_path / "s" / "curves.png").stat().st_size > 1000
