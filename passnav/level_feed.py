@@ -50,6 +50,7 @@ from passnav.curriculum import (
 )
 from passnav.generator import GeneratorConfig, layout, write_level
 from passnav.level import LEVEL_FILE
+from passnav.rl.ppo import _final_flag
 
 CurriculumKind = Literal["none", "ladder", "plr", "random"]
 DEFAULT_LADDER = Path(__file__).resolve().parent.parent / "levels" / "curriculum" / "ladder.yaml"
@@ -227,11 +228,6 @@ class _Finished:
     success: bool
     sphere_frac: float
     new: bool
-
-
-def _final_flag(final_info: dict, key: str, i: int) -> bool:
-    mask = final_info.get(f"_{key}")
-    return bool(mask is not None and mask[i] and final_info[key][i])
 
 
 class CurriculumVecEnv(VectorWrapper):

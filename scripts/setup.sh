@@ -2,6 +2,7 @@
 # Set up passnav in ./.venv from nothing but Python 3.10+.
 #   bash scripts/setup.sh          the package
 #   bash scripts/setup.sh --dev    the package and the test tools (pytest, hypothesis, ruff)
+#   bash scripts/setup.sh --all    also the baselines (SB3), export (ONNX) and ray extras
 # torch is installed FIRST and pinned: `torch==2.13.0` is a CPU build on these machines,
 # while an unpinned torch would pull a CUDA build of several GB.
 set -euo pipefail
@@ -11,7 +12,7 @@ extras=""
 for arg in "$@"; do
   case "$arg" in
     --dev) extras="[dev]" ;;
-    --all) extras="[dev,baselines,export]" ;;
+    --all) extras="[dev,baselines,export,ray]" ;;
     *) echo "setup.sh: unknown option $arg (use --dev or --all)" >&2; exit 2 ;;
   esac
 done
