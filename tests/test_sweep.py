@@ -24,7 +24,8 @@ def tiny_sweep(**extra) -> SweepConfig:
 
 def test_expand_grid_rows_and_seeds(tmp_path):
     cfg = SweepConfig.model_validate({
-        "rows": [{"name": "PPO", "overrides": {"algo": "ppo"}}, {"name": "SAC", "overrides": {"algo": "sac"}}],
+        "rows": [{"name": "PPO", "overrides": {"algo": "ppo"}},
+                 {"name": "SAC", "overrides": {"algo": "sac"}}],
         "grid": {"env.frame_stack": [1, 3]}, "seeds": [7, 8], "steps": 100})
     specs = expand(cfg, tmp_path)
     assert len(specs) == 2 * 2 * 2
