@@ -65,14 +65,14 @@ def test_feed_plays_the_sampled_levels_in_order(tmp_path):
 
 
 def test_feed_is_deterministic(tmp_path):
-    runs = []
+    runs, files = [], []
     for k in range(2):
         env = feed(tmp_path / str(k), UniformScheduler(GeneratorConfig(**EASY, seed=5)))
         runs.append(play(env, 40, seed=3))
+        files.append([(s.generated.path / "level.urdf").read_bytes() for s in env.current])
         env.close()
     assert runs[0] == runs[1]
-    files = [sorted(p.name for p in (tmp_path / str(k) / "cache").iterdir()) for k in range(2)]
-    assert files[0] == files[1]
+    assert files[0] == files[1]  # the same level files, byte for byte
 
 
 def test_ladder_stage_noise_reaches_the_env(tmp_path):
