@@ -7,8 +7,9 @@ with :func:`passnav.train.train` and then evaluated deterministically with
 :func:`passnav.evaluate.evaluate` on ``eval.levels``; its summary goes to ``result.json`` in
 the run directory and into ``OUT/sweep.json`` / ``OUT/sweep.csv``.
 
-* Each run is complete and resumable on its own: a run with ``result.json`` is skipped, one
-  with a checkpoint is resumed, others start fresh.
+* Each run is complete and resumable on its own: a run whose ``result.json`` has the
+  requested budget is skipped, one with a checkpoint is resumed (also when the budget grew:
+  it continues to the new budget), others start fresh.
 * A run that raises is reported and retried once (resuming where it can); a run that fails
   twice is recorded with its error and never stops the others.
 * Backends: ``local`` (one process per run, ``workers`` at a time, default one per core) and
@@ -137,18 +138,23 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
     torch.set_num_threads(1)
     out = Path(spec.out)
     result_path = out / "result.json"
-    if result_path.exists():
-        return json.loads(result_path.read_text())
     cfg = resolve_config(spec.preset, spec.config, spec.overrides)
+    budget = cfg.ppo.total_timesteps
+    if result_path.exists():
+        done = json.loads(result_path.read_text())
+        if done.get("budget") == budget:
+            return done
     ckpt = out / "checkpoints"
     final = ckpt / ("final.pt" if cfg.algo == "ppo" else "final.zip")
-    if not final.exists():
+    trained = read_metrics(out / "metrics.csv")[-1]["global_step"] if final.exists() else 0
+    if not final.exists() or trained < budget:
+        # a larger budget than the run had: it continues from its last checkpoint
         resumable = (ckpt / "last.pt").exists() or (ckpt / "last.zip").exists()
         if out.exists() and not resumable:
             import shutil
 
             shutil.rmtree(out)  # started but never checkpointed: nothing to keep
-        train(cfg if not resumable else None, out, resume=resumable, progress=False)
+        train(cfg, out, resume=resumable, progress=False)
     rows = read_metrics(out / "metrics.csv")
     last = rows[-1] if rows else {}
     evals = {}
@@ -165,7 +171,7 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
         "algo": cfg.algo, "frame_stack": cfg.env.get("frame_stack", 3),
         "obs_mode": cfg.env.get("obs_mode", "gray"), "steps": int(last.get("global_step", 0)),
         "final_policy_loss": last.get("policy_loss"), "final_value_loss": last.get("value_loss"),
-        "eval": evals, "out": str(out),
+        "budget": budget, "eval": evals, "out": str(out),
     }
     atomic_write_bytes(result_path, json.dumps(result, indent=1).encode())
     return result

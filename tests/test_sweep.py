@@ -76,3 +76,12 @@ def test_a_failed_run_is_retried_once_and_does_not_stop_the_sweep(tmp_path):
     js, cs, md = write_table(table, tmp_path / "s" / "compare")
     assert json.loads(js.read_text())[0]["seeds"] == 1 and "good" in md.read_text()
     assert plot_curves(results, tmp_path / "s" / "curves.png").stat().st_size > 1000
+
+
+def test_a_larger_budget_continues_the_runs(tmp_path):
+    first = run_sweep(tiny_sweep(seeds=[1], workers=1), tmp_path / "s")
+    assert first[0]["steps"] == 32
+    more = run_sweep(tiny_sweep(seeds=[1], workers=1, steps=64), tmp_path / "s")
+    assert more[0]["status"] == "ok" and more[0]["steps"] == 64 and more[0]["budget"] == 64
+    metrics = (tmp_path / "s" / "runs" / "base_s1" / "metrics.csv").read_text().splitlines()
+    assert [line.split(",")[0] for line in metrics[1:]] == ["1", "2"]
