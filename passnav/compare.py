@@ -3,8 +3,9 @@
 The config is a :class:`passnav.sweep.SweepConfig` whose ``rows`` are the table rows (e.g.
 ``{name: SAC, overrides: {algo: sac}}``). After the sweep, :func:`aggregate` gives, per row
 and evaluation level set, the Table 2 columns as mean ± std over seeds: average episode
-length, reward, success rate, collision rate and final training loss (policy + value loss
-of the last logged update). :func:`plot_curves` draws the rows' mean learning curves (the
+length, reward, success rate, collision rate (deterministic evaluation), final training loss (policy +
+value loss of the last logged update) and the success rate of the last training rollout
+(the column the paper's Table 2 reports). :func:`plot_curves` draws the rows' mean learning curves (the
 paper's Fig. 7) from the runs' ``metrics.csv``.
 """
 
@@ -21,13 +22,24 @@ import numpy as np
 
 from passnav.config import atomic_write_bytes
 
-COLUMNS = ("length", "reward", "success_rate", "collision_rate", "final_loss")
+COLUMNS = ("length", "reward", "success_rate", "collision_rate", "final_loss", "rollout_success")
 
 
 def _loss(r: dict[str, Any]) -> float:
     parts = [r.get("final_policy_loss"), r.get("final_value_loss")]
     vals = [float(p) for p in parts if p is not None and not math.isnan(float(p))]
     return float(sum(vals)) if vals else math.nan
+
+
+def _rollout_success(r: dict[str, Any]) -> float:
+    """Success rate of the last logged training rollout (the paper's Table 2 column)."""
+    value = r.get("final_rollout_success")
+    if value is None and (Path(r.get("out", "")) / "metrics.csv").exists():
+        from passnav.plots import read_metrics
+
+        rows = read_metrics(Path(r["out"]) / "metrics.csv")
+        value = rows[-1]["success_rate"] if rows else None
+    return math.nan if value is None else float(value)
 
 
 def aggregate(results: list[dict[str, Any]]) -> list[dict[str, Any]]:
@@ -39,7 +51,8 @@ def aggregate(results: list[dict[str, Any]]) -> list[dict[str, Any]]:
             failed[r["row"]] = failed.get(r["row"], 0) + 1
             continue
         for levels, ev in r["eval"].items():
-            groups.setdefault((r["row"], levels), []).append({**ev, "final_loss": _loss(r)})
+            groups.setdefault((r["row"], levels), []).append(
+                {**ev, "final_loss": _loss(r), "rollout_success": _rollout_success(r)})
     table = []
     for (row, levels), runs in groups.items():
         entry: dict[str, Any] = {"row": row, "levels": levels, "seeds": len(runs),
@@ -64,8 +77,8 @@ def write_table(table: list[dict[str, Any]], out: str | Path) -> tuple[Path, Pat
         w.writerow([e["row"], e["levels"], e["seeds"],
                     *(e[c][s] for c in COLUMNS for s in ("mean", "std"))])
     atomic_write_bytes(cs, buf.getvalue().encode())
-    lines = ["| row | levels | seeds | length | reward | success | collision | final loss |",
-             "|---|---|---|---|---|---|---|---|"]
+    lines = ["| row | levels | seeds | length | reward | success | collision | final loss "
+             "| final rollout success |", "|---|---|---|---|---|---|---|---|---|"]
     for e in table:
         cells = [f"{e[c]['mean']:.3g} ± {e[c]['std']:.2g}" for c in COLUMNS]
         lines.append(f"| {e['row']} | {e['levels']} | {e['seeds']} | " + " | ".join(cells) + " |")

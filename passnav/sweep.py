@@ -171,6 +171,7 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
         "algo": cfg.algo, "frame_stack": cfg.env.get("frame_stack", 3),
         "obs_mode": cfg.env.get("obs_mode", "gray"), "steps": int(last.get("global_step", 0)),
         "final_policy_loss": last.get("policy_loss"), "final_value_loss": last.get("value_loss"),
+        "final_rollout_success": last.get("success_rate"),
         "budget": budget, "eval": evals, "out": str(out),
     }
     atomic_write_bytes(result_path, json.dumps(result, indent=1).encode())
@@ -221,7 +222,8 @@ def _ray(specs: list[RunSpec], workers: int, address: str | None, submit_done: C
 
 CSV_COLUMNS = ("name", "row", "seed", "status", "algo", "frame_stack", "obs_mode", "steps",
                "levels", "success_rate", "collision_rate", "reward", "length",
-               "final_policy_loss", "final_value_loss", "attempts", "error")
+               "final_rollout_success", "final_policy_loss", "final_value_loss", "attempts",
+               "error")
 
 
 def run_sweep(cfg: SweepConfig, out: str | Path,
