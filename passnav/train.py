@@ -44,6 +44,7 @@ from pydantic import (
 )
 
 from passnav.config import PassnavError, read_yaml
+from passnav.curriculum import Scheduler
 from passnav.level_feed import (
     CURRICULUM_KEYS,
     CurriculumSettings,
@@ -500,6 +501,7 @@ def train(
     make_env: EnvFactory | None = None,
     progress: bool = True,
     device: str = "cpu",
+    scheduler: Scheduler | None = None,
 ) -> TrainResult:
     """Train PPO into ``out_dir``; see the module docstring for the directory layout.
 
@@ -512,6 +514,9 @@ def train(
             Rank ``n_envs`` builds the evaluation env.
         progress: show a rich progress bar.
         device: torch device.
+        scheduler: your own :class:`passnav.curriculum.Scheduler` (see
+            examples/custom_curriculum.py) instead of ``cfg.curriculum``'s; its ``state()``
+            is checkpointed and restored on resume like a built-in one's.
 
     Raises:
         RunExistsError, CheckpointError, ConfigError, passnav.rl.ppo.TrainingDiverged
@@ -549,8 +554,8 @@ def train(
     seed_everything(seed)
     vec_env = make_vector_env([partial(make_env, rank, seed + rank) for rank in range(cfg.n_envs)])
     feed = None
-    if cfg.curriculum.kind != "none":
-        scheduler = make_scheduler(cfg.curriculum, seed)
+    if cfg.curriculum.kind != "none" or scheduler is not None:
+        scheduler = scheduler or make_scheduler(cfg.curriculum, seed)
         state = (checkpoint or {}).get("extra", {}).get("curriculum")
         if state is not None:
             scheduler.load_state(state)

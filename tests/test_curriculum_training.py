@@ -156,3 +156,21 @@ def test_curriculum_settings_and_files_fail_loudly(tmp_path):
                        capture_output=True, text=True)
     assert r.returncode == 2 and "windw" in r.stderr and "Traceback" not in r.stderr
     assert len(r.stderr.strip().splitlines()) == 1
+
+
+def test_a_custom_scheduler_from_the_example_trains_and_resumes(tmp_path):
+    import importlib.util
+
+    from tests.conftest import ROOT
+
+    spec = importlib.util.spec_from_file_location("custom", ROOT / "examples" / "custom_curriculum.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    out = tmp_path / "custom"
+    sched = mod.WideningShapes(ramp_episodes=10)
+    train(tiny(tmp_path, "none", **{"curriculum.kind": "none"}), out, progress=False, scheduler=sched)
+    saved = json.loads((out / "curriculum_state.json").read_text())["count"]
+    assert sched.count > 2 and saved > 0
+    again = mod.WideningShapes(ramp_episodes=10)  # a fresh object: its state comes from the run
+    train(tiny(tmp_path, "none", steps=256), out, resume=True, progress=False, scheduler=again)
+    assert again.count > saved
