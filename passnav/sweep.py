@@ -26,6 +26,8 @@ import itertools
 import json
 import os
 import re
+import signal
+import threading
 import traceback
 from collections.abc import Callable
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
@@ -190,15 +192,28 @@ def _safe(spec: RunSpec) -> dict[str, Any]:
 
 def _local(specs: list[RunSpec], workers: int, submit_done: Callable) -> None:
     ctx = get_context("spawn")
-    with ProcessPoolExecutor(workers, mp_context=ctx) as pool:
+    pool = ProcessPoolExecutor(workers, mp_context=ctx)
+    try:
         pending = {pool.submit(_safe, s): s for s in specs}
         while pending:
             done, _ = wait(pending, return_when=FIRST_COMPLETED)
             for fut in done:
                 spec = pending.pop(fut)
-                retry = submit_done(spec, fut.result())
-                if retry:
+                try:
+                    result = fut.result()
+                except Exception as exc:  # the worker process itself died
+                    result = {"name": spec.name, "row": spec.row, "seed": spec.seed,
+                              "status": "failed", "error": f"worker died: {exc}"}
+                if submit_done(spec, result):
                     pending[pool.submit(_safe, spec)] = spec
+    except BaseException:
+        # interrupted (Ctrl-C, SIGTERM): stop the runs too, so none is left orphaned; each
+        # resumes from its last checkpoint on the next `passnav sweep`
+        for proc in list(getattr(pool, "_processes", {}).values()):
+            proc.terminate()
+        raise
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)
 
 
 def _ray(specs: list[RunSpec], workers: int, address: str | None, submit_done: Callable) -> None:
@@ -251,13 +266,24 @@ def run_sweep(cfg: SweepConfig, out: str | Path,
         return False
 
     workers = cfg.workers or os.cpu_count() or 1
-    if cfg.backend == "local":
-        _local(specs, workers, done)
-    else:
-        _ray(specs, workers, cfg.address, done)
+    previous = None
+    if threading.current_thread() is threading.main_thread():
+        previous = signal.signal(signal.SIGTERM, _raise_interrupt)
+    try:
+        if cfg.backend == "local":
+            _local(specs, workers, done)
+        else:
+            _ray(specs, workers, cfg.address, done)
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
     ordered = [results[s.name] for s in specs]
     _write_summary(out, ordered)
     return ordered
+
+
+def _raise_interrupt(signum, frame):
+    raise KeyboardInterrupt(f"signal {signum}")
 
 
 def _write_summary(out: Path, results: list[dict[str, Any]]) -> None:
