@@ -350,14 +350,19 @@ def _run_sweep_with_progress(cfg, out: Path):
     return results, failed
 
 
+BACKEND_OPTION = typer.Option(None, help="local (processes here, default) | ray.")
+ADDRESS_OPTION = typer.Option(None, help="Ray cluster address (backend ray).")
+WORKERS_OPTION = typer.Option(None, min=1, help="Runs at a time (default: one per core).")
+
+
 @app.command("sweep")
 def sweep_cmd(
     config: Path = typer.Option(..., "--config", "-c", help="Sweep YAML (preset:, base:, grid:, "
                                 "rows:, seeds:, steps:, eval:, backend:)."),
     out: Path = typer.Option(Path("runs/sweep"), "--out", "-o", help="Sweep directory."),
-    backend: Optional[str] = typer.Option(None, help="local (processes here) | ray."),
-    address: Optional[str] = typer.Option(None, help="Ray cluster address (backend ray)."),
-    workers: Optional[int] = typer.Option(None, min=1, help="Runs at a time (default: cores)."),
+    backend: Optional[str] = BACKEND_OPTION,
+    address: Optional[str] = ADDRESS_OPTION,
+    workers: Optional[int] = WORKERS_OPTION,
 ) -> None:
     """Train and evaluate a grid of config overrides x seeds, locally or on Ray.
 
@@ -378,9 +383,9 @@ def compare_cmd(
     config: Path = typer.Option(..., "--config", "-c", help="Sweep YAML whose rows: are the "
                                 "table rows (e.g. examples/configs/compare_table2.yaml)."),
     out: Path = typer.Option(Path("runs/compare"), "--out", "-o", help="Output directory."),
-    backend: Optional[str] = typer.Option(None, help="local | ray."),
-    address: Optional[str] = typer.Option(None, help="Ray cluster address (backend ray)."),
-    workers: Optional[int] = typer.Option(None, min=1, help="Runs at a time (default: cores)."),
+    backend: Optional[str] = BACKEND_OPTION,
+    address: Optional[str] = ADDRESS_OPTION,
+    workers: Optional[int] = WORKERS_OPTION,
 ) -> None:
     """The paper's Table 2: rows (algorithm x stack size) x seeds, trained and evaluated.
 
