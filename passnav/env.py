@@ -108,6 +108,7 @@ class PassageNavEnv(gym.Env):
         self.level_id = ""
         self._base_noise = self.config.noise.strength
         self._base_wind = self.config.disturbances.wind_accel
+        self._overridden = False
         self._stack = np.zeros(self.observation_space.shape, np.float32)
         self._last_rgb: np.ndarray | None = None
         self._last_frame: np.ndarray | None = None
@@ -161,6 +162,7 @@ class PassageNavEnv(gym.Env):
         noise, wind = spec.get("noise"), spec.get("wind")
         self.config.noise.strength = self._base_noise if noise is None else float(noise)
         self.config.disturbances.wind_accel = self._base_wind if wind is None else float(wind)
+        self._overridden = True
         self.level_id = str(spec["id"])
         return load_level(spec["path"])
 
@@ -171,6 +173,10 @@ class PassageNavEnv(gym.Env):
         else:
             self.level = self._choose_level(options)
             self.level_id = self.level.name
+            if self._overridden:  # back to the env's own noise and wind after a curriculum level
+                self.config.noise.strength = self._base_noise
+                self.config.disturbances.wind_accel = self._base_wind
+                self._overridden = False
         self.world.use_level(self.level)
         start = self.level.start
         if self.config.randomize_start:

@@ -84,6 +84,7 @@ def test_ladder_stage_noise_reaches_the_env(tmp_path):
     inner.pending_level = None
     inner.reset(seed=0)  # a plain reset goes back to the env's own level and settings
     assert inner.level_id == inner.level.name
+    assert inner.config.noise.strength == 0.0 and inner.config.disturbances.wind_accel == 0.0
     env.close()
 
 
