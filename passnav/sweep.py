@@ -180,14 +180,19 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
     return result
 
 
+def _failed(spec: RunSpec, error: str, trace: str = "") -> dict[str, Any]:
+    """The result of a run that raised (or whose worker died)."""
+    return {"name": spec.name, "row": spec.row, "seed": spec.seed, "status": "failed",
+            "error": error, "traceback": trace[-4000:]}
+
+
 def _safe(spec: RunSpec) -> dict[str, Any]:
     """run_one, turning an exception into a failed result (so a worker never dies)."""
     try:
         return run_one(spec)
     except BaseException as exc:  # noqa: BLE001  (report every failure, then carry on)
-        return {"name": spec.name, "row": spec.row, "seed": spec.seed, "status": "failed",
-                "error": f"{type(exc).__name__}: {exc}",
-                "traceback": "".join(traceback.format_exception(exc))[-4000:]}
+        return _failed(spec, f"{type(exc).__name__}: {exc}",
+                       "".join(traceback.format_exception(exc)))
 
 
 def _local(specs: list[RunSpec], workers: int, submit_done: Callable) -> None:
@@ -202,8 +207,7 @@ def _local(specs: list[RunSpec], workers: int, submit_done: Callable) -> None:
                 try:
                     result = fut.result()
                 except Exception as exc:  # the worker process itself died
-                    result = {"name": spec.name, "row": spec.row, "seed": spec.seed,
-                              "status": "failed", "error": f"worker died: {exc}"}
+                    result = _failed(spec, f"worker died: {exc}")
                 if submit_done(spec, result):
                     pending[pool.submit(_safe, spec)] = spec
     except BaseException:

@@ -473,6 +473,13 @@ class _RunCallback(Callback):
             self.eval_env.close()
 
 
+def _write_config(cfg: TrainConfig, out_dir: Path) -> None:
+    """The fully resolved config.yaml of a run (PPO and off-policy alike)."""
+    (out_dir / "config.yaml").write_text(
+        yaml.safe_dump(cfg.model_dump(mode="json"), sort_keys=False)
+    )
+
+
 def _train_offpolicy(cfg: TrainConfig, out_dir: Path, resume: bool,
                      make_env: EnvFactory | None, progress: bool) -> TrainResult:
     from passnav.train_offpolicy import train_offpolicy
@@ -480,8 +487,7 @@ def _train_offpolicy(cfg: TrainConfig, out_dir: Path, resume: bool,
     if cfg.curriculum.kind != "none":
         raise ConfigError(f"curriculum.kind = {cfg.curriculum.kind!r}: curricula drive PPO only "
                           f"(algo = {cfg.algo!r})")
-    (out_dir / "config.yaml").write_text(
-        yaml.safe_dump(cfg.model_dump(mode="json"), sort_keys=False))
+    _write_config(cfg, out_dir)
     seed_everything(cfg.ppo.seed)
     return train_offpolicy(cfg, out_dir, resume, make_env or default_env_factory(cfg), progress)
 
@@ -545,9 +551,7 @@ def train(
         raise ValueError("train() needs a TrainConfig unless resuming")
     else:
         _prepare_new_run(out_dir)
-    (out_dir / "config.yaml").write_text(
-        yaml.safe_dump(cfg.model_dump(mode="json"), sort_keys=False)
-    )
+    _write_config(cfg, out_dir)
 
     make_env = make_env or default_env_factory(cfg)
     seed = cfg.ppo.seed
