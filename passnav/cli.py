@@ -175,7 +175,7 @@ def train_cmd(
     from checkpoints/last.pt with the same step count, optimiser and RNG state.
     """
     from passnav.rl.ppo import TrainingDiverged
-    from passnav.train import resolve_config, train
+    from passnav.train import resolve_config, resolve_resume_config, train
 
     overrides = {"ppo.total_timesteps": steps, "ppo.seed": seed, "env.frame_stack": stack,
                  "n_envs": envs, "levels": [str(p) for p in levels] if levels else None,
@@ -191,8 +191,10 @@ def train_cmd(
         if curriculum_config is not None:
             section = load_curriculum_file(curriculum, curriculum_config)
             overrides[f"curriculum.{curriculum}"] = section[curriculum]
-    # On --resume without options the run's own config is used.
-    cfg = resolve_config(preset, config, overrides) if not resume or config or overrides else None
+    if not resume:
+        cfg = resolve_config(preset, config, overrides)
+    else:  # the run's own config, with any options (only --steps may differ) on top
+        cfg = resolve_resume_config(out, config, overrides) if config or overrides else None
     try:
         result = train(cfg, out, resume=resume, progress=progress)
     except TrainingDiverged as exc:

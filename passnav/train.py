@@ -219,7 +219,26 @@ def resolve_config(
     """
     if preset not in PRESETS:
         raise ConfigError(f"unknown preset {preset!r} (choose from {', '.join(PRESETS)})")
-    layers = [(f"preset {preset!r}", {"ppo": dict(PRESETS[preset])})]
+    return _resolve([(f"preset {preset!r}", {"ppo": dict(PRESETS[preset])})], yaml_path, overrides)
+
+
+def resolve_resume_config(
+    out_dir: str | Path,
+    yaml_path: str | Path | None = None,
+    overrides: Mapping[str, Any] | None = None,
+) -> TrainConfig:
+    """The config of ``--resume`` with options: the run's own config.yaml < YAML < overrides.
+
+    So ``passnav train --out RUN --resume --steps 300000`` extends RUN with its own settings
+    (the preset is not applied again); ``train`` then refuses any change but the step budget.
+    """
+    path = Path(out_dir) / "config.yaml"
+    if not path.exists():
+        raise CheckpointError(f"{path}: nothing to resume (no run config in {out_dir})")
+    return _resolve([(str(path), _read_yaml(path))], yaml_path, overrides)
+
+
+def _resolve(layers: list[tuple[str, dict]], yaml_path, overrides) -> TrainConfig:
     if yaml_path is not None:
         layers.append((str(yaml_path), _read_yaml(Path(yaml_path))))
     if overrides:

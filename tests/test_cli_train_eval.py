@@ -36,6 +36,8 @@ def test_train_refuses_an_existing_run(tmp_path):
     one_line_error(passnav("train", "--out", run), "--resume")
     assert (run / "metrics.csv").read_text() == "update\n1\n"
     one_line_error(passnav("train", "--out", tmp_path / "none", "--resume"), "nothing to resume")
+    one_line_error(passnav("train", "--out", tmp_path / "none", "--resume", "--steps", 10),
+                   "nothing to resume")
 
 
 def test_eval_refuses_corrupt_foreign_and_mismatched_checkpoints(tmp_path):

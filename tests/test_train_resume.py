@@ -25,7 +25,14 @@ from passnav.rl.checkpoint import (
     set_rng_state,
 )
 from passnav.rl.ppo import TrainingDiverged
-from passnav.train import ConfigError, RunExistsError, TrainConfig, resolve_config, train
+from passnav.train import (
+    ConfigError,
+    RunExistsError,
+    TrainConfig,
+    resolve_config,
+    resolve_resume_config,
+    train,
+)
 
 REPO = Path(__file__).resolve().parents[1]
 TESTS = Path(__file__).resolve().parent
@@ -107,6 +114,18 @@ def test_resume_restores_weights_and_refuses_other_config(tmp_path):
     assert result.global_step == 192
     assert metrics_updates(run) == [1, 2, 3]
     assert before["update"] == 2
+
+
+def test_resume_with_a_new_budget_keeps_the_runs_own_settings(tmp_path):
+    # `passnav train --out RUN --resume --steps N`: the run's config.yaml is the base layer,
+    # not the preset, so a run trained on non-default settings can be extended.
+    run = tmp_path / "run"
+    train(tiny_config(**{"ppo.learning_rate": 1e-3}), run, make_env=make_toy_env, progress=False)
+    cfg = resolve_resume_config(run, overrides={"ppo.total_timesteps": 192})
+    assert cfg.ppo.learning_rate == 1e-3 and cfg.ppo.total_timesteps == 192
+    assert train(cfg, run, resume=True, make_env=make_toy_env, progress=False).global_step == 192
+    with pytest.raises(CheckpointError, match="nothing to resume"):
+        resolve_resume_config(tmp_path / "absent", overrides={"ppo.total_timesteps": 192})
 
 
 def test_refuses_existing_run(tmp_path):
