@@ -217,6 +217,7 @@ class EvalRequest:
     seed: int = 0
     stochastic: bool = False
     workers: int = field(default_factory=lambda: os.cpu_count() or 1)
+    # PassageNavEnv kwargs; for a checkpoint they go on top of the env it was trained with
     env: dict = field(default_factory=dict)
     record_actions: bool = False
 
@@ -227,7 +228,10 @@ def evaluate(req: EvalRequest, progress: Callable[[int], None] | None = None
     from passnav.level import discover_levels
 
     discover_levels(req.levels)  # clear error for a missing or empty directory first
-    episodes = evaluate_episodes(req.spec, [req.levels], req.env, req.sets * req.episodes,
+    # a checkpoint flies the env it was trained in (reward scale, stack, ...) unless req.env
+    # says otherwise, as `passnav eval` does
+    env = check_policy_matches(req.spec.checkpoint, req.env) if req.spec.checkpoint else req.env
+    episodes = evaluate_episodes(req.spec, [req.levels], env, req.sets * req.episodes,
                                  req.seed, req.stochastic, req.workers, req.record_actions,
                                  progress)
     summary = summarize(episodes, req.sets)
