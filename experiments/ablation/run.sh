@@ -8,24 +8,25 @@
 #   all three       = experiments/curriculum/base.yaml (fixed arm): policies/fast_tuned_s2024
 # Each is evaluated deterministically on levels/main, gen1, gen2 over 10 sets x 100 episodes
 # (seed 0). Resumable: finished runs and evaluations are skipped, interrupted runs resumed.
-# Usage: bash experiments/ablation/run.sh [NAME ...]   (default: every run and evaluation)
+# Usage: [SEED=2025] bash experiments/ablation/run.sh [NAME ...]   (default: both runs, seed 2024)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 PN=.venv/bin/passnav
 NAMES=("${@:-no_reward_scale no_action_std}")
+SEED=${SEED:-2024}
+export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}  # side by side with other runs: see docs/training.md
 evaluate() {  # POLICY OUT
   [ -f "$2.json" ] || $PN eval --policy "$1" --levels levels/main --levels levels/gen1 \
       --levels levels/gen2 --sets 10 --episodes 100 --seed 0 --workers 2 --out "$2"
 }
 for name in ${NAMES[*]}; do
-  out=runs/ablation_${name}_s2024
+  out=runs/ablation_${name}_s${SEED}
   if [ ! -f "$out/checkpoints/final.pt" ]; then
     if [ -f "$out/checkpoints/last.pt" ]; then $PN train --out "$out" --resume --no-progress
-    else $PN train --preset fast --config "experiments/ablation/$name.yaml" --seed 2024 \
+    else $PN train --preset fast --config "experiments/ablation/$name.yaml" --seed "$SEED" \
         --levels levels/main --out "$out" --no-progress; fi
   fi
   evaluate "$out/checkpoints/final.pt" "$out/eval_10x100"
 done
 # the full configuration, shipped (its 1 x 100 evaluation is in the curriculum experiment)
-mkdir -p runs/ablation_all_s2024
-evaluate policies/fast_tuned_s2024/policy.pt runs/ablation_all_s2024/eval_10x100
+[ "$SEED" != 2024 ] || evaluate policies/fast_tuned_s2024/policy.pt policies/fast_tuned_s2024/eval_10x100
