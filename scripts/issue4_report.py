@@ -28,7 +28,8 @@ from passnav.plots import figure_png, read_metrics
 SETS = {"levels/main": "main", "levels/gen1": "gen1", "levels/gen2": "gen2"}
 PAPER = {"main": (0.978, 0.037), "gen1": (0.981, 0.026), "gen2": (0.971, 0.041)}
 D = "docs/data/issue4"
-# name -> (label, what differs, run folder with metrics.csv + config.yaml, its evaluation JSON)
+# name -> (label, what differs, run folder with metrics.csv + config.yaml, its evaluation
+# JSON(s))
 CONFIGS = {
     "paper_s2024": ("paper", "Table 1 exactly", "policies/paper_s2024",
                     "policies/paper_s2024/eval_25x100.json"),
@@ -39,33 +40,36 @@ CONFIGS = {
                               f"{D}/no_reward_scale_s2024/eval_10x100.json"),
     "no_reward_scale_s2025": ("fast + std e^-1", "fast_tuned without the reward scale",
                               f"{D}/no_reward_scale_s2025",
-                              f"{D}/no_reward_scale_s2025/eval_10x100.json"),
+                              f"{D}/no_reward_scale_s2025/eval_3x100.json"),
     "no_action_std_s2024": ("fast + reward x0.1", "fast_tuned without the action std",
                             f"{D}/no_action_std_s2024",
-                            f"{D}/no_action_std_s2024/eval_10x100.json"),
+                            f"{D}/no_action_std_s2024/eval_3x100.json"),
     "fast_tuned_s2024": ("fast + reward x0.1 + std e^-1", "all three changes",
                          "policies/fast_tuned_s2024",
-                         "policies/fast_tuned_s2024/eval_10x100.json"),
+                         "policies/fast_tuned_s2024/eval_sets.json"),
     "plr200_s2024": ("fast_tuned + PLR, 200k", "generated corridors, 2x budget",
-                     f"{D}/plr200_s2024", f"{D}/plr200_s2024/eval_10x100.json"),
+                     f"{D}/plr200_s2024",
+                     (f"{D}/plr200_s2024/eval_10x100.json", f"{D}/plr200_s2024/eval_heldout.json")),
     "plr200_s2025": ("fast_tuned + PLR, 200k", "generated corridors, 2x budget",
-                     f"{D}/plr200_s2025", f"{D}/plr200_s2025/eval_10x100.json"),
+                     f"{D}/plr200_s2025", f"{D}/plr200_s2025/eval_3x100.json"),
 }
 
 
 def row(root: Path, name: str) -> dict:
     label, note, run, ev_path = CONFIGS[name]
     metrics = read_metrics(root / run / "metrics.csv")
-    ev = json.loads((root / ev_path).read_text())
+    paths = (ev_path,) if isinstance(ev_path, str) else ev_path
+    evals = [json.loads((root / p).read_text()) for p in paths]
+    ev = {"meta": evals[0]["meta"], "results": [r for e in evals for r in e["results"]]}
     out: dict = {"name": name, "config": label, "note": note,
                  "seed": int(name.rsplit("_s", 1)[1]),
                  "steps": int(metrics[-1]["global_step"]),
                  "final_rollout_success": metrics[-1]["success_rate"],
                  "train_min": sum(r["rollout_s"] + r["optimize_s"] for r in metrics) / 60,
                  "sets": ev["meta"]["sets"], "episodes": ev["meta"]["episodes"],
-                 "eval": ev_path}
+                 "eval": list(paths)}
     for res in ev["results"]:
-        key = SETS[res["levels"]]
+        key = SETS.get(res["levels"], "heldout")  # the 100 held-out generated corridors
         out[f"{key}_success"] = res["success"]["mean"]
         out[f"{key}_success_std"] = res["success"]["std"]
         out[f"{key}_collision"] = res["collision"]["mean"]
@@ -105,7 +109,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--root", type=Path, default=Path("."), help="Repository root.")
     ap.add_argument("--out", type=Path, default=Path(D), help="Where summary.* go.")
     args = ap.parse_args(argv)
-    names = [n for n, c in CONFIGS.items() if (args.root / c[3]).exists()]
+    def found(paths) -> bool:
+        return all((args.root / p).exists() for p in ((paths,) if isinstance(paths, str) else paths))
+
+    names = [n for n, c in CONFIGS.items() if found(c[3])]
     if not names:
         print(f"error: {args.root}: no evaluation of any configuration found", file=sys.stderr)
         return 2
@@ -118,12 +125,12 @@ def main(argv: list[str] | None = None) -> int:
     atomic_write_bytes(args.out / "summary.csv", buf.getvalue().encode())
     atomic_write_bytes(args.out / "summary.json", json.dumps(rows, indent=1).encode())
     atomic_write_bytes(args.out / "summary.png", figure(rows))
-    print("| configuration | seed | steps | sets × episodes | main | gen1 | gen2 | "
+    print("| configuration | seed | steps | sets × episodes | main | gen1 | gen2 | held-out 100 | "
           "final rollout success | train min |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         cells = " | ".join(f"{r[f'{s}_success']:.3f} ± {r[f'{s}_success_std']:.3f}"
-                           for s in SETS.values())
+                           if f"{s}_success" in r else "–" for s in (*SETS.values(), "heldout"))
         print(f"| {r['config']} | {r['seed']} | {r['steps']:,} | {r['sets']} × {r['episodes']} | "
               f"{cells} | {r['final_rollout_success']:.2f} | {r['train_min']:.1f} |")
     return 0

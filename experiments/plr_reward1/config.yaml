@@ -1,0 +1,13 @@
+# Issue 4: the two best findings together. PLR over generated corridors (the curriculum
+# experiment's best arm on held-out corridors) with the reward left at x1 (the ablation's best
+# fixed-level configuration: fast preset + initial action std e^-1, no reward scale), trained
+# 200k steps from scratch. NOT the paper's Table 1: see docs/results.md.
+ppo:
+  log_std_init: -1.0
+  total_timesteps: 200000
+n_envs: 2
+env:
+  reward:
+    scale: 1.0
+curriculum:
+  kind: plr

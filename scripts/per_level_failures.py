@@ -1,0 +1,65 @@
+"""Where a policy fails: success per corridor of a level set, and at which wall it crashes.
+
+    .venv/bin/python scripts/per_level_failures.py POLICY LEVELS [--episodes 200] [--out F.json]
+
+Runs a deterministic ``passnav eval``-style evaluation (episode k uses seed k, its corridor
+drawn from LEVELS) and groups the episodes by corridor: episodes, success rate, how many
+passages the failed episodes had passed (k = crashed at wall k+1), and per wall the largest
+lateral/vertical shift of its passage centre from the previous one (m). Prints one line per
+corridor and writes them as JSON.
+"""
+
+from __future__ import annotations
+
+import argparse
+import collections
+import json
+from pathlib import Path
+
+from passnav.config import atomic_write_bytes, read_yaml
+from passnav.evaluate import EvalRequest, PolicySpec, evaluate
+
+
+def per_level(policy: str, levels: str, episodes: int, workers: int) -> list[dict]:
+    _, eps = evaluate(EvalRequest(PolicySpec(checkpoint=policy), levels, sets=1,
+                                  episodes=episodes, seed=0, workers=workers))
+    by_level = collections.defaultdict(list)
+    for e in eps:
+        by_level[Path(e.level).name].append(e)
+    rows = []
+    for name, group in sorted(by_level.items()):
+        walls = read_yaml(Path(levels) / name / "level.yaml")["walls"]
+        centres = [(w["passage"]["y"], w["passage"]["z"]) for w in walls]
+        shifts = [round(max(abs(a[0] - b[0]), abs(a[1] - b[1])), 2)
+                  for b, a in zip(centres, centres[1:])]
+        fails = collections.Counter(e.passages for e in group if not e.success)
+        rows.append({"level": name, "episodes": len(group),
+                     "success": sum(e.success for e in group) / len(group),
+                     "failed_after_passages": {str(k): v for k, v in sorted(fails.items())},
+                     "shapes": [w["passage"]["shape"] for w in walls],
+                     "max_shift_from_previous_m": shifts})
+    return rows
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("policy")
+    ap.add_argument("levels")
+    ap.add_argument("--episodes", type=int, default=200)
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--out", type=Path)
+    args = ap.parse_args(argv)
+    rows = per_level(args.policy, args.levels, args.episodes, args.workers)
+    for r in rows:
+        print(f"{r['level']}: {r['episodes']:3d} episodes, success {r['success']:.2f}, "
+              f"failed after k passages {r['failed_after_passages']}, "
+              f"shifts {r['max_shift_from_previous_m']}")
+    if args.out is not None:
+        meta = {"policy": args.policy, "levels": args.levels, "episodes": args.episodes,
+                "seed": 0, "stochastic": False}
+        atomic_write_bytes(args.out, json.dumps({"meta": meta, "levels": rows}, indent=1).encode())
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
