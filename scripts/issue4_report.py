@@ -40,7 +40,7 @@ CONFIGS = {
                               f"{D}/no_reward_scale_s2024/eval_10x100.json"),
     "no_reward_scale_s2025": ("fast + std e^-1", "fast_tuned without the reward scale",
                               f"{D}/no_reward_scale_s2025",
-                              f"{D}/no_reward_scale_s2025/eval_3x100.json"),
+                              f"{D}/no_reward_scale_s2025/eval_10x100.json"),
     "no_action_std_s2024": ("fast + reward x0.1", "fast_tuned without the action std",
                             f"{D}/no_action_std_s2024",
                             f"{D}/no_action_std_s2024/eval_3x100.json"),
@@ -52,6 +52,10 @@ CONFIGS = {
                      (f"{D}/plr200_s2024/eval_10x100.json", f"{D}/plr200_s2024/eval_heldout.json")),
     "plr200_s2025": ("fast_tuned + PLR, 200k", "generated corridors, 2x budget",
                      f"{D}/plr200_s2025", f"{D}/plr200_s2025/eval_3x100.json"),
+    "plr_reward1_s2024": ("fast + std e^-1 + PLR, 200k", "PLR with the reward at x1",
+                          f"{D}/plr_reward1_s2024",
+                          (f"{D}/plr_reward1_s2024/eval_10x100.json",
+                           f"{D}/plr_reward1_s2024/eval_heldout.json")),
 }
 
 
@@ -119,13 +123,14 @@ def main(argv: list[str] | None = None) -> int:
     rows = [row(args.root, n) for n in names]
     flat = [{k: v for k, v in r.items() if not k.endswith("_per_set")} for r in rows]
     buf = io.StringIO()
-    writer = csv.DictWriter(buf, fieldnames=list(flat[0]))
+    fields = list(dict.fromkeys(k for r in flat for k in r))  # held-out columns: PLR runs only
+    writer = csv.DictWriter(buf, fieldnames=fields)
     writer.writeheader()
     writer.writerows(flat)
     atomic_write_bytes(args.out / "summary.csv", buf.getvalue().encode())
     atomic_write_bytes(args.out / "summary.json", json.dumps(rows, indent=1).encode())
     atomic_write_bytes(args.out / "summary.png", figure(rows))
-    print("| configuration | seed | steps | sets × episodes | main | gen1 | gen2 | held-out 100 | "
+    print("| configuration | seed | steps | sets × episodes | main | gen1 | gen2 | held-out 100 (1 × 100) | "
           "final rollout success | train min |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
