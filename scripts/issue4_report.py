@@ -53,9 +53,13 @@ CONFIGS = {
     "plr200_s2025": ("fast_tuned + PLR, 200k", "generated corridors, 2x budget",
                      f"{D}/plr200_s2025", f"{D}/plr200_s2025/eval_3x100.json"),
     "plr_reward1_s2024": ("fast + std e^-1 + PLR, 200k", "PLR with the reward at x1",
-                          f"{D}/plr_reward1_s2024",
-                          (f"{D}/plr_reward1_s2024/eval_10x100.json",
-                           f"{D}/plr_reward1_s2024/eval_heldout.json")),
+                          "policies/plr_reward1_s2024",
+                          ("policies/plr_reward1_s2024/eval_10x100.json",
+                           "policies/plr_reward1_s2024/eval_heldout.json")),
+    "plr_reward1_s2025": ("fast + std e^-1 + PLR, 200k", "PLR with the reward at x1",
+                          f"{D}/plr_reward1_s2025",
+                          (f"{D}/plr_reward1_s2025/eval_3x100.json",
+                           f"{D}/plr_reward1_s2025/eval_heldout.json")),
 }
 
 

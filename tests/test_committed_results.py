@@ -19,6 +19,8 @@ CASES = [
     ("policies/paper_s2024/policy.pt", "policies/paper_s2024/eval_25x100.json", "levels/gen2"),
     ("policies/fast_tuned_s2024/policy.pt", "policies/fast_tuned_s2024/eval_sets.json",
      "levels/gen2"),
+    ("policies/plr_reward1_s2024/policy.pt", "policies/plr_reward1_s2024/eval_10x100.json",
+     "levels/gen1"),
 ]
 
 
