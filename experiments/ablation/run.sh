@@ -5,10 +5,13 @@
 #   no_fast         = examples/configs/tuned.yaml (paper preset + the two changes): policies/tuned_s2024
 #   no_reward_scale = experiments/ablation/no_reward_scale.yaml on the fast preset
 #   no_action_std   = experiments/ablation/no_action_std.yaml on the fast preset
+#   value_coef      = experiments/ablation/value_coef.yaml: reward x0.1 but vf_coef 100 (the
+#                     value gradient of no_reward_scale), on the fast preset
 #   all three       = experiments/curriculum/base.yaml (fixed arm): policies/fast_tuned_s2024
 # Each is evaluated deterministically on levels/main, gen1, gen2 over 10 sets x 100 episodes
 # (seed 0). Resumable: finished runs and evaluations are skipped, interrupted runs resumed.
-# Usage: [SEED=2025] bash experiments/ablation/run.sh [NAME ...]   (default: both runs, seed 2024)
+# Usage: [SEED=2025] bash experiments/ablation/run.sh [NAME ...]
+#   (NAME: no_reward_scale, no_action_std, value_coef; default: the first two, seed 2024)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 PN=.venv/bin/passnav
