@@ -53,8 +53,6 @@ CONFIGS = {
     "plr200_s2024": ("fast_tuned + PLR, 200k", "generated corridors, 2x budget",
                      f"{D}/plr200_s2024",
                      (f"{D}/plr200_s2024/eval_10x100.json", f"{D}/plr200_s2024/eval_heldout.json")),
-    "plr200_s2025": ("fast_tuned + PLR, 200k", "generated corridors, 2x budget",
-                     f"{D}/plr200_s2025", f"{D}/plr200_s2025/eval_3x100.json"),
     "plr_reward1_s2024": ("fast + std e^-1 + PLR, 200k", "PLR with the reward at x1",
                           "policies/plr_reward1_s2024",
                           ("policies/plr_reward1_s2024/eval_10x100.json",
@@ -66,10 +64,16 @@ CONFIGS = {
 }
 
 
+def eval_paths(name: str) -> tuple[str, ...]:
+    """The evaluation JSON file(s) of configuration ``name``."""
+    ev_path = CONFIGS[name][3]
+    return (ev_path,) if isinstance(ev_path, str) else ev_path
+
+
 def row(root: Path, name: str) -> dict:
-    label, note, run, ev_path = CONFIGS[name]
+    label, note, run, _ = CONFIGS[name]
     metrics = read_metrics(root / run / "metrics.csv")
-    paths = (ev_path,) if isinstance(ev_path, str) else ev_path
+    paths = eval_paths(name)
     evals = [json.loads((root / p).read_text()) for p in paths]
     ev = {"meta": evals[0]["meta"], "results": [r for e in evals for r in e["results"]]}
     out: dict = {"name": name, "config": label, "note": note,
@@ -120,10 +124,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--root", type=Path, default=Path("."), help="Repository root.")
     ap.add_argument("--out", type=Path, default=Path(D), help="Where summary.* go.")
     args = ap.parse_args(argv)
-    def found(paths) -> bool:
-        return all((args.root / p).exists() for p in ((paths,) if isinstance(paths, str) else paths))
-
-    names = [n for n, c in CONFIGS.items() if found(c[3])]
+    names = [n for n in CONFIGS if all((args.root / p).exists() for p in eval_paths(n))]
     if not names:
         print(f"error: {args.root}: no evaluation of any configuration found", file=sys.stderr)
         return 2
