@@ -59,7 +59,7 @@ CONFIGS = {
                            "policies/plr_reward1_s2024/eval_heldout.json")),
     "plr_reward1_s2025": ("fast + std e^-1 + PLR, 200k", "PLR with the reward at x1",
                           f"{D}/plr_reward1_s2025",
-                          (f"{D}/plr_reward1_s2025/eval_3x100.json",
+                          (f"{D}/plr_reward1_s2025/eval_10x100.json",
                            f"{D}/plr_reward1_s2025/eval_heldout.json")),
 }
 
