@@ -16,8 +16,9 @@ import collections
 import json
 from pathlib import Path
 
-from passnav.config import atomic_write_bytes, read_yaml
+from passnav.config import atomic_write_bytes
 from passnav.evaluate import EvalRequest, PolicySpec, evaluate
+from passnav.level import load_level
 
 
 def per_level(policy: str, levels: str, episodes: int, workers: int) -> list[dict]:
@@ -28,15 +29,15 @@ def per_level(policy: str, levels: str, episodes: int, workers: int) -> list[dic
         by_level[Path(e.level).name].append(e)
     rows = []
     for name, group in sorted(by_level.items()):
-        walls = read_yaml(Path(levels) / name / "level.yaml")["walls"]
-        centres = [(w["passage"]["y"], w["passage"]["z"]) for w in walls]
+        walls = load_level(Path(levels) / name, check_files=False).walls
+        centres = [(w.passage.y, w.passage.z) for w in walls]
         shifts = [round(max(abs(a[0] - b[0]), abs(a[1] - b[1])), 2)
                   for b, a in zip(centres, centres[1:])]
         fails = collections.Counter(e.passages for e in group if not e.success)
         rows.append({"level": name, "episodes": len(group),
                      "success": sum(e.success for e in group) / len(group),
                      "failed_after_passages": {str(k): v for k, v in sorted(fails.items())},
-                     "shapes": [w["passage"]["shape"] for w in walls],
+                     "shapes": [w.passage.shape for w in walls],
                      "max_shift_from_previous_m": shifts})
     return rows
 
