@@ -20,7 +20,7 @@ import time
 
 import numpy as np
 
-from passnav.env import PassageNavEnv
+from passnav.envs.passage_nav import PassageNavEnv
 
 
 def measure(levels: str, steps: int, seed: int) -> dict:

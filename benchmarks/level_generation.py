@@ -3,7 +3,7 @@
     python benchmarks/level_generation.py [--levels 20] [--episode-steps 60] [--json OUT]
 
 Measures, in one run, (a) the time to generate one level directory as the curriculum's
-:class:`passnav.level_feed.LevelCache` does (layout + trimesh/manifold3d meshes + URDF, no
+:class:`passnav.curriculum.level_cache.LevelCache` does (layout + trimesh/manifold3d meshes + URDF, no
 map image), per shape, and (b) the time of one env step (physics + render) on such a level,
 then prints the ratio of one level's generation to one episode of ``--episode-steps`` steps.
 The feed generates the level of an env's episode k+2 on a background thread while episode
@@ -26,10 +26,10 @@ from pathlib import Path
 
 import numpy as np
 
-from passnav.curriculum import LevelChoice
-from passnav.env import PassageNavEnv
-from passnav.generator import GeneratorConfig
-from passnav.level_feed import LevelCache
+from passnav.curriculum.level_cache import LevelCache
+from passnav.curriculum.schedulers import LevelChoice
+from passnav.envs.passage_nav import PassageNavEnv
+from passnav.levels.generator import GeneratorConfig
 
 
 def generation_ms(shape: str, n: int, root: Path) -> list[float]:

@@ -38,8 +38,9 @@ def env_factory(name: str):
     """``make_env(rank, seed)`` for ``passnav`` (falls back to ``toy``) and its name."""
     if name == "passnav":
         try:
-            import passnav.env  # noqa: F401
-            from passnav.train import TrainConfig, default_env_factory
+            import passnav  # noqa: F401
+            from passnav.training.config import TrainConfig
+            from passnav.training.env_factory import default_env_factory
 
             return default_env_factory(TrainConfig()), "passnav"
         except Exception as exc:  # the env may not exist yet or lack its levels

@@ -14,9 +14,10 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from passnav.curriculum import EpisodeResult, LevelChoice, Scheduler
-from passnav.generator import GeneratorConfig
-from passnav.train import resolve_config, train
+from passnav.curriculum.schedulers import EpisodeResult, LevelChoice, Scheduler
+from passnav.levels.generator import GeneratorConfig
+from passnav.training.config import resolve_config
+from passnav.training.train import train
 
 
 class WideningShapes(Scheduler):

@@ -1,7 +1,7 @@
 """The ``passnav`` command line: thin Typer commands over the library.
 
 Each command parses its options, calls a library function and renders the result with rich.
-A :class:`~passnav.config.PassnavError` (bad input) is printed as one line and exits with 2.
+A :class:`~passnav.core.errors.PassnavError` (bad input) is printed as one line and exits with 2.
 """
 
 from __future__ import annotations
@@ -15,7 +15,9 @@ import typer
 from rich.console import Console
 from rich.table import Table
 
-from passnav.config import PassnavError, load_model, read_yaml
+from passnav.core.errors import PassnavError
+from passnav.core.files import read_yaml
+from passnav.core.models import load_model
 
 app = typer.Typer(
     add_completion=False,
@@ -77,7 +79,8 @@ def generate(
 
     Example: passnav generate --shape sphere --count 3 --seed 7 --out /tmp/x
     """
-    from passnav.generator import GeneratorConfig, generate_set
+    from passnav.levels.generator import GeneratorConfig
+    from passnav.levels.writers import generate_set
 
     data = read_yaml(config) if config else {}
     if data is not None and not isinstance(data, dict):
@@ -96,7 +99,7 @@ def generate(
 @levels_app.command("validate")
 def levels_validate(paths: list[Path] = typer.Argument(..., help="Level directories or sets.")):
     """Check levels end to end: schema, meshes, URDF in PyBullet, passage and wall probes."""
-    from passnav.level import discover_all
+    from passnav.levels.model import discover_all
     from passnav.sim.checks import check_level
 
     dirs = discover_all(paths)
@@ -120,7 +123,7 @@ def levels_build(
     no_map: bool = typer.Option(False, "--no-map", help="Skip drawing map.png."),
 ):
     """Write level.urdf, meshes/*.obj and map.png for a hand-written level.yaml (in place)."""
-    from passnav.generator import build_level_files
+    from passnav.levels.writers import build_level_files
 
     level = build_level_files(path, with_map=not no_map)
     console.print(level_table([level], f"built {path}"))
@@ -129,7 +132,7 @@ def levels_build(
 @levels_app.command("show")
 def levels_show(path: Path = typer.Argument(..., help="A level directory or a level set.")):
     """Print a level (or set) summary and where its map image is."""
-    from passnav.level import MAP_FILE, discover_levels, load_level
+    from passnav.levels.model import MAP_FILE, discover_levels, load_level
 
     levels = [load_level(d) for d in discover_levels(path)]
     console.print(level_table(levels, str(path)))
@@ -175,14 +178,15 @@ def train_cmd(
     from checkpoints/last.pt with the same step count, optimiser and RNG state.
     """
     from passnav.rl.ppo import TrainingDiverged
-    from passnav.train import resolve_config, resolve_resume_config, train
+    from passnav.training.config import resolve_config, resolve_resume_config
+    from passnav.training.train import train
 
     overrides = {"ppo.total_timesteps": steps, "ppo.seed": seed, "env.frame_stack": stack,
                  "n_envs": envs, "levels": [str(p) for p in levels] if levels else None,
                  "algo": algo, "env.obs_mode": obs}
     overrides = {k: v for k, v in overrides.items() if v is not None}
     if curriculum is not None or curriculum_config is not None:
-        from passnav.level_feed import load_curriculum_file
+        from passnav.curriculum.config import load_curriculum_file
 
         kinds = ("ladder", "plr", "random")
         if curriculum not in kinds:
@@ -227,14 +231,8 @@ def eval_cmd(
     """
     from rich.progress import Progress
 
-    from passnav.evaluate import (
-        EvalRequest,
-        PolicySpec,
-        check_policy_matches,
-        evaluate,
-        fmt,
-        write_reports,
-    )
+    from passnav.evaluation.evaluate import EvalRequest, check_policy_matches, evaluate, fmt, write_reports
+    from passnav.evaluation.policies import PolicySpec
 
     if not 0.0 <= noise <= 1.0:
         fail(f"--noise must be within [0, 1], got {noise}")
@@ -257,7 +255,7 @@ def eval_cmd(
                       fmt(s["collision"]), fmt(s["timeout"]))
     console.print(table)
     if video:
-        from passnav.evaluate import record_video
+        from passnav.evaluation.video import record_video
 
         for i, lv in enumerate(levels):
             path = video if len(levels) == 1 else video.with_name(f"{video.stem}_{i}{video.suffix}")
@@ -287,10 +285,11 @@ def robustness(
     """
     from rich.progress import Progress
 
-    from passnav.config import atomic_write_bytes
-    from passnav.evaluate import PolicySpec, check_policy_matches, fmt, write_reports
-    from passnav.evaluate import robustness as run_robustness
-    from passnav.plots import action_gaussians_png, action_histograms_png, noise_summary_png
+    from passnav.core.files import atomic_write_bytes
+    from passnav.evaluation.evaluate import check_policy_matches, fmt, write_reports
+    from passnav.evaluation.plots import action_gaussians_png, action_histograms_png, noise_summary_png
+    from passnav.evaluation.policies import PolicySpec
+    from passnav.evaluation.robustness import robustness as run_robustness
 
     bad = [s for s in noise if not 0.0 <= s <= 1.0]
     if bad:
@@ -321,7 +320,7 @@ def robustness(
 
 def _sweep_config(config: Path, backend: Optional[str], address: Optional[str],
                   workers: Optional[int]):
-    from passnav.sweep import load_sweep_config
+    from passnav.studies.sweep import load_sweep_config
 
     cfg = load_sweep_config(config)
     update = {"backend": backend, "address": address, "workers": workers}
@@ -334,7 +333,7 @@ def _sweep_config(config: Path, backend: Optional[str], address: Optional[str],
 def _run_sweep_with_progress(cfg, out: Path):
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
-    from passnav.sweep import expand, run_sweep
+    from passnav.studies.sweep import expand, run_sweep
 
     total = len(expand(cfg, out))
     with Progress(TextColumn("[bold]sweep"), BarColumn(), MofNCompleteColumn(),
@@ -394,7 +393,7 @@ def compare_cmd(
     Writes OUT/compare.{csv,json,md} (length, reward, success, collision, final loss as
     mean ± std over seeds) and OUT/compare_curves.png (learning curves, like Fig. 7).
     """
-    from passnav.compare import aggregate, plot_curves, write_table
+    from passnav.studies.compare import aggregate, plot_curves, write_table
 
     cfg = _sweep_config(config, backend, address, workers)
     results, failed = _run_sweep_with_progress(cfg, out)
@@ -418,8 +417,8 @@ def bench(
     """Computational cost per stack size: inference ms, decisions/s, parameters, memory."""
     import json
 
-    from passnav.bench import PAPER, bench_stack
-    from passnav.config import atomic_write_bytes
+    from passnav.core.files import atomic_write_bytes
+    from passnav.evaluation.bench import PAPER, bench_stack
 
     if device.startswith("cuda"):
         import torch
@@ -463,7 +462,7 @@ def export(
     onnx: Path = typer.Option(..., "--onnx", help="Output .onnx file (the deterministic actor)."),
 ) -> None:
     """Export the actor (observation -> mean action) as ONNX for onboard deployment."""
-    from passnav.export import export_onnx
+    from passnav.evaluation.export import export_onnx
 
     console.print(f"wrote {export_onnx(policy, onnx)}")
 
@@ -471,7 +470,7 @@ def export(
 @app.command()
 def plot(run_dir: Path = typer.Argument(..., help="A run directory with metrics.csv.")) -> None:
     """Redraw training_curves.png of a run from its metrics.csv."""
-    from passnav.plots import plot_training_curves
+    from passnav.training.curves import plot_training_curves
 
     metrics = run_dir / "metrics.csv"
     if not metrics.is_file():
@@ -486,8 +485,9 @@ def demo(
 ):
     """The main job on the shipped defaults: generate and validate the default levels, then fly
     the shipped policy on main, gen1 and gen2 and record a GIF of one episode."""
-    from passnav.generator import GeneratorConfig, generate_set
-    from passnav.level import discover_all
+    from passnav.levels.generator import GeneratorConfig
+    from passnav.levels.model import discover_all
+    from passnav.levels.writers import generate_set
     from passnav.sim.checks import check_level
 
     cfg = GeneratorConfig()
@@ -505,7 +505,9 @@ def demo(
     if not DEFAULT_POLICY.is_file():
         console.print(f"no shipped policy at {DEFAULT_POLICY}; train one with `passnav train`")
         return
-    from passnav.evaluate import EvalRequest, PolicySpec, check_policy_matches, evaluate, fmt, record_video
+    from passnav.evaluation.evaluate import EvalRequest, check_policy_matches, evaluate, fmt
+    from passnav.evaluation.policies import PolicySpec
+    from passnav.evaluation.video import record_video
 
     spec = PolicySpec(checkpoint=str(DEFAULT_POLICY))
     env = check_policy_matches(str(DEFAULT_POLICY), {})

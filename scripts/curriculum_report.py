@@ -20,8 +20,8 @@ from pathlib import Path
 
 import numpy as np
 
-from passnav.config import atomic_write_bytes
-from passnav.plots import read_metrics
+from passnav.core.files import atomic_write_bytes
+from passnav.training.curves import read_metrics
 
 SETS = {"levels/main": "main", "levels/gen1": "gen1", "levels/gen2": "gen2"}
 PAPER = {"main": 0.978, "gen1": 0.981, "gen2": 0.971, "noise15": 0.762}

@@ -22,8 +22,9 @@ from pathlib import Path
 
 import numpy as np
 
-from passnav.config import atomic_write_bytes
-from passnav.plots import figure_png, read_metrics
+from passnav.core.figures import figure_png
+from passnav.core.files import atomic_write_bytes
+from passnav.training.curves import read_metrics
 
 SETS = {"levels/main": "main", "levels/gen1": "gen1", "levels/gen2": "gen2"}
 PAPER = {"main": (0.978, 0.037), "gen1": (0.981, 0.026), "gen2": (0.971, 0.041)}

@@ -16,9 +16,10 @@ import collections
 import json
 from pathlib import Path
 
-from passnav.config import atomic_write_bytes
-from passnav.evaluate import EvalRequest, PolicySpec, evaluate
-from passnav.level import load_level
+from passnav.core.files import atomic_write_bytes
+from passnav.evaluation.evaluate import EvalRequest, evaluate
+from passnav.evaluation.policies import PolicySpec
+from passnav.levels.model import load_level
 
 
 def per_level(policy: str, levels: str, episodes: int, workers: int) -> list[dict]:

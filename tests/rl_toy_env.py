@@ -72,5 +72,5 @@ class ToyTargetEnv(gym.Env):
 
 
 def make_toy_env(rank: int, seed: int, **kwargs) -> ToyTargetEnv:
-    """The ``make_env(rank, seed)`` factory that ``passnav.train.train`` expects."""
+    """The ``make_env(rank, seed)`` factory that ``passnav.training.train.train`` expects."""
     return ToyTargetEnv(**kwargs)

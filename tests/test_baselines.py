@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from passnav.rl.networks import ActorCritic, count_parameters
-from passnav.train import resolve_config, train
+from passnav.training.config import resolve_config
+from passnav.training.train import train
 from tests.conftest import LEVELS
 
 pytest.importorskip("stable_baselines3")
@@ -76,7 +77,7 @@ def test_depth_and_rgb_ppo(tmp_path):
 
 
 def test_curriculum_with_an_off_policy_algo_is_refused(tmp_path):
-    from passnav.config import PassnavError
+    from passnav.core.errors import PassnavError
 
     with pytest.raises(PassnavError, match="curricula drive PPO only"):
         train(tiny("sac", **{"curriculum.kind": "random"}), tmp_path / "x", progress=False)

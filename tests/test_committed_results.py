@@ -12,7 +12,8 @@ import json
 
 import pytest
 
-from passnav.evaluate import EvalRequest, PolicySpec, evaluate
+from passnav.evaluation.evaluate import EvalRequest, evaluate
+from passnav.evaluation.policies import PolicySpec
 from tests.conftest import ROOT
 
 CASES = [

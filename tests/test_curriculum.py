@@ -5,16 +5,15 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from passnav.curriculum import (
+from passnav.curriculum.config import LadderConfig, PLRConfig
+from passnav.curriculum.schedulers import (
     EpisodeResult,
-    LadderConfig,
     LadderScheduler,
-    PLRConfig,
     PLRScheduler,
     UniformScheduler,
     episode_score,
 )
-from passnav.generator import GeneratorConfig, layout
+from passnav.levels.generator import GeneratorConfig, layout
 
 
 def ladder(window=4):

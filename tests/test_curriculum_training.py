@@ -10,17 +10,14 @@ import numpy as np
 import pytest
 from gymnasium.vector import AutoresetMode, SyncVectorEnv
 
-from passnav.curriculum import LadderConfig, LadderScheduler, PLRConfig, PLRScheduler, UniformScheduler
-from passnav.env import PassageNavEnv
-from passnav.generator import GeneratorConfig
-from passnav.level_feed import (
-    CurriculumSettings,
-    CurriculumVecEnv,
-    LevelCache,
-    _Finished,
-    load_curriculum_file,
-)
-from passnav.train import resolve_config, train
+from passnav.curriculum.config import CurriculumSettings, LadderConfig, PLRConfig, load_curriculum_file
+from passnav.curriculum.level_cache import LevelCache
+from passnav.curriculum.schedulers import LadderScheduler, PLRScheduler, UniformScheduler
+from passnav.curriculum.vec_feed import CurriculumVecEnv, _Finished
+from passnav.envs.passage_nav import PassageNavEnv
+from passnav.levels.generator import GeneratorConfig
+from passnav.training.config import resolve_config
+from passnav.training.train import train
 from tests.conftest import LEVELS
 
 EASY = {"walls": 1, "shape": "mixed"}

@@ -10,9 +10,10 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import passnav  # noqa: F401  (registers the id)
-from passnav.config import PassnavError
-from passnav.env import ENV_ID, ImageNoise, PassageNavEnv
-from passnav.level import load_level
+from passnav.core.errors import PassnavError
+from passnav.envs.passage_nav import ImageNoise, PassageNavEnv
+from passnav.envs.registration import ENV_ID
+from passnav.levels.model import load_level
 from tests.conftest import EXAMPLES, LEVELS
 from tests.scripted import fly, scripted_action
 
@@ -85,7 +86,8 @@ def test_flying_straight_from_a_misaligned_start_collides():
 
 def test_thin_wall_is_never_jumped():
     """A 5 cm wall: per-sub-step contacts catch it although an action moves the drone 0.2 m."""
-    from passnav.generator import GeneratorConfig, layout, write_level
+    from passnav.levels.generator import GeneratorConfig, layout
+    from passnav.levels.writers import write_level
 
     lvl = layout(GeneratorConfig(walls=1, wall_thickness=0.05, lateral_offset=(1.5, 1.5)))
     import tempfile

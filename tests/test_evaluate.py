@@ -4,8 +4,10 @@ from __future__ import annotations
 
 import pytest
 
-from passnav.config import PassnavError
-from passnav.evaluate import Episode, EvalRequest, PolicySpec, evaluate, summarize
+from passnav.core.errors import PassnavError
+from passnav.evaluation.evaluate import EvalRequest, evaluate, summarize
+from passnav.evaluation.policies import PolicySpec
+from passnav.rl.episodes import Episode
 from tests.conftest import EXAMPLES, LEVELS
 
 ONE_WALL = str(EXAMPLES / "one_wall")
@@ -52,7 +54,7 @@ def test_empty_or_missing_level_directory_is_refused(tmp_path):
 
 
 def test_a_policy_is_refused_for_an_env_with_another_stack_size():
-    from passnav.evaluate import check_policy_matches
+    from passnav.evaluation.evaluate import check_policy_matches
     from tests.conftest import ROOT
 
     shipped = str(ROOT / "policies" / "paper_s2024" / "policy.pt")

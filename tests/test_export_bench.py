@@ -6,15 +6,16 @@ import numpy as np
 import pytest
 import torch
 
-from passnav.evaluate import PolicySpec, robustness
-from passnav.plots import action_gaussians_png, action_histograms_png, noise_summary_png
+from passnav.evaluation.plots import action_gaussians_png, action_histograms_png, noise_summary_png
+from passnav.evaluation.policies import PolicySpec
+from passnav.evaluation.robustness import robustness
 from passnav.rl.networks import ActorCritic
 from tests.conftest import EXAMPLES
 
 
 def test_onnx_actor_gives_the_same_actions():
     pytest.importorskip("onnxruntime")
-    from passnav.export import DeterministicActor, export_onnx, onnx_act, onnx_session
+    from passnav.evaluation.export import DeterministicActor, export_onnx, onnx_act, onnx_session
 
     torch.manual_seed(0)
     policy = ActorCritic(3)
@@ -32,7 +33,7 @@ def test_onnx_actor_gives_the_same_actions():
 
 
 def test_bench_reports_the_paper_parameter_counts():
-    from passnav.bench import PAPER, bench_stack
+    from passnav.evaluation.bench import PAPER, bench_stack
 
     row = bench_stack(2, calls=20, decisions=20, levels=str(EXAMPLES / "hand_written"),
                       onnx=False)
@@ -52,7 +53,7 @@ def test_robustness_sweep_and_figures():
 
 
 def test_noise_outside_unit_interval_is_refused():
-    from passnav.config import PassnavError
+    from passnav.core.errors import PassnavError
 
     with pytest.raises(PassnavError, match="noise"):
         robustness(PolicySpec(scripted="straight"), str(EXAMPLES / "one_wall"), [1.5], {},

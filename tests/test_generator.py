@@ -11,9 +11,10 @@ import trimesh
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from passnav.config import PassnavError
-from passnav.generator import GeneratorConfig, generate_set, layout, level_files, wall_mesh
-from passnav.level import DRONE_RADIUS, load_level
+from passnav.core.errors import PassnavError
+from passnav.levels.generator import GeneratorConfig, layout
+from passnav.levels.model import DRONE_RADIUS, load_level
+from passnav.levels.writers import generate_set, level_files, wall_mesh
 from passnav.sim.checks import check_level, solid_point
 
 
@@ -115,7 +116,7 @@ def test_refuses_non_empty_output_and_leaves_nothing_partial(tmp_path, monkeypat
         generate_set(GeneratorConfig(), out, 2)
     assert (out / "keep.txt").read_text() == "user data"
 
-    import passnav.generator as gen
+    import passnav.levels.writers as gen
 
     def boom(*a, **k):
         raise RuntimeError("disk full")

@@ -7,8 +7,8 @@ import shutil
 import pytest
 import yaml
 
-from passnav.config import PassnavError
-from passnav.level import discover_levels, load_level
+from passnav.core.errors import PassnavError
+from passnav.levels.model import discover_levels, load_level
 from tests.conftest import EXAMPLES, LEVELS
 
 

@@ -10,6 +10,8 @@ from gymnasium.vector import AutoresetMode, SyncVectorEnv
 from pydantic import ValidationError
 from rl_toy_env import ToyTargetEnv, make_toy_env
 
+from passnav.rl.episodes import episode_stats, evaluate_policy
+from passnav.rl.networks import policy_actor
 from passnav.rl.ppo import (
     PPO,
     PRESETS,
@@ -21,7 +23,6 @@ from passnav.rl.ppo import (
     make_vector_env,
     seed_everything,
 )
-from passnav.train import evaluate
 
 TINY = dict(n_steps=64, batch_size=32, n_epochs=2, total_timesteps=128, torch_threads=1)
 
@@ -133,7 +134,7 @@ def test_truncation_bootstraps_from_final_obs():
     assert torch.allclose(ro.next_values[0, 0], ro.values[1, 0])
     assert torch.allclose(ro.next_values[1, 1], value_of(2), atol=1e-6)
     assert len(episodes) == 1 + 2  # env 0 ends once in 4 steps, env 1 twice
-    assert [e["success"] for e in episodes if e["length"] == 2] == [True, True]
+    assert [e.success for e in episodes if e.length == 2] == [True, True]
 
 
 def test_rejects_next_step_autoreset():
@@ -181,12 +182,12 @@ def test_ppo_learns_toy_env():
     )
     ppo = PPO(env, config)
     eval_env = ToyTargetEnv()
-    before = evaluate(ppo.policy, eval_env, episodes=40, seed=123)
+    before = episode_stats(evaluate_policy(policy_actor(ppo.policy), eval_env, 40, seed=123))
     recorder = Recorder()
     ppo.learn(callback=recorder)
     logs = recorder.logs
-    after = evaluate(ppo.policy, eval_env, episodes=40, seed=123)
+    after = episode_stats(evaluate_policy(policy_actor(ppo.policy), eval_env, 40, seed=123))
     env.close()
     assert logs[-1]["success_rate"] > logs[0]["success_rate"] + 0.3
-    assert after["eval_success_rate"] >= 0.9 > before["eval_success_rate"]
-    assert after["eval_reward_mean"] > before["eval_reward_mean"] + 0.5
+    assert after["success_rate"] >= 0.9 > before["success_rate"]
+    assert after["ep_reward_mean"] > before["ep_reward_mean"] + 0.5

@@ -7,7 +7,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from passnav.generator import GeneratorConfig, generate_set
+from passnav.levels.generator import GeneratorConfig
+from passnav.levels.writers import generate_set
 from passnav.sim.checks import check_level
 from tests.conftest import LEVELS, ROOT
 

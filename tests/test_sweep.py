@@ -6,9 +6,9 @@ import json
 
 import pytest
 
-from passnav.compare import aggregate, plot_curves, write_table
-from passnav.config import PassnavError
-from passnav.sweep import SweepConfig, expand, run_sweep
+from passnav.core.errors import PassnavError
+from passnav.studies.compare import aggregate, plot_curves, write_table
+from passnav.studies.sweep import SweepConfig, expand, run_sweep
 from tests.conftest import LEVELS
 
 LEVEL = str(LEVELS / "main" / "level_000")

@@ -25,14 +25,9 @@ from passnav.rl.checkpoint import (
     set_rng_state,
 )
 from passnav.rl.ppo import TrainingDiverged
-from passnav.train import (
-    ConfigError,
-    RunExistsError,
-    TrainConfig,
-    resolve_config,
-    resolve_resume_config,
-    train,
-)
+from passnav.training.config import ConfigError, TrainConfig, resolve_config, resolve_resume_config
+from passnav.training.run_dir import RunExistsError
+from passnav.training.train import train
 
 REPO = Path(__file__).resolve().parents[1]
 TESTS = Path(__file__).resolve().parent
@@ -61,7 +56,8 @@ import json, sys
 sys.path[:0] = sys.argv[3:5]
 from functools import partial
 from rl_toy_env import make_toy_env
-from passnav.train import TrainConfig, train
+from passnav.training.config import TrainConfig
+from passnav.training.train import train
 cfg = TrainConfig.model_validate(json.loads(sys.argv[1]))
 train(cfg, sys.argv[2], make_env=partial(make_toy_env, step_sleep=0.01), progress=False)
 """

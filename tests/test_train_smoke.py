@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
-from passnav.evaluate import EvalRequest, PolicySpec, evaluate
-from passnav.generator import GeneratorConfig, generate_set
-from passnav.train import resolve_config, train
+from passnav.evaluation.evaluate import EvalRequest, evaluate
+from passnav.evaluation.policies import PolicySpec
+from passnav.levels.generator import GeneratorConfig
+from passnav.levels.writers import generate_set
+from passnav.training.config import resolve_config
+from passnav.training.train import train
 
 
 def test_short_training_beats_random_actions(tmp_path):

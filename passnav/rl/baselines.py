@@ -2,7 +2,7 @@
 
 Optional: ``pip install passnav[baselines]``; this module imports SB3 only when a baseline
 is built, and says how to install it otherwise. ``passnav train --algo sac|td3|ddpg``
-drives it through :func:`passnav.train.train`, with the same env, levels, budget
+drives it through :func:`passnav.training.train.train`, with the same env, levels, budget
 (``ppo.total_timesteps``), seed (``ppo.seed``) and run directory layout as PPO.
 
 All three use :class:`PaperFeatures`, the paper's CNN (:func:`passnav.rl.networks.cnn_trunk`),
@@ -18,7 +18,8 @@ from typing import Any, Literal
 
 from pydantic import Field
 
-from passnav.config import PassnavError, StrictModel
+from passnav.core.errors import PassnavError
+from passnav.core.models import StrictModel
 from passnav.rl.networks import HIDDEN_DIM
 
 OffPolicyAlgo = Literal["sac", "td3", "ddpg"]

@@ -24,7 +24,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import torch
 
-from passnav.config import PassnavError, atomic_write_bytes
+from passnav.core.errors import PassnavError
+from passnav.core.files import atomic_write_bytes
 from passnav.rl.networks import ActorCritic
 
 if TYPE_CHECKING:

@@ -146,3 +146,23 @@ def count_parameters(model: nn.Module, include_log_std: bool = False) -> int:
         for name, p in model.named_parameters()
         if p.requires_grad and (include_log_std or name != "log_std")
     )
+
+
+def policy_actor(policy: ActorCritic, device: str | torch.device = "cpu"):
+    """``act(obs, generator) -> action`` for :func:`passnav.rl.episodes.evaluate_policy`.
+
+    ``obs`` is one observation (C, H, W); with ``generator`` None the action is the policy
+    mean, else it is sampled from the policy's Normal with that ``torch.Generator``.
+    Returns a (2,) numpy array.
+    """
+
+    def act(obs, generator):
+        with torch.no_grad():
+            x = torch.as_tensor(obs, device=device)
+            x = (x if x.dtype == torch.uint8 else x.float())[None]
+            if generator is None:
+                return policy.act(x, deterministic=True)[0].cpu().numpy()
+            dist = policy.distribution(policy.features(x))
+            return torch.normal(dist.mean, dist.stddev, generator=generator)[0].cpu().numpy()
+
+    return act

@@ -31,6 +31,7 @@ from gymnasium.vector import AsyncVectorEnv, AutoresetMode, SyncVectorEnv, Vecto
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 from torch import nn
 
+from passnav.rl.episodes import Episode, episode_stats, final_flag
 from passnav.rl.networks import ActorCritic
 
 
@@ -209,12 +210,6 @@ class Rollout:
     truncated: torch.Tensor  # (T, N) bool
 
 
-def _final_flag(final_info: dict, key: str, env_index: int) -> bool:
-    """A boolean from the info of an episode that just ended; False when the env omits it."""
-    mask = final_info.get(f"_{key}")
-    return bool(mask is not None and mask[env_index] and final_info[key][env_index])
-
-
 class PPO:
     """PPO trainer on a gymnasium VectorEnv with SAME_STEP autoreset.
 
@@ -285,11 +280,11 @@ class PPO:
     @torch.no_grad()
     def collect_rollout(
         self, on_step: Callable[[int], None] | None = None
-    ) -> tuple[Rollout, list[dict[str, float]]]:
+    ) -> tuple[Rollout, list[Episode]]:
         """Run the policy for ``steps_per_env`` vector steps.
 
-        Returns the rollout and one dict per finished episode
-        (reward, length, success, collision).
+        Returns the rollout and one :class:`~passnav.rl.episodes.Episode` per finished
+        episode.
         """
         T, N = self.steps_per_env, self.n_envs
 
@@ -307,7 +302,7 @@ class PPO:
             truncated=zeros(dtype=torch.bool),
         )
         final_values = zeros()  # V(final obs) where truncated, else 0
-        episodes: list[dict[str, float]] = []
+        episodes: list[Episode] = []
         for t in range(T):
             ro.obs[t] = self._next_obs
             action, log_prob, _, value = self.policy.get_action_and_value(self._next_obs)
@@ -325,14 +320,12 @@ class PPO:
                 if truncated[i] and not terminated[i]:
                     final_obs = self._obs_tensor(infos["final_obs"][i])[None]
                     final_values[t, i] = self.policy.get_value(final_obs)[0]
-                episodes.append(
-                    {
-                        "reward": float(self._ep_return[i]),
-                        "length": int(self._ep_length[i]),
-                        "success": _final_flag(final_info, "is_success", i),
-                        "collision": _final_flag(final_info, "collision", i),
-                    }
-                )
+                episodes.append(Episode(
+                    index=len(episodes), level="", reward=float(self._ep_return[i]),
+                    length=int(self._ep_length[i]),
+                    success=final_flag(final_info, "is_success", i),
+                    collision=final_flag(final_info, "collision", i),
+                    timeout=bool(truncated[i] and not terminated[i])))
                 self._ep_return[i], self._ep_length[i] = 0.0, 0
             self.global_step += N
             if on_step is not None:
@@ -463,18 +456,3 @@ class PPO:
             if callback is not None and not callback.on_update(self, logs):
                 break
         return self
-
-
-def episode_stats(episodes: list[dict[str, float]]) -> dict[str, float]:
-    """Means over the episodes that ended in one rollout (NaN when none ended)."""
-
-    def mean(key: str) -> float:
-        return float(np.mean([e[key] for e in episodes])) if episodes else float("nan")
-
-    return {
-        "episodes": len(episodes),
-        "ep_reward_mean": mean("reward"),
-        "ep_length_mean": mean("length"),
-        "success_rate": mean("success"),
-        "collision_rate": mean("collision"),
-    }

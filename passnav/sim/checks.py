@@ -11,8 +11,8 @@ from pathlib import Path
 import pybullet as pb
 import trimesh
 
-from passnav.config import PassnavError
-from passnav.level import DRONE_RADIUS, Level, load_level
+from passnav.core.errors import PassnavError
+from passnav.levels.model import DRONE_RADIUS, Level, load_level
 
 
 @dataclass

@@ -13,8 +13,8 @@ from __future__ import annotations
 import numpy as np
 from pydantic import Field
 
-from passnav.config import StrictModel
-from passnav.level import DRONE_RADIUS
+from passnav.core.models import StrictModel
+from passnav.levels.model import DRONE_RADIUS
 
 GRAVITY = 9.81
 

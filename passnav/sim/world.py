@@ -15,10 +15,10 @@ from pathlib import Path
 
 import numpy as np
 import pybullet as pb
-from pydantic import Field
 
-from passnav.config import PassnavError, StrictModel
-from passnav.level import Level
+from passnav.core.errors import PassnavError
+from passnav.levels.model import Level
+from passnav.sim.camera import CameraConfig
 from passnav.sim.drone import GRAVITY, DroneConfig
 
 PARK_DEPTH = -1000.0  # z of parked levels, far outside the camera's far plane
@@ -28,19 +28,6 @@ LEVEL_GROUP, DRONE_GROUP = 1, 2  # collision filter groups
 #: bands, the corridor shell and what shows through a passage stay distinguishable.
 LIGHTING = {"lightDirection": [-1.0, 0.3, 0.6], "lightAmbientCoeff": 0.8,
             "lightDiffuseCoeff": 0.2, "lightSpecularCoeff": 0.0}
-
-
-class CameraConfig(StrictModel):
-    """The forward monocular camera at the drone's nose (paper: 90 deg FOV, 50x50)."""
-
-    width: int = Field(50, ge=8, le=512, description="Image width, px.")
-    height: int = Field(50, ge=8, le=512, description="Image height, px.")
-    fov: float = Field(90.0, gt=10, lt=170, description="Vertical field of view, degrees.")
-    near: float = Field(0.05, gt=0, description="Near clip plane, m.")
-    far: float = Field(30.0, gt=0, description="Far clip plane, m.")
-    depth_range: float = Field(
-        10.0, gt=0, description="Depth mapped to +1 in depth observations, m."
-    )
 
 
 def texture_image(shade: float, seed: int, size: int = 64) -> np.ndarray:

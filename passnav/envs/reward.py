@@ -24,7 +24,7 @@ import math
 
 from pydantic import Field
 
-from passnav.config import StrictModel
+from passnav.core.models import StrictModel
 
 
 class RewardConfig(StrictModel):

@@ -1,6 +1,6 @@
 """Runs of the off-policy baselines (``passnav train --algo sac|td3|ddpg``).
 
-The run directory mirrors a PPO run (see :mod:`passnav.train`): ``config.yaml``,
+The run directory mirrors a PPO run (see :mod:`passnav.training.run_dir`): ``config.yaml``,
 ``metrics.csv`` (one row per ``ppo.n_steps`` env steps, the same columns; ``policy_loss``
 is SB3's actor loss and ``value_loss`` its critic loss), ``training_curves.png`` and
 ``checkpoints/{last,best,final}.zip`` plus ``checkpoints/replay_buffer.pkl``. Checkpoints are
@@ -18,8 +18,14 @@ from pathlib import Path
 
 import numpy as np
 
-from passnav.config import atomic_write_bytes
+from passnav.core.files import atomic_write_bytes
 from passnav.rl.checkpoint import CheckpointError
+from passnav.rl.episodes import Episode, episode_stats
+from passnav.training.config import TrainConfig
+from passnav.training.curves import plot_training_curves
+from passnav.training.env_factory import EnvFactory
+from passnav.training.periodic_eval import eval_seed, evaluate_during_training, improves
+from passnav.training.run_dir import MetricsCSV, TrainResult, fmt, progress_bar
 
 
 def _atomic_save(save, path: Path) -> Path:
@@ -42,9 +48,6 @@ def _vec_env(cfg, make_env):
 def _callback(cfg, out_dir, metrics, bar, task, eval_env_fn, best, first_update):
     from stable_baselines3.common.callbacks import BaseCallback
 
-    from passnav.rl.ppo import episode_stats
-    from passnav.train import EVAL_SEED_OFFSET, _fmt, evaluate
-
     ckpt = out_dir / "checkpoints"
     off = cfg.offpolicy
 
@@ -54,7 +57,7 @@ def _callback(cfg, out_dir, metrics, bar, task, eval_env_fn, best, first_update)
         def _on_training_start(self) -> None:
             n = self.training_env.num_envs
             self.ret, self.len = np.zeros(n), np.zeros(n, dtype=int)
-            self.episodes: list[dict] = []
+            self.episodes: list[Episode] = []
             self.losses: dict[str, float] = {}
             self.update, self.best, self.eval_env = first_update, best, None
             self.t0, self.step0 = time.perf_counter(), self.num_timesteps
@@ -68,9 +71,11 @@ def _callback(cfg, out_dir, metrics, bar, task, eval_env_fn, best, first_update)
             self.len += 1
             for i in np.flatnonzero(self.locals["dones"]):
                 info = self.locals["infos"][i]
-                self.episodes.append({"reward": float(self.ret[i]), "length": int(self.len[i]),
-                                      "success": bool(info.get("is_success", False)),
-                                      "collision": bool(info.get("collision", False))})
+                self.episodes.append(Episode(
+                    len(self.episodes), str(info.get("level", "")), float(self.ret[i]),
+                    int(self.len[i]), bool(info.get("is_success", False)),
+                    bool(info.get("collision", False)),
+                    bool(info.get("TimeLimit.truncated", False))))
                 self.ret[i], self.len[i] = 0.0, 0
             bar.update(task, completed=self.num_timesteps)
             if self.num_timesteps - self.last_ckpt >= off.checkpoint_every:
@@ -79,7 +84,7 @@ def _callback(cfg, out_dir, metrics, bar, task, eval_env_fn, best, first_update)
                 self.log_row()
             return True
 
-        def act(self, obs):
+        def act(self, obs, generator=None):
             return self.model.predict(obs, deterministic=True)[0]
 
         def save(self, name: str) -> None:
@@ -102,17 +107,14 @@ def _callback(cfg, out_dir, metrics, bar, task, eval_env_fn, best, first_update)
             if every and self.update % every == 0:
                 if self.eval_env is None:
                     self.eval_env = eval_env_fn()
-                ev = evaluate(self.act, self.eval_env, cfg.eval_episodes,
-                              cfg.ppo.seed + EVAL_SEED_OFFSET)
+                ev = evaluate_during_training(self.act, self.eval_env, cfg)
                 row.update(ev)
-                if self.best is None or ((ev["eval_success_rate"], ev["eval_reward_mean"])
-                                         > (self.best["eval_success_rate"],
-                                            self.best["eval_reward_mean"])):
+                if improves(ev, self.best):
                     self.best = {**ev, "update": self.update}
                     self.save("best")
             metrics.append(row)
-            bar.update(task, sps=f"{row['steps_per_s']:.0f}", success=_fmt(row["success_rate"]),
-                       reward=_fmt(row["ep_reward_mean"]))
+            bar.update(task, sps=f"{row['steps_per_s']:.0f}", success=fmt(row["success_rate"]),
+                       reward=fmt(row["ep_reward_mean"]))
             self.episodes, self.t0, self.step0 = [], time.perf_counter(), self.num_timesteps
 
         def _on_training_end(self) -> None:
@@ -122,10 +124,10 @@ def _callback(cfg, out_dir, metrics, bar, task, eval_env_fn, best, first_update)
     return RunCallback()
 
 
-def train_offpolicy(cfg, out_dir: Path, resume: bool, make_env, progress: bool):
+def train_offpolicy(cfg: TrainConfig, out_dir: Path, resume: bool, make_env: EnvFactory,
+                    progress: bool = True) -> TrainResult:
     """Train ``cfg.algo`` (sac | td3 | ddpg) into ``out_dir``; returns a TrainResult."""
     from passnav.rl.baselines import build_model, load_model
-    from passnav.train import EVAL_SEED_OFFSET, MetricsCSV, TrainResult, _progress_bar
 
     ckpt = out_dir / "checkpoints"
     env = _vec_env(cfg, make_env)
@@ -145,11 +147,11 @@ def train_offpolicy(cfg, out_dir: Path, resume: bool, make_env, progress: bool):
         metrics = MetricsCSV(out_dir / "metrics.csv",
                              keep_up_to_update=first_update if resume else None)
         total = cfg.ppo.total_timesteps
-        with _progress_bar(progress) as bar:
+        with progress_bar(progress) as bar:
             task = bar.add_task("train", total=total, completed=model.num_timesteps, sps="-",
                                 success="-", reward="-", cur=cfg.algo)
             cb = _callback(cfg, out_dir, metrics, bar, task,
-                           partial(make_env, cfg.n_envs, cfg.ppo.seed + EVAL_SEED_OFFSET),
+                           partial(make_env, cfg.n_envs, eval_seed(cfg)),
                            None, first_update)
             model.learn(total - model.num_timesteps, callback=cb, reset_num_timesteps=not resume)
         cb.save("last")
@@ -158,7 +160,5 @@ def train_offpolicy(cfg, out_dir: Path, resume: bool, make_env, progress: bool):
         env.close()
         if metrics is not None:
             metrics.close()
-    from passnav.plots import plot_training_curves
-
     plot_training_curves(out_dir / "metrics.csv", out_dir / "training_curves.png")
     return TrainResult(out_dir, model.num_timesteps, cb.update, final, cb.best)

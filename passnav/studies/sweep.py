@@ -3,8 +3,8 @@
 A :class:`SweepConfig` names a base (preset, run YAML, dotted overrides), the runs (a
 cartesian ``grid`` of dotted overrides and/or an explicit list of ``rows``), the ``seeds``
 and a step budget. Every (row, seed) is one run directory ``OUT/runs/NAME_sSEED``, trained
-with :func:`passnav.train.train` and then evaluated deterministically with
-:func:`passnav.evaluate.evaluate` on ``eval.levels``; its summary goes to ``result.json`` in
+with :func:`passnav.training.train.train` and then evaluated deterministically with
+:func:`passnav.evaluation.evaluate.evaluate` on ``eval.levels``; its summary goes to ``result.json`` in
 the run directory and into ``OUT/sweep.json`` / ``OUT/sweep.csv``.
 
 * Each run is complete and resumable on its own: a run whose ``result.json`` has the
@@ -38,7 +38,9 @@ from typing import Any, Literal
 
 from pydantic import Field, model_validator
 
-from passnav.config import PassnavError, StrictModel, atomic_write_bytes, load_yaml_model
+from passnav.core.errors import PassnavError
+from passnav.core.files import atomic_write_bytes
+from passnav.core.models import StrictModel, load_yaml_model
 
 
 class SweepEval(StrictModel):
@@ -133,9 +135,11 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
     """Train (or resume, or skip) one run, evaluate it, write ``result.json``; in a worker."""
     import torch
 
-    from passnav.evaluate import EvalRequest, PolicySpec, check_policy_matches, evaluate
-    from passnav.plots import read_metrics
-    from passnav.train import resolve_config, train
+    from passnav.evaluation.evaluate import EvalRequest, check_policy_matches, evaluate
+    from passnav.evaluation.policies import PolicySpec
+    from passnav.training.config import resolve_config
+    from passnav.training.curves import read_metrics
+    from passnav.training.train import train
 
     torch.set_num_threads(1)
     out = Path(spec.out)
@@ -170,8 +174,8 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
                          "reward": summary["reward"]["mean"], "length": summary["length"]["mean"]}
     result = {
         "name": spec.name, "row": spec.row, "seed": spec.seed, "status": "ok",
-        "algo": cfg.algo, "frame_stack": cfg.env.get("frame_stack", 3),
-        "obs_mode": cfg.env.get("obs_mode", "gray"), "steps": int(last.get("global_step", 0)),
+        "algo": cfg.algo, "frame_stack": cfg.env.frame_stack,
+        "obs_mode": cfg.env.obs_mode, "steps": int(last.get("global_step", 0)),
         "final_policy_loss": last.get("policy_loss"), "final_value_loss": last.get("value_loss"),
         "final_rollout_success": last.get("success_rate"),
         "budget": budget, "eval": evals, "out": str(out),

@@ -21,7 +21,7 @@ import math
 import numpy as np
 from pydantic import Field
 
-from passnav.config import StrictModel
+from passnav.core.models import StrictModel
 
 
 class NoiseConfig(StrictModel):

@@ -8,7 +8,7 @@ passage: a square hole (``cube`` of edge ``size``) or a round hole cut by a sphe
 ``size``, centred at ``(y, z)``.
 
 A level directory holds ``level.yaml`` (this model), ``level.urdf`` and ``meshes/*.obj``
-(written by :mod:`passnav.generator`, or by hand) and usually ``map.png``. A *level set* is a
+(written by :mod:`passnav.levels.generator`, or by hand) and usually ``map.png``. A *level set* is a
 directory of level directories.
 """
 
@@ -20,7 +20,9 @@ from typing import Literal
 
 from pydantic import Field, PrivateAttr, field_validator, model_validator
 
-from passnav.config import PassnavError, StrictModel, dump_yaml, load_model, read_yaml
+from passnav.core.errors import PassnavError
+from passnav.core.files import dump_yaml, read_yaml
+from passnav.core.models import StrictModel, load_model
 
 FORMAT_VERSION = 1
 LEVEL_FILE = "level.yaml"

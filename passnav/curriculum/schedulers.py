@@ -14,10 +14,10 @@ One small interface, :class:`Scheduler`: ``sample() -> LevelChoice`` and
   ``P_C ∝ c - C_i`` by ``ρ``; a new level enters a full buffer only by replacing the
   lowest-weight level, and only if it scores higher.
 
-Levels are generated on demand by :mod:`passnav.generator` into a cache directory (about
+Levels are generated on demand by :mod:`passnav.levels.generator` into a cache directory (about
 25 ms a level, no map), so generation never stalls collection.
 
-:mod:`passnav.level_feed` connects a scheduler to PPO's vector env
+:mod:`passnav.curriculum.vec_feed` connects a scheduler to PPO's vector env
 (``passnav train --curriculum ladder|plr|random``).
 """
 
@@ -27,13 +27,14 @@ import json
 from collections import deque
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any
 
 import numpy as np
-from pydantic import Field, model_validator
 
-from passnav.config import StrictModel, load_yaml_model
-from passnav.generator import GeneratorConfig
+from passnav.core.files import atomic_write_bytes
+from passnav.core.models import load_yaml_model
+from passnav.curriculum.config import CurriculumSettings, LadderConfig, PLRConfig
+from passnav.levels.generator import GeneratorConfig
 
 
 @dataclass
@@ -74,8 +75,6 @@ class Scheduler:
         raise NotImplementedError
 
     def save(self, path: str | Path) -> None:
-        from passnav.config import atomic_write_bytes
-
         atomic_write_bytes(path, json.dumps(self.state(), indent=1).encode())
 
     def load(self, path: str | Path) -> None:
@@ -104,36 +103,6 @@ class UniformScheduler(Scheduler):
 
 
 # -- ladder ---------------------------------------------------------------------------------
-class Stage(StrictModel):
-    """One rung of the ladder: generator overrides plus domain randomisation."""
-
-    name: str
-    generator: dict[str, Any] = Field(default_factory=dict,
-                                      description="GeneratorConfig fields for this stage.")
-    noise: float = Field(0.0, ge=0, le=1, description="Image-noise strength.")
-    wind: float = Field(0.0, ge=0, description="Wind gust acceleration, m/s^2.")
-
-
-class LadderConfig(StrictModel):
-    """Stages and the promotion rule."""
-
-    stages: list[Stage] = Field(min_length=1)
-    window: int = Field(30, ge=1, description="Episodes in the rolling success window.")
-    promote_above: float = Field(0.7, ge=0, le=1, description="Promote at success >= this.")
-    demote_below: float = Field(0.3, ge=0, le=1, description="Demote at success < this.")
-    seed: int = Field(0, ge=0, description="Base seed of generated levels.")
-
-    @model_validator(mode="after")
-    def _bounds(self) -> LadderConfig:
-        if self.demote_below > self.promote_above:
-            raise ValueError("demote_below must not exceed promote_above")
-        for i, st in enumerate(self.stages):
-            GeneratorConfig(**st.generator)  # fail early on a typo in a stage
-            if not st.name:
-                raise ValueError(f"stages.{i}.name is empty")
-        return self
-
-
 class LadderScheduler(Scheduler):
     """Threshold ladder: move up on sustained success, down on sustained failure.
 
@@ -155,7 +124,7 @@ class LadderScheduler(Scheduler):
 
     def _stage_config(self) -> GeneratorConfig:
         st = self.config.stages[self.stage]
-        return GeneratorConfig(**{**st.generator, "seed": self.config.seed})
+        return st.generator.model_copy(update={"seed": self.config.seed})
 
     def sample(self) -> LevelChoice:
         st = self.config.stages[self.stage]
@@ -193,20 +162,6 @@ class LadderScheduler(Scheduler):
 
 
 # -- prioritized level replay ---------------------------------------------------------------
-class PLRConfig(StrictModel):
-    """Prioritized Level Replay settings."""
-
-    buffer_size: int = Field(64, ge=1, description="Levels kept for replay.")
-    replay_probability: float = Field(0.5, ge=0, le=1,
-                                      description="Chance to replay (else a new level).")
-    temperature: float = Field(0.1, gt=0, description="β of the rank prioritisation.")
-    staleness_coef: float = Field(0.1, ge=0, le=1, description="ρ, the staleness mix.")
-    score: Literal["abs_gae", "positive_gae"] = Field("abs_gae")
-    seed: int = Field(0, ge=0, description="Seed of the scheduler's RNG and levels.")
-    generator: dict[str, Any] = Field(default_factory=dict,
-                                      description="GeneratorConfig of new levels.")
-
-
 @dataclass
 class _Entry:
     index: int
@@ -219,7 +174,7 @@ class PLRScheduler(Scheduler):
 
     def __init__(self, config: PLRConfig):
         self.config = config
-        self.gen = GeneratorConfig(**{**config.generator, "seed": config.seed})
+        self.gen = config.generator.model_copy(update={"seed": config.seed})
         self.rng = np.random.default_rng(config.seed)
         self.buffer: dict[str, _Entry] = {}
         self.pending: dict[str, int] = {}  # new levels played but not yet scored
@@ -287,3 +242,31 @@ def episode_score(advantages: np.ndarray, kind: str = "abs_gae") -> float:
     """PLR score of one episode from its GAE advantages (T,)."""
     a = np.asarray(advantages, dtype=float)
     return float(np.abs(a).mean() if kind == "abs_gae" else np.maximum(a, 0).mean())
+
+
+def make_scheduler(settings: CurriculumSettings, seed: int) -> Scheduler:
+    """The scheduler of ``settings``, its level seed offset by the run's ``seed``."""
+    if settings.kind == "ladder":
+        cfg = settings.ladder
+        return LadderScheduler(cfg.model_copy(update={"seed": cfg.seed + seed}))
+    if settings.kind == "plr":
+        cfg = settings.plr
+        return PLRScheduler(cfg.model_copy(update={"seed": cfg.seed + seed}))
+    if settings.kind == "random":
+        cfg = settings.random
+        return UniformScheduler(cfg.model_copy(update={"seed": cfg.seed + seed}))
+    raise ValueError(f"no scheduler for curriculum kind {settings.kind!r}")
+
+
+def describe(scheduler: Scheduler) -> str:
+    """A short status for the progress bar: the stage, or the buffer statistics."""
+    if isinstance(scheduler, LadderScheduler):
+        stages = scheduler.config.stages
+        return f"stage {scheduler.stage + 1}/{len(stages)} {stages[scheduler.stage].name}"
+    if isinstance(scheduler, PLRScheduler):
+        scores = [e.score for e in scheduler.buffer.values()]
+        mean = f"{np.mean(scores):.3f}" if scores else "-"
+        return f"buffer {len(scores)}/{scheduler.config.buffer_size} score {mean}"
+    if isinstance(scheduler, UniformScheduler):
+        return f"random {scheduler.count} levels"
+    return "-"

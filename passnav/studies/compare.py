@@ -1,6 +1,6 @@
 """``passnav compare``: the paper's Table 2 as a sweep of algorithm x stack size x seed.
 
-The config is a :class:`passnav.sweep.SweepConfig` whose ``rows`` are the table rows (e.g.
+The config is a :class:`passnav.studies.sweep.SweepConfig` whose ``rows`` are the table rows (e.g.
 ``{name: SAC, overrides: {algo: sac}}``). After the sweep, :func:`aggregate` gives, per row
 and evaluation level set, the Table 2 columns as mean ± std over seeds: average episode
 length, reward, success rate, collision rate (deterministic evaluation), final training loss (policy +
@@ -20,7 +20,7 @@ from typing import Any
 
 import numpy as np
 
-from passnav.config import atomic_write_bytes
+from passnav.core.files import atomic_write_bytes
 
 COLUMNS = ("length", "reward", "success_rate", "collision_rate", "final_loss", "rollout_success")
 
@@ -35,7 +35,7 @@ def _rollout_success(r: dict[str, Any]) -> float:
     """Success rate of the last logged training rollout (the paper's Table 2 column)."""
     value = r.get("final_rollout_success")
     if value is None and (Path(r.get("out", "")) / "metrics.csv").exists():
-        from passnav.plots import read_metrics
+        from passnav.training.curves import read_metrics
 
         rows = read_metrics(Path(r["out"]) / "metrics.csv")
         value = rows[-1]["success_rate"] if rows else None
@@ -90,7 +90,7 @@ def plot_curves(results: list[dict[str, Any]], out_png: str | Path) -> Path:
     """Mean (over seeds) rollout success and episode reward vs steps, one line per row."""
     from matplotlib.figure import Figure
 
-    from passnav.plots import read_metrics
+    from passnav.training.curves import read_metrics
 
     fig = Figure(figsize=(11, 4), layout="constrained")
     axes = fig.subplots(1, 2)

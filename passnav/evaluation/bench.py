@@ -79,7 +79,7 @@ def bench_stack(stack: int, calls: int = 1000, decisions: int = 300, device: str
         try:
             import tempfile
 
-            from passnav.export import export_onnx, onnx_act, onnx_session
+            from passnav.evaluation.export import export_onnx, onnx_act, onnx_session
 
             with tempfile.TemporaryDirectory() as tmp:
                 path = export_onnx(policy.cpu(), f"{tmp}/actor.onnx")
@@ -90,7 +90,7 @@ def bench_stack(stack: int, calls: int = 1000, decisions: int = 300, device: str
         except Exception as exc:  # onnx missing: report, do not fail the bench
             row["onnx_ms"] = float("nan")
             row["onnx_error"] = str(exc).splitlines()[0]
-    from passnav.env import PassageNavEnv
+    from passnav.envs.passage_nav import PassageNavEnv
 
     env = PassageNavEnv(level=levels, frame_stack=stack)
     o, _ = env.reset(seed=seed)

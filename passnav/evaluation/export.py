@@ -13,7 +13,8 @@ import numpy as np
 import torch
 from torch import nn
 
-from passnav.config import PassnavError, atomic_write_bytes
+from passnav.core.errors import PassnavError
+from passnav.core.files import atomic_write_bytes
 from passnav.rl.checkpoint import load_policy
 from passnav.rl.networks import ActorCritic
 

@@ -1,6 +1,6 @@
 """PassageNavEnv: the drone, its forward camera and a corridor level behind Gymnasium's API.
 
-    import gymnasium as gym, passnav.env
+    import gymnasium as gym, passnav
     env = gym.make("passnav/PassageNav-v0", level="levels/main")
 
 * Observation (``obs_mode="gray"``, the paper's): the last ``frame_stack`` grayscale camera
@@ -8,10 +8,14 @@
   float32. At reset the stack is zeros with the first frame rolled in. ``rgb`` gives
   ``(3, 50, 50*N)`` and ``depth`` (the depth-sensor baseline) ``(1, 50, 50*N)`` with 0 m at
   -1 and ``camera.depth_range`` at +1. The observation never contains the position.
+  ``obs_dtype="uint8"`` gives the same image as uint8 in [0, 255] (the Stable-Baselines3 /
+  Atari convention, ``Box(0, 255, (C, 50, 50*N), uint8)``): ``round(255 * img)`` of the
+  [0, 1] image ``img`` whose float observation is ``2 * img - 1``, so ``float ~= uint8 /
+  127.5 - 1`` (within 1/255); the reset stack is 128 instead of 0.
 * Action: ``Box(-1, 1, (2,))``: lateral (y) and vertical (z) velocity as a fraction of the
   maximum speeds; the forward speed is constant. Values outside [-1, 1] are clipped
   (documented); NaN or a wrong shape raises ``ValueError``.
-* Reward: :mod:`passnav.reward`; each term is in ``info``.
+* Reward: :mod:`passnav.envs.reward`; each term is in ``info``.
 * End: a collision (checked at every 240 Hz physics sub-step) terminates with
   ``info["collision"]``; crossing the exit line after the last wall terminates with
   ``info["is_success"]``; ``max_steps`` truncates.
@@ -21,41 +25,21 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any
 
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
-from pydantic import Field
 
-from passnav.config import PassnavError, StrictModel
-from passnav.level import Level, discover_all, load_level
-from passnav.noise import NoiseConfig, apply_noise
-from passnav.reward import RewardConfig, centre_reward, pass_reward
-from passnav.sim.drone import DisturbanceConfig, DroneConfig, command_velocity
-from passnav.sim.world import CameraConfig, World
+from passnav.core.errors import PassnavError
+from passnav.envs.config import EnvConfig
+from passnav.envs.noise import NoiseConfig, apply_noise
+from passnav.envs.reward import centre_reward, pass_reward
+from passnav.levels.model import Level, discover_all, load_level
+from passnav.sim.drone import command_velocity
+from passnav.sim.world import World
 
-ENV_ID = "passnav/PassageNav-v0"
 LevelSpec = str | Path | Level | Sequence[str | Path | Level]
-
-
-class EnvConfig(StrictModel):
-    """Everything configurable about the environment; defaults follow the paper."""
-
-    frame_stack: int = Field(3, ge=1, le=5, description="Frames concatenated along the width.")
-    obs_mode: Literal["gray", "rgb", "depth"] = Field("gray", description="Observation kind.")
-    max_steps: int = Field(150, ge=1, description="Time limit in actions (truncation).")
-    randomize_start: bool = Field(True, description="Draw (y, z) from the level's start region.")
-    max_cached_levels: int = Field(
-        1, ge=1,
-        description="Level bodies kept loaded in PyBullet. TinyRenderer draws parked levels "
-        "too (5.4 ms a frame with 20 parked vs 1.6 ms with 1), while reloading a level costs "
-        "~6 ms once per episode, so the default keeps only the active one.")
-    drone: DroneConfig = DroneConfig()
-    camera: CameraConfig = CameraConfig()
-    reward: RewardConfig = RewardConfig()
-    noise: NoiseConfig = NoiseConfig()
-    disturbances: DisturbanceConfig = DisturbanceConfig()
 
 
 def _as_levels(level: LevelSpec) -> list[Level]:
@@ -84,7 +68,7 @@ class PassageNavEnv(gym.Env):
         if isinstance(config, EnvConfig):
             config = config.model_dump()
         data = {**(config or {}), **overrides}
-        from passnav.config import load_model
+        from passnav.core.models import load_model
 
         self.config = load_model(EnvConfig, data, "env config")
         self.levels = _as_levels(level)
@@ -93,9 +77,11 @@ class PassageNavEnv(gym.Env):
         cam = cfg.camera
         channels = 3 if cfg.obs_mode == "rgb" else 1
         self.frame_shape = (channels, cam.height, cam.width)
-        self.observation_space = spaces.Box(
-            -1.0, 1.0, (channels, cam.height, cam.width * cfg.frame_stack), np.float32
-        )
+        shape = (channels, cam.height, cam.width * cfg.frame_stack)
+        if cfg.obs_dtype == "uint8":
+            self.observation_space = spaces.Box(0, 255, shape, np.uint8)
+        else:
+            self.observation_space = spaces.Box(-1.0, 1.0, shape, np.float32)
         self.action_space = spaces.Box(-1.0, 1.0, (2,), np.float32)
         self.world = World(cfg.drone, cam, cfg.max_cached_levels)
         self.level: Level = self.levels[0]
@@ -109,7 +95,9 @@ class PassageNavEnv(gym.Env):
         self._base_noise = self.config.noise.strength
         self._base_wind = self.config.disturbances.wind_accel
         self._overridden = False
-        self._stack = np.zeros(self.observation_space.shape, np.float32)
+        #: Fill of the stack at reset: float 0 (mid-gray), in uint8 round(127.5) = 128.
+        self._stack_fill = 128 if cfg.obs_dtype == "uint8" else 0
+        self._stack = np.zeros(self.observation_space.shape, self.observation_space.dtype)
         self._last_rgb: np.ndarray | None = None
         self._last_frame: np.ndarray | None = None
         self._last_clean: np.ndarray | None = None
@@ -191,7 +179,7 @@ class PassageNavEnv(gym.Env):
         self._gust[:] = 0
         self._gust_left = 0.0
         self._roll = 0.0
-        self._stack[:] = 0
+        self._stack[:] = self._stack_fill
         self._push_frame()
         dist = self._passage_offset()
         return self._stack.copy(), {"level": self.level.name, "level_id": self.level_id,
@@ -265,6 +253,8 @@ class PassageNavEnv(gym.Env):
 
     # -- observation -----------------------------------------------------------------------
     def _push_frame(self) -> None:
+        """Render a frame and roll it into the stack: float32 ``2 * img - 1`` or uint8
+        ``round(255 * img)`` of the same (C, H, W) image ``img`` in [0, 1]."""
         cfg = self.config
         rgb, depth = self.world.render(self._roll, depth=cfg.obs_mode == "depth")
         self._last_rgb = rgb
@@ -280,6 +270,8 @@ class PassageNavEnv(gym.Env):
             img = apply_noise(img.transpose(1, 2, 0), cfg.noise, self.np_random).transpose(2, 0, 1)
         frame = (img * 2.0 - 1.0).astype(np.float32)
         self._last_frame = frame
+        if cfg.obs_dtype == "uint8":
+            frame = np.rint(np.clip(img, 0.0, 1.0) * 255.0).astype(np.uint8)
         w = cfg.camera.width
         self._stack = np.roll(self._stack, -w, axis=2)
         self._stack[:, :, -w:] = frame

@@ -1,10 +1,10 @@
 """Feeding curriculum levels to vector-env workers while PPO collects.
 
-The scheduler (:mod:`passnav.curriculum`) lives in the main process. Results flow from the
-workers to it, and levels flow back to the workers at their resets:
+The scheduler (:mod:`passnav.curriculum.schedulers`) lives in the main process. Results
+flow from the workers to it, and levels flow back to the workers at their resets:
 
-* :class:`LevelCache` turns a :class:`~passnav.curriculum.LevelChoice` (generator config +
-  index) into a level directory under ``root`` (a run's ``level_cache/``). Generation runs on
+* :class:`~passnav.curriculum.level_cache.LevelCache` turns a
+  :class:`~passnav.curriculum.schedulers.LevelChoice` (generator config + index) into a level directory under ``root`` (a run's ``level_cache/``). Generation runs on
   a background thread (about 25 ms a level, no map image); at most ``capacity`` level
   directories are kept on disk (least recently used go first; a miss simply regenerates the
   same bytes, since a level is a pure function of config and index).
@@ -22,38 +22,24 @@ workers to it, and levels flow back to the workers at their resets:
 
 from __future__ import annotations
 
-import hashlib
-import json
-import shutil
 import time
-from collections import OrderedDict
-from concurrent.futures import Future, ThreadPoolExecutor
+from concurrent.futures import Future
 from dataclasses import dataclass
-from pathlib import Path
-from typing import Any, Literal
+from typing import Any
 
 import numpy as np
 from gymnasium.vector import VectorEnv, VectorWrapper
-from pydantic import Field, model_validator
 
-from passnav.config import PassnavError, StrictModel, load_yaml_model
-from passnav.curriculum import (
+from passnav.curriculum.level_cache import GeneratedLevel, LevelCache
+from passnav.curriculum.schedulers import (
     EpisodeResult,
-    LadderConfig,
     LadderScheduler,
     LevelChoice,
-    PLRConfig,
     PLRScheduler,
     Scheduler,
-    UniformScheduler,
     episode_score,
 )
-from passnav.generator import GeneratorConfig, layout, write_level
-from passnav.level import LEVEL_FILE
-from passnav.rl.ppo import _final_flag
-
-CurriculumKind = Literal["none", "ladder", "plr", "random"]
-DEFAULT_LADDER = Path(__file__).resolve().parent.parent / "levels" / "curriculum" / "ladder.yaml"
+from passnav.rl.episodes import final_flag
 
 #: Columns that a curriculum run adds to metrics.csv (empty for fixed-level runs).
 CURRICULUM_KEYS = (
@@ -69,153 +55,13 @@ CURRICULUM_KEYS = (
 )
 
 
-class CurriculumSettings(StrictModel):
-    """``TrainConfig.curriculum``: where training levels come from.
-
-    ``kind`` none trains on ``TrainConfig.levels``; otherwise those levels are only the
-    evaluation set, and the scheduler's levels are generated with generator seed
-    ``(its seed) + ppo.seed``, so two training seeds see different corridors.
-    """
-
-    kind: CurriculumKind = Field("none", description="none | ladder | plr | random.")
-    ladder: LadderConfig | None = Field(None, description="Stages and thresholds (kind ladder).")
-    plr: PLRConfig | None = Field(None, description="Replay settings (kind plr).")
-    random: GeneratorConfig | None = Field(None, description="Level distribution (kind random).")
-    cache_size: int = Field(256, ge=4, description="Level directories kept in level_cache/.")
-
-    @model_validator(mode="after")
-    def _defaults(self) -> CurriculumSettings:
-        if self.kind == "ladder" and self.ladder is None:
-            self.ladder = load_yaml_model(LadderConfig, DEFAULT_LADDER)
-        if self.kind == "plr" and self.plr is None:
-            self.plr = PLRConfig(generator={"shape": "mixed"})
-        if self.kind == "random" and self.random is None:
-            self.random = GeneratorConfig(shape="mixed")
-        return self
-
-
-def load_curriculum_file(kind: CurriculumKind, path: str | Path) -> dict[str, Any]:
-    """The ``curriculum`` section for ``kind`` from a YAML file (validated, one-line errors).
-
-    The file holds a LadderConfig (ladder), a PLRConfig (plr) or a GeneratorConfig (random).
-    """
-    models = {"ladder": LadderConfig, "plr": PLRConfig, "random": GeneratorConfig}
-    if kind not in models:
-        raise PassnavError(f"--curriculum-config needs --curriculum ladder|plr|random, got {kind!r}")
-    model = load_yaml_model(models[kind], path)
-    return {"kind": kind, kind: model.model_dump(mode="json")}
-
-
-def make_scheduler(settings: CurriculumSettings, seed: int) -> Scheduler:
-    """The scheduler of ``settings``, its level seed offset by the run's ``seed``."""
-    if settings.kind == "ladder":
-        cfg = settings.ladder
-        return LadderScheduler(cfg.model_copy(update={"seed": cfg.seed + seed}))
-    if settings.kind == "plr":
-        cfg = settings.plr
-        return PLRScheduler(cfg.model_copy(update={"seed": cfg.seed + seed}))
-    if settings.kind == "random":
-        cfg = settings.random
-        return UniformScheduler(cfg.model_copy(update={"seed": cfg.seed + seed}))
-    raise ValueError(f"no scheduler for curriculum kind {settings.kind!r}")
-
-
-def describe(scheduler: Scheduler) -> str:
-    """A short status for the progress bar: the stage, or the buffer statistics."""
-    if isinstance(scheduler, LadderScheduler):
-        stages = scheduler.config.stages
-        return f"stage {scheduler.stage + 1}/{len(stages)} {stages[scheduler.stage].name}"
-    if isinstance(scheduler, PLRScheduler):
-        scores = [e.score for e in scheduler.buffer.values()]
-        mean = f"{np.mean(scores):.3f}" if scores else "-"
-        return f"buffer {len(scores)}/{scheduler.config.buffer_size} score {mean}"
-    if isinstance(scheduler, UniformScheduler):
-        return f"random {scheduler.count} levels"
-    return "-"
-
-
-# ------------------------------------------------------------------------ level cache
-
-
-def _config_key(config: GeneratorConfig) -> str:
-    text = json.dumps(config.model_dump(mode="json"), sort_keys=True)
-    return hashlib.sha1(text.encode()).hexdigest()[:10]
-
-
-@dataclass
-class _Generated:
-    path: Path
-    sphere_frac: float
-    seconds: float  # 0 when the directory was already on disk
-
-
-class LevelCache:
-    """Level directories for LevelChoices, generated on a background thread.
-
-    Args:
-        root: cache directory (created); ``root/<config hash>-<index>/`` per level.
-        capacity: level directories kept; the least recently used unprotected ones go.
-    """
-
-    def __init__(self, root: str | Path, capacity: int = 256) -> None:
-        self.root = Path(root)
-        self.root.mkdir(parents=True, exist_ok=True)
-        self.capacity = capacity
-        self._lru: OrderedDict[str, None] = OrderedDict()
-        existing = sorted(
-            (p for p in self.root.iterdir() if (p / LEVEL_FILE).exists()),
-            key=lambda p: p.stat().st_mtime,
-        )
-        for p in existing:
-            self._lru[p.name] = None
-        for p in self.root.glob(".*.tmp-*"):  # a generation interrupted by a kill
-            shutil.rmtree(p, ignore_errors=True)
-        self._pool = ThreadPoolExecutor(1, thread_name_prefix="passnav-levels")
-        self.generated = 0
-
-    def key(self, choice: LevelChoice) -> str:
-        return f"{_config_key(choice.config)}-{choice.index:06d}"
-
-    def _make(self, choice: LevelChoice) -> _Generated:
-        out = self.root / self.key(choice)
-        level = layout(choice.config, choice.index, name=out.name)
-        sphere = float(np.mean([w.passage.shape == "sphere" for w in level.walls]))
-        if (out / LEVEL_FILE).exists():
-            return _Generated(out, sphere, 0.0)
-        t0 = time.perf_counter()
-        write_level(level, out, force=True, with_map=False,
-                    sphere_subdivisions=choice.config.sphere_subdivisions)
-        return _Generated(out, sphere, time.perf_counter() - t0)
-
-    def submit(self, choice: LevelChoice) -> Future:
-        """Start generating ``choice``; the future gives a ``_Generated``."""
-        return self._pool.submit(self._make, choice)
-
-    def register(self, generated: _Generated, protected: set[str]) -> None:
-        """Mark a level as used now, then evict beyond ``capacity`` (sparing ``protected``)."""
-        name = generated.path.name
-        if name not in self._lru and generated.seconds > 0:
-            self.generated += 1
-        self._lru[name] = None
-        self._lru.move_to_end(name)
-        for old in list(self._lru):
-            if len(self._lru) <= self.capacity:
-                break
-            if old not in protected:
-                del self._lru[old]
-                shutil.rmtree(self.root / old, ignore_errors=True)
-
-    def close(self) -> None:
-        self._pool.shutdown(wait=True, cancel_futures=True)
-
-
 # ------------------------------------------------------------------- vector wrapper
 
 
 @dataclass
 class _Slot:
     choice: LevelChoice
-    generated: _Generated
+    generated: GeneratedLevel
 
 
 @dataclass
@@ -237,7 +83,7 @@ class CurriculumVecEnv(VectorWrapper):
         env: vector env whose sub-envs have ``pending_level`` (PassageNavEnv).
         scheduler: chooses levels; updated by :meth:`flush`.
         cache: makes level directories.
-        score: PLR score kind for :func:`passnav.curriculum.episode_score`.
+        score: PLR score kind for :func:`passnav.curriculum.schedulers.episode_score`.
     """
 
     def __init__(self, env: VectorEnv, scheduler: Scheduler, cache: LevelCache,
@@ -315,7 +161,7 @@ class CurriculumVecEnv(VectorWrapper):
                 key = slot.generated.path.name
                 self.finished.append(_Finished(
                     int(i), slot.choice, int(self.ep_start[i]), self.steps,
-                    float(self.ep_return[i]), _final_flag(final_info, "is_success", i),
+                    float(self.ep_return[i]), final_flag(final_info, "is_success", i),
                     slot.generated.sphere_frac, key not in self.seen))
                 self.seen.add(key)
                 self.current[i] = self.sent[i]  # the worker has just reset into it

@@ -1,0 +1,1 @@
+"""The Gymnasium env: PassageNavEnv, its config, reward and image noise, and ENV_ID."""

@@ -1,0 +1,39 @@
+"""EnvConfig: everything configurable about the environment (imports no simulator)."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import Field
+
+from passnav.core.models import StrictModel
+from passnav.envs.noise import NoiseConfig
+from passnav.envs.reward import RewardConfig
+from passnav.sim.camera import CameraConfig
+from passnav.sim.drone import DisturbanceConfig, DroneConfig
+
+
+class EnvConfig(StrictModel):
+    """Everything configurable about the environment; defaults follow the paper."""
+
+    frame_stack: int = Field(3, ge=1, le=5, description="Frames concatenated along the width.")
+    obs_mode: Literal["gray", "rgb", "depth"] = Field("gray", description="Observation kind.")
+    obs_dtype: Literal["float32", "uint8"] = Field(
+        "float32",
+        description="Observation encoding. float32 (the paper's): values 2 * img - 1 in [-1, 1] "
+        "of the image img in [0, 1]. uint8 (the Stable-Baselines3 / Atari image convention, "
+        "Box(0, 255)): round(255 * img) of the same image, so float = uint8 / 127.5 - 1 up to "
+        "the quantisation (|error| <= 1/255); the networks of passnav.rl map uint8 input that "
+        "way themselves. The uint8 stack starts filled with 128 (the float stack's 0).")
+    max_steps: int = Field(150, ge=1, description="Time limit in actions (truncation).")
+    randomize_start: bool = Field(True, description="Draw (y, z) from the level's start region.")
+    max_cached_levels: int = Field(
+        1, ge=1,
+        description="Level bodies kept loaded in PyBullet. TinyRenderer draws parked levels "
+        "too (5.4 ms a frame with 20 parked vs 1.6 ms with 1), while reloading a level costs "
+        "~6 ms once per episode, so the default keeps only the active one.")
+    drone: DroneConfig = DroneConfig()
+    camera: CameraConfig = CameraConfig()
+    reward: RewardConfig = RewardConfig()
+    noise: NoiseConfig = NoiseConfig()
+    disturbances: DisturbanceConfig = DisturbanceConfig()

@@ -1,0 +1,182 @@
+"""Evaluate a policy the way the paper does: sets of episodes, mean ± std across sets.
+
+Episode ``k`` (0-based over all sets) is reset with seed ``seed + k``; that seed alone picks
+its level (from the env's ``np_random``) and start, so the numbers do not depend on how the
+episodes are spread over worker processes. Actions are the policy mean by default; with
+``stochastic=True`` they are sampled from a torch generator seeded per episode.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from functools import partial
+from multiprocessing import get_context
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from passnav.core.errors import PassnavError
+from passnav.core.files import atomic_write_bytes
+from passnav.evaluation.policies import PolicySpec, episode_generator, load_actor, sb3_run_config
+from passnav.levels.model import discover_levels
+from passnav.rl.episodes import Episode, episode_stats, evaluate_policy
+
+#: The per-set figures, as in the paper's tables (timeout: truncated by the time limit).
+METRICS = ("length", "reward", "success", "collision", "timeout")
+
+
+def run_episodes(spec: PolicySpec, levels: list[str], env_kwargs: dict, indices: Sequence[int],
+                 seed: int, stochastic: bool, record_actions: bool = False) -> list[Episode]:
+    """Run the episodes ``indices`` in this process (one env, one policy)."""
+    from passnav.envs.passage_nav import PassageNavEnv
+
+    act = load_actor(spec)
+    env = PassageNavEnv(level=levels, **env_kwargs)
+    try:
+        return evaluate_policy(act, env, indices, seed,
+                               partial(episode_generator, spec, stochastic=stochastic),
+                               record_actions)
+    finally:
+        env.close()
+
+
+def _chunks(n: int, parts: int) -> list[range]:
+    """Split 0..n-1 into ``parts`` contiguous, near-equal ranges (SB3-style even split)."""
+    parts = max(1, min(parts, n))
+    bounds = [round(i * n / parts) for i in range(parts + 1)]
+    return [range(bounds[i], bounds[i + 1]) for i in range(parts)]
+
+
+def evaluate_episodes(spec: PolicySpec, levels: list[str], env_kwargs: dict, n_episodes: int,
+                      seed: int = 0, stochastic: bool = False, workers: int = 1,
+                      record_actions: bool = False,
+                      progress: Callable[[int], None] | None = None) -> list[Episode]:
+    """Run ``n_episodes`` episodes spread over ``workers`` processes; ordered by index."""
+    if n_episodes < 1:
+        raise PassnavError(f"episodes must be at least 1, got {n_episodes}")
+    if workers <= 1:
+        chunks = _chunks(n_episodes, max(1, n_episodes // 25))
+        episodes: list[Episode] = []
+        for c in chunks:
+            episodes += run_episodes(spec, levels, env_kwargs, c, seed, stochastic,
+                                     record_actions)
+            if progress:
+                progress(len(c))
+        return episodes
+    chunks = _chunks(n_episodes, workers * 4)
+    episodes = []
+    with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as pool:
+        futures = [pool.submit(run_episodes, spec, levels, env_kwargs, c, seed, stochastic,
+                               record_actions) for c in chunks]
+        for fut, c in zip(futures, chunks):
+            episodes += fut.result()
+            if progress:
+                progress(len(c))
+    return sorted(episodes, key=lambda e: e.index)
+
+
+#: The per-set figure of each :data:`METRICS` name in :func:`passnav.rl.episodes.episode_stats`.
+STAT_OF_METRIC = {"length": "ep_length_mean", "reward": "ep_reward_mean",
+                  "success": "success_rate", "collision": "collision_rate",
+                  "timeout": "timeout_rate"}
+
+
+def set_metrics(episodes: list[Episode]) -> dict[str, float]:
+    """Average length and reward, success, collision and timeout rates of one set."""
+    stats = episode_stats(episodes)
+    return {name: stats[key] for name, key in STAT_OF_METRIC.items()}
+
+
+def summarize(episodes: list[Episode], sets: int) -> dict[str, Any]:
+    """Split episodes into ``sets`` equal consecutive sets; mean and std (ddof 0) across them."""
+    per = len(episodes) // sets
+    rows = [set_metrics(episodes[i * per:(i + 1) * per]) for i in range(sets)]
+    out: dict[str, Any] = {"sets": sets, "episodes_per_set": per, "per_set": rows}
+    for key in METRICS:
+        vals = np.array([r[key] for r in rows])
+        out[key] = {"mean": float(vals.mean()), "std": float(vals.std())}
+    return out
+
+
+@dataclass
+class EvalRequest:
+    """One evaluation: a policy on one level directory or set."""
+
+    spec: PolicySpec
+    levels: str
+    sets: int = 10
+    episodes: int = 100
+    seed: int = 0
+    stochastic: bool = False
+    workers: int = field(default_factory=lambda: os.cpu_count() or 1)
+    # PassageNavEnv kwargs; for a checkpoint they go on top of the env it was trained with
+    env: dict = field(default_factory=dict)
+    record_actions: bool = False
+
+
+def evaluate(req: EvalRequest, progress: Callable[[int], None] | None = None
+             ) -> tuple[dict[str, Any], list[Episode]]:
+    """Evaluate ``req``; returns the summary (mean ± std across sets) and the episodes."""
+    discover_levels(req.levels)  # clear error for a missing or empty directory first
+    # a checkpoint flies the env it was trained in (reward scale, stack, ...) unless req.env
+    # says otherwise, as `passnav eval` does
+    env = check_policy_matches(req.spec.checkpoint, req.env) if req.spec.checkpoint else req.env
+    episodes = evaluate_episodes(req.spec, [req.levels], env, req.sets * req.episodes,
+                                 req.seed, req.stochastic, req.workers, req.record_actions,
+                                 progress)
+    summary = summarize(episodes, req.sets)
+    passed = np.bincount([e.passages for e in episodes], minlength=1)
+    summary["passages_passed_histogram"] = passed.tolist()  # episodes ending after k passages
+    summary.update(levels=req.levels, seed=req.seed, stochastic=req.stochastic,
+                   policy=req.spec.checkpoint or f"scripted:{req.spec.scripted}")
+    return summary, episodes
+
+
+def fmt(stat: dict[str, float], digits: int = 3) -> str:
+    return f"{stat['mean']:.{digits}f} ± {stat['std']:.{digits}f}"
+
+
+def write_reports(summaries: list[dict[str, Any]], out: str | Path, meta: dict) -> list[Path]:
+    """Write ``out.json`` (everything) and ``out.csv`` (one row per level dir), atomically."""
+    out = Path(out)
+    data = {"meta": meta, "results": summaries}
+    json_path, csv_path = out.with_suffix(".json"), out.with_suffix(".csv")
+    atomic_write_bytes(json_path, json.dumps(data, indent=2).encode())
+
+    buf = io.StringIO()
+    w = csv.writer(buf)
+    w.writerow(["levels", "sets", "episodes_per_set"]
+               + [f"{k}_{s}" for k in METRICS for s in ("mean", "std")])
+    for s in summaries:
+        w.writerow([s["levels"], s["sets"], s["episodes_per_set"]]
+                   + [f"{s[k][m]:.4f}" for k in METRICS for m in ("mean", "std")])
+    atomic_write_bytes(csv_path, buf.getvalue().encode())
+    return [json_path, csv_path]
+
+
+def check_policy_matches(checkpoint: str, env_kwargs: dict) -> dict:
+    """The env kwargs a checkpoint was trained with, merged with ``env_kwargs``; refuses a
+    stack size the network was not built for."""
+    from passnav.rl.checkpoint import load_checkpoint
+
+    if str(checkpoint).endswith(".zip"):
+        trained = dict(sb3_run_config(checkpoint).get("env", {}))
+        stack = int(trained.get("frame_stack", 3))
+    else:
+        ckpt = load_checkpoint(checkpoint, formats=("passnav-ckpt-v1", "passnav-policy-v1"))
+        trained = dict(ckpt["config"].get("env", {}))
+        stack = int(ckpt["meta"]["stack"])
+    merged = {**trained, **env_kwargs}
+    want = merged.get("frame_stack", 3)
+    if want != stack:
+        raise PassnavError(f"{checkpoint}: policy was trained with frame_stack={stack}, "
+                           f"the env is asked for frame_stack={want}")
+    merged["frame_stack"] = stack
+    return merged

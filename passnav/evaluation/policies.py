@@ -1,0 +1,83 @@
+"""Policies to evaluate: a checkpoint (ours or an SB3 ``.zip``) or a scripted baseline.
+
+:func:`load_actor` turns a :class:`PolicySpec` into ``act(obs, generator) -> action`` for
+:func:`passnav.rl.episodes.evaluate_policy`; a spec is small and picklable, so worker
+processes rebuild the policy themselves.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from passnav.core.errors import PassnavError
+from passnav.core.files import read_yaml
+
+
+@dataclass
+class PolicySpec:
+    """What a worker needs to rebuild the policy: a checkpoint path, or a scripted name."""
+
+    checkpoint: str | None = None
+    scripted: str | None = None  # "collide" | "straight" | "random" (tests, baselines)
+
+
+def load_actor(spec: PolicySpec):
+    """A function ``act(obs (C, H, W) float32, generator or None) -> action (2,)``.
+
+    ``generator`` is None for deterministic (mean) actions.
+    """
+    if spec.scripted is not None:
+        if spec.scripted == "straight":
+            return lambda obs, gen: np.zeros(2, np.float32)
+        if spec.scripted == "collide":
+            return lambda obs, gen: np.array([1.0, 1.0], np.float32)
+        if spec.scripted == "random":
+            return lambda obs, gen: gen.uniform(-1, 1, 2).astype(np.float32)
+        raise PassnavError(f"unknown scripted policy {spec.scripted!r}")
+    import torch
+
+    from passnav.rl.checkpoint import load_policy
+    from passnav.rl.networks import policy_actor
+
+    torch.set_num_threads(1)
+    if str(spec.checkpoint).endswith(".zip"):
+        return sb3_actor(spec.checkpoint)
+    return policy_actor(load_policy(spec.checkpoint))
+
+
+def sb3_run_config(checkpoint: str | Path) -> dict:
+    """The TrainConfig of the run an SB3 ``.zip`` checkpoint belongs to (RUN/checkpoints/X.zip)."""
+    cfg_path = Path(checkpoint).resolve().parent.parent / "config.yaml"
+    if not Path(checkpoint).exists():
+        raise PassnavError(f"{checkpoint}: no such checkpoint")
+    if not cfg_path.exists():
+        raise PassnavError(f"{checkpoint}: an SB3 checkpoint must sit in its run directory "
+                           f"(RUN/checkpoints/*.zip beside RUN/config.yaml); {cfg_path} is missing")
+    return read_yaml(cfg_path) or {}
+
+
+def sb3_actor(checkpoint: str):
+    """Deterministic ``act`` of an SB3 SAC/TD3/DDPG checkpoint (stochastic: SB3's sampling)."""
+    from passnav.rl.baselines import load_model
+
+    algo = sb3_run_config(checkpoint).get("algo", "sac")
+    model = load_model(algo, checkpoint)
+
+    def act(obs, gen):
+        return model.predict(obs, deterministic=gen is None)[0]
+
+    return act
+
+
+def episode_generator(spec: PolicySpec, seed: int, stochastic: bool):
+    """The random generator of episode seed ``seed``: None for deterministic actions."""
+    if not stochastic and spec.scripted != "random":
+        return None
+    if spec.scripted is not None:
+        return np.random.default_rng(seed)
+    import torch
+
+    return torch.Generator().manual_seed(seed)

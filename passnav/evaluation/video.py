@@ -1,0 +1,52 @@
+"""A GIF of deterministic episodes: what the camera sees beside a chase view."""
+
+from __future__ import annotations
+
+import io
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from passnav.core.errors import PassnavError
+from passnav.core.files import atomic_write_bytes
+from passnav.evaluation.policies import PolicySpec, load_actor
+
+
+def record_video(spec: PolicySpec, levels: str, env_kwargs: dict, out: str | Path,
+                 episodes: int = 1, seed: int = 0, fps: int = 8) -> dict[str, Any]:
+    """Fly ``episodes`` deterministic episodes and write an animated GIF of ``env.render()``.
+
+    Each frame is the camera view as the agent sees it (noise included), enlarged, beside a
+    chase view. Returns a summary of the recorded episodes.
+    """
+    from PIL import Image
+
+    from passnav.envs.passage_nav import PassageNavEnv
+
+    out = Path(out)
+    if out.suffix.lower() != ".gif":
+        raise PassnavError(f"--video {out}: only .gif is supported")
+    act = load_actor(spec)
+    env = PassageNavEnv(level=levels, render_mode="rgb_array", **env_kwargs)
+    frames, results = [], []
+    try:
+        for k in range(episodes):
+            obs, info = env.reset(seed=seed + k)
+            frames.append(env.render())
+            while True:
+                obs, r, term, trunc, info = env.step(np.clip(act(obs, None), -1, 1))
+                frames.append(env.render())
+                if term or trunc:
+                    break
+            results.append({"level": info["level"], "success": info["is_success"],
+                            "collision": info["collision"], "steps": len(frames)})
+    finally:
+        env.close()
+    images = [Image.fromarray(f).quantize(colors=128) for f in frames]
+
+    buf = io.BytesIO()
+    images[0].save(buf, format="GIF", save_all=True, append_images=images[1:],
+                   duration=int(1000 / fps), loop=0)
+    atomic_write_bytes(out, buf.getvalue())
+    return {"video": str(out), "frames": len(frames), "episodes": results}

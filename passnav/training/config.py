@@ -1,0 +1,202 @@
+"""The run config (:class:`TrainConfig`) and its resolution: preset < YAML < overrides.
+
+``config.yaml`` in a run directory is ``TrainConfig.model_dump(mode="json")``: every field,
+fully resolved (env, curriculum and generator sections included), so
+``passnav train --config RUN/config.yaml --out NEW`` repeats RUN's settings exactly and a
+changed default never changes a rerun or a resumed run.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from passnav.core.errors import PassnavError
+from passnav.core.files import read_yaml
+from passnav.curriculum.config import CurriculumSettings
+from passnav.envs.config import EnvConfig
+from passnav.rl.baselines import OffPolicyConfig
+from passnav.rl.checkpoint import CheckpointError
+from passnav.rl.ppo import PRESETS, PPOConfig
+
+
+class ConfigError(PassnavError, ValueError):
+    """An invalid configuration; the message is one line naming source, field and value."""
+
+
+class TrainConfig(BaseModel):
+    """Everything ``passnav train`` needs besides the output directory."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    ppo: PPOConfig = Field(default_factory=PPOConfig, description="PPO hyperparameters.")
+    levels: list[str] = Field(
+        default_factory=lambda: ["levels/main"], description="Level dirs to train on."
+    )
+    n_envs: int = Field(1, ge=1, description="Parallel envs (subprocesses when > 1).")
+    env: EnvConfig = Field(default_factory=EnvConfig,
+                           description="The env of training and of its evaluations.")
+    eval_every_updates: int = Field(
+        5, ge=0, description="Deterministic evaluation every k updates (0: never)."
+    )
+    eval_episodes: int = Field(10, ge=1, description="Episodes per evaluation.")
+    checkpoint_every_updates: int = Field(1, ge=1, description="Write last.pt every k updates.")
+    algo: Literal["ppo", "sac", "td3", "ddpg"] = Field(
+        "ppo", description="ppo (ours, the paper's) or an SB3 off-policy baseline; every algo "
+        "uses ppo.total_timesteps as its budget and ppo.seed as its seed.")
+    offpolicy: OffPolicyConfig = Field(
+        default_factory=OffPolicyConfig, description="SAC/TD3/DDPG settings (algo != ppo).")
+    curriculum: CurriculumSettings = Field(
+        default_factory=CurriculumSettings,
+        description="Training levels from a scheduler (ladder | plr | random); `levels` is then "
+        "the evaluation set only.",
+    )
+
+    @model_validator(mode="after")
+    def _check_envs(self) -> TrainConfig:
+        if self.ppo.n_steps % self.n_envs:
+            raise ValueError(
+                f"ppo.n_steps ({self.ppo.n_steps}) must be divisible by n_envs ({self.n_envs})"
+            )
+        return self
+
+
+
+# ------------------------------------------------------------------ resolution
+
+
+def _read_yaml(path: Path) -> dict[str, Any]:
+    try:
+        data = read_yaml(path)  # safe_load; one-line errors naming the file
+    except PassnavError as exc:
+        raise ConfigError(str(exc)) from None
+    if data is None:
+        return {}
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path}: expected a mapping of settings, got {type(data).__name__}")
+    return data
+
+
+def _nest(overrides: Mapping[str, Any]) -> dict[str, Any]:
+    """{"ppo.learning_rate": 1e-4} -> {"ppo": {"learning_rate": 1e-4}}."""
+    nested: dict[str, Any] = {}
+    for dotted, value in overrides.items():
+        *parents, leaf = dotted.split(".")
+        node = nested
+        for key in parents:
+            node = node.setdefault(key, {})
+        node[leaf] = value
+    return nested
+
+
+def _merge(base: dict[str, Any], top: Mapping[str, Any]) -> dict[str, Any]:
+    merged = dict(base)
+    for key, value in top.items():
+        if isinstance(value, Mapping) and isinstance(merged.get(key), dict):
+            merged[key] = _merge(merged[key], value)
+        else:
+            merged[key] = value
+    return merged
+
+
+def _lookup(tree: Any, loc: tuple) -> tuple[bool, Any]:
+    for key in loc:
+        if not isinstance(tree, Mapping) or key not in tree:
+            return False, None
+        tree = tree[key]
+    return True, tree
+
+
+def _describe(exc: ValidationError, layers: list[tuple[str, dict]]) -> str:
+    """One line per pydantic error, joined: '<source>: <field> = <value>: <message>'."""
+    parts = []
+    for error in exc.errors():
+        loc = tuple(error["loc"])
+        field = ".".join(str(p) for p in loc) or "config"
+        source = next(
+            (name for name, layer in reversed(layers) if _lookup(layer, loc)[0]), layers[-1][0]
+        )
+        found, value = _lookup(_merged(layers), loc)
+        shown = f" = {value!r}" if found and not isinstance(value, Mapping) else ""
+        parts.append(f"{source}: {field}{shown}: {error['msg']}")
+    return "; ".join(parts)
+
+
+def _merged(layers: list[tuple[str, dict]]) -> dict[str, Any]:
+    merged: dict[str, Any] = {}
+    for _, layer in layers:
+        merged = _merge(merged, layer)
+    return merged
+
+
+def resolve_config(
+    preset: str = "paper",
+    yaml_path: str | Path | None = None,
+    overrides: Mapping[str, Any] | None = None,
+) -> TrainConfig:
+    """Preset < YAML file < overrides (dotted keys such as ``"ppo.learning_rate"``).
+
+    The YAML mirrors TrainConfig: ``{ppo: {...}, levels: [...], n_envs: 4, env: {...}}``.
+
+    Raises:
+        ConfigError: unknown preset, unreadable YAML, or invalid values; one line naming
+            where the bad value came from, the field and the value.
+    """
+    if preset not in PRESETS:
+        raise ConfigError(f"unknown preset {preset!r} (choose from {', '.join(PRESETS)})")
+    return _resolve([(f"preset {preset!r}", {"ppo": dict(PRESETS[preset])})], yaml_path, overrides)
+
+
+def resolve_resume_config(
+    out_dir: str | Path,
+    yaml_path: str | Path | None = None,
+    overrides: Mapping[str, Any] | None = None,
+) -> TrainConfig:
+    """The config of ``--resume`` with options: the run's own config.yaml < YAML < overrides.
+
+    So ``passnav train --out RUN --resume --steps 300000`` extends RUN with its own settings
+    (the preset is not applied again); ``train`` then refuses any change but the step budget.
+    """
+    path = Path(out_dir) / "config.yaml"
+    if not path.exists():
+        raise CheckpointError(f"{path}: nothing to resume (no run config in {out_dir})")
+    return _resolve([(str(path), _read_yaml(path))], yaml_path, overrides)
+
+
+def _resolve(layers: list[tuple[str, dict]], yaml_path, overrides) -> TrainConfig:
+    if yaml_path is not None:
+        layers.append((str(yaml_path), _read_yaml(Path(yaml_path))))
+    if overrides:
+        layers.append(("command line", _nest(overrides)))
+    try:
+        return TrainConfig.model_validate(_merged(layers))
+    except ValidationError as exc:
+        raise ConfigError(_describe(exc, layers)) from None
+
+
+def resume_config(saved: TrainConfig, requested: TrainConfig | None) -> TrainConfig:
+    """The run's own config; a requested one may only change ppo.total_timesteps."""
+    if requested is None:
+        return saved
+    a, b = saved.model_dump(mode="json"), requested.model_dump(mode="json")
+    a["ppo"]["total_timesteps"] = b["ppo"]["total_timesteps"]
+    if a != b:
+        changed = sorted(_diff(a, b))
+        raise ConfigError(
+            f"resume: the config differs from the run's ({', '.join(changed)}); only "
+            "ppo.total_timesteps may change on resume"
+        )
+    return requested
+
+
+def _diff(a: dict, b: dict, prefix: str = "") -> list[str]:
+    keys = []
+    for key in a.keys() | b.keys():
+        if isinstance(a.get(key), dict) and isinstance(b.get(key), dict):
+            keys += _diff(a[key], b[key], f"{prefix}{key}.")
+        elif a.get(key) != b.get(key):
+            keys.append(f"{prefix}{key}")
+    return keys

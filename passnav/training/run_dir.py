@@ -1,0 +1,138 @@
+"""The run directory: metrics.csv, config.yaml, the progress bar, TensorBoard, the result.
+
+A run directory holds::
+
+    config.yaml            the fully resolved TrainConfig (every field)
+    metrics.csv            one row per update (METRICS_COLUMNS)
+    checkpoints/           last / best / final (.pt for PPO, .zip for the SB3 baselines)
+    training_curves.png    reward, length, success and collision rate vs steps (Fig. 7)
+    curriculum_state.json  the scheduler state at the last checkpoint (curriculum runs)
+    level_cache/           generated training levels (curriculum runs; at most cache_size)
+    tensorboard/           only when tensorboard is installed
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import os
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from passnav.core.errors import PassnavError
+from passnav.core.files import atomic_write_bytes, dump_yaml
+from passnav.curriculum.vec_feed import CURRICULUM_KEYS
+from passnav.rl.ppo import LOG_KEYS
+from passnav.training.config import TrainConfig
+from passnav.training.periodic_eval import EVAL_KEYS
+
+METRICS_COLUMNS = (*LOG_KEYS, *EVAL_KEYS, *CURRICULUM_KEYS)
+
+
+class RunExistsError(PassnavError, FileExistsError):
+    """The output directory already holds a run and ``resume`` was not asked for."""
+
+
+class MetricsCSV:
+    """Append-only metrics.csv, flushed per row; on resume rows after the checkpoint go."""
+
+    def __init__(self, path: Path, keep_up_to_update: int | None = None) -> None:
+        self.path = path
+        if keep_up_to_update is not None and path.exists():
+            self._truncate(keep_up_to_update)
+        new = not path.exists() or path.stat().st_size == 0
+        self._file = path.open("a", newline="")
+        self._writer = csv.DictWriter(
+            self._file, METRICS_COLUMNS, restval="", extrasaction="ignore"
+        )
+        if new:
+            self._writer.writeheader()
+            self._file.flush()
+
+    def _truncate(self, last_update: int) -> None:
+        """Keep complete rows with update <= last_update (a killed run may leave more)."""
+        with self.path.open(newline="") as f:
+            rows = [
+                row
+                for row in csv.DictReader(f)
+                if None not in row.values()
+                and row["update"].isdigit()
+                and int(row["update"]) <= last_update
+            ]
+        tmp = self.path.with_suffix(".csv.tmp")
+        with tmp.open("w", newline="") as f:
+            writer = csv.DictWriter(f, METRICS_COLUMNS, restval="", extrasaction="ignore")
+            writer.writeheader()
+            writer.writerows(rows)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, self.path)
+
+    def append(self, row: Mapping[str, Any]) -> None:
+        self._writer.writerow(row)
+        self._file.flush()
+
+    def close(self) -> None:
+        self._file.close()
+
+
+def tensorboard_writer(log_dir: Path):
+    """A SummaryWriter when tensorboard is installed, else None."""
+    try:
+        import tensorboard  # noqa: F401
+        from torch.utils.tensorboard import SummaryWriter
+    except ImportError:
+        return None
+    return SummaryWriter(str(log_dir))
+
+
+def progress_bar(enabled: bool):
+    from rich.progress import (
+        BarColumn,
+        MofNCompleteColumn,
+        Progress,
+        TextColumn,
+        TimeRemainingColumn,
+    )
+
+    return Progress(
+        TextColumn("[bold]train"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TextColumn("{task.fields[sps]} steps/s"),
+        TextColumn("success {task.fields[success]}"),
+        TextColumn("reward {task.fields[reward]}"),
+        TextColumn("{task.fields[cur]}"),
+        TimeRemainingColumn(),
+        disable=not enabled,
+    )
+
+
+@dataclass
+class TrainResult:
+    """What ``train`` returns."""
+
+    out_dir: Path
+    global_step: int
+    updates: int
+    final_checkpoint: Path
+    best_eval: dict[str, float] | None
+
+
+def fmt(value: float) -> str:
+    return "-" if math.isnan(value) else f"{value:.2f}"
+
+
+def write_config(cfg: TrainConfig, out_dir: Path) -> None:
+    """The fully resolved config.yaml of a run (every field), written atomically."""
+    atomic_write_bytes(out_dir / "config.yaml", dump_yaml(cfg.model_dump(mode="json")).encode())
+
+
+def prepare_new_run(out_dir: Path) -> None:
+    if out_dir.exists() and any(out_dir.iterdir()):
+        raise RunExistsError(
+            f"{out_dir} already holds a run; resume it (--resume) or choose another output dir"
+        )
+    (out_dir / "checkpoints").mkdir(parents=True, exist_ok=True)
