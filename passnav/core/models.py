@@ -6,6 +6,7 @@ Every config and data model in passnav derives from :class:`StrictModel`, so an 
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any, TypeVar
 
@@ -57,3 +58,15 @@ def load_model(model: type[M], data: Any, source: str) -> M:
 def load_yaml_model(model: type[M], path: str | Path) -> M:
     """Read ``path`` (YAML, safe_load) and validate it as ``model``."""
     return load_model(model, read_yaml(path), str(path))
+
+
+def merge_nested(base: Mapping[str, Any], top: Mapping[str, Any]) -> dict[str, Any]:
+    """``base`` updated by ``top``, mapping by mapping: ``{"a": {"x": 1, "y": 2}}`` with
+    ``{"a": {"y": 3}}`` gives ``{"a": {"x": 1, "y": 3}}``. Neither input is changed."""
+    merged = dict(base)
+    for key, value in top.items():
+        if isinstance(value, Mapping) and isinstance(merged.get(key), Mapping):
+            merged[key] = merge_nested(merged[key], value)
+        else:
+            merged[key] = value
+    return merged

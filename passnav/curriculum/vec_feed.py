@@ -4,8 +4,9 @@ The scheduler (:mod:`passnav.curriculum.schedulers`) lives in the main process. 
 flow from the workers to it, and levels flow back to the workers at their resets:
 
 * :class:`~passnav.curriculum.level_cache.LevelCache` turns a
-  :class:`~passnav.curriculum.schedulers.LevelChoice` (generator config + index) into a level directory under ``root`` (a run's ``level_cache/``). Generation runs on
-  a background thread (about 25 ms a level, no map image); at most ``capacity`` level
+  :class:`~passnav.curriculum.schedulers.LevelChoice` (generator config + index) into a
+  level directory under ``root`` (a run's ``level_cache/``). Generation runs on a background
+  thread (about 25 ms a level, no map image); at most ``capacity`` level
   directories are kept on disk (least recently used go first; a miss simply regenerates the
   same bytes, since a level is a pure function of config and index).
 * :class:`CurriculumVecEnv` wraps a SAME_STEP-autoreset vector env. Each worker holds one

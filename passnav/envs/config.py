@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import Literal
 
 from pydantic import Field
@@ -25,7 +26,11 @@ class EnvConfig(StrictModel):
         "Box(0, 255)): round(255 * img) of the same image, so float = uint8 / 127.5 - 1 up to "
         "the quantisation (|error| <= 1/255); the networks of passnav.rl map uint8 input that "
         "way themselves. The uint8 stack starts filled with 128 (the float stack's 0).")
-    max_steps: int = Field(150, ge=1, description="Time limit in actions (truncation).")
+    max_steps: int | None = Field(
+        None, ge=1,
+        description="Time limit in actions (truncation). None: it follows the corridor's length, "
+        "1.5 x the actions of a straight flight from the start to the exit line (152 for the "
+        "default 5 walls 4 m apart, 294 for 8 walls 5 m apart); see auto_step_limit.")
     randomize_start: bool = Field(True, description="Draw (y, z) from the level's start region.")
     max_cached_levels: int = Field(
         1, ge=1,
@@ -37,3 +42,17 @@ class EnvConfig(StrictModel):
     reward: RewardConfig = RewardConfig()
     noise: NoiseConfig = NoiseConfig()
     disturbances: DisturbanceConfig = DisturbanceConfig()
+
+
+#: The automatic step limit allows this many times the actions of a straight flight.
+STEP_LIMIT_FACTOR = 1.5
+
+
+def auto_step_limit(exit_distance: float, forward_speed: float, action_duration: float) -> int:
+    """The automatic time limit in actions for a corridor whose exit line is ``exit_distance``
+    metres ahead of the start: ``ceil(1.5 * exit_distance / (forward_speed * action_duration))``.
+
+    The forward speed is constant, so a flight that neither crashes nor succeeds within this
+    limit is stuck; the limit grows with the corridor (3 to 8 walls, 3 to 5 m apart).
+    """
+    return math.ceil(STEP_LIMIT_FACTOR * exit_distance / (forward_speed * action_duration))

@@ -18,7 +18,8 @@
 * Reward: :mod:`passnav.envs.reward`; each term is in ``info``.
 * End: a collision (checked at every 240 Hz physics sub-step) terminates with
   ``info["collision"]``; crossing the exit line after the last wall terminates with
-  ``info["is_success"]``; ``max_steps`` truncates.
+  ``info["is_success"]``; the step limit (``max_steps``, by default from the corridor's
+  length: :func:`~passnav.envs.config.auto_step_limit`) truncates.
 """
 
 from __future__ import annotations
@@ -32,7 +33,7 @@ import numpy as np
 from gymnasium import spaces
 
 from passnav.core.errors import PassnavError
-from passnav.envs.config import EnvConfig
+from passnav.envs.config import EnvConfig, auto_step_limit
 from passnav.envs.noise import NoiseConfig, apply_noise
 from passnav.envs.reward import centre_reward, pass_reward
 from passnav.levels.model import Level, discover_all, load_level
@@ -116,6 +117,15 @@ class PassageNavEnv(gym.Env):
     @property
     def passages_passed(self) -> int:
         return self._passed
+
+    @property
+    def step_limit(self) -> int:
+        """The current level's time limit in actions: ``max_steps``, or from its length."""
+        if self.config.max_steps is not None:
+            return self.config.max_steps
+        d = self.config.drone
+        return auto_step_limit(self.level.exit_x - self.level.start.x, d.forward_speed,
+                               d.action_duration)
 
     def set_noise(self, noise: NoiseConfig | dict) -> None:
         """Change the image-noise model (used by :class:`ImageNoise` and robustness runs)."""
@@ -238,7 +248,7 @@ class PassageNavEnv(gym.Env):
         r1, r2, r3, rc = r1 * k, r2 * k, r3 * k, rc * k
         reward = r1 + r2 + r3 + rc
         terminated = bool(collided or success)
-        truncated = bool(not terminated and self._steps >= cfg.max_steps)
+        truncated = bool(not terminated and self._steps >= self.step_limit)
         self._push_frame()
         info = {
             "is_success": bool(success),

@@ -24,6 +24,7 @@ import numpy as np
 
 from passnav.core.errors import PassnavError
 from passnav.core.files import atomic_write_bytes
+from passnav.core.models import merge_nested
 from passnav.evaluation.policies import PolicySpec, episode_generator, load_actor, sb3_run_config
 from passnav.levels.model import discover_levels
 from passnav.rl.episodes import Episode, episode_stats, evaluate_policy
@@ -173,7 +174,7 @@ def check_policy_matches(checkpoint: str, env_kwargs: dict) -> dict:
         ckpt = load_checkpoint(checkpoint, formats=("passnav-ckpt-v1", "passnav-policy-v1"))
         trained = dict(ckpt["config"].get("env", {}))
         stack = int(ckpt["meta"]["stack"])
-    merged = {**trained, **env_kwargs}
+    merged = merge_nested(trained, env_kwargs)  # e.g. noise.strength keeps the other noise fields
     want = merged.get("frame_stack", 3)
     if want != stack:
         raise PassnavError(f"{checkpoint}: policy was trained with frame_stack={stack}, "

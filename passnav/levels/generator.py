@@ -32,6 +32,11 @@ from passnav.levels.model import (
 
 Range = tuple[float, float]
 
+#: The default shade bands: consecutive walls alternate between them so a passage always reads
+#: against the wall behind it in grayscale (TinyRenderer shades parallel faces identically).
+DARK_BAND = (0.12, 0.32)
+LIGHT_BAND = (0.62, 0.85)
+
 
 class GeneratorConfig(StrictModel):
     """Everything that shapes a generated corridor. Ranges are ``(lo, hi)``, drawn uniformly."""
@@ -39,7 +44,9 @@ class GeneratorConfig(StrictModel):
     shape: Literal["cube", "sphere", "mixed"] = Field(
         "cube", description="Passage shape; mixed draws cube or sphere per wall."
     )
-    walls: int = Field(5, ge=1, le=50, description="Number of walls (passages).")
+    walls: int | tuple[int, int] = Field(
+        5, description="Walls (passages) per level: a number, or a range (lo, hi) drawn per level "
+        "(both ends included), 1..50.")
     first_wall: float = Field(3.6, gt=0, description="Distance from the start to wall 1, m.")
     spacing: Range = Field((4.0, 4.0), description="Centre-to-centre wall distance, m.")
     exit_gap: float = Field(0.4, gt=0, description="Exit line distance past the last wall, m.")
@@ -65,25 +72,45 @@ class GeneratorConfig(StrictModel):
         True, description="Draw wall shades and texture seeds; False: fixed alternating shades."
     )
     textures: bool = Field(True, description="Give walls a procedural stripe texture.")
+    first_shade: Literal["dark", "light", "random"] = Field(
+        "dark", description="Shade band of the first wall; the walls after it alternate bands, so "
+        "a passage always reads against the wall behind it. random: drawn per level.")
+    dark_band: Range = Field((0.12, 0.32), description="Gray range of dark walls, 0..1.")
+    light_band: Range = Field((0.62, 0.85), description="Gray range of light walls, 0..1.")
+    corridor_shade: Range = Field((0.55, 0.55), description="Gray range of the corridor shell "
+                                  "(floor, ceiling, side walls), drawn per level, 0..1.")
     sphere_subdivisions: int = Field(2, ge=1, le=4, description="Icosphere detail of round holes.")
     seed: int = Field(0, ge=0, lt=2**32, description="Seed of the layout and appearance (< 2^32).")
 
     @model_validator(mode="after")
     def _ranges_ordered(self) -> GeneratorConfig:
         for name in ("spacing", "passage_size", "lateral_offset", "vertical_offset", "start_y",
-                     "start_z"):
+                     "start_z", "dark_band", "light_band", "corridor_shade"):
             lo, hi = getattr(self, name)
             if lo > hi:
                 raise ValueError(f"{name}: range ({lo:g}, {hi:g}) has lo > hi")
+        lo, hi = self.wall_range
+        if not 1 <= lo <= hi <= 50:
+            raise ValueError(f"walls: {self.walls} must be a number or a range (lo <= hi) within 1..50")
+        for name in ("dark_band", "light_band", "corridor_shade"):
+            if not 0 <= getattr(self, name)[0] <= getattr(self, name)[1] <= 1:
+                raise ValueError(f"{name}: {getattr(self, name)} must lie within [0, 1]")
+        if self.light_band[0] - self.dark_band[1] < MIN_BAND_GAP:
+            raise ValueError(f"light_band starts {self.light_band[0]:g}, dark_band ends "
+                             f"{self.dark_band[1]:g}: keep them at least {MIN_BAND_GAP:g} apart so "
+                             "a passage reads against the wall behind it")
         if self.spacing[0] <= 0 or self.passage_size[0] <= 0:
             raise ValueError("spacing and passage_size must be positive")
         return self
 
+    @property
+    def wall_range(self) -> tuple[int, int]:
+        """``walls`` as a range (lo, hi); a number n gives (n, n)."""
+        return (self.walls, self.walls) if isinstance(self.walls, int) else tuple(self.walls)
 
-#: Two shade bands; consecutive walls alternate so a passage always reads against the wall
-#: behind it in grayscale (TinyRenderer shades parallel faces identically).
-DARK_BAND = (0.12, 0.32)
-LIGHT_BAND = (0.62, 0.85)
+
+#: The least gap between the dark band's top and the light band's bottom (gray levels).
+MIN_BAND_GAP = 0.2
 
 
 def _round(x: float) -> float:
@@ -99,6 +126,10 @@ def _draw_centre(rng: np.random.Generator, lo: float, hi: float, prev: float | N
 
 #: The tag that puts a training level in its own seed stream (see :func:`layout`).
 TRAINING_STREAM = 0x74726E67  # "trng"
+#: The tag of the second random stream of a level: its wall count, first shade band and
+#: corridor shade. Drawing them apart leaves the layouts of configs without these options
+#: byte for byte as they were.
+EXTRAS_STREAM = 0x78747261  # "xtra"
 
 
 def layout(cfg: GeneratorConfig, index: int = 0, name: str | None = None, *,
@@ -118,11 +149,21 @@ def layout(cfg: GeneratorConfig, index: int = 0, name: str | None = None, *,
     """
     entropy = [cfg.seed, index, TRAINING_STREAM] if training else [cfg.seed, index]
     rng = np.random.default_rng(entropy)
+    extras = np.random.default_rng([*entropy, EXTRAS_STREAM])
+    lo, hi = cfg.wall_range
+    n_walls = int(extras.integers(lo, hi + 1)) if hi > lo else lo
+    if cfg.first_shade == "random":
+        flip = int(extras.integers(2))
+    else:
+        flip = int(cfg.first_shade == "light")
+    bands = (cfg.dark_band, cfg.light_band)
+    c_lo, c_hi = cfg.corridor_shade
+    corridor_shade = float(extras.uniform(c_lo, c_hi)) if c_hi > c_lo else c_lo
     mid = cfg.corridor_height / 2
     walls: list[Wall] = []
     x = cfg.first_wall
     prev_y = prev_z = None
-    for i in range(cfg.walls):
+    for i in range(n_walls):
         if i > 0:
             x += float(rng.uniform(*cfg.spacing))
         size = float(rng.uniform(*cfg.passage_size))
@@ -141,11 +182,8 @@ def layout(cfg: GeneratorConfig, index: int = 0, name: str | None = None, *,
         z = _draw_centre(rng, zl, zh, prev_z, cfg.max_vertical_shift)
         prev_y, prev_z = y, z
         shape = cfg.shape if cfg.shape != "mixed" else ("cube", "sphere")[int(rng.integers(2))]
-        if cfg.randomize_appearance:
-            band = DARK_BAND if i % 2 == 0 else LIGHT_BAND
-            shade = float(rng.uniform(*band))
-        else:
-            shade = (DARK_BAND if i % 2 == 0 else LIGHT_BAND)[0] + 0.05
+        band = bands[(i + flip) % 2]
+        shade = float(rng.uniform(*band)) if cfg.randomize_appearance else band[0] + 0.05
         tex = int(rng.integers(0, 2**31 - 1)) if cfg.textures else None
         walls.append(
             Wall(
@@ -163,7 +201,7 @@ def layout(cfg: GeneratorConfig, index: int = 0, name: str | None = None, *,
             seed=cfg.seed,
             corridor=Corridor(
                 length=_round(exit_x + 2.0), width=_round(cfg.corridor_width),
-                height=_round(cfg.corridor_height),
+                height=_round(cfg.corridor_height), shade=_round(corridor_shade),
             ),
             start=StartRegion(x=0.0, y=cfg.start_y, z=cfg.start_z),
             exit_x=_round(exit_x),

@@ -33,7 +33,8 @@ class OffPolicyConfig(StrictModel):
     buffer_size: int = Field(
         20_000, ge=100,
         description="Replay transitions kept. Each stores obs and next obs of 1x50x150 float32 "
-        "(2 x 30 kB), so 20k take 1.2 GB; a 1M buffer (SB3's default) would need 60 GB.")
+        "(2 x 30 kB), so 20k take 1.2 GB; a 1M buffer (SB3's default) would need 60 GB. With "
+        "env obs_dtype uint8 SB3 stores uint8: a quarter of that.")
     learning_starts: int = Field(
         1_000, ge=0, description="Env steps with random actions before the first update.")
     batch_size: int = Field(64, ge=1, description="Replay minibatch (PPO's minibatch size).")
@@ -70,11 +71,16 @@ def paper_features_class():
 
 
 def policy_kwargs() -> dict[str, Any]:
-    """SB3 policy kwargs: paper CNN, 64-64 tanh heads, no image rescaling (obs is [-1, 1])."""
+    """SB3 policy kwargs: paper CNN, 64-64 tanh heads, no image rescaling by SB3.
+
+    A float32 obs is already in [-1, 1]; a uint8 one (``obs_dtype="uint8"``) reaches the
+    extractor as floats in [0, 255], which :class:`PaperFeatures` maps to ``x / 127.5 - 1``.
+    """
     import torch
 
     return {
         "features_extractor_class": paper_features_class(),
+        "features_extractor_kwargs": {"normalize_images": False},
         "net_arch": [HIDDEN_DIM, HIDDEN_DIM],
         "activation_fn": torch.nn.Tanh,
         "normalize_images": False,

@@ -1,7 +1,9 @@
 """The paper's actor-critic: a shared Nature-CNN trunk, tanh MLP heads, a Normal policy.
 
 Observation: the last ``stack`` grayscale frames concatenated along the WIDTH, shape
-``(B, 1, height, width_per_frame * stack)``, float32 in [-1, 1]. With the paper's 50x50
+``(B, 1, height, width_per_frame * stack)``, float32 in [-1, 1], or uint8 in [0, 255] (the
+env's ``obs_dtype="uint8"``), which the CNN maps to ``x / 127.5 - 1`` first (see
+:func:`image_to_float`). With the paper's 50x50
 frames the parameter counts (without ``log_std``) are 277,603 / 736,355 / 1,129,571 /
 1,522,787 / 1,916,003 for stacks 1..5 (paper Table 3).
 """
@@ -40,14 +42,37 @@ def flat_features(height: int, width: int) -> int:
     return 64 * height * width
 
 
-def cnn_trunk(channels: int, height: int, width: int) -> nn.Sequential:
+def image_to_float(obs: torch.Tensor) -> torch.Tensor:
+    """A uint8 image (any shape) in [0, 255] -> float32 ``obs / 127.5 - 1`` in [-1, 1].
+
+    Any other dtype is returned as it is (the float observation is already in [-1, 1]), so
+    the float path does no extra arithmetic. 0 -> -1, 255 -> +1; the env's uint8 frame
+    ``round(255 * img)`` comes back within 1/255 of its float frame ``2 * img - 1``.
+    """
+    if obs.dtype == torch.uint8:
+        return obs.float() / 127.5 - 1.0
+    return obs
+
+
+class CnnTrunk(nn.Sequential):
+    """:class:`torch.nn.Sequential` that first maps uint8 input through :func:`image_to_float`.
+
+    Its parameters and state-dict keys are those of the plain Sequential.
+    """
+
+    def forward(self, obs: torch.Tensor) -> torch.Tensor:
+        return super().forward(image_to_float(obs))
+
+
+def cnn_trunk(channels: int, height: int, width: int) -> CnnTrunk:
     """The paper's feature CNN: 3 convolutions and a 512-unit layer, orthogonally initialised.
 
-    Input (B, channels, height, width) -> features (B, 512). Shared by :class:`ActorCritic`
-    and the Stable-Baselines3 feature extractor of :mod:`passnav.rl.baselines`.
+    Input (B, channels, height, width), float32 in [-1, 1] or uint8 in [0, 255] (mapped by
+    :func:`image_to_float`) -> features (B, 512). Shared by :class:`ActorCritic` and the
+    Stable-Baselines3 feature extractor of :mod:`passnav.rl.sb3_features`.
     """
     relu_gain = math.sqrt(2)
-    return nn.Sequential(
+    return CnnTrunk(
         layer_init(nn.Conv2d(channels, 32, kernel_size=8, stride=4), relu_gain),
         nn.ReLU(),
         layer_init(nn.Conv2d(32, 64, kernel_size=4, stride=2), relu_gain),
@@ -62,6 +87,10 @@ def cnn_trunk(channels: int, height: int, width: int) -> nn.Sequential:
 
 class ActorCritic(nn.Module):
     """Shared CNN features, a tanh actor head (Normal mean) and a tanh critic head.
+
+    Every ``obs`` argument is (B, C, H, W*stack), float32 in [-1, 1] or uint8 in [0, 255]
+    (mapped to ``obs / 127.5 - 1`` inside ``features``), so a policy trained on float
+    observations acts the same, up to the quantisation, on the env's uint8 ones.
 
     Args:
         stack: number of frames concatenated along the width.
@@ -102,7 +131,7 @@ class ActorCritic(nn.Module):
         return (self.channels, self.height, self.width_per_frame * self.stack)
 
     def get_value(self, obs: torch.Tensor) -> torch.Tensor:
-        """obs (B, 1, H, W*stack) -> value (B,)."""
+        """obs (B, C, H, W*stack), float32 or uint8 -> value (B,)."""
         return self.critic(self.features(obs)).squeeze(-1)
 
     def distribution(self, features: torch.Tensor) -> Normal:
@@ -116,7 +145,7 @@ class ActorCritic(nn.Module):
         """Sample (or score a given) action.
 
         Args:
-            obs: (B, 1, H, W*stack) float32 in [-1, 1].
+            obs: (B, C, H, W*stack), float32 in [-1, 1] or uint8 in [0, 255].
             action: optional (B, 2); sampled when None.
 
         Returns:
@@ -131,7 +160,7 @@ class ActorCritic(nn.Module):
 
     @torch.no_grad()
     def act(self, obs: torch.Tensor, deterministic: bool = True) -> torch.Tensor:
-        """Evaluation action: obs (B, 1, H, W*stack) -> action (B, 2), unclipped.
+        """Evaluation action: obs (B, C, H, W*stack), float32 or uint8 -> action (B, 2), unclipped.
 
         Deterministic returns the Normal mean; otherwise a sample.
         """
@@ -151,9 +180,9 @@ def count_parameters(model: nn.Module, include_log_std: bool = False) -> int:
 def policy_actor(policy: ActorCritic, device: str | torch.device = "cpu"):
     """``act(obs, generator) -> action`` for :func:`passnav.rl.episodes.evaluate_policy`.
 
-    ``obs`` is one observation (C, H, W); with ``generator`` None the action is the policy
-    mean, else it is sampled from the policy's Normal with that ``torch.Generator``.
-    Returns a (2,) numpy array.
+    ``obs`` is one observation (C, H, W), float (cast to float32) or uint8 (passed as it is;
+    the CNN maps it); with ``generator`` None the action is the policy mean, else it is
+    sampled from the policy's Normal with that ``torch.Generator``. Returns a (2,) numpy array.
     """
 
     def act(obs, generator):

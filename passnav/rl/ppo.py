@@ -200,7 +200,7 @@ def make_vector_env(env_fns: Sequence[Callable[[], gym.Env]]) -> VectorEnv:
 class Rollout:
     """One rollout; every tensor is (T, N, ...) with T = steps per env, N = envs."""
 
-    obs: torch.Tensor  # (T, N, 1, H, W*stack)
+    obs: torch.Tensor  # (T, N, C, H, W*stack), in the env's dtype (float32, or uint8: 4x smaller)
     actions: torch.Tensor  # (T, N, 2), as sampled (before clipping to the action space)
     log_probs: torch.Tensor  # (T, N)
     values: torch.Tensor  # (T, N)
@@ -214,7 +214,8 @@ class PPO:
     """PPO trainer on a gymnasium VectorEnv with SAME_STEP autoreset.
 
     Args:
-        vec_env: N envs, observation (1, H, W*stack) float32 in [-1, 1], 2-D Box actions.
+        vec_env: N envs, observation (C, H, W*stack) float32 in [-1, 1] or uint8 in [0, 255]
+            (kept as uint8 in the rollout; the policy maps it to [-1, 1]), 2-D Box actions.
         config: hyperparameters.
         policy: an ActorCritic; built from the observation space when None (frames are
             assumed square, so stack = W_total // H).
@@ -246,6 +247,9 @@ class PPO:
         self.env, self.config, self.device = vec_env, config, torch.device(device)
         self.steps_per_env = config.n_steps // self.n_envs
         self.obs_shape = tuple(vec_env.single_observation_space.shape)
+        #: dtype of the observation tensors and the rollout's obs buffer: the env's.
+        uint8 = vec_env.single_observation_space.dtype == np.uint8
+        self.obs_dtype = torch.uint8 if uint8 else torch.float32
         if policy is None:
             channels, height, width = self.obs_shape
             policy = ActorCritic(stack=width // height, height=height, width_per_frame=height,
@@ -268,7 +272,7 @@ class PPO:
     # ----------------------------------------------------------------- rollout
 
     def _obs_tensor(self, obs: np.ndarray) -> torch.Tensor:
-        return torch.as_tensor(np.asarray(obs), dtype=torch.float32, device=self.device)
+        return torch.as_tensor(np.asarray(obs), dtype=self.obs_dtype, device=self.device)
 
     def _reset_envs(self) -> None:
         """Seed env i with seed + update * N + i: fresh starts and resumes never share seeds."""
@@ -292,7 +296,7 @@ class PPO:
             return torch.zeros((T, N, *shape), dtype=dtype, device=self.device)
 
         ro = Rollout(
-            obs=zeros(*self.obs_shape),
+            obs=zeros(*self.obs_shape, dtype=self.obs_dtype),
             actions=zeros(self.action_low.shape[0]),
             log_probs=zeros(),
             values=zeros(),

@@ -16,6 +16,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_valida
 
 from passnav.core.errors import PassnavError
 from passnav.core.files import read_yaml
+from passnav.core.models import merge_nested
 from passnav.curriculum.config import CurriculumSettings
 from passnav.envs.config import EnvConfig
 from passnav.rl.baselines import OffPolicyConfig
@@ -92,16 +93,6 @@ def _nest(overrides: Mapping[str, Any]) -> dict[str, Any]:
     return nested
 
 
-def _merge(base: dict[str, Any], top: Mapping[str, Any]) -> dict[str, Any]:
-    merged = dict(base)
-    for key, value in top.items():
-        if isinstance(value, Mapping) and isinstance(merged.get(key), dict):
-            merged[key] = _merge(merged[key], value)
-        else:
-            merged[key] = value
-    return merged
-
-
 def _lookup(tree: Any, loc: tuple) -> tuple[bool, Any]:
     for key in loc:
         if not isinstance(tree, Mapping) or key not in tree:
@@ -128,7 +119,7 @@ def _describe(exc: ValidationError, layers: list[tuple[str, dict]]) -> str:
 def _merged(layers: list[tuple[str, dict]]) -> dict[str, Any]:
     merged: dict[str, Any] = {}
     for _, layer in layers:
-        merged = _merge(merged, layer)
+        merged = merge_nested(merged, layer)
     return merged
 
 

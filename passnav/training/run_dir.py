@@ -21,8 +21,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import yaml
+
 from passnav.core.errors import PassnavError
-from passnav.core.files import atomic_write_bytes, dump_yaml
+from passnav.core.files import atomic_write_bytes
 from passnav.curriculum.vec_feed import CURRICULUM_KEYS
 from passnav.rl.ppo import LOG_KEYS
 from passnav.training.config import TrainConfig
@@ -127,7 +129,8 @@ def fmt(value: float) -> str:
 
 def write_config(cfg: TrainConfig, out_dir: Path) -> None:
     """The fully resolved config.yaml of a run (every field), written atomically."""
-    atomic_write_bytes(out_dir / "config.yaml", dump_yaml(cfg.model_dump(mode="json")).encode())
+    text = yaml.safe_dump(cfg.model_dump(mode="json"), sort_keys=False)  # block style, model order
+    atomic_write_bytes(out_dir / "config.yaml", text.encode())
 
 
 def prepare_new_run(out_dir: Path) -> None:
