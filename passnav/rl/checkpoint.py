@@ -12,6 +12,7 @@ weights_only=True)`` accepts it)::
     rng          torch / numpy / python RNG states (tensors + ints)
     meta         {"stack": int, "obs_shape": [C, H, W], "torch_version": str}
     extra        plain dict for the trainer (e.g. best evaluation so far)
+    return_rms   running statistics of the discounted return (mean, var, count floats)
 """
 
 from __future__ import annotations
@@ -96,6 +97,7 @@ def make_checkpoint(ppo: PPO, config: dict, extra: dict | None = None) -> dict[s
             "torch_version": str(torch.__version__),
         },
         "extra": extra or {},
+        "return_rms": ppo.return_rms.state(),  # ppo.norm_return's statistics
     }
 
 
@@ -160,6 +162,8 @@ def restore(ppo: PPO, checkpoint: dict[str, Any], path: str | Path = "checkpoint
     ppo.optimizer.load_state_dict(checkpoint["optimizer"])
     ppo.global_step = int(checkpoint["global_step"])
     ppo.update = int(checkpoint["update"])
+    if "return_rms" in checkpoint:  # absent in checkpoints written before norm_return
+        ppo.return_rms.load_state(checkpoint["return_rms"])
     set_rng_state(checkpoint["rng"])
 
 
@@ -168,8 +172,9 @@ def load_policy(path: str | Path, device: str | torch.device = "cpu") -> ActorCr
     checkpoint = load_checkpoint(path, map_location=device, formats=(FORMAT, POLICY_FORMAT))
     channels, height, width = checkpoint["meta"]["obs_shape"]
     stack = checkpoint["meta"]["stack"]
+    separate = any(k.startswith("critic_features.") for k in checkpoint["model"])
     policy = ActorCritic(stack=stack, height=height, width_per_frame=width // stack,
-                         channels=channels)
+                         channels=channels, separate_critic=separate)
     try:
         policy.load_state_dict(checkpoint["model"])
     except RuntimeError as exc:

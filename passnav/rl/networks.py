@@ -98,10 +98,15 @@ class ActorCritic(nn.Module):
         width_per_frame: frame width in pixels (50 in the paper).
         log_std_init: initial log standard deviation of the action distribution.
         channels: image channels (1 for gray and depth, the paper's; 3 for rgb).
+        separate_critic: give the critic its own CNN (``critic_features``) instead of the
+            shared trunk, so value gradients never reach the actor's features (DAAC/IDAAC
+            found shared value gradients hurt generalisation on Procgen). Not the paper's;
+            doubles the CNN's parameters.
     """
 
     def __init__(self, stack: int, height: int = 50, width_per_frame: int = 50,
-                 log_std_init: float = LOG_STD_INIT, channels: int = 1) -> None:
+                 log_std_init: float = LOG_STD_INIT, channels: int = 1,
+                 separate_critic: bool = False) -> None:
         super().__init__()
         if stack < 1:
             raise ValueError(f"stack must be >= 1, got {stack}")
@@ -124,6 +129,17 @@ class ActorCritic(nn.Module):
             layer_init(nn.Linear(HIDDEN_DIM, 1), 1.0),
         )
         self.log_std = nn.Parameter(torch.full((ACTION_DIM,), float(log_std_init)))
+        self.separate_critic = separate_critic
+        # built last, so the shared network's initialisation does not depend on the option
+        self.critic_features = (cnn_trunk(channels, height, width_per_frame * stack)
+                                if separate_critic else None)
+
+    def value_features(self, obs: torch.Tensor, features: torch.Tensor | None = None
+                       ) -> torch.Tensor:
+        """The critic's input (B, 512): the shared ``features`` or its own CNN's."""
+        if self.critic_features is not None:
+            return self.critic_features(obs)
+        return self.features(obs) if features is None else features
 
     @property
     def obs_shape(self) -> tuple[int, int, int]:
@@ -132,7 +148,7 @@ class ActorCritic(nn.Module):
 
     def get_value(self, obs: torch.Tensor) -> torch.Tensor:
         """obs (B, C, H, W*stack), float32 or uint8 -> value (B,)."""
-        return self.critic(self.features(obs)).squeeze(-1)
+        return self.critic(self.value_features(obs)).squeeze(-1)
 
     def distribution(self, features: torch.Tensor) -> Normal:
         """features (B, 512) -> Normal over actions with batch shape (B, 2)."""
@@ -155,7 +171,7 @@ class ActorCritic(nn.Module):
         dist = self.distribution(features)
         if action is None:
             action = dist.sample()
-        value = self.critic(features).squeeze(-1)
+        value = self.critic(self.value_features(obs, features)).squeeze(-1)
         return action, dist.log_prob(action).sum(-1), dist.entropy().sum(-1), value
 
     @torch.no_grad()

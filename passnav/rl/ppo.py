@@ -75,6 +75,14 @@ class PPOConfig(BaseModel):
     torch_threads: int | None = Field(
         None, ge=1, description="torch.set_num_threads; None keeps torch's default."
     )
+    separate_critic: bool = Field(
+        False, description="Give the critic its own CNN instead of the shared trunk (DAAC-style), "
+        "so value gradients never reach the actor's features. Not in the paper.")
+    norm_return: bool = Field(
+        False, description="Divide each reward by a running std of the discounted return (as "
+        "CleanRL's and Gymnasium's NormalizeReward, used by robust PLR), so value targets are of "
+        "unit scale whatever the reward's constants. Logged episode rewards stay raw; the "
+        "running statistics are checkpointed. Not in the paper.")
 
     @model_validator(mode="after")
     def _check_consistency(self) -> PPOConfig:
@@ -210,6 +218,26 @@ class Rollout:
     truncated: torch.Tensor  # (T, N) bool
 
 
+class RunningMeanStd:
+    """Running mean and variance of a stream of batches (Chan et al.'s parallel update)."""
+
+    def __init__(self) -> None:
+        self.mean, self.var, self.count = 0.0, 1.0, 1e-4
+
+    def update(self, x: np.ndarray) -> None:
+        """Add a batch ``x`` (N,) of values."""
+        b_mean, b_var, b_count = float(np.mean(x)), float(np.var(x)), x.size
+        delta, total = b_mean - self.mean, self.count + b_count
+        m2 = self.var * self.count + b_var * b_count + delta**2 * self.count * b_count / total
+        self.mean, self.var, self.count = self.mean + delta * b_count / total, m2 / total, total
+
+    def state(self) -> dict[str, float]:
+        return {"mean": self.mean, "var": self.var, "count": self.count}
+
+    def load_state(self, state: dict[str, float]) -> None:
+        self.mean, self.var, self.count = (float(state[k]) for k in ("mean", "var", "count"))
+
+
 class PPO:
     """PPO trainer on a gymnasium VectorEnv with SAME_STEP autoreset.
 
@@ -253,7 +281,8 @@ class PPO:
         if policy is None:
             channels, height, width = self.obs_shape
             policy = ActorCritic(stack=width // height, height=height, width_per_frame=height,
-                                 log_std_init=config.log_std_init, channels=channels)
+                                 log_std_init=config.log_std_init, channels=channels,
+                                 separate_critic=config.separate_critic)
         if tuple(policy.obs_shape) != self.obs_shape:
             raise ValueError(f"policy expects obs {policy.obs_shape}, env gives {self.obs_shape}")
         self.policy = policy.to(self.device)
@@ -268,11 +297,24 @@ class PPO:
         self.last_advantages: np.ndarray | None = None
         self._ep_return = np.zeros(self.n_envs)
         self._ep_length = np.zeros(self.n_envs, dtype=np.int64)
+        #: Running statistics of the discounted return (``config.norm_return``).
+        self.return_rms = RunningMeanStd()
+        self._disc_return = np.zeros(self.n_envs)
 
     # ----------------------------------------------------------------- rollout
 
     def _obs_tensor(self, obs: np.ndarray) -> torch.Tensor:
         return torch.as_tensor(np.asarray(obs), dtype=self.obs_dtype, device=self.device)
+
+    def _scale_reward(self, reward: np.ndarray, terminated: np.ndarray,
+                      truncated: np.ndarray) -> np.ndarray:
+        """The rewards (N,) PPO learns from: raw, or divided by the return's running std."""
+        if not self.config.norm_return:
+            return reward
+        self._disc_return = self._disc_return * self.config.gamma + reward
+        self.return_rms.update(self._disc_return)
+        self._disc_return[np.logical_or(terminated, truncated)] = 0.0
+        return reward / np.sqrt(self.return_rms.var + 1e-8)
 
     def _reset_envs(self) -> None:
         """Seed env i with seed + update * N + i: fresh starts and resumes never share seeds."""
@@ -314,7 +356,8 @@ class PPO:
             env_action = np.clip(action.cpu().numpy(), self.action_low, self.action_high)
             obs, reward, terminated, truncated, infos = self.env.step(env_action)
             self._next_obs = self._obs_tensor(obs)
-            ro.rewards[t] = torch.as_tensor(reward, dtype=torch.float32, device=self.device)
+            ro.rewards[t] = torch.as_tensor(self._scale_reward(reward, terminated, truncated),
+                                            dtype=torch.float32, device=self.device)
             ro.terminated[t] = torch.as_tensor(terminated, device=self.device)
             ro.truncated[t] = torch.as_tensor(truncated, device=self.device)
             self._ep_return += reward

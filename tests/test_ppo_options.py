@@ -1,0 +1,95 @@
+"""PPO options beyond the paper: ``norm_return`` (rewards divided by a running std of the
+discounted return) and ``separate_critic`` (a critic with its own CNN)."""
+
+from __future__ import annotations
+
+from functools import partial
+
+import numpy as np
+import torch
+from rl_toy_env import make_toy_env
+
+from passnav.rl.checkpoint import load_policy, make_checkpoint, restore, write_checkpoint
+from passnav.rl.networks import ActorCritic, count_parameters
+from passnav.rl.ppo import PPO, PPOConfig, RunningMeanStd, make_vector_env, seed_everything
+
+
+def test_running_mean_std_matches_numpy_over_batches():
+    rng = np.random.default_rng(0)
+    batches = [rng.normal(3.0, 2.0, size=n) for n in (1, 7, 50, 3)]
+    rms = RunningMeanStd()
+    for b in batches:
+        rms.update(b)
+    allx = np.concatenate(batches)
+    assert abs(rms.mean - allx.mean()) < 1e-3 and abs(rms.var - allx.var()) < 1e-2
+
+
+def _ppo(norm: bool) -> PPO:
+    seed_everything(3)
+    env = make_vector_env([partial(make_toy_env, i, i) for i in range(2)])
+    cfg = PPOConfig(n_steps=64, batch_size=32, n_epochs=1, total_timesteps=64, seed=3,
+                    torch_threads=1, norm_return=norm)
+    return PPO(env, cfg)
+
+
+def test_rollout_rewards_are_scaled_and_episode_rewards_stay_raw():
+    runs = []
+    for norm in (False, True):
+        p = _ppo(norm)
+        p._reset_envs()
+        runs.append((p, *p.collect_rollout()))
+    (raw, ro_raw, eps_raw), (scaled, ro_scaled, eps_scaled) = runs
+    # the same seeds, policy init and actions: logged episodes are identical (raw rewards)
+    assert [e.reward for e in eps_raw] == [e.reward for e in eps_scaled]
+    ratio = (ro_raw.rewards / ro_scaled.rewards)[ro_raw.rewards != 0]
+    std = np.sqrt(scaled.return_rms.var + 1e-8)
+    assert scaled.return_rms.count > 64  # every env step updated the statistics
+    # the last step's rewards were divided by the final running std
+    assert np.allclose(ratio.reshape(-1)[-2:].numpy(), std, rtol=1e-4)
+    assert not np.allclose(ro_raw.rewards.numpy(), ro_scaled.rewards.numpy())
+    raw.env.close()
+    scaled.env.close()
+
+
+def test_the_statistics_survive_a_checkpoint():
+    a = _ppo(True)
+    a.learn()
+    ckpt = make_checkpoint(a, {}, {})
+    b = _ppo(True)
+    restore(b, ckpt)
+    assert b.return_rms.state() == a.return_rms.state() and a.return_rms.count > 1
+    for p in (a, b):
+        p.env.close()
+
+
+def test_a_separate_critic_keeps_value_gradients_out_of_the_actor_features(tmp_path):
+    shared, separate = ActorCritic(3), ActorCritic(3, separate_critic=True)
+    cnn = count_parameters(shared.features)
+    assert count_parameters(separate) == count_parameters(shared) + cnn
+    obs = torch.rand(4, 1, 50, 150) * 2 - 1
+    for net, reaches in ((shared, True), (separate, False)):
+        net.zero_grad()
+        net.get_value(obs).sum().backward()
+        grad = sum(float(p.grad.abs().sum()) for p in net.features.parameters()
+                   if p.grad is not None)
+        assert (grad > 0) == reaches
+    # the same seed gives the same shared network with or without the option
+    torch.manual_seed(0)
+    a = ActorCritic(3)
+    torch.manual_seed(0)
+    b = ActorCritic(3, separate_critic=True)
+    assert all(torch.equal(a.state_dict()[k], b.state_dict()[k]) for k in a.state_dict())
+
+
+def test_a_separate_critic_policy_trains_and_reloads(tmp_path):
+    seed_everything(3)
+    env = make_vector_env([partial(make_toy_env, 0, 0)])
+    ppo = PPO(env, PPOConfig(n_steps=64, batch_size=32, n_epochs=1, total_timesteps=64,
+                             seed=3, torch_threads=1, separate_critic=True))
+    ppo.learn()
+    env.close()
+    path = write_checkpoint(make_checkpoint(ppo, {}, {}), tmp_path / "c.pt")
+    policy = load_policy(path)
+    assert policy.critic_features is not None
+    obs = torch.zeros(1, *policy.obs_shape)
+    assert torch.allclose(policy.get_value(obs), ppo.policy.get_value(obs))
