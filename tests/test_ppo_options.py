@@ -93,3 +93,37 @@ def test_a_separate_critic_policy_trains_and_reloads(tmp_path):
     assert policy.critic_features is not None
     obs = torch.zeros(1, *policy.obs_shape)
     assert torch.allclose(policy.get_value(obs), ppo.policy.get_value(obs))
+
+
+def test_photometric_augmentation_treats_the_frames_of_a_stack_alike():
+    from passnav.rl.augment import photometric
+
+    torch.manual_seed(0)
+    frame = torch.rand(6, 1, 50, 50) * 2 - 1
+    obs = torch.cat([frame, frame, frame], dim=3)  # three identical frames
+    aug = photometric(obs, 50)
+    assert aug.shape == obs.shape and aug.dtype == torch.float32
+    assert aug.min() >= -1 and aug.max() <= 1
+    # the same transform on every frame (up to float rounding of vectorised pow)
+    assert torch.allclose(aug[..., :50], aug[..., 50:100], atol=1e-5)
+    assert torch.allclose(aug[..., :50], aug[..., 100:], atol=1e-5)
+    assert not torch.allclose(aug, obs)
+    same = photometric(obs[:1].expand(4, -1, -1, -1), 50)
+    assert not torch.allclose(same[0], same[1])  # each sample draws its own transform
+    u8 = ((obs + 1) * 127.5).round().to(torch.uint8)
+    torch.manual_seed(1)
+    a = photometric(u8, 50)
+    torch.manual_seed(1)
+    assert torch.equal(a, photometric(u8, 50))  # reproducible from the global seed
+
+
+def test_drac_regulariser_runs_and_is_logged():
+    seed_everything(3)
+    env = make_vector_env([partial(make_toy_env, 0, 0)])
+    ppo = PPO(env, PPOConfig(n_steps=64, batch_size=32, n_epochs=1, total_timesteps=64,
+                             seed=3, torch_threads=1, drac_coef=0.1))
+    ppo._reset_envs()
+    ro, _ = ppo.collect_rollout()
+    stats = ppo.optimize(ro, 0.2)
+    env.close()
+    assert stats["drac_loss"] > 0 and np.isfinite(stats["drac_loss"])

@@ -31,6 +31,7 @@ from gymnasium.vector import AsyncVectorEnv, AutoresetMode, SyncVectorEnv, Vecto
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 from torch import nn
 
+from passnav.rl.augment import photometric
 from passnav.rl.episodes import Episode, episode_stats, final_flag
 from passnav.rl.networks import ActorCritic
 
@@ -78,6 +79,10 @@ class PPOConfig(BaseModel):
     separate_critic: bool = Field(
         False, description="Give the critic its own CNN instead of the shared trunk (DAAC-style), "
         "so value gradients never reach the actor's features. Not in the paper.")
+    drac_coef: float = Field(
+        0.0, ge=0, description="Weight of the DrAC regulariser (0: off): the policy mean's and "
+        "the value's change under a photometric augmentation of the observation "
+        "(passnav.rl.augment), as a loss. DrAC used 0.1 on Procgen. Not in the paper.")
     norm_return: bool = Field(
         False, description="Divide each reward by a running std of the discounted return (as "
         "CleanRL's and Gymnasium's NormalizeReward, used by robust PLR), so value targets are of "
@@ -428,6 +433,10 @@ class PPO:
                 v_loss = ((value - b_returns[idx]) ** 2).mean()  # no value clipping
                 entropy_mean = entropy.mean()
                 loss = pg_loss - cfg.ent_coef * entropy_mean + cfg.vf_coef * v_loss  # eq. 17
+                if cfg.drac_coef > 0:  # not the paper: DrAC's regulariser
+                    drac = self._drac_loss(b_obs[idx])
+                    loss = loss + cfg.drac_coef * drac
+                    sums["drac_loss"] = sums.get("drac_loss", 0.0) + drac.item()
                 self._check_finite("loss", loss, epoch)
                 self.optimizer.zero_grad(set_to_none=True)
                 loss.backward()
@@ -444,6 +453,21 @@ class PPO:
         stats = {key: total / n_minibatches for key, total in sums.items()}
         stats["explained_variance"] = explained_variance(b_values, b_returns)
         return stats
+
+    def _drac_loss(self, obs: torch.Tensor) -> torch.Tensor:
+        """DrAC's G_pi + G_V: KL(pi(.|s) || pi(.|aug(s))) for the shared-std Normal, i.e.
+        sum((mu_aug - mu)^2) / (2 sigma^2), plus (V(aug(s)) - V(s))^2; targets detached."""
+        p = self.policy
+        with torch.no_grad():
+            feats = p.features(obs)
+            mean, value = p.actor_mean(feats), p.critic(p.value_features(obs, feats)).squeeze(-1)
+        aug = photometric(obs, p.width_per_frame)
+        feats_aug = p.features(aug)
+        mean_aug = p.actor_mean(feats_aug)
+        value_aug = p.critic(p.value_features(aug, feats_aug)).squeeze(-1)
+        var = p.log_std.detach().exp() ** 2
+        g_pi = ((mean_aug - mean) ** 2 / (2 * var)).sum(-1).mean()
+        return g_pi + ((value_aug - value) ** 2).mean()
 
     def _check_finite(self, what: str, value: torch.Tensor, epoch: int) -> None:
         value = value.detach()
