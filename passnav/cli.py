@@ -2,18 +2,26 @@
 
 Each command parses its options, calls a library function and renders the result with rich.
 A :class:`~passnav.core.errors.PassnavError` (bad input) is printed as one line and exits with 2.
+
+The consoles print text literally (``markup=False``): a path or hint such as
+``pip install "passnav[export]"`` is never read as rich markup; colour comes from
+:class:`rich.text.Text` styles only.
 """
 
 from __future__ import annotations
 
 import os
 import sys
+from importlib import resources
 from pathlib import Path
 from typing import Optional
 
 import typer
 from rich.console import Console
+from rich.markup import escape
 from rich.table import Table
+from rich.text import Text
+from typer.core import TyperCommand
 
 from passnav.core.errors import PassnavError
 from passnav.core.files import read_yaml
@@ -29,13 +37,72 @@ levels_app = typer.Typer(no_args_is_help=True, help="Inspect and validate level 
 app.add_typer(levels_app, name="levels")
 # Tables stay readable when output goes to a file or pipe (rich would assume 80 columns).
 _WIDTH = None if sys.stdout.isatty() else int(os.environ.get("COLUMNS", 120))
-console = Console(width=_WIDTH)
-err_console = Console(stderr=True, width=_WIDTH)
+# markup=False: user text (paths, error hints like passnav[export]) prints as it is.
+console = Console(width=_WIDTH, markup=False)
+err_console = Console(stderr=True, width=_WIDTH, markup=False)
+
+
+def styled(*parts: str | tuple[str, str]) -> Text:
+    """Literal text with styled pieces: ``styled(("done", "green"), f": {path}")``."""
+    return Text.assemble(*parts)
+
+
+def print_error(message: object) -> None:
+    """``error: MESSAGE`` on stderr, one line, the message printed literally."""
+    err_console.print(styled(("error:", "bold red"), " ", str(message)), soft_wrap=True)
 
 
 def fail(message: str, code: int = 2) -> None:
-    err_console.print(f"[bold red]error:[/] {message}", highlight=False, soft_wrap=True)
+    print_error(message)
     raise typer.Exit(code)
+
+
+def ensure_levels(paths) -> None:
+    """Generate the shipped level sets among ``paths`` that are missing (first use outside a
+    checkout), with a status line; the library would do it silently on first access."""
+    from passnav.levels.shipped import cache_root, ensure_shipped, missing_shipped_set
+
+    for p in paths:
+        name = missing_shipped_set(p)
+        if name is None:
+            continue
+        with err_console.status(f"first use: generating the shipped level set {name} into "
+                                f"{escape(str(cache_root()))}"):
+            where = ensure_shipped(name)
+        err_console.print(f"generated the shipped level set {name}: {where}", highlight=False)
+
+
+class OptionalValueCommand(TyperCommand):
+    """A command whose options in ``optional_values`` may also be given without a value.
+
+    ``--curriculum`` alone (at the end, or followed by another option) means
+    ``--curriculum RECOMMENDED``; Typer's parser has no optional option values, so the default
+    is filled in before parsing.
+    """
+
+    optional_values: dict[str, str] = {}
+
+    def parse_args(self, ctx, args: list[str]) -> list[str]:
+        filled: list[str] = []
+        for i, arg in enumerate(args):
+            if arg == "--":
+                filled.extend(args[i:])
+                break
+            filled.append(arg)
+            if arg in self.optional_values:
+                nxt = args[i + 1] if i + 1 < len(args) else None
+                if nxt is None or (nxt.startswith("-") and nxt != "-"):
+                    filled.append(self.optional_values[arg])
+        return super().parse_args(ctx, filled)
+
+
+#: What ``passnav train --curriculum`` (no value) trains with.
+RECOMMENDED_CURRICULUM = "plr"
+CURRICULA = ("ladder", "plr", "random")
+
+
+class TrainCommand(OptionalValueCommand):
+    optional_values = {"--curriculum": RECOMMENDED_CURRICULUM}
 
 
 def level_table(levels, title: str) -> Table:
@@ -63,7 +130,8 @@ def generate(
     shape: Optional[str] = typer.Option(None, help="cube | sphere | mixed (default cube)."),
     count: int = typer.Option(1, help="Number of levels in the set."),
     seed: Optional[int] = typer.Option(None, help="Seed (default 0)."),
-    walls: Optional[int] = typer.Option(None, help="Walls per level (default 5)."),
+    walls: Optional[str] = typer.Option(
+        None, help="Walls per level: N, or a range LO-HI drawn per level (default 5)."),
     passage_size: Optional[tuple[float, float]] = typer.Option(
         None, help="Passage size range LO HI, m (default 2 2)."),
     lateral_offset: Optional[tuple[float, float]] = typer.Option(
@@ -72,6 +140,15 @@ def generate(
         None, help="Passage centre z range around mid-height LO HI, m (default -0.8 0.8)."),
     spacing: Optional[tuple[float, float]] = typer.Option(
         None, help="Wall spacing range LO HI, m (default 4 4)."),
+    first_shade: Optional[str] = typer.Option(
+        None, help="Shade band of the first wall: dark (default) | light | random; the walls "
+        "after it alternate, so a passage reads against the wall behind it."),
+    dark_band: Optional[tuple[float, float]] = typer.Option(
+        None, help="Gray range of dark walls LO HI, 0..1 (default 0.12 0.32)."),
+    light_band: Optional[tuple[float, float]] = typer.Option(
+        None, help="Gray range of light walls LO HI, 0..1 (default 0.62 0.85)."),
+    corridor_shade: Optional[tuple[float, float]] = typer.Option(
+        None, help="Gray range of the corridor shell LO HI, 0..1 (default 0.55 0.55)."),
     force: bool = typer.Option(False, "--force", help="Replace a non-empty output directory."),
     no_map: bool = typer.Option(False, "--no-map", help="Skip drawing map.png."),
 ) -> None:
@@ -88,7 +165,8 @@ def generate(
     data = dict(data or {})
     flags = {"shape": shape, "seed": seed, "walls": walls, "passage_size": passage_size,
              "lateral_offset": lateral_offset, "vertical_offset": vertical_offset,
-             "spacing": spacing}
+             "spacing": spacing, "first_shade": first_shade, "dark_band": dark_band,
+             "light_band": light_band, "corridor_shade": corridor_shade}
     data.update({k: v for k, v in flags.items() if v is not None})
     cfg = load_model(GeneratorConfig, data, str(config) if config else "generator options")
     with console.status(f"generating {count} level(s)"):
@@ -102,6 +180,7 @@ def levels_validate(paths: list[Path] = typer.Argument(..., help="Level director
     from passnav.levels.model import discover_all
     from passnav.sim.checks import check_level
 
+    ensure_levels(paths)
     dirs = discover_all(paths)
     table = Table(title=f"validated {len(dirs)} level(s)")
     for col in ("level", "result", "checks", "problem"):
@@ -110,7 +189,7 @@ def levels_validate(paths: list[Path] = typer.Argument(..., help="Level director
     for d in dirs:
         r = check_level(d)
         bad += not r.ok
-        table.add_row(str(d), "[green]ok[/]" if r.ok else "[red]FAIL[/]", str(r.checks),
+        table.add_row(str(d), Text("ok", "green") if r.ok else Text("FAIL", "red"), str(r.checks),
                       r.problems[0] if r.problems else "")
     console.print(table)
     if bad:
@@ -134,6 +213,7 @@ def levels_show(path: Path = typer.Argument(..., help="A level directory or a le
     """Print a level (or set) summary and where its map image is."""
     from passnav.levels.model import MAP_FILE, discover_levels, load_level
 
+    ensure_levels([path])
     levels = [load_level(d) for d in discover_levels(path)]
     console.print(level_table(levels, str(path)))
     for lvl in levels:
@@ -141,7 +221,7 @@ def levels_show(path: Path = typer.Argument(..., help="A level directory or a le
         console.print(f"{lvl.name}: map {m if m.exists() else '(none: generated with --no-map)'}")
 
 
-@app.command("train")
+@app.command("train", cls=TrainCommand)
 def train_cmd(
     config: Optional[Path] = typer.Option(None, "--config", "-c",
                                           help="Run YAML (ppo:, levels:, n_envs:, env:)."),
@@ -160,9 +240,11 @@ def train_cmd(
     obs: Optional[str] = typer.Option(
         None, help="Observation: gray (paper) | depth (the depth-sensor baseline) | rgb."),
     curriculum: Optional[str] = typer.Option(
-        None, help="Train on generated levels chosen by a scheduler: ladder (difficulty stages, "
-        "default levels/curriculum/ladder.yaml) | plr (prioritized level replay) | random "
-        "(a new random corridor every episode). --levels is then the evaluation set."),
+        None, metavar="[ladder|plr|random]",
+        help="Train on generated levels chosen by a scheduler: ladder (difficulty stages, the "
+        "shipped passnav/data/curriculum/ladder.yaml) | plr (prioritized level replay) | random "
+        f"(a new random corridor every episode). --curriculum alone: {RECOMMENDED_CURRICULUM} "
+        "(the recommended one). --levels is then the evaluation set."),
     curriculum_config: Optional[Path] = typer.Option(
         None, help="YAML for the scheduler: a ladder (stages:, window:, ...), PLR settings "
         "(buffer_size:, temperature:, ...) or, for random, a generator config."),
@@ -188,9 +270,11 @@ def train_cmd(
     if curriculum is not None or curriculum_config is not None:
         from passnav.curriculum.config import load_curriculum_file
 
-        kinds = ("ladder", "plr", "random")
-        if curriculum not in kinds:
-            fail(f"--curriculum: expected one of {', '.join(kinds)}, got {curriculum!r}")
+        if curriculum is None:  # --curriculum-config alone
+            fail("--curriculum-config needs --curriculum ladder|plr|random")
+        if curriculum not in CURRICULA:
+            fail(f"--curriculum: expected one of {', '.join(CURRICULA)} (alone: "
+                 f"{RECOMMENDED_CURRICULUM}), got {curriculum!r}")
         overrides["curriculum.kind"] = curriculum
         if curriculum_config is not None:
             section = load_curriculum_file(curriculum, curriculum_config)
@@ -199,22 +283,34 @@ def train_cmd(
         cfg = resolve_config(preset, config, overrides)
     else:  # the run's own config, with any options (only --steps may differ) on top
         cfg = resolve_resume_config(out, config, overrides) if config or overrides else None
+    if cfg is not None:
+        ensure_levels(cfg.levels)
     try:
         result = train(cfg, out, resume=resume, progress=progress)
     except TrainingDiverged as exc:
         fail(f"training stopped: {exc} (the last good checkpoint is kept in {out}/checkpoints)")
-    console.print(f"[green]done[/]: {result.global_step} steps in {result.updates} updates; "
-                  f"final checkpoint {result.final_checkpoint}; curves {out}/training_curves.png")
+    console.print(styled(("done", "green"), f": {result.global_step} steps in {result.updates} "
+                  f"updates; final checkpoint {result.final_checkpoint}; curves "
+                  f"{out}/training_curves.png"))
 
 
-DEFAULT_POLICY = Path(__file__).resolve().parent.parent / "policies" / "paper_s2024" / "policy.pt"
+def default_policy() -> Path:
+    """The shipped pilot (``paper_s2024``), package data inside the installed package."""
+    return Path(str(resources.files("passnav") / "data" / "policies" / "paper_s2024" / "policy.pt"))
+
+
+DEFAULT_POLICY = default_policy()
+POLICY_HELP = "Checkpoint or policy file (default: the shipped paper_s2024 pilot)."
+#: The shipped level sets: the checkout's levels/NAME, else generated into the user cache on
+#: first use (passnav.levels.shipped).
+SHIPPED_SETS = ("levels/main", "levels/gen1", "levels/gen2")
 
 
 @app.command("eval")
 def eval_cmd(
-    levels: list[Path] = typer.Option([Path("levels/main"), Path("levels/gen1"),
-                                       Path("levels/gen2")], help="Level dirs/sets (repeatable)."),
-    policy: Path = typer.Option(DEFAULT_POLICY, help="Checkpoint or policy file."),
+    levels: list[Path] = typer.Option([Path(p) for p in SHIPPED_SETS],
+                                      help="Level dirs/sets (repeatable)."),
+    policy: Path = typer.Option(DEFAULT_POLICY, help=POLICY_HELP, show_default=False),
     sets: int = typer.Option(10, min=1, help="Sets of episodes (paper: 25)."),
     episodes: int = typer.Option(100, min=1, help="Episodes per set (paper: 100)."),
     seed: int = typer.Option(0, help="Seed of episode k is seed + k."),
@@ -237,10 +333,11 @@ def eval_cmd(
     if not 0.0 <= noise <= 1.0:
         fail(f"--noise must be within [0, 1], got {noise}")
     env = check_policy_matches(str(policy), {"noise": {"strength": noise}} if noise else {})
+    ensure_levels(levels)
     summaries = []
     with Progress(console=err_console, transient=True) as bar:
         for lv in levels:
-            task = bar.add_task(str(lv), total=sets * episodes)
+            task = bar.add_task(escape(str(lv)), total=sets * episodes)
             req = EvalRequest(PolicySpec(checkpoint=str(policy)), str(lv), sets, episodes, seed,
                               stochastic, workers, env)
             summary, _ = evaluate(req, progress=lambda n, t=task: bar.advance(t, n))
@@ -272,7 +369,7 @@ def eval_cmd(
 def robustness(
     noise: list[float] = typer.Option([0.05, 0.10, 0.15], help="Noise strengths (repeatable)."),
     levels: Path = typer.Option(Path("levels/main"), help="Level dir or set."),
-    policy: Path = typer.Option(DEFAULT_POLICY, help="Checkpoint or policy file."),
+    policy: Path = typer.Option(DEFAULT_POLICY, help=POLICY_HELP, show_default=False),
     sets: int = typer.Option(10, min=1, help="Sets of episodes (paper: 10)."),
     episodes: int = typer.Option(100, min=1, help="Episodes per set (paper: 100)."),
     seed: int = typer.Option(0, help="Seed of episode k is seed + k."),
@@ -281,7 +378,8 @@ def robustness(
 ) -> None:
     """Evaluate under image noise (Table 4) and draw the action distributions (Figs. 12-14).
 
-    Example: passnav robustness --noise 0.05 --noise 0.1 --noise 0.15
+    Also available as `passnav noise-test` (the same command). Example:
+    passnav robustness --noise 0.05 --noise 0.1 --noise 0.15
     """
     from rich.progress import Progress
 
@@ -295,6 +393,7 @@ def robustness(
     if bad:
         fail(f"--noise must be within [0, 1], got {bad[0]}")
     env = check_policy_matches(str(policy), {})
+    ensure_levels([levels])
     with Progress(console=err_console, transient=True) as bar:
         task = bar.add_task("robustness", total=len(noise) * sets * episodes)
         summaries, actions = run_robustness(PolicySpec(checkpoint=str(policy)), str(levels),
@@ -316,6 +415,14 @@ def robustness(
         atomic_write_bytes(out / name, png)
         written.append(out / name)
     console.print("wrote " + ", ".join(map(str, written)))
+
+
+# The design names the image-noise sweep `passnav noise-test`: the same function, two names.
+app.command("noise-test", short_help="The image-noise sweep (Table 4) and action "
+            "distributions: the same command as `passnav robustness`.",
+            help=robustness.__doc__.replace(
+    "Also available as `passnav noise-test` (the same command)", "Also available as "
+    "`passnav robustness` (the same command)"))(robustness)
 
 
 def _sweep_config(config: Path, backend: Optional[str], address: Optional[str],
@@ -341,13 +448,13 @@ def _run_sweep_with_progress(cfg, out: Path):
         task = bar.add_task("sweep", total=total, last="")
 
         def on_result(r):
-            status = "ok" if r["status"] == "ok" else f"[red]failed[/] ({r.get('error', '')})"
-            bar.update(task, advance=1, last=f"{r['name']}: {status}")
+            status = "ok" if r["status"] == "ok" else f"[red]failed[/] ({escape(str(r.get('error', '')))})"
+            bar.update(task, advance=1, last=f"{escape(str(r['name']))}: {status}")
 
         results = run_sweep(cfg, out, on_result)
     failed = [r for r in results if r["status"] != "ok"]
     for r in failed:
-        err_console.print(f"[red]run {r['name']} failed twice[/]: {r.get('error')}")
+        err_console.print(styled((f"run {r['name']} failed twice", "red"), f": {r.get('error')}"))
     return results, failed
 
 
@@ -373,8 +480,8 @@ def sweep_cmd(
     """
     cfg = _sweep_config(config, backend, address, workers)
     results, failed = _run_sweep_with_progress(cfg, out)
-    console.print(f"[green]done[/]: {len(results) - len(failed)}/{len(results)} runs ok; "
-                  f"{out}/sweep.csv")
+    console.print(styled(("done", "green"), f": {len(results) - len(failed)}/{len(results)} "
+                  f"runs ok; {out}/sweep.csv"))
     if failed:
         raise typer.Exit(1)
 
@@ -401,7 +508,7 @@ def compare_cmd(
     _, csv_path, md = write_table(table, out / "compare")
     plot_curves(results, out / "compare_curves.png")
     console.print(md.read_text())
-    console.print(f"[green]done[/]: {csv_path}, {out}/compare_curves.png")
+    console.print(styled(("done", "green"), f": {csv_path}, {out}/compare_curves.png"))
     if failed:
         raise typer.Exit(1)
 
@@ -458,7 +565,7 @@ def bench(
 
 @app.command()
 def export(
-    policy: Path = typer.Option(DEFAULT_POLICY, help="Checkpoint or policy file."),
+    policy: Path = typer.Option(DEFAULT_POLICY, help=POLICY_HELP, show_default=False),
     onnx: Path = typer.Option(..., "--onnx", help="Output .onnx file (the deterministic actor)."),
 ) -> None:
     """Export the actor (observation -> mean action) as ONNX for onboard deployment."""
@@ -494,14 +601,15 @@ def demo(
     with console.status("generating 3 default levels"):
         levels = generate_set(cfg, out / "levels", 3, force=force)
     console.print(level_table(levels, f"default levels written to {out / 'levels'}"))
-    dirs = discover_all([out / "levels", "levels/main", "levels/gen1", "levels/gen2"])
+    ensure_levels(SHIPPED_SETS)
+    dirs = discover_all([out / "levels", *SHIPPED_SETS])
     bad = [r for r in map(check_level, dirs) if not r.ok]
     for r in bad:
         err_console.print(f"{r.path}: {r.problems[0]}")
     if bad:
         fail(f"{len(bad)} of {len(dirs)} levels failed validation", code=1)
-    console.print(f"[green]all {len(dirs)} levels valid[/] (generated + shipped main/gen1/gen2); "
-                  f"map: {levels[0].root / 'map.png'}")
+    console.print(styled((f"all {len(dirs)} levels valid", "green"), " (generated + shipped "
+                  f"main/gen1/gen2); map: {levels[0].root / 'map.png'}"))
     if not DEFAULT_POLICY.is_file():
         console.print(f"no shipped policy at {DEFAULT_POLICY}; train one with `passnav train`")
         return
@@ -515,12 +623,12 @@ def demo(
     for col in ("levels", "avg length", "success", "collision"):
         table.add_column(col)
     with console.status("flying the shipped policy"):
-        for lv in ("levels/main", "levels/gen1", "levels/gen2"):
+        for lv in SHIPPED_SETS:
             s, eps = evaluate(EvalRequest(spec, lv, sets=1, episodes=20, env=env))
             table.add_row(lv, fmt(s["length"], 1), fmt(s["success"]), fmt(s["collision"]))
-            if lv == "levels/main":  # film the first successful episode (else episode 0)
+            if lv == SHIPPED_SETS[0]:  # film the first successful episode (else episode 0)
                 shown = next((e.index for e in eps if e.success), 0)
-        rec = record_video(spec, "levels/main", env, out / "demo.gif", seed=shown)
+        rec = record_video(spec, SHIPPED_SETS[0], env, out / "demo.gif", seed=shown)
     console.print(table)
     console.print(f"video of one episode: {rec['video']} ({rec['episodes'][0]})")
     console.print("full tables: `passnav eval --sets 25 --episodes 100` (docs/results.md)")
@@ -530,7 +638,7 @@ def main() -> None:
     try:
         app()
     except PassnavError as exc:
-        err_console.print(f"[bold red]error:[/] {exc}", highlight=False, soft_wrap=True)
+        print_error(exc)
         sys.exit(2)
 
 

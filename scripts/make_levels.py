@@ -1,4 +1,6 @@
-"""Regenerate the shipped level sets from levels.yaml (and the example levels).
+"""Regenerate the shipped level sets from their spec (and the example levels).
+
+The spec is package data, passnav/data/level_sets.yaml (the root levels.yaml links to it).
 
     .venv/bin/python scripts/make_levels.py
 """
@@ -12,6 +14,7 @@ from pathlib import Path
 import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
+SPEC = ROOT / "passnav" / "data" / "level_sets.yaml"
 
 
 def run(*args: str) -> None:
@@ -20,7 +23,7 @@ def run(*args: str) -> None:
 
 
 def main() -> None:
-    for name, spec in yaml.safe_load((ROOT / "levels.yaml").read_text()).items():
+    for name, spec in yaml.safe_load(SPEC.read_text()).items():
         run("generate", *spec["args"], "--out", f"levels/{name}", "--force")
     run("generate", "--walls", "1", "--seed", "1", "--lateral-offset", "0", "0",
         "--vertical-offset", "0", "0", "--out", "examples/levels/one_wall", "--force")

@@ -1,12 +1,17 @@
+"""Fixtures and hooks only; shared helper functions and constants are in tests/helpers.py."""
+
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parents[1]
-LEVELS = ROOT / "levels"
-EXAMPLES = ROOT / "examples" / "levels"
+# Make ``from helpers import ...`` (and rl_toy_env) work however pytest is started,
+# also under --import-mode=importlib, which does not put test directories on sys.path.
+TESTS = str(Path(__file__).resolve().parent)
+if TESTS not in sys.path:
+    sys.path.insert(0, TESTS)
 
 
 @pytest.fixture(scope="session")

@@ -8,11 +8,11 @@ import sys
 import gymnasium as gym
 import numpy as np
 import pytest
+from helpers import LEVELS
 
 from passnav.rl.networks import ActorCritic, count_parameters
 from passnav.training.config import resolve_config
 from passnav.training.train import train
-from tests.conftest import LEVELS
 
 pytest.importorskip("stable_baselines3")
 LEVEL = str(LEVELS / "main" / "level_000")
@@ -44,6 +44,7 @@ def tiny(algo, steps=64, **extra):
 
 
 @pytest.mark.parametrize("algo", ["sac", "td3", "ddpg"])
+@pytest.mark.slow
 def test_one_update_smoke_run(tmp_path, algo):
     result = train(tiny(algo), tmp_path / algo, progress=False)
     assert result.global_step == 64 and result.final_checkpoint.name == "final.zip"

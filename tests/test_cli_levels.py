@@ -2,18 +2,9 @@
 
 from __future__ import annotations
 
-import os
-import subprocess
-import sys
 from pathlib import Path
 
-from tests.conftest import EXAMPLES, LEVELS, ROOT
-
-
-def passnav(*args, cwd=ROOT) -> subprocess.CompletedProcess:
-    env = {**os.environ, "COLUMNS": "200"}
-    return subprocess.run([sys.executable, "-m", "passnav", *map(str, args)], cwd=cwd,
-                          capture_output=True, text=True, env=env, timeout=300)
+from helpers import EXAMPLES, LEVELS, passnav
 
 
 def tree(root: Path) -> dict[str, bytes]:

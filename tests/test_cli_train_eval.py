@@ -2,9 +2,9 @@
 
 from __future__ import annotations
 
+import pytest
 import torch
-
-from tests.test_cli_levels import passnav
+from helpers import passnav
 
 
 def one_line_error(r, *needles):
@@ -15,6 +15,7 @@ def one_line_error(r, *needles):
         assert n in lines[0], (n, lines[0])
 
 
+@pytest.mark.slow
 def test_train_config_errors(tmp_path):
     bad = tmp_path / "run.yaml"
     bad.write_text("ppo:\n  learning_rat: 0.001\n")
@@ -29,6 +30,7 @@ def test_train_config_errors(tmp_path):
     assert not (tmp_path / "r").exists()
 
 
+@pytest.mark.slow
 def test_train_refuses_an_existing_run(tmp_path):
     run = tmp_path / "run"
     run.mkdir()

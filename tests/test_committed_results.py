@@ -11,10 +11,12 @@ from __future__ import annotations
 import json
 
 import pytest
+from helpers import ROOT
 
 from passnav.evaluation.evaluate import EvalRequest, evaluate
 from passnav.evaluation.policies import PolicySpec
-from tests.conftest import ROOT
+
+pytestmark = pytest.mark.slow  # ~15-30 s per shipped policy
 
 CASES = [
     ("policies/paper_s2024/policy.pt", "policies/paper_s2024/eval_25x100.json", "levels/gen2"),

@@ -9,16 +9,18 @@ import sys
 import numpy as np
 import pytest
 from gymnasium.vector import AutoresetMode, SyncVectorEnv
+from helpers import LEVELS
 
 from passnav.curriculum.config import CurriculumSettings, LadderConfig, PLRConfig, load_curriculum_file
 from passnav.curriculum.level_cache import LevelCache
 from passnav.curriculum.schedulers import LadderScheduler, PLRScheduler, UniformScheduler
 from passnav.curriculum.vec_feed import CurriculumVecEnv, _Finished
 from passnav.envs.passage_nav import PassageNavEnv
+from passnav.evaluation.feasibility import scripted_action
 from passnav.levels.generator import GeneratorConfig
+from passnav.rl.ppo import PPO, PPOConfig, seed_everything
 from passnav.training.config import resolve_config
 from passnav.training.train import train
-from tests.conftest import LEVELS
 
 EASY = {"walls": 1, "shape": "mixed"}
 
@@ -105,6 +107,73 @@ def test_plr_scores_episodes_by_mean_abs_advantage_of_their_rollout_rows(tmp_pat
     env.close()
 
 
+def real_feed(tmp_path, scheduler, n=2, max_steps=40):
+    """A feed whose episodes are long enough to reach the exit of a one-wall level."""
+    vec = SyncVectorEnv([lambda: PassageNavEnv(LEVELS / "main" / "level_000", max_steps=max_steps)
+                         for _ in range(n)], autoreset_mode=AutoresetMode.SAME_STEP)
+    return CurriculumVecEnv(vec, scheduler, LevelCache(tmp_path / "cache", 64))
+
+
+def crash(env) -> np.ndarray:
+    return np.array([1.0, 1.0])  # full speed into the corner: every episode collides
+
+
+def play_until(env, policy, episodes, seed=0):
+    """Play real episodes on the scheduler's generated levels; report them; return them."""
+    env.reset(seed=seed)
+    while len(env.finished) < episodes:
+        env.step(np.stack([policy(e) for e in env.env.envs]))
+    finished = list(env.finished)
+    env.flush()
+    return finished
+
+
+@pytest.mark.parametrize(("policy", "promote_above", "promoted"), [
+    (crash, 0.6, False), (scripted_action, 0.6, True), (crash, 0.0, True)])
+def test_ladder_promotes_on_real_success_only(tmp_path, policy, promote_above, promoted):
+    ladder = LadderConfig(window=3, promote_above=promote_above, demote_below=0.0,
+                          stages=[{"name": "a", "generator": EASY}, {"name": "b", "generator": EASY}])
+    sched = LadderScheduler(ladder)
+    env = real_feed(tmp_path, sched)
+    finished = play_until(env, policy, 4)
+    env.close()
+    assert all(f.success == (policy is scripted_action) for f in finished)
+    assert sched.stage == (1 if promoted else 0), sched.state()
+    if not promoted:
+        assert sched.state()["window"] == [False] * 3
+
+
+def test_plr_scores_of_a_real_rollout_are_mean_abs_gae_of_each_episode(tmp_path):
+    """A real PPO rollout on generated levels: each level's PLR score is the mean |GAE
+    advantage| over its episode's rows, found here from the rollout's own done flags."""
+    seed_everything(0)
+    sched = PLRScheduler(PLRConfig(buffer_size=64, replay_probability=0.0, generator=EASY))
+    env = real_feed(tmp_path, sched, max_steps=12)
+    ppo = PPO(env, PPOConfig(n_steps=60, batch_size=30, n_epochs=1, seed=0, torch_threads=1))
+    ppo._reset_envs()
+    ro, _ = ppo.collect_rollout()
+    ppo.optimize(ro, clip_range=0.2)
+    adv = ppo.last_advantages  # (T, N)
+    done = (ro.terminated | ro.truncated).numpy()
+    expected = {}  # (env, k-th episode of that env) -> mean |A| over its rows
+    for i in range(env.num_envs):
+        start = 0
+        for k, t in enumerate(np.flatnonzero(done[:, i])):
+            expected[i, k] = float(np.abs(adv[start:t + 1, i]).mean())
+            start = t + 1
+    finished = list(env.finished)
+    assert len(finished) == len(expected) >= 4
+    env.flush(adv)
+    seen = {i: 0 for i in range(env.num_envs)}
+    for ep in finished:
+        want = expected[ep.env, seen[ep.env]]
+        seen[ep.env] += 1
+        assert sched.buffer[ep.choice.level_id].score == pytest.approx(want, rel=1e-6)
+    scores = [e.score for e in sched.buffer.values()]
+    assert len(set(np.round(scores, 6))) > 1  # not a constant
+    env.close()
+
+
 def tiny(tmp_path, kind, steps=128, **extra):
     overrides = {"ppo.total_timesteps": steps, "ppo.n_steps": 64, "ppo.batch_size": 32,
                  "ppo.n_epochs": 1, "eval_every_updates": 0, "levels": [str(LEVELS / "main" / "level_000")],
@@ -159,7 +228,7 @@ def test_curriculum_settings_and_files_fail_loudly(tmp_path):
 def test_a_custom_scheduler_from_the_example_trains_and_resumes(tmp_path):
     import importlib.util
 
-    from tests.conftest import ROOT
+    from helpers import ROOT
 
     spec = importlib.util.spec_from_file_location("custom", ROOT / "examples" / "custom_curriculum.py")
     mod = importlib.util.module_from_spec(spec)

@@ -8,14 +8,14 @@ import gymnasium as gym
 import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
+from helpers import EXAMPLES, LEVELS
 
 import passnav  # noqa: F401  (registers the id)
 from passnav.core.errors import PassnavError
 from passnav.envs.passage_nav import ImageNoise, PassageNavEnv
 from passnav.envs.registration import ENV_ID
+from passnav.evaluation.feasibility import fly_scripted, scripted_action
 from passnav.levels.model import load_level
-from tests.conftest import EXAMPLES, LEVELS
-from tests.scripted import fly, scripted_action
 
 
 @pytest.fixture(scope="module")
@@ -57,13 +57,14 @@ def test_obs_modes_and_stacks(stack, mode, channels):
 
 
 @pytest.mark.parametrize("name", ["main", "gen1", "gen2"])
+@pytest.mark.slow
 def test_scripted_pilot_flies_every_shipped_level(name):
     env = PassageNavEnv(level=LEVELS / name)
     for i, lvl in enumerate(env.levels):
-        info, steps, total = fly(env, level=i, seed=i)
-        assert info["is_success"] and not info["collision"], f"{name}/{lvl.name}: {info}"
-        assert info["passages_passed"] == len(lvl.walls)
-        assert 95 <= steps <= 105 and total > 100
+        r = fly_scripted(env, seed=i, level=i)
+        assert r.success and not r.collision, f"{name}/{lvl.name}: {r}"
+        assert r.passages == len(lvl.walls)
+        assert 95 <= r.steps <= 105 and r.reward > 100
     env.close()
 
 
@@ -102,6 +103,48 @@ def test_thin_wall_is_never_jumped():
                 break
         assert info["collision"]
         env.close()
+
+
+def test_a_contact_shorter_than_one_action_is_a_collision(tmp_path):
+    """The drone clips the rim of a thin wall's passage and slides into the passage within
+    one 0.5 s action: the contact is over before the action ends, so only the per-sub-step
+    check sees it (checked once per action, this very flight reaches the exit; see
+    scripts/mutation_check.py)."""
+    from passnav.levels.generator import GeneratorConfig, layout
+    from passnav.levels.writers import write_level
+
+    # passage y in [-0.2, 1.8]; the drone (radius 0.25) starts at y = 0 and overlaps its rim
+    lvl = write_level(layout(GeneratorConfig(walls=1, wall_thickness=0.05, lateral_offset=(0.8, 0.8),
+                                             vertical_offset=(0, 0))), tmp_path / "graze",
+                      with_map=False)
+    env = PassageNavEnv(level=lvl, randomize_start=False)
+    env.reset(seed=0)
+    for t in range(60):  # straight for 13 actions, then full speed into the passage
+        _, _, term, trunc, info = env.step(np.array([0.0 if t < 13 else 1.0, 0.0]))
+        if term or trunc:
+            break
+    env.close()
+    assert info["collision"] and not info["is_success"], (t, info)
+    assert t < 19
+
+
+def test_flight_stops_at_the_first_contact_substep():
+    """World.fly checks contacts after every physics step and stops there, mid-action."""
+    from passnav.sim.checks import solid_point
+
+    env = PassageNavEnv(level=LEVELS / "main", randomize_start=False)
+    env.reset(seed=0)
+    world, cfg = env.world, env.config.drone
+    w = env.level.walls[0]
+    y, z = solid_point(env.level, 0)  # in front of solid wall, far from the passage
+    front = w.x - w.thickness / 2 - cfg.radius  # centre x at first touch
+    # 0.125 m before the wall at forward speed: contact after ~0.31 s of the 0.5 s action
+    world.reset_drone(np.array([front - 0.125, y, z]), np.array([cfg.forward_speed, 0.0, 0.0]))
+    collided, substeps = world.fly(np.array([cfg.forward_speed, 0.0, 0.0]))
+    env.close()
+    assert collided
+    expected = 0.125 / cfg.forward_speed * cfg.physics_hz
+    assert abs(substeps - expected) <= 4 and substeps < cfg.substeps, (substeps, expected)
 
 
 def test_passage_is_visible_where_the_level_puts_it():
@@ -262,6 +305,7 @@ def test_async_vector_env():
     envs.close()
 
 
+@pytest.mark.slow
 def test_sb3_subproc_vec_env():
     pytest.importorskip("stable_baselines3")
     from stable_baselines3.common.env_util import make_vec_env

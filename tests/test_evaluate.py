@@ -3,16 +3,17 @@
 from __future__ import annotations
 
 import pytest
+from helpers import EXAMPLES, LEVELS
 
 from passnav.core.errors import PassnavError
 from passnav.evaluation.evaluate import EvalRequest, evaluate, summarize
 from passnav.evaluation.policies import PolicySpec
 from passnav.rl.episodes import Episode
-from tests.conftest import EXAMPLES, LEVELS
 
 ONE_WALL = str(EXAMPLES / "one_wall")
 
 
+@pytest.mark.slow
 def test_a_policy_that_always_collides_has_collision_rate_one():
     req = EvalRequest(PolicySpec(scripted="collide"), str(LEVELS / "main"), sets=2, episodes=3,
                       workers=1)
@@ -37,7 +38,11 @@ def test_summary_is_mean_and_std_across_sets():
     assert s["reward"]["mean"] == pytest.approx(1.5) and s["reward"]["std"] == pytest.approx(1.0)
 
 
-def test_results_do_not_depend_on_the_worker_count():
+@pytest.mark.slow
+def test_results_do_not_depend_on_the_worker_count(monkeypatch):
+    import passnav.evaluation.evaluate as evaluation
+
+    monkeypatch.setattr(evaluation, "MIN_EPISODES_PER_WORKER", 1)  # really use 2 processes
     base = dict(spec=PolicySpec(scripted="random"), levels=str(LEVELS / "gen1"), sets=2,
                 episodes=3, seed=11, stochastic=True)
     one, _ = evaluate(EvalRequest(workers=1, **base))
@@ -54,8 +59,9 @@ def test_empty_or_missing_level_directory_is_refused(tmp_path):
 
 
 def test_a_policy_is_refused_for_an_env_with_another_stack_size():
+    from helpers import ROOT
+
     from passnav.evaluation.evaluate import check_policy_matches
-    from tests.conftest import ROOT
 
     shipped = str(ROOT / "policies" / "paper_s2024" / "policy.pt")
     assert check_policy_matches(shipped, {})["frame_stack"] == 3

@@ -5,14 +5,15 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import torch
+from helpers import EXAMPLES
 
 from passnav.evaluation.plots import action_gaussians_png, action_histograms_png, noise_summary_png
 from passnav.evaluation.policies import PolicySpec
 from passnav.evaluation.robustness import robustness
 from passnav.rl.networks import ActorCritic
-from tests.conftest import EXAMPLES
 
 
+@pytest.mark.slow
 def test_onnx_actor_gives_the_same_actions():
     pytest.importorskip("onnxruntime")
     from passnav.evaluation.export import DeterministicActor, export_onnx, onnx_act, onnx_session
@@ -32,6 +33,7 @@ def test_onnx_actor_gives_the_same_actions():
     np.testing.assert_allclose(theirs, ours, atol=1e-4)
 
 
+@pytest.mark.slow
 def test_bench_reports_the_paper_parameter_counts():
     from passnav.evaluation.bench import PAPER, bench_stack
 
@@ -41,6 +43,7 @@ def test_bench_reports_the_paper_parameter_counts():
     assert row["inference_ms"] > 0 and row["decisions_per_s"] > 0 and row["memory_mb"] > 2.8
 
 
+@pytest.mark.slow
 def test_robustness_sweep_and_figures():
     summaries, actions = robustness(PolicySpec(scripted="straight"), str(EXAMPLES / "one_wall"),
                                     [0.0, 0.15], {}, sets=1, episodes=2, workers=1)

@@ -6,10 +6,10 @@ import shutil
 
 import pytest
 import yaml
+from helpers import EXAMPLES, LEVELS
 
 from passnav.core.errors import PassnavError
 from passnav.levels.model import discover_levels, load_level
-from tests.conftest import EXAMPLES, LEVELS
 
 
 def edit_level(src, dst, mutate):

@@ -17,6 +17,7 @@ from passnav.rl.ppo import (
     PRESETS,
     Callback,
     PPOConfig,
+    Rollout,
     TrainingDiverged,
     clip_range_at,
     compute_gae,
@@ -191,3 +192,72 @@ def test_ppo_learns_toy_env():
     assert logs[-1]["success_rate"] > logs[0]["success_rate"] + 0.3
     assert after["success_rate"] >= 0.9 > before["success_rate"]
     assert after["ep_reward_mean"] > before["ep_reward_mean"] + 0.5
+
+
+# ------------------------------------------------------- the clipped surrogate, by hand
+
+
+def _hand_rollout(ppo: PPO, advantages: torch.Tensor, log_ratio: torch.Tensor) -> Rollout:
+    """A rollout of T = len(advantages) rows (one env) whose GAE advantages are exactly
+    ``advantages`` (gamma 0, values 0: A_t = r_t) and whose stored log-probs make the
+    current policy's ratio pi_new / pi_old = exp(log_ratio) on the first minibatch."""
+    T = len(advantages)
+    gen = torch.Generator().manual_seed(0)
+    obs = torch.rand((T, 1, *ppo.obs_shape), generator=gen) * 2 - 1
+    actions = torch.randn((T, 1, 2), generator=gen)
+    with torch.no_grad():
+        _, log_prob, _, _ = ppo.policy.get_action_and_value(obs[:, 0], actions[:, 0])
+    zeros = torch.zeros(T, 1)
+    return Rollout(obs=obs, actions=actions, log_probs=(log_prob - log_ratio)[:, None],
+                   values=zeros, rewards=advantages[:, None].clone(), next_values=zeros,
+                   terminated=zeros.bool(), truncated=zeros.bool())
+
+
+def _one_step_ppo(T: int) -> PPO:
+    """One minibatch of the whole rollout, one epoch, policy loss only, raw advantages."""
+    seed_everything(0)
+    env = make_vector_env([ToyTargetEnv])
+    config = PPOConfig(n_steps=T, batch_size=T, n_epochs=1, gamma=0.0, gae_lambda=0.0,
+                       vf_coef=0.0, ent_coef=0.0, norm_adv=False, learning_rate=1e-2,
+                       torch_threads=1)
+    return PPO(env, config)
+
+
+def test_optimize_clips_the_ratio_when_it_left_the_trust_region():
+    """Every row is outside [1 - eps, 1 + eps] on the side where eq. 11 clips (A > 0 and
+    ratio e, A < 0 and ratio 1/e): the loss is the hand-computed clipped value, the clipped
+    objective has zero gradient, so the policy does not move at all."""
+    T, eps = 8, 0.2
+    ppo = _one_step_ppo(T)
+    adv = torch.tensor([3.0, 1.0, 2.0, 5.0, -4.0, -1.0, -2.0, -3.0])
+    log_ratio = torch.where(adv > 0, 1.0, -1.0)
+    ro = _hand_rollout(ppo, adv, log_ratio)
+    before = [p.detach().clone() for p in ppo.policy.parameters()]
+    stats = ppo.optimize(ro, clip_range=eps)
+    clipped = torch.where(adv > 0, 1 + eps, 1 - eps)
+    assert stats["policy_loss"] == pytest.approx(float((-adv * clipped).mean()), rel=1e-5)
+    unclipped = float((-adv * log_ratio.exp()).mean())
+    assert abs(stats["policy_loss"] - unclipped) > 1.0
+    assert stats["clip_fraction"] == 1.0
+    assert stats["approx_kl"] == pytest.approx(float((log_ratio.exp() - 1 - log_ratio).mean()),
+                                               rel=1e-5)
+    assert all(torch.equal(a, b) for a, b in zip(before, ppo.policy.parameters()))
+    ppo.env.close()
+
+
+def test_optimize_keeps_the_pessimistic_unclipped_term():
+    """Where the unclipped term is the larger loss (A > 0 with ratio 1/e, A < 0 with ratio e)
+    eq. 11 keeps it: the loss is max(-A r, -A clip(r)) row by row, and the policy moves."""
+    T, eps = 8, 0.2
+    ppo = _one_step_ppo(T)
+    adv = torch.tensor([3.0, 1.0, 2.0, 5.0, -4.0, -1.0, -2.0, -3.0])
+    log_ratio = torch.tensor([1.0, -1.0, 0.1, -1.0, 1.0, -1.0, 1.0, 0.0])
+    ratio = log_ratio.exp()
+    ro = _hand_rollout(ppo, adv, log_ratio)
+    before = [p.detach().clone() for p in ppo.policy.parameters()]
+    stats = ppo.optimize(ro, clip_range=eps)
+    expected = torch.max(-adv * ratio, -adv * ratio.clamp(1 - eps, 1 + eps)).mean()
+    assert stats["policy_loss"] == pytest.approx(float(expected), rel=1e-5)
+    assert stats["clip_fraction"] == pytest.approx(float(((ratio - 1).abs() > eps).float().mean()))
+    assert not all(torch.equal(a, b) for a, b in zip(before, ppo.policy.parameters()))
+    ppo.env.close()

@@ -5,11 +5,11 @@ from __future__ import annotations
 import json
 
 import pytest
+from helpers import LEVELS
 
 from passnav.core.errors import PassnavError
 from passnav.studies.compare import aggregate, plot_curves, write_table
 from passnav.studies.sweep import SweepConfig, expand, run_sweep
-from tests.conftest import LEVELS
 
 LEVEL = str(LEVELS / "main" / "level_000")
 TINY = {"ppo.n_steps": 32, "ppo.batch_size": 16, "ppo.n_epochs": 1, "eval_every_updates": 0,
@@ -43,6 +43,7 @@ def _numbers(results):
             for r in results]
 
 
+@pytest.mark.slow
 def test_local_and_ray_backends_give_the_same_results(tmp_path):
     ray = pytest.importorskip("ray")
     local = run_sweep(tiny_sweep(), tmp_path / "local")
@@ -62,6 +63,7 @@ def test_local_and_ray_backends_give_the_same_results(tmp_path):
         assert (run / name).exists(), name
 
 
+@pytest.mark.slow
 def test_a_failed_run_is_retried_once_and_does_not_stop_the_sweep(tmp_path):
     cfg = tiny_sweep(rows=[{"name": "good"},
                            {"name": "bad", "overrides": {"levels": [str(tmp_path / "missing")]}}],
@@ -78,6 +80,7 @@ def test_a_failed_run_is_retried_once_and_does_not_stop_the_sweep(tmp_path):
     assert plot_curves(results, tmp_path / "s" / "curves.png").stat().st_size > 1000
 
 
+@pytest.mark.slow
 def test_a_larger_budget_continues_the_runs(tmp_path):
     first = run_sweep(tiny_sweep(seeds=[1], workers=1), tmp_path / "s")
     assert first[0]["steps"] == 32

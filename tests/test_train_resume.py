@@ -63,6 +63,7 @@ train(cfg, sys.argv[2], make_env=partial(make_toy_env, step_sleep=0.01), progres
 """
 
 
+@pytest.mark.slow
 def test_kill_and_resume(tmp_path):
     cfg = tiny_config(**{"ppo.total_timesteps": 64 * 12})
     run = tmp_path / "run"

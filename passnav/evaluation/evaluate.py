@@ -29,6 +29,8 @@ from passnav.evaluation.policies import PolicySpec, episode_generator, load_acto
 from passnav.levels.model import discover_levels
 from passnav.rl.episodes import Episode, episode_stats, evaluate_policy
 
+#: Fewer episodes than this per worker process run in the calling process instead.
+MIN_EPISODES_PER_WORKER = 25
 #: The per-set figures, as in the paper's tables (timeout: truncated by the time limit).
 METRICS = ("length", "reward", "success", "collision", "timeout")
 
@@ -59,9 +61,15 @@ def evaluate_episodes(spec: PolicySpec, levels: list[str], env_kwargs: dict, n_e
                       seed: int = 0, stochastic: bool = False, workers: int = 1,
                       record_actions: bool = False,
                       progress: Callable[[int], None] | None = None) -> list[Episode]:
-    """Run ``n_episodes`` episodes spread over ``workers`` processes; ordered by index."""
+    """Run ``n_episodes`` episodes spread over ``workers`` processes; ordered by index.
+
+    A worker process costs seconds to start (it imports torch and pybullet), so at most one
+    worker per :data:`MIN_EPISODES_PER_WORKER` episodes is used, and fewer run in this
+    process. The results do not depend on it: episode k is seeded ``seed + k`` wherever it runs.
+    """
     if n_episodes < 1:
         raise PassnavError(f"episodes must be at least 1, got {n_episodes}")
+    workers = min(workers, max(1, n_episodes // MIN_EPISODES_PER_WORKER))
     if workers <= 1:
         chunks = _chunks(n_episodes, max(1, n_episodes // 25))
         episodes: list[Episode] = []

@@ -42,21 +42,22 @@ class FlightResult:
     collision: bool
     passages: int
     steps: int
+    reward: float
 
 
 def fly_scripted(env: PassageNavEnv, seed: int = 0, level: Level | int | None = None,
                  policy: Callable[[PassageNavEnv], np.ndarray] = scripted_action) -> FlightResult:
     """One episode of ``policy`` (default the scripted pilot) from ``env.reset(seed=seed)``."""
     env.reset(seed=seed, options=None if level is None else {"level": level})
-    steps = 0
+    steps, total = 0, 0.0
     while True:
-        _, _, term, trunc, info = env.step(policy(env))
-        steps += 1
+        _, r, term, trunc, info = env.step(policy(env))
+        steps, total = steps + 1, total + float(r)
         if term or trunc:
             break
     u = env.unwrapped
     return FlightResult(u.level.name, len(u.level.walls), bool(info["is_success"]),
-                        bool(info["collision"]), int(info["passages_passed"]), steps)
+                        bool(info["collision"]), int(info["passages_passed"]), steps, total)
 
 
 def check_flyable(levels: Sequence[Level], starts: int = 3, seed: int = 0,

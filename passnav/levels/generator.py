@@ -14,10 +14,10 @@ previous passage, which keeps the shift between walls reachable.
 
 from __future__ import annotations
 
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
-from pydantic import Field, model_validator
+from pydantic import Field, field_validator, model_validator
 
 from passnav.core.errors import PassnavError
 from passnav.core.models import StrictModel
@@ -81,6 +81,18 @@ class GeneratorConfig(StrictModel):
                                   "(floor, ceiling, side walls), drawn per level, 0..1.")
     sphere_subdivisions: int = Field(2, ge=1, le=4, description="Icosphere detail of round holes.")
     seed: int = Field(0, ge=0, lt=2**32, description="Seed of the layout and appearance (< 2^32).")
+
+    @field_validator("walls", mode="before")
+    @classmethod
+    def _walls_text(cls, value: Any) -> Any:
+        """``"5"`` or ``"3-8"`` (the command line's form) -> 5 or (3, 8)."""
+        if isinstance(value, str):
+            lo, sep, hi = value.strip().partition("-")
+            try:
+                return (int(lo), int(hi)) if sep else int(lo)
+            except ValueError:
+                raise ValueError("expected a number N or a range LO-HI") from None
+        return value
 
     @model_validator(mode="after")
     def _ranges_ordered(self) -> GeneratorConfig:

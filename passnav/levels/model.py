@@ -15,6 +15,7 @@ directory of level directories.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from pathlib import Path, PurePosixPath
 from typing import Literal
 
@@ -244,15 +245,27 @@ def is_level_dir(path: str | Path) -> bool:
     return (Path(path) / LEVEL_FILE).is_file()
 
 
+#: Resolves a level path that does not exist, or returns it unchanged: set to
+#: :func:`passnav.levels.shipped.resolve_level_path` (the shipped sets, generated into the user
+#: cache on first use) by :func:`passnav.levels.shipped.install`, which the root package calls;
+#: a hook rather than an import, because generating a set needs the writers, which need this
+#: module.
+missing_path_resolver: Callable[[Path], Path] | None = None
+
+
 def discover_levels(path: str | Path) -> list[Path]:
     """The level directories under ``path``: itself if it is a level, else its sub-levels.
 
     A level set is a directory whose subdirectories are level directories; they are returned
-    sorted by name so that indexing a set is deterministic.
+    sorted by name so that indexing a set is deterministic. A missing ``levels/NAME`` (or
+    ``NAME``) that names a shipped set is that set in the user cache, generated on first use
+    (:mod:`passnav.levels.shipped`).
     """
     path = Path(path)
     if path.is_file() and path.name == LEVEL_FILE:
         return [path.parent]
+    if not path.exists() and missing_path_resolver is not None:
+        path = missing_path_resolver(path)  # `levels/main` outside a checkout: from the cache
     if not path.exists():
         raise PassnavError(f"{path}: no such level or level set")
     if not path.is_dir():

@@ -1,0 +1,32 @@
+"""Helpers shared by the tests (paths, the ``passnav`` CLI runner); fixtures live in conftest.py.
+
+``tests/conftest.py`` puts this directory on ``sys.path``, so test modules import the helper
+modules by their plain names, the same way whether pytest runs from the repository root
+(``pytest``, ``python -m pytest``) or on one file (``pytest tests/test_env.py``)::
+
+    from helpers import LEVELS, ROOT
+    from rl_toy_env import ToyTargetEnv         # tiny image env for the RL tests
+
+The long tests (more than ~8 s each on a laptop core) are marked ``slow``. Plain ``pytest``
+(and ``.ci/run``) runs everything; for the quick subset run::
+
+    .venv/bin/python -m pytest -m "not slow"
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+LEVELS = ROOT / "levels"
+EXAMPLES = ROOT / "examples" / "levels"
+
+
+def passnav(*args, cwd=ROOT) -> subprocess.CompletedProcess:
+    """Run ``python -m passnav ARGS`` as a user would; capture its output."""
+    env = {**os.environ, "COLUMNS": "200"}
+    return subprocess.run([sys.executable, "-m", "passnav", *map(str, args)], cwd=cwd,
+                          capture_output=True, text=True, env=env, timeout=300)
