@@ -317,6 +317,10 @@ def eval_cmd(
     stochastic: bool = typer.Option(False, "--stochastic", help="Sample actions."),
     workers: int = typer.Option(os.cpu_count() or 1, min=1, help="Worker processes."),
     noise: float = typer.Option(0.0, help="Image-noise strength in [0, 1]."),
+    max_steps: Optional[str] = typer.Option(
+        None, "--max-steps", help="Episode step limit: N, or auto (from each corridor's "
+        "length, for corridors longer than the policy trained on); default: the policy's "
+        "training env."),
     out: Optional[Path] = typer.Option(None, help="Write OUT.json and OUT.csv."),
     video: Optional[Path] = typer.Option(None, help="Also record one episode per level dir "
                                          "as an animated GIF (camera view beside chase view)."),
@@ -332,7 +336,12 @@ def eval_cmd(
 
     if not 0.0 <= noise <= 1.0:
         fail(f"--noise must be within [0, 1], got {noise}")
-    env = check_policy_matches(str(policy), {"noise": {"strength": noise}} if noise else {})
+    overrides: dict = {"noise": {"strength": noise}} if noise else {}
+    if max_steps is not None:
+        if max_steps != "auto" and not (max_steps.isdigit() and int(max_steps) > 0):
+            fail(f"--max-steps: expected a positive number or auto, got {max_steps!r}")
+        overrides["max_steps"] = None if max_steps == "auto" else int(max_steps)
+    env = check_policy_matches(str(policy), overrides)
     ensure_levels(levels)
     summaries = []
     with Progress(console=err_console, transient=True) as bar:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 import pytest
 import torch
 from helpers import passnav
@@ -57,3 +59,13 @@ def test_eval_refuses_bad_noise_and_empty_levels(tmp_path):
     (tmp_path / "empty").mkdir()
     r = passnav("eval", "--levels", tmp_path / "empty", "--sets", 1, "--episodes", 1)
     assert r.returncode == 2
+
+
+def test_eval_step_limit_option(tmp_path):
+    one_line_error(passnav("eval", "--max-steps", "soon", "--sets", "1", "--episodes", "1"),
+                   "--max-steps", "soon")
+    r = passnav("eval", "--max-steps", "auto", "--levels", "levels/heldout", "--sets", "1",
+                "--episodes", "1", "--workers", "1", "--out", tmp_path / "e")
+    assert r.returncode == 0, r.stderr
+    result = json.loads((tmp_path / "e.json").read_text())["results"][0]
+    assert result["levels"] == "levels/heldout" and result["timeout"]["mean"] == 0.0

@@ -12,6 +12,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from passnav.core.errors import PassnavError
+from passnav.core.models import load_model
 from passnav.levels.generator import GeneratorConfig, layout
 from passnav.levels.model import DRONE_RADIUS, load_level
 from passnav.levels.writers import generate_set, level_files, wall_mesh
@@ -157,3 +158,36 @@ def test_any_config_gives_a_valid_level_or_a_clear_refusal(shape, walls, size, l
     assert not lvl.geometry_problems()
     for i in range(len(lvl.walls)):
         assert wall_mesh(lvl, i).is_watertight
+
+
+def test_wall_count_ranges_shade_order_and_corridor_shade():
+    cfg = GeneratorConfig(walls="3-8", first_shade="random", corridor_shade=(0.4, 0.7),
+                          dark_band=(0.05, 0.3), light_band=(0.6, 0.95), seed=11)
+    levels = [layout(cfg, i) for i in range(60)]
+    assert {len(lv.walls) for lv in levels} == set(range(3, 9))
+    firsts = {lv.walls[0].appearance.shade > 0.5 for lv in levels}
+    assert firsts == {True, False}  # both shade orders occur
+    for lv in levels:  # consecutive walls always alternate bands
+        shades = [w.appearance.shade for w in lv.walls]
+        assert all((a > 0.5) != (b > 0.5) for a, b in zip(shades, shades[1:]))
+        assert all(0.05 <= s <= 0.3 or 0.6 <= s <= 0.95 for s in shades)
+        assert 0.4 <= lv.corridor.shade <= 0.7
+    light = layout(GeneratorConfig(first_shade="light"), 0)
+    dark = layout(GeneratorConfig(), 0)
+    assert light.walls[0].appearance.shade > 0.5 > dark.walls[0].appearance.shade
+    # only the appearance changed: the same passages
+    assert [w.passage for w in light.walls] == [w.passage for w in dark.walls]
+    assert GeneratorConfig(walls=(4, 4)).wall_range == (4, 4) == GeneratorConfig(walls=4).wall_range
+
+
+@pytest.mark.parametrize("fields, message", [
+    ({"walls": "3-x"}, "walls"),
+    ({"walls": (6, 3)}, "walls"),
+    ({"walls": 0}, "walls"),
+    ({"dark_band": (0.2, 0.55), "light_band": (0.6, 0.9)}, "apart"),
+    ({"corridor_shade": (0.5, 1.2)}, "corridor_shade"),
+    ({"first_shade": "grey"}, "first_shade"),
+])
+def test_bad_generator_ranges_name_the_field(fields, message):
+    with pytest.raises(PassnavError, match=message):
+        load_model(GeneratorConfig, fields, "gen.yaml")
