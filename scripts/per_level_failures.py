@@ -22,9 +22,11 @@ from passnav.evaluation.policies import PolicySpec
 from passnav.levels.model import load_level
 
 
-def per_level(policy: str, levels: str, episodes: int, workers: int) -> list[dict]:
+def per_level(policy: str, levels: str, episodes: int, workers: int,
+              auto_step_limit: bool = False) -> list[dict]:
+    env = {"max_steps": None} if auto_step_limit else {}
     _, eps = evaluate(EvalRequest(PolicySpec(checkpoint=policy), levels, sets=1,
-                                  episodes=episodes, seed=0, workers=workers))
+                                  episodes=episodes, seed=0, workers=workers, env=env))
     by_level = collections.defaultdict(list)
     for e in eps:
         by_level[Path(e.level).name].append(e)
@@ -35,7 +37,7 @@ def per_level(policy: str, levels: str, episodes: int, workers: int) -> list[dic
         shifts = [round(max(abs(a[0] - b[0]), abs(a[1] - b[1])), 2)
                   for b, a in zip(centres, centres[1:])]
         fails = collections.Counter(e.passages for e in group if not e.success)
-        rows.append({"level": name, "episodes": len(group),
+        rows.append({"level": name, "walls": len(walls), "episodes": len(group),
                      "success": sum(e.success for e in group) / len(group),
                      "failed_after_passages": {str(k): v for k, v in sorted(fails.items())},
                      "shapes": [w.passage.shape for w in walls],
@@ -50,15 +52,17 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--episodes", type=int, default=200)
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--out", type=Path)
+    ap.add_argument("--auto-step-limit", action="store_true",
+                    help="Step limit from each corridor's length (corridors longer than trained on).")
     args = ap.parse_args(argv)
-    rows = per_level(args.policy, args.levels, args.episodes, args.workers)
+    rows = per_level(args.policy, args.levels, args.episodes, args.workers, args.auto_step_limit)
     for r in rows:
         print(f"{r['level']}: {r['episodes']:3d} episodes, success {r['success']:.2f}, "
               f"failed after k passages {r['failed_after_passages']}, "
               f"shifts {r['max_shift_from_previous_m']}")
     if args.out is not None:
         meta = {"policy": args.policy, "levels": args.levels, "episodes": args.episodes,
-                "seed": 0, "stochastic": False}
+                "seed": 0, "stochastic": False, "auto_step_limit": args.auto_step_limit}
         atomic_write_bytes(args.out, json.dumps({"meta": meta, "levels": rows}, indent=1).encode())
     return 0
 

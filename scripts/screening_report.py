@@ -42,11 +42,42 @@ def rows(data: Path = DATA) -> list[dict]:
             row[f"{key}_std"] = by_set[s]["success"]["std"]
             row[f"{key}_sets"] = by_set[s]["sets"]
         out.append(row)
+        per_level = run / "heldout_per_level.json"
+        if per_level.is_file():
+            levels = json.loads(per_level.read_text())
+            row["heldout_success_by_walls"] = by_walls(levels)
+            row["heldout_success_by_shade_pattern"] = by_shade_pattern(levels)
     control = {r["seed"]: r["heldout_success"] for r in out if r["name"] == "control"}
     for r in out:
         base = control.get(r["seed"])
         r["heldout_vs_control"] = None if base is None else r["heldout_success"] - base
     return out
+
+
+def by_walls(per_level: dict) -> dict[str, float]:
+    """Episode-weighted success on the held-out suite per wall count, from
+    scripts/per_level_failures.py output (the same episodes as the screening evaluation)."""
+    done: dict[int, list[float]] = {}
+    for lv in per_level["levels"]:
+        n = done.setdefault(lv["walls"], [0.0, 0.0])
+        n[0] += lv["success"] * lv["episodes"]
+        n[1] += lv["episodes"]
+    return {str(k): round(s / e, 4) for k, (s, e) in sorted(done.items())}
+
+
+def by_shade_pattern(per_level: dict, root: Path = ROOT) -> dict[str, float]:
+    """Episode-weighted held-out success when the first and last walls share a shade band
+    (odd wall counts: the 5-wall pattern) or not (even counts)."""
+    from passnav.levels.model import load_level
+
+    done = {"same": [0.0, 0.0], "different": [0.0, 0.0]}
+    for lv in per_level["levels"]:
+        walls = load_level(root / per_level["meta"]["levels"] / lv["level"], check_files=False).walls
+        same = (walls[0].appearance.shade > 0.5) == (walls[-1].appearance.shade > 0.5)
+        n = done["same" if same else "different"]
+        n[0] += lv["success"] * lv["episodes"]
+        n[1] += lv["episodes"]
+    return {k: round(s / e, 4) for k, (s, e) in done.items() if e}
 
 
 def markdown(table: list[dict]) -> str:
@@ -59,6 +90,20 @@ def markdown(table: list[dict]) -> str:
             + " | ".join(f"{r[k + '_success']:.3f} ± {r[k + '_std']:.3f}"
                          for k in ("gen1", "gen2", "heldout"))
             + f" | {vs} |")
+    walled = [r for r in table if "heldout_success_by_walls" in r]
+    if walled:
+        counts = sorted({int(k) for r in walled for k in r["heldout_success_by_walls"]})
+        lines += ["", "| held-out success by walls | " + " | ".join(map(str, counts)) + " |",
+                  "|---|" + "---|" * len(counts)]
+        for r in walled:
+            w = r["heldout_success_by_walls"]
+            lines.append(f"| {r['name']} (s{r['seed']}) | "
+                         + " | ".join(f"{w.get(str(c), float('nan')):.2f}" for c in counts) + " |")
+        lines += ["", "| held-out success, first and last wall | same shade band | different |",
+                  "|---|---|---|"]
+        for r in walled:
+            p = r["heldout_success_by_shade_pattern"]
+            lines.append(f"| {r['name']} (s{r['seed']}) | {p['same']:.2f} | {p['different']:.2f} |")
     return "\n".join(lines)
 
 
@@ -89,9 +134,11 @@ def main(argv: list[str] | None = None) -> None:
     args = ap.parse_args(argv)
     table = rows(args.data)
     buf = io.StringIO()
-    w = csv.DictWriter(buf, list(table[0]))
+    fields = list(dict.fromkeys(k for r in table for k in r))
+    w = csv.DictWriter(buf, fields, restval="")
     w.writeheader()
-    w.writerows(table)
+    w.writerows({k: json.dumps(v) if isinstance(v, dict) else v for k, v in r.items()}
+                for r in table)
     atomic_write_bytes(args.data / "summary.csv", buf.getvalue().encode())
     atomic_write_bytes(args.data / "summary.json", json.dumps(table, indent=1).encode())
     atomic_write_bytes(args.data / "summary.png", figure(table))
