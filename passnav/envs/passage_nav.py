@@ -103,6 +103,7 @@ class PassageNavEnv(gym.Env):
         self._last_frame: np.ndarray | None = None
         self._last_clean: np.ndarray | None = None
         self._steps = 0
+        self._step_limit = self.config.max_steps or 0  # set from the level at every reset
         self._passed = 0
         self._gust = np.zeros(3)
         self._gust_left = 0.0
@@ -120,7 +121,11 @@ class PassageNavEnv(gym.Env):
 
     @property
     def step_limit(self) -> int:
-        """The current level's time limit in actions: ``max_steps``, or from its length."""
+        """The current level's time limit in actions: ``max_steps``, or from its length
+        (fixed at each reset)."""
+        return self._step_limit
+
+    def _level_step_limit(self) -> int:
         if self.config.max_steps is not None:
             return self.config.max_steps
         d = self.config.drone
@@ -176,6 +181,7 @@ class PassageNavEnv(gym.Env):
                 self.config.disturbances.wind_accel = self._base_wind
                 self._overridden = False
         self.world.use_level(self.level)
+        self._step_limit = self._level_step_limit()
         start = self.level.start
         if self.config.randomize_start:
             y = float(self.np_random.uniform(*start.y))
