@@ -225,7 +225,10 @@ def levels_show(path: Path = typer.Argument(..., help="A level directory or a le
 def train_cmd(
     config: Optional[Path] = typer.Option(None, "--config", "-c",
                                           help="Run YAML (ppo:, levels:, n_envs:, env:)."),
-    preset: str = typer.Option("paper", help="Base hyperparameters: paper (Table 1) | fast."),
+    preset: Optional[str] = typer.Option(
+        None, help="Base settings: paper (Table 1 exactly) | fast (paper with lr 3e-4, 10 "
+        "epochs) | pilot (the shipped pilot's recipe: PLR, fast, action std e^-1, reward x 1, "
+        "200k steps). Default: paper, or pilot with --curriculum."),
     stack: Optional[int] = typer.Option(None, help="Frames in the stack, 1-5 (paper: 3)."),
     steps: Optional[int] = typer.Option(None, help="Total env steps (paper: 100000)."),
     seed: Optional[int] = typer.Option(None, help="Seed (paper: 2024)."),
@@ -244,7 +247,8 @@ def train_cmd(
         help="Train on generated levels chosen by a scheduler: ladder (difficulty stages, the "
         "shipped passnav/data/curriculum/ladder.yaml) | plr (prioritized level replay) | random "
         f"(a new random corridor every episode). --curriculum alone: {RECOMMENDED_CURRICULUM} "
-        "(the recommended one). --levels is then the evaluation set."),
+        "(the recommended one) with the pilot preset, the shipped pilot's recipe. --levels is "
+        "then the evaluation set."),
     curriculum_config: Optional[Path] = typer.Option(
         None, help="YAML for the scheduler: a ladder (stages:, window:, ...), PLR settings "
         "(buffer_size:, temperature:, ...) or, for random, a generator config."),
@@ -260,7 +264,7 @@ def train_cmd(
     from checkpoints/last.pt with the same step count, optimiser and RNG state.
     """
     from passnav.rl.ppo import TrainingDiverged
-    from passnav.training.config import resolve_config, resolve_resume_config
+    from passnav.training.config import CURRICULUM_PRESET, resolve_config, resolve_resume_config
     from passnav.training.train import train
 
     overrides = {"ppo.total_timesteps": steps, "ppo.seed": seed, "env.frame_stack": stack,
@@ -280,6 +284,8 @@ def train_cmd(
             section = load_curriculum_file(curriculum, curriculum_config)
             overrides[f"curriculum.{curriculum}"] = section[curriculum]
     if not resume:
+        if preset is None:
+            preset = CURRICULUM_PRESET if curriculum is not None else "paper"
         cfg = resolve_config(preset, config, overrides)
     else:  # the run's own config, with any options (only --steps may differ) on top
         cfg = resolve_resume_config(out, config, overrides) if config or overrides else None
@@ -294,13 +300,22 @@ def train_cmd(
                   f"{out}/training_curves.png"))
 
 
-def default_policy() -> Path:
-    """The shipped pilot (``paper_s2024``), package data inside the installed package."""
-    return Path(str(resources.files("passnav") / "data" / "policies" / "paper_s2024" / "policy.pt"))
+#: The default pilot of demo, eval, robustness / noise-test and export: the `pilot` preset's
+#: pilot of the seed with the median result of its 3 (docs/results.md, "A pilot for any
+#: corridor"). The paper preset's pilot ships beside it.
+DEFAULT_POLICY_NAME = "plr_reward1_s2024"
+PAPER_POLICY_NAME = "paper_s2024"
 
 
-DEFAULT_POLICY = default_policy()
-POLICY_HELP = "Checkpoint or policy file (default: the shipped paper_s2024 pilot)."
+def shipped_policy(name: str = DEFAULT_POLICY_NAME) -> Path:
+    """A shipped pilot's policy file, package data inside the installed package."""
+    return Path(str(resources.files("passnav") / "data" / "policies" / name / "policy.pt"))
+
+
+DEFAULT_POLICY = shipped_policy()
+PAPER_POLICY = shipped_policy(PAPER_POLICY_NAME)
+POLICY_HELP = (f"Checkpoint or policy file (default: the shipped {DEFAULT_POLICY_NAME} pilot, "
+               f"the pilot preset's; the paper preset's: policies/{PAPER_POLICY_NAME}).")
 #: The shipped level sets: the checkout's levels/NAME, else generated into the user cache on
 #: first use (passnav.levels.shipped).
 SHIPPED_SETS = ("levels/main", "levels/gen1", "levels/gen2")

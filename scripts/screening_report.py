@@ -13,12 +13,12 @@ from __future__ import annotations
 
 import argparse
 import csv
-import io
 import json
 from pathlib import Path
 
 from passnav.core.figures import figure_png
-from passnav.core.files import atomic_write_bytes
+from passnav.core.files import atomic_write_bytes, table_csv
+from passnav.evaluation.breakdown import success_by_shade_pattern, success_by_walls
 
 ROOT = Path(__file__).resolve().parents[1]
 DATA = ROOT / "docs" / "data" / "screening"
@@ -54,30 +54,18 @@ def rows(data: Path = DATA) -> list[dict]:
     return out
 
 
-def by_walls(per_level: dict) -> dict[str, float]:
-    """Episode-weighted success on the held-out suite per wall count, from
-    scripts/per_level_failures.py output (the same episodes as the screening evaluation)."""
-    done: dict[int, list[float]] = {}
-    for lv in per_level["levels"]:
-        n = done.setdefault(lv["walls"], [0.0, 0.0])
-        n[0] += lv["success"] * lv["episodes"]
-        n[1] += lv["episodes"]
-    return {str(k): round(s / e, 4) for k, (s, e) in sorted(done.items())}
+def by_walls(per_level: dict, root: Path = ROOT) -> dict[str, float]:
+    """Held-out success per wall count, from scripts/per_level_failures.py output (the same
+    episodes as the screening evaluation)."""
+    return success_by_walls({lv["level"]: lv for lv in per_level["levels"]},
+                            root / per_level["meta"]["levels"])
 
 
 def by_shade_pattern(per_level: dict, root: Path = ROOT) -> dict[str, float]:
-    """Episode-weighted held-out success when the first and last walls share a shade band
-    (odd wall counts: the 5-wall pattern) or not (even counts)."""
-    from passnav.levels.model import load_level
-
-    done = {"same": [0.0, 0.0], "different": [0.0, 0.0]}
-    for lv in per_level["levels"]:
-        walls = load_level(root / per_level["meta"]["levels"] / lv["level"], check_files=False).walls
-        same = (walls[0].appearance.shade > 0.5) == (walls[-1].appearance.shade > 0.5)
-        n = done["same" if same else "different"]
-        n[0] += lv["success"] * lv["episodes"]
-        n[1] += lv["episodes"]
-    return {k: round(s / e, 4) for k, (s, e) in done.items() if e}
+    """Held-out success when the first and last walls share a shade band (odd wall counts:
+    the 5-wall pattern) or not (even counts)."""
+    return success_by_shade_pattern({lv["level"]: lv for lv in per_level["levels"]},
+                                    root / per_level["meta"]["levels"])
 
 
 def markdown(table: list[dict]) -> str:
@@ -133,13 +121,7 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--data", type=Path, default=DATA)
     args = ap.parse_args(argv)
     table = rows(args.data)
-    buf = io.StringIO()
-    fields = list(dict.fromkeys(k for r in table for k in r))
-    w = csv.DictWriter(buf, fields, restval="")
-    w.writeheader()
-    w.writerows({k: json.dumps(v) if isinstance(v, dict) else v for k, v in r.items()}
-                for r in table)
-    atomic_write_bytes(args.data / "summary.csv", buf.getvalue().encode())
+    atomic_write_bytes(args.data / "summary.csv", table_csv(table))
     atomic_write_bytes(args.data / "summary.json", json.dumps(table, indent=1).encode())
     atomic_write_bytes(args.data / "summary.png", figure(table))
     print(markdown(table))

@@ -30,3 +30,13 @@ def passnav(*args, cwd=ROOT) -> subprocess.CompletedProcess:
     env = {**os.environ, "COLUMNS": "200"}
     return subprocess.run([sys.executable, "-m", "passnav", *map(str, args)], cwd=cwd,
                           capture_output=True, text=True, env=env, timeout=300)
+
+
+def load_script(name: str):
+    """Import ``scripts/NAME.py`` (not a package) as a module."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(name, ROOT / "scripts" / f"{name}.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod

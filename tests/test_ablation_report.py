@@ -7,17 +7,13 @@ exactly, and every figure in it must be one of the committed evaluations' number
 
 from __future__ import annotations
 
-import importlib.util
 import json
 
-from helpers import ROOT
+from helpers import ROOT, load_script
 
 
 def _report():
-    spec = importlib.util.spec_from_file_location("ablation_report", ROOT / "scripts/ablation_report.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    return load_script("ablation_report")
 
 
 def test_summary_is_rebuilt_from_the_committed_runs(tmp_path, capsys):

@@ -59,6 +59,20 @@ def test_curriculum_with_a_value_still_chooses(trained, tmp_path, kind):
     assert trained(f"--curriculum={kind}", "--out", tmp_path / "b") == kind
 
 
+def test_curriculum_alone_is_the_pilot_recipe_and_no_flag_is_the_paper(monkeypatch, tmp_path):
+    from passnav.training.config import resolve_config
+
+    seen = []
+    monkeypatch.setattr("passnav.training.train.train", lambda cfg, out, **_: seen.append(cfg)
+                        or SimpleNamespace(global_step=0, updates=0, final_checkpoint=out))
+    for args in (["--curriculum"], []):
+        result = runner.invoke(app, ["train", *args, "--out", str(tmp_path / "r")])
+        assert result.exit_code == 0, result.output
+    assert seen[0] == resolve_config("pilot")  # the shipped pilot's recipe, whole
+    assert seen[0].curriculum.kind == "plr" and seen[0].ppo.total_timesteps == 200_000
+    assert seen[1] == resolve_config("paper")  # Table 1 stays the plain default
+
+
 def test_no_curriculum_trains_on_the_levels(trained, tmp_path):
     assert trained("--out", tmp_path / "a") == "none"
 

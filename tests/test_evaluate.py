@@ -6,7 +6,7 @@ import pytest
 from helpers import EXAMPLES, LEVELS
 
 from passnav.core.errors import PassnavError
-from passnav.evaluation.evaluate import EvalRequest, evaluate, summarize
+from passnav.evaluation.evaluate import EvalRequest, evaluate, per_level_summary, summarize
 from passnav.evaluation.policies import PolicySpec
 from passnav.rl.episodes import Episode
 
@@ -27,6 +27,8 @@ def test_flying_straight_through_a_centred_passage_always_succeeds():
     req = EvalRequest(PolicySpec(scripted="straight"), ONE_WALL, sets=2, episodes=2, workers=1)
     summary, episodes = evaluate(req)
     assert summary["success"]["mean"] == 1.0 and summary["collision"]["mean"] == 0.0
+    assert summary["per_level"] == {"level_000": {"episodes": 4, "success": 1.0,
+                                                 "failed_after_passages": {}}}
     assert summary["length"]["mean"] == pytest.approx(episodes[0].length)
 
 
@@ -36,6 +38,18 @@ def test_summary_is_mean_and_std_across_sets():
     s = summarize(eps, sets=2)
     assert s["success"] == {"mean": 0.5, "std": 0.5}
     assert s["reward"]["mean"] == pytest.approx(1.5) and s["reward"]["std"] == pytest.approx(1.0)
+
+
+def test_per_level_summary_groups_episodes_by_corridor_and_failing_wall():
+    eps = [Episode(0, "/x/a", 0.0, 9, success=True, collision=False, timeout=False, passages=5),
+           Episode(1, "/x/b", 0.0, 9, success=False, collision=True, timeout=False, passages=2),
+           Episode(2, "/x/b", 0.0, 9, success=False, collision=False, timeout=True, passages=0),
+           Episode(3, "/x/b", 0.0, 9, success=True, collision=False, timeout=False, passages=5),
+           Episode(4, "/x/b", 0.0, 9, success=False, collision=True, timeout=False, passages=2)]
+    got = per_level_summary(eps)
+    assert got == {"a": {"episodes": 1, "success": 1.0, "failed_after_passages": {}},
+                   "b": {"episodes": 4, "success": 0.25,
+                         "failed_after_passages": {"0": 1, "2": 2}}}
 
 
 @pytest.mark.slow

@@ -3,21 +3,16 @@ runs' evaluation files, and each row compares one candidate with the control."""
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import math
 
-from helpers import ROOT
+from helpers import ROOT, load_script
 
 DATA = ROOT / "docs" / "data" / "screening"
 
 
 def _report():
-    spec = importlib.util.spec_from_file_location("screening_report",
-                                                  ROOT / "scripts" / "screening_report.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    return load_script("screening_report")
 
 
 def test_summary_is_rebuilt_from_the_committed_runs():

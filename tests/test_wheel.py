@@ -33,7 +33,8 @@ PIP_CACHE = Path(tempfile.gettempdir()) / "passnav-test-pip-cache"
 IGNORE = shutil.ignore_patterns(".git", ".venv", "build", "dist", "*.egg-info", "__pycache__",
                                 "runs", ".pytest_cache", ".ruff_cache", ".hypothesis")
 DATA = ("passnav/data/curriculum/ladder.yaml", "passnav/data/level_sets.yaml",
-        "passnav/data/policies/paper_s2024/policy.pt")
+        "passnav/data/policies/paper_s2024/policy.pt",
+        "passnav/data/policies/plr_reward1_s2024/policy.pt")
 
 
 def clean_env(**extra: str) -> dict[str, str]:
@@ -103,7 +104,7 @@ def test_demo_from_the_wheel(installed):
     print(r.stdout[-2000:], r.stderr[-1000:])
     assert (out / "demo.gif").stat().st_size > 0
     assert (out / "levels" / "level_000" / "map.png").is_file()
-    assert "all 63 levels valid" in r.stdout and "shipped policy paper_s2024" in r.stdout
+    assert "all 63 levels valid" in r.stdout and "shipped policy plr_reward1_s2024" in r.stdout
     sets = sorted(p.name.split("-")[0] for p in (installed["cache"] / "levels").iterdir())
     assert sets == ["gen1", "gen2", "main"], sets  # generated once, no temp dirs left behind
     assert not (work / "levels").exists()  # the cache, not the working directory

@@ -61,3 +61,18 @@ def atomic_write_bytes(path: str | Path, data: bytes) -> None:
         os.fsync(dir_fd)
     finally:
         os.close(dir_fd)
+
+
+def table_csv(rows: list[dict[str, Any]]) -> bytes:
+    """CSV of a list of dicts: the union of their keys as the header (in first-seen order),
+    missing cells empty, dict and list cells as JSON."""
+    import csv
+    import io
+    import json
+
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, list(dict.fromkeys(k for r in rows for k in r)), restval="")
+    w.writeheader()
+    w.writerows({k: json.dumps(v) if isinstance(v, (dict, list)) else v for k, v in r.items()}
+                for r in rows)
+    return buf.getvalue().encode()

@@ -143,9 +143,29 @@ def evaluate(req: EvalRequest, progress: Callable[[int], None] | None = None
     summary = summarize(episodes, req.sets)
     passed = np.bincount([e.passages for e in episodes], minlength=1)
     summary["passages_passed_histogram"] = passed.tolist()  # episodes ending after k passages
+    summary["per_level"] = per_level_summary(episodes)
     summary.update(levels=req.levels, seed=req.seed, stochastic=req.stochastic,
                    policy=req.spec.checkpoint or f"scripted:{req.spec.scripted}")
     return summary, episodes
+
+
+def per_level_summary(episodes: list[Episode]) -> dict[str, dict[str, Any]]:
+    """Per corridor (by directory name): episodes, success rate, and how many passages the
+    failed episodes had passed (``{"k": count}``: k = it crashed or timed out at wall k+1)."""
+    by_level: dict[str, list[Episode]] = {}
+    for e in episodes:
+        by_level.setdefault(Path(e.level).name, []).append(e)
+    out = {}
+    for name in sorted(by_level):
+        group = by_level[name]
+        fails: dict[str, int] = {}
+        for e in sorted(group, key=lambda e: e.passages):
+            if not e.success:
+                fails[str(e.passages)] = fails.get(str(e.passages), 0) + 1
+        out[name] = {"episodes": len(group),
+                     "success": sum(e.success for e in group) / len(group),
+                     "failed_after_passages": fails}
+    return out
 
 
 def fmt(stat: dict[str, float], digits: int = 3) -> str:

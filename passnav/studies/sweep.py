@@ -62,7 +62,8 @@ class SweepRow(StrictModel):
 class SweepConfig(StrictModel):
     """A grid of training runs (see the module docstring)."""
 
-    preset: str = Field("paper", description="Base PPO preset (paper | fast).")
+    preset: str = Field("paper", description="Base preset: paper | fast | pilot "
+                        "(passnav.training.config.TRAIN_PRESETS).")
     config: str | None = Field(None, description="Run YAML applied over the preset.")
     base: dict[str, Any] = Field(default_factory=dict,
                                  description="Dotted overrides for every run.")

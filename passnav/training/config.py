@@ -23,6 +23,20 @@ from passnav.rl.baselines import OffPolicyConfig
 from passnav.rl.checkpoint import CheckpointError
 from passnav.rl.ppo import PRESETS, PPOConfig
 
+#: Whole-run presets, the base layer of :func:`resolve_config`: the PPO presets of
+#: :data:`passnav.rl.ppo.PRESETS` (``paper`` is Table 1 exactly), and ``pilot``, the recipe of
+#: the shipped default pilot: PLR over generated 5-wall corridors, the ``fast`` PPO settings,
+#: initial action std e^-1, reward x 1 and 200k steps on 2 envs (docs/results.md, "A pilot for
+#: any corridor"; experiments/plr_reward1/config.yaml is the same recipe as a file).
+TRAIN_PRESETS: dict[str, dict[str, Any]] = {
+    "paper": {"ppo": dict(PRESETS["paper"])},
+    "fast": {"ppo": dict(PRESETS["fast"])},
+    "pilot": {"ppo": {**PRESETS["fast"], "log_std_init": -1.0, "total_timesteps": 200_000},
+              "n_envs": 2, "env": {"reward": {"scale": 1.0}}, "curriculum": {"kind": "plr"}},
+}
+#: The preset of ``passnav train --curriculum`` (when no --preset is given).
+CURRICULUM_PRESET = "pilot"
+
 
 class ConfigError(PassnavError, ValueError):
     """An invalid configuration; the message is one line naming source, field and value."""
@@ -136,9 +150,9 @@ def resolve_config(
         ConfigError: unknown preset, unreadable YAML, or invalid values; one line naming
             where the bad value came from, the field and the value.
     """
-    if preset not in PRESETS:
-        raise ConfigError(f"unknown preset {preset!r} (choose from {', '.join(PRESETS)})")
-    return _resolve([(f"preset {preset!r}", {"ppo": dict(PRESETS[preset])})], yaml_path, overrides)
+    if preset not in TRAIN_PRESETS:
+        raise ConfigError(f"unknown preset {preset!r} (choose from {', '.join(TRAIN_PRESETS)})")
+    return _resolve([(f"preset {preset!r}", TRAIN_PRESETS[preset])], yaml_path, overrides)
 
 
 def resolve_resume_config(

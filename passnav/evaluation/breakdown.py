@@ -1,0 +1,62 @@
+"""Success broken down by what a corridor looks like: its wall count, and whether its first
+and last walls share a shade band (as in every 5-wall corridor of the default generator).
+
+Both read the per-corridor figures of an evaluation (``summary["per_level"]`` of
+:func:`passnav.evaluation.evaluate.evaluate`, ``{name: {"episodes": n, "success": rate}}``)
+and the corridors' ``level.yaml`` files, and weight each corridor by its episodes.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from pathlib import Path
+from typing import Any
+
+from passnav.levels.model import Level, load_level
+
+
+def _grouped(per_level: Mapping[str, Mapping[str, Any]], levels_dir: str | Path,
+             key: Callable[[Level], str]) -> dict[str, float]:
+    totals: dict[str, list[float]] = {}
+    for name, row in per_level.items():
+        group = key(load_level(Path(levels_dir) / name, check_files=False))
+        n = totals.setdefault(group, [0.0, 0.0])
+        n[0] += row["success"] * row["episodes"]
+        n[1] += row["episodes"]
+    return {k: round(s / e, 4) for k, (s, e) in totals.items() if e}
+
+
+def success_by_walls(per_level: Mapping[str, Mapping[str, Any]],
+                     levels_dir: str | Path) -> dict[str, float]:
+    """Episode-weighted success per wall count, ``{"3": rate, ...}`` in increasing order."""
+    got = _grouped(per_level, levels_dir, lambda lv: str(len(lv.walls)))
+    return {k: got[k] for k in sorted(got, key=int)}
+
+
+def success_by_shade_pattern(per_level: Mapping[str, Mapping[str, Any]],
+                             levels_dir: str | Path) -> dict[str, float]:
+    """Episode-weighted success where the first and last walls share a shade band
+    (``"same"``: dark-dark or light-light) and where they do not (``"different"``)."""
+    def pattern(lv: Level) -> str:
+        first, last = lv.walls[0].appearance.shade, lv.walls[-1].appearance.shade
+        return "same" if (first > 0.5) == (last > 0.5) else "different"
+
+    got = _grouped(per_level, levels_dir, pattern)
+    return {k: got[k] for k in ("same", "different") if k in got}
+
+
+#: Bins of :func:`success_by_narrowest_passage`, metres: [lo, hi).
+PASSAGE_BINS = ((1.6, 1.7), (1.7, 1.8), (1.8, 2.0), (2.0, 2.5))
+
+
+def success_by_narrowest_passage(per_level: Mapping[str, Mapping[str, Any]],
+                                 levels_dir: str | Path) -> dict[str, float]:
+    """Episode-weighted success by the corridor's narrowest passage, in
+    :data:`PASSAGE_BINS` (``{"1.6-1.7": rate, ...}``; 2 m is the default generator's size)."""
+    def narrowest(lv: Level) -> str:
+        size = min(w.passage.size for w in lv.walls)
+        return next((f"{lo:g}-{hi:g}" for lo, hi in PASSAGE_BINS if lo <= size < hi), "other")
+
+    got = _grouped(per_level, levels_dir, narrowest)
+    order = [f"{lo:g}-{hi:g}" for lo, hi in PASSAGE_BINS] + ["other"]
+    return {k: got[k] for k in order if k in got}

@@ -1,0 +1,41 @@
+"""The default policy of demo, eval, robustness / noise-test and export is the shipped pilot of
+the `pilot` recipe (the preset `passnav train --curriculum` runs), and it flies levels/main."""
+
+from __future__ import annotations
+
+import pytest
+from helpers import LEVELS, ROOT
+
+from passnav.cli import DEFAULT_POLICY, PAPER_POLICY
+from passnav.rl.checkpoint import policy_config
+from passnav.training.config import TrainConfig, resolve_config
+
+#: A floor for the default pilot on levels/main on a small budget, against regressions. NOT
+#: the issue's bar (0.95), which no seed of the recipe meets on all sets: this pilot flies
+#: main at 0.907 (10 x 100) and 0.917 (3 x 100; 0.89 on the first 100 episodes, the ones
+#: below); docs/results.md, "Confirmation".
+MAIN_BAR = 0.85
+
+
+def test_the_default_policy_is_a_pilot_of_the_shipped_recipe():
+    saved = TrainConfig.model_validate(policy_config(DEFAULT_POLICY))
+    assert saved == resolve_config("pilot", overrides={"ppo.seed": saved.ppo.seed})
+    assert DEFAULT_POLICY.parent.name.endswith(f"_s{saved.ppo.seed}")
+    # the checkout's policies/ folder holds the same file as the package data
+    assert (ROOT / "policies" / DEFAULT_POLICY.parent.name / "policy.pt").resolve() \
+        == DEFAULT_POLICY.resolve()
+
+
+def test_the_paper_preset_pilot_is_still_shipped_and_is_table_1():
+    saved = TrainConfig.model_validate(policy_config(PAPER_POLICY))
+    assert saved.ppo == resolve_config("paper").ppo
+
+
+@pytest.mark.slow
+def test_the_default_policy_flies_main_on_a_small_budget():
+    from passnav.evaluation.evaluate import EvalRequest, evaluate
+    from passnav.evaluation.policies import PolicySpec
+
+    summary, _ = evaluate(EvalRequest(PolicySpec(checkpoint=str(DEFAULT_POLICY)),
+                                      str(LEVELS / "main"), sets=1, episodes=100, workers=2))
+    assert summary["success"]["mean"] >= MAIN_BAR
