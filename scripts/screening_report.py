@@ -43,10 +43,16 @@ def rows(data: Path = DATA) -> list[dict]:
             row[f"{key}_sets"] = by_set[s]["sets"]
         out.append(row)
         per_level = run / "heldout_per_level.json"
+        held = by_set["levels/heldout"]
         if per_level.is_file():
             levels = json.loads(per_level.read_text())
             row["heldout_success_by_walls"] = by_walls(levels)
             row["heldout_success_by_shade_pattern"] = by_shade_pattern(levels)
+        elif "per_level" in held:  # newer evaluations carry their per-corridor figures
+            row["heldout_success_by_walls"] = success_by_walls(held["per_level"],
+                                                               ROOT / held["levels"])
+            row["heldout_success_by_shade_pattern"] = success_by_shade_pattern(
+                held["per_level"], ROOT / held["levels"])
     control = {r["seed"]: r["heldout_success"] for r in out if r["name"] == "control"}
     for r in out:
         base = control.get(r["seed"])
