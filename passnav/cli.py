@@ -613,6 +613,7 @@ def plot(run_dir: Path = typer.Argument(..., help="A run directory with metrics.
 def demo(
     out: Path = typer.Option(Path("runs/demo"), "--out", "-o", help="Where the demo writes."),
     force: bool = typer.Option(False, "--force", help="Replace a previous demo output."),
+    episodes: int = typer.Option(20, min=1, help="Episodes flown per level set."),
 ):
     """The main job on the shipped defaults: generate and validate the default levels, then fly
     the shipped policy on main, gen1 and gen2 and record a GIF of one episode."""
@@ -643,12 +644,13 @@ def demo(
 
     spec = PolicySpec(checkpoint=str(DEFAULT_POLICY))
     env = check_policy_matches(str(DEFAULT_POLICY), {})
-    table = Table(title=f"shipped policy {DEFAULT_POLICY.parent.name}: 1 set of 20 episodes")
+    table = Table(title=f"shipped policy {DEFAULT_POLICY.parent.name}: 1 set of {episodes} "
+                  "episodes")
     for col in ("levels", "avg length", "success", "collision"):
         table.add_column(col)
     with console.status("flying the shipped policy"):
         for lv in SHIPPED_SETS:
-            s, eps = evaluate(EvalRequest(spec, lv, sets=1, episodes=20, env=env))
+            s, eps = evaluate(EvalRequest(spec, lv, sets=1, episodes=episodes, env=env))
             table.add_row(lv, fmt(s["length"], 1), fmt(s["success"]), fmt(s["collision"]))
             if lv == SHIPPED_SETS[0]:  # film the first successful episode (else episode 0)
                 shown = next((e.index for e in eps if e.success), 0)
