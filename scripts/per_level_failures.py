@@ -12,7 +12,6 @@ corridor and writes them as JSON.
 from __future__ import annotations
 
 import argparse
-import collections
 import json
 from pathlib import Path
 
@@ -25,21 +24,17 @@ from passnav.levels.model import load_level
 def per_level(policy: str, levels: str, episodes: int, workers: int,
               auto_step_limit: bool = False) -> list[dict]:
     env = {"max_steps": None} if auto_step_limit else {}
-    _, eps = evaluate(EvalRequest(PolicySpec(checkpoint=policy), levels, sets=1,
-                                  episodes=episodes, seed=0, workers=workers, env=env))
-    by_level = collections.defaultdict(list)
-    for e in eps:
-        by_level[Path(e.level).name].append(e)
+    summary, _ = evaluate(EvalRequest(PolicySpec(checkpoint=policy), levels, sets=1,
+                                      episodes=episodes, seed=0, workers=workers, env=env))
     rows = []
-    for name, group in sorted(by_level.items()):
+    for name, stats in summary["per_level"].items():  # per corridor, sorted by name
         walls = load_level(Path(levels) / name, check_files=False).walls
         centres = [(w.passage.y, w.passage.z) for w in walls]
         shifts = [round(max(abs(a[0] - b[0]), abs(a[1] - b[1])), 2)
                   for b, a in zip(centres, centres[1:])]
-        fails = collections.Counter(e.passages for e in group if not e.success)
-        rows.append({"level": name, "walls": len(walls), "episodes": len(group),
-                     "success": sum(e.success for e in group) / len(group),
-                     "failed_after_passages": {str(k): v for k, v in sorted(fails.items())},
+        rows.append({"level": name, "walls": len(walls), "episodes": stats["episodes"],
+                     "success": stats["success"],
+                     "failed_after_passages": stats["failed_after_passages"],
                      "shapes": [w.passage.shape for w in walls],
                      "max_shift_from_previous_m": shifts})
     return rows

@@ -48,9 +48,12 @@ def rows(data: Path = DATA) -> list[dict]:
         name, _, seed = run.name.rpartition("_s")
         row: dict = {"name": name, "seed": int(seed)}
         metrics = run / "metrics.csv"
+        steps_at: dict[int, int] = {}  # update -> env steps after it
         if metrics.is_file():
             with metrics.open(newline="") as f:
-                row["steps"] = int(float(list(csv.DictReader(f))[-1]["global_step"]))
+                steps_at = {int(m["update"]): int(float(m["global_step"]))
+                            for m in csv.DictReader(f)}
+            row["steps"] = steps_at[max(steps_at)]
         ev = _largest(run.glob("eval_*x100.json"))
         noise = _largest(run.glob("noise_*x100/robustness.json"))
         if ev is None or noise is None:
@@ -62,31 +65,30 @@ def rows(data: Path = DATA) -> list[dict]:
             if "per_level" in r:
                 row[f"{key}_corridors"] = weak_corridors(r["per_level"])
             if key == "heldout" and "per_level" in r:
-                row["heldout_success_by_walls"] = success_by_walls(r["per_level"],
-                                                                   ROOT / r["levels"])
-                row["heldout_success_by_shade_pattern"] = success_by_shade_pattern(
-                    r["per_level"], ROOT / r["levels"])
-                row["heldout_success_by_narrowest_passage"] = success_by_narrowest_passage(
-                    r["per_level"], ROOT / r["levels"])
+                for by, breakdown in (("walls", success_by_walls),
+                                      ("shade_pattern", success_by_shade_pattern),
+                                      ("narrowest_passage", success_by_narrowest_passage)):
+                    row[f"heldout_success_by_{by}"] = breakdown(r["per_level"], ROOT / r["levels"])
         for r in json.loads(noise.read_text())["results"]:  # levels/main at 5, 10, 15 %
             key = f"noise_{r['noise']:g}"
             row[f"{key}_success"], row[f"{key}_std"] = r["success"]["mean"], r["success"]["std"]
             row[f"{key}_sets"] = r["sets"]
-        snaps = heldout_over_training(run)
+        snaps = heldout_over_training(run, steps_at)
         if snaps:
             row["heldout_over_training"] = snaps + [[row["steps"], row["heldout_success"]]]
         out.append(row)
     return out
 
 
-def heldout_over_training(run: Path) -> list[list[float]]:
+def heldout_over_training(run: Path, steps_at: dict[int, int]) -> list[list[float]]:
     """``[[env steps, success], ...]`` of the copies of ``last.pt`` taken during training
-    (``snapshots/snap_uUPDATE_heldout.json``: 1 x 100 on levels/heldout), by step."""
+    (``snapshots/snap_uUPDATE_heldout.json``: 1 x 100 on levels/heldout), by step;
+    ``steps_at`` maps an update to the env steps after it (the run's metrics.csv)."""
     out = []
     for f in run.glob("snapshots/snap_u*_heldout.json"):
         res = json.loads(f.read_text())["results"][0]
         update = int(re.search(r"snap_u(\d+)_", f.name).group(1))
-        out.append([update * 2048, res["success"]["mean"]])
+        out.append([steps_at[update], res["success"]["mean"]])
     return sorted(out)
 
 

@@ -9,17 +9,24 @@ and the corridors' ``level.yaml`` files, and weight each corridor by its episode
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
 from passnav.levels.model import Level, load_level
 
 
+@lru_cache(maxsize=1024)
+def _level(path: Path) -> Level:
+    """A corridor's level.yaml, read once for all the breakdowns of a report."""
+    return load_level(path, check_files=False)
+
+
 def _grouped(per_level: Mapping[str, Mapping[str, Any]], levels_dir: str | Path,
              key: Callable[[Level], str]) -> dict[str, float]:
     totals: dict[str, list[float]] = {}
     for name, row in per_level.items():
-        group = key(load_level(Path(levels_dir) / name, check_files=False))
+        group = key(_level(Path(levels_dir) / name))
         n = totals.setdefault(group, [0.0, 0.0])
         n[0] += row["success"] * row["episodes"]
         n[1] += row["episodes"]

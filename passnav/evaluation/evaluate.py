@@ -12,6 +12,7 @@ import csv
 import io
 import json
 import os
+from collections import Counter
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
@@ -158,13 +159,10 @@ def per_level_summary(episodes: list[Episode]) -> dict[str, dict[str, Any]]:
     out = {}
     for name in sorted(by_level):
         group = by_level[name]
-        fails: dict[str, int] = {}
-        for e in sorted(group, key=lambda e: e.passages):
-            if not e.success:
-                fails[str(e.passages)] = fails.get(str(e.passages), 0) + 1
+        fails = Counter(e.passages for e in group if not e.success)
         out[name] = {"episodes": len(group),
                      "success": sum(e.success for e in group) / len(group),
-                     "failed_after_passages": fails}
+                     "failed_after_passages": {str(k): n for k, n in sorted(fails.items())}}
     return out
 
 
