@@ -15,6 +15,7 @@ The long tests (more than ~8 s each on a laptop core) are marked ``slow``. Plain
 
 from __future__ import annotations
 
+import json
 import os
 import subprocess
 import sys
@@ -40,3 +41,31 @@ def load_script(name: str):
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     return mod
+
+
+def reproduce_first_set(policy, committed, levels) -> dict:
+    """Evaluate the first set of ``committed``'s ``levels`` (a ``passnav eval`` JSON) again and
+    assert it is identical (success, collision, length, reward): evaluations are deterministic
+    by seed, on any number of workers.
+
+    Returns the summary of that set (success, collision, length, reward).
+    """
+    import pytest
+
+    from passnav.evaluation.evaluate import EvalRequest, evaluate
+    from passnav.evaluation.policies import PolicySpec
+
+    data = json.loads((ROOT / committed).read_text())
+    result = next(r for r in data["results"] if r["levels"] == levels)
+    assert data["meta"]["stochastic"] is False and data["meta"]["noise"] == 0.0
+    expected = result["per_set"][0]
+    summary, _ = evaluate(EvalRequest(
+        PolicySpec(checkpoint=str(ROOT / policy)), str(ROOT / levels), sets=1,
+        episodes=result["episodes_per_set"], seed=result["seed"], workers=2,
+    ))
+    got = summary["per_set"][0]
+    assert got["success"] == expected["success"]
+    assert got["collision"] == expected["collision"]
+    assert got["length"] == pytest.approx(expected["length"], abs=1e-9)
+    assert got["reward"] == pytest.approx(expected["reward"], rel=1e-6)
+    return got

@@ -8,13 +8,8 @@ committed JSON must come out identical when evaluated again, on any number of wo
 
 from __future__ import annotations
 
-import json
-
 import pytest
-from helpers import ROOT
-
-from passnav.evaluation.evaluate import EvalRequest, evaluate
-from passnav.evaluation.policies import PolicySpec
+from helpers import reproduce_first_set
 
 pytestmark = pytest.mark.slow  # ~15-30 s per shipped policy
 
@@ -22,23 +17,11 @@ CASES = [
     ("policies/paper_s2024/policy.pt", "policies/paper_s2024/eval_25x100.json", "levels/gen2"),
     ("policies/fast_tuned_s2024/policy.pt", "policies/fast_tuned_s2024/eval_sets.json",
      "levels/gen2"),
-    ("policies/plr_reward1_s2024/policy.pt", "policies/plr_reward1_s2024/eval_10x100.json",
-     "levels/gen1"),
 ]
+# The default pilot (policies/plr_reward1_s2024) is checked the same way, on levels/main, in
+# tests/test_default_policy.py: one evaluation there serves both checks.
 
 
 @pytest.mark.parametrize(("policy", "committed", "levels"), CASES)
 def test_first_committed_set_is_reproduced(policy, committed, levels):
-    data = json.loads((ROOT / committed).read_text())
-    result = next(r for r in data["results"] if r["levels"] == levels)
-    assert data["meta"]["stochastic"] is False and data["meta"]["noise"] == 0.0
-    expected = result["per_set"][0]
-    summary, episodes = evaluate(EvalRequest(
-        PolicySpec(checkpoint=str(ROOT / policy)), str(ROOT / levels), sets=1,
-        episodes=result["episodes_per_set"], seed=result["seed"], workers=2,
-    ))
-    got = summary["per_set"][0]
-    assert got["success"] == expected["success"]
-    assert got["collision"] == expected["collision"]
-    assert got["length"] == pytest.approx(expected["length"], abs=1e-9)
-    assert got["reward"] == pytest.approx(expected["reward"], rel=1e-6)
+    reproduce_first_set(policy, committed, levels)

@@ -109,15 +109,12 @@ def test_plr_replays_from_the_buffer_and_round_trips(tmp_path):
     assert t.state() == s.state()
 
 
-def test_uniform_levels_are_fresh_and_generation_is_fast():
-    import time
-
+def test_uniform_levels_are_fresh():
+    # Generation speed is measured by benchmarks/level_generation.py, not asserted here.
     s = UniformScheduler(GeneratorConfig(shape="mixed", seed=9))
     a, b = s.sample(), s.sample()
     assert a.index != b.index
-    t = time.perf_counter()
-    lvl = layout(b.config, b.index)
-    assert time.perf_counter() - t < 0.05 and lvl.walls
+    assert layout(b.config, b.index).walls
 
 
 def test_episode_score():

@@ -4,7 +4,7 @@ the `pilot` recipe (the preset `passnav train --curriculum` runs), and it flies 
 from __future__ import annotations
 
 import pytest
-from helpers import LEVELS, ROOT
+from helpers import ROOT, reproduce_first_set
 
 from passnav.cli import DEFAULT_POLICY, PAPER_POLICY
 from passnav.rl.checkpoint import policy_config
@@ -33,9 +33,9 @@ def test_the_paper_preset_pilot_is_still_shipped_and_is_table_1():
 
 @pytest.mark.slow
 def test_the_default_policy_flies_main_on_a_small_budget():
-    from passnav.evaluation.evaluate import EvalRequest, evaluate
-    from passnav.evaluation.policies import PolicySpec
-
-    summary, _ = evaluate(EvalRequest(PolicySpec(checkpoint=str(DEFAULT_POLICY)),
-                                      str(LEVELS / "main"), sets=1, episodes=100, workers=2))
-    assert summary["success"]["mean"] >= MAIN_BAR
+    """First 100 episodes of main (seed 0): identical to the committed 10 x 100 evaluation's
+    first set, and at least MAIN_BAR."""
+    got = reproduce_first_set(DEFAULT_POLICY, ROOT / "policies" / DEFAULT_POLICY.parent.name
+                              / "eval_10x100.json",
+                              "levels/main")
+    assert got["success"] >= MAIN_BAR

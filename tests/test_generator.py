@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import time
 from pathlib import Path
 
 import pybullet as pb
@@ -99,14 +98,14 @@ def test_consecutive_walls_have_distinct_shades():
     assert all(abs(a - b) > 0.2 for a, b in zip(shades, shades[1:]))
 
 
-def test_generation_is_fast_enough_for_training():
+def test_level_files_hold_every_wall_mesh_for_both_shapes():
+    # Speed is measured by benchmarks/level_generation.py, not asserted here.
     for shape in ("cube", "sphere"):
-        cfg = GeneratorConfig(shape=shape, seed=1)
-        t = time.perf_counter()
-        for i in range(5):
-            level_files(layout(cfg, i))
-        per_level = (time.perf_counter() - t) / 5
-        assert per_level < 0.1, f"{shape}: {per_level * 1e3:.0f} ms a level"
+        lvl = layout(GeneratorConfig(shape=shape, seed=1), 0)
+        files = level_files(lvl)
+        meshes = [w.mesh for w in lvl.walls]
+        assert set(meshes) <= set(files) and len(files) == len(meshes) + 2
+        assert all(files[m].startswith(b"v ") or b"\nv " in files[m] for m in meshes)
 
 
 def test_refuses_non_empty_output_and_leaves_nothing_partial(tmp_path, monkeypatch):
