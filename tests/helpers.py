@@ -33,11 +33,11 @@ def passnav(*args, cwd=ROOT) -> subprocess.CompletedProcess:
                           capture_output=True, text=True, env=env, timeout=300)
 
 
-def load_script(name: str):
-    """Import ``scripts/NAME.py`` (not a package) as a module."""
+def load_script(name: str, folder: str = "scripts"):
+    """Import ``FOLDER/NAME.py`` (a script, not a package module) as a module."""
     import importlib.util
 
-    spec = importlib.util.spec_from_file_location(name, ROOT / "scripts" / f"{name}.py")
+    spec = importlib.util.spec_from_file_location(name, ROOT / folder / f"{name}.py")
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     return mod

@@ -1,0 +1,191 @@
+"""The ensemble screen's table: single seed pilots of the recipe against the mean action of two
+and of three of them, on the same episodes.
+
+    .venv/bin/python experiments/ensemble/report.py    # writes docs/data/ensemble/summary.*
+
+Reads the single pilots' committed evaluations (docs/data/recipe/control_sSEED/eval_3x100.json
+and noise_3x100/robustness.json) and the screen's files in docs/data/ensemble/ (written by
+experiments/ensemble/run.sh and run_more.sh, then copied there). Every figure is a
+deterministic evaluation with episode k seeded k: ``first100`` is episodes 0-99 (the first set
+of the single pilots' 3 x 100), ``300`` is episodes 0-299 where all of them were flown. Writes
+``summary.csv`` (a row per pilot), ``summary.json`` and ``summary.png``; prints Markdown.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from passnav.core.figures import figure_png
+from passnav.core.files import atomic_write_bytes, table_csv
+from passnav.evaluation.breakdown import success_by_narrowest_passage
+
+ROOT = Path(__file__).resolve().parents[2]
+DATA = ROOT / "docs" / "data" / "ensemble"
+RECIPE = ROOT / "docs" / "data" / "recipe"
+BEST = ROOT / "docs" / "data" / "best_checkpoint"  # experiments/best_checkpoint/run.sh
+SETS = ("main", "gen1", "gen2", "heldout")
+NOISE = ("0.05", "0.1", "0.15")
+
+
+def _by_set(results: list[dict]) -> dict[str, dict]:
+    return {Path(r["levels"]).name: r for r in results}
+
+
+def _read(path: Path) -> dict[str, dict]:
+    return _by_set(json.loads(path.read_text())["results"])
+
+
+def single_row(seed: int, recipe: Path = RECIPE) -> dict:
+    """One recipe seed: success on episodes 0-99 and 0-299 of each set, and under noise."""
+    run = recipe / f"control_s{seed}"
+    ev = _read(run / "eval_3x100.json")
+    row: dict = {"pilot": f"s{seed}", "kind": "final", "members": 1}
+    for s in SETS:
+        per = [p["success"] for p in ev[s]["per_set"]]
+        row[f"{s}_first100"], row[f"{s}_300"] = per[0], round(sum(per) / len(per), 4)
+    noise = json.loads((run / "noise_3x100" / "robustness.json").read_text())["results"]
+    for r in noise:
+        row[f"noise_{r['noise']:g}_first100"] = r["per_set"][0]["success"]
+    row["heldout_narrow_300"] = _narrow(ev["heldout"]["per_level"])
+    return row
+
+
+def _narrow(per_level: dict) -> float | None:
+    """Held-out success where the narrowest passage is below 1.7 m (all episodes given)."""
+    got = success_by_narrowest_passage(per_level, ROOT / "levels" / "heldout")
+    return next((v for k, v in got.items() if k.startswith("1.6")), None)
+
+
+def _merged(a: dict, b: dict) -> dict:
+    """The per-corridor figures of two evaluations of the same corridors, as one."""
+    out = {}
+    for name in sorted({*a, *b}):
+        rows = [r for r in (a.get(name), b.get(name)) if r]
+        n = sum(r["episodes"] for r in rows)
+        out[name] = {"episodes": n, "success": sum(r["success"] * r["episodes"] for r in rows) / n}
+    return out
+
+
+def ensemble_rows(data: Path = DATA) -> list[dict]:
+    """The pairs (episodes 0-99) and the three-seed ensemble (0-99 and 0-299, noise 0-99)."""
+    rows = []
+    for f in sorted(data.glob("pair_s*_s*.json")):
+        ev = _read(f)
+        row = {"pilot": f.stem.removeprefix("pair_").replace("_", "+"), "kind": "seeds",
+               "members": 2}
+        for s in SETS:
+            row[f"{s}_first100"] = ev[s]["success"]
+        row["heldout_narrow_first100"] = _narrow(ev["heldout"]["per_level"])
+        rows.append(row)
+    first = {**_read(data / "seeds3_sets.json"), **_read(data / "seeds3_heldout.json")}
+    rest = _read(data / "seeds3_sets23.json")
+    row = {"pilot": "s2024+s2025+s2026", "kind": "seeds", "members": 3}
+    for s in SETS:
+        a, b = first[s], rest[s]
+        row[f"{s}_first100"] = a["success"]
+        row[f"{s}_300"] = round((a["success"] * a["episodes"] + b["success"] * b["episodes"])
+                                / (a["episodes"] + b["episodes"]), 4)
+    for n in NOISE:
+        f = data / f"seeds3_noise{n}.json"
+        if f.exists():
+            row[f"noise_{n}_first100"] = _read(f)["main"]["success"]
+    row["heldout_narrow_first100"] = _narrow(first["heldout"]["per_level"])
+    row["heldout_narrow_300"] = _narrow(_merged(first["heldout"]["per_level"],
+                                                rest["heldout"]["per_level"]))
+    rows.append(row)
+    return rows
+
+
+def one_run_rows(data: Path = DATA, best: Path = BEST) -> list[dict]:
+    """What one training run gives besides final.pt, episodes 0-99: its best.pt (chosen on 10
+    main episodes during training) and the mean action of its own checkpoints at 125k, 152k,
+    176k and 200k steps (experiments/ensemble/run_snapshots.sh)."""
+    rows = []
+    for f in sorted(data.glob("final_s*.json")):  # a seed trained for this screen only
+        ev = _read(f)
+        row: dict = {"pilot": f.stem.removeprefix("final_"), "kind": "final", "members": 1}
+        row.update({f"{s}_first100": ev[s]["success"] for s in SETS})
+        row["heldout_narrow_first100"] = _narrow(ev["heldout"]["per_level"])
+        rows.append(row)
+    for f in sorted(best.glob("s*_sets.json")):
+        seed = f.name.split("_")[0]
+        ev = {**_read(f), **_read(best / f"{seed}_heldout.json")}
+        row = {"pilot": f"{seed} best.pt", "kind": "best.pt", "members": 1}
+        row.update({f"{s}_first100": ev[s]["success"]["mean"] for s in SETS})
+        row["heldout_narrow_first100"] = _narrow(ev["heldout"]["per_level"])
+        rows.append(row)
+    for f in sorted(data.glob("snapshots_s*.json")):
+        ev = _read(f)
+        row = {"pilot": f"{f.stem.removeprefix('snapshots_')} own 125k-200k",
+               "kind": "own checkpoints", "members": 4}
+        row.update({f"{s}_first100": ev[s]["success"] for s in SETS})
+        row["heldout_narrow_first100"] = _narrow(ev["heldout"]["per_level"])
+        rows.append(row)
+    return rows
+
+
+def table(data: Path = DATA, recipe: Path = RECIPE, best: Path = BEST) -> list[dict]:
+    seeds = sorted(int(p.name.rpartition("_s")[2]) for p in recipe.glob("control_s*"))
+    return ([single_row(s, recipe) for s in seeds] + one_run_rows(data, best)
+            + ensemble_rows(data))
+
+
+COLUMNS = [f"{s}_first100" for s in SETS] + [f"noise_{n}_first100" for n in NOISE] \
+    + ["heldout_narrow_first100"] + [f"{s}_300" for s in SETS] + ["heldout_narrow_300"]
+
+
+def markdown(rows: list[dict]) -> str:
+    head = "| pilot | " + " | ".join(c.replace("_first100", " (0-99)").replace("_300", " (0-299)")
+                                    for c in COLUMNS) + " |"
+    lines = [head, "|" + "---|" * (len(COLUMNS) + 1)]
+    for r in rows:
+        cells = [f"{r[c]:.3f}" if r.get(c) is not None else "-" for c in COLUMNS]
+        lines.append(f"| {r['pilot']} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+#: Bar colours by kind of pilot (shades within a kind).
+KIND_COLOURS = {"final": "Greys", "best.pt": "Oranges", "own checkpoints": "Greens",
+                "seeds": "Blues"}
+
+
+def plot(rows: list[dict]) -> bytes:
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    fig, ax = plt.subplots(figsize=(10, 4.2))
+    width = 0.85 / len(rows)
+    kinds = [r["kind"] for r in rows]
+    for i, r in enumerate(rows):
+        same = [j for j, k in enumerate(kinds) if k == r["kind"]]
+        shade = 0.45 + 0.45 * (same.index(i) + 1) / len(same)
+        colour = plt.get_cmap(KIND_COLOURS[r["kind"]])(shade)
+        label = r["pilot"] if r["kind"] != "final" else f"{r['pilot']} (final, alone)"
+        ax.bar(np.arange(len(SETS)) + i * width, [r[f"{s}_first100"] for s in SETS], width,
+               label=label, color=colour, edgecolor="white", linewidth=0.3)
+    ax.set_xticks(np.arange(len(SETS)) + 0.425 - width / 2)
+    ax.set_xticklabels(["main", "gen1", "gen2", "held-out suite"])
+    ax.axhline(0.97, color="k", lw=0.8, ls="--")
+    ax.set_ylabel("success, episodes 0-99 (deterministic)")
+    ax.set_ylim(0, 1.05)
+    ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5))
+    ax.set_title("Mean action of several pilots vs each alone (dashed: 0.97)")
+    fig.tight_layout()
+    return figure_png(fig)
+
+
+def main(argv: list[str] | None = None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--data", type=Path, default=DATA)
+    args = ap.parse_args(argv)
+    rows = table(args.data)
+    atomic_write_bytes(args.data / "summary.csv", table_csv(rows))
+    atomic_write_bytes(args.data / "summary.json", json.dumps({"rows": rows}, indent=1).encode())
+    atomic_write_bytes(args.data / "summary.png", plot(rows))
+    print(markdown(rows))
+
+
+if __name__ == "__main__":
+    main()
