@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 from pathlib import Path
 
 from passnav.core.figures import figure_png
@@ -68,62 +69,70 @@ def _merged(a: dict, b: dict) -> dict:
     return out
 
 
+def screen_row(row: dict, first: dict[str, dict], rest: dict[str, dict] | None = None) -> dict:
+    """``row`` with the figures of one of this screen's evaluations: ``first`` (episodes 0-99,
+    by set name) and, if given, ``rest`` (episodes 100-299) for the 0-299 columns."""
+    for s in SETS:
+        row[f"{s}_first100"] = first[s]["success"]
+    row["heldout_narrow_first100"] = _narrow(first["heldout"]["per_level"])
+    if rest:
+        for s in SETS:
+            a, b = first[s], rest[s]
+            row[f"{s}_300"] = round((a["success"] * a["episodes"] + b["success"] * b["episodes"])
+                                    / (a["episodes"] + b["episodes"]), 4)
+        row["heldout_narrow_300"] = _narrow(_merged(first["heldout"]["per_level"],
+                                                    rest["heldout"]["per_level"]))
+    return row
+
+
+def _rest(path: Path) -> dict[str, dict] | None:
+    """Episodes 100-299 of an evaluation (``NAME_sets23.json`` beside it), if run."""
+    more = path.with_name(f"{path.stem}_sets23.json")
+    return _read(more) if more.exists() else None
+
+
 def ensemble_rows(data: Path = DATA) -> list[dict]:
     """The pairs (episodes 0-99) and the three-seed ensemble (0-99 and 0-299, noise 0-99)."""
-    rows = []
-    for f in sorted(data.glob("pair_s*_s*.json")):
-        ev = _read(f)
-        row = {"pilot": f.stem.removeprefix("pair_").replace("_", "+"), "kind": "seeds",
-               "members": 2}
-        for s in SETS:
-            row[f"{s}_first100"] = ev[s]["success"]
-        row["heldout_narrow_first100"] = _narrow(ev["heldout"]["per_level"])
-        rows.append(row)
+    rows = [screen_row({"pilot": f.stem.removeprefix("pair_").replace("_", "+"),
+                        "kind": "seeds", "members": 2}, _read(f))
+            for f in sorted(data.glob("pair_s*_s*.json"))]
     first = {**_read(data / "seeds3_sets.json"), **_read(data / "seeds3_heldout.json")}
-    rest = _read(data / "seeds3_sets23.json")
-    row = {"pilot": "s2024+s2025+s2026", "kind": "seeds", "members": 3}
-    for s in SETS:
-        a, b = first[s], rest[s]
-        row[f"{s}_first100"] = a["success"]
-        row[f"{s}_300"] = round((a["success"] * a["episodes"] + b["success"] * b["episodes"])
-                                / (a["episodes"] + b["episodes"]), 4)
+    row = screen_row({"pilot": "s2024+s2025+s2026", "kind": "seeds", "members": 3}, first,
+                     _rest(data / "seeds3.json"))
     for n in NOISE:
         f = data / f"seeds3_noise{n}.json"
         if f.exists():
             row[f"noise_{n}_first100"] = _read(f)["main"]["success"]
-    row["heldout_narrow_first100"] = _narrow(first["heldout"]["per_level"])
-    row["heldout_narrow_300"] = _narrow(_merged(first["heldout"]["per_level"],
-                                                rest["heldout"]["per_level"]))
-    rows.append(row)
-    return rows
+    return rows + [row]
 
 
 def one_run_rows(data: Path = DATA, best: Path = BEST) -> list[dict]:
-    """What one training run gives besides final.pt, episodes 0-99: its best.pt (chosen on 10
-    main episodes during training) and the mean action of its own checkpoints at 125k, 152k,
-    176k and 200k steps (experiments/ensemble/run_snapshots.sh)."""
-    rows = []
-    for f in sorted(data.glob("final_s*.json")):  # a seed trained for this screen only
-        ev = _read(f)
-        row: dict = {"pilot": f.stem.removeprefix("final_"), "kind": "final", "members": 1}
-        row.update({f"{s}_first100": ev[s]["success"] for s in SETS})
-        row["heldout_narrow_first100"] = _narrow(ev["heldout"]["per_level"])
-        rows.append(row)
+    """What one training run gives besides final.pt: its best.pt (chosen on 10 main episodes
+    during training; episodes 0-99) and the mean action of its own checkpoints at 125k, 152k,
+    176k and 200k steps (experiments/ensemble/run_snapshots.sh), with a seed trained for this
+    screen only (experiments/ensemble/train_seed.sh) alone."""
+    rows = [screen_row({"pilot": f.stem.removeprefix("final_"), "kind": "final", "members": 1},
+                       _read(f), _rest(f))
+            for f in sorted(data.glob("final_s*.json")) if not f.stem.endswith("_sets23")]
     for f in sorted(best.glob("s*_sets.json")):
         seed = f.name.split("_")[0]
-        ev = {**_read(f), **_read(best / f"{seed}_heldout.json")}
-        row = {"pilot": f"{seed} best.pt", "kind": "best.pt", "members": 1}
-        row.update({f"{s}_first100": ev[s]["success"]["mean"] for s in SETS})
-        row["heldout_narrow_first100"] = _narrow(ev["heldout"]["per_level"])
-        rows.append(row)
-    for f in sorted(data.glob("snapshots_s*.json")):
-        ev = _read(f)
-        row = {"pilot": f"{f.stem.removeprefix('snapshots_')} own 125k-200k",
-               "kind": "own checkpoints", "members": 4}
-        row.update({f"{s}_first100": ev[s]["success"] for s in SETS})
-        row["heldout_narrow_first100"] = _narrow(ev["heldout"]["per_level"])
-        rows.append(row)
+        ev = {name: {**r, "success": r["success"]["mean"]}  # `passnav eval` JSON: 1 set
+              for name, r in {**_read(f), **_read(best / f"{seed}_heldout.json")}.items()}
+        rows.append(screen_row({"pilot": f"{seed} best.pt", "kind": "best.pt", "members": 1},
+                               ev))
+    rows += [screen_row({"pilot": f"{f.stem.removeprefix('snapshots_')} own {_steps(f)}",
+                         "kind": "own checkpoints", "members": 4}, _read(f), _rest(f))
+             for f in sorted(data.glob("snapshots_s*.json")) if not f.stem.endswith("_sets23")]
     return rows
+
+
+def _steps(path: Path) -> str:
+    """The training steps of an own-checkpoint ensemble's members, e.g. "125k/152k/176k/200k"
+    (snap_uN.pt is the copy after update N of 2048 steps; final.pt is 200k)."""
+    def one(p: str) -> str:
+        m = re.search(r"snap_u(\d+)\.pt$", p)
+        return f"{round(int(m.group(1)) * 2048 / 1000)}k" if m else "200k"
+    return "/".join(one(p) for p in json.loads(path.read_text())["meta"]["policies"])
 
 
 def table(data: Path = DATA, recipe: Path = RECIPE, best: Path = BEST) -> list[dict]:
@@ -149,6 +158,21 @@ def markdown(rows: list[dict]) -> str:
 #: Bar colours by kind of pilot (shades within a kind).
 KIND_COLOURS = {"final": "Greys", "best.pt": "Oranges", "own checkpoints": "Greens",
                 "seeds": "Blues"}
+
+
+def short_markdown(rows: list[dict]) -> str:
+    """docs/results.md's table: per set "episodes 0-99 (0-299 where flown)"."""
+    cols = [*SETS, "heldout_narrow"]
+    lines = ["| pilot | main | gen1 | gen2 | held-out | held-out, passage < 1.7 m |",
+             "|---|---|---|---|---|---|"]
+    for r in rows:
+        cells = []
+        for c in cols:
+            first, more = r.get(f"{c}_first100"), r.get(f"{c}_300")
+            cell = "–" if first is None else f"{first:.2f}"
+            cells.append(cell + (f" ({more:.3f})" if more is not None else ""))
+        lines.append(f"| {r['pilot']} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
 
 
 def plot(rows: list[dict]) -> bytes:
@@ -185,6 +209,8 @@ def main(argv: list[str] | None = None) -> None:
     atomic_write_bytes(args.data / "summary.json", json.dumps({"rows": rows}, indent=1).encode())
     atomic_write_bytes(args.data / "summary.png", plot(rows))
     print(markdown(rows))
+    print()
+    print(short_markdown(rows))
 
 
 if __name__ == "__main__":

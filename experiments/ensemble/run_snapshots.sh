@@ -4,14 +4,20 @@
 # steps (snap_u61/u74/u86.pt from experiments/recipe/snapshots.sh) and final.pt (200k) of
 # recipe seed SEED, 1 x 100 (seed 0) on main/gen1/gen2 and the held-out suite.
 #   bash experiments/ensemble/run_snapshots.sh 2025
+# UPDATES="64 74 86": other copies (seed 2027: its 125k copy was missed, see train_seed.sh).
+# SETS23=1: episodes 100-299 instead (--seed 100 --episodes 200, the single pilots' sets 2-3),
+# written to snapshots_sSEED_sets23.json.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 seed=$1
 out=${OUT:-runs/ensemble}
 run=runs/recipe/control_s$seed
 mkdir -p "$out"
+if [ -n "${SETS23:-}" ]; then more=(--seed 100 --episodes 200); name=snapshots_s${seed}_sets23
+else more=(); name=snapshots_s$seed; fi
+members=()
+for u in ${UPDATES:-61 74 86}; do members+=(--policy "$run/snap_u$u.pt"); done
 OMP_NUM_THREADS=1 .venv/bin/python experiments/ensemble/evaluate_ensemble.py \
-  --policy $run/snap_u61.pt --policy $run/snap_u74.pt --policy $run/snap_u86.pt \
-  --policy $run/checkpoints/final.pt \
+  "${members[@]}" --policy "$run/checkpoints/final.pt" \
   --levels levels/main --levels levels/gen1 --levels levels/gen2 --levels levels/heldout \
-  --out "$out/snapshots_s$seed.json"
+  "${more[@]}" --out "$out/$name.json"

@@ -17,7 +17,7 @@ if [ ! -f "$run/checkpoints/final.pt" ]; then
       --seed "$seed" --out "$run" --no-progress & fi
   pid=$!
   while kill -0 $pid 2>/dev/null; do
-    u=$(tail -n1 "$run/metrics.csv" 2>/dev/null | cut -d, -f1)
+    u=$(tail -n1 "$run/metrics.csv" 2>/dev/null | cut -d, -f1 || true)  # none yet at the start
     for t in 61 74 86; do
       [ "$u" = "$t" ] && [ ! -f "$run/snap_u$t.pt" ] && cp "$run/checkpoints/last.pt" "$run/snap_u$t.pt"
     done
@@ -29,4 +29,8 @@ fi
   --policy "$run/checkpoints/final.pt" --levels levels/main --levels levels/gen1 \
   --levels levels/gen2 --levels levels/heldout --out "$out/final_s$seed.json" &
 [ -f "$out/snapshots_s$seed.json" ] || bash experiments/ensemble/run_snapshots.sh "$seed" &
+# Seed 2027 (2026-12-15 05:34-06:2x): this script's copy loop died at the start (a failing
+# `tail` before metrics.csv existed; fixed above), so the 125k copy was missed; last.pt was
+# copied by hand at update 64 (131k) and 74 / 86 by the same loop restarted, and the
+# ensemble was evaluated with UPDATES="64 74 86" bash experiments/ensemble/run_snapshots.sh 2027.
 wait

@@ -15,7 +15,7 @@ while true; do
   for s in "$@"; do
     run=runs/recipe/control_s$s
     [ -f "$run/checkpoints/final.pt" ] || done_all=0
-    u=$(tail -n1 "$run/metrics.csv" 2>/dev/null | cut -d, -f1)
+    u=$(tail -n1 "$run/metrics.csv" 2>/dev/null | cut -d, -f1 || true)  # none yet at the start
     for t in $updates; do
       [ "$u" = "$t" ] && [ ! -f "$run/snap_u$t.pt" ] && cp "$run/checkpoints/last.pt" "$run/snap_u$t.pt"
     done
