@@ -21,7 +21,7 @@ import re
 from pathlib import Path
 
 from passnav.core.figures import figure_png
-from passnav.core.files import atomic_write_bytes, table_csv
+from passnav.core.files import write_summary
 from passnav.evaluation.breakdown import (
     success_by_narrowest_passage,
     success_by_shade_pattern,
@@ -215,11 +215,8 @@ def main(argv: list[str] | None = None) -> None:
     args = ap.parse_args(argv)
     table = rows(args.data)
     summary = verdict(table)
-    atomic_write_bytes(args.data / "summary.csv", table_csv(table))
-    atomic_write_bytes(args.data / "summary.json",
-                       json.dumps({"seeds": table, "tests": summary}, indent=1).encode())
-    atomic_write_bytes(args.data / "summary.png", figure(table, summary))
-    atomic_write_bytes(args.data / "curves.png", curves(args.data, table))
+    write_summary(args.data, table, {"seeds": table, "tests": summary},
+                  {"summary.png": figure(table, summary), "curves.png": curves(args.data, table)})
     print(markdown(table, summary))
 
 

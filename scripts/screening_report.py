@@ -17,7 +17,7 @@ import json
 from pathlib import Path
 
 from passnav.core.figures import figure_png
-from passnav.core.files import atomic_write_bytes, table_csv
+from passnav.core.files import write_summary
 from passnav.evaluation.breakdown import success_by_shade_pattern, success_by_walls
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -127,9 +127,7 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--data", type=Path, default=DATA)
     args = ap.parse_args(argv)
     table = rows(args.data)
-    atomic_write_bytes(args.data / "summary.csv", table_csv(table))
-    atomic_write_bytes(args.data / "summary.json", json.dumps(table, indent=1).encode())
-    atomic_write_bytes(args.data / "summary.png", figure(table))
+    write_summary(args.data, table, table, {"summary.png": figure(table)})
     print(markdown(table))
 
 

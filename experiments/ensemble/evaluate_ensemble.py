@@ -66,9 +66,6 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--noise", type=float, default=0.0, help="image noise strength, 0-1")
     ap.add_argument("--out", required=True)
     args = ap.parse_args(argv)
-    import torch
-
-    torch.set_num_threads(1)
     results = [evaluate_ensemble(args.policy, lv, args.episodes, args.seed, args.noise)
                for lv in args.levels]
     meta = {"policies": args.policy, "command": " ".join(["python", *sys.argv]),

@@ -8,7 +8,8 @@ and noise_3x100/robustness.json) and the screen's files in docs/data/ensemble/ (
 experiments/ensemble/run.sh and run_more.sh, then copied there). Every figure is a
 deterministic evaluation with episode k seeded k: ``first100`` is episodes 0-99 (the first set
 of the single pilots' 3 x 100), ``300`` is episodes 0-299 where all of them were flown. Writes
-``summary.csv`` (a row per pilot), ``summary.json`` and ``summary.png``; prints Markdown.
+``summary.csv`` (a row per pilot, every column), ``summary.json`` and ``summary.png``; prints
+docs/results.md's table.
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ import re
 from pathlib import Path
 
 from passnav.core.figures import figure_png
-from passnav.core.files import atomic_write_bytes, table_csv
+from passnav.core.files import write_summary
 from passnav.evaluation.breakdown import success_by_narrowest_passage
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -141,26 +142,12 @@ def table(data: Path = DATA, recipe: Path = RECIPE, best: Path = BEST) -> list[d
             + ensemble_rows(data))
 
 
-COLUMNS = [f"{s}_first100" for s in SETS] + [f"noise_{n}_first100" for n in NOISE] \
-    + ["heldout_narrow_first100"] + [f"{s}_300" for s in SETS] + ["heldout_narrow_300"]
-
-
-def markdown(rows: list[dict]) -> str:
-    head = "| pilot | " + " | ".join(c.replace("_first100", " (0-99)").replace("_300", " (0-299)")
-                                    for c in COLUMNS) + " |"
-    lines = [head, "|" + "---|" * (len(COLUMNS) + 1)]
-    for r in rows:
-        cells = [f"{r[c]:.3f}" if r.get(c) is not None else "-" for c in COLUMNS]
-        lines.append(f"| {r['pilot']} | " + " | ".join(cells) + " |")
-    return "\n".join(lines)
-
-
 #: Bar colours by kind of pilot (shades within a kind).
 KIND_COLOURS = {"final": "Greys", "best.pt": "Oranges", "own checkpoints": "Greens",
                 "seeds": "Blues"}
 
 
-def short_markdown(rows: list[dict]) -> str:
+def markdown(rows: list[dict]) -> str:
     """docs/results.md's table: per set "episodes 0-99 (0-299 where flown)"."""
     cols = [*SETS, "heldout_narrow"]
     lines = ["| pilot | main | gen1 | gen2 | held-out | held-out, passage < 1.7 m |",
@@ -205,12 +192,8 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--data", type=Path, default=DATA)
     args = ap.parse_args(argv)
     rows = table(args.data)
-    atomic_write_bytes(args.data / "summary.csv", table_csv(rows))
-    atomic_write_bytes(args.data / "summary.json", json.dumps({"rows": rows}, indent=1).encode())
-    atomic_write_bytes(args.data / "summary.png", plot(rows))
+    write_summary(args.data, rows, {"rows": rows}, {"summary.png": plot(rows)})
     print(markdown(rows))
-    print()
-    print(short_markdown(rows))
 
 
 if __name__ == "__main__":

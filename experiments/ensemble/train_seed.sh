@@ -29,7 +29,7 @@ fi
   --policy "$run/checkpoints/final.pt" --levels levels/main --levels levels/gen1 \
   --levels levels/gen2 --levels levels/heldout --out "$out/final_s$seed.json" &
 [ -f "$out/snapshots_s$seed.json" ] || bash experiments/ensemble/run_snapshots.sh "$seed" &
-# Seed 2027 (2026-12-15 05:34-06:2x): this script's copy loop died at the start (a failing
+# Seed 2027 (trained 2026-12-15 05:34-06:14): this script's copy loop died at the start (a failing
 # `tail` before metrics.csv existed; fixed above), so the 125k copy was missed; last.pt was
 # copied by hand at update 64 (131k) and 74 / 86 by the same loop restarted, and the
 # ensemble was evaluated with UPDATES="64 74 86" bash experiments/ensemble/run_snapshots.sh 2027.

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import tempfile
 from pathlib import Path
@@ -68,7 +69,6 @@ def table_csv(rows: list[dict[str, Any]]) -> bytes:
     missing cells empty, dict and list cells as JSON."""
     import csv
     import io
-    import json
 
     buf = io.StringIO()
     w = csv.DictWriter(buf, list(dict.fromkeys(k for r in rows for k in r)), restval="")
@@ -76,3 +76,14 @@ def table_csv(rows: list[dict[str, Any]]) -> bytes:
     w.writerows({k: json.dumps(v) if isinstance(v, (dict, list)) else v for k, v in r.items()}
                 for r in rows)
     return buf.getvalue().encode()
+
+
+def write_summary(folder: str | Path, rows: list[dict[str, Any]], payload: Any,
+                  figures: dict[str, bytes]) -> None:
+    """A report's files in ``folder``, each atomically: ``summary.csv`` (:func:`table_csv` of
+    ``rows``), ``summary.json`` (``payload``, indented) and each ``{file name: PNG bytes}``."""
+    folder = Path(folder)
+    atomic_write_bytes(folder / "summary.csv", table_csv(rows))
+    atomic_write_bytes(folder / "summary.json", json.dumps(payload, indent=1).encode())
+    for name, png in figures.items():
+        atomic_write_bytes(folder / name, png)
