@@ -238,8 +238,9 @@ def train_cmd(
     resume: bool = typer.Option(False, "--resume", help="Continue the run in --out."),
     progress: bool = typer.Option(True, "--progress/--no-progress", help="Progress bar."),
     algo: Optional[str] = typer.Option(
-        None, help="ppo (ours, default) | sac | td3 | ddpg (Stable-Baselines3 baselines, "
-        "passnav[baselines]); same env, budget and run directory layout."),
+        None, help="ppo (ours, default; learns from reward) | sac | td3 | ddpg "
+        "(Stable-Baselines3 baselines, passnav[baselines]) | dagger (imitates the privileged "
+        "scripted teacher; learns from no reward); same env, budget and run layout."),
     obs: Optional[str] = typer.Option(
         None, help="Observation: gray (paper) | depth (the depth-sensor baseline) | rgb."),
     curriculum: Optional[str] = typer.Option(
@@ -252,6 +253,10 @@ def train_cmd(
     curriculum_config: Optional[Path] = typer.Option(
         None, help="YAML for the scheduler: a ladder (stages:, window:, ...), PLR settings "
         "(buffer_size:, temperature:, ...) or, for random, a generator config."),
+    init: Optional[Path] = typer.Option(
+        None, help="PPO fine-tuning: start from this policy file (e.g. a DAgger student); "
+        "its weights, log_std reset to ppo.log_std_init. See ppo.critic_warmup_updates and "
+        "ppo.anchor_coef."),
 ) -> None:
     """Train the paper's PPO pilot. Flags override the YAML, the YAML overrides the preset.
 
@@ -269,7 +274,7 @@ def train_cmd(
 
     overrides = {"ppo.total_timesteps": steps, "ppo.seed": seed, "env.frame_stack": stack,
                  "n_envs": envs, "levels": [str(p) for p in levels] if levels else None,
-                 "algo": algo, "env.obs_mode": obs}
+                 "algo": algo, "env.obs_mode": obs, "init": str(init) if init else None}
     overrides = {k: v for k, v in overrides.items() if v is not None}
     if curriculum is not None or curriculum_config is not None:
         from passnav.curriculum.config import load_curriculum_file
@@ -291,6 +296,10 @@ def train_cmd(
         cfg = resolve_resume_config(out, config, overrides) if config or overrides else None
     if cfg is not None:
         ensure_levels(cfg.levels)
+        if cfg.init is not None and not resume:
+            from passnav.rl.checkpoint import load_policy
+
+            load_policy(cfg.init)  # a missing or foreign file fails here, in one line
     try:
         result = train(cfg, out, resume=resume, progress=progress)
     except TrainingDiverged as exc:
@@ -319,6 +328,19 @@ POLICY_HELP = (f"Checkpoint or policy file (default: the shipped {DEFAULT_POLICY
 #: The shipped level sets: the checkout's levels/NAME, else generated into the user cache on
 #: first use (passnav.levels.shipped).
 SHIPPED_SETS = ("levels/main", "levels/gen1", "levels/gen2")
+WIND_HELP = "Wind gusts: peak acceleration in m/s^2 (0: off; 1.0 in the pilot's tests)."
+TILT_HELP = ("Camera roll per lateral acceleration, rad per m/s^2 (0: off; 0.1 is about a "
+             "quadrotor's small-angle roll a/g).")
+
+
+def disturbance_overrides(wind: float, tilt: float) -> dict:
+    """Env overrides for --wind / --tilt (empty when both are 0); exits 2 on a negative."""
+    for name, value in (("--wind", wind), ("--tilt", tilt)):
+        if value < 0:
+            fail(f"{name} must be >= 0, got {value}")
+    gusts = {"wind_accel": wind} if wind else {}
+    roll = {"camera_tilt_gain": tilt} if tilt else {}
+    return {"disturbances": {**gusts, **roll}} if wind or tilt else {}
 
 
 @app.command("eval")
@@ -332,6 +354,8 @@ def eval_cmd(
     stochastic: bool = typer.Option(False, "--stochastic", help="Sample actions."),
     workers: int = typer.Option(os.cpu_count() or 1, min=1, help="Worker processes."),
     noise: float = typer.Option(0.0, help="Image-noise strength in [0, 1]."),
+    wind: float = typer.Option(0.0, help=WIND_HELP),
+    tilt: float = typer.Option(0.0, help=TILT_HELP),
     max_steps: Optional[str] = typer.Option(
         None, "--max-steps", help="Episode step limit: N, or auto (from each corridor's "
         "length, for corridors longer than the policy trained on); default: the policy's "
@@ -352,6 +376,7 @@ def eval_cmd(
     if not 0.0 <= noise <= 1.0:
         fail(f"--noise must be within [0, 1], got {noise}")
     overrides: dict = {"noise": {"strength": noise}} if noise else {}
+    overrides.update(disturbance_overrides(wind, tilt))
     if max_steps is not None:
         if max_steps != "auto" and not (max_steps.isdigit() and int(max_steps) > 0):
             fail(f"--max-steps: expected a positive number or auto, got {max_steps!r}")
@@ -368,7 +393,9 @@ def eval_cmd(
             summaries.append(summary)
     table = Table(title=f"{policy} · {sets}×{episodes} episodes · "
                         f"{'stochastic' if stochastic else 'deterministic'}"
-                        + (f" · noise {noise:g}" if noise else ""))
+                        + (f" · noise {noise:g}" if noise else "")
+                        + (f" · wind {wind:g}" if wind else "")
+                        + (f" · tilt {tilt:g}" if tilt else ""))
     for col in ("levels", "avg length", "avg reward", "success", "collision", "timeout"):
         table.add_column(col)
     for s in summaries:
@@ -384,7 +411,8 @@ def eval_cmd(
             console.print(f"wrote {rec['video']} ({rec['frames']} frames, {rec['episodes']})")
     if out:
         meta = {"policy": str(policy), "sets": sets, "episodes": episodes, "seed": seed,
-                "stochastic": stochastic, "noise": noise, "command": " ".join(sys.argv)}
+                "stochastic": stochastic, "noise": noise, "wind": wind, "tilt": tilt,
+                "command": " ".join(sys.argv)}
         for p in write_reports(summaries, out, meta):
             console.print(f"wrote {p}")
 
@@ -398,6 +426,8 @@ def robustness(
     episodes: int = typer.Option(100, min=1, help="Episodes per set (paper: 100)."),
     seed: int = typer.Option(0, help="Seed of episode k is seed + k."),
     workers: int = typer.Option(os.cpu_count() or 1, min=1, help="Worker processes."),
+    wind: float = typer.Option(0.0, help=WIND_HELP),
+    tilt: float = typer.Option(0.0, help=TILT_HELP),
     out: Path = typer.Option(Path("runs/robustness"), help="Folder for tables and figures."),
 ) -> None:
     """Evaluate under image noise (Table 4) and draw the action distributions (Figs. 12-14).
@@ -416,7 +446,7 @@ def robustness(
     bad = [s for s in noise if not 0.0 <= s <= 1.0]
     if bad:
         fail(f"--noise must be within [0, 1], got {bad[0]}")
-    env = check_policy_matches(str(policy), {})
+    env = check_policy_matches(str(policy), disturbance_overrides(wind, tilt))
     ensure_levels([levels])
     with Progress(console=err_console, transient=True) as bar:
         task = bar.add_task("robustness", total=len(noise) * sets * episodes)
@@ -431,7 +461,7 @@ def robustness(
                       fmt(s["success"]), fmt(s["collision"]))
     console.print(table)
     meta = {"policy": str(policy), "levels": str(levels), "sets": sets, "episodes": episodes,
-            "seed": seed, "command": " ".join(sys.argv)}
+            "seed": seed, "wind": wind, "tilt": tilt, "command": " ".join(sys.argv)}
     written = write_reports(summaries, out / "robustness", meta)
     for name, png in (("action_gaussians.png", action_gaussians_png(actions)),
                       ("action_histograms.png", action_histograms_png(actions)),

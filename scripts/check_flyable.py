@@ -1,14 +1,18 @@
-"""Fly the privileged scripted pilot on levels, so "infeasible" is never mistaken for
-"unlearnable" (passnav.evaluation.feasibility).
+"""Fly a privileged teacher on levels, so "infeasible" is never mistaken for "unlearnable"
+(passnav.teachers), and so a teacher setting is checked before a student learns from it.
 
     python scripts/check_flyable.py levels/heldout                     # every corridor of a set
     python scripts/check_flyable.py --generator experiments/whole_space/generator.yaml \
         --count 200 --training --seed 2024                             # what a training run sees
+    python scripts/check_flyable.py levels/heldout --closing-time 1.5 --lookahead blend \
+        --wind 1.0 --tilt 0.1                                          # a teacher, disturbed
 
 With ``--generator`` the levels are drawn as a curriculum draws them (``--training``: the
 training seed stream, generator seed ``--seed``) into a temporary directory. Each level is
 flown ``--starts`` times from random starts. Prints one line per failed flight and a summary,
-writes ``--out`` (JSON) when given, and exits 1 when any flight failed.
+writes ``--out`` (JSON) when given, and exits 1 when any flight failed. ``--closing-time``
+and ``--lookahead`` choose the teacher (passnav.teachers.TeacherConfig; the defaults are the
+historical full-gain feasibility pilot); ``--wind`` and ``--tilt`` turn the disturbances on.
 """
 
 from __future__ import annotations
@@ -24,10 +28,10 @@ from pathlib import Path
 from passnav.core.errors import PassnavError
 from passnav.core.files import atomic_write_bytes
 from passnav.core.models import load_yaml_model
-from passnav.evaluation.feasibility import check_flyable
 from passnav.levels.generator import GeneratorConfig, layout
 from passnav.levels.model import discover_all, load_level
 from passnav.levels.writers import write_level
+from passnav.teachers import ScriptedTeacher, TeacherConfig, check_flyable
 
 
 def _generated(path: Path, count: int, seed: int, training: bool, tmp: Path) -> list:
@@ -50,6 +54,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--training", action="store_true", help="Use the training seed stream.")
     ap.add_argument("--starts", type=int, default=3, help="Random starts per level.")
     ap.add_argument("--max-steps", type=int, default=400, help="Episode step limit.")
+    ap.add_argument("--closing-time", type=float, default=0.5,
+                    help="Teacher: seconds to close the offset (0.5: full gain).")
+    ap.add_argument("--lookahead", choices=("next", "blend"), default="next",
+                    help="Teacher: target after a wall is passed.")
+    ap.add_argument("--blend-distance", type=float, default=1.0,
+                    help="Teacher: metres of the blend (--lookahead blend).")
+    ap.add_argument("--wind", type=float, default=0.0, help="Wind gust peak, m/s^2.")
+    ap.add_argument("--tilt", type=float, default=0.0,
+                    help="Camera roll per lateral acceleration, rad per m/s^2.")
     ap.add_argument("--out", type=Path, help="Write the flights as JSON.")
     args = ap.parse_args(argv)
     if bool(args.levels) == bool(args.generator):
@@ -62,7 +75,13 @@ def main(argv: list[str] | None = None) -> int:
                                     Path(tmp))
             else:
                 levels = [load_level(d) for d in discover_all(args.levels)]
-            flights = check_flyable(levels, args.starts, env_config={"max_steps": args.max_steps})
+            teacher = ScriptedTeacher(TeacherConfig(closing_time=args.closing_time,
+                                                    lookahead=args.lookahead,
+                                                    blend_distance=args.blend_distance))
+            env_config = {"max_steps": args.max_steps,
+                          "disturbances": {"wind_accel": args.wind,
+                                           "camera_tilt_gain": args.tilt}}
+            flights = check_flyable(levels, args.starts, env_config=env_config, teacher=teacher)
     except PassnavError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
@@ -77,6 +96,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.out:
         data = {"source": args.generator and str(args.generator) or args.levels,
                 "seed": args.seed, "training_stream": args.training, "starts": args.starts,
+                "teacher": teacher.config.model_dump(), "wind": args.wind, "tilt": args.tilt,
                 "levels": len(levels), "succeeded": len(flights) - len(failed),
                 "flights": [asdict(f) for f in flights]}
         atomic_write_bytes(args.out, json.dumps(data, indent=1).encode())

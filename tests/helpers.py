@@ -69,3 +69,19 @@ def reproduce_first_set(policy, committed, levels) -> dict:
     assert got["length"] == pytest.approx(expected["length"], abs=1e-9)
     assert got["reward"] == pytest.approx(expected["reward"], rel=1e-6)
     return got
+
+
+def mirrored_set(out: Path) -> Path:
+    """Two one-wall levels, passage at y = +1.2 and y = -1.2; each reset picks one (the PPO
+    and DAgger smoke tests: no constant action flies both)."""
+    from passnav.levels.generator import GeneratorConfig, layout
+    from passnav.levels.writers import write_level
+
+    base = layout(GeneratorConfig(walls=1, lateral_offset=(1.2, 1.2), vertical_offset=(0, 0), seed=3))
+    wall = base.walls[0]
+    for i, sign in enumerate((1, -1)):
+        passage = wall.passage.model_copy(update={"y": sign * wall.passage.y})
+        level = base.model_copy(update={"name": f"level_{i:03d}",
+                                        "walls": [wall.model_copy(update={"passage": passage})]})
+        write_level(level, out / f"level_{i:03d}", with_map=False)
+    return out

@@ -1,9 +1,11 @@
 """The package's layers, read from its imports (ast): one direction, no cycles.
 
-    cli -> studies -> training | evaluation -> curriculum -> rl -> envs -> sim -> levels -> core
+    cli -> studies -> training | evaluation -> curriculum -> rl | teachers -> envs -> sim
+        -> levels -> core
 
 A module may import its own subpackage and any layer below its own; ``training`` and
-``evaluation`` are peers and never import each other. Imports inside functions count too.
+``evaluation`` are peers and never import each other, and so are ``rl`` and ``teachers``.
+Imports inside functions count too.
 """
 
 from __future__ import annotations
@@ -21,6 +23,7 @@ RANK = {
     "levels": 1,
     "sim": 2,
     "envs": 3,
+    "teachers": 4,
     "rl": 4,
     "curriculum": 5,
     "training": 6,

@@ -16,9 +16,9 @@ from passnav.curriculum.level_cache import LevelCache
 from passnav.curriculum.schedulers import LadderScheduler, PLRScheduler, UniformScheduler
 from passnav.curriculum.vec_feed import CurriculumVecEnv, _Finished
 from passnav.envs.passage_nav import PassageNavEnv
-from passnav.evaluation.feasibility import scripted_action
 from passnav.levels.generator import GeneratorConfig
 from passnav.rl.ppo import PPO, PPOConfig, seed_everything
+from passnav.teachers import scripted_action
 from passnav.training.config import resolve_config
 from passnav.training.train import train
 

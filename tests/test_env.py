@@ -14,8 +14,8 @@ import passnav  # noqa: F401  (registers the id)
 from passnav.core.errors import PassnavError
 from passnav.envs.passage_nav import ImageNoise, PassageNavEnv
 from passnav.envs.registration import ENV_ID
-from passnav.evaluation.feasibility import fly_scripted, scripted_action
 from passnav.levels.model import load_level
+from passnav.teachers import fly_scripted, scripted_action
 
 
 @pytest.fixture(scope="module")
@@ -319,3 +319,32 @@ def test_sb3_subproc_vec_env():
     obs, r, done, infos = venv.step(np.zeros((2, 2), np.float32))
     assert "passages_passed" in infos[0]
     venv.close()
+
+
+RENDER_AT_A_FACE = """
+import sys, numpy as np
+from passnav.envs.passage_nav import PassageNavEnv
+from passnav.levels.generator import GeneratorConfig, layout
+from passnav.levels.writers import write_level
+level = layout(GeneratorConfig(walls=1, shape="sphere", first_wall=3.5125,
+                               passage_size=(1.8147, 1.8147), lateral_offset=(0.3, 0.3),
+                               vertical_offset=(-0.57, -0.57), seed=1), name="face")
+write_level(level, sys.argv[1], with_map=False)
+env = PassageNavEnv(level=sys.argv[1])
+env.reset(seed=0)
+w, p = env.level.walls[0], env.level.walls[0].passage
+x = w.x + w.thickness / 2 - env.world.drone_cfg.radius * 1.05   # the eye on the back face
+env.world.render(-0.008648859645098924, position=np.array([x, p.y + 0.069, p.z + 0.059]))
+print("rendered")
+"""
+
+
+def test_a_rolled_camera_in_the_plane_of_a_wall_face_renders(tmp_path):
+    """TinyRenderer hung in getCameraImage with the eye exactly on a wall's face and the
+    camera rolled (found in DAgger training); World.render moves such an eye 0.1 mm back."""
+    import subprocess
+    import sys
+
+    r = subprocess.run([sys.executable, "-c", RENDER_AT_A_FACE, str(tmp_path / "lvl")],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0 and "rendered" in r.stdout, r.stderr[-500:]

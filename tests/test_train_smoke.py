@@ -4,30 +4,17 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from helpers import mirrored_set
 
 from passnav.envs.passage_nav import PassageNavEnv
 from passnav.evaluation.evaluate import EvalRequest, evaluate
-from passnav.evaluation.feasibility import fly_scripted, scripted_action
 from passnav.evaluation.policies import PolicySpec
-from passnav.levels.generator import GeneratorConfig, layout
-from passnav.levels.writers import write_level
+from passnav.teachers import fly_scripted, scripted_action
 from passnav.training.config import resolve_config
 from passnav.training.train import train
 
 EPISODES, SEED = 40, 500
 CONSTANTS = np.round(np.arange(-0.6, 0.61, 0.1), 2)
-
-
-def mirrored_set(out):
-    """Two one-wall levels, passage at y = +1.2 and y = -1.2; each reset picks one."""
-    base = layout(GeneratorConfig(walls=1, lateral_offset=(1.2, 1.2), vertical_offset=(0, 0), seed=3))
-    wall = base.walls[0]
-    for i, sign in enumerate((1, -1)):
-        passage = wall.passage.model_copy(update={"y": sign * wall.passage.y})
-        level = base.model_copy(update={"name": f"level_{i:03d}",
-                                        "walls": [wall.model_copy(update={"passage": passage})]})
-        write_level(level, out / f"level_{i:03d}", with_map=False)
-    return out
 
 
 def successes(env, policy):

@@ -89,12 +89,14 @@ class PassageNavEnv(gym.Env):
         self.level_sampler: Callable[[np.random.Generator], Level] | None = None
         #: Level of the next reset without ``options["level"]``, set by a curriculum from the
         #: main process (``VectorEnv.set_attr("pending_level", [...])``): a dict with ``id``,
-        #: ``path`` (a level directory) and optional ``noise`` / ``wind`` (stage domain
-        #: randomisation). It stays until replaced, so a late update replays the last level.
+        #: ``path`` (a level directory) and optional ``noise`` / ``wind`` / ``tilt`` (the
+        #: camera's ``camera_tilt_gain``; domain randomisation). It stays until replaced, so
+        #: a late update replays the last level.
         self.pending_level: dict[str, Any] | None = None
         self.level_id = ""
         self._base_noise = self.config.noise.strength
         self._base_wind = self.config.disturbances.wind_accel
+        self._base_tilt = self.config.disturbances.camera_tilt_gain
         self._overridden = False
         #: Fill of the stack at reset: float 0 (mid-gray), in uint8 round(127.5) = 128.
         self._stack_fill = 128 if cfg.obs_dtype == "uint8" else 0
@@ -162,9 +164,11 @@ class PassageNavEnv(gym.Env):
         missing = {"id", "path"} - set(spec)
         if missing:
             raise ValueError(f"pending_level lacks {sorted(missing)}: {spec!r}")
-        noise, wind = spec.get("noise"), spec.get("wind")
+        noise, wind, tilt = spec.get("noise"), spec.get("wind"), spec.get("tilt")
         self.config.noise.strength = self._base_noise if noise is None else float(noise)
         self.config.disturbances.wind_accel = self._base_wind if wind is None else float(wind)
+        self.config.disturbances.camera_tilt_gain = (self._base_tilt if tilt is None
+                                                     else float(tilt))
         self._overridden = True
         self.level_id = str(spec["id"])
         return load_level(spec["path"])
@@ -176,9 +180,10 @@ class PassageNavEnv(gym.Env):
         else:
             self.level = self._choose_level(options)
             self.level_id = self.level.name
-            if self._overridden:  # back to the env's own noise and wind after a curriculum level
+            if self._overridden:  # back to the env's own noise, wind and tilt after a curriculum level
                 self.config.noise.strength = self._base_noise
                 self.config.disturbances.wind_accel = self._base_wind
+                self.config.disturbances.camera_tilt_gain = self._base_tilt
                 self._overridden = False
         self.world.use_level(self.level)
         self._step_limit = self._level_step_limit()

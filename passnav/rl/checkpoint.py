@@ -82,23 +82,36 @@ def set_rng_state(state: dict[str, Any]) -> None:
 
 
 def make_checkpoint(ppo: PPO, config: dict, extra: dict | None = None) -> dict[str, Any]:
-    """The checkpoint dict for the trainer's current state."""
-    return {
+    """The checkpoint dict for the PPO trainer's current state."""
+    return training_checkpoint(ppo.policy, ppo.optimizer, ppo.global_step, ppo.update, config,
+                               extra, ppo.return_rms.state())  # ppo.norm_return's statistics
+
+
+def training_checkpoint(policy: ActorCritic, optimizer: torch.optim.Optimizer,
+                        global_step: int, update: int, config: dict,
+                        extra: dict | None = None,
+                        return_rms: dict | None = None) -> dict[str, Any]:
+    """The checkpoint dict of any trainer of an :class:`ActorCritic` (PPO, DAgger):
+    weights, optimiser, counters (``update`` is the trainer's own: a PPO update, a DAgger
+    round), config, RNG states and meta."""
+    checkpoint = {
         "format": FORMAT,
-        "model": ppo.policy.state_dict(),
-        "optimizer": ppo.optimizer.state_dict(),
-        "global_step": ppo.global_step,
-        "update": ppo.update,
+        "model": policy.state_dict(),
+        "optimizer": optimizer.state_dict(),
+        "global_step": int(global_step),
+        "update": int(update),
         "config": config,
         "rng": rng_state(),
         "meta": {
-            "stack": ppo.policy.stack,
-            "obs_shape": list(ppo.policy.obs_shape),
+            "stack": policy.stack,
+            "obs_shape": list(policy.obs_shape),
             "torch_version": str(torch.__version__),
         },
         "extra": extra or {},
-        "return_rms": ppo.return_rms.state(),  # ppo.norm_return's statistics
     }
+    if return_rms is not None:
+        checkpoint["return_rms"] = return_rms
+    return checkpoint
 
 
 def write_checkpoint(checkpoint: dict[str, Any], path: str | Path) -> Path:

@@ -89,6 +89,20 @@ class PPOConfig(BaseModel):
         "unit scale whatever the reward's constants. Logged episode rewards stay raw; the "
         "running statistics are checkpointed. Not in the paper.")
 
+    critic_warmup_updates: int = Field(
+        0, ge=0, description="Fine-tuning (train --init): for this many first updates only the "
+        "critic's head learns (value loss on detached features); the actor and the shared CNN "
+        "stay as initialised, so a random critic cannot drag a good student off course. 0: off. "
+        "Not in the paper.")
+    anchor_coef: float = Field(
+        0.0, ge=0, description="Fine-tuning: weight of sum((mu - mu_init)^2), the squared "
+        "distance of the action mean to the initial policy's (the student), a guard against "
+        "forgetting; it decays linearly to 0 over anchor_decay_updates. 0: off. Not in the "
+        "paper.")
+    anchor_decay_updates: int = Field(
+        20, ge=1, description="Updates over which anchor_coef decays to 0 (counted after the "
+        "critic warm-up).")
+
     @model_validator(mode="after")
     def _check_consistency(self) -> PPOConfig:
         if self.batch_size > self.n_steps:
@@ -302,6 +316,8 @@ class PPO:
         self.last_advantages: np.ndarray | None = None
         self._ep_return = np.zeros(self.n_envs)
         self._ep_length = np.zeros(self.n_envs, dtype=np.int64)
+        #: The frozen initial policy of a fine-tuning run (``config.anchor_coef``), or None.
+        self.anchor: ActorCritic | None = None
         #: Running statistics of the discounted return (``config.norm_return``).
         self.return_rms = RunningMeanStd()
         self._disc_return = np.zeros(self.n_envs)
@@ -414,10 +430,16 @@ class PPO:
             ("policy_loss", "value_loss", "entropy", "approx_kl", "clip_fraction"), 0.0
         )
         n_minibatches = 0
+        warmup = self.update < cfg.critic_warmup_updates
+        anchor_weight = self._anchor_weight()
         for epoch in range(cfg.n_epochs):
             order = torch.randperm(size, device=self.device)
             for start in range(0, size, cfg.batch_size):
                 idx = order[start : start + cfg.batch_size]
+                if warmup:  # fine-tuning: only the critic's head learns
+                    sums["value_loss"] += self._critic_step(b_obs[idx], b_returns[idx], epoch)
+                    n_minibatches += 1
+                    continue
                 _, log_prob, entropy, value = self.policy.get_action_and_value(
                     b_obs[idx], b_actions[idx]
                 )
@@ -437,6 +459,10 @@ class PPO:
                     drac = self._drac_loss(b_obs[idx])
                     loss = loss + cfg.drac_coef * drac
                     sums["drac_loss"] = sums.get("drac_loss", 0.0) + drac.item()
+                if anchor_weight > 0:  # fine-tuning: stay near the initial policy's mean
+                    anchor = self._anchor_loss(b_obs[idx])
+                    loss = loss + anchor_weight * anchor
+                    sums["anchor_loss"] = sums.get("anchor_loss", 0.0) + anchor.item()
                 self._check_finite("loss", loss, epoch)
                 self.optimizer.zero_grad(set_to_none=True)
                 loss.backward()
@@ -453,6 +479,34 @@ class PPO:
         stats = {key: total / n_minibatches for key, total in sums.items()}
         stats["explained_variance"] = explained_variance(b_values, b_returns)
         return stats
+
+    def _anchor_weight(self) -> float:
+        """anchor_coef, decayed linearly to 0 over anchor_decay_updates after the warm-up."""
+        cfg = self.config
+        if self.anchor is None or cfg.anchor_coef <= 0:
+            return 0.0
+        done = max(0, self.update - cfg.critic_warmup_updates)
+        return cfg.anchor_coef * max(0.0, 1.0 - done / cfg.anchor_decay_updates)
+
+    def _anchor_loss(self, obs: torch.Tensor) -> torch.Tensor:
+        """sum((mu(s) - mu_init(s))^2) over the action dims, averaged over the minibatch."""
+        with torch.no_grad():
+            target = self.anchor.actor_mean(self.anchor.features(obs))
+        mean = self.policy.actor_mean(self.policy.features(obs))
+        return ((mean - target) ** 2).sum(-1).mean()
+
+    def _critic_step(self, obs: torch.Tensor, returns: torch.Tensor, epoch: int) -> float:
+        """One value-only step of the critic warm-up: the CNN features are detached, so
+        neither the actor nor the shared trunk moves."""
+        p = self.policy
+        value = p.critic(p.value_features(obs).detach()).squeeze(-1)
+        v_loss = ((value - returns) ** 2).mean()
+        self._check_finite("value loss", v_loss, epoch)
+        self.optimizer.zero_grad(set_to_none=True)
+        (self.config.vf_coef * v_loss).backward()
+        nn.utils.clip_grad_norm_(self.policy.parameters(), self.config.max_grad_norm)
+        self.optimizer.step()
+        return v_loss.item()
 
     def _drac_loss(self, obs: torch.Tensor) -> torch.Tensor:
         """DrAC's G_pi + G_V: KL(pi(.|s) || pi(.|aug(s))) for the shared-std Normal, i.e.

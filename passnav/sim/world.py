@@ -22,6 +22,11 @@ from passnav.sim.camera import CameraConfig
 from passnav.sim.drone import GRAVITY, DroneConfig
 
 PARK_DEPTH = -1000.0  # z of parked levels, far outside the camera's far plane
+#: TinyRenderer never returns from getCameraImage when the eye lies exactly in the plane of a
+#: wall face with the camera rolled (found in DAgger training: eye x = 6.8625 on a face at
+#: 6.8625, roll -0.0086). An eye within FACE_EPS of a face plane is moved FACE_NUDGE back.
+FACE_EPS = 1e-6
+FACE_NUDGE = 1e-4
 LEVEL_GROUP, DRONE_GROUP = 1, 2  # collision filter groups
 #: TinyRenderer lighting: mostly ambient, a little diffuse from behind-above the camera, no
 #: specular, so a surface's gray level stays close to its shade and walls of the two shade
@@ -65,6 +70,7 @@ class World:
         self._levels: OrderedDict[str, int] = OrderedDict()
         self._textures: dict[tuple[float, int], int] = {}
         self.active_key: str | None = None
+        self._faces = np.zeros(0)  # x of the active level's wall faces
         self.active_body: int | None = None
         shape = pb.createCollisionShape(pb.GEOM_SPHERE, radius=drone.radius, **self._cid)
         visual = pb.createVisualShape(pb.GEOM_SPHERE, radius=drone.radius,
@@ -102,6 +108,7 @@ class World:
             self._levels.move_to_end(key)
             pb.resetBasePositionAndOrientation(body, [0, 0, 0], [0, 0, 0, 1], **self._cid)
         self.active_key, self.active_body = key, body
+        self._faces = np.array([w.x + s * w.thickness / 2 for w in level.walls for s in (-1, 1)])
 
     def _load(self, level: Level) -> int:
         try:
@@ -189,6 +196,8 @@ class World:
         cam = self.camera
         pos = self.position if position is None else position
         eye = [pos[0] + self.drone_cfg.radius * 1.05, pos[1], pos[2]]
+        if self._faces.size and np.min(np.abs(self._faces - eye[0])) < FACE_EPS:
+            eye[0] -= FACE_NUDGE  # see FACE_EPS
         target = [eye[0] + 1.0, eye[1], eye[2]]
         up = [0.0, -math.sin(roll), math.cos(roll)]
         view = pb.computeViewMatrix(eye, target, up)

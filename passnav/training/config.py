@@ -22,6 +22,7 @@ from passnav.envs.config import EnvConfig
 from passnav.rl.baselines import OffPolicyConfig
 from passnav.rl.checkpoint import CheckpointError
 from passnav.rl.ppo import PRESETS, PPOConfig
+from passnav.training.dagger_config import DaggerConfig
 
 #: Whole-run presets, the base layer of :func:`resolve_config`: the PPO presets of
 #: :data:`passnav.rl.ppo.PRESETS` (``paper`` is Table 1 exactly), and ``pilot``, the recipe of
@@ -59,11 +60,19 @@ class TrainConfig(BaseModel):
     )
     eval_episodes: int = Field(10, ge=1, description="Episodes per evaluation.")
     checkpoint_every_updates: int = Field(1, ge=1, description="Write last.pt every k updates.")
-    algo: Literal["ppo", "sac", "td3", "ddpg"] = Field(
-        "ppo", description="ppo (ours, the paper's) or an SB3 off-policy baseline; every algo "
-        "uses ppo.total_timesteps as its budget and ppo.seed as its seed.")
+    algo: Literal["ppo", "sac", "td3", "ddpg", "dagger"] = Field(
+        "ppo", description="ppo (ours, the paper's), an SB3 off-policy baseline, or dagger "
+        "(imitation of a privileged teacher, learns from no reward); every algo uses "
+        "ppo.total_timesteps as its budget and ppo.seed as its seed.")
     offpolicy: OffPolicyConfig = Field(
         default_factory=OffPolicyConfig, description="SAC/TD3/DDPG settings (algo != ppo).")
+    init: str | None = Field(
+        None, description="PPO fine-tuning: a checkpoint or policy file (e.g. a DAgger student) "
+        "whose CNN, actor and critic weights start the run; log_std is reset to "
+        "ppo.log_std_init. It is also the anchor of ppo.anchor_coef. None: a fresh network.")
+    dagger: DaggerConfig = Field(
+        default_factory=DaggerConfig, description="DAgger settings (algo dagger); its corridors "
+        "come from dagger.generator unless curriculum.kind is none (then from `levels`).")
     curriculum: CurriculumSettings = Field(
         default_factory=CurriculumSettings,
         description="Training levels from a scheduler (ladder | plr | random); `levels` is then "
@@ -72,6 +81,16 @@ class TrainConfig(BaseModel):
 
     @model_validator(mode="after")
     def _check_envs(self) -> TrainConfig:
+        if self.algo == "dagger":
+            if self.env.obs_dtype != "uint8":  # the aggregate stores uint8 frames
+                self.env = self.env.model_copy(update={"obs_dtype": "uint8"})
+            if self.init is not None:
+                raise ValueError("init: a DAgger run starts from a fresh network (init is for "
+                                 "PPO fine-tuning)")
+            if self.curriculum.kind not in ("none", "random"):
+                raise ValueError(f"curriculum.kind {self.curriculum.kind!r}: dagger draws its "
+                                 "corridors uniformly (random, from dagger.generator) or flies "
+                                 "`levels` (none)")
         if self.ppo.n_steps % self.n_envs:
             raise ValueError(
                 f"ppo.n_steps ({self.ppo.n_steps}) must be divisible by n_envs ({self.n_envs})"

@@ -17,10 +17,12 @@ from functools import partial
 from pathlib import Path
 from typing import Any
 
+import torch
+
 from passnav.curriculum.level_cache import LevelCache
 from passnav.curriculum.schedulers import Scheduler, describe, make_scheduler
 from passnav.curriculum.vec_feed import CurriculumVecEnv
-from passnav.rl.checkpoint import make_checkpoint, restore, write_checkpoint
+from passnav.rl.checkpoint import CheckpointError, load_policy, make_checkpoint, restore, write_checkpoint
 from passnav.rl.networks import policy_actor
 from passnav.rl.ppo import PPO, Callback, make_vector_env, seed_everything
 from passnav.training.config import TrainConfig
@@ -98,6 +100,35 @@ class PPORunCallback(Callback):
 
 
 
+def init_from_policy(ppo: PPO, path: str, fresh: bool = True):
+    """Fine-tuning: start ``ppo.policy`` from the weights of the policy file ``path``.
+
+    With ``fresh`` (a new run), every weight of the network (CNN, actor, critic) is copied
+    and ``log_std`` is set to ``ppo.config.log_std_init``; nothing else changes (the
+    optimiser, counters and env are the run's). On resume the checkpoint's weights stay.
+    Returns the loaded policy, frozen, as the anchor of ``ppo.config.anchor_coef``.
+
+    Raises:
+        CheckpointError: unreadable file, or a network of another shape.
+    """
+    student = load_policy(path, ppo.device)
+    if tuple(student.obs_shape) != tuple(ppo.policy.obs_shape):
+        raise CheckpointError(f"{path}: --init policy takes observations "
+                              f"{tuple(student.obs_shape)}, the env gives "
+                              f"{tuple(ppo.policy.obs_shape)}")
+    if fresh:
+        try:
+            ppo.policy.load_state_dict(student.state_dict())
+        except RuntimeError as exc:
+            raise CheckpointError(f"{path}: --init weights do not fit the run's network "
+                                  f"(separate_critic?): {str(exc).splitlines()[0]}") from None
+        with torch.no_grad():
+            ppo.policy.log_std.fill_(ppo.config.log_std_init)
+    for p in student.parameters():
+        p.requires_grad_(False)
+    return student.eval()
+
+
 def train_ppo(cfg: TrainConfig, out_dir: Path, make_env: EnvFactory, checkpoint: dict | None,
               progress: bool = True, device: str = "cpu",
               scheduler: Scheduler | None = None) -> TrainResult:
@@ -130,6 +161,8 @@ def train_ppo(cfg: TrainConfig, out_dir: Path, make_env: EnvFactory, checkpoint:
     metrics = tb = run_cb = None
     try:
         ppo = PPO(vec_env, cfg.ppo, device=device)
+        if cfg.init is not None:
+            ppo.anchor = init_from_policy(ppo, cfg.init, fresh=checkpoint is None)
         best = None
         if checkpoint is not None:
             restore(ppo, checkpoint, ckpt_dir / "last.pt")

@@ -38,16 +38,20 @@ class RunExistsError(PassnavError, FileExistsError):
 
 
 class MetricsCSV:
-    """Append-only metrics.csv, flushed per row; on resume rows after the checkpoint go."""
+    """Append-only metrics.csv, flushed per row; on resume rows after the checkpoint go.
 
-    def __init__(self, path: Path, keep_up_to_update: int | None = None) -> None:
-        self.path = path
+    ``columns``: the header (default the PPO / off-policy columns; a DAgger run has its own).
+    """
+
+    def __init__(self, path: Path, keep_up_to_update: int | None = None,
+                 columns: tuple[str, ...] = METRICS_COLUMNS) -> None:
+        self.path, self.columns = path, columns
         if keep_up_to_update is not None and path.exists():
             self._truncate(keep_up_to_update)
         new = not path.exists() or path.stat().st_size == 0
         self._file = path.open("a", newline="")
         self._writer = csv.DictWriter(
-            self._file, METRICS_COLUMNS, restval="", extrasaction="ignore"
+            self._file, columns, restval="", extrasaction="ignore"
         )
         if new:
             self._writer.writeheader()
@@ -65,7 +69,7 @@ class MetricsCSV:
             ]
         tmp = self.path.with_suffix(".csv.tmp")
         with tmp.open("w", newline="") as f:
-            writer = csv.DictWriter(f, METRICS_COLUMNS, restval="", extrasaction="ignore")
+            writer = csv.DictWriter(f, self.columns, restval="", extrasaction="ignore")
             writer.writeheader()
             writer.writerows(rows)
             f.flush()

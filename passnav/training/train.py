@@ -48,6 +48,12 @@ def train(
     if resume and (ckpt_dir / "last.zip").exists() and not (ckpt_dir / "last.pt").exists():
         saved = TrainConfig.model_validate(read_yaml(out_dir / "config.yaml"))
         return _offpolicy(resume_config(saved, cfg), out_dir, True, make_env, progress)
+    from passnav.training.dagger_runner import train_dagger  # imports the simulator
+
+    if not resume and cfg is not None and cfg.algo == "dagger":
+        prepare_new_run(out_dir)
+        write_config(cfg, out_dir)
+        return train_dagger(cfg, out_dir, None, progress)
     if not resume and cfg is not None and cfg.algo != "ppo":
         prepare_new_run(out_dir)
         return _offpolicy(cfg, out_dir, False, make_env, progress)
@@ -67,6 +73,8 @@ def train(
     else:
         prepare_new_run(out_dir)
     write_config(cfg, out_dir)
+    if cfg.algo == "dagger":
+        return train_dagger(cfg, out_dir, checkpoint, progress)
     return train_ppo(cfg, out_dir, make_env or default_env_factory(cfg), checkpoint, progress,
                      device, scheduler)
 

@@ -1,0 +1,17 @@
+# DAgger screen, the base arm: the scripted teacher with the soft gain (closing time 1.5 s),
+# 16 rounds of 5,000 env steps (80k), 4 epochs a round capped at 400 gradient steps; per
+# episode image noise U(0, 0.2), wind U(0, 1.0) m/s^2 and camera tilt U(0, 0.1) rad per m/s^2;
+# 300 training corridors of the whole space (training seed stream), 20 validation corridors.
+algo: dagger
+curriculum: {kind: random}
+n_envs: 1
+ppo: {total_timesteps: 80000, torch_threads: 1}
+env: {obs_dtype: uint8}
+dagger:
+  steps_per_round: 5000
+  epochs: 4
+  max_updates_per_round: 400
+  teacher: {closing_time: 1.5, lookahead: next}
+  noise_max: 0.2
+  wind_max: 1.0
+  tilt_max: 0.1

@@ -1,0 +1,158 @@
+"""Imitation pieces of DAgger: the aggregate dataset and the supervised fit of the actor.
+
+:class:`AggregateDataset` holds uint8 observations and float32 teacher labels in
+preallocated arrays under a memory cap; once full, each new sample replaces the oldest
+(FIFO), so the states of the latest students are always kept. :func:`fit_actor` runs
+minibatch epochs of MSE (or Gaussian NLL) of the actor's mean to the labels. Both are
+deterministic given their torch generator; the dataset saves and loads itself as ``.npz``.
+"""
+
+from __future__ import annotations
+
+import io
+import math
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch.distributions import Normal
+
+from passnav.core.files import atomic_write_bytes
+from passnav.rl.networks import ActorCritic
+
+LABEL_DIM = 2
+
+
+class AggregateDataset:
+    """The DAgger aggregate: observations (N, C, H, W) uint8 and labels (N, 2) float32.
+
+    Args:
+        obs_shape: one observation's shape (C, H, W).
+        max_mb: memory cap in MiB of observations and labels together; the capacity is
+            ``floor(max_mb * 2**20 / (prod(obs_shape) + 8))`` samples.
+    """
+
+    def __init__(self, obs_shape: tuple[int, ...], max_mb: float) -> None:
+        self.obs_shape = tuple(int(x) for x in obs_shape)
+        per_sample = int(np.prod(self.obs_shape)) + 4 * LABEL_DIM
+        self.capacity = int(max_mb * 2**20 // per_sample)
+        if self.capacity < 1:
+            raise ValueError(f"max_mb={max_mb} holds no sample of {per_sample} bytes")
+        self._obs: np.ndarray | None = None  # allocated on first add, up to capacity rows
+        self._labels = np.zeros((0, LABEL_DIM), np.float32)
+        self.size = 0  # samples held
+        self.head = 0  # next row to write
+        self.seen = 0  # samples ever added
+
+    @property
+    def nbytes(self) -> int:
+        """Bytes held by the arrays (what the cap bounds)."""
+        return (0 if self._obs is None else self._obs.nbytes) + self._labels.nbytes
+
+    def _grow(self, needed: int) -> None:
+        rows = 0 if self._obs is None else len(self._obs)
+        if needed <= rows:
+            return
+        new = min(self.capacity, max(needed, 2 * rows, 1024))
+        obs = np.zeros((new, *self.obs_shape), np.uint8)
+        labels = np.zeros((new, LABEL_DIM), np.float32)
+        if rows:
+            obs[:rows], labels[:rows] = self._obs, self._labels
+        self._obs, self._labels = obs, labels
+
+    def add(self, obs: np.ndarray, labels: np.ndarray) -> None:
+        """Append a batch: obs (B, C, H, W) uint8, labels (B, 2)."""
+        obs = np.asarray(obs)
+        if obs.dtype != np.uint8 or obs.shape[1:] != self.obs_shape:
+            raise ValueError(f"obs must be uint8 of shape (B, {self.obs_shape}), got "
+                             f"{obs.dtype} {obs.shape}")
+        labels = np.asarray(labels, np.float32).reshape(len(obs), LABEL_DIM)
+        for o, y in zip(obs, labels, strict=True):
+            self._grow(min(self.capacity, self.size + 1))
+            self._obs[self.head], self._labels[self.head] = o, y
+            self.head = (self.head + 1) % self.capacity
+            self.size = min(self.size + 1, self.capacity)
+            self.seen += 1
+
+    def arrays(self) -> tuple[np.ndarray, np.ndarray]:
+        """Views (size, C, H, W) and (size, 2) of the samples held (row order, not age)."""
+        if self._obs is None:
+            return np.zeros((0, *self.obs_shape), np.uint8), self._labels[:0]
+        return self._obs[:self.size], self._labels[:self.size]
+
+    def save(self, path: str | Path) -> Path:
+        """Write the samples and counters as one ``.npz``, atomically."""
+        obs, labels = self.arrays()
+        buf = io.BytesIO()
+        np.savez(buf, obs=obs, labels=labels,
+                 counters=np.array([self.size, self.head, self.seen, self.capacity], np.int64))
+        atomic_write_bytes(path, buf.getvalue())
+        return Path(path)
+
+    def load(self, path: str | Path) -> None:
+        """Replace the contents by a file written by :meth:`save` (same shape and cap)."""
+        with np.load(path) as data:
+            size, head, seen, capacity = (int(x) for x in data["counters"])
+            if capacity != self.capacity or tuple(data["obs"].shape[1:]) != self.obs_shape:
+                raise ValueError(f"{path}: dataset of capacity {capacity} and obs "
+                                 f"{data['obs'].shape[1:]}, expected {self.capacity} and "
+                                 f"{self.obs_shape}")
+            self._obs, self._labels = None, np.zeros((0, LABEL_DIM), np.float32)
+            self._grow(max(size, 1))
+            self._obs[:size], self._labels[:size] = data["obs"], data["labels"]
+        self.size, self.head, self.seen = size, head, seen
+
+
+def actor_loss(policy: ActorCritic, obs: torch.Tensor, labels: torch.Tensor,
+               kind: str = "mse") -> torch.Tensor:
+    """Supervised loss of the actor on obs (B, C, H, W) and labels (B, 2): ``mse`` (mean
+    squared error of the Normal's mean, summed over the 2 action dims, averaged over B) or
+    ``nll`` (Gaussian negative log-likelihood, which also fits ``log_std``)."""
+    mean = policy.actor_mean(policy.features(obs))
+    if kind == "mse":
+        return ((mean - labels) ** 2).sum(-1).mean()
+    if kind == "nll":
+        std = policy.log_std.exp().expand_as(mean)
+        return -Normal(mean, std).log_prob(labels).sum(-1).mean()
+    raise ValueError(f"unknown loss {kind!r} (mse | nll)")
+
+
+def actor_parameters(policy: ActorCritic, with_log_std: bool) -> list[torch.nn.Parameter]:
+    """The parameters the imitation fit moves: the shared CNN and the actor head (and
+    ``log_std`` for the NLL loss); never the critic."""
+    params = [*policy.features.parameters(), *policy.actor_mean.parameters()]
+    return params + [policy.log_std] if with_log_std else params
+
+
+def fit_actor(policy: ActorCritic, optimizer: torch.optim.Optimizer, dataset: AggregateDataset,
+              epochs: int, batch_size: int, generator: torch.Generator, kind: str = "mse",
+              max_updates: int | None = None, device: str | torch.device = "cpu"
+              ) -> dict[str, float]:
+    """Minibatch epochs over the dataset (shuffled with ``generator``); returns the mean
+    loss of the first and last epoch and the number of gradient steps."""
+    obs, labels = dataset.arrays()
+    n = len(obs)
+    per_epoch = math.ceil(n / batch_size)
+    budget = epochs * per_epoch if max_updates is None else min(epochs * per_epoch, max_updates)
+    policy.train()
+    done, first, last = 0, math.nan, math.nan
+    while done < budget:
+        order = torch.randperm(n, generator=generator).numpy()
+        losses = []
+        for start in range(0, n, batch_size):
+            if done >= budget:
+                break
+            idx = np.sort(order[start:start + batch_size])
+            x = torch.as_tensor(obs[idx], device=device)
+            y = torch.as_tensor(labels[idx], device=device)
+            loss = actor_loss(policy, x, y, kind)
+            optimizer.zero_grad(set_to_none=True)
+            loss.backward()
+            optimizer.step()
+            losses.append(loss.item())
+            done += 1
+        epoch_loss = float(np.mean(losses))
+        first = epoch_loss if math.isnan(first) else first
+        last = epoch_loss
+    policy.eval()
+    return {"loss_first_epoch": first, "loss": last, "gradient_steps": done}

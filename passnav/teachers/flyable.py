@@ -1,0 +1,68 @@
+"""Is a layout flyable at all? A privileged teacher answers it.
+
+A teacher reads the drone's TRUE position (never part of the observation). Flying it
+separates "infeasible" (the dynamics cannot make the shift between walls) from "unlearnable"
+(a camera-only policy does not find it). Check a generator config with :func:`check_flyable`
+before training on it, every corridor of an evaluation set, and every teacher setting before
+a student learns from it (``scripts/check_flyable.py``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from passnav.envs.passage_nav import PassageNavEnv
+from passnav.levels.model import Level
+from passnav.teachers.scripted import scripted_action
+
+Teacher = Callable[[PassageNavEnv], np.ndarray]
+"""``teacher(env) -> action (2,)``: reads ``env.unwrapped``'s privileged state."""
+
+
+@dataclass
+class FlightResult:
+    """One scripted flight."""
+
+    level: str
+    walls: int
+    success: bool
+    collision: bool
+    passages: int
+    steps: int
+    reward: float
+
+
+def fly_scripted(env: PassageNavEnv, seed: int = 0, level: Level | int | None = None,
+                 policy: Teacher = scripted_action) -> FlightResult:
+    """One episode of ``policy`` (default the full-gain scripted pilot) from
+    ``env.reset(seed=seed)``."""
+    env.reset(seed=seed, options=None if level is None else {"level": level})
+    steps, total = 0, 0.0
+    while True:
+        _, r, term, trunc, info = env.step(policy(env))
+        steps, total = steps + 1, total + float(r)
+        if term or trunc:
+            break
+    u = env.unwrapped
+    return FlightResult(u.level.name, len(u.level.walls), bool(info["is_success"]),
+                        bool(info["collision"]), int(info["passages_passed"]), steps, total)
+
+
+def check_flyable(levels: Sequence[Level], starts: int = 3, seed: int = 0,
+                  env_config: dict | None = None,
+                  teacher: Teacher = scripted_action) -> list[FlightResult]:
+    """Fly ``teacher`` ``starts`` times on each level (random starts, seeds
+    ``seed + i * starts + k``) in an env of ``env_config`` (wind and tilt included);
+    returns every flight, level by level."""
+    env = PassageNavEnv(level=list(levels), config=env_config)
+    try:
+        out = []
+        for i, level in enumerate(levels):
+            for k in range(starts):
+                out.append(fly_scripted(env, seed + i * starts + k, level, teacher))
+        return out
+    finally:
+        env.close()

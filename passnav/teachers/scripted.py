@@ -1,0 +1,72 @@
+"""The scripted teacher: a proportional pilot on the drone's true position.
+
+It steers the drone's lateral and vertical velocity toward a target point in the y-z plane:
+
+    action = clip((target - position) / (v_max * closing_time), -1, 1)        (2,)
+
+``closing_time`` is the time in which the commanded velocity would close the offset. At 0.5 s
+(the historical feasibility pilot, ``TeacherConfig(closing_time=0.5)``) it saturates whenever
+the drone is more than 0.3 m off-centre, a near bang-bang law; at 1.5 s (the default) it is
+proportional over +-0.9 m, which a camera student imitates far better (docs/results.md,
+"A teacher for the camera pilot").
+
+The target is the next unpassed passage's centre. ``lookahead`` says what happens once a wall
+is passed (the drone's centre beyond the wall's mid-plane):
+
+* ``next``: the target jumps to the next passage at once;
+* ``blend``: the target stays on the passed passage until the drone has cleared the slab
+  (half its thickness plus the drone's radius), then slides linearly to the next passage over
+  ``blend_distance`` metres, so the drone does not clip the passage's back edge.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from passnav.teachers.config import TeacherConfig
+
+if TYPE_CHECKING:
+    from passnav.envs.passage_nav import PassageNavEnv
+
+
+class ScriptedTeacher:
+    """``teacher(env) -> action (2,)`` in [-1, 1] from the env's privileged state.
+
+    Args:
+        config: a :class:`TeacherConfig` (or a dict of its fields); None: the defaults.
+    """
+
+    def __init__(self, config: TeacherConfig | dict | None = None) -> None:
+        self.config = (config if isinstance(config, TeacherConfig)
+                       else TeacherConfig.model_validate(config or {}))
+
+    def target(self, env: PassageNavEnv) -> np.ndarray:
+        """The (y, z) point the teacher steers to, m, shape (2,)."""
+        u = env.unwrapped
+        walls = u.level.walls
+        i = min(u.passages_passed, len(walls) - 1)
+        nxt = np.array([walls[i].passage.y, walls[i].passage.z])
+        if self.config.lookahead == "next" or u.passages_passed == 0:
+            return nxt
+        prev_wall = walls[u.passages_passed - 1]
+        prev = np.array([prev_wall.passage.y, prev_wall.passage.z])
+        clear = prev_wall.x + prev_wall.thickness / 2 + u.config.drone.radius
+        s = np.clip((u.drone_position[0] - clear) / self.config.blend_distance, 0.0, 1.0)
+        return prev + s * (nxt - prev)
+
+    def __call__(self, env: PassageNavEnv) -> np.ndarray:
+        u = env.unwrapped
+        d = u.config.drone
+        err = self.target(env) - u.drone_position[1:3]
+        v_max = np.array([d.max_lateral_speed, d.max_vertical_speed])
+        return np.clip(err / (v_max * self.config.closing_time), -1.0, 1.0)
+
+
+def scripted_action(env: PassageNavEnv) -> np.ndarray:
+    """The historical feasibility pilot (closing time 0.5 s, lookahead ``next``): action (2,)."""
+    return _FULL_GAIN(env)
+
+
+_FULL_GAIN = ScriptedTeacher(TeacherConfig(closing_time=0.5))

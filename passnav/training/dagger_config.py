@@ -1,0 +1,80 @@
+"""``TrainConfig.dagger``: the settings of ``passnav train --algo dagger`` (imports no simulator)."""
+
+from __future__ import annotations
+
+from importlib import resources
+from pathlib import Path
+from typing import Literal
+
+from pydantic import Field, model_validator
+
+from passnav.core.models import StrictModel, load_yaml_model
+from passnav.levels.generator import GeneratorConfig
+from passnav.teachers.config import TeacherConfig
+
+
+def whole_space_path() -> Path:
+    """The shipped generator config of the whole space (package data)."""
+    return Path(str(resources.files("passnav") / "data" / "curriculum" / "whole_space.yaml"))
+
+
+def whole_space() -> GeneratorConfig:
+    """The generator's whole space: 3-8 walls 3-5 m apart, 1.6-2.4 m cube and sphere
+    passages, random shade order (``passnav/data/curriculum/whole_space.yaml``)."""
+    return load_yaml_model(GeneratorConfig, whole_space_path())
+
+
+class DaggerConfig(StrictModel):
+    """DAgger (Ross et al. 2011) from a privileged teacher into the camera actor.
+
+    Each round collects ``steps_per_round`` env steps. At every step the teacher labels the
+    state; the action flown is the teacher's with probability ``beta_k = beta_start *
+    beta_decay ** k`` (round k, from 0), else the student's deterministic action. The labels
+    join an aggregate dataset (uint8 observations, at most ``max_dataset_mb``; the oldest
+    samples go first), then the actor is fitted on the aggregate. The budget is
+    ``ppo.total_timesteps`` (rounds = ceil(total / steps_per_round)); the seed is ``ppo.seed``.
+    """
+
+    steps_per_round: int = Field(5000, ge=1, description="Env steps collected per round.")
+    beta_start: float = Field(1.0, ge=0, le=1, description="Teacher share of round 0 (1: plain "
+                              "behaviour cloning data).")
+    beta_decay: float = Field(0.5, ge=0, le=1, description="beta_k = beta_start * beta_decay^k.")
+    epochs: int = Field(4, ge=1, description="Passes over the aggregate per round.")
+    max_updates_per_round: int | None = Field(
+        None, ge=1, description="Cap on gradient steps per round (None: epochs decide), so a "
+        "round's cost stops growing with the aggregate.")
+    batch_size: int = Field(256, ge=1, description="Minibatch size of the supervised fit.")
+    learning_rate: float = Field(3e-4, gt=0, description="Adam learning rate of the fit.")
+    loss: Literal["mse", "nll"] = Field(
+        "mse", description="mse: squared error of the actor's mean to the teacher's action (the "
+        "deterministic pilot flies the mean; log_std is left alone). nll: Gaussian negative "
+        "log-likelihood, which also fits log_std (the mean's gradient is scaled by 1/sigma^2, "
+        "so it speeds up as sigma shrinks).")
+    max_dataset_mb: float = Field(2048.0, gt=0, description="Memory cap of the aggregate "
+                                  "(observations and labels), MiB; FIFO beyond it.")
+    train_levels: int = Field(300, ge=1, description="Training corridors drawn from the "
+                              "generator's training seed stream (indices 0..n-1).")
+    val_levels: int = Field(20, ge=1, description="Validation corridors: the same stream, the "
+                            "next indices; flown once each by the student after every round.")
+    teacher: TeacherConfig = Field(default_factory=TeacherConfig,
+                                   description="The scripted teacher's settings.")
+    check_teacher: bool = Field(True, description="Fly the teacher once on every training "
+                                "corridor first (with wind_max) and drop those it fails.")
+    generator: GeneratorConfig = Field(
+        default_factory=whole_space, description="Distribution of the training and validation "
+        "corridors (default: the whole space); its seed + ppo.seed seeds the stream.")
+    noise_max: float = Field(0.0, ge=0, le=1, description="Image-noise strength drawn per "
+                             "episode from U(0, noise_max) (0: the env's own).")
+    wind_max: float = Field(0.0, ge=0, description="Wind gust peak drawn per episode from "
+                            "U(0, wind_max), m/s^2 (0: the env's own).")
+    tilt_max: float = Field(0.0, ge=0, description="Camera tilt gain drawn per episode from "
+                            "U(0, tilt_max), rad per m/s^2 (0: the env's own). Training "
+                            "disturbances live here, not in `env`, so the pilot's own env (what "
+                            "`passnav eval` flies by default) stays undisturbed.")
+
+    @model_validator(mode="after")
+    def _batch(self) -> DaggerConfig:
+        if self.batch_size > self.steps_per_round:
+            raise ValueError(f"batch_size ({self.batch_size}) must be <= steps_per_round "
+                             f"({self.steps_per_round})")
+        return self

@@ -1,0 +1,286 @@
+"""The DAgger runner (``passnav train --algo dagger``): a camera actor taught by a privileged
+teacher, on the same machinery as the PPO and off-policy runners (run directory, metrics,
+checkpoints, the episode runner, the progress bar).
+
+One run::
+
+    corridors   train_levels + val_levels drawn from the generator's TRAINING seed stream
+                (generator seed + ppo.seed; levels/ is never touched), written to
+                RUN/levels/; with check_teacher, the teacher flies each training corridor
+                once (wind_max on) and the ones it fails are dropped (counted in
+                RUN/teacher_check.json)
+    round k     collect steps_per_round env steps: the teacher labels every state, the
+                drone flies the teacher's action with probability beta_k, else the
+                student's (deterministic); labels join the aggregate (uint8, capped);
+                fit the actor on it (passnav.rl.imitation); fly the student once on every
+                validation corridor (passnav.rl.episodes.evaluate_policy)
+    files       metrics.csv (a row per round, DAGGER_COLUMNS), training_curves.png,
+                checkpoints/{last,best,final}.pt (ordinary ActorCritic checkpoints, so
+                eval, noise-test, export and demo take them), checkpoints/dataset.npz
+
+Every round's episodes are seeded from (ppo.seed, round), and each round starts fresh
+episodes, so a resumed run (from last.pt and dataset.npz, written at the end of a round)
+gives the same dataset and weights as an uninterrupted one.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from passnav.core.files import atomic_write_bytes
+from passnav.envs.passage_nav import PassageNavEnv
+from passnav.levels.generator import layout
+from passnav.levels.model import LEVEL_FILE, discover_all, load_level
+from passnav.levels.writers import write_level
+from passnav.rl.checkpoint import training_checkpoint, write_checkpoint
+from passnav.rl.episodes import episode_stats, evaluate_policy
+from passnav.rl.imitation import AggregateDataset, actor_parameters, fit_actor
+from passnav.rl.networks import ActorCritic, policy_actor
+from passnav.rl.ppo import seed_everything
+from passnav.teachers.flyable import fly_scripted
+from passnav.teachers.scripted import ScriptedTeacher
+from passnav.training.config import TrainConfig
+from passnav.training.run_dir import MetricsCSV, TrainResult, fmt, progress_bar
+
+DAGGER_COLUMNS = (
+    "update", "global_step", "beta", "episodes", "success_rate", "collision_rate",
+    "student_share", "dataset_size", "loss_first_epoch", "loss", "gradient_steps",
+    "val_success_rate", "val_collision_rate", "val_passages_mean", "steps_per_s",
+    "collect_s", "fit_s",
+)
+"""metrics.csv of a DAgger run: ``update`` is the round (1-based, rounds done),
+``success_rate`` / ``collision_rate`` those of the round's (mixed) rollouts,
+``student_share`` the fraction of steps flown by the student, ``loss`` the last epoch's."""
+
+VAL_SEED_OFFSET = 1_000_000  # validation episodes never share seeds with collection
+
+
+def _corridors(cfg: TrainConfig, root: Path) -> tuple[list[Path], list[Path]]:
+    """The training and validation level directories (generated once, reused on resume)."""
+    d = cfg.dagger
+    if cfg.curriculum.kind == "none":
+        dirs = discover_all(cfg.levels)
+        return dirs, dirs[: d.val_levels]
+    gen = d.generator.model_copy(update={"seed": d.generator.seed + cfg.ppo.seed})
+    paths = []
+    for index in range(d.train_levels + d.val_levels):
+        out = root / f"{'train' if index < d.train_levels else 'val'}_{index:05d}"
+        if not (out / LEVEL_FILE).exists():
+            level = layout(gen, index, name=out.name, training=True)
+            write_level(level, out, force=True, with_map=False,
+                        sphere_subdivisions=gen.sphere_subdivisions)
+        paths.append(out)
+    return paths[: d.train_levels], paths[d.train_levels:]
+
+
+def _check_teacher(cfg: TrainConfig, teacher: ScriptedTeacher, train_dirs: list[Path],
+                   out_dir: Path) -> list[Path]:
+    """Fly the teacher once per training corridor (wind_max and tilt_max on); keep those it
+    flies."""
+    report = out_dir / "teacher_check.json"
+    if report.exists():
+        kept = set(json.loads(report.read_text())["kept"])
+        return [p for p in train_dirs if p.name in kept]
+    env_cfg = cfg.env.model_dump(mode="json")
+    dist = env_cfg["disturbances"]
+    dist["wind_accel"] = max(cfg.dagger.wind_max, dist["wind_accel"])
+    dist["camera_tilt_gain"] = max(cfg.dagger.tilt_max, dist["camera_tilt_gain"])
+    levels = [load_level(p) for p in train_dirs]
+    env = PassageNavEnv(level=levels, config=env_cfg)
+    try:
+        flights = [fly_scripted(env, cfg.ppo.seed + i, lvl, teacher)
+                   for i, lvl in enumerate(levels)]
+    finally:
+        env.close()
+    kept = [p for p, f in zip(train_dirs, flights, strict=True) if f.success]
+    atomic_write_bytes(report, json.dumps({
+        "teacher": cfg.dagger.teacher.model_dump(), "disturbances": dist,
+        "flown": len(flights), "succeeded": len(kept),
+        "failed": [p.name for p, f in zip(train_dirs, flights, strict=True) if not f.success],
+        "kept": [p.name for p in kept]}, indent=1).encode())
+    return kept
+
+
+def beta_at(cfg: TrainConfig, round_index: int) -> float:
+    """The teacher's share of round ``round_index`` (0-based)."""
+    return cfg.dagger.beta_start * cfg.dagger.beta_decay ** round_index
+
+
+def collect_round(env: PassageNavEnv, policy: ActorCritic, teacher: ScriptedTeacher,
+                  train_dirs: list[Path], dataset: AggregateDataset, cfg: TrainConfig,
+                  round_index: int) -> dict[str, float]:
+    """One round of collection (steps_per_round steps) into ``dataset``; returns its stats."""
+    d = cfg.dagger
+    rng = np.random.default_rng([cfg.ppo.seed, round_index, 0xDA66E4])
+    beta = beta_at(cfg, round_index)
+    act = policy_actor(policy)
+    steps = student_steps = 0
+    finished = []
+    obs_batch, label_batch = [], []
+    while steps < d.steps_per_round:
+        path = train_dirs[int(rng.integers(len(train_dirs)))]
+        env.pending_level = {
+            "id": path.name, "path": str(path),
+            "noise": float(rng.uniform(0, d.noise_max)) if d.noise_max > 0 else None,
+            "wind": float(rng.uniform(0, d.wind_max)) if d.wind_max > 0 else None,
+            "tilt": float(rng.uniform(0, d.tilt_max)) if d.tilt_max > 0 else None}
+        obs, _ = env.reset(seed=int(rng.integers(2**31)))
+        while steps < d.steps_per_round:
+            label = teacher(env)
+            if rng.random() < beta:
+                action = label
+            else:
+                action, student_steps = act(obs, None), student_steps + 1
+            obs_batch.append(obs)
+            label_batch.append(label)
+            obs, _, term, trunc, info = env.step(action)
+            steps += 1
+            if term or trunc:
+                finished.append((bool(info["is_success"]), bool(info["collision"])))
+                break
+    dataset.add(np.stack(obs_batch), np.stack(label_batch))
+    n = len(finished)
+    return {"beta": beta, "episodes": n,
+            "success_rate": sum(s for s, _ in finished) / n if n else math.nan,
+            "collision_rate": sum(c for _, c in finished) / n if n else math.nan,
+            "student_share": student_steps / steps}
+
+
+def validate(policy: ActorCritic, env: PassageNavEnv, cfg: TrainConfig) -> dict[str, float]:
+    """The student, deterministic, once on each validation corridor (in order)."""
+    n = len(env.levels)
+    episodes = evaluate_policy(policy_actor(policy), env, n, cfg.ppo.seed + VAL_SEED_OFFSET)
+    stats = episode_stats(episodes)
+    return {"val_success_rate": stats["success_rate"],
+            "val_collision_rate": stats["collision_rate"],
+            "val_passages_mean": float(np.mean([e.passages for e in episodes]))}
+
+
+class _ValEnv(PassageNavEnv):
+    """The validation env: episode k flies validation corridor k mod n (not a random one)."""
+
+    def _choose_level(self, options):
+        if (options or {}).get("level") is None:
+            self._next = getattr(self, "_next", -1) + 1
+            return self.levels[self._next % len(self.levels)]
+        return super()._choose_level(options)
+
+
+def _make_policy(cfg: TrainConfig, env: PassageNavEnv) -> ActorCritic:
+    channels, height, width = env.observation_space.shape
+    return ActorCritic(stack=width // height, height=height, width_per_frame=height,
+                       log_std_init=cfg.ppo.log_std_init, channels=channels)
+
+
+def train_dagger(cfg: TrainConfig, out_dir: Path, checkpoint: dict | None,
+                 progress: bool = True) -> TrainResult:
+    """Train a DAgger student into ``out_dir`` (prepared by :func:`passnav.training.train.train`).
+
+    Args:
+        cfg: the resolved config (``algo`` dagger; its config.yaml is already written).
+        out_dir: the run directory.
+        checkpoint: the loaded ``last.pt`` to resume from, or None for a new run.
+        progress: show a rich progress bar.
+    """
+    d, ckpt_dir = cfg.dagger, out_dir / "checkpoints"
+    if cfg.env.obs_dtype != "uint8":
+        cfg = cfg.model_copy(update={"env": cfg.env.model_copy(update={"obs_dtype": "uint8"})})
+    seed_everything(cfg.ppo.seed)
+    if cfg.ppo.torch_threads is not None:
+        torch.set_num_threads(cfg.ppo.torch_threads)
+    teacher = ScriptedTeacher(d.teacher)
+    train_dirs, val_dirs = _corridors(cfg, out_dir / "levels")
+    if d.check_teacher:
+        train_dirs = _check_teacher(cfg, teacher, train_dirs, out_dir)
+    env_cfg = cfg.env.model_dump(mode="json")
+    env = PassageNavEnv(level=[load_level(p) for p in train_dirs[:1]], config=env_cfg)
+    val_env = _ValEnv(level=[load_level(p) for p in val_dirs], config=env_cfg)
+    policy = _make_policy(cfg, env)
+    optimizer = torch.optim.Adam(actor_parameters(policy, d.loss == "nll"), lr=d.learning_rate)
+    dataset = AggregateDataset(env.observation_space.shape, d.max_dataset_mb)
+    fit_gen = torch.Generator().manual_seed(cfg.ppo.seed)
+    rounds = math.ceil(cfg.ppo.total_timesteps / d.steps_per_round)
+    done, best = 0, None
+    if checkpoint is not None:
+        from passnav.rl.checkpoint import set_rng_state
+
+        policy.load_state_dict(checkpoint["model"])
+        optimizer.load_state_dict(checkpoint["optimizer"])
+        done = int(checkpoint["update"])
+        best = checkpoint.get("extra", {}).get("best_eval")
+        fit_gen.set_state(checkpoint["extra"]["fit_generator"])
+        dataset.load(ckpt_dir / "dataset.npz")
+        set_rng_state(checkpoint["rng"])
+    metrics = MetricsCSV(out_dir / "metrics.csv", done if checkpoint is not None else None,
+                         DAGGER_COLUMNS)
+    config = cfg.model_dump(mode="json")
+
+    def save(name: str, k: int) -> Path:
+        extra = {"best_eval": best, "fit_generator": fit_gen.get_state(),
+                 "dataset_size": dataset.size}
+        return write_checkpoint(training_checkpoint(policy, optimizer, k * d.steps_per_round,
+                                                    k, config, extra), ckpt_dir / f"{name}.pt")
+    try:
+        with progress_bar(progress) as bar:
+            task = bar.add_task("train", total=rounds * d.steps_per_round,
+                                completed=done * d.steps_per_round, sps="-", success="-",
+                                reward="-", cur="dagger")
+            for k in range(done, rounds):
+                t0 = time.perf_counter()
+                stats = collect_round(env, policy, teacher, train_dirs, dataset, cfg, k)
+                t1 = time.perf_counter()
+                fit = fit_actor(policy, optimizer, dataset, d.epochs, d.batch_size, fit_gen,
+                                d.loss, d.max_updates_per_round)
+                t2 = time.perf_counter()
+                val = validate(policy, val_env, cfg)
+                row = {"update": k + 1, "global_step": (k + 1) * d.steps_per_round, **stats,
+                       "dataset_size": dataset.size, **fit, **val,
+                       "steps_per_s": d.steps_per_round / max(t1 - t0, 1e-9),
+                       "collect_s": t1 - t0, "fit_s": t2 - t1}
+                if best is None or val["val_success_rate"] > best["val_success_rate"]:
+                    best = {**val, "update": k + 1}
+                    save("best", k + 1)
+                dataset.save(ckpt_dir / "dataset.npz")
+                save("last", k + 1)  # after the dataset: last.pt never points past it
+                metrics.append(row)
+                bar.update(task, completed=(k + 1) * d.steps_per_round,
+                           sps=f"{row['steps_per_s']:.0f}", success=fmt(val["val_success_rate"]),
+                           reward=f"loss {fit['loss']:.3f}",
+                           cur=f"round {k + 1}/{rounds} beta {stats['beta']:.2f}")
+        final = save("final", rounds)
+    finally:
+        env.close()
+        val_env.close()
+        metrics.close()
+    plot_dagger_curves(out_dir / "metrics.csv", out_dir / "training_curves.png")
+    return TrainResult(out_dir, rounds * d.steps_per_round, rounds, final, best)
+
+
+def plot_dagger_curves(metrics_csv: Path, out_png: Path) -> Path:
+    """Loss, validation and rollout success, and the student's share vs env steps."""
+    from matplotlib.figure import Figure
+
+    from passnav.training.curves import read_metrics
+
+    rows = read_metrics(metrics_csv)
+    steps = [r["global_step"] for r in rows]
+    fig = Figure(figsize=(10, 7), layout="constrained")
+    panels = ((("loss", "last epoch"), ("loss_first_epoch", "first epoch")),
+              (("val_success_rate", "validation (student)"), ("success_rate", "rollouts (mixed)")),
+              (("val_collision_rate", "validation collisions"),),
+              (("student_share", "student's share of steps"), ("beta", "beta")))
+    titles = ("imitation loss", "success rate", "collision rate", "who flies")
+    for ax, lines, title in zip(fig.subplots(2, 2).flat, panels, titles, strict=True):
+        for key, label in lines:
+            ax.plot(steps, [r[key] for r in rows], "o-", ms=3, label=label)
+        ax.set(title=title, xlabel="env steps")
+        ax.grid(alpha=0.3)
+        ax.legend()
+    fig.savefig(out_png, dpi=100)
+    return Path(out_png)

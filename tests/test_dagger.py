@@ -1,0 +1,153 @@
+"""DAgger (``passnav train --algo dagger``): it learns, it resumes exactly, its dataset stays
+under its cap, and ``--init`` starts PPO from a student and changes only what it says."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+from helpers import LEVELS, mirrored_set, passnav
+
+from passnav.envs.passage_nav import PassageNavEnv
+from passnav.evaluation.evaluate import EvalRequest, evaluate
+from passnav.evaluation.policies import PolicySpec
+from passnav.rl.checkpoint import load_checkpoint, load_policy
+from passnav.rl.imitation import AggregateDataset
+from passnav.teachers import ScriptedTeacher, TeacherConfig, fly_scripted
+from passnav.training.config import ConfigError, resolve_config
+from passnav.training.train import train
+
+SEED = 700
+
+
+def dagger_config(levels, steps, **extra):
+    """DAgger on the two mirrored corridors (curriculum none: it flies `levels`)."""
+    return resolve_config("paper", overrides={
+        "algo": "dagger", "levels": [str(levels)], "ppo.total_timesteps": steps,
+        "ppo.seed": 3, "ppo.torch_threads": 1, "dagger.steps_per_round": 400,
+        "dagger.batch_size": 64, "dagger.epochs": 6, "dagger.learning_rate": 1e-3,
+        "dagger.val_levels": 2, **extra})
+
+
+@pytest.fixture(scope="module")
+def mirrored(tmp_path_factory):
+    return mirrored_set(tmp_path_factory.mktemp("mirrored"))
+
+
+@pytest.mark.slow
+def test_dagger_learns_what_no_constant_action_flies(mirrored, tmp_path):
+    env = PassageNavEnv(level=mirrored)
+    teacher = ScriptedTeacher()
+    for level in (0, 1):  # the default (soft) teacher flies both, from several starts
+        assert all(fly_scripted(env, SEED + k, level, teacher).success for k in range(5))
+    for a in (-0.3, 0.0, 0.3):  # a constant action fails one side
+        per = [np.mean([fly_scripted(env, SEED + k, lv, lambda e, a=a: np.array([a, 0.0])).success
+                        for k in range(5)]) for lv in (0, 1)]
+        assert min(per) == 0.0, a
+    env.close()
+    result = train(dagger_config(mirrored, 2400), tmp_path / "run", progress=False)
+    assert result.updates == 6 and result.global_step == 2400
+    summary, _ = evaluate(EvalRequest(PolicySpec(checkpoint=str(result.final_checkpoint)),
+                                      str(mirrored), sets=1, episodes=20, seed=SEED, workers=1))
+    assert summary["success"]["mean"] >= 0.9, summary["success"]
+    per_level = summary["per_level"]
+    assert min(v["success"] for v in per_level.values()) >= 0.8, per_level
+    rows = (tmp_path / "run" / "metrics.csv").read_text().splitlines()
+    assert len(rows) == 7 and rows[0].startswith("update,global_step,beta")
+    assert (tmp_path / "run" / "training_curves.png").stat().st_size > 0
+
+
+def test_resume_gives_the_same_dataset_and_weights(mirrored, tmp_path):
+    whole = train(dagger_config(mirrored, 800), tmp_path / "whole", progress=False)
+    train(dagger_config(mirrored, 400), tmp_path / "split", progress=False)
+    resumed = train(dagger_config(mirrored, 800), tmp_path / "split", resume=True,
+                    progress=False)
+    assert resumed.updates == whole.updates == 2
+    a, b = (load_checkpoint(r.final_checkpoint)["model"] for r in (whole, resumed))
+    assert all(torch.equal(a[k], b[k]) for k in a)
+    da, db = (np.load(tmp_path / run / "checkpoints" / "dataset.npz")
+              for run in ("whole", "split"))
+    assert np.array_equal(da["obs"], db["obs"]) and np.array_equal(da["labels"], db["labels"])
+    assert len(da["labels"]) == 800
+    assert ((tmp_path / "whole" / "metrics.csv").read_text()
+            .count("\n") == (tmp_path / "split" / "metrics.csv").read_text().count("\n") == 3)
+
+
+def test_the_dataset_cap_holds_and_keeps_the_newest():
+    shape = (1, 50, 150)
+    cap_mb = 0.1  # 104,857 bytes: 13 samples of 7,508 bytes
+    data = AggregateDataset(shape, cap_mb)
+    assert data.capacity == 13
+    for step in range(40):
+        data.add(np.full((1, *shape), step % 256, np.uint8), [[step, -step]])
+        assert data.nbytes <= cap_mb * 2**20
+    obs, labels = data.arrays()
+    assert data.size == 13 and data.seen == 40
+    assert sorted(labels[:, 0].tolist()) == list(range(27, 40))  # FIFO: the 13 newest
+    assert all(int(o[0, 0, 0]) == int(y) for o, y in zip(obs, labels[:, 0], strict=True))
+    with pytest.raises(ValueError, match="uint8"):
+        data.add(np.zeros((1, *shape), np.float32), [[0, 0]])
+
+
+def test_init_loads_a_student_and_changes_only_what_it_says(mirrored, tmp_path):
+    student = train(dagger_config(mirrored, 400), tmp_path / "student", progress=False)
+    ppo_overrides = {"levels": [str(mirrored)], "init": str(student.final_checkpoint),
+                     "ppo.n_steps": 128, "ppo.batch_size": 64, "ppo.n_epochs": 2,
+                     "ppo.total_timesteps": 128, "ppo.critic_warmup_updates": 1,
+                     "ppo.log_std_init": -1.5, "ppo.torch_threads": 1,
+                     "eval_every_updates": 0, "env.obs_dtype": "uint8"}
+    tuned = train(resolve_config("fast", overrides=ppo_overrides), tmp_path / "tuned",
+                  progress=False)
+    before = load_policy(student.final_checkpoint).state_dict()
+    after = load_policy(tuned.final_checkpoint).state_dict()
+    for key in before:
+        if key.startswith("critic."):  # the warm-up moves the critic's head only
+            continue
+        if key == "log_std":  # reset to ppo.log_std_init
+            assert torch.allclose(after[key], torch.full((2,), -1.5))
+        else:
+            assert torch.equal(before[key], after[key]), key
+    assert any(not torch.equal(before[k], after[k]) for k in before if k.startswith("critic."))
+    # without the warm-up, the first update moves the actor
+    moved = train(resolve_config("fast", overrides={**ppo_overrides,
+                                                    "ppo.critic_warmup_updates": 0}),
+                  tmp_path / "moved", progress=False)
+    moved_sd = load_policy(moved.final_checkpoint).state_dict()
+    assert not torch.equal(before["actor_mean.4.weight"], moved_sd["actor_mean.4.weight"])
+
+
+def test_bad_dagger_settings_fail_in_one_line(tmp_path):
+    with pytest.raises(ConfigError, match="init: a DAgger run"):
+        resolve_config("paper", overrides={"algo": "dagger", "init": "x.pt"})
+    with pytest.raises(ConfigError, match="curriculum.kind 'plr'"):
+        resolve_config("paper", overrides={"algo": "dagger", "curriculum.kind": "plr"})
+    with pytest.raises(ConfigError, match="dagger.teacher.closing_time"):
+        resolve_config("paper", overrides={"algo": "dagger", "dagger.teacher.closing_time": 0})
+    r = passnav("train", "--algo", "ppo", "--out", tmp_path / "r", "--init", tmp_path / "no.pt",
+                "--steps", "64")
+    assert r.returncode == 2 and "no.pt" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_teacher_settings_steer_as_documented():
+    cfg = TeacherConfig()
+    assert cfg.closing_time == 1.5 and cfg.lookahead == "next"
+    env = PassageNavEnv(level=LEVELS / "main")
+    env.reset(seed=1)
+    soft, hard = ScriptedTeacher(), ScriptedTeacher({"closing_time": 0.5})
+    err = env.unwrapped.level.walls[0].passage.y - env.unwrapped.drone_position[1]
+    assert soft(env)[0] == pytest.approx(np.clip(err / (0.6 * 1.5), -1, 1))
+    assert hard(env)[0] == pytest.approx(np.clip(err / (0.6 * 0.5), -1, 1))
+    # blend: just past wall 1 the target is still its passage, 1 m past the slab the next one
+    blend = ScriptedTeacher({"lookahead": "blend", "blend_distance": 1.0})
+    u = env.unwrapped
+    w0, w1 = u.level.walls[:2]
+    clear = w0.x + w0.thickness / 2 + u.config.drone.radius
+    u._passed = 1
+    for x, want in ((w0.x + 0.01, w0.passage), (clear + 1.0, w1.passage)):
+        u.world.reset_drone(np.array([x, 0.0, 2.0]), np.array([0.4, 0.0, 0.0]))
+        assert blend.target(env) == pytest.approx([want.y, want.z])
+    u.world.reset_drone(np.array([clear + 0.5, 0.0, 2.0]), np.array([0.4, 0.0, 0.0]))
+    mid = [(w0.passage.y + w1.passage.y) / 2, (w0.passage.z + w1.passage.z) / 2]
+    assert blend.target(env) == pytest.approx(mid)
+    assert ScriptedTeacher().target(env) == pytest.approx([w1.passage.y, w1.passage.z])
+    env.close()
