@@ -96,8 +96,9 @@ class OptionalValueCommand(TyperCommand):
         return super().parse_args(ctx, filled)
 
 
-#: What ``passnav train --curriculum`` (no value) trains with.
-RECOMMENDED_CURRICULUM = "plr"
+#: What ``passnav train --curriculum`` (no value) trains with: the pilot preset's random
+#: corridors of the whole space, flown by the DAgger student under the teacher.
+RECOMMENDED_CURRICULUM = "random"
 CURRICULA = ("ladder", "plr", "random")
 
 
@@ -227,8 +228,10 @@ def train_cmd(
                                           help="Run YAML (ppo:, levels:, n_envs:, env:)."),
     preset: Optional[str] = typer.Option(
         None, help="Base settings: paper (Table 1 exactly) | fast (paper with lr 3e-4, 10 "
-        "epochs) | pilot (the shipped pilot's recipe: PLR, fast, action std e^-1, reward x 1, "
-        "200k steps). Default: paper, or pilot with --curriculum."),
+        "epochs) | pilot (the shipped pilot's recipe: DAgger from the scripted teacher, 80k "
+        "steps on whole-space corridors) | pilot_ppo (PPO from reward: PLR, fast, action std "
+        "e^-1, reward x 1, 200k steps). Default: paper; pilot with --curriculum [random]; "
+        "pilot_ppo with --curriculum plr|ladder."),
     stack: Optional[int] = typer.Option(None, help="Frames in the stack, 1-5 (paper: 3)."),
     steps: Optional[int] = typer.Option(None, help="Total env steps (paper: 100000)."),
     seed: Optional[int] = typer.Option(None, help="Seed (paper: 2024)."),
@@ -245,11 +248,12 @@ def train_cmd(
         None, help="Observation: gray (paper) | depth (the depth-sensor baseline) | rgb."),
     curriculum: Optional[str] = typer.Option(
         None, metavar="[ladder|plr|random]",
-        help="Train on generated levels chosen by a scheduler: ladder (difficulty stages, the "
-        "shipped passnav/data/curriculum/ladder.yaml) | plr (prioritized level replay) | random "
-        f"(a new random corridor every episode). --curriculum alone: {RECOMMENDED_CURRICULUM} "
-        "(the recommended one) with the pilot preset, the shipped pilot's recipe. --levels is "
-        "then the evaluation set."),
+        help="Train on generated levels. --curriculum alone (or random): the pilot preset, "
+        "the shipped pilot's recipe: DAgger, a camera student that learns from the privileged "
+        "scripted teacher (not from reward) on random corridors of the whole space. ladder "
+        "(difficulty stages, passnav/data/curriculum/ladder.yaml) | plr (prioritized level "
+        "replay), or random with --algo ppo, drive PPO, which learns from reward: the "
+        "pilot_ppo preset. --levels is then the evaluation set."),
     curriculum_config: Optional[Path] = typer.Option(
         None, help="YAML for the scheduler: a ladder (stages:, window:, ...), PLR settings "
         "(buffer_size:, temperature:, ...) or, for random, a generator config."),
@@ -258,18 +262,26 @@ def train_cmd(
         "its weights, log_std reset to ppo.log_std_init. See ppo.critic_warmup_updates and "
         "ppo.anchor_coef."),
 ) -> None:
-    """Train the paper's PPO pilot. Flags override the YAML, the YAML overrides the preset.
+    """Train a pilot. Flags override the YAML, the YAML overrides the preset.
 
-    With --curriculum the levels come from a scheduler; the stage (ladder) or the replay
-    buffer (plr) is shown in the progress bar, logged to metrics.csv (cur_* columns) and kept
-    in the run directory, so --resume continues the curriculum where it stopped.
+    Default: the paper's PPO (Table 1) on --levels, learning from reward. --curriculum (alone
+    or random): the shipped pilot's recipe, DAgger: a camera student imitates the privileged
+    scripted teacher on random whole-space corridors; it learns from the teacher, not from
+    reward (metrics.csv has a row per round). --curriculum plr|ladder: PPO on levels chosen by
+    that scheduler; its stage or replay buffer is shown, logged (cur_* columns) and resumed.
+    --init POLICY starts PPO from a student (fine-tuning from reward).
 
     Writes config.yaml, metrics.csv, checkpoints/{last,best,final}.pt and
     training_curves.png into --out. --resume continues an interrupted run (even a killed one)
     from checkpoints/last.pt with the same step count, optimiser and RNG state.
     """
     from passnav.rl.ppo import TrainingDiverged
-    from passnav.training.config import CURRICULUM_PRESET, resolve_config, resolve_resume_config
+    from passnav.training.config import (
+        CURRICULUM_PRESET,
+        PPO_CURRICULUM_PRESET,
+        resolve_config,
+        resolve_resume_config,
+    )
     from passnav.training.train import train
 
     overrides = {"ppo.total_timesteps": steps, "ppo.seed": seed, "env.frame_stack": stack,
@@ -290,7 +302,9 @@ def train_cmd(
             overrides[f"curriculum.{curriculum}"] = section[curriculum]
     if not resume:
         if preset is None:
-            preset = CURRICULUM_PRESET if curriculum is not None else "paper"
+            dagger = curriculum == "random" and algo in (None, "dagger")
+            preset = ("paper" if curriculum is None else CURRICULUM_PRESET if dagger
+                      else PPO_CURRICULUM_PRESET)
         cfg = resolve_config(preset, config, overrides)
     else:  # the run's own config, with any options (only --steps may differ) on top
         cfg = resolve_resume_config(out, config, overrides) if config or overrides else None

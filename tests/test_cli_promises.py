@@ -47,10 +47,10 @@ def trained(monkeypatch):
 
 
 def test_curriculum_alone_trains_the_recommended_one(trained, tmp_path):
-    assert RECOMMENDED_CURRICULUM == "plr"
-    assert trained("--curriculum", "--out", tmp_path / "a") == "plr"  # followed by an option
-    assert trained("--out", tmp_path / "b", "--curriculum") == "plr"  # last on the line
-    assert trained("--curriculum", "--steps", 64, "--out", tmp_path / "c") == "plr"
+    assert RECOMMENDED_CURRICULUM == "random"
+    assert trained("--curriculum", "--out", tmp_path / "a") == "random"  # followed by an option
+    assert trained("--out", tmp_path / "b", "--curriculum") == "random"  # last on the line
+    assert trained("--curriculum", "--steps", 64, "--out", tmp_path / "c") == "random"
 
 
 @pytest.mark.parametrize("kind", ["ladder", "plr", "random"])
@@ -69,7 +69,8 @@ def test_curriculum_alone_is_the_pilot_recipe_and_no_flag_is_the_paper(monkeypat
         result = runner.invoke(app, ["train", *args, "--out", str(tmp_path / "r")])
         assert result.exit_code == 0, result.output
     assert seen[0] == resolve_config("pilot")  # the shipped pilot's recipe, whole
-    assert seen[0].curriculum.kind == "plr" and seen[0].ppo.total_timesteps == 200_000
+    assert seen[0].algo == "dagger" and seen[0].curriculum.kind == "random"
+    assert seen[0].ppo.total_timesteps == 80_000
     assert seen[1] == resolve_config("paper")  # Table 1 stays the plain default
 
 

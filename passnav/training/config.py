@@ -22,21 +22,41 @@ from passnav.envs.config import EnvConfig
 from passnav.rl.baselines import OffPolicyConfig
 from passnav.rl.checkpoint import CheckpointError
 from passnav.rl.ppo import PRESETS, PPOConfig
-from passnav.training.dagger_config import DaggerConfig
+from passnav.training.dagger_config import DaggerConfig, whole_space
 
 #: Whole-run presets, the base layer of :func:`resolve_config`: the PPO presets of
-#: :data:`passnav.rl.ppo.PRESETS` (``paper`` is Table 1 exactly), and ``pilot``, the recipe of
-#: the shipped default pilot: PLR over generated 5-wall corridors, the ``fast`` PPO settings,
-#: initial action std e^-1, reward x 1 and 200k steps on 2 envs (docs/results.md, "A pilot for
-#: any corridor"; experiments/plr_reward1/config.yaml is the same recipe as a file).
+#: :data:`passnav.rl.ppo.PRESETS` (``paper`` is Table 1 exactly), ``pilot`` and ``pilot_ppo``.
+#:
+#: * ``pilot``: the shipped default pilot's recipe, what ``passnav train --curriculum`` runs:
+#:   DAgger from the privileged scripted teacher (soft gain, closing time 1.5 s), 16 rounds of
+#:   5,000 env steps (80k), on 300 corridors of the generator's whole space from the training
+#:   seed stream, with image noise, wind and camera tilt drawn per episode. It learns from the
+#:   teacher, not from reward (docs/results.md, "A camera pilot taught by a privileged
+#:   teacher"; experiments/dagger/base.yaml is the same recipe as a file).
+#: * ``pilot_ppo``: the earlier recipe, PPO from pixels and reward alone: PLR over generated
+#:   5-wall corridors, the ``fast`` PPO settings, initial action std e^-1, reward x 1 and 200k
+#:   steps on 2 envs (docs/results.md, "A pilot for any corridor";
+#:   experiments/plr_reward1/config.yaml). ``passnav train --curriculum plr|ladder`` uses it.
+PILOT_DAGGER: dict[str, Any] = {
+    "steps_per_round": 5000, "epochs": 4, "max_updates_per_round": 400,
+    "teacher": {"closing_time": 1.5, "lookahead": "next"},
+    "noise_max": 0.2, "wind_max": 1.0, "tilt_max": 0.1}
 TRAIN_PRESETS: dict[str, dict[str, Any]] = {
     "paper": {"ppo": dict(PRESETS["paper"])},
     "fast": {"ppo": dict(PRESETS["fast"])},
-    "pilot": {"ppo": {**PRESETS["fast"], "log_std_init": -1.0, "total_timesteps": 200_000},
-              "n_envs": 2, "env": {"reward": {"scale": 1.0}}, "curriculum": {"kind": "plr"}},
+    "pilot": {"algo": "dagger", "ppo": {**PRESETS["paper"], "total_timesteps": 80_000,
+                                        "torch_threads": 1},
+              "env": {"obs_dtype": "uint8"},
+              "curriculum": {"kind": "random", "random": whole_space().model_dump(mode="json")},
+              "dagger": PILOT_DAGGER},
+    "pilot_ppo": {"ppo": {**PRESETS["fast"], "log_std_init": -1.0, "total_timesteps": 200_000},
+                  "n_envs": 2, "env": {"reward": {"scale": 1.0}}, "curriculum": {"kind": "plr"}},
 }
-#: The preset of ``passnav train --curriculum`` (when no --preset is given).
+#: The preset of ``passnav train --curriculum`` alone or ``--curriculum random`` (when no
+#: --preset is given); PPO_CURRICULUM_PRESET is that of ``--curriculum plr|ladder``, whose
+#: schedulers drive PPO.
 CURRICULUM_PRESET = "pilot"
+PPO_CURRICULUM_PRESET = "pilot_ppo"
 
 
 class ConfigError(PassnavError, ValueError):
@@ -72,7 +92,7 @@ class TrainConfig(BaseModel):
         "ppo.log_std_init. It is also the anchor of ppo.anchor_coef. None: a fresh network.")
     dagger: DaggerConfig = Field(
         default_factory=DaggerConfig, description="DAgger settings (algo dagger); its corridors "
-        "come from dagger.generator unless curriculum.kind is none (then from `levels`).")
+        "come from curriculum.random (kind random) or are `levels` (kind none).")
     curriculum: CurriculumSettings = Field(
         default_factory=CurriculumSettings,
         description="Training levels from a scheduler (ladder | plr | random); `levels` is then "
@@ -89,7 +109,7 @@ class TrainConfig(BaseModel):
                                  "PPO fine-tuning)")
             if self.curriculum.kind not in ("none", "random"):
                 raise ValueError(f"curriculum.kind {self.curriculum.kind!r}: dagger draws its "
-                                 "corridors uniformly (random, from dagger.generator) or flies "
+                                 "corridors uniformly (random, from curriculum.random) or flies "
                                  "`levels` (none)")
         if self.ppo.n_steps % self.n_envs:
             raise ValueError(

@@ -33,6 +33,8 @@ class DaggerConfig(StrictModel):
     join an aggregate dataset (uint8 observations, at most ``max_dataset_mb``; the oldest
     samples go first), then the actor is fitted on the aggregate. The budget is
     ``ppo.total_timesteps`` (rounds = ceil(total / steps_per_round)); the seed is ``ppo.seed``.
+    The corridors come from ``curriculum.random`` (``curriculum.kind`` random; its seed +
+    ppo.seed seeds the training stream), or are ``levels`` (``curriculum.kind`` none).
     """
 
     steps_per_round: int = Field(5000, ge=1, description="Env steps collected per round.")
@@ -53,16 +55,13 @@ class DaggerConfig(StrictModel):
     max_dataset_mb: float = Field(2048.0, gt=0, description="Memory cap of the aggregate "
                                   "(observations and labels), MiB; FIFO beyond it.")
     train_levels: int = Field(300, ge=1, description="Training corridors drawn from the "
-                              "generator's training seed stream (indices 0..n-1).")
+                              "training seed stream of curriculum.random (indices 0..n-1).")
     val_levels: int = Field(20, ge=1, description="Validation corridors: the same stream, the "
                             "next indices; flown once each by the student after every round.")
     teacher: TeacherConfig = Field(default_factory=TeacherConfig,
                                    description="The scripted teacher's settings.")
     check_teacher: bool = Field(True, description="Fly the teacher once on every training "
                                 "corridor first (with wind_max) and drop those it fails.")
-    generator: GeneratorConfig = Field(
-        default_factory=whole_space, description="Distribution of the training and validation "
-        "corridors (default: the whole space); its seed + ppo.seed seeds the stream.")
     noise_max: float = Field(0.0, ge=0, le=1, description="Image-noise strength drawn per "
                              "episode from U(0, noise_max) (0: the env's own).")
     wind_max: float = Field(0.0, ge=0, description="Wind gust peak drawn per episode from "

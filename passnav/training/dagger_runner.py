@@ -4,7 +4,7 @@ checkpoints, the episode runner, the progress bar).
 
 One run::
 
-    corridors   train_levels + val_levels drawn from the generator's TRAINING seed stream
+    corridors   train_levels + val_levels drawn from curriculum.random's TRAINING seed stream
                 (generator seed + ppo.seed; levels/ is never touched), written to
                 RUN/levels/; with check_teacher, the teacher flies each training corridor
                 once (wind_max on) and the ones it fails are dropped (counted in
@@ -67,7 +67,8 @@ def _corridors(cfg: TrainConfig, root: Path) -> tuple[list[Path], list[Path]]:
     if cfg.curriculum.kind == "none":
         dirs = discover_all(cfg.levels)
         return dirs, dirs[: d.val_levels]
-    gen = d.generator.model_copy(update={"seed": d.generator.seed + cfg.ppo.seed})
+    base = cfg.curriculum.random
+    gen = base.model_copy(update={"seed": base.seed + cfg.ppo.seed})
     paths = []
     for index in range(d.train_levels + d.val_levels):
         out = root / f"{'train' if index < d.train_levels else 'val'}_{index:05d}"
