@@ -1,9 +1,11 @@
-"""The recipe's confirmation table: every seed against the issue's bars, the mean and the
-minimum over seeds, from the committed files of experiments/recipe/run.sh in
-docs/data/recipe/control_sSEED/ (eval_SETSx100.json, noise_SETSx100/robustness.json,
-metrics.csv).
+"""A confirmation table: every seed against the issue's bars, the mean and the minimum over
+seeds, from the committed files of experiments/recipe/run.sh in docs/data/recipe/control_sSEED/
+(eval_SETSx100.json, noise_SETSx100/robustness.json, metrics.csv), or, with ``--pilot``, of
+experiments/dagger/confirm.sh in docs/data/pilot/sSEED/ (also wind_tilt_SETSx100.json and
+train_time.json; the teacher issue's bars).
 
-    .venv/bin/python scripts/recipe_report.py        # writes docs/data/recipe/summary.*
+    .venv/bin/python scripts/recipe_report.py          # writes docs/data/recipe/summary.*
+    .venv/bin/python scripts/recipe_report.py --pilot  # writes docs/data/pilot/summary.*
 
 Writes ``summary.csv`` (one row per seed), ``summary.json`` (rows, and per test the mean, the
 minimum, the bar and whether the minimum meets it), ``summary.png`` (each seed per test, with
@@ -33,6 +35,12 @@ DATA = ROOT / "docs" / "data" / "recipe"
 #: The issue's bars: test -> minimum success over seeds.
 BARS = {"main": 0.97, "gen1": 0.97, "gen2": 0.97, "heldout": 0.95,
         "noise_0.05": 0.97, "noise_0.1": 0.96, "noise_0.15": 0.95}
+#: The teacher issue's bars for the DAgger pilot (``--pilot``; heldout_wind_tilt: levels/heldout
+#: with wind gusts 1.0 m/s^2 and camera tilt 0.1 rad per m/s^2).
+PILOT_DATA = ROOT / "docs" / "data" / "pilot"
+PILOT_BARS = {"main": 0.99, "gen1": 0.99, "gen2": 0.99, "heldout": 0.97,
+              "noise_0.05": 0.98, "noise_0.1": 0.97, "noise_0.15": 0.96,
+              "heldout_wind_tilt": 0.95}
 
 
 def _largest(paths) -> Path | None:
@@ -44,8 +52,8 @@ def _largest(paths) -> Path | None:
 def rows(data: Path = DATA) -> list[dict]:
     """One dict per seed: success mean/std and sets per test, steps, held-out breakdowns."""
     out = []
-    for run in sorted(p for p in data.glob("*_s*") if p.is_dir()):
-        name, _, seed = run.name.rpartition("_s")
+    for run in sorted(p for p in data.glob("*s[0-9]*") if p.is_dir()):
+        name, seed = re.fullmatch(r"(.*?)_?s(\d+)", run.name).groups()
         row: dict = {"name": name, "seed": int(seed)}
         metrics = run / "metrics.csv"
         steps_at: dict[int, int] = {}  # update -> env steps after it
@@ -73,6 +81,16 @@ def rows(data: Path = DATA) -> list[dict]:
             key = f"noise_{r['noise']:g}"
             row[f"{key}_success"], row[f"{key}_std"] = r["success"]["mean"], r["success"]["std"]
             row[f"{key}_sets"] = r["sets"]
+        wind = _largest(run.glob("wind_tilt_*x100.json"))
+        if wind is not None:
+            r = json.loads(wind.read_text())["results"][0]
+            row["heldout_wind_tilt_success"] = r["success"]["mean"]
+            row["heldout_wind_tilt_std"], row["heldout_wind_tilt_sets"] = (r["success"]["std"],
+                                                                           r["sets"])
+        if (run / "train_time.json").is_file():
+            cost = json.loads((run / "train_time.json").read_text())
+            row["train_cpu_min"] = round((cost["train_cpu_s"] + cost["train_sys_s"]) / 60, 1)
+            row["train_wall_min"] = round(cost["train_wall_s"] / 60, 1)
         snaps = heldout_over_training(run, steps_at)
         if snaps:
             row["heldout_over_training"] = snaps + [[row["steps"], row["heldout_success"]]]
@@ -104,10 +122,10 @@ def weak_corridors(per_level: dict, below: float = 0.8) -> dict:
     return {"flown": len(per_level), "below": below, "weak": len(weak), "worst": worst}
 
 
-def verdict(table: list[dict]) -> dict[str, dict]:
+def verdict(table: list[dict], bars: dict[str, float] = BARS) -> dict[str, dict]:
     """Per test: every seed's success, the mean, the minimum, the bar, and min >= bar."""
     out = {}
-    for test, bar in BARS.items():
+    for test, bar in bars.items():
         vals = [r[f"{test}_success"] for r in table if f"{test}_success" in r]
         if vals:
             out[test] = {"seeds": vals, "mean": sum(vals) / len(vals), "min": min(vals),
@@ -157,7 +175,7 @@ def markdown(table: list[dict], summary: dict[str, dict]) -> str:
     return "\n".join(lines)
 
 
-def figure(table: list[dict], summary: dict[str, dict]) -> bytes:
+def figure(table: list[dict], summary: dict[str, dict], title: str = "the recipe") -> bytes:
     import matplotlib.pyplot as plt
 
     tests = list(summary)
@@ -169,16 +187,17 @@ def figure(table: list[dict], summary: dict[str, dict]) -> bytes:
         ax.hlines(summary[t]["bar"], j - 0.35, j + 0.35, color="k", ls="--", lw=1,
                   label="bar (min over seeds)" if j == 0 else None)
     ax.set_xticks(range(len(tests)))
-    ax.set_xticklabels([t.replace("noise_", "main, noise ") for t in tests], fontsize=8)
+    ax.set_xticklabels([t.replace("noise_", "main, noise ").replace("_wind_tilt", "\nwind+tilt")
+                        for t in tests], fontsize=8)
     ax.set_ylabel("deterministic success")
     ax.set_ylim(min(0.5, min(summary[t]["min"] for t in tests) - 0.05), 1.01)
-    ax.set_title("the recipe, every seed against the issue's bars")
+    ax.set_title(f"{title}, every seed against the issue's bars")
     ax.legend(fontsize=8, loc="lower left")
     fig.tight_layout()
     return figure_png(fig)
 
 
-def curves(data: Path, table: list[dict]) -> bytes:
+def curves(data: Path, table: list[dict], pilot: bool = False) -> bytes:
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, 3, figsize=(12, 3.4), sharex=True)
@@ -191,15 +210,16 @@ def curves(data: Path, table: list[dict]) -> bytes:
         steps = [float(x["global_step"]) for x in m]
         roll = [float(x["success_rate"] or "nan") for x in m]
         axes[0].plot(steps, roll, color=f"C{i}", lw=1, label=f"seed {r['seed']}")
-        ev = [(float(x["global_step"]), float(x["eval_success_rate"])) for x in m
-              if x.get("eval_success_rate")]
+        key = "val_success_rate" if "val_success_rate" in m[0] else "eval_success_rate"
+        ev = [(float(x["global_step"]), float(x[key])) for x in m if x.get(key)]
         axes[1].plot(*zip(*ev), "o-", color=f"C{i}", lw=1, ms=3, label=f"seed {r['seed']}")
         if r.get("heldout_over_training"):
             axes[2].plot(*zip(*r["heldout_over_training"]), "s-", color=f"C{i}", lw=1, ms=4,
                          label=f"seed {r['seed']}")
     axes[0].set_title("rollout success (training levels)", fontsize=9)
     axes[2].set_title("levels/heldout during training (1 x 100; last: 3 x 100)", fontsize=9)
-    axes[1].set_title("periodic eval, levels/main (10 episodes)", fontsize=9)
+    axes[1].set_title("periodic eval, levels/main (10 episodes)" if not pilot else
+                      "validation: 20 training-stream corridors", fontsize=9)
     for ax in axes:
         ax.set_xlabel("env steps")
         ax.set_ylim(0, 1.02)
@@ -211,12 +231,17 @@ def curves(data: Path, table: list[dict]) -> bytes:
 
 def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--data", type=Path, default=DATA)
+    ap.add_argument("--data", type=Path, default=None)
+    ap.add_argument("--pilot", action="store_true",
+                    help="the DAgger pilot's confirmation (docs/data/pilot, the teacher bars)")
     args = ap.parse_args(argv)
-    table = rows(args.data)
-    summary = verdict(table)
-    write_summary(args.data, table, {"seeds": table, "tests": summary},
-                  {"summary.png": figure(table, summary), "curves.png": curves(args.data, table)})
+    data = args.data or (PILOT_DATA if args.pilot else DATA)
+    table = rows(data)
+    summary = verdict(table, PILOT_BARS if args.pilot else BARS)
+    title = "the DAgger pilot" if args.pilot else "the recipe"
+    write_summary(data, table, {"seeds": table, "tests": summary},
+                  {"summary.png": figure(table, summary, title),
+                   "curves.png": curves(data, table, args.pilot)})
     print(markdown(table, summary))
 
 

@@ -151,3 +151,24 @@ def test_teacher_settings_steer_as_documented():
     assert blend.target(env) == pytest.approx(mid)
     assert ScriptedTeacher().target(env) == pytest.approx([w1.passage.y, w1.passage.z])
     env.close()
+
+
+def test_eval_wind_and_tilt_reach_the_env_and_bad_values_fail_in_one_line(tmp_path):
+    from passnav.cli import DEFAULT_POLICY, disturbance_overrides
+    from passnav.evaluation.evaluate import check_policy_matches
+
+    assert disturbance_overrides(0.0, 0.0) == {}
+    env = check_policy_matches(str(DEFAULT_POLICY), disturbance_overrides(1.0, 0.1))
+    assert env["disturbances"]["wind_accel"] == 1.0
+    assert env["disturbances"]["camera_tilt_gain"] == 0.1
+    assert disturbance_overrides(1.0, 0.1) == {"disturbances": {"wind_accel": 1.0,
+                                                                "camera_tilt_gain": 0.1}}
+    r = passnav("eval", "--levels", LEVELS / "main", "--sets", "1", "--episodes", "1",
+                "--wind", "-1")
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    assert r.stderr.strip().splitlines()[-1] == "error: --wind must be >= 0, got -1.0"
+    r = passnav("eval", "--levels", LEVELS / "main", "--sets", "1", "--episodes", "1",
+                "--workers", "1", "--wind", "1.0", "--tilt", "0.1", "--out", tmp_path / "ev")
+    assert r.returncode == 0, r.stderr[-800:]
+    meta = __import__("json").loads((tmp_path / "ev.json").read_text())["meta"]
+    assert meta["wind"] == 1.0 and meta["tilt"] == 0.1

@@ -28,18 +28,19 @@ from passnav.training.dagger_config import DaggerConfig, whole_space
 #: :data:`passnav.rl.ppo.PRESETS` (``paper`` is Table 1 exactly), ``pilot`` and ``pilot_ppo``.
 #:
 #: * ``pilot``: the shipped default pilot's recipe, what ``passnav train --curriculum`` runs:
-#:   DAgger from the privileged scripted teacher (soft gain, closing time 1.5 s), 16 rounds of
+#:   DAgger from the privileged scripted teacher (soft gain, closing time 1.5 s, blended
+#:   look-ahead), 16 rounds of
 #:   5,000 env steps (80k), on 300 corridors of the generator's whole space from the training
 #:   seed stream, with image noise, wind and camera tilt drawn per episode. It learns from the
 #:   teacher, not from reward (docs/results.md, "A camera pilot taught by a privileged
-#:   teacher"; experiments/dagger/base.yaml is the same recipe as a file).
+#:   teacher"; experiments/dagger/blend.yaml is the same recipe as a file).
 #: * ``pilot_ppo``: the earlier recipe, PPO from pixels and reward alone: PLR over generated
 #:   5-wall corridors, the ``fast`` PPO settings, initial action std e^-1, reward x 1 and 200k
 #:   steps on 2 envs (docs/results.md, "A pilot for any corridor";
 #:   experiments/plr_reward1/config.yaml). ``passnav train --curriculum plr|ladder`` uses it.
 PILOT_DAGGER: dict[str, Any] = {
     "steps_per_round": 5000, "epochs": 4, "max_updates_per_round": 400,
-    "teacher": {"closing_time": 1.5, "lookahead": "next"},
+    "teacher": {"closing_time": 1.5, "lookahead": "blend", "blend_distance": 1.0},
     "noise_max": 0.2, "wind_max": 1.0, "tilt_max": 0.1}
 TRAIN_PRESETS: dict[str, dict[str, Any]] = {
     "paper": {"ppo": dict(PRESETS["paper"])},
