@@ -230,8 +230,8 @@ def train_cmd(
         None, help="Base settings: paper (Table 1 exactly) | fast (paper with lr 3e-4, 10 "
         "epochs) | pilot (the shipped pilot's recipe: DAgger from the scripted teacher, 80k "
         "steps on whole-space corridors) | pilot_ppo (PPO from reward: PLR, fast, action std "
-        "e^-1, reward x 1, 200k steps). Default: paper; pilot with --curriculum [random]; "
-        "pilot_ppo with --curriculum plr|ladder."),
+        "e^-1, reward x 1, 200k steps). Default: paper; pilot with --curriculum (alone or "
+        "random); pilot_ppo with --curriculum plr|ladder."),
     stack: Optional[int] = typer.Option(None, help="Frames in the stack, 1-5 (paper: 3)."),
     steps: Optional[int] = typer.Option(None, help="Total env steps (paper: 100000)."),
     seed: Optional[int] = typer.Option(None, help="Seed (paper: 2024)."),
@@ -264,16 +264,22 @@ def train_cmd(
 ) -> None:
     """Train a pilot. Flags override the YAML, the YAML overrides the preset.
 
-    Default: the paper's PPO (Table 1) on --levels, learning from reward. --curriculum (alone
-    or random): the shipped pilot's recipe, DAgger: a camera student imitates the privileged
-    scripted teacher on random whole-space corridors; it learns from the teacher, not from
-    reward (metrics.csv has a row per round). --curriculum plr|ladder: PPO on levels chosen by
-    that scheduler; its stage or replay buffer is shown, logged (cur_* columns) and resumed.
-    --init POLICY starts PPO from a student (fine-tuning from reward).
+    Default: the paper's PPO (Table 1) on --levels; it learns from reward.
+
+    --curriculum (alone, or random): the shipped pilot's recipe, DAgger. A
+    camera student imitates the privileged scripted teacher on random
+    corridors of the whole space; it learns from the teacher, not from reward.
+    metrics.csv has a row per round.
+
+    --curriculum plr|ladder: PPO on levels chosen by that scheduler; its stage
+    or replay buffer is shown, logged (cur_* columns) and resumed.
+
+    --init POLICY: PPO from a student (fine-tuning from reward).
 
     Writes config.yaml, metrics.csv, checkpoints/{last,best,final}.pt and
-    training_curves.png into --out. --resume continues an interrupted run (even a killed one)
-    from checkpoints/last.pt with the same step count, optimiser and RNG state.
+    training_curves.png into --out. --resume continues an interrupted run
+    (even a killed one) from checkpoints/last.pt, with the same step count,
+    optimiser and RNG state.
     """
     from passnav.rl.ppo import TrainingDiverged
     from passnav.training.config import (
@@ -324,9 +330,10 @@ def train_cmd(
 
 
 #: The default pilot of demo, eval, robustness / noise-test and export: the `pilot` preset's
-#: pilot of the seed with the median result of its 3 (docs/results.md, "A pilot for any
-#: corridor"). The paper preset's pilot ships beside it.
-DEFAULT_POLICY_NAME = "plr_reward1_s2024"
+#: (DAgger) pilot of the seed with the median result of its 3 (docs/results.md, "A camera
+#: pilot taught by a privileged teacher"). The paper preset's pilot ships beside it; the
+#: earlier PPO pilot (plr_reward1_s2024) stays in the package too.
+DEFAULT_POLICY_NAME = "dagger_s2025"
 PAPER_POLICY_NAME = "paper_s2024"
 
 

@@ -18,7 +18,7 @@ CASES = [
     ("policies/fast_tuned_s2024/policy.pt", "policies/fast_tuned_s2024/eval_sets.json",
      "levels/gen2"),
 ]
-# The default pilot (policies/plr_reward1_s2024) is checked the same way, on levels/main, in
+# The default pilot (passnav.cli.DEFAULT_POLICY) is checked the same way, on levels/main, in
 # tests/test_default_policy.py: one evaluation there serves both checks.
 
 

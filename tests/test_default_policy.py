@@ -1,5 +1,6 @@
 """The default policy of demo, eval, robustness / noise-test and export is the shipped pilot of
-the `pilot` recipe (the preset `passnav train --curriculum` runs), and it flies levels/main."""
+the `pilot` recipe (the DAgger preset `passnav train --curriculum` runs), and it flies
+levels/main."""
 
 from __future__ import annotations
 
@@ -10,11 +11,11 @@ from passnav.cli import DEFAULT_POLICY, PAPER_POLICY
 from passnav.rl.checkpoint import policy_config
 from passnav.training.config import TrainConfig, resolve_config
 
-#: A floor for the default pilot on levels/main on a small budget, against regressions. NOT
-#: the issue's bar (0.95), which no seed of the recipe meets on all sets: this pilot flies
-#: main at 0.907 (10 x 100) and 0.917 (3 x 100; 0.89 on the first 100 episodes, the ones
-#: below); docs/results.md, "Confirmation".
-MAIN_BAR = 0.85
+#: A floor for the default pilot on levels/main on a small budget, against regressions: the
+#: DAgger pilot flies every one of main's 1,000 committed episodes (10 x 100), so the first
+#: 100 must reach the issue's 0.99 (docs/results.md, "A camera pilot taught by a privileged
+#: teacher").
+MAIN_BAR = 0.99
 
 
 def test_the_default_policy_is_a_pilot_of_the_shipped_recipe():
