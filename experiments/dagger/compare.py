@@ -4,7 +4,7 @@ scratch recipe, per seed, with env steps and training time (``train_min``: the s
 run's logged collection and update phases, wall clock, so it grows when runs share the
 cores). Reads committed files only:
 
-    docs/data/teachers/eval_3x100_ct1.5_blend.json        the teacher (no training)
+    docs/data/teachers/eval_3x100_teacher.json             the teacher (no training)
     docs/data/pilot/sSEED/eval_10x100.json                 the DAgger students (first 3 sets)
     docs/data/dagger/finetune_sSEED/eval_screen.json       PPO fine-tuning of a student
     docs/data/recipe/control_sSEED/eval_3x100.json         PPO from scratch (pilot_ppo)
@@ -43,7 +43,7 @@ def _metrics(path: Path) -> list[dict]:
 
 def rows() -> list[dict]:
     out = []
-    teacher = DATA / "teachers" / "eval_3x100_ct1.5_blend.json"
+    teacher = DATA / "teachers" / "eval_3x100_teacher.json"
     if teacher.is_file():
         out.append({"pilot": "teacher (scripted, privileged)", "seed": "-", "env_steps": 0,
                     "train_min": 0.0, **first_sets(teacher)})
