@@ -184,6 +184,16 @@ class ActorCritic(nn.Module):
         return dist.mean if deterministic else dist.sample()
 
 
+def actor_critic_for(obs_shape: tuple[int, ...], log_std_init: float = LOG_STD_INIT,
+                     separate_critic: bool = False) -> ActorCritic:
+    """The :class:`ActorCritic` for observations of ``obs_shape`` (C, H, W*stack); frames are
+    assumed square, so stack = W // H (what PPO and DAgger build from the env's space)."""
+    channels, height, width = obs_shape
+    return ActorCritic(stack=width // height, height=height, width_per_frame=height,
+                       log_std_init=log_std_init, channels=channels,
+                       separate_critic=separate_critic)
+
+
 def count_parameters(model: nn.Module, include_log_std: bool = False) -> int:
     """Number of trainable parameters, by default without the ``log_std`` vector."""
     return sum(

@@ -33,7 +33,7 @@ from torch import nn
 
 from passnav.rl.augment import photometric
 from passnav.rl.episodes import Episode, episode_stats, final_flag
-from passnav.rl.networks import ActorCritic
+from passnav.rl.networks import ActorCritic, actor_critic_for
 
 
 class PPOConfig(BaseModel):
@@ -298,10 +298,8 @@ class PPO:
         uint8 = vec_env.single_observation_space.dtype == np.uint8
         self.obs_dtype = torch.uint8 if uint8 else torch.float32
         if policy is None:
-            channels, height, width = self.obs_shape
-            policy = ActorCritic(stack=width // height, height=height, width_per_frame=height,
-                                 log_std_init=config.log_std_init, channels=channels,
-                                 separate_critic=config.separate_critic)
+            policy = actor_critic_for(self.obs_shape, config.log_std_init,
+                                      config.separate_critic)
         if tuple(policy.obs_shape) != self.obs_shape:
             raise ValueError(f"policy expects obs {policy.obs_shape}, env gives {self.obs_shape}")
         self.policy = policy.to(self.device)

@@ -38,10 +38,10 @@ from passnav.envs.passage_nav import PassageNavEnv
 from passnav.levels.generator import layout
 from passnav.levels.model import LEVEL_FILE, discover_all, load_level
 from passnav.levels.writers import write_level
-from passnav.rl.checkpoint import training_checkpoint, write_checkpoint
+from passnav.rl.checkpoint import set_rng_state, training_checkpoint, write_checkpoint
 from passnav.rl.episodes import episode_stats, evaluate_policy
 from passnav.rl.imitation import AggregateDataset, actor_parameters, fit_actor
-from passnav.rl.networks import ActorCritic, policy_actor
+from passnav.rl.networks import ActorCritic, actor_critic_for, policy_actor
 from passnav.rl.ppo import seed_everything
 from passnav.teachers.flyable import fly_scripted
 from passnav.teachers.scripted import ScriptedTeacher
@@ -173,12 +173,6 @@ class _ValEnv(PassageNavEnv):
         return super()._choose_level(options)
 
 
-def _make_policy(cfg: TrainConfig, env: PassageNavEnv) -> ActorCritic:
-    channels, height, width = env.observation_space.shape
-    return ActorCritic(stack=width // height, height=height, width_per_frame=height,
-                       log_std_init=cfg.ppo.log_std_init, channels=channels)
-
-
 def train_dagger(cfg: TrainConfig, out_dir: Path, checkpoint: dict | None,
                  progress: bool = True) -> TrainResult:
     """Train a DAgger student into ``out_dir`` (prepared by :func:`passnav.training.train.train`).
@@ -190,8 +184,6 @@ def train_dagger(cfg: TrainConfig, out_dir: Path, checkpoint: dict | None,
         progress: show a rich progress bar.
     """
     d, ckpt_dir = cfg.dagger, out_dir / "checkpoints"
-    if cfg.env.obs_dtype != "uint8":
-        cfg = cfg.model_copy(update={"env": cfg.env.model_copy(update={"obs_dtype": "uint8"})})
     seed_everything(cfg.ppo.seed)
     if cfg.ppo.torch_threads is not None:
         torch.set_num_threads(cfg.ppo.torch_threads)
@@ -202,15 +194,13 @@ def train_dagger(cfg: TrainConfig, out_dir: Path, checkpoint: dict | None,
     env_cfg = cfg.env.model_dump(mode="json")
     env = PassageNavEnv(level=[load_level(p) for p in train_dirs[:1]], config=env_cfg)
     val_env = _ValEnv(level=[load_level(p) for p in val_dirs], config=env_cfg)
-    policy = _make_policy(cfg, env)
+    policy = actor_critic_for(env.observation_space.shape, cfg.ppo.log_std_init)
     optimizer = torch.optim.Adam(actor_parameters(policy, d.loss == "nll"), lr=d.learning_rate)
     dataset = AggregateDataset(env.observation_space.shape, d.max_dataset_mb)
     fit_gen = torch.Generator().manual_seed(cfg.ppo.seed)
     rounds = math.ceil(cfg.ppo.total_timesteps / d.steps_per_round)
     done, best = 0, None
     if checkpoint is not None:
-        from passnav.rl.checkpoint import set_rng_state
-
         policy.load_state_dict(checkpoint["model"])
         optimizer.load_state_dict(checkpoint["optimizer"])
         done = int(checkpoint["update"])
