@@ -34,9 +34,9 @@ class EnvConfig(StrictModel):
     randomize_start: bool = Field(True, description="Draw (y, z) from the level's start region.")
     max_cached_levels: int = Field(
         1, ge=1,
-        description="Level bodies kept loaded in PyBullet. TinyRenderer draws parked levels "
-        "too (5.4 ms a frame with 20 parked vs 1.6 ms with 1), while reloading a level costs "
-        "~6 ms once per episode, so the default keeps only the active one.")
+        description="Level bodies kept loaded in PyBullet (least recently used removed beyond "
+        "it). A parked level is transparent (no render time) but costs the physics ~3.5 us a "
+        "sub-step, ~70 us an action at 40 Hz; reloading costs 3-170 ms once per episode.")
     drone: DroneConfig = DroneConfig()
     camera: CameraConfig = CameraConfig()
     reward: RewardConfig = RewardConfig()

@@ -16,7 +16,7 @@
   maximum speeds; the forward speed is constant. Values outside [-1, 1] are clipped
   (documented); NaN or a wrong shape raises ``ValueError``.
 * Reward: :mod:`passnav.envs.reward`; each term is in ``info``.
-* End: a collision (checked at every 240 Hz physics sub-step) terminates with
+* End: a collision (checked at every 40 Hz physics sub-step) terminates with
   ``info["collision"]``; crossing the exit line after the last wall terminates with
   ``info["is_success"]``; the step limit (``max_steps``, by default from the corridor's
   length: :func:`~passnav.envs.config.auto_step_limit`) truncates.
@@ -294,8 +294,8 @@ class PassageNavEnv(gym.Env):
         if cfg.obs_dtype == "uint8":
             frame = np.rint(np.clip(img, 0.0, 1.0) * 255.0).astype(np.uint8)
         w = cfg.camera.width
-        self._stack = np.roll(self._stack, -w, axis=2)
-        self._stack[:, :, -w:] = frame
+        self._stack[:, :, :-w] = self._stack[:, :, w:]  # oldest frame out (numpy copes with
+        self._stack[:, :, -w:] = frame                 # the overlap), newest in
 
     def render(self):
         """``rgb_array``: the camera view as the agent sees it, enlarged, beside a chase view.

@@ -29,6 +29,7 @@ from passnav.core.models import merge_nested
 from passnav.evaluation.policies import PolicySpec, episode_generator, load_actor, sb3_run_config
 from passnav.levels.model import discover_levels
 from passnav.rl.episodes import Episode, episode_stats, evaluate_policy
+from passnav.sim.drone import LEGACY_FLIGHT
 
 #: Fewer episodes than this per worker process run in the calling process instead.
 MIN_EPISODES_PER_WORKER = 25
@@ -190,7 +191,9 @@ def write_reports(summaries: list[dict[str, Any]], out: str | Path, meta: dict) 
 
 def check_policy_matches(checkpoint: str, env_kwargs: dict) -> dict:
     """The env kwargs a checkpoint was trained with, merged with ``env_kwargs``; refuses a
-    stack size the network was not built for."""
+    stack size the network was not built for. A checkpoint whose config predates the drone's
+    ``response`` field flies :data:`passnav.sim.drone.LEGACY_FLIGHT` (240 Hz, Euler gain),
+    the flight it was trained in."""
     from passnav.rl.checkpoint import load_checkpoint
 
     if str(checkpoint).endswith(".zip"):
@@ -200,6 +203,9 @@ def check_policy_matches(checkpoint: str, env_kwargs: dict) -> dict:
         ckpt = load_checkpoint(checkpoint, formats=("passnav-ckpt-v1", "passnav-policy-v1"))
         trained = dict(ckpt["config"].get("env", {}))
         stack = int(ckpt["meta"]["stack"])
+    drone = dict(trained.get("drone") or {})
+    if "response" not in drone:  # trained before 2026-12-15: in the 240 Hz Euler flight
+        trained["drone"] = {**LEGACY_FLIGHT, **drone, "response": LEGACY_FLIGHT["response"]}
     merged = merge_nested(trained, env_kwargs)  # e.g. noise.strength keeps the other noise fields
     want = merged.get("frame_stack", 3)
     if want != stack:

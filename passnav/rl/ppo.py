@@ -303,8 +303,10 @@ class PPO:
         if tuple(policy.obs_shape) != self.obs_shape:
             raise ValueError(f"policy expects obs {policy.obs_shape}, env gives {self.obs_shape}")
         self.policy = policy.to(self.device)
+        # fused: one kernel for all parameters instead of a Python loop of ~6 ops per
+        # tensor (the same update up to float rounding; ~10 ms less per Adam step here)
         self.optimizer = torch.optim.Adam(
-            self.policy.parameters(), lr=config.learning_rate, eps=config.adam_eps
+            self.policy.parameters(), lr=config.learning_rate, eps=config.adam_eps, fused=True
         )
         space = vec_env.single_action_space
         self.action_low, self.action_high = space.low, space.high

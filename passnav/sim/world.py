@@ -1,9 +1,16 @@
 """One PyBullet DIRECT client holding the drone and a cache of built levels.
 
 Every PyBullet call passes ``physicsClientId``, so several worlds live in one process. Levels
-are loaded on first use and, while the cache has room, *parked* far below the scene when another
-level is active; least-recently-used levels are removed when the cache is full. Switching levels
-never reconnects and never keeps more than ``max_cached_levels`` level bodies.
+are loaded on first use and, while the cache has room, *parked* when another level is active:
+moved far below the scene and made fully transparent, which TinyRenderer skips (drawn, 20
+parked levels took a frame from 1.1 to 2.3 ms; hidden, 1.2 ms). A parked level still costs
+the physics about 3.5 us a sub-step (a fixed-base multibody is stepped), so the default
+cache is one level. Least-recently-used levels are removed when the cache is full. Switching levels never
+reconnects and never keeps more than ``max_cached_levels`` level bodies.
+
+The drone's own sphere is transparent too, except in :meth:`World.render_view` (chase
+cameras): the nose camera sits in front of it looking forward, so it never sees it, and
+TinyRenderer would still rasterise it (about 4 % of a frame).
 """
 
 from __future__ import annotations
@@ -19,7 +26,7 @@ import pybullet as pb
 from passnav.core.errors import PassnavError
 from passnav.levels.model import Level
 from passnav.sim.camera import CameraConfig
-from passnav.sim.drone import GRAVITY, DroneConfig
+from passnav.sim.drone import GRAVITY, DroneConfig, response_gain
 
 PARK_DEPTH = -1000.0  # z of parked levels, far outside the camera's far plane
 #: TinyRenderer never returns from getCameraImage when the eye lies exactly in the plane of a
@@ -68,7 +75,10 @@ class World:
         pb.setGravity(0, 0, -GRAVITY, **self._cid)
         pb.setTimeStep(1.0 / drone.physics_hz, **self._cid)
         self._levels: OrderedDict[str, int] = OrderedDict()
+        #: each loaded body's visual shapes: (link, shape index, rgba), to hide and show it
+        self._shapes: dict[int, list[tuple[int, int, tuple[float, ...]]]] = {}
         self._textures: dict[tuple[float, int], int] = {}
+        self._scratch: tempfile.TemporaryDirectory | None = None  # texture files, see _texture
         self.active_key: str | None = None
         self._faces = np.zeros(0)  # x of the active level's wall faces
         self.active_body: int | None = None
@@ -79,6 +89,8 @@ class World:
                                         **self._cid)
         pb.changeDynamics(self.drone, -1, linearDamping=0.0, angularDamping=0.0, **self._cid)
         pb.setCollisionFilterGroupMask(self.drone, -1, DRONE_GROUP, LEVEL_GROUP, **self._cid)
+        self._shapes[self.drone] = self._visual_shapes(self.drone)
+        self._show(self.drone, False)
         self._proj = pb.computeProjectionMatrixFOV(camera.fov, camera.width / camera.height,
                                                    camera.near, camera.far)
         self.position = np.zeros(3)
@@ -97,16 +109,20 @@ class World:
         if self.active_body is not None:
             pb.resetBasePositionAndOrientation(self.active_body, [0, 0, PARK_DEPTH], [0, 0, 0, 1],
                                                **self._cid)
+            self._show(self.active_body, False)
         body = self._levels.get(key)
         if body is None:
             body = self._load(level)
             self._levels[key] = body
+            self._shapes[body] = self._visual_shapes(body)
             while len(self._levels) > self.max_cached:
                 _, old = self._levels.popitem(last=False)
                 pb.removeBody(old, **self._cid)
+                del self._shapes[old]
         else:
             self._levels.move_to_end(key)
             pb.resetBasePositionAndOrientation(body, [0, 0, 0], [0, 0, 0, 1], **self._cid)
+            self._show(body, True)
         self.active_key, self.active_body = key, body
         self._faces = np.array([w.x + s * w.thickness / 2 for w in level.walls for s in (-1, 1)])
 
@@ -132,16 +148,39 @@ class World:
                                      **self._cid)
         return body
 
+    def _visual_shapes(self, body: int) -> list[tuple[int, int, tuple[float, ...]]]:
+        """(link, shape index within the link, rgba) of every visual shape of ``body``."""
+        out, seen = [], {}
+        for data in pb.getVisualShapeData(body, **self._cid):
+            link = data[1]
+            seen[link] = seen.get(link, -1) + 1
+            out.append((link, seen[link], tuple(data[7])))
+        return out
+
+    def _show(self, body: int, visible: bool) -> None:
+        """Give ``body``'s shapes their colours back, or make them fully transparent (skipped
+        by TinyRenderer; textures stay)."""
+        for link, index, rgba in self._shapes[body]:
+            pb.changeVisualShape(body, link, shapeIndex=index,
+                                 rgbaColor=[*rgba[:3], rgba[3] if visible else 0.0], **self._cid)
+
     def _texture(self, shade: float, seed: int) -> int:
         key = (shade, seed)
         if key not in self._textures:
-            import matplotlib.image
+            from PIL import Image
 
-            # PyBullet loads textures from files only; the file is read at once, then removed.
-            with tempfile.TemporaryDirectory(prefix="passnav-tex-") as tmp:
-                path = Path(tmp) / "texture.png"
-                matplotlib.image.imsave(path, texture_image(shade, seed))
-                self._textures[key] = pb.loadTexture(str(path), **self._cid)
+            # PyBullet loads textures from files only: each is written to this world's
+            # scratch directory (a PNG, compression level 1), read at once and
+            # removed; the directory goes with the world.
+            if self._scratch is None:
+                self._scratch = tempfile.TemporaryDirectory(prefix="passnav-tex-")
+            # a new name each time: PyBullet reuses an earlier texture of the same file name
+            path = Path(self._scratch.name) / f"texture_{len(self._textures)}.png"
+            rgb = texture_image(shade, seed)
+            rgba = np.concatenate([rgb, np.full(rgb.shape[:2] + (1,), 255, np.uint8)], axis=2)
+            Image.fromarray(rgba).save(path, compress_level=1)  # RGBA, as the textures were
+            self._textures[key] = pb.loadTexture(str(path), **self._cid)
+            path.unlink()
         return self._textures[key]
 
     @property
@@ -164,19 +203,24 @@ class World:
         """
         cfg = self.drone_cfg
         dt = 1.0 / cfg.physics_hz
-        m, tau, amax = cfg.mass, cfg.response_time, cfg.max_accel
-        # Plain floats: this loop runs 120 times an action, numpy would triple its cost.
+        m, amax, gain = cfg.mass, cfg.max_accel, response_gain(cfg)
+        # Plain floats: this loop runs every sub-step, numpy would triple its cost.
         vx, vy, vz = (float(c) for c in self.velocity)
         cx, cy, cz = (float(c) for c in v_cmd)
-        wx, wy, wz = (0.0, 0.0, 0.0) if extra_accel is None else (float(c) for c in extra_accel)
+        # The disturbance enters scaled by gain * tau (1 for the Euler gain): so the drone's
+        # steady drift under a constant gust, gust * tau, is exact at every rate, as the
+        # exact gain makes the response to a command exact.
+        w = gain * cfg.response_time
+        wx, wy, wz = ((0.0, 0.0, 0.0) if extra_accel is None
+                      else (w * float(c) for c in extra_accel))
         apply, step, contacts = pb.applyExternalForce, pb.stepSimulation, pb.getContactPoints
         drone, frame, origin, cid = self.drone, pb.LINK_FRAME, (0.0, 0.0, 0.0), self._cid
         collided = False
         k = 0
         for k in range(1, cfg.substeps + 1):  # noqa: B007 (k is returned)
-            ax = min(max((cx - vx) / tau, -amax), amax) + wx
-            ay = min(max((cy - vy) / tau, -amax), amax) + wy
-            az = min(max((cz - vz) / tau, -amax), amax) + wz
+            ax = min(max((cx - vx) * gain, -amax), amax) + wx
+            ay = min(max((cy - vy) * gain, -amax), amax) + wy
+            az = min(max((cz - vz) * gain, -amax), amax) + wz
             apply(drone, -1, (m * ax, m * ay, m * (az + GRAVITY)), origin, frame, **cid)
             step(**cid)
             vx, vy, vz = vx + ax * dt, vy + ay * dt, vz + az * dt
@@ -218,10 +262,14 @@ class World:
         """Render an arbitrary view (e.g. a chase camera). Returns rgb (H, W, 3) uint8."""
         view = pb.computeViewMatrix(list(eye), list(target), [0, 0, 1])
         proj = pb.computeProjectionMatrixFOV(fov, width / height, 0.05, 60.0)
-        _, _, rgba, _, _ = pb.getCameraImage(width, height, view, proj, shadow=0,
-                                             renderer=pb.ER_TINY_RENDERER,
-                                             flags=pb.ER_NO_SEGMENTATION_MASK, **LIGHTING,
-                                             **self._cid)
+        self._show(self.drone, True)
+        try:
+            _, _, rgba, _, _ = pb.getCameraImage(width, height, view, proj, shadow=0,
+                                                 renderer=pb.ER_TINY_RENDERER,
+                                                 flags=pb.ER_NO_SEGMENTATION_MASK, **LIGHTING,
+                                                 **self._cid)
+        finally:
+            self._show(self.drone, False)
         return np.reshape(np.asarray(rgba, dtype=np.uint8), (height, width, 4))[..., :3]
 
     def close(self) -> None:
@@ -231,6 +279,9 @@ class World:
             except pb.error:
                 pass
             self.client = -1
+        if self._scratch is not None:
+            self._scratch.cleanup()
+            self._scratch = None
 
     def __del__(self):  # pragma: no cover - best effort
         try:

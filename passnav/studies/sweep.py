@@ -48,7 +48,9 @@ class SweepEval(StrictModel):
 
     levels: list[str] = Field(default_factory=lambda: ["levels/main"],
                               description="Level dirs/sets; each is one evaluation.")
-    episodes: int = Field(100, ge=1, description="Episodes per level set.")
+    episodes: int = Field(100, ge=1, description="Episodes per evaluation set.")
+    sets: int = Field(1, ge=1, description="Evaluation sets of `episodes` each (the paper's "
+                      "3 x 100 is sets 3); the figures are means over sets, with their std.")
     seed: int = Field(0, ge=0, description="Seed of episode k is seed + k.")
 
 
@@ -167,12 +169,14 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
     evals = {}
     env = check_policy_matches(str(final), {})
     for levels in spec.eval["levels"]:
-        summary, _ = evaluate(EvalRequest(PolicySpec(str(final)), levels, sets=1,
+        sets = spec.eval.get("sets", 1)
+        summary, _ = evaluate(EvalRequest(PolicySpec(str(final)), levels, sets=sets,
                                           episodes=spec.eval["episodes"], seed=spec.eval["seed"],
                                           workers=1, env=env))
         evals[levels] = {"success_rate": summary["success"]["mean"],
                          "collision_rate": summary["collision"]["mean"],
-                         "reward": summary["reward"]["mean"], "length": summary["length"]["mean"]}
+                         "reward": summary["reward"]["mean"], "length": summary["length"]["mean"],
+                         "sets": sets, "success_std_over_sets": summary["success"]["std"]}
     result = {
         "name": spec.name, "row": spec.row, "seed": spec.seed, "status": "ok",
         "algo": cfg.algo, "frame_stack": cfg.env.frame_stack,
