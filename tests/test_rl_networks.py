@@ -50,3 +50,19 @@ def test_initialisation():
     assert torch.allclose(w @ w.T, 1e-4 * torch.eye(2), atol=1e-7)
     v = model.critic[-1].weight
     assert torch.allclose(v @ v.T, torch.eye(1), atol=1e-5)
+
+
+def test_sample_gives_the_numbers_of_get_action_and_value():
+    """The lean rollout step draws the same action and scores it identically."""
+    torch.manual_seed(3)
+    model = ActorCritic(3)
+    with torch.no_grad():
+        model.log_std.fill_(-0.7)
+    obs = torch.rand(4, 1, 50, 150) * 2 - 1
+    torch.manual_seed(11)
+    a1, lp1, v1 = model.sample(obs)
+    torch.manual_seed(11)
+    with torch.no_grad():
+        a2, lp2, _, v2 = model.get_action_and_value(obs)
+    assert torch.equal(a1, a2) and torch.equal(lp1, lp2) and torch.equal(v1, v2)
+    assert not torch.equal(a1, model.act(obs))  # sampled, not the mean

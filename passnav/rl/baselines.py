@@ -31,20 +31,28 @@ class OffPolicyConfig(StrictModel):
 
     learning_rate: float = Field(3e-4, gt=0, description="Adam step size (SB3's default).")
     buffer_size: int = Field(
-        20_000, ge=100,
-        description="Replay transitions kept. Each stores obs and next obs of 1x50x150 float32 "
-        "(2 x 30 kB), so 20k take 1.2 GB; a 1M buffer (SB3's default) would need 60 GB. With "
-        "env obs_dtype uint8 SB3 stores uint8: a quarter of that.")
+        100_000, ge=100,
+        description="Replay transitions kept: by default the whole 100k run. SB3 stores obs and "
+        "next obs in the env's dtype: with uint8 observations (what the off-policy runs use) "
+        "2 x 7.5 kB a 3-stack transition, 1.5 GB for 100k; float32 would be 6 GB.")
     learning_starts: int = Field(
         1_000, ge=0, description="Env steps with random actions before the first update.")
     batch_size: int = Field(64, ge=1, description="Replay minibatch (PPO's minibatch size).")
     tau: float = Field(0.005, gt=0, le=1, description="Polyak rate of the target networks.")
     gamma: float = Field(0.99, gt=0, le=1, description="Discount (Table 1's gamma).")
     train_freq: int = Field(
-        4, ge=1,
-        description="Env steps (per env) between updates. 1 (SB3's default) would spend ~4x "
-        "the CPU on gradient steps of an image CNN; 4 is the Atari-DQN rate.")
+        16, ge=1,
+        description="Env steps (per env) between updates. Ours, for the budget: a SAC gradient "
+        "step of the image CNN costs ~100 ms on one core here, so SB3's default 1 would make a "
+        "100k run ~3 h and the Atari-DQN rate 4 ~45 min; 16 keeps SAC, TD3 and DDPG >= 100 env "
+        "steps/s (benchmarks/offpolicy_throughput.py), ~6k gradient steps in 100k.")
     gradient_steps: int = Field(1, ge=1, description="Gradient steps per update.")
+    share_features_extractor: bool = Field(
+        True,
+        description="Actor and critic(s) share one CNN, trained by the actor's loss (SB3's "
+        "sharing; the critic reads the features without gradient). SB3's default for SAC/TD3 "
+        "is separate CNNs, about twice the CNN passes per gradient step "
+        "(benchmarks/offpolicy_throughput.py).")
     action_noise: float = Field(
         0.1, ge=0, description="TD3/DDPG exploration: Gaussian std as a fraction of the action "
         "range (SAC explores by its entropy term instead).")
@@ -70,7 +78,7 @@ def paper_features_class():
     return PaperFeatures
 
 
-def policy_kwargs() -> dict[str, Any]:
+def policy_kwargs(share_features_extractor: bool = True) -> dict[str, Any]:
     """SB3 policy kwargs: paper CNN, 64-64 tanh heads, no image rescaling by SB3.
 
     A float32 obs is already in [-1, 1]; a uint8 one (``obs_dtype="uint8"``) reaches the
@@ -84,6 +92,7 @@ def policy_kwargs() -> dict[str, Any]:
         "net_arch": [HIDDEN_DIM, HIDDEN_DIM],
         "activation_fn": torch.nn.Tanh,
         "normalize_images": False,
+        "share_features_extractor": share_features_extractor,
     }
 
 
@@ -105,7 +114,8 @@ def build_model(algo: OffPolicyAlgo, env, cfg: OffPolicyConfig, seed: int):
         "CnnPolicy", env, learning_rate=cfg.learning_rate, buffer_size=cfg.buffer_size,
         learning_starts=cfg.learning_starts, batch_size=cfg.batch_size, tau=cfg.tau,
         gamma=cfg.gamma, train_freq=cfg.train_freq, gradient_steps=cfg.gradient_steps,
-        policy_kwargs=policy_kwargs(), seed=seed, device="cpu", verbose=0, **kwargs,
+        policy_kwargs=policy_kwargs(cfg.share_features_extractor), seed=seed, device="cpu",
+        verbose=0, **kwargs,
     )
 
 

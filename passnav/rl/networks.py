@@ -20,6 +20,7 @@ ACTION_DIM = 2
 FEATURES_DIM = 512
 HIDDEN_DIM = 64
 LOG_STD_INIT = 0.0  # sigma = 1 at the start, as in Stable-Baselines3
+LOG_SQRT_2PI = math.log(math.sqrt(2 * math.pi))  # as torch.distributions.Normal.log_prob has it
 
 
 def layer_init(layer: nn.Module, gain: float) -> nn.Module:
@@ -173,6 +174,22 @@ class ActorCritic(nn.Module):
             action = dist.sample()
         value = self.critic(self.value_features(obs, features)).squeeze(-1)
         return action, dist.log_prob(action).sum(-1), dist.entropy().sum(-1), value
+
+    @torch.no_grad()
+    def sample(self, obs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """A rollout step: obs (B, C, H, W*stack) -> action (B, 2), log_prob (B,), value (B,).
+
+        The numbers of :meth:`get_action_and_value` (the same random draw, the same
+        log-density formula as :class:`~torch.distributions.Normal`), without building a
+        distribution object or the entropy: about a quarter less time at batch 1.
+        """
+        features = self.features(obs)
+        mean = self.actor_mean(features)
+        std = self.log_std.exp().expand_as(mean)
+        action = torch.normal(mean, std)
+        log_prob = -((action - mean) ** 2) / (2 * std**2) - std.log() - LOG_SQRT_2PI
+        value = self.critic(self.value_features(obs, features)).squeeze(-1)
+        return action, log_prob.sum(-1), value
 
     @torch.no_grad()
     def act(self, obs: torch.Tensor, deterministic: bool = True) -> torch.Tensor:

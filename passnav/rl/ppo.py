@@ -372,7 +372,7 @@ class PPO:
         episodes: list[Episode] = []
         for t in range(T):
             ro.obs[t] = self._next_obs
-            action, log_prob, _, value = self.policy.get_action_and_value(self._next_obs)
+            action, log_prob, value = self.policy.sample(self._next_obs)
             ro.actions[t], ro.log_probs[t], ro.values[t] = action, log_prob, value
             env_action = np.clip(action.cpu().numpy(), self.action_low, self.action_high)
             obs, reward, terminated, truncated, infos = self.env.step(env_action)

@@ -19,7 +19,7 @@ from passnav.core.files import read_yaml
 from passnav.core.models import merge_nested
 from passnav.curriculum.config import CurriculumSettings
 from passnav.envs.config import EnvConfig
-from passnav.rl.baselines import OffPolicyConfig
+from passnav.rl.baselines import OFF_POLICY, OffPolicyConfig
 from passnav.rl.checkpoint import CheckpointError
 from passnav.rl.ppo import PRESETS, PPOConfig
 from passnav.training.dagger_config import DaggerConfig, whole_space
@@ -102,9 +102,11 @@ class TrainConfig(BaseModel):
 
     @model_validator(mode="after")
     def _check_envs(self) -> TrainConfig:
+        if self.algo in ("dagger", *OFF_POLICY) and self.env.obs_dtype != "uint8":
+            # the DAgger aggregate and the replay buffer store the env's frames: uint8 keeps a
+            # 100k-transition replay at 1.5 GB (float32: 6 GB)
+            self.env = self.env.model_copy(update={"obs_dtype": "uint8"})
         if self.algo == "dagger":
-            if self.env.obs_dtype != "uint8":  # the aggregate stores uint8 frames
-                self.env = self.env.model_copy(update={"obs_dtype": "uint8"})
             if self.init is not None:
                 raise ValueError("init: a DAgger run starts from a fresh network (init is for "
                                  "PPO fine-tuning)")

@@ -1,0 +1,22 @@
+# Table 2 at the paper's budget (issue 18), the off-policy rows: SAC, TD3 and DDPG (SB3, the
+# paper's CNN and 64-64 tanh heads, 3 frames), 100k env steps each, one seed, trained on
+# levels/main, evaluated deterministically on main, gen1 and gen2 (3 sets x 100 episodes).
+# Their settings are passnav.rl.baselines.OffPolicyConfig's defaults: uint8 replay of the
+# whole run (100k), a gradient step every 4 env steps, batch 64, one CNN shared by actor and
+# critic (docs/results.md, "Faster trainers", says which follow the paper and which are ours).
+#   passnav compare --config experiments/table2/offpolicy.yaml --out runs/table2_offpolicy --workers 1
+preset: paper
+base:
+  levels: [levels/main]
+  n_envs: 1
+rows:
+  - {name: SAC, overrides: {algo: sac}}
+  - {name: TD3, overrides: {algo: td3}}
+  - {name: DDPG, overrides: {algo: ddpg}}
+seeds: [2024]
+steps: 100000
+eval:
+  levels: [levels/main, levels/gen1, levels/gen2]
+  episodes: 100
+  sets: 3
+backend: local
