@@ -381,6 +381,9 @@ def eval_cmd(
         None, "--max-steps", help="Episode step limit: N, or auto (from each corridor's "
         "length, for corridors longer than the policy trained on); default: the policy's "
         "training env."),
+    flight: str = typer.Option(
+        "trained", help="Physics: trained (the policy's training env; pilots trained before "
+        "2026-12-15 fly 240 Hz, Euler gain) | current (today's default: 40 Hz, exact gain)."),
     out: Optional[Path] = typer.Option(None, help="Write OUT.json and OUT.csv."),
     video: Optional[Path] = typer.Option(None, help="Also record one episode per level dir "
                                          "as an animated GIF (camera view beside chase view)."),
@@ -402,6 +405,13 @@ def eval_cmd(
         if max_steps != "auto" and not (max_steps.isdigit() and int(max_steps) > 0):
             fail(f"--max-steps: expected a positive number or auto, got {max_steps!r}")
         overrides["max_steps"] = None if max_steps == "auto" else int(max_steps)
+    if flight not in ("trained", "current"):
+        fail(f"--flight: expected trained or current, got {flight!r}")
+    if flight == "current":
+        from passnav.sim.drone import DroneConfig
+
+        now = DroneConfig()
+        overrides["drone"] = {"physics_hz": now.physics_hz, "response": now.response}
     env = check_policy_matches(str(policy), overrides)
     ensure_levels(levels)
     summaries = []
@@ -416,7 +426,8 @@ def eval_cmd(
                         f"{'stochastic' if stochastic else 'deterministic'}"
                         + (f" · noise {noise:g}" if noise else "")
                         + (f" · wind {wind:g}" if wind else "")
-                        + (f" · tilt {tilt:g}" if tilt else ""))
+                        + (f" · tilt {tilt:g}" if tilt else "")
+                        + (" · current flight" if flight == "current" else ""))
     for col in ("levels", "avg length", "avg reward", "success", "collision", "timeout"):
         table.add_column(col)
     for s in summaries:
@@ -433,7 +444,7 @@ def eval_cmd(
     if out:
         meta = {"policy": str(policy), "sets": sets, "episodes": episodes, "seed": seed,
                 "stochastic": stochastic, "noise": noise, "wind": wind, "tilt": tilt,
-                "command": " ".join(sys.argv)}
+                "flight": flight, "drone": env.get("drone"), "command": " ".join(sys.argv)}
         for p in write_reports(summaries, out, meta):
             console.print(f"wrote {p}")
 

@@ -69,3 +69,21 @@ def test_eval_step_limit_option(tmp_path):
     assert r.returncode == 0, r.stderr
     result = json.loads((tmp_path / "e.json").read_text())["results"][0]
     assert result["levels"] == "levels/heldout" and result["timeout"]["mean"] == 0.0
+
+
+def test_eval_flight_option(tmp_path):
+    """The shipped pilot (trained in the 240 Hz Euler flight) flies it by default; --flight
+    current flies today's 40 Hz exact-gain physics instead, recorded in the report."""
+    one_line_error(passnav("eval", "--flight", "fast", "--sets", "1", "--episodes", "1"),
+                   "--flight", "fast")
+    drones = {}
+    for flight in ("trained", "current"):
+        r = passnav("eval", "--flight", flight, "--levels", "levels/main", "--sets", "1",
+                    "--episodes", "2", "--workers", "1", "--out", tmp_path / flight)
+        assert r.returncode == 0, r.stderr
+        data = json.loads((tmp_path / f"{flight}.json").read_text())
+        assert data["meta"]["flight"] == flight
+        assert data["results"][0]["success"]["mean"] == 1.0
+        drones[flight] = data["meta"]["drone"]
+    assert (drones["trained"]["physics_hz"], drones["trained"]["response"]) == (240, "euler")
+    assert (drones["current"]["physics_hz"], drones["current"]["response"]) == (40, "exact")
