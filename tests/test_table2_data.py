@@ -1,0 +1,58 @@
+"""The committed Table 2 data at the paper's budget (docs/data/table2_100k/, issue 18).
+
+Every committed run trained the full 100k steps in the flight of its config, was evaluated
+on main, gen1 and gen2 with 3 sets of 100 episodes, and the committed table is what
+:mod:`passnav.studies.compare` makes of the committed runs (``experiments/table2/collect.py``).
+"""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from helpers import ROOT, load_script
+
+from passnav.core.files import read_yaml
+from passnav.studies.compare import aggregate
+
+DATA = ROOT / "docs" / "data" / "table2_100k"
+RESULTS = sorted((DATA / "runs").glob("*/*/result.json"))
+SETS = {"levels/main", "levels/gen1", "levels/gen2"}
+
+
+def test_there_are_committed_runs():
+    assert RESULTS, "no committed Table 2 run"
+
+
+@pytest.mark.parametrize("path", RESULTS, ids=lambda p: f"{p.parent.parent.name}/{p.parent.name}")
+def test_each_run_is_a_full_budget_run_evaluated_3_x_100(path):
+    result = json.loads(path.read_text())
+    config = read_yaml(path.parent / "config.yaml")
+    assert result["status"] == "ok" and result["budget"] == 100_000
+    assert result["steps"] >= 100_000
+    assert config["ppo"]["total_timesteps"] == 100_000
+    assert config["ppo"]["seed"] == result["seed"]
+    assert config["env"]["frame_stack"] == result["frame_stack"]
+    assert config["algo"] == result["algo"]
+    # trained in today's flight (40 Hz, exact gain), not the 240 Hz one before it
+    assert config["env"]["drone"]["physics_hz"] == 40
+    assert config["env"]["drone"]["response"] == "exact"
+    assert set(result["eval"]) == SETS
+    for ev in result["eval"].values():
+        assert ev["sets"] == 3 and 0.0 <= ev["success_rate"] <= 1.0
+    rows = (path.parent / "metrics.csv").read_text().splitlines()
+    assert int(rows[-1].split(",")[1]) >= 100_000  # the last logged global step
+
+
+def test_the_committed_table_is_the_aggregate_of_the_committed_runs():
+    collect = load_script("collect", "experiments/table2")
+    results = []
+    for path in RESULTS:
+        r = json.loads(path.read_text())
+        r["row"] = f"{path.parent.parent.name}: {r['row']}"
+        r["out"] = str(path.parent)
+        results.append(r)
+    assert collect.DEST.as_posix() == "docs/data/table2_100k"
+    table = json.loads((DATA / "compare.json").read_text())
+    # compared as JSON text: a NaN (a loss SB3 did not log) equals itself there
+    assert json.dumps(aggregate(results), sort_keys=True) == json.dumps(table, sort_keys=True)
