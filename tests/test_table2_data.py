@@ -29,7 +29,9 @@ def test_each_run_is_a_full_budget_run_evaluated_3_x_100(path):
     result = json.loads(path.read_text())
     config = read_yaml(path.parent / "config.yaml")
     assert result["status"] == "ok" and result["budget"] == 100_000
-    assert result["steps"] >= 100_000
+    # "steps" is the last metrics row's: PPO logs after each update (100,352 = 49 x 2048); the
+    # SB3 runs train exactly 100k and log every 2,048 steps, so their last row is 98,304
+    assert result["steps"] >= 100_000 - config["ppo"]["n_steps"]
     assert config["ppo"]["total_timesteps"] == 100_000
     assert config["ppo"]["seed"] == result["seed"]
     assert config["env"]["frame_stack"] == result["frame_stack"]
@@ -41,7 +43,7 @@ def test_each_run_is_a_full_budget_run_evaluated_3_x_100(path):
     for ev in result["eval"].values():
         assert ev["sets"] == 3 and 0.0 <= ev["success_rate"] <= 1.0
     rows = (path.parent / "metrics.csv").read_text().splitlines()
-    assert int(rows[-1].split(",")[1]) >= 100_000  # the last logged global step
+    assert int(rows[-1].split(",")[1]) == result["steps"]  # the last logged global step
 
 
 def test_the_committed_table_is_the_aggregate_of_the_committed_runs():
