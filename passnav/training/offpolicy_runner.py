@@ -94,8 +94,11 @@ def _callback(cfg, out_dir, metrics, bar, task, eval_env_fn, best, first_update)
                 atomic_write_bytes(ckpt / "last_update.txt", str(self.update).encode())
                 self.last_ckpt = self.num_timesteps
 
-        def log_row(self) -> None:
-            self.update = self.num_timesteps // cfg.ppo.n_steps
+        def log_row(self, final: bool = False) -> None:
+            # a row every ppo.n_steps env steps; the end of training logs the steps since
+            # the last row too (100k = 48 rows of 2,048 + 1,696 steps), as update 49
+            n = cfg.ppo.n_steps
+            self.update = -(-self.num_timesteps // n) if final else self.num_timesteps // n
             elapsed = time.perf_counter() - self.t0
             row = {"update": self.update, "global_step": self.num_timesteps,
                    **episode_stats(self.episodes),
@@ -118,6 +121,8 @@ def _callback(cfg, out_dir, metrics, bar, task, eval_env_fn, best, first_update)
             self.episodes, self.t0, self.step0 = [], time.perf_counter(), self.num_timesteps
 
         def _on_training_end(self) -> None:
+            if self.num_timesteps > self.update * cfg.ppo.n_steps:
+                self.log_row(final=True)
             if self.eval_env is not None:
                 self.eval_env.close()
 
