@@ -135,7 +135,8 @@ def main() -> None:
 
             machine = f"{platform.platform()}, {os.cpu_count()} cores"
             json.dump({"median": med, "runs": runs, "machine": machine,
-                       "date": time.strftime("%Y-%m-%d"), "commit": git_commit(Path(__file__).resolve().parents[1]),
+                       "date": time.strftime("%Y-%m-%d"),
+                       "commit": git_commit(Path(__file__).resolve().parents[1]),
                        "passnav": str(Path(passnav.__file__).resolve().parent),
                        "baseline": baseline,
                        "command": "python benchmarks/env_throughput.py " + " ".join(sys.argv[1:]),

@@ -72,8 +72,8 @@ def outcomes(variant: tuple[int, str], levels: str, episodes: int, pilot: str
         def step_action(obs):
             return scripted_action(env)
     else:
-        from passnav.evaluation.policies import PolicySpec, load_actor
         from passnav.cli import DEFAULT_POLICY
+        from passnav.evaluation.policies import PolicySpec, load_actor
 
         act = load_actor(PolicySpec(checkpoint=str(DEFAULT_POLICY)))
 

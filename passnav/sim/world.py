@@ -5,8 +5,8 @@ are loaded on first use and, while the cache has room, *parked* when another lev
 moved far below the scene and made fully transparent, which TinyRenderer skips (drawn, 20
 parked levels took a frame from 1.1 to 2.3 ms; hidden, 1.2 ms). A parked level still costs
 the physics about 3.5 us a sub-step (a fixed-base multibody is stepped), so the default
-cache is one level. Least-recently-used levels are removed when the cache is full. Switching levels never
-reconnects and never keeps more than ``max_cached_levels`` level bodies.
+cache is one level. Least-recently-used levels are removed when the cache is full. Switching
+levels never reconnects and never keeps more than ``max_cached_levels`` level bodies.
 
 The drone's own sphere is transparent too, except in :meth:`World.render_view` (chase
 cameras): the nose camera sits in front of it looking forward, so it never sees it, and
@@ -170,8 +170,8 @@ class World:
             from PIL import Image
 
             # PyBullet loads textures from files only: each is written to this world's
-            # scratch directory (a PNG, compression level 1), read at once and
-            # removed; the directory goes with the world.
+            # scratch directory (a PNG, compression level 1), read at once and removed; the
+            # directory goes with the world.
             if self._scratch is None:
                 self._scratch = tempfile.TemporaryDirectory(prefix="passnav-tex-")
             # a new name each time: PyBullet reuses an earlier texture of the same file name
