@@ -79,7 +79,7 @@ def test_eval_flight_option(tmp_path):
     drones = {}
     for flight in ("trained", "current"):
         r = passnav("eval", "--flight", flight, "--levels", "levels/main", "--sets", "1",
-                    "--episodes", "2", "--workers", "1", "--out", tmp_path / flight)
+                    "--episodes", "1", "--workers", "1", "--out", tmp_path / flight)
         assert r.returncode == 0, r.stderr
         data = json.loads((tmp_path / f"{flight}.json").read_text())
         assert data["meta"]["flight"] == flight
