@@ -16,7 +16,7 @@ from passnav.core.files import read_yaml
 from passnav.studies.compare import aggregate
 
 DATA = ROOT / "docs" / "data" / "table2_100k"
-RESULTS = sorted((DATA / "runs").glob("*/*/result.json"))
+RESULTS = sorted((DATA / "per_run").glob("*/*/result.json"))
 SETS = {"levels/main", "levels/gen1", "levels/gen2"}
 
 

@@ -3,8 +3,9 @@
 ``passnav compare`` writes its table only when every row of its config has run; the 100k
 rows take several sessions, and ``runs/`` is not committed. This copies each finished run's
 ``config.yaml``, ``metrics.csv``, ``result.json`` and ``training_curves.png`` (never a
-checkpoint) to ``docs/data/table2_100k/runs/<arm>/<run>/`` as soon as it exists, and writes
-the table of everything copied so far (``compare.{json,csv,md}``, ``compare_curves.png``,
+checkpoint) to ``docs/data/table2_100k/per_run/<arm>/<run>/`` as soon as it exists, and writes
+the table of everything copied so far (``per_run``, not ``runs``: the repository ignores
+every ``runs/`` folder) (``compare.{json,csv,md}``, ``compare_curves.png``,
 via :mod:`passnav.studies.compare`), one arm per compare output directory.
 
     python experiments/table2/collect.py runs/table2_paper runs/table2_offpolicy ...
@@ -31,12 +32,12 @@ def collect(compare_dirs: list[Path]) -> list[dict]:
             result = run / "result.json"
             if not result.exists():
                 continue  # still training (or never started)
-            dest = DEST / "runs" / arm / run.name
+            dest = DEST / "per_run" / arm / run.name
             dest.mkdir(parents=True, exist_ok=True)
             for name in FILES:
                 if (run / name).exists():
                     shutil.copy2(run / name, dest / name)
-    for result in sorted((DEST / "runs").glob("*/*/result.json")):
+    for result in sorted((DEST / "per_run").glob("*/*/result.json")):
         r = json.loads(result.read_text())
         arm = result.parent.parent.name
         r["row"] = f"{arm}: {r['row']}"
