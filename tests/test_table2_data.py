@@ -48,13 +48,9 @@ def test_each_run_is_a_full_budget_run_evaluated_3_x_100(path):
 
 def test_the_committed_table_is_the_aggregate_of_the_committed_runs():
     collect = load_script("collect", "experiments/table2")
-    results = []
-    for path in RESULTS:
-        r = json.loads(path.read_text())
-        r["row"] = f"{path.parent.parent.name}: {r['row']}"
-        r["out"] = str(path.parent)
-        results.append(r)
     assert collect.DEST.as_posix() == "docs/data/table2_100k"
+    results = collect.committed_results()
+    assert len(results) == len(RESULTS)
     table = json.loads((DATA / "compare.json").read_text())
     # compared as JSON text: a NaN (a loss SB3 did not log) equals itself there
     assert json.dumps(aggregate(results), sort_keys=True) == json.dumps(table, sort_keys=True)

@@ -24,8 +24,18 @@ DEST = Path("docs/data/table2_100k")
 FILES = ("config.yaml", "metrics.csv", "result.json", "training_curves.png")
 
 
-def collect(compare_dirs: list[Path]) -> list[dict]:
+def committed_results() -> list[dict]:
+    """The copied runs' results, rows named ``<arm>: <row>``, ``out`` at the copy (curves)."""
     results = []
+    for result in sorted((DEST / "per_run").glob("*/*/result.json")):
+        r = json.loads(result.read_text())
+        r["row"] = f"{result.parent.parent.name}: {r['row']}"
+        r["out"] = str(result.parent)
+        results.append(r)
+    return results
+
+
+def collect(compare_dirs: list[Path]) -> list[dict]:
     for compare_dir in compare_dirs:
         arm = compare_dir.name.removeprefix("table2_")
         for run in sorted((compare_dir / "runs").glob("*")):
@@ -37,13 +47,7 @@ def collect(compare_dirs: list[Path]) -> list[dict]:
             for name in FILES:
                 if (run / name).exists():
                     shutil.copy2(run / name, dest / name)
-    for result in sorted((DEST / "per_run").glob("*/*/result.json")):
-        r = json.loads(result.read_text())
-        arm = result.parent.parent.name
-        r["row"] = f"{arm}: {r['row']}"
-        r["out"] = str(result.parent)  # the copied metrics.csv, for the curves
-        results.append(r)
-    return results
+    return committed_results()
 
 
 def main() -> None:

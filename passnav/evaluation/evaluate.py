@@ -205,7 +205,7 @@ def check_policy_matches(checkpoint: str, env_kwargs: dict) -> dict:
         stack = int(ckpt["meta"]["stack"])
     drone = dict(trained.get("drone") or {})
     if "response" not in drone:  # trained before 2026-12-15: in the 240 Hz Euler flight
-        trained["drone"] = {**LEGACY_FLIGHT, **drone, "response": LEGACY_FLIGHT["response"]}
+        trained["drone"] = {**LEGACY_FLIGHT, **drone}
     merged = merge_nested(trained, env_kwargs)  # e.g. noise.strength keeps the other noise fields
     want = merged.get("frame_stack", 3)
     if want != stack:

@@ -68,6 +68,7 @@ class World:
 
     def __init__(self, drone: DroneConfig, camera: CameraConfig, max_cached_levels: int = 1):
         self.drone_cfg = drone
+        self._gain = response_gain(drone)  # the controller gain, fixed with the config
         self.camera = camera
         self.max_cached = max_cached_levels
         self.client = pb.connect(pb.DIRECT)
@@ -106,10 +107,7 @@ class World:
         key = self.level_key(level)
         if key == self.active_key:
             return
-        if self.active_body is not None:
-            pb.resetBasePositionAndOrientation(self.active_body, [0, 0, PARK_DEPTH], [0, 0, 0, 1],
-                                               **self._cid)
-            self._show(self.active_body, False)
+        previous = self.active_body
         body = self._levels.get(key)
         if body is None:
             body = self._load(level)
@@ -123,6 +121,10 @@ class World:
             self._levels.move_to_end(key)
             pb.resetBasePositionAndOrientation(body, [0, 0, 0], [0, 0, 0, 1], **self._cid)
             self._show(body, True)
+        if previous not in (None, body) and previous in self._shapes:  # still cached: park it
+            pb.resetBasePositionAndOrientation(previous, [0, 0, PARK_DEPTH], [0, 0, 0, 1],
+                                               **self._cid)
+            self._show(previous, False)
         self.active_key, self.active_body = key, body
         self._faces = np.array([w.x + s * w.thickness / 2 for w in level.walls for s in (-1, 1)])
 
@@ -203,7 +205,7 @@ class World:
         """
         cfg = self.drone_cfg
         dt = 1.0 / cfg.physics_hz
-        m, amax, gain = cfg.mass, cfg.max_accel, response_gain(cfg)
+        m, amax, gain = cfg.mass, cfg.max_accel, self._gain
         # Plain floats: this loop runs every sub-step, numpy would triple its cost.
         vx, vy, vz = (float(c) for c in self.velocity)
         cx, cy, cz = (float(c) for c in v_cmd)

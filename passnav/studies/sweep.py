@@ -168,8 +168,8 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
     last = rows[-1] if rows else {}
     evals = {}
     env = check_policy_matches(str(final), {})
+    sets = spec.eval.get("sets", 1)
     for levels in spec.eval["levels"]:
-        sets = spec.eval.get("sets", 1)
         summary, _ = evaluate(EvalRequest(PolicySpec(str(final)), levels, sets=sets,
                                           episodes=spec.eval["episodes"], seed=spec.eval["seed"],
                                           workers=1, env=env))

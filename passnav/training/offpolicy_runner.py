@@ -98,7 +98,7 @@ def _callback(cfg, out_dir, metrics, bar, task, eval_env_fn, best, first_update)
             # a row every ppo.n_steps env steps; the end of training logs the steps since
             # the last row too (100k = 48 rows of 2,048 + 1,696 steps), as update 49
             n = cfg.ppo.n_steps
-            self.update = -(-self.num_timesteps // n) if final else self.num_timesteps // n
+            self.update = math.ceil(self.num_timesteps / n) if final else self.num_timesteps // n
             elapsed = time.perf_counter() - self.t0
             row = {"update": self.update, "global_step": self.num_timesteps,
                    **episode_stats(self.episodes),
