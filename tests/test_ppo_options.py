@@ -1,11 +1,14 @@
 """PPO options beyond the paper: ``norm_return`` (rewards divided by a running std of the
-discounted return) and ``separate_critic`` (a critic with its own CNN)."""
+discounted return), ``separate_critic`` (a critic with its own CNN) and ``rollout_engine``
+(the rollout's forward on ONNX Runtime)."""
 
 from __future__ import annotations
 
+import sys
 from functools import partial
 
 import numpy as np
+import pytest
 import torch
 from rl_toy_env import make_toy_env
 
@@ -127,3 +130,64 @@ def test_drac_regulariser_runs_and_is_logged():
     stats = ppo.optimize(ro, 0.2)
     env.close()
     assert stats["drac_loss"] > 0 and np.isfinite(stats["drac_loss"])
+
+
+def _learn(engine: str, n_envs: int, separate_critic: bool = False) -> tuple[PPO, list[dict]]:
+    seed_everything(11)
+    env = make_vector_env([partial(make_toy_env, i, i) for i in range(n_envs)])
+    cfg = PPOConfig(n_steps=128, batch_size=64, n_epochs=2, total_timesteps=384, seed=11,
+                    torch_threads=1, rollout_engine=engine, separate_critic=separate_critic)
+    logs: list[dict] = []
+
+    class Record:
+        def on_update(self, ppo: PPO, row: dict) -> bool:
+            logs.append(row)
+            return True
+
+    ppo = PPO(env, cfg).learn(callback=Record())
+    env.close()
+    return ppo, logs
+
+
+@pytest.mark.parametrize("n_envs,separate_critic", [(1, False), (2, True)])
+def test_the_onnxruntime_rollout_trains_like_the_torch_one(n_envs, separate_critic):
+    pytest.importorskip("onnxruntime")
+    (torch_ppo, torch_logs), (ort_ppo, ort_logs) = (
+        _learn(engine, n_envs, separate_critic) for engine in ("torch", "onnxruntime"))
+    # the same random stream draws the actions around means equal up to float rounding:
+    # the same episodes and, to rounding, the same losses, update after update
+    for a, b in zip(torch_logs, ort_logs, strict=True):
+        assert a["episodes"] == b["episodes"] and a["success_rate"] == b["success_rate"]
+        assert abs(a["policy_loss"] - b["policy_loss"]) < 1e-4
+        assert abs(a["value_loss"] - b["value_loss"]) < 1e-3 * max(1.0, a["value_loss"])
+    for p, q in zip(torch_ppo.policy.parameters(), ort_ppo.policy.parameters(), strict=True):
+        assert torch.allclose(p, q, atol=1e-4)
+
+
+def test_the_onnxruntime_forward_follows_the_weights_after_each_refresh():
+    pytest.importorskip("onnxruntime")
+    from passnav.rl.onnx_rollout import OnnxRollout
+
+    torch.manual_seed(0)
+    policy = ActorCritic(3)  # fresh: its zero biases are equal, and must stay separate
+    engine = OnnxRollout(policy, torch.uint8)
+    obs = torch.randint(0, 256, (4, *policy.obs_shape), dtype=torch.uint8)
+    for _ in range(2):
+        engine.refresh()
+        mean, value = engine.forward(obs.numpy())
+        with torch.no_grad():
+            features = policy.features(obs)
+            assert torch.allclose(mean, policy.actor_mean(features), atol=1e-5)
+            assert torch.allclose(value, policy.critic(features).squeeze(-1), atol=1e-5)
+            for p in policy.parameters():  # a different set of weights, biases included
+                p.add_(torch.randn_like(p) * 0.05)
+    assert mean.shape == (4, 2) and value.shape == (4,)
+
+
+def test_the_onnxruntime_rollout_without_the_extra_is_a_clear_error(monkeypatch):
+    from passnav.core.errors import PassnavError
+    from passnav.rl.onnx_rollout import OnnxRollout
+
+    monkeypatch.setitem(sys.modules, "onnx", None)  # as if not installed
+    with pytest.raises(PassnavError, match=r"onnx is not installed: pip install .passnav\[export\]"):
+        OnnxRollout(ActorCritic(1), torch.float32)

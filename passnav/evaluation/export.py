@@ -13,10 +13,10 @@ import numpy as np
 import torch
 from torch import nn
 
-from passnav.core.errors import PassnavError
 from passnav.core.files import atomic_write_bytes
 from passnav.rl.checkpoint import load_policy
 from passnav.rl.networks import ActorCritic
+from passnav.rl.onnx_rollout import require_export_extra, single_thread_session
 
 
 class DeterministicActor(nn.Module):
@@ -30,16 +30,9 @@ class DeterministicActor(nn.Module):
         return self.actor_mean(self.features(obs)).clamp(-1.0, 1.0)
 
 
-def _require(module: str):
-    try:
-        return __import__(module)
-    except ImportError:
-        raise PassnavError(f"{module} is not installed: pip install \"passnav[export]\"") from None
-
-
 def export_onnx(policy: ActorCritic | str | Path, out: str | Path, opset: int = 17) -> Path:
     """Write the deterministic actor of ``policy`` (or a checkpoint path) to ``out`` (.onnx)."""
-    _require("onnx")
+    require_export_extra("onnx")
     if not isinstance(policy, ActorCritic):
         policy = load_policy(policy)
     actor = DeterministicActor(policy).eval()
@@ -56,11 +49,7 @@ def export_onnx(policy: ActorCritic | str | Path, out: str | Path, opset: int = 
 
 def onnx_session(path: str | Path):
     """An onnxruntime InferenceSession (one thread) for an exported actor."""
-    ort = _require("onnxruntime")
-    opts = ort.SessionOptions()
-    opts.intra_op_num_threads = 1
-    opts.inter_op_num_threads = 1
-    return ort.InferenceSession(str(path), opts, providers=["CPUExecutionProvider"])
+    return single_thread_session(path)
 
 
 def onnx_act(session, obs: np.ndarray) -> np.ndarray:

@@ -184,12 +184,21 @@ class ActorCritic(nn.Module):
         distribution object or the entropy: about a quarter less time at batch 1.
         """
         features = self.features(obs)
-        mean = self.actor_mean(features)
+        action, log_prob = self.draw(self.actor_mean(features))
+        value = self.critic(self.value_features(obs, features)).squeeze(-1)
+        return action, log_prob, value
+
+    @torch.no_grad()
+    def draw(self, mean: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """Sample around an action mean (B, 2): action (B, 2) and its log-density (B,).
+
+        The rollout half of :meth:`sample`, for a mean computed elsewhere (an ONNX Runtime
+        forward, :mod:`passnav.rl.onnx_rollout`); one ``torch.normal`` draw either way.
+        """
         std = self.log_std.exp().expand_as(mean)
         action = torch.normal(mean, std)
         log_prob = -((action - mean) ** 2) / (2 * std**2) - std.log() - LOG_SQRT_2PI
-        value = self.critic(self.value_features(obs, features)).squeeze(-1)
-        return action, log_prob.sum(-1), value
+        return action, log_prob.sum(-1)
 
     @torch.no_grad()
     def act(self, obs: torch.Tensor, deterministic: bool = True) -> torch.Tensor:

@@ -23,6 +23,7 @@ import random
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Literal
 
 import gymnasium as gym
 import numpy as np
@@ -76,6 +77,12 @@ class PPOConfig(BaseModel):
     torch_threads: int | None = Field(
         None, ge=1, description="torch.set_num_threads; None keeps torch's default."
     )
+    rollout_engine: Literal["torch", "onnxruntime"] = Field(
+        "torch", description="What runs the policy's forward in the rollout: torch, or ONNX "
+        "Runtime (needs passnav[export]; 2-3x faster at batch 1 on a CPU, the weights copied "
+        "in once per update; the action mean differs from torch's by float rounding, so runs "
+        "are deterministic by seed but not identical to torch's). The update is torch either "
+        "way. Not in the paper.")
     separate_critic: bool = Field(
         False, description="Give the critic its own CNN instead of the shared trunk (DAAC-style), "
         "so value gradients never reach the actor's features. Not in the paper.")
@@ -303,6 +310,15 @@ class PPO:
         if tuple(policy.obs_shape) != self.obs_shape:
             raise ValueError(f"policy expects obs {policy.obs_shape}, env gives {self.obs_shape}")
         self.policy = policy.to(self.device)
+        #: The ONNX Runtime forward of the rollout (``config.rollout_engine``), or None.
+        self.rollout_engine = None
+        if config.rollout_engine == "onnxruntime":
+            if self.device.type != "cpu":
+                raise ValueError("rollout_engine onnxruntime runs on the CPU; use torch on "
+                                 f"{self.device}")
+            from passnav.rl.onnx_rollout import OnnxRollout
+
+            self.rollout_engine = OnnxRollout(self.policy, self.obs_dtype)
         # fused: one kernel for all parameters instead of a Python loop of ~6 ops per
         # tensor (the same update up to float rounding; ~10 ms less per Adam step here)
         self.optimizer = torch.optim.Adam(
@@ -368,19 +384,27 @@ class PPO:
             terminated=zeros(dtype=torch.bool),
             truncated=zeros(dtype=torch.bool),
         )
+        # per-step scalars are written to numpy and moved to the tensors once, at the end
+        rewards = np.zeros((T, N), dtype=np.float32)
+        terminateds, truncateds = np.zeros((T, N), dtype=bool), np.zeros((T, N), dtype=bool)
         final_values = zeros()  # V(final obs) where truncated, else 0
         episodes: list[Episode] = []
+        engine = self.rollout_engine
+        if engine is not None:
+            engine.refresh()  # the weights of the last update
         for t in range(T):
             ro.obs[t] = self._next_obs
-            action, log_prob, value = self.policy.sample(self._next_obs)
+            if engine is None:
+                action, log_prob, value = self.policy.sample(self._next_obs)
+            else:
+                mean, value = engine.forward(self._next_obs.numpy())
+                action, log_prob = self.policy.draw(mean)
             ro.actions[t], ro.log_probs[t], ro.values[t] = action, log_prob, value
             env_action = np.clip(action.cpu().numpy(), self.action_low, self.action_high)
             obs, reward, terminated, truncated, infos = self.env.step(env_action)
             self._next_obs = self._obs_tensor(obs)
-            ro.rewards[t] = torch.as_tensor(self._scale_reward(reward, terminated, truncated),
-                                            dtype=torch.float32, device=self.device)
-            ro.terminated[t] = torch.as_tensor(terminated, device=self.device)
-            ro.truncated[t] = torch.as_tensor(truncated, device=self.device)
+            rewards[t] = self._scale_reward(reward, terminated, truncated)
+            terminateds[t], truncateds[t] = terminated, truncated
             self._ep_return += reward
             self._ep_length += 1
             final_info = infos.get("final_info", {})
@@ -398,6 +422,9 @@ class PPO:
             self.global_step += N
             if on_step is not None:
                 on_step(self.global_step)
+        ro.rewards = torch.from_numpy(rewards).to(self.device)
+        ro.terminated = torch.from_numpy(terminateds).to(self.device)
+        ro.truncated = torch.from_numpy(truncateds).to(self.device)
         # V(s_{t+1}) is the next row's value, or the value after the last step; where the
         # episode ended at t, the next row belongs to a new episode: use V(final obs).
         bootstrap = self.policy.get_value(self._next_obs)[None]
