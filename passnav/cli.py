@@ -57,6 +57,17 @@ def fail(message: str, code: int = 2) -> None:
     raise typer.Exit(code)
 
 
+def refuse_existing_reports(out: Optional[Path], force: bool) -> None:
+    """Before any work: stop if ``--out OUT`` would replace OUT.json or OUT.csv (no --force)."""
+    from passnav.core.files import report_path
+
+    if out is None or force:
+        return
+    for suffix in (".json", ".csv"):
+        if report_path(out, suffix).exists():
+            fail(f"--out {out}: {report_path(out, suffix)} exists; pass --force to replace it")
+
+
 def ensure_levels(paths) -> None:
     """Generate the shipped level sets among ``paths`` that are missing (first use outside a
     checkout), with a status line; the library would do it silently on first access."""
@@ -385,6 +396,7 @@ def eval_cmd(
         "trained", help="Physics: trained (the policy's training env; pilots trained before "
         "2026-12-15 fly 240 Hz, Euler gain) | current (today's default: 40 Hz, exact gain)."),
     out: Optional[Path] = typer.Option(None, help="Write OUT.json and OUT.csv."),
+    force: bool = typer.Option(False, "--force", help="Replace existing OUT.json/OUT.csv."),
     video: Optional[Path] = typer.Option(None, help="Also record one episode per level dir "
                                          "as an animated GIF (camera view beside chase view)."),
 ) -> None:
@@ -397,6 +409,7 @@ def eval_cmd(
     from passnav.evaluation.evaluate import EvalRequest, check_policy_matches, evaluate, fmt, write_reports
     from passnav.evaluation.policies import PolicySpec
 
+    refuse_existing_reports(out, force)
     if not 0.0 <= noise <= 1.0:
         fail(f"--noise must be within [0, 1], got {noise}")
     overrides: dict = {"noise": {"strength": noise}} if noise else {}
@@ -606,13 +619,15 @@ def bench(
     decisions: int = typer.Option(300, min=10, help="Env+policy steps for decisions/s."),
     device: str = typer.Option("cpu", help="cpu or cuda."),
     out: Optional[Path] = typer.Option(None, help="Write OUT.json and OUT.csv."),
+    force: bool = typer.Option(False, "--force", help="Replace existing OUT.json/OUT.csv."),
 ) -> None:
     """Computational cost per stack size: inference ms, decisions/s, parameters, memory."""
     import json
 
-    from passnav.core.files import atomic_write_bytes
+    from passnav.core.files import atomic_write_bytes, report_path
     from passnav.evaluation.bench import PAPER, bench_stack
 
+    refuse_existing_reports(out, force)
     if device.startswith("cuda"):
         import torch
 
@@ -639,14 +654,14 @@ def bench(
         import csv
         import io
 
-        atomic_write_bytes(out.with_suffix(".json"), json.dumps(
+        atomic_write_bytes(report_path(out, ".json"), json.dumps(
             {"command": " ".join(sys.argv), "rows": rows, "paper": PAPER}, indent=2).encode())
         buf = io.StringIO()
         w = csv.DictWriter(buf, fieldnames=sorted({k for r in rows for k in r}))
         w.writeheader()
         w.writerows(rows)
-        atomic_write_bytes(out.with_suffix(".csv"), buf.getvalue().encode())
-        console.print(f"wrote {out.with_suffix('.json')}, {out.with_suffix('.csv')}")
+        atomic_write_bytes(report_path(out, ".csv"), buf.getvalue().encode())
+        console.print(f"wrote {report_path(out, '.json')}, {report_path(out, '.csv')}")
 
 
 @app.command()

@@ -124,3 +124,19 @@ def test_paths_with_brackets_print_literally(tmp_path):
     r = passnav("generate", "--walls", 1, "--no-map", "--out", "[green]set[/]", cwd=tmp_path)
     assert r.returncode == 0, r.stderr  # the path is a table title, and a level set on disk
     assert "written to [green]set[/]" in r.stdout and (tmp_path / "[green]set[/]").is_dir()
+
+
+def test_report_names_keep_their_dots_and_eval_never_replaces_a_report_silently(tmp_path):
+    from passnav.core.files import report_path
+
+    assert report_path(tmp_path / "eval_v1.5", ".json") == tmp_path / "eval_v1.5.json"
+    assert report_path(tmp_path / "eval.json", ".csv") == tmp_path / "eval.csv"
+    assert report_path("runs/cmp", ".md") == report_path("runs/cmp.md", ".md")
+    (tmp_path / "eval_v1.5.csv").write_text("mine\n")
+    for command in ("eval", "bench"):  # refused before any work, the file untouched
+        r = passnav(command, "--out", tmp_path / "eval_v1.5")
+        assert r.returncode == 2 and "Traceback" not in r.stderr, r.stderr
+        assert r.stderr.strip() == (f"error: --out {tmp_path / 'eval_v1.5'}: "
+                                    f"{tmp_path / 'eval_v1.5.csv'} exists; pass --force to "
+                                    "replace it")
+    assert (tmp_path / "eval_v1.5.csv").read_text() == "mine\n"

@@ -30,6 +30,18 @@ def read_yaml(path: str | Path) -> Any:
         raise PassnavError(f"{path}: invalid YAML{where}") from None
 
 
+REPORT_SUFFIXES = (".json", ".csv", ".md")
+
+
+def report_path(out: str | Path, suffix: str) -> Path:
+    """``OUT`` + ``suffix`` for a report named by ``--out OUT``: ``runs/eval_v1.5`` gives
+    ``runs/eval_v1.5.json`` (a dot in the name is kept), ``runs/eval.json`` stays itself."""
+    out = Path(out)
+    if out.suffix in REPORT_SUFFIXES:
+        out = out.with_suffix("")
+    return out.with_name(out.name + suffix)
+
+
 def dump_yaml(data: Any) -> str:
     """Deterministic YAML text: keys in model order, block style."""
     return yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=100)

@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 
 from passnav.core.errors import PassnavError
-from passnav.core.files import atomic_write_bytes
+from passnav.core.files import atomic_write_bytes, report_path
 from passnav.core.models import merge_nested
 from passnav.evaluation.policies import PolicySpec, episode_generator, load_actor, sb3_run_config
 from passnav.levels.model import discover_levels
@@ -175,7 +175,7 @@ def write_reports(summaries: list[dict[str, Any]], out: str | Path, meta: dict) 
     """Write ``out.json`` (everything) and ``out.csv`` (one row per level dir), atomically."""
     out = Path(out)
     data = {"meta": meta, "results": summaries}
-    json_path, csv_path = out.with_suffix(".json"), out.with_suffix(".csv")
+    json_path, csv_path = report_path(out, ".json"), report_path(out, ".csv")
     atomic_write_bytes(json_path, json.dumps(data, indent=2).encode())
 
     buf = io.StringIO()

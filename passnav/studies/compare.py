@@ -20,7 +20,7 @@ from typing import Any
 
 import numpy as np
 
-from passnav.core.files import atomic_write_bytes
+from passnav.core.files import atomic_write_bytes, report_path
 
 COLUMNS = ("length", "reward", "success_rate", "collision_rate", "final_loss", "rollout_success")
 
@@ -68,7 +68,7 @@ def aggregate(results: list[dict[str, Any]]) -> list[dict[str, Any]]:
 def write_table(table: list[dict[str, Any]], out: str | Path) -> tuple[Path, Path, Path]:
     """``out.json``, ``out.csv`` and a markdown ``out.md`` of :func:`aggregate`'s table."""
     out = Path(out)
-    js, cs, md = (out.with_suffix(s) for s in (".json", ".csv", ".md"))
+    js, cs, md = (report_path(out, s) for s in (".json", ".csv", ".md"))
     atomic_write_bytes(js, json.dumps(table, indent=1).encode())
     buf = io.StringIO()
     w = csv.writer(buf)
