@@ -27,9 +27,8 @@ import time
 import numpy as np
 
 from passnav.envs.passage_nav import PassageNavEnv
-from passnav.sim.camera import CameraConfig
-from passnav.sim.drone import DroneConfig, command_velocity
-from passnav.sim.world import World
+from passnav.sim.drone import DroneConfig
+from passnav.sim.world import open_loop_flight
 
 REFERENCE = (240, "euler")
 
@@ -39,27 +38,10 @@ def drone(variant: tuple[int, str]) -> dict:
 
 
 def open_loop_paths(variant: tuple[int, str], sequences: int, actions: int) -> np.ndarray:
-    """Positions (sequences, actions + 1, 3) after each action of seeded random sequences.
-
-    Each sequence holds a uniform random action in [-1, 1]^2 for 1-4 actions at a time, so
-    it has both step changes at full swing and settled stretches.
-    """
+    """Positions (sequences, actions + 1, 3) after each action of seeded random sequences
+    (:func:`passnav.sim.world.open_loop_flight`, seeds 1000, 1001, ...)."""
     cfg = DroneConfig(**drone(variant))
-    world = World(cfg, CameraConfig())
-    out = np.zeros((sequences, actions + 1, 3))
-    for s in range(sequences):
-        rng = np.random.default_rng(1000 + s)
-        world.reset_drone(np.array([0.0, 0.0, 2.0]), np.array([cfg.forward_speed, 0, 0]))
-        out[s, 0] = world.position
-        a, hold = np.zeros(2), 0
-        for t in range(actions):
-            if hold == 0:
-                a, hold = rng.uniform(-1, 1, 2), int(rng.integers(1, 5))
-            hold -= 1
-            world.fly(command_velocity(a, cfg))
-            out[s, t + 1] = world.position
-    world.close()
-    return out
+    return np.stack([open_loop_flight(cfg, 1000 + s, actions) for s in range(sequences)])
 
 
 def outcomes(variant: tuple[int, str], levels: str, episodes: int, pilot: str

@@ -13,10 +13,9 @@ import pytest
 from passnav.envs.passage_nav import PassageNavEnv
 from passnav.levels.generator import GeneratorConfig
 from passnav.levels.writers import generate_level
-from passnav.sim.camera import CameraConfig
 from passnav.sim.checks import solid_point
 from passnav.sim.drone import DroneConfig, command_velocity, response_gain
-from passnav.sim.world import World
+from passnav.sim.world import open_loop_flight
 
 #: The flight before 2026-12-15, the reference of the tolerance.
 LEGACY = {"physics_hz": 240, "response": "euler"}
@@ -34,20 +33,9 @@ def test_default_is_40_hz_exact_gain():
     assert response_gain(DroneConfig(**LEGACY)) == pytest.approx(1 / 0.15)
 
 
-def _open_loop(drone: dict, seed: int, actions: int = 100) -> np.ndarray:
-    cfg = DroneConfig(**drone)
-    world = World(cfg, CameraConfig())
-    rng = np.random.default_rng(seed)
-    world.reset_drone(np.array([0.0, 0.0, 2.0]), np.array([cfg.forward_speed, 0.0, 0.0]))
-    out, a, hold = [world.position], np.zeros(2), 0
-    for _ in range(actions):
-        if hold == 0:  # full-swing steps held 1-4 actions: the hardest case for the lag
-            a, hold = rng.uniform(-1, 1, 2), int(rng.integers(1, 5))
-        hold -= 1
-        world.fly(command_velocity(a, cfg), np.array([0.0, 0.3, -0.2]))  # with a gust
-        out.append(world.position)
-    world.close()
-    return np.array(out)
+def _open_loop(drone: dict, seed: int) -> np.ndarray:
+    """100 random actions (full-swing steps held 1-4 actions), with a gust on every sub-step."""
+    return open_loop_flight(DroneConfig(**drone), seed, 100, np.array([0.0, 0.3, -0.2]))
 
 
 @pytest.mark.parametrize("seed", [0, 7])

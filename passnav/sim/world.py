@@ -26,7 +26,7 @@ import pybullet as pb
 from passnav.core.errors import PassnavError
 from passnav.levels.model import Level
 from passnav.sim.camera import CameraConfig
-from passnav.sim.drone import GRAVITY, DroneConfig, response_gain
+from passnav.sim.drone import GRAVITY, DroneConfig, command_velocity, response_gain
 
 PARK_DEPTH = -1000.0  # z of parked levels, far outside the camera's far plane
 #: TinyRenderer never returns from getCameraImage when the eye lies exactly in the plane of a
@@ -290,3 +290,26 @@ class World:
             self.close()
         except Exception:
             pass
+
+
+def open_loop_flight(drone: DroneConfig, seed: int, actions: int,
+                     extra_accel: np.ndarray | None = None) -> np.ndarray:
+    """Positions (actions + 1, 3) of the drone flying seeded random actions in an empty world.
+
+    Each action is uniform in [-1, 1]^2 and held for 1-4 actions (drawn from
+    ``default_rng(seed)``), so the flight has both full-swing steps, the hardest case for the
+    response lag, and settled stretches; ``extra_accel`` (3,) m/s^2, e.g. a gust, acts on
+    every sub-step. Compares physics settings (``benchmarks/substeps.py``, the tests).
+    """
+    world = World(drone, CameraConfig())
+    rng = np.random.default_rng(seed)
+    world.reset_drone(np.array([0.0, 0.0, 2.0]), np.array([drone.forward_speed, 0.0, 0.0]))
+    out, action, hold = [world.position], np.zeros(2), 0
+    for _ in range(actions):
+        if hold == 0:
+            action, hold = rng.uniform(-1, 1, 2), int(rng.integers(1, 5))
+        hold -= 1
+        world.fly(command_velocity(action, drone), extra_accel)
+        out.append(world.position)
+    world.close()
+    return np.array(out)
