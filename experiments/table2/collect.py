@@ -6,22 +6,31 @@ rows take several sessions, and ``runs/`` is not committed. This copies each fin
 checkpoint) to ``docs/data/table2_100k/per_run/<arm>/<run>/`` as soon as it exists, and writes
 the table of everything copied so far (``per_run``, not ``runs``: the repository ignores
 every ``runs/`` folder) (``compare.{json,csv,md}``, ``compare_curves.png``,
-via :mod:`passnav.studies.compare`), one arm per compare output directory.
+via :mod:`passnav.studies.compare`, and ``by_stack.png``: evaluation success by stack size
+beside the paper's figures), one arm per compare output directory.
 
     python experiments/table2/collect.py runs/table2_paper runs/table2_offpolicy ...
 """
 
 from __future__ import annotations
 
+import io
 import json
 import shutil
 import sys
 from pathlib import Path
 
+import numpy as np
+
+from passnav.core.files import atomic_write_bytes
 from passnav.studies.compare import aggregate, plot_curves, write_table
 
 DEST = Path("docs/data/table2_100k")
 FILES = ("config.yaml", "metrics.csv", "result.json", "training_curves.png")
+#: The paper's Table 2: rollout success at 100k steps, PPO by stack size and the baselines.
+PAPER_PPO = {1: 0.00, 2: 0.74, 3: 0.79, 4: 0.67, 5: 0.67}
+PAPER_BASELINES = {"SAC": 0.75, "TD3": 0.53, "DDPG": 0.40}
+SETS = ("levels/main", "levels/gen1", "levels/gen2")
 
 
 def committed_results() -> list[dict]:
@@ -50,6 +59,51 @@ def collect(compare_dirs: list[Path]) -> list[dict]:
     return committed_results()
 
 
+def plot_by_stack(results: list[dict], out_png: Path) -> Path:
+    """Evaluation success by stack size, one panel per PPO arm: a bar per set (main, gen1,
+    gen2; the mean over seeds, each seed a dot), the final rollout success (mean over seeds)
+    and the paper's rollout success at 100k; the off-policy rows beside the paper's."""
+    from matplotlib.figure import Figure
+
+    arms = ("paper", "pilot_ppo", "offpolicy")
+    titles = {"paper": "paper preset (Table 1), trained on main",
+              "pilot_ppo": "PPO recipe (pilot_ppo: PLR on generated corridors)",
+              "offpolicy": "SAC, TD3, DDPG (3 frames), on main"}
+    fig = Figure(figsize=(13, 3.8), layout="constrained")
+    axes = fig.subplots(1, 3, sharey=True, width_ratios=(5, 5, 3))
+    for ax, arm in zip(axes, arms, strict=True):
+        runs = [r for r in results if r["row"].split(": ")[0] == arm and r["obs_mode"] == "gray"]
+        present = {r["frame_stack"] if arm != "offpolicy" else r["algo"].upper() for r in runs}
+        keys = [k for k in (*PAPER_PPO, *PAPER_BASELINES) if k in present]
+        x = np.arange(len(keys))
+        for j, levels in enumerate(SETS):
+            per_key = [[r["eval"][levels]["success_rate"] for r in runs
+                        if (r["frame_stack"] if arm != "offpolicy" else r["algo"].upper()) == k]
+                       for k in keys]
+            ax.bar(x + (j - 1) * 0.25, [np.mean(v) for v in per_key], 0.25,
+                   label=levels.split("/")[-1] + " (eval)")
+            for i, v in enumerate(per_key):
+                ax.plot([x[i] + (j - 1) * 0.25] * len(v), v, "k.", ms=4)
+        rollout = [np.mean([r["final_rollout_success"] for r in runs
+                            if (r["frame_stack"] if arm != "offpolicy" else r["algo"].upper()) == k])
+                   for k in keys]
+        ax.plot(x, rollout, "s", color="0.4", mfc="none", label="final rollout success")
+        paper = [PAPER_PPO.get(k) if arm != "offpolicy" else PAPER_BASELINES.get(k) for k in keys]
+        ax.plot(x, paper, "D", color="crimson", label="paper: rollout success at 100k")
+        ax.set_xticks(x, [f"{k} frame{'s' if k != 1 else ''}" if arm != "offpolicy" else k
+                          for k in keys])
+        seeds = sorted({r["seed"] for r in runs})
+        ax.set_title(f"{titles[arm]}\nseeds {', '.join(map(str, seeds))}", fontsize=9)
+        ax.set_ylim(0, 1.05)
+        ax.grid(axis="y", alpha=0.3)
+    axes[0].set_ylabel("success rate")
+    axes[0].legend(fontsize=7, loc="upper left")
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=110)
+    atomic_write_bytes(out_png, buf.getvalue())
+    return out_png
+
+
 def main() -> None:
     dirs = [Path(p) for p in sys.argv[1:]]
     if not dirs:
@@ -59,6 +113,7 @@ def main() -> None:
         raise SystemExit("no finished run yet")
     write_table(aggregate(results), DEST / "compare")
     plot_curves(results, DEST / "compare_curves.png")
+    plot_by_stack(results, DEST / "by_stack.png")
     for r in results:
         ev = ", ".join(f"{Path(k).name} {v['success_rate']:.3f}" for k, v in r["eval"].items())
         print(f"{r['row']:24s} seed {r['seed']}  steps {r['steps']:>6}  {ev}")
