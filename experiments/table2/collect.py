@@ -104,6 +104,35 @@ def plot_by_stack(results: list[dict], out_png: Path) -> Path:
     return out_png
 
 
+def markdown_rows(results: list[dict]) -> list[str]:
+    """The results.md table's rows: one per run (success mean over the 3 x 100 episodes, ±
+    the std over the 3 sets), then per row with several seeds their mean and minimum."""
+    def paper(r: dict) -> str:
+        if r["obs_mode"] != "gray":
+            return "–"
+        value = PAPER_PPO.get(r["frame_stack"]) if r["algo"] == "ppo" else \
+            PAPER_BASELINES.get(r["algo"].upper())
+        return "–" if value is None else f"{value:.2f}"
+
+    lines, by_row = [], {}
+    for r in sorted(results, key=lambda r: (r["row"], r["seed"])):
+        by_row.setdefault(r["row"], []).append(r)
+        cells = [f"{r['eval'][s]['success_rate']:.3f} ± {r['eval'][s]['success_std_over_sets']:.3f}"
+                 for s in SETS]
+        arm, row = r["row"].split(": ", 1)
+        lines.append(f"| {arm} | {row} | {r['seed']} | " + " | ".join(cells)
+                     + f" | {r['final_rollout_success']:.3f} | {paper(r)} |")
+    for row, runs in by_row.items():
+        if len(runs) < 2:
+            continue
+        arm, name = row.split(": ", 1)
+        for label, fn in (("mean", np.mean), ("min", np.min)):
+            cells = [f"{fn([r['eval'][s]['success_rate'] for r in runs]):.3f}" for s in SETS]
+            lines.append(f"| {arm} | {name} | {label} of {len(runs)} | " + " | ".join(cells)
+                         + f" | {fn([r['final_rollout_success'] for r in runs]):.3f} | |")
+    return lines
+
+
 def main() -> None:
     dirs = [Path(p) for p in sys.argv[1:]]
     if not dirs:
@@ -117,6 +146,8 @@ def main() -> None:
     for r in results:
         ev = ", ".join(f"{Path(k).name} {v['success_rate']:.3f}" for k, v in r["eval"].items())
         print(f"{r['row']:24s} seed {r['seed']}  steps {r['steps']:>6}  {ev}")
+    print("\nresults.md rows (arm | row | seed | main | gen1 | gen2 | final rollout | paper):")
+    print("\n".join(markdown_rows(results)))
 
 
 if __name__ == "__main__":
