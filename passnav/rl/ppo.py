@@ -384,9 +384,9 @@ class PPO:
             terminated=zeros(dtype=torch.bool),
             truncated=zeros(dtype=torch.bool),
         )
-        # per-step scalars are written to numpy and moved to the tensors once, at the end
+        # the per-step scalars go to numpy arrays first, into the tensors once at the end
         rewards = np.zeros((T, N), dtype=np.float32)
-        terminateds, truncateds = np.zeros((T, N), dtype=bool), np.zeros((T, N), dtype=bool)
+        terminated_all, truncated_all = np.zeros((T, N), dtype=bool), np.zeros((T, N), dtype=bool)
         final_values = zeros()  # V(final obs) where truncated, else 0
         episodes: list[Episode] = []
         engine = self.rollout_engine
@@ -404,7 +404,7 @@ class PPO:
             obs, reward, terminated, truncated, infos = self.env.step(env_action)
             self._next_obs = self._obs_tensor(obs)
             rewards[t] = self._scale_reward(reward, terminated, truncated)
-            terminateds[t], truncateds[t] = terminated, truncated
+            terminated_all[t], truncated_all[t] = terminated, truncated
             self._ep_return += reward
             self._ep_length += 1
             final_info = infos.get("final_info", {})
@@ -423,8 +423,8 @@ class PPO:
             if on_step is not None:
                 on_step(self.global_step)
         ro.rewards = torch.from_numpy(rewards).to(self.device)
-        ro.terminated = torch.from_numpy(terminateds).to(self.device)
-        ro.truncated = torch.from_numpy(truncateds).to(self.device)
+        ro.terminated = torch.from_numpy(terminated_all).to(self.device)
+        ro.truncated = torch.from_numpy(truncated_all).to(self.device)
         # V(s_{t+1}) is the next row's value, or the value after the last step; where the
         # episode ended at t, the next row belongs to a new episode: use V(final obs).
         bootstrap = self.policy.get_value(self._next_obs)[None]
