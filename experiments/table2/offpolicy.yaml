@@ -2,7 +2,7 @@
 # paper's CNN and 64-64 tanh heads, 3 frames), 100k env steps each, one seed, trained on
 # levels/main, evaluated deterministically on main, gen1 and gen2 (3 sets x 100 episodes).
 # Their settings are passnav.rl.baselines.OffPolicyConfig's defaults: uint8 replay of the
-# whole run (100k), a gradient step every 4 env steps, batch 64, one CNN shared by actor and
+# whole run (100k), a gradient step every 16 env steps, batch 64, one CNN shared by actor and
 # critic (docs/results.md, "Faster trainers", says which follow the paper and which are ours).
 #   passnav compare --config experiments/table2/offpolicy.yaml --out runs/table2_offpolicy --workers 1
 preset: paper
