@@ -114,19 +114,20 @@ def markdown_rows(results: list[dict]) -> list[str]:
             PAPER_BASELINES.get(r["algo"].upper())
         return "–" if value is None else f"{value:.2f}"
 
-    lines, by_row = [], {}
+    by_row: dict[str, list[dict]] = {}
     for r in sorted(results, key=lambda r: (r["row"], r["seed"])):
         by_row.setdefault(r["row"], []).append(r)
-        cells = [f"{r['eval'][s]['success_rate']:.3f} ± {r['eval'][s]['success_std_over_sets']:.3f}"
-                 for s in SETS]
-        arm, row = r["row"].split(": ", 1)
-        lines.append(f"| {arm} | {row} | {r['seed']} | " + " | ".join(cells)
-                     + f" | {r['final_rollout_success']:.3f} | {paper(r)} |")
+    lines = []
     for row, runs in by_row.items():
+        arm, name = row.split(": ", 1)
+        for r in runs:
+            cells = [f"{r['eval'][s]['success_rate']:.3f} ± "
+                     f"{r['eval'][s]['success_std_over_sets']:.3f}" for s in SETS]
+            lines.append(f"| {arm} | {name} | {r['seed']} | " + " | ".join(cells)
+                         + f" | {r['final_rollout_success']:.3f} | {paper(r)} |")
         if len(runs) < 2:
             continue
-        arm, name = row.split(": ", 1)
-        for label, fn in (("mean", np.mean), ("min", np.min)):
+        for label, fn in (("mean", np.mean), ("**min**", np.min)):
             cells = [f"{fn([r['eval'][s]['success_rate'] for r in runs]):.3f}" for s in SETS]
             lines.append(f"| {arm} | {name} | {label} of {len(runs)} | " + " | ".join(cells)
                          + f" | {fn([r['final_rollout_success'] for r in runs]):.3f} | |")
