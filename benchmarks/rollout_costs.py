@@ -38,9 +38,10 @@ import torch
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-from train_throughput import env_steps_per_s  # noqa: E402
+from train_throughput import env_steps_per_s, warmed_env  # noqa: E402
 
 from passnav.rl.networks import ActorCritic  # noqa: E402
+from passnav.rl.onnx_rollout import MeanAndValue, single_thread_session  # noqa: E402
 from passnav.rl.ppo import PPO, PPOConfig, make_vector_env, seed_everything  # noqa: E402
 from passnav.training.config import TrainConfig  # noqa: E402
 from passnav.training.env_factory import default_env_factory  # noqa: E402
@@ -65,18 +66,6 @@ def alternated(fns: dict, calls: int, repeats: int) -> dict[str, float]:
     return {name: statistics.median(t) for name, t in times.items()}
 
 
-class MeanAndValue(torch.nn.Module):
-    """What a rollout step needs of :class:`ActorCritic`: obs -> (mean (B, 2), value (B, 1))."""
-
-    def __init__(self, policy: ActorCritic) -> None:
-        super().__init__()
-        self.policy = policy
-
-    def forward(self, obs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        features = self.policy.features(obs)
-        return self.policy.actor_mean(features), self.policy.critic(features)
-
-
 def forward_engines(stack: int, calls: int, repeats: int) -> dict:
     """Batch-1 forward, ms per call, per engine (uint8 obs (1, 1, 50, 50 * stack))."""
     policy = ActorCritic(stack).eval()
@@ -92,9 +81,7 @@ def forward_engines(stack: int, calls: int, repeats: int) -> dict:
 
         buf = io.BytesIO()
         torch.onnx.export(module, (obs,), buf, input_names=["obs"], dynamo=False)
-        opts = ort.SessionOptions()
-        opts.intra_op_num_threads = opts.inter_op_num_threads = 1
-        session = ort.InferenceSession(buf.getvalue(), opts, providers=["CPUExecutionProvider"])
+        session = single_thread_session(buf.getvalue())
         x = obs.numpy()
         with torch.no_grad():
             mean, value = module(obs)
@@ -107,13 +94,6 @@ def forward_engines(stack: int, calls: int, repeats: int) -> dict:
     with torch.no_grad():
         result = alternated(fns, calls, repeats)
     return {"ms_per_call": result, "note": note}
-
-
-def warmed_env():
-    """The paper-setting env (3-stack, levels/main), stepped 300 times (first loads are slow)."""
-    env = default_env_factory(TrainConfig())(0, 0)
-    env_alone_ms(env, 300)
-    return env
 
 
 def env_alone_ms(env, steps: int) -> float:
@@ -143,7 +123,7 @@ class Parts:
 def rollouts(engines: list[str], steps: int, repeats: int) -> dict:
     """PPO rollouts of ``steps`` steps (paper settings, one env) per engine, alternated with
     the env alone; per engine the median ms per step of each part and collection / env."""
-    env = warmed_env()
+    env, _ = warmed_env(default_env_factory(TrainConfig()), 0)  # paper setting, levels/main
     parts = Parts()
     parts.wrap(env, "step", "env_step")
     parts.wrap(env, "reset", "env_reset")

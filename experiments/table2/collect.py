@@ -27,9 +27,9 @@ from passnav.studies.compare import aggregate, plot_curves, write_table
 
 DEST = Path("docs/data/table2_100k")
 FILES = ("config.yaml", "metrics.csv", "result.json", "training_curves.png")
-#: The paper's Table 2: rollout success at 100k steps, PPO by stack size and the baselines.
-PAPER_PPO = {1: 0.00, 2: 0.74, 3: 0.79, 4: 0.67, 5: 0.67}
-PAPER_BASELINES = {"SAC": 0.75, "TD3": 0.53, "DDPG": 0.40}
+#: The paper's Table 2: rollout success at 100k steps, PPO by stack size and the baselines,
+#: keyed by :func:`table_key`, in the paper's order.
+PAPER = {1: 0.00, 2: 0.74, 3: 0.79, 4: 0.67, 5: 0.67, "SAC": 0.75, "TD3": 0.53, "DDPG": 0.40}
 SETS = ("levels/main", "levels/gen1", "levels/gen2")
 
 
@@ -59,6 +59,16 @@ def collect(compare_dirs: list[Path]) -> list[dict]:
     return committed_results()
 
 
+def table_key(r: dict) -> int | str:
+    """A run's column of the paper's Table 2: PPO's stack size, or the baseline's name."""
+    return r["frame_stack"] if r["algo"] == "ppo" else r["algo"].upper()
+
+
+def paper_value(r: dict) -> float | None:
+    """The paper's rollout success for a run's row (None for rows it has not: depth)."""
+    return PAPER.get(table_key(r)) if r["obs_mode"] == "gray" else None
+
+
 def plot_by_stack(results: list[dict], out_png: Path) -> Path:
     """Evaluation success by stack size, one panel per PPO arm: a bar per set (main, gen1,
     gen2; the mean over seeds, each seed a dot), the final rollout success (mean over seeds)
@@ -72,27 +82,25 @@ def plot_by_stack(results: list[dict], out_png: Path) -> Path:
     fig = Figure(figsize=(13, 3.8), layout="constrained")
     axes = fig.subplots(1, 3, sharey=True, width_ratios=(5, 5, 3))
     for ax, arm in zip(axes, arms, strict=True):
-        runs = [r for r in results if r["row"].split(": ")[0] == arm and r["obs_mode"] == "gray"]
-        present = {r["frame_stack"] if arm != "offpolicy" else r["algo"].upper() for r in runs}
-        keys = [k for k in (*PAPER_PPO, *PAPER_BASELINES) if k in present]
+        by_key: dict = {}
+        for r in results:
+            if r["row"].split(": ")[0] == arm and r["obs_mode"] == "gray":
+                by_key.setdefault(table_key(r), []).append(r)
+        keys = [k for k in PAPER if k in by_key]
         x = np.arange(len(keys))
         for j, levels in enumerate(SETS):
-            per_key = [[r["eval"][levels]["success_rate"] for r in runs
-                        if (r["frame_stack"] if arm != "offpolicy" else r["algo"].upper()) == k]
-                       for k in keys]
+            per_key = [[r["eval"][levels]["success_rate"] for r in by_key[k]] for k in keys]
             ax.bar(x + (j - 1) * 0.25, [np.mean(v) for v in per_key], 0.25,
                    label=levels.split("/")[-1] + " (eval)")
             for i, v in enumerate(per_key):
                 ax.plot([x[i] + (j - 1) * 0.25] * len(v), v, "k.", ms=4)
-        rollout = [np.mean([r["final_rollout_success"] for r in runs
-                            if (r["frame_stack"] if arm != "offpolicy" else r["algo"].upper()) == k])
-                   for k in keys]
+        rollout = [np.mean([r["final_rollout_success"] for r in by_key[k]]) for k in keys]
         ax.plot(x, rollout, "s", color="0.4", mfc="none", label="final rollout success")
-        paper = [PAPER_PPO.get(k) if arm != "offpolicy" else PAPER_BASELINES.get(k) for k in keys]
-        ax.plot(x, paper, "D", color="crimson", label="paper: rollout success at 100k")
-        ax.set_xticks(x, [f"{k} frame{'s' if k != 1 else ''}" if arm != "offpolicy" else k
+        ax.plot(x, [PAPER[k] for k in keys], "D", color="crimson",
+                label="paper: rollout success at 100k")
+        ax.set_xticks(x, [f"{k} frame{'s' if k != 1 else ''}" if isinstance(k, int) else k
                           for k in keys])
-        seeds = sorted({r["seed"] for r in runs})
+        seeds = sorted({r["seed"] for runs in by_key.values() for r in runs})
         ax.set_title(f"{titles[arm]}\nseeds {', '.join(map(str, seeds))}", fontsize=9)
         ax.set_ylim(0, 1.05)
         ax.grid(axis="y", alpha=0.3)
@@ -107,13 +115,6 @@ def plot_by_stack(results: list[dict], out_png: Path) -> Path:
 def markdown_rows(results: list[dict]) -> list[str]:
     """The results.md table's rows: one per run (success mean over the 3 x 100 episodes, ±
     the std over the 3 sets), then per row with several seeds their mean and minimum."""
-    def paper(r: dict) -> str:
-        if r["obs_mode"] != "gray":
-            return "–"
-        value = PAPER_PPO.get(r["frame_stack"]) if r["algo"] == "ppo" else \
-            PAPER_BASELINES.get(r["algo"].upper())
-        return "–" if value is None else f"{value:.2f}"
-
     by_row: dict[str, list[dict]] = {}
     for r in sorted(results, key=lambda r: (r["row"], r["seed"])):
         by_row.setdefault(r["row"], []).append(r)
@@ -124,7 +125,8 @@ def markdown_rows(results: list[dict]) -> list[str]:
             cells = [f"{r['eval'][s]['success_rate']:.3f} ± "
                      f"{r['eval'][s]['success_std_over_sets']:.3f}" for s in SETS]
             lines.append(f"| {arm} | {name} | {r['seed']} | " + " | ".join(cells)
-                         + f" | {r['final_rollout_success']:.3f} | {paper(r)} |")
+                         + f" | {r['final_rollout_success']:.3f} | "
+                         + ("–" if paper_value(r) is None else f"{paper_value(r):.2f}") + " |")
         if len(runs) < 2:
             continue
         for label, fn in (("mean", np.mean), ("**min**", np.min)):

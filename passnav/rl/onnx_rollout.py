@@ -45,7 +45,7 @@ def single_thread_session(model: str | Path | bytes) -> Any:
     return ort.InferenceSession(source, opts, providers=["CPUExecutionProvider"])
 
 
-class _MeanAndValue(nn.Module):
+class MeanAndValue(nn.Module):
     """obs (B, C, H, W*stack) -> action mean (B, 2), value (B, 1): a rollout step's forward."""
 
     def __init__(self, policy: ActorCritic) -> None:
@@ -82,7 +82,7 @@ class OnnxRollout:
         buf = io.BytesIO()
         with warnings.catch_warnings():  # the legacy exporter's deprecation notice
             warnings.simplefilter("ignore", DeprecationWarning)
-            torch.onnx.export(_MeanAndValue(twin).eval(), (dummy,), buf, input_names=["obs"],
+            torch.onnx.export(MeanAndValue(twin).eval(), (dummy,), buf, input_names=["obs"],
                               output_names=["mean", "value"], dynamic_axes={
                                   "obs": {0: "batch"}, "mean": {0: "batch"},
                                   "value": {0: "batch"}},
