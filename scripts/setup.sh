@@ -3,22 +3,40 @@
 #   bash scripts/setup.sh          the package
 #   bash scripts/setup.sh --dev    the package and the test tools (pytest, hypothesis, ruff)
 #   bash scripts/setup.sh --all    also the baselines (SB3), export (ONNX) and ray extras
-# torch is installed FIRST and pinned: `torch==2.13.0` is a CPU build on these machines,
-# while an unpinned torch would pull a CUDA build of several GB.
+#   --fresh                        remove .venv first (CI: never reuse what a machine has)
+#   --latest                       ignore requirements-lock.txt: the newest releases that
+#                                  pyproject.toml allows (scripts/check_latest.sh uses it)
+# Every dependency is installed at the version in requirements-lock.txt (pip constraints):
+# the versions the committed levels and results reproduce with. torch is installed FIRST and
+# pinned: `torch==2.13.0` is a CPU build on these machines, while an unpinned torch would pull
+# a CUDA build of several GB.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PYTHON=${PYTHON:-python3}
+VENV=${VENV:-.venv}
 extras=""
+fresh=0
+lock=(-c requirements-lock.txt)
 for arg in "$@"; do
   case "$arg" in
     --dev) extras="[dev]" ;;
     --all) extras="[dev,baselines,export,ray]" ;;
-    *) echo "setup.sh: unknown option $arg (use --dev or --all)" >&2; exit 2 ;;
+    --fresh) fresh=1 ;;
+    --latest) lock=() ;;
+    *) echo "setup.sh: unknown option $arg (use --dev, --all, --fresh or --latest)" >&2; exit 2 ;;
   esac
 done
-if [ ! -x .venv/bin/python ]; then
-  "$PYTHON" -m venv .venv
+if [ "$fresh" -eq 1 ]; then
+  rm -rf "$VENV"
 fi
-.venv/bin/python -m pip install --quiet --disable-pip-version-check "torch==2.13.0"
-.venv/bin/python -m pip install --quiet --disable-pip-version-check -e ".${extras}"
-echo "passnav is set up in .venv ($(.venv/bin/python -c 'import passnav, torch; print("passnav", passnav.__version__, "torch", torch.__version__)'))"
+if [ ! -x "$VENV/bin/python" ]; then
+  "$PYTHON" -m venv "$VENV"
+fi
+pip=("$VENV/bin/python" -m pip install --quiet --disable-pip-version-check)
+"${pip[@]}" "torch==2.13.0"
+if [ ${#lock[@]} -eq 0 ]; then
+  "${pip[@]}" --upgrade --upgrade-strategy eager -e ".${extras}"
+else
+  "${pip[@]}" "${lock[@]}" -e ".${extras}"
+fi
+echo "passnav is set up in $VENV ($("$VENV/bin/python" -c 'import passnav, torch; print("passnav", passnav.__version__, "torch", torch.__version__)'); $([ ${#lock[@]} -eq 0 ] && echo "newest allowed versions" || echo "versions from requirements-lock.txt"))"

@@ -7,7 +7,7 @@
 # Exit status: non-zero if either run fails (pytest's 5, "no tests collected", included).
 set -uo pipefail
 cd "$(dirname "$0")/.."
-PY=.venv/bin/python
+PY=${PY:-.venv/bin/python}  # scripts/check_latest.sh points it at its own venv
 log=$(mktemp -t passnav-wheel-test.XXXXXX)
 tmp=$(mktemp -d -t passnav-wheel-tmp.XXXXXX)  # its own pytest basetemp: no clash with the suite's
 trap 'rm -rf "$log" "$tmp"' EXIT

@@ -106,6 +106,11 @@ def cache_root() -> Path:
     return Path.home() / ".cache" / "passnav"
 
 
+#: How wall meshes are written (``writers.canonical_order``): a cache made before canonical
+#: order holds other bytes, so it gets a key of its own and is generated again.
+MESH_ORDER = "canonical"
+
+
 def _version() -> str:
     try:
         return metadata.version("passnav")
@@ -114,9 +119,11 @@ def _version() -> str:
 
 
 def set_key(name: str) -> str:
-    """A short hash of set ``name``'s options, the level format and the passnav version."""
+    """A short hash of set ``name``'s options, the level format, the mesh order and the passnav
+    version."""
     blob = json.dumps({"name": name, "args": list(shipped_sets()[name]),
-                       "format": model.FORMAT_VERSION, "passnav": _version()}, sort_keys=True)
+                       "format": model.FORMAT_VERSION, "passnav": _version(),
+                       "mesh_order": MESH_ORDER}, sort_keys=True)
     return hashlib.sha256(blob.encode()).hexdigest()[:12]
 
 

@@ -53,15 +53,44 @@ def wall_mesh(level: Level, index: int, sphere_subdivisions: int = 2) -> trimesh
     return mesh
 
 
+#: Decimals of a vertex coordinate in the OBJ (``%.6f``): canonical order sorts on them.
+OBJ_DECIMALS = 6
+
+
+def canonical_order(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The same mesh in an order that does not depend on the boolean library's output order.
+
+    ``vertices`` (V, 3) float and ``faces`` (F, 3) int index into them. Vertices are sorted by
+    their coordinates as written (rounded to :data:`OBJ_DECIMALS`; x, then y, then z), each
+    face is rotated to start at its smallest index (its winding, so its normal, is kept), and
+    the faces are sorted. A release of manifold3d that only reorders vertices or faces
+    therefore writes the same bytes; one that triangulates a face differently does not
+    (manifold3d 4.0 does: docs/levels.md, "Reproducible bytes").
+
+    Returns ``(vertices (V, 3), faces (F, 3))``.
+    """
+    key = np.round(np.asarray(vertices, dtype=np.float64), OBJ_DECIMALS)
+    order = np.lexsort((key[:, 2], key[:, 1], key[:, 0]))
+    rank = np.empty_like(order)
+    rank[order] = np.arange(len(order))
+    f = rank[np.asarray(faces)]
+    shift = np.argmin(f, axis=1)
+    rows = np.arange(len(f))[:, None]
+    f = f[rows, (shift[:, None] + np.arange(3)) % 3]
+    f = f[np.lexsort((f[:, 2], f[:, 1], f[:, 0]))]
+    return np.asarray(vertices)[order], f
+
+
 def obj_text(mesh: trimesh.Trimesh, corridor: Corridor) -> str:
-    """A minimal deterministic OBJ: vertices, planar (y, z) texture coordinates, faces."""
-    v = mesh.vertices
+    """A minimal deterministic OBJ: vertices, planar (y, z) texture coordinates, faces, in
+    :func:`canonical_order`."""
+    v, faces = canonical_order(mesh.vertices, mesh.faces)
     uv = np.stack([(v[:, 1] + corridor.width / 2) / corridor.width, v[:, 2] / corridor.height], 1)
     out = io.StringIO()
     out.write("# passnav wall mesh\n")
     np.savetxt(out, v, fmt="v %.6f %.6f %.6f")
     np.savetxt(out, uv, fmt="vt %.6f %.6f")
-    f = mesh.faces + 1
+    f = faces + 1
     np.savetxt(out, np.repeat(f, 2, axis=1), fmt="f %d/%d %d/%d %d/%d")
     return out.getvalue()
 
