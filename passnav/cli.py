@@ -241,8 +241,9 @@ def train_cmd(
         None, help="Base settings: paper (Table 1 exactly) | fast (paper with lr 3e-4, 10 "
         "epochs) | pilot (the shipped pilot's recipe: DAgger from the scripted teacher, 80k "
         "steps on whole-space corridors) | pilot_ppo (PPO from reward: PLR, fast, action std "
-        "e^-1, reward x 1, 200k steps). Default: paper; pilot with --curriculum (alone or "
-        "random); pilot_ppo with --curriculum plr|ladder."),
+        "e^-1, reward x 1, 200k steps) | offpolicy_shared_cnn (paper with the first Table 2 "
+        "SAC/TD3/DDPG settings, which did not learn). Default: paper; pilot with --curriculum "
+        "(alone or random); pilot_ppo with --curriculum plr|ladder."),
     stack: Optional[int] = typer.Option(None, help="Frames in the stack, 1-5 (paper: 3)."),
     steps: Optional[int] = typer.Option(None, help="Total env steps (paper: 100000)."),
     seed: Optional[int] = typer.Option(None, help="Seed (paper: 2024)."),

@@ -1,11 +1,15 @@
-"""Photometric augmentation of stacked frames, for the DrAC regulariser (``ppo.drac_coef``).
+"""Augmentation of stacked frames: photometric, for the DrAC regulariser (``ppo.drac_coef``),
+and a small random shift, for the off-policy baselines' replay (DrQ; ``offpolicy.augment``).
 
 Every sample of a batch gets one random transform, the same for all the frames of its stack
-(they were seen under the same light): brightness, contrast, gamma and one cutout
-rectangle at the same place in every frame. No shifts or crops: where the passage sits in
-the image is the steering signal.
+(they were seen under the same light, from the same place).
 
-Ranges (documented choice, after DrAC's colour-jitter and cutout-color): brightness
+:func:`photometric`: brightness, contrast, gamma and one cutout rectangle at the same place in
+every frame. No shifts or crops: where the passage sits in the image is the steering signal.
+:func:`random_shift` moves the image by at most a few pixels, for the replay of the
+off-policy baselines, where DrQ found a shift to be what lets a pixel critic learn.
+
+The photometric ranges (documented choice, after DrAC's colour-jitter and cutout-color): brightness
 ``+U(-0.15, 0.15)``, contrast ``x U(0.7, 1.3)`` around the sample's mean gray, gamma
 ``U(0.7, 1.4)``, a cutout of ``U(0.1, 0.3)`` of the frame's height and width filled with a
 random gray, on [0, 1] images.
@@ -52,3 +56,36 @@ def photometric(obs: torch.Tensor, frame_width: int) -> torch.Tensor:
     fill = torch.rand(b, 1, 1, device=dev).expand(b, h, w)
     x = torch.where(inside.unsqueeze(1), fill.unsqueeze(1), x)
     return x * 2.0 - 1.0
+
+
+def random_shift(obs: torch.Tensor, frame_width: int, pad: int,
+                 generator: torch.Generator) -> torch.Tensor:
+    """Shift every observation of a batch by a few pixels (DrQ's random shift, edge-padded).
+
+    Each observation gets one shift ``(dy, dx)``, integers drawn uniformly from
+    ``[-pad, pad]``, the same for every frame of its stack (the frames sit side by side along
+    the width, ``frame_width`` px each): the image moves as if the camera had moved, and the
+    stack's motion cue is kept. Pixels shifted in from outside repeat the frame's edge. A
+    small ``pad`` keeps the passage's position, the steering signal, almost where it was.
+
+    Args:
+        obs: (B, C, H, W) with W = frames * ``frame_width``, any dtype (uint8 replay kept).
+        frame_width: width of one frame, px.
+        pad: the largest shift, px (0: ``obs`` is returned as it is).
+        generator: the torch generator the shifts are drawn from (seeded by the caller).
+
+    Returns:
+        (B, C, H, W), the dtype of ``obs``.
+    """
+    if pad <= 0:
+        return obs
+    b, _, h, w = obs.shape
+    shift = torch.randint(-pad, pad + 1, (b, 2), generator=generator).to(obs.device)
+    rows = (torch.arange(h, device=obs.device).view(1, h) + shift[:, :1]).clamp(0, h - 1)
+    col = torch.arange(w, device=obs.device)
+    frame, within = col // frame_width, col % frame_width
+    within = (within.view(1, w) + shift[:, 1:]).clamp(0, frame_width - 1)
+    cols = frame.view(1, w) * frame_width + within  # (B, W): never crosses into the next frame
+    batch = torch.arange(b, device=obs.device).view(b, 1, 1)
+    out = obs.permute(0, 2, 3, 1)[batch, rows.view(b, h, 1), cols.view(b, 1, w)]  # (B, H, W, C)
+    return out.permute(0, 3, 1, 2).contiguous()

@@ -19,7 +19,7 @@ from passnav.core.files import read_yaml
 from passnav.core.models import merge_nested
 from passnav.curriculum.config import CurriculumSettings
 from passnav.envs.config import EnvConfig
-from passnav.rl.baselines import OFF_POLICY, OffPolicyConfig
+from passnav.rl.baselines import OFF_POLICY, SHARED_CNN_SETTINGS, OffPolicyConfig
 from passnav.rl.checkpoint import CheckpointError
 from passnav.rl.ppo import PRESETS, PPOConfig
 from passnav.training.dagger_config import DaggerConfig, whole_space
@@ -38,6 +38,10 @@ from passnav.training.dagger_config import DaggerConfig, whole_space
 #:   5-wall corridors, the ``fast`` PPO settings, initial action std e^-1, reward x 1 and 200k
 #:   steps on 2 envs (docs/results.md, "A pilot for any corridor";
 #:   experiments/plr_reward1/config.yaml). ``passnav train --curriculum plr|ladder`` uses it.
+#: * ``offpolicy_shared_cnn``: the paper preset with the off-policy settings of the first
+#:   Table 2 rows (one CNN trained by the actor's loss, a gradient step of 64 per 16 env steps,
+#:   SAC's temperature from 1.0, TD3/DDPG noise 0.1), which did not learn; kept so that those
+#:   rows reproduce (``--algo sac --preset offpolicy_shared_cnn``).
 PILOT_DAGGER: dict[str, Any] = {
     "steps_per_round": 5000, "epochs": 4, "max_updates_per_round": 400,
     "teacher": {"closing_time": 1.5, "lookahead": "blend", "blend_distance": 1.0},
@@ -52,6 +56,7 @@ TRAIN_PRESETS: dict[str, dict[str, Any]] = {
               "dagger": PILOT_DAGGER},
     "pilot_ppo": {"ppo": {**PRESETS["fast"], "log_std_init": -1.0, "total_timesteps": 200_000},
                   "n_envs": 2, "env": {"reward": {"scale": 1.0}}, "curriculum": {"kind": "plr"}},
+    "offpolicy_shared_cnn": {"ppo": dict(PRESETS["paper"]), "offpolicy": dict(SHARED_CNN_SETTINGS)},
 }
 #: The preset of ``passnav train --curriculum`` alone or ``--curriculum random`` (when no
 #: --preset is given); PPO_CURRICULUM_PRESET is that of ``--curriculum plr|ladder``, whose

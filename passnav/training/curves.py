@@ -23,20 +23,37 @@ def read_metrics(path: str | Path) -> list[dict[str, float]]:
         ]
 
 
+#: The panels of an off-policy run (its metrics.csv has these columns; a PPO run does not).
+OFFPOLICY_PANELS = (
+    (("q_mean",), "mean Q (replay batch)"),
+    (("ent_coef", "noise_std"), "SAC temperature / TD3-DDPG noise std"),
+    (("action_saturation",), "share of actions at ±1"),
+    (("policy_loss",), "actor loss"),
+    (("value_loss",), "critic loss"),
+)
+
+
+def _has(rows: list[dict[str, float]], key: str) -> bool:
+    return any(not math.isnan(row.get(key, math.nan)) for row in rows)
+
+
 def plot_training_curves(metrics_csv: str | Path, out_png: str | Path) -> Path:
-    """Episode reward, length, success and collision rate vs steps (the paper's Fig. 7)."""
+    """Episode reward, length, success and collision rate vs steps (the paper's Fig. 7); an
+    off-policy run adds its learning signals (:data:`OFFPOLICY_PANELS`)."""
     from matplotlib.figure import Figure
 
     rows = read_metrics(metrics_csv)
     steps = [row["global_step"] for row in rows]
-    fig = Figure(figsize=(10, 7), layout="constrained")
+    offpolicy = _has(rows, "q_mean")
+    fig = Figure(figsize=(14, 10) if offpolicy else (10, 7), layout="constrained")
+    axes = iter(fig.subplots(3, 3).flat if offpolicy else fig.subplots(2, 2).flat)
     panels = (
         ("ep_reward_mean", "episode reward"),
         ("ep_length_mean", "episode length"),
         ("success_rate", "success rate"),
         ("collision_rate", "collision rate"),
     )
-    for ax, (key, title) in zip(fig.subplots(2, 2).flat, panels, strict=True):
+    for (key, title), ax in zip(panels, axes):
         ax.plot(steps, [row[key] for row in rows], label="rollout")
         eval_key = {
             "success_rate": "eval_success_rate",
@@ -52,5 +69,12 @@ def plot_training_curves(metrics_csv: str | Path, out_png: str | Path) -> Path:
             ax.legend()
         ax.set(title=title, xlabel="steps")
         ax.grid(alpha=0.3)
+    if offpolicy:
+        for (keys, title), ax in zip(OFFPOLICY_PANELS, axes):
+            for key in keys:
+                if _has(rows, key):
+                    ax.plot(steps, [row.get(key, math.nan) for row in rows], label=key)
+            ax.set(title=title, xlabel="steps")
+            ax.grid(alpha=0.3)
     fig.savefig(out_png, dpi=100)
     return Path(out_png)

@@ -2,7 +2,9 @@
 
 The run directory mirrors a PPO run (see :mod:`passnav.training.run_dir`): ``config.yaml``,
 ``metrics.csv`` (one row per ``ppo.n_steps`` env steps, the same columns; ``policy_loss``
-is SB3's actor loss and ``value_loss`` its critic loss), ``training_curves.png`` and
+is SB3's actor loss and ``value_loss`` its critic loss, plus :data:`OFFPOLICY_KEYS`: SAC's
+temperature, the mean Q of a replay batch, the share of actions at +-1 and TD3/DDPG's noise
+std), ``training_curves.png`` (those columns too) and
 ``checkpoints/{last,best,final}.zip`` plus ``checkpoints/replay_buffer.pkl``. Checkpoints are
 written to a temp file and renamed. ``resume`` reloads ``last.zip`` and the replay buffer and
 continues with the same step count; metrics rows after that checkpoint are dropped.
@@ -25,7 +27,20 @@ from passnav.training.config import TrainConfig
 from passnav.training.curves import plot_training_curves
 from passnav.training.env_factory import EnvFactory
 from passnav.training.periodic_eval import eval_seed, evaluate_during_training, improves
-from passnav.training.run_dir import MetricsCSV, TrainResult, fmt, progress_bar
+from passnav.training.run_dir import METRICS_COLUMNS, MetricsCSV, TrainResult, fmt, progress_bar
+
+#: The off-policy columns of metrics.csv, after the shared ones: ``ent_coef`` SAC's temperature
+#: (mean over the row's gradient steps), ``q_mean`` the critic's mean Q(s, a) (first Q head) on
+#: :data:`Q_PROBE` replay transitions at the row's end, ``action_saturation`` the share of the
+#: row's executed action components at +-1, ``noise_std`` TD3/DDPG's exploration std.
+OFFPOLICY_KEYS = ("ent_coef", "q_mean", "action_saturation", "noise_std")
+#: What SB3's train() logs that the rows report (actor and critic loss, SAC's temperature).
+TRAIN_KEYS = ("train/actor_loss", "train/critic_loss", "train/ent_coef")
+#: Replay transitions the ``q_mean`` column averages over (drawn by a generator of its own, so
+#: the training's random streams are untouched).
+Q_PROBE = 256
+#: |action| at or above this counts as saturated (the actor's tanh output, clipped to [-1, 1]).
+SATURATED = 0.999
 
 
 def _atomic_save(save, path: Path) -> Path:
@@ -58,15 +73,25 @@ def _callback(cfg, out_dir, metrics, bar, task, eval_env_fn, best, first_update)
             n = self.training_env.num_envs
             self.ret, self.len = np.zeros(n), np.zeros(n, dtype=int)
             self.episodes: list[Episode] = []
-            self.losses: dict[str, float] = {}
+            self.losses: dict[str, list[float]] = {}
             self.update, self.best, self.eval_env = first_update, best, None
             self.t0, self.step0 = time.perf_counter(), self.num_timesteps
             self.last_ckpt = self.num_timesteps
+            self.saturated, self.action_parts = 0, 0
+
+        def _on_rollout_start(self) -> None:
+            # SB3 records a train() call's means in its logger, and clears them when it dumps
+            # (at an episode's end): read them here, right after the train() call
+            logged = self.model.logger.name_to_value
+            for key in TRAIN_KEYS:
+                if key in logged:
+                    self.losses.setdefault(key, []).append(float(logged[key]))
+                    del logged[key]
 
         def _on_step(self) -> bool:
-            for key in ("train/actor_loss", "train/critic_loss", "train/ent_coef"):
-                if key in self.model.logger.name_to_value:
-                    self.losses[key] = float(self.model.logger.name_to_value[key])
+            actions = np.asarray(self.locals["actions"])
+            self.saturated += int((np.abs(actions) >= SATURATED).sum())
+            self.action_parts += actions.size
             self.ret += self.locals["rewards"]
             self.len += 1
             for i in np.flatnonzero(self.locals["dones"]):
@@ -83,6 +108,11 @@ def _callback(cfg, out_dir, metrics, bar, task, eval_env_fn, best, first_update)
             if self.num_timesteps // cfg.ppo.n_steps > self.update:
                 self.log_row()
             return True
+
+        def train_mean(self, key: str) -> float:
+            """The mean of SB3's per-train() means of ``key`` over this row (NaN: no update)."""
+            values = self.losses.get(key)
+            return float(np.mean(values)) if values else math.nan
 
         def act(self, obs, generator=None):
             return self.model.predict(obs, deterministic=True)[0]
@@ -102,9 +132,13 @@ def _callback(cfg, out_dir, metrics, bar, task, eval_env_fn, best, first_update)
             elapsed = time.perf_counter() - self.t0
             row = {"update": self.update, "global_step": self.num_timesteps,
                    **episode_stats(self.episodes),
-                   "policy_loss": self.losses.get("train/actor_loss", math.nan),
-                   "value_loss": self.losses.get("train/critic_loss", math.nan),
+                   "policy_loss": self.train_mean("train/actor_loss"),
+                   "value_loss": self.train_mean("train/critic_loss"),
                    "learning_rate": off.learning_rate,
+                   "ent_coef": self.train_mean("train/ent_coef"),
+                   "q_mean": q_mean(self.model, self.update),
+                   "action_saturation": self.saturated / max(self.action_parts, 1),
+                   "noise_std": getattr(self.model.action_noise, "std", math.nan),
                    "steps_per_s": (self.num_timesteps - self.step0) / max(elapsed, 1e-9)}
             every = cfg.eval_every_updates
             if every and self.update % every == 0:
@@ -119,6 +153,7 @@ def _callback(cfg, out_dir, metrics, bar, task, eval_env_fn, best, first_update)
             bar.update(task, sps=f"{row['steps_per_s']:.0f}", success=fmt(row["success_rate"]),
                        reward=fmt(row["ep_reward_mean"]))
             self.episodes, self.t0, self.step0 = [], time.perf_counter(), self.num_timesteps
+            self.saturated, self.action_parts, self.losses = 0, 0, {}
 
         def _on_training_end(self) -> None:
             if self.num_timesteps > self.update * cfg.ppo.n_steps:
@@ -127,6 +162,23 @@ def _callback(cfg, out_dir, metrics, bar, task, eval_env_fn, best, first_update)
                 self.eval_env.close()
 
     return RunCallback()
+
+
+def q_mean(model, seed: int) -> float:
+    """The critic's mean Q(s, a) (first head) over :data:`Q_PROBE` stored transitions, read from
+    the replay arrays directly (no augmentation; numpy's and torch's global streams untouched).
+    NaN while the buffer is empty."""
+    import torch
+
+    buf = model.replay_buffer
+    size = buf.buffer_size if buf.full else buf.pos
+    if size == 0:
+        return math.nan
+    idx = np.random.default_rng(seed).integers(0, size, Q_PROBE)
+    obs = torch.as_tensor(buf.observations[idx, 0])
+    act = torch.as_tensor(buf.actions[idx, 0])
+    with torch.no_grad():
+        return float(model.critic.q1_forward(obs, act).mean())
 
 
 def train_offpolicy(cfg: TrainConfig, out_dir: Path, resume: bool, make_env: EnvFactory,
@@ -148,9 +200,11 @@ def train_offpolicy(cfg: TrainConfig, out_dir: Path, resume: bool, make_env: Env
             model.load_replay_buffer(ckpt / "replay_buffer.pkl")
             first_update = int((ckpt / "last_update.txt").read_text())
         else:
-            model = build_model(cfg.algo, env, cfg.offpolicy, cfg.ppo.seed)
+            frame_width = env.observation_space.shape[-1] // cfg.env.frame_stack
+            model = build_model(cfg.algo, env, cfg.offpolicy, cfg.ppo.seed, frame_width)
         metrics = MetricsCSV(out_dir / "metrics.csv",
-                             keep_up_to_update=first_update if resume else None)
+                             keep_up_to_update=first_update if resume else None,
+                             columns=(*METRICS_COLUMNS, *OFFPOLICY_KEYS))
         total = cfg.ppo.total_timesteps
         with progress_bar(progress) as bar:
             task = bar.add_task("train", total=total, completed=model.num_timesteps, sps="-",

@@ -1,0 +1,164 @@
+"""The off-policy recipe's parts (issue 24): who trains the CNN, replay augmentation, SAC's
+temperature, n-step returns, the noise schedule, and the metrics that show learning."""
+
+from __future__ import annotations
+
+import csv
+
+import gymnasium as gym
+import numpy as np
+import pytest
+import torch
+from helpers import LEVELS, passnav
+
+from passnav.rl.augment import random_shift
+from passnav.rl.baselines import SHARED_CNN_SETTINGS, OffPolicyConfig, build_model
+from passnav.training.config import resolve_config
+
+pytest.importorskip("stable_baselines3")
+LEVEL = str(LEVELS / "main" / "level_000")
+
+
+class ImageEnv(gym.Env):
+    """A uint8 (1, 50, 150) image env with 2 actions: enough for SB3 to build its models."""
+
+    observation_space = gym.spaces.Box(0, 255, (1, 50, 150), np.uint8)
+    action_space = gym.spaces.Box(-1, 1, (2,), np.float32)
+
+    def reset(self, *, seed=None, options=None):
+        super().reset(seed=seed)
+        return self.observation_space.sample(), {}
+
+    def step(self, action):
+        return self.observation_space.sample(), float(action[0]), False, False, {}
+
+
+def model_of(algo: str, **settings):
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    cfg = OffPolicyConfig(learning_starts=0, buffer_size=200, batch_size=8, **settings)
+    return build_model(algo, DummyVecEnv([ImageEnv]), cfg, seed=5)
+
+
+def cnn_weights(model) -> list[torch.Tensor]:
+    return [p.detach().clone() for p in model.actor.features_extractor.parameters()]
+
+
+def changed(before, model) -> bool:
+    return any(not torch.equal(a, b) for a, b in zip(before, cnn_weights(model)))
+
+
+@pytest.mark.parametrize("algo", ["sac", "td3"])
+def test_with_the_critic_encoder_only_the_critic_trains_the_cnn(algo):
+    model = model_of(algo, encoder="critic")
+    assert model.actor.features_extractor is model.critic.features_extractor
+    obs = torch.as_tensor(np.stack([ImageEnv.observation_space.sample() for _ in range(8)]))
+    act = torch.rand(8, 2) * 2 - 1
+    # an actor update: its loss through the critic, as SAC's and TD3's actor losses are
+    before = cnn_weights(model)
+    if algo == "sac":  # SAC's actor loss: min over Q heads of critic(obs, pi), CNN included
+        pi, _ = model.actor.action_log_prob(obs)
+        loss = -torch.cat(model.critic(obs, pi), dim=1).min(dim=1).values.mean()
+    else:  # TD3's: -Q1(obs, actor(obs))
+        loss = -model.critic.q1_forward(obs, model.actor(obs)).mean()
+    model.actor.optimizer.zero_grad()
+    loss.backward()
+    model.actor.optimizer.step()
+    assert not changed(before, model)
+    # a critic update
+    before = cnn_weights(model)
+    q = model.critic(obs, act)
+    loss = sum(((qi - 1.0) ** 2).mean() for qi in q)
+    model.critic.optimizer.zero_grad()
+    loss.backward()
+    model.critic.optimizer.step()
+    assert changed(before, model)
+
+
+def test_the_actor_encoder_is_sb3_sharing_and_separate_has_two_cnns():
+    actor = model_of("sac", encoder="actor")
+    assert actor.actor.features_extractor is actor.critic.features_extractor
+    separate = model_of("sac", encoder="separate")
+    assert separate.actor.features_extractor is not separate.critic.features_extractor
+
+
+def test_a_shift_is_one_for_all_frames_and_differs_between_draws():
+    frames = torch.arange(50 * 50, dtype=torch.int32).view(1, 1, 50, 50) % 251
+    obs = torch.cat([frames, frames, frames], dim=3).to(torch.uint8).repeat(16, 1, 1, 1)
+    gen = torch.Generator().manual_seed(123)
+    a, b = random_shift(obs, 50, 2, gen), random_shift(obs, 50, 2, gen)
+    for x in (a, b):  # every frame of an observation moved alike
+        assert torch.equal(x[..., :50], x[..., 50:100]) and torch.equal(x[..., :50], x[..., 100:])
+    assert not torch.equal(a, b) and not torch.equal(a, obs)
+    again = torch.Generator().manual_seed(123)
+    assert torch.equal(random_shift(obs, 50, 2, again), a)
+    other = torch.Generator().manual_seed(124)
+    assert not torch.equal(random_shift(obs, 50, 2, other), a)
+    assert random_shift(obs, 50, 0, gen) is obs  # pad 0: no augmentation
+
+
+def test_the_replay_shifts_obs_and_next_obs_independently_and_by_seed():
+    def sampled(seed):
+        model = model_of("sac", augment="shift", shift_pad=3)
+        buf = model.replay_buffer
+        img = np.tile((np.arange(150, dtype=np.uint8) % 50)[None, None, None], (1, 1, 50, 1))
+        for _ in range(10):
+            buf.add(img, img, np.zeros((1, 2)), np.zeros(1), np.zeros(1), [{}])
+        buf.generator.manual_seed(seed)
+        s = buf._get_samples(np.arange(8))
+        return s.observations, s.next_observations
+
+    obs, nxt = sampled(7)
+    assert not torch.equal(obs, nxt)  # the same stored image, two independent shifts
+    again, again_next = sampled(7)
+    assert torch.equal(obs, again) and torch.equal(nxt, again_next)
+    assert not torch.equal(sampled(8)[0], obs)
+
+
+def test_temperature_n_step_and_noise_reach_sb3():
+    from stable_baselines3.common.buffers import NStepReplayBuffer
+
+    sac = model_of("sac", ent_coef="auto_0.1", n_step=3, gamma=0.97)
+    assert float(torch.exp(sac.log_ent_coef.detach())) == pytest.approx(0.1)
+    assert isinstance(sac.replay_buffer, NStepReplayBuffer)
+    assert sac.replay_buffer.n_steps == 3 and sac.replay_buffer.gamma == 0.97
+    fixed = model_of("sac", ent_coef="0.05")
+    assert fixed.ent_coef_optimizer is None and float(fixed.ent_coef_tensor) == pytest.approx(0.05)
+    td3 = model_of("td3", action_noise=0.4, action_noise_final=0.1, action_noise_decay_steps=100)
+    noise = td3.action_noise
+    assert noise.std == pytest.approx(0.4)
+    for _ in range(50):
+        noise()
+    assert noise.std == pytest.approx(0.25)
+    for _ in range(100):
+        noise()
+    assert noise.std == pytest.approx(0.1)
+
+
+def test_an_old_config_loads_with_the_settings_it_ran_with(capsys):
+    old = {"learning_rate": 3e-4, "buffer_size": 100_000, "learning_starts": 1000,
+           "batch_size": 64, "tau": 0.005, "gamma": 0.99, "train_freq": 16,
+           "gradient_steps": 1, "share_features_extractor": True, "action_noise": 0.1,
+           "checkpoint_every": 10_000}
+    cfg = OffPolicyConfig.model_validate(old)
+    assert cfg.model_dump(include=set(SHARED_CNN_SETTINGS)) == SHARED_CNN_SETTINGS
+    assert "offpolicy.share_features_extractor is now offpolicy.encoder" in capsys.readouterr().err
+    preset = resolve_config("offpolicy_shared_cnn", None, {"algo": "sac"}).offpolicy
+    assert preset == cfg
+
+
+@pytest.mark.slow
+def test_passnav_train_sac_writes_the_learning_columns(tmp_path):
+    out = tmp_path / "sac"
+    r = passnav("train", "--algo", "sac", "--steps", "2000", "--levels", LEVEL,
+                "--out", out, "--no-progress")
+    assert r.returncode == 0, r.stderr
+    rows = list(csv.DictReader((out / "metrics.csv").open()))
+    last = rows[-1]
+    assert int(last["global_step"]) == 2000
+    for key in ("ent_coef", "q_mean", "action_saturation", "policy_loss", "value_loss",
+                "ep_length_mean", "success_rate"):
+        assert last[key] not in ("", "nan"), key
+    assert 0 < float(last["ent_coef"]) < 0.2  # learned from 0.1
+    assert 0.0 <= float(last["action_saturation"]) <= 1.0
+    assert (out / "training_curves.png").exists()
