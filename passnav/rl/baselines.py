@@ -62,7 +62,8 @@ class OffPolicyConfig(StrictModel):
     learning_starts: int = Field(
         1_000, ge=0, description="Env steps with random actions before the first update.")
     batch_size: int = Field(
-        128, ge=1, description="Replay minibatch. DrQ and DrQ-v2 use 128-256; the old rows 64.")
+        64, ge=1, description="Replay minibatch (64, as the old rows: 128, DrQ-v2's smallest, doubles a "
+        "gradient step's cost, ~0.2 s here, and a 100k run's to ~90 min).")
     tau: float = Field(0.005, gt=0, le=1, description="Polyak rate of the target networks.")
     gamma: float = Field(0.99, gt=0, le=1, description="Discount (Table 1's gamma).")
     train_freq: int = Field(

@@ -20,6 +20,7 @@ import numpy as np
 import torch
 from stable_baselines3.common.buffers import NStepReplayBuffer, ReplayBuffer
 from stable_baselines3.common.noise import ActionNoise
+from stable_baselines3.common.policies import ContinuousCritic
 from stable_baselines3.common.type_aliases import ReplayBufferSamples
 from stable_baselines3.sac.policies import Actor as SACActor
 from stable_baselines3.sac.policies import SACPolicy
@@ -48,6 +49,19 @@ class DetachedTD3Actor(_DetachedFeatures, TD3Actor):
     """TD3/DDPG's actor on detached CNN features."""
 
 
+class CriticOwnedQ(ContinuousCritic):
+    """SB3's Q networks on a CNN that their own loss trains. A call with actions that carry
+    a gradient (the actor's loss: Q(s, pi(s))) computes the features without one: the CNN is
+    not the actor's to train, so its backward pass there would be wasted work (one CNN
+    backward per SAC gradient step; the numbers are the same)."""
+
+    def forward(self, obs: torch.Tensor, actions: torch.Tensor) -> tuple[torch.Tensor, ...]:
+        with torch.set_grad_enabled(torch.is_grad_enabled() and not actions.requires_grad):
+            features = self.extract_features(obs, self.features_extractor)
+        q_in = torch.cat([features, actions], dim=1)
+        return tuple(q_net(q_in) for q_net in self.q_networks)
+
+
 def _head_parameters(module: torch.nn.Module) -> list[torch.nn.Parameter]:
     return [p for name, p in module.named_parameters() if not name.startswith(ENCODER)]
 
@@ -63,10 +77,13 @@ class CriticEncoderSACPolicy(SACPolicy):
         kwargs = self._update_features_extractor(self.actor_kwargs, features_extractor)
         return DetachedSACActor(**kwargs).to(self.device)
 
+    def make_critic(self, features_extractor=None) -> CriticOwnedQ:
+        kwargs = self._update_features_extractor(self.critic_kwargs, features_extractor)
+        return CriticOwnedQ(**kwargs).to(self.device)
+
     def _build(self, lr_schedule) -> None:
         self.actor = self.make_actor()
         self.critic = self.make_critic(features_extractor=self.actor.features_extractor)
-        self.critic.share_features_extractor = False  # the critic's loss reaches the CNN
         self.critic_target = self.make_critic(features_extractor=None)
         self.critic_target.load_state_dict(self.critic.state_dict())
         self.actor.optimizer = self.optimizer_class(
@@ -92,7 +109,6 @@ class CriticEncoderTD3Policy(TD3Policy):
         self.actor_target = self.make_actor(features_extractor=None)
         self.actor_target.load_state_dict(self.actor.state_dict())
         self.critic = self.make_critic(features_extractor=self.actor.features_extractor)
-        self.critic.share_features_extractor = False
         self.critic_target = self.make_critic(features_extractor=self.actor_target.features_extractor)
         self.critic_target.load_state_dict(self.critic.state_dict())
         self.actor.optimizer = self.optimizer_class(
