@@ -398,6 +398,9 @@ def eval_cmd(
         "2026-12-15 fly 240 Hz, Euler gain) | current (today's default: 40 Hz, exact gain)."),
     out: Optional[Path] = typer.Option(None, help="Write OUT.json and OUT.csv."),
     force: bool = typer.Option(False, "--force", help="Replace existing OUT.json/OUT.csv."),
+    precision: str = typer.Option(
+        "float32", help="The policy's forward pass: float32 (as trained) | float64 (the same "
+        "episodes on any CPU, measured; ~5 % slower)."),
     video: Optional[Path] = typer.Option(None, help="Also record one episode per level dir "
                                          "as an animated GIF (camera view beside chase view)."),
 ) -> None:
@@ -421,6 +424,8 @@ def eval_cmd(
         overrides["max_steps"] = None if max_steps == "auto" else int(max_steps)
     if flight not in ("trained", "current"):
         fail(f"--flight: expected trained or current, got {flight!r}")
+    if precision not in ("float32", "float64"):
+        fail(f"--precision: expected float32 or float64, got {precision!r}")
     if flight == "current":
         from passnav.sim.drone import DroneConfig
 
@@ -432,8 +437,8 @@ def eval_cmd(
     with Progress(console=err_console, transient=True) as bar:
         for lv in levels:
             task = bar.add_task(escape(str(lv)), total=sets * episodes)
-            req = EvalRequest(PolicySpec(checkpoint=str(policy)), str(lv), sets, episodes, seed,
-                              stochastic, workers, env)
+            req = EvalRequest(PolicySpec(checkpoint=str(policy), precision=precision), str(lv),
+                              sets, episodes, seed, stochastic, workers, env)
             summary, _ = evaluate(req, progress=lambda n, t=task: bar.advance(t, n))
             summaries.append(summary)
     table = Table(title=f"{policy} · {sets}×{episodes} episodes · "
@@ -441,7 +446,8 @@ def eval_cmd(
                         + (f" · noise {noise:g}" if noise else "")
                         + (f" · wind {wind:g}" if wind else "")
                         + (f" · tilt {tilt:g}" if tilt else "")
-                        + (" · current flight" if flight == "current" else ""))
+                        + (" · current flight" if flight == "current" else "")
+                        + (" · float64" if precision == "float64" else ""))
     for col in ("levels", "avg length", "avg reward", "success", "collision", "timeout"):
         table.add_column(col)
     for s in summaries:
@@ -458,7 +464,8 @@ def eval_cmd(
     if out:
         meta = {"policy": str(policy), "sets": sets, "episodes": episodes, "seed": seed,
                 "stochastic": stochastic, "noise": noise, "wind": wind, "tilt": tilt,
-                "flight": flight, "drone": env.get("drone"), "command": " ".join(sys.argv)}
+                "flight": flight, "drone": env.get("drone"), "precision": precision,
+                "command": " ".join(sys.argv)}
         for p in write_reports(summaries, out, meta):
             console.print(f"wrote {p}")
 

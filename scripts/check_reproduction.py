@@ -14,7 +14,8 @@ differences. With ``--episodes-out`` it also writes every episode's outcome, so 
     .venv/bin/python scripts/check_reproduction.py --compare runs/repro/a.json runs/repro/b.json
 
 ``ATEN_CPU_CAPABILITY`` and ``ONEDNN_MAX_CPU_ISA`` make torch pick the kernels of an older CPU:
-a cheap stand-in for a second machine. docs/results.md ("Reproducibility") quotes the runs.
+a cheap stand-in for a second machine. ``--precision float64`` evaluates as
+``passnav eval --precision float64`` does. docs/results.md ("Reproducibility") quotes the runs.
 """
 
 from __future__ import annotations
@@ -63,30 +64,8 @@ def machine() -> dict:
             "date": time.strftime("%Y-%m-%d")}
 
 
-def use_float64() -> None:
-    """(An experiment, not an evaluation mode of passnav.) Run every policy's forward pass in
-    float64: ``policy_actor`` is replaced in this process, so use it with ``--workers 1``."""
-    import torch
-
-    from passnav.rl import networks
-
-    def policy_actor(policy, device="cpu"):
-        policy = policy.double()
-
-        def act(obs, generator):
-            assert generator is None, "float64 is measured for deterministic actions only"
-            with torch.no_grad():
-                x = torch.as_tensor(obs)
-                x = (x.double() / 127.5 - 1.0 if x.dtype == torch.uint8 else x.double())[None]
-                return policy.act(x, deterministic=True)[0].float().numpy()
-
-        return act
-
-    networks.policy_actor = policy_actor
-
-
-def run(sets: int, workers: int, only: list[str] | None, only_levels: list[str] | None
-        ) -> tuple[list[dict], list[dict]]:
+def run(sets: int, workers: int, only: list[str] | None, only_levels: list[str] | None,
+        precision: str = "float32") -> tuple[list[dict], list[dict]]:
     from passnav.evaluation.evaluate import EvalRequest, evaluate
     from passnav.evaluation.policies import PolicySpec
 
@@ -103,7 +82,8 @@ def run(sets: int, workers: int, only: list[str] | None, only_levels: list[str] 
             n = min(sets, result["sets"])
             t0 = time.perf_counter()
             summary, eps = evaluate(EvalRequest(
-                PolicySpec(checkpoint=str(ROOT / policy)), str(ROOT / levels), sets=n,
+                PolicySpec(checkpoint=str(ROOT / policy), precision=precision),
+                str(ROOT / levels), sets=n,
                 episodes=result["episodes_per_set"], seed=result["seed"], workers=workers))
             for k in range(n):
                 want, got = result["per_set"][k], summary["per_set"][k]
@@ -156,8 +136,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--sets", type=int, default=1, help="first N sets of each evaluation")
     ap.add_argument("--workers", type=int, default=1)
     ap.add_argument("--only", nargs="*", help="policies whose path contains one of these")
-    ap.add_argument("--float64", action="store_true",
-                    help="(experiment) the policies' forward pass in float64; --workers 1")
+    ap.add_argument("--precision", choices=("float32", "float64"), default="float32",
+                    help="the policies' forward pass (passnav eval --precision)")
     ap.add_argument("--levels", nargs="*", help="only these level sets (levels/NAME)")
     ap.add_argument("--out", type=Path, help="per-set report (JSON)")
     ap.add_argument("--episodes-out", type=Path, help="every episode's outcome (JSON)")
@@ -171,13 +151,8 @@ def main(argv: list[str] | None = None) -> int:
         if p is not None and p.exists():
             print(f"{p}: exists; not replaced", file=sys.stderr)
             return 2
-    if args.float64:
-        if args.workers != 1:
-            print("--float64 needs --workers 1", file=sys.stderr)
-            return 2
-        use_float64()
-    rows, episodes = run(args.sets, args.workers, args.only, args.levels)
-    here = {**machine(), "forward": "float64" if args.float64 else "float32"}
+    rows, episodes = run(args.sets, args.workers, args.only, args.levels, args.precision)
+    here = {**machine(), "forward": args.precision}
     report = {"machine": here, "command": " ".join(sys.argv), "summary": set_report(rows),
               "sets": rows}
     print(json.dumps(report["summary"], indent=2))

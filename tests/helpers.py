@@ -43,15 +43,30 @@ def load_script(name: str, folder: str = "scripts"):
     return mod
 
 
+#: What a committed evaluation reproduces to on another machine (docs/results.md,
+#: "Reproducibility"), per 100-episode set of deterministic episodes, with the versions of
+#: requirements-lock.txt. torch's CPU kernels round differently on different processors, and a
+#: long episode amplifies a 1e-7 difference, so a marginal pilot's near-miss can end the other
+#: way. Measured from an Intel CPU (where the results were made) to an AMD EPYC, 29 sets of the
+#: five shipped pilots: success and collision rates moved by at most 0.03 (8 sets, all of the
+#: two PPO pilots that fly near the walls); where a set's outcomes agreed, its mean reward
+#: moved by at most 0.051 and its mean length by 0.01 step.
+CROSS_MACHINE_RATE = 0.03
+CROSS_MACHINE_REWARD = 0.1  # where success and collision agree
+CROSS_MACHINE_LENGTH = 0.1  # where success and collision agree
+
+
 def reproduce_first_set(policy, committed, levels) -> dict:
     """Evaluate the first set of ``committed``'s ``levels`` (a ``passnav eval`` JSON) again and
-    assert it is identical (success, collision, length, reward): evaluations are deterministic
-    by seed, on any number of workers.
+    assert that it agrees with the committed figures to the cross-machine claim above: the
+    same number within ``CROSS_MACHINE_RATE`` for success and collision, and, where both
+    agree exactly, mean reward and length within ``CROSS_MACHINE_REWARD`` / ``_LENGTH``. (On
+    the machine and versions that made the file it is identical, to the bit: that is
+    checked by ``test_default_policy.py::test_an_evaluation_is_bit_identical_in_one_process_
+    and_across_workers``, not here, since the committed files come from another machine.)
 
     Returns the summary of that set (success, collision, length, reward).
     """
-    import pytest
-
     from passnav.evaluation.evaluate import EvalRequest, evaluate
     from passnav.evaluation.policies import PolicySpec
 
@@ -64,10 +79,12 @@ def reproduce_first_set(policy, committed, levels) -> dict:
         episodes=result["episodes_per_set"], seed=result["seed"], workers=2,
     ))
     got = summary["per_set"][0]
-    assert got["success"] == expected["success"]
-    assert got["collision"] == expected["collision"]
-    assert got["length"] == pytest.approx(expected["length"], abs=1e-9)
-    assert got["reward"] == pytest.approx(expected["reward"], rel=1e-6)
+    where = f"{policy} on {levels}, first set: got {got}, committed {expected}"
+    for rate in ("success", "collision"):
+        assert abs(got[rate] - expected[rate]) <= CROSS_MACHINE_RATE + 1e-9, where
+    if got["success"] == expected["success"] and got["collision"] == expected["collision"]:
+        assert abs(got["reward"] - expected["reward"]) <= CROSS_MACHINE_REWARD, where
+        assert abs(got["length"] - expected["length"]) <= CROSS_MACHINE_LENGTH, where
     return got
 
 

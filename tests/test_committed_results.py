@@ -1,8 +1,11 @@
 """The committed evaluation figures are reproduced by re-running part of them.
 
 `docs/results.md` quotes deterministic evaluations of the shipped policies. An evaluation is
-deterministic by seed (episode k uses seed + k), so the first set of 100 episodes of each
-committed JSON must come out identical when evaluated again, on any number of workers. One
+deterministic by seed (episode k uses seed + k): on the machine and versions that made it, the
+first set of 100 episodes of each committed JSON comes out identical, on any number of
+workers. The committed files were made on another CPU than the one a test may run on, so the
+test asserts the cross-machine claim (``helpers.CROSS_MACHINE_RATE`` and its neighbours:
+success and collision within 0.03, reward and length close where they agree). One
 100-episode set of the shortest-episode corridor set per shipped policy keeps this cheap.
 """
 

@@ -40,9 +40,63 @@ def test_the_paper_preset_pilot_is_still_shipped_and_is_table_1():
 
 @pytest.mark.slow
 def test_the_default_policy_flies_main_on_a_small_budget():
-    """First 100 episodes of main (seed 0): identical to the committed 10 x 100 evaluation's
-    first set, and at least MAIN_BAR."""
+    """First 100 episodes of main (seed 0): the committed 10 x 100 evaluation's first set, to
+    the cross-machine claim (helpers.CROSS_MACHINE_RATE: it was made on another CPU), and at
+    least MAIN_BAR."""
     got = reproduce_first_set(DEFAULT_POLICY, ROOT / "policies" / DEFAULT_POLICY.parent.name
                               / "eval_10x100.json",
                               "levels/main")
     assert got["success"] >= MAIN_BAR
+
+
+@pytest.mark.slow
+def test_an_evaluation_is_bit_identical_in_one_process_and_across_workers(monkeypatch):
+    """On one machine and one set of versions an evaluation is reproducible to the bit: the
+    same episodes twice in one process, and spread over two worker processes, give the same
+    reward, length and outcome, episode by episode (a seed other than 0: episode k is
+    seeded seed + k)."""
+    import passnav.evaluation.evaluate as evaluation
+    from passnav.evaluation.evaluate import EvalRequest, evaluate
+    from passnav.evaluation.policies import PolicySpec
+
+    monkeypatch.setattr(evaluation, "MIN_EPISODES_PER_WORKER", 1)  # really use 2 processes
+    base = dict(spec=PolicySpec(checkpoint=str(DEFAULT_POLICY)), levels=str(ROOT / "levels/gen2"),
+                sets=1, episodes=4, seed=7)
+
+    def outcomes(workers):
+        _, episodes = evaluate(EvalRequest(workers=workers, **base))
+        return [(e.index, e.level, e.reward, e.length, e.success, e.collision) for e in episodes]
+
+    once = outcomes(1)
+    assert once == outcomes(1) == outcomes(2)
+    assert [e[0] for e in once] == [0, 1, 2, 3]
+    other = dict(base, seed=8)
+    _, shifted = evaluate(EvalRequest(workers=1, **other))
+    # seed 8's episode k is seed 7's episode k + 1: the same seed reaches the same episode
+    assert [(e.level, e.reward) for e in shifted[:3]] == [(e[1], e[2]) for e in once[1:]]
+
+
+@pytest.mark.slow
+def test_a_float64_evaluation_does_not_depend_on_the_cpu_kernels():
+    """``--precision float64``: the same episodes, bit for bit, whether torch runs its AVX2 /
+    AVX-512 kernels or its plain ones (ATEN_CPU_CAPABILITY=default, oneDNN held to SSE4.1,
+    numpy's SIMD paths off): a stand-in for another CPU (docs/results.md,
+    "Reproducibility")."""
+    import os
+    import subprocess
+    import sys
+
+    code = ("import json; from passnav.evaluation.evaluate import EvalRequest, evaluate; "
+            "from passnav.evaluation.policies import PolicySpec; "
+            f"_, eps = evaluate(EvalRequest(PolicySpec(checkpoint={str(DEFAULT_POLICY)!r}, "
+            "precision='float64'), 'levels/gen2', sets=1, episodes=3, seed=5, workers=1)); "
+            "print(json.dumps([[e.reward, e.length, e.success] for e in eps]))")
+
+    def run(**env):
+        r = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True,
+                           text=True, env={**os.environ, **env}, timeout=300)
+        assert r.returncode == 0, r.stderr
+        return r.stdout.strip().splitlines()[-1]
+
+    assert run() == run(ATEN_CPU_CAPABILITY="default", ONEDNN_MAX_CPU_ISA="SSE41",
+                        NPY_DISABLE_CPU_FEATURES="AVX2 FMA3 F16C AVX")

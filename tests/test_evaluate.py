@@ -81,3 +81,17 @@ def test_a_policy_is_refused_for_an_env_with_another_stack_size():
     assert check_policy_matches(shipped, {})["frame_stack"] == 3
     with pytest.raises(PassnavError, match="frame_stack=3"):
         check_policy_matches(shipped, {"frame_stack": 2})
+
+
+def test_an_unknown_precision_is_refused(tmp_path):
+    from helpers import ROOT, passnav
+
+    from passnav.evaluation.policies import load_actor
+
+    with pytest.raises(PassnavError, match="precision: expected float32 or float64"):
+        load_actor(PolicySpec(checkpoint=str(ROOT / "policies/dagger_s2025/policy.pt"),
+                              precision="float16"))
+    r = passnav("eval", "--levels", ONE_WALL, "--sets", "1", "--episodes", "1",
+                "--precision", "half")
+    assert r.returncode == 2 and "--precision: expected float32 or float64" in r.stderr
+    assert "Traceback" not in r.stderr

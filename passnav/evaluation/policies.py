@@ -22,6 +22,13 @@ class PolicySpec:
 
     checkpoint: str | None = None
     scripted: str | None = None  # "collide" | "straight" | "random" (tests, baselines)
+    #: The forward pass's float type: "float32" (as trained; the committed figures) or
+    #: "float64" (the same episodes on any CPU, measured; see networks.policy_actor).
+    precision: str = "float32"
+
+
+#: The forward pass's float types of :attr:`PolicySpec.precision`.
+PRECISIONS = ("float32", "float64")
 
 
 def load_actor(spec: PolicySpec):
@@ -43,9 +50,14 @@ def load_actor(spec: PolicySpec):
     from passnav.rl.networks import policy_actor
 
     torch.set_num_threads(1)
+    if spec.precision not in PRECISIONS:
+        raise PassnavError(f"precision: expected float32 or float64, got {spec.precision!r}")
     if str(spec.checkpoint).endswith(".zip"):
+        if spec.precision != "float32":
+            raise PassnavError(f"{spec.checkpoint}: an SB3 checkpoint is evaluated in float32 "
+                               "only (--precision float64 is for passnav policies)")
         return sb3_actor(spec.checkpoint)
-    return policy_actor(load_policy(spec.checkpoint))
+    return policy_actor(load_policy(spec.checkpoint), dtype=getattr(torch, spec.precision))
 
 
 def sb3_run_config(checkpoint: str | Path) -> dict:

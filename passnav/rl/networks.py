@@ -10,6 +10,7 @@ frames the parameter counts (without ``log_std``) are 277,603 / 736,355 / 1,129,
 
 from __future__ import annotations
 
+import copy
 import math
 
 import torch
@@ -229,21 +230,32 @@ def count_parameters(model: nn.Module, include_log_std: bool = False) -> int:
     )
 
 
-def policy_actor(policy: ActorCritic, device: str | torch.device = "cpu"):
+def policy_actor(policy: ActorCritic, device: str | torch.device = "cpu",
+                 dtype: torch.dtype = torch.float32):
     """``act(obs, generator) -> action`` for :func:`passnav.rl.episodes.evaluate_policy`.
 
     ``obs`` is one observation (C, H, W), float (cast to float32) or uint8 (passed as it is;
     the CNN maps it); with ``generator`` None the action is the policy mean, else it is
     sampled from the policy's Normal with that ``torch.Generator``. Returns a (2,) numpy array.
+
+    ``dtype`` float64 runs the forward pass (and the uint8 mapping) in float64 on a float64
+    copy of the policy: slower by about a fifth a forward, and measured to give the same
+    episodes, bit for bit, whichever CPU kernels torch picks (docs/results.md,
+    "Reproducibility"), which float32 does not.
     """
+    if dtype != torch.float32:
+        policy = copy.deepcopy(policy).to(dtype)
 
     def act(obs, generator):
         with torch.no_grad():
             x = torch.as_tensor(obs, device=device)
-            x = (x if x.dtype == torch.uint8 else x.float())[None]
+            if dtype == torch.float32:
+                x = (x if x.dtype == torch.uint8 else x.float())[None]
+            else:
+                x = (x.to(dtype) / 127.5 - 1.0 if x.dtype == torch.uint8 else x.to(dtype))[None]
             if generator is None:
-                return policy.act(x, deterministic=True)[0].cpu().numpy()
+                return policy.act(x, deterministic=True)[0].float().cpu().numpy()
             dist = policy.distribution(policy.features(x))
-            return torch.normal(dist.mean, dist.stddev, generator=generator)[0].cpu().numpy()
+            return torch.normal(dist.mean, dist.stddev, generator=generator)[0].float().cpu().numpy()
 
     return act

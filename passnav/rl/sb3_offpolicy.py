@@ -62,8 +62,14 @@ class CriticOwnedQ(ContinuousCritic):
         return tuple(q_net(q_in) for q_net in self.q_networks)
 
 
-def _head_parameters(module: torch.nn.Module) -> list[torch.nn.Parameter]:
-    return [p for name, p in module.named_parameters() if not name.startswith(ENCODER)]
+def _critic_owns_the_cnn(policy, lr_schedule) -> None:
+    """The optimisers of a policy whose actor and critic share one CNN: the critic's holds the
+    CNN and the Q heads, the actor's its head only."""
+    head = [p for name, p in policy.actor.named_parameters() if not name.startswith(ENCODER)]
+    policy.actor.optimizer = policy.optimizer_class(head, lr=lr_schedule(1),
+                                                    **policy.optimizer_kwargs)
+    policy.critic.optimizer = policy.optimizer_class(policy.critic.parameters(), lr=lr_schedule(1),
+                                                     **policy.optimizer_kwargs)
 
 
 class CriticEncoderSACPolicy(SACPolicy):
@@ -86,10 +92,7 @@ class CriticEncoderSACPolicy(SACPolicy):
         self.critic = self.make_critic(features_extractor=self.actor.features_extractor)
         self.critic_target = self.make_critic(features_extractor=None)
         self.critic_target.load_state_dict(self.critic.state_dict())
-        self.actor.optimizer = self.optimizer_class(
-            _head_parameters(self.actor), lr=lr_schedule(1), **self.optimizer_kwargs)
-        self.critic.optimizer = self.optimizer_class(
-            self.critic.parameters(), lr=lr_schedule(1), **self.optimizer_kwargs)
+        _critic_owns_the_cnn(self, lr_schedule)
         self.critic_target.set_training_mode(False)
 
 
@@ -111,10 +114,7 @@ class CriticEncoderTD3Policy(TD3Policy):
         self.critic = self.make_critic(features_extractor=self.actor.features_extractor)
         self.critic_target = self.make_critic(features_extractor=self.actor_target.features_extractor)
         self.critic_target.load_state_dict(self.critic.state_dict())
-        self.actor.optimizer = self.optimizer_class(
-            _head_parameters(self.actor), lr=lr_schedule(1), **self.optimizer_kwargs)
-        self.critic.optimizer = self.optimizer_class(
-            self.critic.parameters(), lr=lr_schedule(1), **self.optimizer_kwargs)
+        _critic_owns_the_cnn(self, lr_schedule)
         self.actor_target.set_training_mode(False)
         self.critic_target.set_training_mode(False)
 
