@@ -58,12 +58,13 @@ def fail(message: str, code: int = 2) -> None:
 
 
 def refuse_existing_reports(out: Optional[Path], force: bool) -> None:
-    """Before any work: stop if ``--out OUT`` would replace OUT.json or OUT.csv (no --force)."""
+    """Before any work: stop if ``--out OUT`` would replace OUT.json, OUT.csv or
+    OUT_difficulty.png (no --force)."""
     from passnav.core.files import report_path
 
     if out is None or force:
         return
-    for suffix in (".json", ".csv"):
+    for suffix in (".json", ".csv", "_difficulty.png"):
         if report_path(out, suffix).exists():
             fail(f"--out {out}: {report_path(out, suffix)} exists; pass --force to replace it")
 
@@ -401,6 +402,9 @@ def eval_cmd(
     precision: str = typer.Option(
         "float32", help="The policy's forward pass: float32 (as trained) | float64 (the same "
         "episodes on any CPU, measured; ~5 % slower)."),
+    by: Optional[list[str]] = typer.Option(
+        None, "--by", help="Also print success by difficulty: passage | spacing | walls | "
+        "offset (repeatable). The JSON has all four; --out also draws OUT_difficulty.png."),
     video: Optional[Path] = typer.Option(None, help="Also record one episode per level dir "
                                          "as an animated GIF (camera view beside chase view)."),
 ) -> None:
@@ -426,6 +430,11 @@ def eval_cmd(
         fail(f"--flight: expected trained or current, got {flight!r}")
     if precision not in ("float32", "float64"):
         fail(f"--precision: expected float32 or float64, got {precision!r}")
+    from passnav.evaluation.difficulty import MEASURES
+
+    for measure in by or []:
+        if measure not in MEASURES:
+            fail(f"--by: expected one of {', '.join(MEASURES)}, got {measure!r}")
     if flight == "current":
         from passnav.sim.drone import DroneConfig
 
@@ -454,6 +463,8 @@ def eval_cmd(
         table.add_row(s["levels"], fmt(s["length"], 1), fmt(s["reward"], 1), fmt(s["success"]),
                       fmt(s["collision"]), fmt(s["timeout"]))
     console.print(table)
+    for measure in by or []:
+        console.print(difficulty_table(measure, summaries))
     if video:
         from passnav.evaluation.video import record_video
 
@@ -466,8 +477,31 @@ def eval_cmd(
                 "stochastic": stochastic, "noise": noise, "wind": wind, "tilt": tilt,
                 "flight": flight, "drone": env.get("drone"), "precision": precision,
                 "command": " ".join(sys.argv)}
+        from passnav.core.files import report_path
+        from passnav.evaluation.difficulty import plot_by_difficulty
+
         for p in write_reports(summaries, out, meta):
             console.print(f"wrote {p}")
+        png = plot_by_difficulty([(s["levels"], s["by_difficulty"]) for s in summaries],
+                                 report_path(out, "_difficulty.png"))
+        console.print(f"wrote {png}")
+
+
+def difficulty_table(measure: str, summaries: list[dict]) -> Table:
+    """Success per bin of ``measure`` (rows), one column per evaluated level set."""
+    from passnav.evaluation.difficulty import TITLES, bin_labels
+
+    table = Table(title=f"success by {TITLES[measure]} (corridors in brackets)")
+    table.add_column(measure)
+    for s in summaries:
+        table.add_column(escape(s["levels"]))
+    for b in bin_labels([s["by_difficulty"] for s in summaries], measure):
+        cells = []
+        for s in summaries:
+            row = next((r for r in s["by_difficulty"][measure] if r["bin"] == b), None)
+            cells.append("–" if row is None else f"{row['success']:.3f} ({row['corridors']})")
+        table.add_row(b, *cells)
+    return table
 
 
 @app.command()

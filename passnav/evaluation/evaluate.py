@@ -146,9 +146,20 @@ def evaluate(req: EvalRequest, progress: Callable[[int], None] | None = None
     passed = np.bincount([e.passages for e in episodes], minlength=1)
     summary["passages_passed_histogram"] = passed.tolist()  # episodes ending after k passages
     summary["per_level"] = per_level_summary(episodes)
+    summary["by_difficulty"] = difficulty_of(episodes, req.levels)
     summary.update(levels=req.levels, seed=req.seed, stochastic=req.stochastic,
                    policy=req.spec.checkpoint or f"scripted:{req.spec.scripted}")
     return summary, episodes
+
+
+def difficulty_of(episodes: list[Episode], levels: str | Path) -> dict[str, list[dict[str, Any]]]:
+    """Success by difficulty (:mod:`passnav.evaluation.difficulty`) of episodes flown on the
+    level directory or set ``levels`` (an episode names its level; each name is found here)."""
+    from passnav.evaluation.difficulty import success_by_difficulty
+    from passnav.levels.model import load_level
+
+    dirs = {load_level(d, check_files=False).name: d for d in discover_levels(levels)}
+    return success_by_difficulty([(str(dirs[e.level]), e.success) for e in episodes])
 
 
 def per_level_summary(episodes: list[Episode]) -> dict[str, dict[str, Any]]:
