@@ -99,7 +99,7 @@ def test_help_and_readme_show_the_promised_commands():
     top = runner.invoke(app, ["--help"], env={"COLUMNS": "200"}).output
     assert "noise-test" in top and "robustness" in top
     train = runner.invoke(app, ["train", "--help"], env={"COLUMNS": "200"}).output
-    assert "--curriculum alone (or random): the pilot preset" in " ".join(train.split())
+    assert "--curriculum alone is the shipped pilot's recipe: DAgger" in " ".join(train.split())
     noise = runner.invoke(app, ["noise-test", "--help"], env={"COLUMNS": "200"}).output
     assert "--noise" in noise and "--levels" in noise and "--out" in noise
     readme = (ROOT / "README.md").read_text()

@@ -150,8 +150,11 @@ def test_an_old_config_loads_with_the_settings_it_ran_with(capsys):
 @pytest.mark.slow
 def test_passnav_train_sac_writes_the_learning_columns(tmp_path):
     out = tmp_path / "sac"
+    # a replay of 4k (not the whole run's 100k): its checkpoint pickles every slot, 1.5 GB
+    small = tmp_path / "small_replay.yaml"
+    small.write_text("offpolicy:\n  buffer_size: 4000\n")
     r = passnav("train", "--algo", "sac", "--steps", "2000", "--levels", LEVEL,
-                "--out", out, "--no-progress")
+                "--config", small, "--out", out, "--no-progress")
     assert r.returncode == 0, r.stderr
     rows = list(csv.DictReader((out / "metrics.csv").open()))
     last = rows[-1]

@@ -200,6 +200,46 @@ def write_reports(summaries: list[dict[str, Any]], out: str | Path, meta: dict) 
     return [json_path, csv_path]
 
 
+#: The physics an evaluation flies: the policy's training env, or today's default flight.
+FLIGHTS = ("trained", "current")
+
+
+def disturbance_overrides(wind: float, tilt: float) -> dict:
+    """Env overrides for wind gusts (peak acceleration, m/s^2) and camera tilt (rad per
+    m/s^2); empty when both are 0. A negative value is a :class:`PassnavError`."""
+    for name, value in (("--wind", wind), ("--tilt", tilt)):
+        if value < 0:
+            raise PassnavError(f"{name} must be >= 0, got {value}")
+    gusts = {"wind_accel": wind} if wind else {}
+    roll = {"camera_tilt_gain": tilt} if tilt else {}
+    return {"disturbances": {**gusts, **roll}} if wind or tilt else {}
+
+
+def env_overrides(noise: float = 0.0, wind: float = 0.0, tilt: float = 0.0,
+                  max_steps: str | None = None, flight: str = "trained") -> dict:
+    """The env overrides of an evaluation's options (``passnav eval``), on top of the env the
+    policy trained in: image-noise strength in [0, 1], wind and tilt, an episode step limit
+    (``N``, ``"auto"`` from each corridor's length, None: the training env's) and the flight
+    (:data:`FLIGHTS`: ``current`` is today's 40 Hz exact-gain physics). Bad values are a
+    one-line :class:`PassnavError` naming the option."""
+    from passnav.sim.drone import DroneConfig
+
+    if not 0.0 <= noise <= 1.0:
+        raise PassnavError(f"--noise must be within [0, 1], got {noise}")
+    out: dict = {"noise": {"strength": noise}} if noise else {}
+    out.update(disturbance_overrides(wind, tilt))
+    if max_steps is not None:
+        if max_steps != "auto" and not (str(max_steps).isdigit() and int(max_steps) > 0):
+            raise PassnavError(f"--max-steps: expected a positive number or auto, got {max_steps!r}")
+        out["max_steps"] = None if max_steps == "auto" else int(max_steps)
+    if flight not in FLIGHTS:
+        raise PassnavError(f"--flight: expected trained or current, got {flight!r}")
+    if flight == "current":
+        now = DroneConfig()
+        out["drone"] = {"physics_hz": now.physics_hz, "response": now.response}
+    return out
+
+
 def check_policy_matches(checkpoint: str, env_kwargs: dict) -> dict:
     """The env kwargs a checkpoint was trained with, merged with ``env_kwargs``; refuses a
     stack size the network was not built for. A checkpoint whose config predates the drone's

@@ -65,6 +65,16 @@ CURRICULUM_PRESET = "pilot"
 PPO_CURRICULUM_PRESET = "pilot_ppo"
 
 
+def default_preset(curriculum: str | None, algo: str | None) -> str:
+    """The preset of ``passnav train`` when none is named: ``paper`` on fixed levels, the
+    DAgger ``pilot`` with ``--curriculum random`` (or alone), ``pilot_ppo`` with a scheduler
+    that drives PPO (``ladder``, ``plr``, or ``random`` with ``--algo ppo``)."""
+    if curriculum is None:
+        return "paper"
+    dagger = curriculum == "random" and algo in (None, "dagger")
+    return CURRICULUM_PRESET if dagger else PPO_CURRICULUM_PRESET
+
+
 class ConfigError(PassnavError, ValueError):
     """An invalid configuration; the message is one line naming source, field and value."""
 

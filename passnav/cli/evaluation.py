@@ -1,0 +1,329 @@
+"""``passnav eval``, ``robustness`` / ``noise-test``, ``bench``, ``export`` and ``demo``."""
+
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+from typing import Optional
+
+import typer
+from rich.markup import escape
+from rich.table import Table
+
+from passnav.cli.common import (
+    DEFAULT_POLICY,
+    POLICY_HELP,
+    SHIPPED_SETS,
+    TILT_HELP,
+    WIND_HELP,
+    app,
+    console,
+    ensure_levels,
+    err_console,
+    fail,
+    level_table,
+    refuse_existing_reports,
+    styled,
+)
+
+
+@app.command("eval", short_help="Evaluate a policy on level sets.")
+def eval_cmd(
+    levels: list[Path] = typer.Option([Path(p) for p in SHIPPED_SETS], metavar="PATH",
+                                      help="Level dir or set (repeatable)."),
+    policy: Path = typer.Option(DEFAULT_POLICY, help=POLICY_HELP, show_default=False),
+    sets: int = typer.Option(10, min=1, help="Sets of episodes (paper: 25)."),
+    episodes: int = typer.Option(100, min=1, help="Episodes per set (paper: 100)."),
+    seed: int = typer.Option(0, help="Seed of episode k is seed + k."),
+    stochastic: bool = typer.Option(False, "--stochastic", help="Sample actions."),
+    workers: int = typer.Option(os.cpu_count() or 1, min=1, help="Worker processes."),
+    noise: float = typer.Option(0.0, help="Image-noise strength in [0, 1]."),
+    wind: float = typer.Option(0.0, help=WIND_HELP),
+    tilt: float = typer.Option(0.0, help=TILT_HELP),
+    max_steps: Optional[str] = typer.Option(
+        None, "--max-steps", help="Episode step limit: N, or auto (from each corridor's "
+        "length, for corridors longer than the policy trained on); default: the policy's "
+        "training env."),
+    flight: str = typer.Option(
+        "trained", help="Physics: trained (the policy's training env; pilots trained before "
+        "2026-12-15 fly 240 Hz, Euler gain) | current (today's default: 40 Hz, exact gain)."),
+    out: Optional[Path] = typer.Option(None, help="Write OUT.json and OUT.csv."),
+    force: bool = typer.Option(False, "--force", help="Replace existing OUT.json/OUT.csv."),
+    precision: str = typer.Option(
+        "float32", help="The policy's forward pass: float32 (as trained) | float64 (the same "
+        "episodes on any CPU, measured; ~5 % slower)."),
+    by: Optional[list[str]] = typer.Option(
+        None, "--by", metavar="MEASURE", help="Also print success by difficulty: passage | spacing | walls | "
+        "offset (repeatable). The JSON has all four; --out also draws OUT_difficulty.png."),
+    video: Optional[Path] = typer.Option(None, help="Also record one episode per level dir "
+                                         "as an animated GIF (camera view beside chase view)."),
+) -> None:
+    """Evaluate a policy on level sets: length, reward, success, collision (mean ± std over sets).
+
+    Example: passnav eval --levels levels/main --levels levels/gen1 --sets 25 --episodes 100
+    """
+    from rich.progress import Progress
+
+    from passnav.evaluation.difficulty import MEASURES
+    from passnav.evaluation.evaluate import (
+        EvalRequest,
+        check_policy_matches,
+        env_overrides,
+        evaluate,
+        fmt,
+        write_reports,
+    )
+    from passnav.evaluation.policies import PRECISIONS, PolicySpec
+
+    refuse_existing_reports(out, force)
+    if precision not in PRECISIONS:
+        fail(f"--precision: expected float32 or float64, got {precision!r}")
+    for measure in by or []:
+        if measure not in MEASURES:
+            fail(f"--by: expected one of {', '.join(MEASURES)}, got {measure!r}")
+    overrides = env_overrides(noise, wind, tilt, max_steps, flight)
+    env = check_policy_matches(str(policy), overrides)
+    ensure_levels(levels)
+    summaries = []
+    with Progress(console=err_console, transient=True) as bar:
+        for lv in levels:
+            task = bar.add_task(escape(str(lv)), total=sets * episodes)
+            req = EvalRequest(PolicySpec(checkpoint=str(policy), precision=precision), str(lv),
+                              sets, episodes, seed, stochastic, workers, env)
+            summary, _ = evaluate(req, progress=lambda n, t=task: bar.advance(t, n))
+            summaries.append(summary)
+    table = Table(title=f"{policy} · {sets}×{episodes} episodes · "
+                        f"{'stochastic' if stochastic else 'deterministic'}"
+                        + (f" · noise {noise:g}" if noise else "")
+                        + (f" · wind {wind:g}" if wind else "")
+                        + (f" · tilt {tilt:g}" if tilt else "")
+                        + (" · current flight" if flight == "current" else "")
+                        + (" · float64" if precision == "float64" else ""))
+    for col in ("levels", "avg length", "avg reward", "success", "collision", "timeout"):
+        table.add_column(col)
+    for s in summaries:
+        table.add_row(s["levels"], fmt(s["length"], 1), fmt(s["reward"], 1), fmt(s["success"]),
+                      fmt(s["collision"]), fmt(s["timeout"]))
+    console.print(table)
+    for measure in by or []:
+        console.print(difficulty_table(measure, summaries))
+    if video:
+        from passnav.evaluation.video import record_video
+
+        for i, lv in enumerate(levels):
+            path = video if len(levels) == 1 else video.with_name(f"{video.stem}_{i}{video.suffix}")
+            rec = record_video(PolicySpec(checkpoint=str(policy)), str(lv), env, path, seed=seed)
+            console.print(f"wrote {rec['video']} ({rec['frames']} frames, {rec['episodes']})")
+    if out:
+        meta = {"policy": str(policy), "sets": sets, "episodes": episodes, "seed": seed,
+                "stochastic": stochastic, "noise": noise, "wind": wind, "tilt": tilt,
+                "flight": flight, "drone": env.get("drone"), "precision": precision,
+                "command": " ".join(sys.argv)}
+        from passnav.core.files import report_path
+        from passnav.evaluation.difficulty import plot_by_difficulty
+
+        for p in write_reports(summaries, out, meta):
+            console.print(f"wrote {p}")
+        png = plot_by_difficulty([(s["levels"], s["by_difficulty"]) for s in summaries],
+                                 report_path(out, "_difficulty.png"))
+        console.print(f"wrote {png}")
+
+
+def difficulty_table(measure: str, summaries: list[dict]) -> Table:
+    """Success per bin of ``measure`` (rows), one column per evaluated level set."""
+    from passnav.evaluation.difficulty import TITLES, bin_labels
+
+    table = Table(title=f"success by {TITLES[measure]} (corridors in brackets)")
+    table.add_column(measure)
+    for s in summaries:
+        table.add_column(escape(s["levels"]))
+    for b in bin_labels([s["by_difficulty"] for s in summaries], measure):
+        cells = []
+        for s in summaries:
+            row = next((r for r in s["by_difficulty"][measure] if r["bin"] == b), None)
+            cells.append("–" if row is None else f"{row['success']:.3f} ({row['corridors']})")
+        table.add_row(b, *cells)
+    return table
+
+
+@app.command(short_help="Image-noise sweep (Table 4), action figures.")
+def robustness(
+    noise: list[float] = typer.Option([0.05, 0.10, 0.15], metavar="S",
+                                      help="Noise strength in [0, 1] (repeatable)."),
+    levels: Path = typer.Option(Path("levels/main"), help="Level dir or set."),
+    policy: Path = typer.Option(DEFAULT_POLICY, help=POLICY_HELP, show_default=False),
+    sets: int = typer.Option(10, min=1, help="Sets of episodes (paper: 10)."),
+    episodes: int = typer.Option(100, min=1, help="Episodes per set (paper: 100)."),
+    seed: int = typer.Option(0, help="Seed of episode k is seed + k."),
+    workers: int = typer.Option(os.cpu_count() or 1, min=1, help="Worker processes."),
+    wind: float = typer.Option(0.0, help=WIND_HELP),
+    tilt: float = typer.Option(0.0, help=TILT_HELP),
+    out: Path = typer.Option(Path("runs/robustness"), help="Folder for tables and figures."),
+) -> None:
+    """Evaluate under image noise (Table 4) and draw the action distributions (Figs. 12-14).
+
+    Also available as `passnav noise-test` (the same command). Example:
+    passnav robustness --noise 0.05 --noise 0.1 --noise 0.15
+    """
+    from rich.progress import Progress
+
+    from passnav.core.files import atomic_write_bytes
+    from passnav.evaluation.evaluate import (
+        check_policy_matches,
+        disturbance_overrides,
+        fmt,
+        write_reports,
+    )
+    from passnav.evaluation.plots import action_gaussians_png, action_histograms_png, noise_summary_png
+    from passnav.evaluation.policies import PolicySpec
+    from passnav.evaluation.robustness import robustness as run_robustness
+
+    bad = [s for s in noise if not 0.0 <= s <= 1.0]
+    if bad:
+        fail(f"--noise must be within [0, 1], got {bad[0]}")
+    env = check_policy_matches(str(policy), disturbance_overrides(wind, tilt))
+    ensure_levels([levels])
+    with Progress(console=err_console, transient=True) as bar:
+        task = bar.add_task("robustness", total=len(noise) * sets * episodes)
+        summaries, actions = run_robustness(PolicySpec(checkpoint=str(policy)), str(levels),
+                                            noise, env, sets, episodes, seed, workers,
+                                            progress=lambda n: bar.advance(task, n))
+    table = Table(title=f"{policy} on {levels} · {sets}×{episodes} episodes per noise level")
+    for col in ("noise", "avg length", "avg reward", "success", "collision"):
+        table.add_column(col)
+    for s in summaries:
+        table.add_row(f"{s['noise']:.0%}", fmt(s["length"], 1), fmt(s["reward"], 1),
+                      fmt(s["success"]), fmt(s["collision"]))
+    console.print(table)
+    meta = {"policy": str(policy), "levels": str(levels), "sets": sets, "episodes": episodes,
+            "seed": seed, "wind": wind, "tilt": tilt, "command": " ".join(sys.argv)}
+    written = write_reports(summaries, out / "robustness", meta)
+    for name, png in (("action_gaussians.png", action_gaussians_png(actions)),
+                      ("action_histograms.png", action_histograms_png(actions)),
+                      ("noise_summary.png", noise_summary_png(summaries))):
+        atomic_write_bytes(out / name, png)
+        written.append(out / name)
+    console.print("wrote " + ", ".join(map(str, written)))
+
+
+# The design names the image-noise sweep `passnav noise-test`: the same function, two names.
+app.command("noise-test", short_help="The same command as robustness.",
+            help=robustness.__doc__.replace(
+    "Also available as `passnav noise-test` (the same command)", "Also available as "
+    "`passnav robustness` (the same command)"))(robustness)
+
+
+@app.command(short_help="Cost per stack size: ms, decisions/s, memory.")
+def bench(
+    stacks: list[int] = typer.Option([1, 2, 3, 4, 5], "--stack", metavar="N",
+                                     help="Stack size (repeatable)."),
+    calls: int = typer.Option(1000, min=10, help="Inference calls per stack (median)."),
+    decisions: int = typer.Option(300, min=10, help="Env+policy steps for decisions/s."),
+    device: str = typer.Option("cpu", help="cpu or cuda."),
+    out: Optional[Path] = typer.Option(None, help="Write OUT.json and OUT.csv."),
+    force: bool = typer.Option(False, "--force", help="Replace existing OUT.json/OUT.csv."),
+) -> None:
+    """Computational cost per stack size: inference ms, decisions/s, parameters, memory."""
+    import json
+
+    from passnav.core.files import atomic_write_bytes, report_path
+    from passnav.evaluation.bench import PAPER, bench_stack
+
+    refuse_existing_reports(out, force)
+    if device.startswith("cuda"):
+        import torch
+
+        if not torch.cuda.is_available():
+            fail("--device cuda: no CUDA device is available here")
+    rows = []
+    with console.status("benchmarking") as status:
+        for k in stacks:
+            if not 1 <= k <= 5:
+                fail(f"--stack must be within 1-5, got {k}")
+            status.update(f"benchmarking stack {k}")
+            rows.append(bench_stack(k, calls, decisions, device))
+    table = Table(title=f"cost per stack size on {device} (median of {calls} calls, batch 1)")
+    for col in ("stack", "params", "paper params", "torch ms", "ONNX ms", "decisions/s",
+                "memory MB"):
+        table.add_column(col)
+    for r in rows:
+        table.add_row(str(r["stack"]), f"{r['params']:,}", f"{PAPER[r['stack']]['params']:,}",
+                      f"{r['inference_ms']:.3f}", f"{r.get('onnx_ms', float('nan')):.3f}",
+                      f"{r['decisions_per_s']:.1f}", f"{r['memory_mb']:.2f}")
+    console.print(table)
+    console.print("paper (GTX 960M, 3-stack): 20.55 ms, 16.58 decisions/s, 12.95 MB VRAM")
+    if out:
+        import csv
+        import io
+
+        atomic_write_bytes(report_path(out, ".json"), json.dumps(
+            {"command": " ".join(sys.argv), "rows": rows, "paper": PAPER}, indent=2).encode())
+        buf = io.StringIO()
+        w = csv.DictWriter(buf, fieldnames=sorted({k for r in rows for k in r}))
+        w.writeheader()
+        w.writerows(rows)
+        atomic_write_bytes(report_path(out, ".csv"), buf.getvalue().encode())
+        console.print(f"wrote {report_path(out, '.json')}, {report_path(out, '.csv')}")
+
+
+@app.command(short_help="Export the actor as ONNX.")
+def export(
+    policy: Path = typer.Option(DEFAULT_POLICY, help=POLICY_HELP, show_default=False),
+    onnx: Path = typer.Option(..., "--onnx", help="Output .onnx file (the deterministic actor)."),
+) -> None:
+    """Export the actor (observation -> mean action) as ONNX for onboard deployment."""
+    from passnav.evaluation.export import export_onnx
+
+    console.print(f"wrote {export_onnx(policy, onnx)}")
+
+
+@app.command(short_help="The main job: levels, the shipped pilot, a GIF.")
+def demo(
+    out: Path = typer.Option(Path("runs/demo"), "--out", "-o", help="Where the demo writes."),
+    force: bool = typer.Option(False, "--force", help="Replace a previous demo output."),
+    episodes: int = typer.Option(20, min=1, help="Episodes flown per level set."),
+):
+    """The main job on the shipped defaults: generate and validate the default levels, then fly
+    the shipped policy on main, gen1 and gen2 and record a GIF of one episode."""
+    from passnav.levels.generator import GeneratorConfig
+    from passnav.levels.model import discover_all
+    from passnav.levels.writers import generate_set
+    from passnav.sim.checks import check_level
+
+    cfg = GeneratorConfig()
+    with console.status("generating 3 default levels"):
+        levels = generate_set(cfg, out / "levels", 3, force=force)
+    console.print(level_table(levels, f"default levels written to {out / 'levels'}"))
+    ensure_levels(SHIPPED_SETS)
+    dirs = discover_all([out / "levels", *SHIPPED_SETS])
+    bad = [r for r in map(check_level, dirs) if not r.ok]
+    for r in bad:
+        err_console.print(f"{r.path}: {r.problems[0]}")
+    if bad:
+        fail(f"{len(bad)} of {len(dirs)} levels failed validation", code=1)
+    console.print(styled((f"all {len(dirs)} levels valid", "green"), " (generated + shipped "
+                  f"main/gen1/gen2); map: {levels[0].root / 'map.png'}"))
+    if not DEFAULT_POLICY.is_file():
+        console.print(f"no shipped policy at {DEFAULT_POLICY}; train one with `passnav train`")
+        return
+    from passnav.evaluation.evaluate import EvalRequest, check_policy_matches, evaluate, fmt
+    from passnav.evaluation.policies import PolicySpec
+    from passnav.evaluation.video import record_video
+
+    spec = PolicySpec(checkpoint=str(DEFAULT_POLICY))
+    env = check_policy_matches(str(DEFAULT_POLICY), {})
+    table = Table(title=f"shipped policy {DEFAULT_POLICY.parent.name}: 1 set of {episodes} "
+                  "episodes")
+    for col in ("levels", "avg length", "success", "collision"):
+        table.add_column(col)
+    with console.status("flying the shipped policy"):
+        for lv in SHIPPED_SETS:
+            s, eps = evaluate(EvalRequest(spec, lv, sets=1, episodes=episodes, env=env))
+            table.add_row(lv, fmt(s["length"], 1), fmt(s["success"]), fmt(s["collision"]))
+            if lv == SHIPPED_SETS[0]:  # film the first successful episode (else episode 0)
+                shown = next((e.index for e in eps if e.success), 0)
+        rec = record_video(spec, SHIPPED_SETS[0], env, out / "demo.gif", seed=shown)
+    console.print(table)
+    console.print(f"video of one episode: {rec['video']} ({rec['episodes'][0]})")
+    console.print("full tables: `passnav eval --sets 25 --episodes 100` (docs/results.md)")

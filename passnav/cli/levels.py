@@ -1,0 +1,115 @@
+"""``passnav generate`` and ``passnav levels validate|build|show``."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Optional
+
+import typer
+from rich.table import Table
+from rich.text import Text
+
+from passnav.cli.common import app, console, ensure_levels, fail, level_table, levels_app
+from passnav.core.files import read_yaml
+from passnav.core.models import load_model
+
+
+@app.command(short_help="Generate a level set (YAML, URDF, meshes, map).")
+def generate(
+    out: Path = typer.Option(..., "--out", "-o", help="Output directory (a level set)."),
+    config: Optional[Path] = typer.Option(None, "--config", "-c",
+                                          help="GeneratorConfig YAML; flags override it."),
+    shape: Optional[str] = typer.Option(None, help="cube | sphere | mixed (default cube)."),
+    count: int = typer.Option(1, help="Number of levels in the set."),
+    seed: Optional[int] = typer.Option(None, help="Seed (default 0)."),
+    walls: Optional[str] = typer.Option(
+        None, help="Walls per level: N, or a range LO-HI drawn per level (default 5)."),
+    passage_size: Optional[tuple[float, float]] = typer.Option(
+        None, metavar="LO HI", help="Passage size range LO HI, m (default 2 2)."),
+    lateral_offset: Optional[tuple[float, float]] = typer.Option(
+        None, metavar="LO HI", help="Passage centre y range LO HI, m (default -1.5 1.5)."),
+    vertical_offset: Optional[tuple[float, float]] = typer.Option(
+        None, metavar="LO HI", help="Passage centre z range around mid-height LO HI, m (default -0.8 0.8)."),
+    spacing: Optional[tuple[float, float]] = typer.Option(
+        None, metavar="LO HI", help="Wall spacing range LO HI, m (default 4 4)."),
+    first_shade: Optional[str] = typer.Option(
+        None, help="Shade band of the first wall: dark (default) | light | random; the walls "
+        "after it alternate, so a passage reads against the wall behind it."),
+    dark_band: Optional[tuple[float, float]] = typer.Option(
+        None, metavar="LO HI", help="Gray range of dark walls LO HI, 0..1 (default 0.12 0.32)."),
+    light_band: Optional[tuple[float, float]] = typer.Option(
+        None, metavar="LO HI", help="Gray range of light walls LO HI, 0..1 (default 0.62 0.85)."),
+    corridor_shade: Optional[tuple[float, float]] = typer.Option(
+        None, metavar="LO HI", help="Gray range of the corridor shell LO HI, 0..1 (default 0.55 0.55)."),
+    force: bool = typer.Option(False, "--force", help="Replace a non-empty output directory."),
+    no_map: bool = typer.Option(False, "--no-map", help="Skip drawing map.png."),
+) -> None:
+    """Generate a set of corridor levels: level.yaml + level.urdf + meshes/*.obj + map.png each.
+
+    Example: passnav generate --shape sphere --count 3 --seed 7 --out /tmp/x
+    """
+    from passnav.levels.generator import GeneratorConfig
+    from passnav.levels.writers import generate_set
+
+    data = read_yaml(config) if config else {}
+    if data is not None and not isinstance(data, dict):
+        fail(f"{config}: expected a mapping of GeneratorConfig fields")
+    data = dict(data or {})
+    flags = {"shape": shape, "seed": seed, "walls": walls, "passage_size": passage_size,
+             "lateral_offset": lateral_offset, "vertical_offset": vertical_offset,
+             "spacing": spacing, "first_shade": first_shade, "dark_band": dark_band,
+             "light_band": light_band, "corridor_shade": corridor_shade}
+    data.update({k: v for k, v in flags.items() if v is not None})
+    cfg = load_model(GeneratorConfig, data, str(config) if config else "generator options")
+    with console.status(f"generating {count} level(s)"):
+        levels = generate_set(cfg, out, count, force=force, with_map=not no_map)
+    console.print(level_table(levels, f"{count} level(s) written to {out} (seed {cfg.seed})"))
+
+
+@levels_app.command("validate", short_help="Check levels end to end.")
+def levels_validate(
+    paths: list[Path] = typer.Argument(..., metavar="PATH...", help="Level directories or sets."),
+):
+    """Check levels end to end: schema, meshes, URDF in PyBullet, passage and wall probes."""
+    from passnav.levels.model import discover_all
+    from passnav.sim.checks import check_level
+
+    ensure_levels(paths)
+    dirs = discover_all(paths)
+    table = Table(title=f"validated {len(dirs)} level(s)")
+    for col in ("level", "result", "checks", "problem"):
+        table.add_column(col)
+    bad = 0
+    for d in dirs:
+        r = check_level(d)
+        bad += not r.ok
+        table.add_row(str(d), Text("ok", "green") if r.ok else Text("FAIL", "red"), str(r.checks),
+                      r.problems[0] if r.problems else "")
+    console.print(table)
+    if bad:
+        fail(f"{bad} of {len(dirs)} level(s) failed validation", code=1)
+
+
+@levels_app.command("build", short_help="Build meshes and URDF of a level.yaml.")
+def levels_build(
+    path: Path = typer.Argument(..., help="A directory holding a hand-written level.yaml."),
+    no_map: bool = typer.Option(False, "--no-map", help="Skip drawing map.png."),
+):
+    """Write level.urdf, meshes/*.obj and map.png for a hand-written level.yaml (in place)."""
+    from passnav.levels.writers import build_level_files
+
+    level = build_level_files(path, with_map=not no_map)
+    console.print(level_table([level], f"built {path}"))
+
+
+@levels_app.command("show", short_help="Summarise a level or set.")
+def levels_show(path: Path = typer.Argument(..., help="A level directory or a level set.")):
+    """Print a level (or set) summary and where its map image is."""
+    from passnav.levels.model import MAP_FILE, discover_levels, load_level
+
+    ensure_levels([path])
+    levels = [load_level(d) for d in discover_levels(path)]
+    console.print(level_table(levels, str(path)))
+    for lvl in levels:
+        m = lvl.root / MAP_FILE
+        console.print(f"{lvl.name}: map {m if m.exists() else '(none: generated with --no-map)'}")

@@ -1,0 +1,220 @@
+"""``passnav train``, ``sweep``, ``compare`` and ``plot``."""
+
+from __future__ import annotations
+
+from enum import Enum
+from pathlib import Path
+from typing import Optional
+
+import typer
+from rich.markup import escape
+
+from passnav.cli.common import (
+    OptionalValueCommand,
+    app,
+    console,
+    ensure_levels,
+    err_console,
+    fail,
+    styled,
+)
+
+#: What ``passnav train --curriculum`` (no value) trains with: the pilot preset's random
+#: corridors of the whole space, flown by the DAgger student under the teacher.
+RECOMMENDED_CURRICULUM = "random"
+CURRICULA = ("ladder", "plr", "random")
+#: ``--preset`` choices: passnav.training.config.TRAIN_PRESETS's names (a test keeps them equal;
+#: the CLI module does not import torch to print its help).
+PRESETS = ("paper", "fast", "pilot", "pilot_ppo", "offpolicy_shared_cnn")
+Preset = Enum("Preset", {name: name for name in PRESETS}, type=str)
+Algo = Enum("Algo", {name: name for name in ("ppo", "sac", "td3", "ddpg", "dagger")}, type=str)
+Obs = Enum("Obs", {name: name for name in ("gray", "depth", "rgb")}, type=str)
+
+
+class TrainCommand(OptionalValueCommand):
+    optional_values = {"--curriculum": RECOMMENDED_CURRICULUM}
+
+
+@app.command("train", cls=TrainCommand, short_help="Train a pilot (PPO, DAgger, SB3).")
+def train_cmd(
+    config: Optional[Path] = typer.Option(
+        None, "--config", "-c", metavar="YAML", help="Run YAML; it overrides the preset."),
+    preset: Optional[Preset] = typer.Option(
+        None,
+        help="Base settings (docs/training.md). Default: paper; pilot with --curriculum "
+        "alone; pilot_ppo with --curriculum plr|ladder."),
+    stack: Optional[int] = typer.Option(None, metavar="N", help="Frames in the stack, 1-5."),
+    steps: Optional[int] = typer.Option(None, metavar="N", help="Total env steps."),
+    seed: Optional[int] = typer.Option(None, metavar="N", help="Seed (paper: 2024)."),
+    levels: Optional[list[Path]] = typer.Option(
+        None, metavar="PATH", help="Level dir or set (repeatable)."),
+    envs: Optional[int] = typer.Option(None, metavar="N", help="Parallel envs."),
+    out: Path = typer.Option(Path("runs/paper"), "--out", "-o", metavar="DIR",
+                             help="Run directory."),
+    resume: bool = typer.Option(False, "--resume", help="Continue the run in --out."),
+    progress: bool = typer.Option(True, "--progress/--no-progress", help="Progress bar."),
+    algo: Optional[Algo] = typer.Option(
+        None,
+        help="ppo learns from reward (default); sac, td3, ddpg are the SB3 baselines; dagger "
+        "imitates the scripted teacher."),
+    obs: Optional[Obs] = typer.Option(
+        None,
+        help="Camera image (paper: gray)."),
+    curriculum: Optional[str] = typer.Option(
+        None, metavar="[ladder|plr|random]",
+        help="Train on generated levels; alone: random, the DAgger pilot's recipe. --levels "
+        "then only evaluates."),
+    curriculum_config: Optional[Path] = typer.Option(
+        None, metavar="YAML", help="The scheduler's YAML: ladder stages, PLR settings, or "
+        "the generator of random."),
+    init: Optional[Path] = typer.Option(
+        None, metavar="POLICY", help="Fine-tune with PPO from this policy file (a DAgger "
+        "student)."),
+) -> None:
+    """Train a pilot: flags override the YAML, the YAML overrides the preset.
+
+    By default the paper's PPO (Table 1) on --levels. --curriculum alone is the
+    shipped pilot's recipe: DAgger, a camera student taught by the scripted teacher
+    on random corridors. --curriculum plr|ladder: PPO on levels a scheduler picks.
+
+    Writes config.yaml, metrics.csv, checkpoints/ and training_curves.png into
+    --out; --resume continues a run, even a killed one. Presets, phases and every
+    setting: docs/training.md.
+    """
+    preset, algo, obs = (None if v is None else v.value for v in (preset, algo, obs))
+    from passnav.rl.ppo import TrainingDiverged
+    from passnav.training.config import default_preset, resolve_config, resolve_resume_config
+    from passnav.training.train import train
+
+    overrides = {"ppo.total_timesteps": steps, "ppo.seed": seed, "env.frame_stack": stack,
+                 "n_envs": envs, "levels": [str(p) for p in levels] if levels else None,
+                 "algo": algo, "env.obs_mode": obs, "init": str(init) if init else None}
+    overrides = {k: v for k, v in overrides.items() if v is not None}
+    if curriculum is not None or curriculum_config is not None:
+        from passnav.curriculum.config import load_curriculum_file
+
+        if curriculum is None:  # --curriculum-config alone
+            fail("--curriculum-config needs --curriculum ladder|plr|random")
+        if curriculum not in CURRICULA:
+            fail(f"--curriculum: expected one of {', '.join(CURRICULA)} (alone: "
+                 f"{RECOMMENDED_CURRICULUM}), got {curriculum!r}")
+        overrides["curriculum.kind"] = curriculum
+        if curriculum_config is not None:
+            section = load_curriculum_file(curriculum, curriculum_config)
+            overrides[f"curriculum.{curriculum}"] = section[curriculum]
+    if not resume:
+        cfg = resolve_config(preset or default_preset(curriculum, algo), config, overrides)
+    else:  # the run's own config, with any options (only --steps may differ) on top
+        cfg = resolve_resume_config(out, config, overrides) if config or overrides else None
+    if cfg is not None:
+        ensure_levels(cfg.levels)
+        if cfg.init is not None and not resume:
+            from passnav.rl.checkpoint import load_policy
+
+            load_policy(cfg.init)  # a missing or foreign file fails here, in one line
+    try:
+        result = train(cfg, out, resume=resume, progress=progress)
+    except TrainingDiverged as exc:
+        fail(f"training stopped: {exc} (the last good checkpoint is kept in {out}/checkpoints)")
+    console.print(styled(("done", "green"), f": {result.global_step} steps in {result.updates} "
+                  f"updates; final checkpoint {result.final_checkpoint}; curves "
+                  f"{out}/training_curves.png"))
+
+
+def _sweep_config(config: Path, backend: Optional[str], address: Optional[str],
+                  workers: Optional[int]):
+    from passnav.studies.sweep import load_sweep_config
+
+    cfg = load_sweep_config(config)
+    update = {"backend": backend, "address": address, "workers": workers}
+    update = {k: v for k, v in update.items() if v is not None}
+    if "backend" in update and update["backend"] not in ("local", "ray"):
+        fail(f"--backend: expected local or ray, got {update['backend']!r}")
+    return cfg.model_copy(update=update)
+
+
+def _run_sweep_with_progress(cfg, out: Path):
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
+
+    from passnav.studies.sweep import expand, run_sweep
+
+    total = len(expand(cfg, out))
+    with Progress(TextColumn("[bold]sweep"), BarColumn(), MofNCompleteColumn(),
+                  TextColumn("{task.fields[last]}"), console=console) as bar:
+        task = bar.add_task("sweep", total=total, last="")
+
+        def on_result(r):
+            status = "ok" if r["status"] == "ok" else f"[red]failed[/] ({escape(str(r.get('error', '')))})"
+            bar.update(task, advance=1, last=f"{escape(str(r['name']))}: {status}")
+
+        results = run_sweep(cfg, out, on_result)
+    failed = [r for r in results if r["status"] != "ok"]
+    for r in failed:
+        err_console.print(styled((f"run {r['name']} failed twice", "red"), f": {r.get('error')}"))
+    return results, failed
+
+
+BACKEND_OPTION = typer.Option(None, help="local (processes here, default) | ray.")
+ADDRESS_OPTION = typer.Option(None, help="Ray cluster address (backend ray).")
+WORKERS_OPTION = typer.Option(None, min=1, help="Runs at a time (default: one per core).")
+
+
+@app.command("sweep", short_help="A grid of overrides x seeds, resumable.")
+def sweep_cmd(
+    config: Path = typer.Option(..., "--config", "-c", help="Sweep YAML (preset:, base:, grid:, "
+                                "rows:, seeds:, steps:, eval:, backend:)."),
+    out: Path = typer.Option(Path("runs/sweep"), "--out", "-o", help="Sweep directory."),
+    backend: Optional[str] = BACKEND_OPTION,
+    address: Optional[str] = ADDRESS_OPTION,
+    workers: Optional[int] = WORKERS_OPTION,
+) -> None:
+    """Train and evaluate a grid of config overrides x seeds, locally or on Ray.
+
+    Each run is OUT/runs/NAME_sSEED (complete and resumable); finished runs are skipped on a
+    rerun. A failed run is retried once and reported; it never stops the sweep. Writes
+    OUT/sweep.json and OUT/sweep.csv. Exit code 1 if any run failed twice.
+    """
+    cfg = _sweep_config(config, backend, address, workers)
+    results, failed = _run_sweep_with_progress(cfg, out)
+    console.print(styled(("done", "green"), f": {len(results) - len(failed)}/{len(results)} "
+                  f"runs ok; {out}/sweep.csv"))
+    if failed:
+        raise typer.Exit(1)
+
+
+@app.command("compare", short_help="The paper's Table 2: rows x seeds.")
+def compare_cmd(
+    config: Path = typer.Option(..., "--config", "-c", help="Sweep YAML whose rows: are the "
+                                "table rows (e.g. examples/configs/compare_table2.yaml)."),
+    out: Path = typer.Option(Path("runs/compare"), "--out", "-o", help="Output directory."),
+    backend: Optional[str] = BACKEND_OPTION,
+    address: Optional[str] = ADDRESS_OPTION,
+    workers: Optional[int] = WORKERS_OPTION,
+) -> None:
+    """The paper's Table 2: rows (algorithm x stack size) x seeds, trained and evaluated.
+
+    Writes OUT/compare.{csv,json,md} (length, reward, success, collision, final loss as
+    mean ± std over seeds) and OUT/compare_curves.png (learning curves, like Fig. 7).
+    """
+    from passnav.studies.compare import aggregate, plot_curves, write_table
+
+    cfg = _sweep_config(config, backend, address, workers)
+    results, failed = _run_sweep_with_progress(cfg, out)
+    table = aggregate(results)
+    _, csv_path, md = write_table(table, out / "compare")
+    plot_curves(results, out / "compare_curves.png")
+    console.print(md.read_text())
+    console.print(styled(("done", "green"), f": {csv_path}, {out}/compare_curves.png"))
+    if failed:
+        raise typer.Exit(1)
+
+
+@app.command()
+def plot(run_dir: Path = typer.Argument(..., help="A run directory with metrics.csv.")) -> None:
+    """Redraw training_curves.png of a run from its metrics.csv."""
+    from passnav.training.curves import plot_training_curves
+
+    metrics = run_dir / "metrics.csv"
+    if not metrics.is_file():
+        fail(f"{metrics}: file not found (not a run directory)")
+    console.print(f"wrote {plot_training_curves(metrics, run_dir / 'training_curves.png')}")
