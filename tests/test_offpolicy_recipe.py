@@ -135,7 +135,10 @@ def test_temperature_n_step_and_noise_reach_sb3():
     assert noise.std == pytest.approx(0.1)
 
 
-def test_an_old_config_loads_with_the_settings_it_ran_with(capsys):
+def test_an_old_config_loads_with_the_settings_it_ran_with(capsys, monkeypatch):
+    import passnav.core.errors
+
+    monkeypatch.setattr(passnav.core.errors, "_SAID", set())  # notices are once per process
     old = {"learning_rate": 3e-4, "buffer_size": 100_000, "learning_starts": 1000,
            "batch_size": 64, "tau": 0.005, "gamma": 0.99, "train_freq": 16,
            "gradient_steps": 1, "share_features_extractor": True, "action_noise": 0.1,

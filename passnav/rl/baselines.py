@@ -47,10 +47,11 @@ Augment = Literal["none", "shift", "photometric"]
 class OffPolicyConfig(StrictModel):
     """Stable-Baselines3 settings of the off-policy baselines (image observations, CPU).
 
-    The defaults are the recipe that lets SAC, TD3 and DDPG learn from pixels (docs/results.md,
+    The defaults are the recipe meant to let SAC, TD3 and DDPG learn from pixels (docs/results.md,
     "Off-policy baselines that learn"): after DrQ (Kostrikov et al. 2020) and DrQ-v2 (Yarats
     et al. 2021), the critic trains the CNN, the actor reads its features detached, one
-    gradient step per ``train_freq`` env steps of a batch of ``batch_size``.
+    gradient step per ``train_freq`` env steps of a batch of ``batch_size``, and obs and next
+    obs shifted by a few pixels at replay sampling.
     """
 
     learning_rate: float = Field(3e-4, gt=0, description="Adam step size (SB3's default).")
@@ -95,8 +96,9 @@ class OffPolicyConfig(StrictModel):
     action_noise_decay_steps: int = Field(
         50_000, ge=1, description="Env steps over which the std decays to its final value.")
     augment: Augment = Field(
-        "none",
-        description="Augmentation of obs and next obs at replay sampling. 'shift': a random "
+        "shift",
+        description="Augmentation of obs and next obs at replay sampling (the SAC screen: "
+        "docs/results.md, 'Off-policy baselines that learn'). 'shift': a random "
         "shift of at most shift_pad px, one per observation for all its frames, drawn "
         "independently for obs and next obs (DrQ); 'photometric': passnav.rl.augment's "
         "brightness/contrast/gamma/cutout, which moves no pixel.")

@@ -14,7 +14,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
-from passnav.core.errors import PassnavError
+from passnav.core.errors import PassnavError, notice
 from passnav.core.files import read_yaml
 from passnav.core.models import merge_nested
 from passnav.curriculum.config import CurriculumSettings
@@ -114,6 +114,22 @@ class TrainConfig(BaseModel):
         description="Training levels from a scheduler (ladder | plr | random); `levels` is then "
         "the evaluation set only.",
     )
+
+    @model_validator(mode="before")
+    @classmethod
+    def _moved_keys(cls, data: Any) -> Any:
+        """``dagger.generator`` (configs written before 2026-12-15) is ``curriculum.random``
+        now, with ``curriculum.kind: random``: DAgger draws its corridors from there."""
+        if isinstance(data, dict) and isinstance(data.get("dagger"), dict) \
+                and "generator" in data["dagger"]:
+            data = dict(data)
+            dagger = dict(data["dagger"])
+            generator = dagger.pop("generator")
+            curriculum = dict(data.get("curriculum") or {})
+            curriculum.update(kind="random", random=generator)
+            data.update(dagger=dagger, curriculum=curriculum)
+            notice("dagger.generator is now curriculum.random (with curriculum.kind: random)")
+        return data
 
     @model_validator(mode="after")
     def _check_envs(self) -> TrainConfig:

@@ -1,0 +1,2 @@
+offpolicy:
+  n_step: 3

@@ -1,0 +1,2 @@
+offpolicy:
+  augment: shift
