@@ -83,7 +83,7 @@ def train_cmd(
     """
     preset, algo, obs = (None if v is None else v.value for v in (preset, algo, obs))
     from passnav.rl.ppo import TrainingDiverged
-    from passnav.training.config import default_preset, resolve_config, resolve_resume_config
+    from passnav.training.config import resolve_resume_config, resolve_run
     from passnav.training.train import train
 
     overrides = {"ppo.total_timesteps": steps, "ppo.seed": seed, "env.frame_stack": stack,
@@ -103,7 +103,7 @@ def train_cmd(
             section = load_curriculum_file(curriculum, curriculum_config)
             overrides[f"curriculum.{curriculum}"] = section[curriculum]
     if not resume:
-        cfg = resolve_config(preset or default_preset(curriculum, algo), config, overrides)
+        cfg = resolve_run(preset, config, overrides)
     else:  # the run's own config, with any options (only --steps may differ) on top
         cfg = resolve_resume_config(out, config, overrides) if config or overrides else None
     if cfg is not None:

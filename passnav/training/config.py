@@ -67,12 +67,29 @@ PPO_CURRICULUM_PRESET = "pilot_ppo"
 
 def default_preset(curriculum: str | None, algo: str | None) -> str:
     """The preset of ``passnav train`` when none is named: ``paper`` on fixed levels, the
-    DAgger ``pilot`` with ``--curriculum random`` (or alone), ``pilot_ppo`` with a scheduler
-    that drives PPO (``ladder``, ``plr``, or ``random`` with ``--algo ppo``)."""
+    DAgger ``pilot`` with ``--algo dagger`` or ``--curriculum random`` (or alone),
+    ``pilot_ppo`` with a scheduler that drives PPO (``ladder``, ``plr``, or ``random`` with
+    ``--algo ppo``)."""
     if curriculum is None:
-        return "paper"
+        return CURRICULUM_PRESET if algo == "dagger" else "paper"
     dagger = curriculum == "random" and algo in (None, "dagger")
     return CURRICULUM_PRESET if dagger else PPO_CURRICULUM_PRESET
+
+
+def resolve_run(preset: str | None, yaml_path: str | Path | None,
+                overrides: Mapping[str, Any]) -> TrainConfig:
+    """What ``passnav train`` trains: ``preset`` (None: :func:`default_preset` of the
+    ``curriculum.kind`` and ``algo`` overrides) < the YAML < ``overrides`` (dotted keys).
+
+    ``--algo dagger`` is the pilot recipe's DAgger: on the whole space's random corridors by
+    default, on the given levels (``curriculum.kind`` none) when ``levels`` is overridden.
+    So bare ``--curriculum``, ``--preset pilot`` and ``--algo dagger`` are the same run.
+    """
+    overrides = dict(overrides)
+    curriculum, algo = overrides.get("curriculum.kind"), overrides.get("algo")
+    if preset is None and algo == "dagger" and curriculum is None and "levels" in overrides:
+        overrides["curriculum.kind"] = "none"
+    return resolve_config(preset or default_preset(curriculum, algo), yaml_path, overrides)
 
 
 class ConfigError(PassnavError, ValueError):

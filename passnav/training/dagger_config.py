@@ -56,8 +56,10 @@ class DaggerConfig(StrictModel):
                                   "(observations and labels), MiB; FIFO beyond it.")
     train_levels: int = Field(300, ge=1, description="Training corridors drawn from the "
                               "training seed stream of curriculum.random (indices 0..n-1).")
-    val_levels: int = Field(20, ge=1, description="Validation corridors: the same stream, the "
-                            "next indices; flown once each by the student after every round.")
+    val_levels: int = Field(20, ge=1, description="Validation corridors, flown once each by "
+                            "the student after every round: the same stream's next indices, "
+                            "or (curriculum.kind none) the last of the given levels, at most "
+                            "a fifth, held back from training.")
     teacher: TeacherConfig = Field(default_factory=TeacherConfig,
                                    description="The scripted teacher's settings.")
     check_teacher: bool = Field(True, description="Fly the teacher once on every training "

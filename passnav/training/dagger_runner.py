@@ -33,6 +33,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from passnav.core.errors import notice
 from passnav.core.files import atomic_write_bytes
 from passnav.envs.passage_nav import PassageNavEnv
 from passnav.levels.generator import layout
@@ -61,12 +62,28 @@ DAGGER_COLUMNS = (
 VAL_SEED_OFFSET = 1_000_000  # validation episodes never share seeds with collection
 
 
+#: At most this share of the given corridors is held back for validation (kind none).
+VAL_SHARE = 0.2
+
+
+def split_validation(dirs: list[Path], val_levels: int) -> tuple[list[Path], list[Path]]:
+    """Training and validation corridors of a given level set: the last ``val_levels`` (at
+    most :data:`VAL_SHARE` of them) are held back and never trained on. Fewer than 5
+    corridors cannot spare one: the student is then validated on its training corridors,
+    and the run says so."""
+    n_val = min(val_levels, int(len(dirs) * VAL_SHARE))
+    if n_val == 0:
+        notice(f"{len(dirs)} training corridor(s): too few to hold validation corridors back; "
+               "validating on the training corridors")
+        return dirs, dirs
+    return dirs[:-n_val], dirs[-n_val:]
+
+
 def _corridors(cfg: TrainConfig, root: Path) -> tuple[list[Path], list[Path]]:
     """The training and validation level directories (generated once, reused on resume)."""
     d = cfg.dagger
     if cfg.curriculum.kind == "none":
-        dirs = discover_all(cfg.levels)
-        return dirs, dirs[: d.val_levels]
+        return split_validation(discover_all(cfg.levels), d.val_levels)
     base = cfg.curriculum.random
     gen = base.model_copy(update={"seed": base.seed + cfg.ppo.seed})
     paths = []

@@ -1,0 +1,45 @@
+"""The entry points agree (issue 25): bare ``--curriculum``, ``--preset pilot`` and ``--algo
+dagger`` on the default levels are one run, ``--algo dagger --levels X`` is the pilot's DAgger
+on X, and DAgger's validation corridors are split off from the training ones."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from passnav.training.config import resolve_config, resolve_run
+from passnav.training.dagger_runner import split_validation
+
+
+def test_bare_curriculum_preset_pilot_and_algo_dagger_are_one_run():
+    bare = resolve_run(None, None, {"curriculum.kind": "random"})  # --curriculum (alone)
+    pilot = resolve_run("pilot", None, {})
+    dagger = resolve_run(None, None, {"algo": "dagger"})
+    assert bare.model_dump() == pilot.model_dump() == dagger.model_dump()
+    assert pilot.algo == "dagger" and pilot.curriculum.kind == "random"
+    assert resolve_run(None, None, {}).model_dump() == resolve_config("paper").model_dump()
+
+
+def test_algo_dagger_on_given_levels_is_the_pilot_recipe_there():
+    cfg = resolve_run(None, None, {"algo": "dagger", "levels": ["levels/gen1"]})
+    pilot = resolve_config("pilot")
+    assert cfg.curriculum.kind == "none" and cfg.levels == ["levels/gen1"]
+    assert cfg.dagger == pilot.dagger and cfg.env == pilot.env
+    assert cfg.ppo == pilot.ppo
+
+
+def test_validation_corridors_are_held_back_from_training():
+    dirs = [Path(f"level_{i:03d}") for i in range(20)]
+    train, val = split_validation(dirs, val_levels=20)
+    assert len(val) == 4 and train == dirs[:16] and val == dirs[16:]
+    assert not set(train) & set(val)
+    train, val = split_validation(dirs, val_levels=2)
+    assert val == dirs[18:] and train == dirs[:18]
+
+
+def test_too_few_corridors_validate_on_the_training_ones_and_say_so(capsys, monkeypatch):
+    import passnav.core.errors
+
+    monkeypatch.setattr(passnav.core.errors, "_SAID", set())
+    dirs = [Path("a"), Path("b")]
+    assert split_validation(dirs, val_levels=20) == (dirs, dirs)
+    assert "too few to hold validation corridors back" in capsys.readouterr().err
