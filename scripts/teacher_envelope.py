@@ -1,0 +1,156 @@
+"""The scripted teacher's envelope: where does the privileged pilot fly every corridor?
+
+Sweeps a grid of passage size x wall spacing (each cell: ``--corridors`` corridors with that
+passage size and spacing, ``--walls`` walls drawn per corridor, passages anywhere in the
+corridor with no bound on the shift between consecutive ones, cube and sphere mixed) and flies
+the teacher once per corridor calm and once with wind and camera tilt on. The region where the
+teacher flies >= 0.99 of both is the space a camera pilot can be asked to learn
+(docs/levels.md, "The wide space"); elsewhere a failure is the layout's, not the student's.
+
+    python scripts/teacher_envelope.py --out docs/data/envelope/envelope.json \\
+        --figure docs/data/envelope/envelope.png
+    python scripts/teacher_envelope.py --sizes 1.0 2.0 --spacings 2 4 --corridors 3   # a quick look
+
+Each cell's corridors come from ``passnav generate``'s stream (seed ``--seed + cell index``),
+never from a training stream. The JSON holds every cell's rates and every failed flight (cell,
+corridor seed and index, walls, passages passed, calm or disturbed).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from passnav.core.files import atomic_write_bytes
+from passnav.levels.generator import GeneratorConfig, layout
+from passnav.levels.model import Passage
+from passnav.levels.writers import write_level
+from passnav.teachers import ScriptedTeacher, TeacherConfig, check_flyable
+
+#: The drone's diameter plus validation's 0.1 m margin: the narrowest opening a level may have.
+MIN_OPENING = 0.6
+SIZES = (0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8, 2.0, 2.2, 2.4)
+#: Centre-to-centre, m: from the 0.3 m walls' 1 m minimum free gap (1.3 m) up to 6 m.
+SPACINGS = (1.3, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 5.0, 6.0)
+
+
+def cell_config(size: float, spacing: float, walls: tuple[int, int], seed: int) -> GeneratorConfig:
+    """The generator of one grid cell. A sphere's hole is narrowest at the wall faces, so a
+    sphere of ``size`` would open less than ``size``: spheres get the diameter whose opening
+    is ``size`` (the cell's measure is the opening, as in ``passnav eval --by passage``)."""
+    return GeneratorConfig(shape="mixed", walls=walls, spacing=(spacing, spacing),
+                           passage_size=(size, size), max_lateral_shift=None,
+                           max_vertical_shift=None, first_shade="random", seed=seed)
+
+
+def opening_sized(level, size: float):
+    """``level`` with every sphere's diameter set so its opening is ``size``."""
+    walls = []
+    for w in level.walls:
+        p = w.passage
+        if p.shape == "sphere":
+            d = 2 * math.sqrt((size / 2) ** 2 + (w.thickness / 2) ** 2)
+            p = Passage(shape="sphere", y=p.y, z=p.z, size=d)
+        walls.append(w.model_copy(update={"passage": p}))
+    return type(level).model_validate({**level.model_dump(), "walls": [
+        w.model_dump() for w in walls]})
+
+
+def sweep(sizes, spacings, corridors: int, walls: tuple[int, int], seed: int,
+          teacher: ScriptedTeacher, wind: float, tilt: float, tmp: Path) -> list[dict]:
+    cells = []
+    disturbed = {"disturbances": {"wind_accel": wind, "camera_tilt_gain": tilt}}
+    for k, (size, spacing) in enumerate((s, sp) for s in sizes for sp in spacings):
+        cfg = cell_config(size, spacing, walls, seed + k)
+        levels, skipped = [], 0
+        for i in range(corridors):
+            try:
+                lvl = opening_sized(layout(cfg, i, name=f"c{k:03d}_{i:03d}"), size)
+            except ValueError:  # a sphere widened to its opening no longer fits its wall
+                skipped += 1
+                continue
+            levels.append(write_level(lvl, tmp / lvl.name, force=True, with_map=False))
+        row = {"size": size, "spacing": spacing, "seed": cfg.seed, "corridors": len(levels),
+               "skipped": skipped, "failures": []}
+        for name, env in (("calm", None), ("disturbed", disturbed)):
+            flights = check_flyable(levels, starts=1, seed=seed, env_config=env,
+                                    teacher=teacher) if levels else []
+            row[name] = float(np.mean([f.success for f in flights])) if flights else math.nan
+            row["failures"] += [{"condition": name, "level": f.level, "walls": f.walls,
+                                 "passages": f.passages, "collision": f.collision}
+                                for f in flights if not f.success]
+        cells.append(row)
+        print(f"size {size:.1f} spacing {spacing:.1f}: calm {row['calm']:.3f} disturbed "
+              f"{row['disturbed']:.3f} ({len(levels)} corridors)", flush=True)
+    return cells
+
+
+def plot(cells: list[dict], sizes, spacings, out: Path, bar: float = 0.99) -> None:
+    import matplotlib.pyplot as plt
+
+    from passnav.core.figures import figure_png
+
+    fig, axes = plt.subplots(1, 2, figsize=(12, 5), layout="constrained")
+    for ax, cond in zip(axes, ("calm", "disturbed")):
+        grid = np.full((len(sizes), len(spacings)), np.nan)
+        for c in cells:
+            grid[sizes.index(c["size"]), spacings.index(c["spacing"])] = c[cond]
+        im = ax.imshow(grid, origin="lower", aspect="auto", vmin=0.5, vmax=1.0, cmap="viridis")
+        ax.contour(grid, levels=[bar], colors="white", linewidths=2)
+        for i in range(len(sizes)):
+            for j in range(len(spacings)):
+                ax.text(j, i, f"{grid[i, j]:.2f}", ha="center", va="center", fontsize=7,
+                        color="black" if grid[i, j] > 0.8 else "white")
+        ax.set_xticks(range(len(spacings)), [f"{s:g}" for s in spacings])
+        ax.set_yticks(range(len(sizes)), [f"{s:g}" for s in sizes])
+        ax.set(xlabel="wall spacing, centre to centre (m)", ylabel="passage opening (m)",
+               title=f"scripted teacher, {cond} (white: success {bar})")
+        fig.colorbar(im, ax=ax, label="success")
+    atomic_write_bytes(out, figure_png(fig))
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--sizes", nargs="+", type=float, default=list(SIZES))
+    ap.add_argument("--spacings", nargs="+", type=float, default=list(SPACINGS))
+    ap.add_argument("--corridors", type=int, default=20, help="corridors per cell")
+    ap.add_argument("--walls", nargs=2, type=int, default=[1, 15], metavar=("LO", "HI"))
+    ap.add_argument("--seed", type=int, default=50_000)
+    ap.add_argument("--wind", type=float, default=1.0)
+    ap.add_argument("--tilt", type=float, default=0.1)
+    ap.add_argument("--closing-time", type=float, default=1.5)
+    ap.add_argument("--lookahead", default="blend")
+    ap.add_argument("--out", type=Path)
+    ap.add_argument("--figure", type=Path)
+    args = ap.parse_args(argv)
+    if min(args.sizes) < MIN_OPENING:
+        print(f"--sizes: below the validation minimum {MIN_OPENING} m", file=sys.stderr)
+        return 2
+    teacher = ScriptedTeacher(TeacherConfig(closing_time=args.closing_time,
+                                            lookahead=args.lookahead))
+    t0 = time.perf_counter()
+    with tempfile.TemporaryDirectory(prefix="passnav-envelope-") as tmp:
+        cells = sweep(args.sizes, args.spacings, args.corridors, tuple(args.walls), args.seed,
+                      teacher, args.wind, args.tilt, Path(tmp))
+    report = {"command": " ".join(["python scripts/teacher_envelope.py", *sys.argv[1:]]),
+              "date": time.strftime("%Y-%m-%d"), "seconds": time.perf_counter() - t0,
+              "teacher": {"closing_time": args.closing_time, "lookahead": args.lookahead},
+              "wind": args.wind, "tilt": args.tilt, "walls": args.walls, "cells": cells}
+    if args.out:
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        atomic_write_bytes(args.out, json.dumps(report, indent=1).encode())
+    if args.figure:
+        args.figure.parent.mkdir(parents=True, exist_ok=True)
+        plot(cells, list(args.sizes), list(args.spacings), args.figure)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
