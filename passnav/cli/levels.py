@@ -25,22 +25,22 @@ def generate(
     walls: Optional[str] = typer.Option(
         None, help="Walls per level: N, or a range LO-HI drawn per level (default 5)."),
     passage_size: Optional[tuple[float, float]] = typer.Option(
-        None, metavar="LO HI", help="Passage size range LO HI, m (default 2 2)."),
+        None, metavar="LO HI", help="Passage size range, m (default 2 2)."),
     lateral_offset: Optional[tuple[float, float]] = typer.Option(
-        None, metavar="LO HI", help="Passage centre y range LO HI, m (default -1.5 1.5)."),
+        None, metavar="LO HI", help="Passage centre y range, m (default -1.5 1.5)."),
     vertical_offset: Optional[tuple[float, float]] = typer.Option(
-        None, metavar="LO HI", help="Passage centre z range around mid-height LO HI, m (default -0.8 0.8)."),
+        None, metavar="LO HI", help="Passage centre z range around mid-height, m (default -0.8 0.8)."),
     spacing: Optional[tuple[float, float]] = typer.Option(
-        None, metavar="LO HI", help="Wall spacing range LO HI, m (default 4 4)."),
+        None, metavar="LO HI", help="Wall spacing range, m (default 4 4)."),
     first_shade: Optional[str] = typer.Option(
         None, help="Shade band of the first wall: dark (default) | light | random; the walls "
         "after it alternate, so a passage reads against the wall behind it."),
     dark_band: Optional[tuple[float, float]] = typer.Option(
-        None, metavar="LO HI", help="Gray range of dark walls LO HI, 0..1 (default 0.12 0.32)."),
+        None, metavar="LO HI", help="Gray range of dark walls, 0..1 (default 0.12 0.32)."),
     light_band: Optional[tuple[float, float]] = typer.Option(
-        None, metavar="LO HI", help="Gray range of light walls LO HI, 0..1 (default 0.62 0.85)."),
+        None, metavar="LO HI", help="Gray range of light walls, 0..1 (default 0.62 0.85)."),
     corridor_shade: Optional[tuple[float, float]] = typer.Option(
-        None, metavar="LO HI", help="Gray range of the corridor shell LO HI, 0..1 (default 0.55 0.55)."),
+        None, metavar="LO HI", help="Gray range of the corridor shell, 0..1 (default 0.55 0.55)."),
     force: bool = typer.Option(False, "--force", help="Replace a non-empty output directory."),
     no_map: bool = typer.Option(False, "--no-map", help="Skip drawing map.png."),
 ) -> None:
