@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Would a fresh install with today's releases still pass? Installs the newest versions that
-# pyproject.toml allows (no requirements-lock.txt) into a temporary virtual environment, lists
+# pyproject.toml allows (no requirements-lock.txt; torch stays at the CPU build 2.13.0, as
+# the README's install does) into a temporary virtual environment, lists
 # every package whose version differs from the lock, and runs the fast tests (-m "not slow")
 # there. Run it now and then (a stand-in for a weekly "latest versions" CI job): a failure
 # names a release that changes passnav's outputs before a user meets it. Then pin or bound it

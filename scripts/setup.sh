@@ -34,8 +34,8 @@ if [ ! -x "$VENV/bin/python" ]; then
 fi
 pip=("$VENV/bin/python" -m pip install --quiet --disable-pip-version-check)
 "${pip[@]}" "torch==2.13.0"
-if [ ${#lock[@]} -eq 0 ]; then
-  "${pip[@]}" --upgrade --upgrade-strategy eager -e ".${extras}"
+if [ ${#lock[@]} -eq 0 ]; then  # the newest of everything but torch, which stays the CPU build
+  "${pip[@]}" --upgrade --upgrade-strategy eager -e ".${extras}" "torch==2.13.0"
 else
   "${pip[@]}" "${lock[@]}" -e ".${extras}"
 fi
