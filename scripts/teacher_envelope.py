@@ -28,9 +28,9 @@ from pathlib import Path
 
 import numpy as np
 
+from passnav.core.errors import PassnavError
 from passnav.core.files import atomic_write_bytes
 from passnav.levels.generator import GeneratorConfig, layout
-from passnav.levels.model import Passage
 from passnav.levels.writers import write_level
 from passnav.teachers import ScriptedTeacher, TeacherConfig, check_flyable
 
@@ -41,26 +41,23 @@ SIZES = (0.6, 0.8, 1.0, 1.2, 1.4, 1.6, 1.8, 2.0, 2.2, 2.4)
 SPACINGS = (1.3, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 5.0, 6.0)
 
 
-def cell_config(size: float, spacing: float, walls: tuple[int, int], seed: int) -> GeneratorConfig:
-    """The generator of one grid cell. A sphere's hole is narrowest at the wall faces, so a
-    sphere of ``size`` would open less than ``size``: spheres get the diameter whose opening
-    is ``size`` (the cell's measure is the opening, as in ``passnav eval --by passage``)."""
-    return GeneratorConfig(shape="mixed", walls=walls, spacing=(spacing, spacing),
-                           passage_size=(size, size), max_lateral_shift=None,
-                           max_vertical_shift=None, first_shade="random", seed=seed)
+def sphere_diameter(opening: float, thickness: float) -> float:
+    """The sphere whose hole through a wall of ``thickness`` opens ``opening`` at its faces
+    (rounded up to the millimetre, so the opening is never a rounding short of it)."""
+    return math.ceil(2000 * math.sqrt((opening / 2) ** 2 + (thickness / 2) ** 2)) / 1000
 
 
-def opening_sized(level, size: float):
-    """``level`` with every sphere's diameter set so its opening is ``size``."""
-    walls = []
-    for w in level.walls:
-        p = w.passage
-        if p.shape == "sphere":
-            d = 2 * math.sqrt((size / 2) ** 2 + (w.thickness / 2) ** 2)
-            p = Passage(shape="sphere", y=p.y, z=p.z, size=d)
-        walls.append(w.model_copy(update={"passage": p}))
-    return type(level).model_validate({**level.model_dump(), "walls": [
-        w.model_dump() for w in walls]})
+def cell_config(opening: float, spacing: float, walls: tuple[int, int], seed: int,
+                shape: str) -> GeneratorConfig:
+    """The generator of one grid cell's ``shape`` corridors: cube passages of edge
+    ``opening``, or sphere passages whose hole opens ``opening`` at the wall faces (a sphere
+    of that diameter would open less: the cell's measure is the opening, as in ``passnav
+    eval --by passage``)."""
+    base = GeneratorConfig(shape=shape, walls=walls, spacing=(spacing, spacing),
+                           max_lateral_shift=None, max_vertical_shift=None,
+                           first_shade="random", seed=seed)
+    size = opening if shape == "cube" else sphere_diameter(opening, base.wall_thickness)
+    return base.model_copy(update={"passage_size": (size, size)})
 
 
 def sweep(sizes, spacings, corridors: int, walls: tuple[int, int], seed: int,
@@ -68,16 +65,18 @@ def sweep(sizes, spacings, corridors: int, walls: tuple[int, int], seed: int,
     cells = []
     disturbed = {"disturbances": {"wind_accel": wind, "camera_tilt_gain": tilt}}
     for k, (size, spacing) in enumerate((s, sp) for s in sizes for sp in spacings):
-        cfg = cell_config(size, spacing, walls, seed + k)
-        levels, skipped = [], 0
-        for i in range(corridors):
+        configs = {shape: cell_config(size, spacing, walls, seed + k, shape)
+                   for shape in ("cube", "sphere")}
+        levels, skipped = [], []
+        for i in range(corridors):  # cube and sphere corridors in turn
             try:
-                lvl = opening_sized(layout(cfg, i, name=f"c{k:03d}_{i:03d}"), size)
-            except ValueError:  # a sphere widened to its opening no longer fits its wall
-                skipped += 1
+                lvl = layout(configs["cube" if i % 2 == 0 else "sphere"], i,
+                             name=f"c{k:03d}_{i:03d}")
+            except PassnavError as exc:  # a layout validation refuses (the reason is kept)
+                skipped.append(str(exc))
                 continue
             levels.append(write_level(lvl, tmp / lvl.name, force=True, with_map=False))
-        row = {"size": size, "spacing": spacing, "seed": cfg.seed, "corridors": len(levels),
+        row = {"size": size, "spacing": spacing, "seed": seed + k, "corridors": len(levels),
                "skipped": skipped, "failures": []}
         for name, env in (("calm", None), ("disturbed", disturbed)):
             flights = check_flyable(levels, starts=1, seed=seed, env_config=env,

@@ -220,5 +220,7 @@ def layout(cfg: GeneratorConfig, index: int = 0, name: str | None = None, *,
             walls=walls,
         )
     except ValueError as exc:  # pydantic ValidationError is a ValueError
-        msg = str(exc).splitlines()
-        raise PassnavError(f"generator config (seed {cfg.seed}): {msg[-1].strip()}") from None
+        errors = getattr(exc, "errors", None)
+        msg = (errors()[0]["msg"].removeprefix("Value error, ") if callable(errors)
+               else str(exc).splitlines()[-1].strip())
+        raise PassnavError(f"generator config (seed {cfg.seed}), level {index}: {msg}") from None
