@@ -54,3 +54,22 @@ def test_the_committed_table_is_the_aggregate_of_the_committed_runs():
     table = json.loads((DATA / "compare.json").read_text())
     # compared as JSON text: a NaN (a loss SB3 did not log) equals itself there
     assert json.dumps(aggregate(results), sort_keys=True) == json.dumps(table, sort_keys=True)
+
+
+def test_the_off_policy_recipe_runs_are_full_runs_and_their_table_is_their_aggregate():
+    """docs/data/table2_100k/offpolicy_recipe/ (issue 24): SAC with the recipe, 2 seeds."""
+    recipe = DATA / "offpolicy_recipe"
+    paths = sorted((recipe / "per_run").glob("*/result.json"))
+    assert [p.parent.name for p in paths] == ["SAC_s2024", "SAC_s2025"]
+    results = []
+    for path in paths:
+        r = json.loads(path.read_text())
+        config = read_yaml(path.parent / "config.yaml")
+        assert r["steps"] == 100_000 and config["algo"] == "sac"
+        off = config["offpolicy"]
+        assert (off["encoder"], off["augment"], off["train_freq"]) == ("critic", "shift", 4)
+        assert set(r["eval"]) == SETS and all(ev["sets"] == 3 for ev in r["eval"].values())
+        r["out"] = str(path.parent)
+        results.append(r)
+    table = json.loads((recipe / "compare.json").read_text())
+    assert json.dumps(aggregate(results), sort_keys=True) == json.dumps(table, sort_keys=True)
