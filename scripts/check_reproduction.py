@@ -101,7 +101,6 @@ def run(sets: int, workers: int, only: list[str] | None, only_levels: list[str] 
 
 def set_report(rows: list[dict]) -> dict:
     """The largest differences over all sets, and how many sets differ in any rate."""
-    n_eps = {r["policy"] + r["levels"]: r for r in rows}
     return {
         "sets": len(rows),
         "sets_with_a_rate_changed": sum(any(r["diff"][m] != 0 for m in RATES) for r in rows),
@@ -110,7 +109,7 @@ def set_report(rows: list[dict]) -> dict:
         "max_rel_reward_diff": max(abs(r["diff"]["reward"]) / max(abs(r["committed"]["reward"]),
                                                                    1e-9) for r in rows),
         "max_abs_length_diff": max(abs(r["diff"]["length"]) for r in rows),
-        "level_sets": len(n_eps),
+        "level_sets": len({(r["policy"], r["levels"]) for r in rows}),
     }
 
 

@@ -145,11 +145,10 @@ def plot_by_difficulty(reports: Sequence[tuple[str, dict[str, list[dict[str, Any
         labels = bin_labels([by for _, by in reports], measure)
         for k, (name, by) in enumerate(reports):
             rows = {r["bin"]: r for r in by.get(measure, [])}
-            xs = [i + (k - (len(reports) - 1) / 2) * width for i, b in enumerate(labels)
-                  if b in rows]
-            ys = [rows[b]["success"] for b in labels if b in rows]
-            bars = ax.bar(xs, ys, width=width, label=name)
-            for bar, b in zip(bars, [b for b in labels if b in rows]):
+            present = [(i, b) for i, b in enumerate(labels) if b in rows]
+            xs = [i + (k - (len(reports) - 1) / 2) * width for i, _ in present]
+            bars = ax.bar(xs, [rows[b]["success"] for _, b in present], width=width, label=name)
+            for bar, (_, b) in zip(bars, present):
                 ax.annotate(str(rows[b]["corridors"]), (bar.get_x() + bar.get_width() / 2,
                             bar.get_height()), ha="center", va="bottom", fontsize=7)
         ax.set_xticks(range(len(labels)), labels, rotation=30, fontsize=8)

@@ -44,15 +44,15 @@ def flat_features(height: int, width: int) -> int:
     return 64 * height * width
 
 
-def image_to_float(obs: torch.Tensor) -> torch.Tensor:
-    """A uint8 image (any shape) in [0, 255] -> float32 ``obs / 127.5 - 1`` in [-1, 1].
+def image_to_float(obs: torch.Tensor, dtype: torch.dtype = torch.float32) -> torch.Tensor:
+    """A uint8 image (any shape) in [0, 255] -> ``obs / 127.5 - 1`` in [-1, 1], of ``dtype``.
 
     Any other dtype is returned as it is (the float observation is already in [-1, 1]), so
     the float path does no extra arithmetic. 0 -> -1, 255 -> +1; the env's uint8 frame
     ``round(255 * img)`` comes back within 1/255 of its float frame ``2 * img - 1``.
     """
     if obs.dtype == torch.uint8:
-        return obs.float() / 127.5 - 1.0
+        return obs.to(dtype) / 127.5 - 1.0
     return obs
 
 
@@ -249,10 +249,10 @@ def policy_actor(policy: ActorCritic, device: str | torch.device = "cpu",
     def act(obs, generator):
         with torch.no_grad():
             x = torch.as_tensor(obs, device=device)
-            if dtype == torch.float32:
+            if dtype == torch.float32:  # a uint8 obs goes in as it is: the CNN maps it
                 x = (x if x.dtype == torch.uint8 else x.float())[None]
             else:
-                x = (x.to(dtype) / 127.5 - 1.0 if x.dtype == torch.uint8 else x.to(dtype))[None]
+                x = image_to_float(x, dtype).to(dtype)[None]
             if generator is None:
                 return policy.act(x, deterministic=True)[0].float().cpu().numpy()
             dist = policy.distribution(policy.features(x))
