@@ -53,10 +53,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seed", type=int, default=0, help="Generator seed (--generator).")
     ap.add_argument("--training", action="store_true", help="Use the training seed stream.")
     ap.add_argument("--starts", type=int, default=3, help="Random starts per level.")
-    ap.add_argument("--max-steps", type=int, default=400, help="Episode step limit.")
+    ap.add_argument("--max-steps", type=int, default=None,
+                    help="Episode step limit (default: the corridor's own, from its length).")
     ap.add_argument("--closing-time", type=float, default=0.5,
                     help="Teacher: seconds to close the offset (0.5: full gain).")
-    ap.add_argument("--lookahead", choices=("next", "blend"), default="next",
+    ap.add_argument("--lookahead", choices=("next", "blend", "corner"), default="next",
                     help="Teacher: target after a wall is passed.")
     ap.add_argument("--blend-distance", type=float, default=1.0,
                     help="Teacher: metres of the blend (--lookahead blend).")

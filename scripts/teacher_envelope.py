@@ -125,7 +125,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--wind", type=float, default=1.0)
     ap.add_argument("--tilt", type=float, default=0.1)
     ap.add_argument("--closing-time", type=float, default=1.5)
-    ap.add_argument("--lookahead", default="blend")
+    ap.add_argument("--lookahead", default="blend", choices=("next", "blend", "corner"))
+    ap.add_argument("--blend-distance", type=float, default=1.0)
     ap.add_argument("--out", type=Path)
     ap.add_argument("--figure", type=Path)
     args = ap.parse_args(argv)
@@ -133,14 +134,15 @@ def main(argv: list[str] | None = None) -> int:
         print(f"--sizes: below the validation minimum {MIN_OPENING} m", file=sys.stderr)
         return 2
     teacher = ScriptedTeacher(TeacherConfig(closing_time=args.closing_time,
-                                            lookahead=args.lookahead))
+                                            lookahead=args.lookahead,
+                                            blend_distance=args.blend_distance))
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="passnav-envelope-") as tmp:
         cells = sweep(args.sizes, args.spacings, args.corridors, tuple(args.walls), args.seed,
                       teacher, args.wind, args.tilt, Path(tmp))
     report = {"command": " ".join(["python scripts/teacher_envelope.py", *sys.argv[1:]]),
               "date": time.strftime("%Y-%m-%d"), "seconds": time.perf_counter() - t0,
-              "teacher": {"closing_time": args.closing_time, "lookahead": args.lookahead},
+              "teacher": teacher.config.model_dump(),
               "wind": args.wind, "tilt": args.tilt, "walls": args.walls, "cells": cells}
     if args.out:
         args.out.parent.mkdir(parents=True, exist_ok=True)

@@ -3,6 +3,8 @@ under its cap, and ``--init`` starts PPO from a student and changes only what it
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 import torch
@@ -12,9 +14,10 @@ from passnav.envs.passage_nav import PassageNavEnv
 from passnav.evaluation.evaluate import EvalRequest, evaluate
 from passnav.evaluation.policies import PolicySpec
 from passnav.rl.checkpoint import load_checkpoint, load_policy
-from passnav.rl.imitation import AggregateDataset
+from passnav.rl.imitation import AggregateDataset, load_rounds, save_round
 from passnav.teachers import ScriptedTeacher, TeacherConfig, fly_scripted
 from passnav.training.config import ConfigError, resolve_config
+from passnav.training.curves import read_metrics
 from passnav.training.train import train
 
 SEED = 700
@@ -65,12 +68,109 @@ def test_resume_gives_the_same_dataset_and_weights(mirrored, tmp_path):
     assert resumed.updates == whole.updates == 2
     a, b = (load_checkpoint(r.final_checkpoint)["model"] for r in (whole, resumed))
     assert all(torch.equal(a[k], b[k]) for k in a)
-    da, db = (np.load(tmp_path / run / "checkpoints" / "dataset.npz")
-              for run in ("whole", "split"))
-    assert np.array_equal(da["obs"], db["obs"]) and np.array_equal(da["labels"], db["labels"])
-    assert len(da["labels"]) == 800
+    da, db = (_aggregate(tmp_path / run, 2) for run in ("whole", "split"))
+    assert np.array_equal(da[0], db[0]) and np.array_equal(da[1], db[1])
+    assert len(da[1]) == 800
     assert ((tmp_path / "whole" / "metrics.csv").read_text()
             .count("\n") == (tmp_path / "split" / "metrics.csv").read_text().count("\n") == 3)
+
+
+def _aggregate(run, rounds, cap_mb=2048.0):
+    with np.load(run / "checkpoints" / "dataset" / "round_0001.npz") as first:
+        data = AggregateDataset(first["obs"].shape[1:], cap_mb)
+    assert not load_rounds(data, run / "checkpoints" / "dataset", rounds)
+    return data.arrays()
+
+
+def test_a_kill_between_a_rounds_samples_and_its_checkpoint_collects_it_once(
+        mirrored, tmp_path, monkeypatch):
+    """Round 2's samples are on disk, its last.pt is not: resume discards them, collects
+    round 2 again, and ends where an uninterrupted run ends."""
+    import passnav.training.dagger_runner as runner
+
+    every2 = {"dagger.val_every": 2}  # round 1 is not validated, round 2 (the last) is
+    whole = train(dagger_config(mirrored, 800, **every2), tmp_path / "whole", progress=False)
+    real = runner.write_checkpoint
+
+    def killed(ckpt, path):
+        if path.name == "last.pt" and ckpt["update"] == 2:
+            raise KeyboardInterrupt
+        return real(ckpt, path)
+
+    monkeypatch.setattr(runner, "write_checkpoint", killed)
+    with pytest.raises(KeyboardInterrupt):
+        train(dagger_config(mirrored, 800, **every2), tmp_path / "killed", progress=False)
+    monkeypatch.undo()
+    rounds = tmp_path / "killed" / "checkpoints" / "dataset"
+    assert sorted(p.name for p in rounds.iterdir()) == ["round_0001.npz", "round_0002.npz"]
+    resumed = train(dagger_config(mirrored, 800, **every2), tmp_path / "killed", resume=True,
+                    progress=False)
+    a, b = (load_checkpoint(r.final_checkpoint)["model"] for r in (whole, resumed))
+    assert all(torch.equal(a[k], b[k]) for k in a)
+    da, db = (_aggregate(tmp_path / run, 2) for run in ("whole", "killed"))
+    assert np.array_equal(da[0], db[0]) and len(db[1]) == 800
+    rows = read_metrics(tmp_path / "killed" / "metrics.csv")
+    assert len(rows) == 2 and math.isnan(rows[0]["val_success_rate"])
+    assert not math.isnan(rows[1]["val_success_rate"])
+    assert load_checkpoint(tmp_path / "killed" / "checkpoints" / "best.pt")["update"] == 2
+
+
+def test_rounds_replay_into_the_same_fifo_after_it_wraps(tmp_path):
+    shape = (1, 50, 150)
+    live = AggregateDataset(shape, 0.1)  # 13 samples
+    for k in range(1, 5):  # 4 rounds of 5: the FIFO wraps in round 3
+        obs = np.full((5, *shape), k, np.uint8)
+        labels = np.stack([np.arange(5) + 10 * k, -np.arange(5)], 1)
+        live.add(obs, labels)
+        save_round(tmp_path, k, obs, labels)
+    save_round(tmp_path, 5, obs, labels)  # a round past the checkpoint
+    replayed = AggregateDataset(shape, 0.1)
+    stale = load_rounds(replayed, tmp_path, 4)
+    assert [p.name for p in stale] == ["round_0005.npz"]
+    assert (replayed.size, replayed.head, replayed.seen) == (live.size, live.head, live.seen) \
+        == (13, 7, 20)
+    for x, y in zip(replayed.arrays(), live.arrays(), strict=True):
+        assert np.array_equal(x, y)
+    with pytest.raises(FileNotFoundError, match="round"):
+        load_rounds(AggregateDataset(shape, 0.1), tmp_path, 6)
+
+
+def test_collection_is_dagger_not_behaviour_cloning(mirrored):
+    """The student flies a 1 - beta share of the steps, and every stored label is what the
+    teacher said at that state, never the action the drone executed."""
+    from passnav.rl.networks import actor_critic_for
+    from passnav.training.dagger_runner import beta_at, collect_round
+
+    cfg = dagger_config(mirrored, 2400, **{"dagger.beta_start": 0.5, "dagger.beta_decay": 0.5,
+                                           "dagger.steps_per_round": 600})
+    env = PassageNavEnv(level=mirrored, config=cfg.env.model_dump(mode="json"))
+    said, flown = [], []
+    inner = ScriptedTeacher(cfg.dagger.teacher)
+
+    def teacher(e):
+        said.append(inner(e))
+        return said[-1]
+
+    step = env.step
+
+    def recording_step(action):
+        flown.append(np.asarray(action, np.float32))
+        return step(action)
+
+    env.step = recording_step
+    policy = actor_critic_for(env.observation_space.shape, 0.0)
+    dirs = sorted(p for p in mirrored.iterdir() if p.is_dir())
+    for k in (0, 1):
+        said.clear(), flown.clear()
+        stats, obs, labels = collect_round(env, policy, teacher, dirs, cfg, k)
+        beta = beta_at(cfg, k)
+        assert stats["beta"] == beta and abs(stats["student_share"] - (1 - beta)) < 0.08
+        assert np.array_equal(labels, np.stack(said))
+        executed = np.stack(flown)
+        student = ~np.all(np.isclose(executed, labels, atol=1e-6), axis=1)
+        assert abs(student.mean() - stats["student_share"]) < 0.02  # students' steps differ
+        assert obs.shape == (600, *env.observation_space.shape) and obs.dtype == np.uint8
+    env.close()
 
 
 def test_the_dataset_cap_holds_and_keeps_the_newest():

@@ -68,6 +68,27 @@ def test_scripted_pilot_flies_every_shipped_level(name):
     env.close()
 
 
+def test_a_blind_teacher_flight_is_the_rendered_flight():
+    """fly_scripted skips the camera by default (the teacher reads the true state); with
+    wind, tilt and image noise on, every flight equals the rendered one, and the image noise
+    still draws from the env's stream (the next rendered episode is the same too)."""
+    from passnav.teachers import ScriptedTeacher
+
+    teacher = ScriptedTeacher({"closing_time": 1.5, "lookahead": "blend"})
+    cfg = {"disturbances": {"wind_accel": 1.0, "camera_tilt_gain": 0.1},
+           "noise": {"strength": 0.15}}
+    flights, frames = {}, {}
+    for blind in (True, False):
+        env = PassageNavEnv(level=LEVELS / "gen2", config=cfg)
+        flights[blind] = [fly_scripted(env, 7 + k, k, teacher, blind=blind) for k in range(3)]
+        frames[blind] = env.step([0.3, -0.2])[0][..., -50:]  # the newest frame, rendered
+        assert env.unwrapped.blind is False
+        env.close()
+    assert flights[True] == flights[False]
+    assert all(f.success for f in flights[True])
+    assert np.array_equal(frames[True], frames[False])
+
+
 def test_flying_straight_from_a_misaligned_start_collides():
     lvl = load_level(EXAMPLES / "hand_written")  # passage 1 at y=+0.8, 2 m wide
     env = PassageNavEnv(level=lvl, randomize_start=False)

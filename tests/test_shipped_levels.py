@@ -26,7 +26,8 @@ def test_the_spec_is_package_data_and_the_root_file_links_to_it():
     assert spec.spec_path() == ROOT / "passnav" / "data" / "level_sets.yaml"
     root = ROOT / "levels.yaml"
     assert root.is_symlink() and os.readlink(root) == "passnav/data/level_sets.yaml"
-    assert sorted(yaml.safe_load(root.read_text())) == sorted(MANIFEST) == ["gen1", "gen2", "heldout", "main"]
+    assert sorted(yaml.safe_load(root.read_text())) == sorted(MANIFEST) == [
+        "gen1", "gen2", "heldout", "heldout_wide", "main"]
 
 
 @pytest.mark.parametrize("name", sorted(MANIFEST))
@@ -42,7 +43,8 @@ def test_regenerating_gives_the_same_bytes(tmp_path, name):
         assert (out / rel).read_bytes() == (shipped / rel).read_bytes(), f"{name}/{rel} differs"
 
 
-@pytest.mark.parametrize("name", ["main", "gen1", "gen2", pytest.param("heldout", marks=pytest.mark.slow)])
+@pytest.mark.parametrize("name", ["main", "gen1", "gen2", pytest.param("heldout", marks=pytest.mark.slow),
+                                  pytest.param("heldout_wide", marks=pytest.mark.slow)])
 def test_shipped_levels_validate(name):
     for d in sorted(Path(LEVELS / name).iterdir()):
         report = check_level(d)
@@ -60,6 +62,7 @@ def test_held_out_sets_differ_from_training():
     main = layouts("main")
     assert not main & layouts("gen1") and not main & layouts("gen2")
     assert not main & layouts("heldout")
+    assert not layouts("heldout_wide") & (main | layouts("heldout"))
 
 
 def test_the_held_out_suite_spans_the_generator_space():
@@ -71,6 +74,26 @@ def test_the_held_out_suite_spans_the_generator_space():
         shades.add(data["walls"][0]["appearance"]["shade"] > 0.5)  # light-first or dark-first
     assert len(list((LEVELS / "heldout").iterdir())) >= 100
     assert walls == set(range(3, 9)) and shapes == {"cube", "sphere"} and shades == {True, False}
+
+
+def test_the_wide_suite_spans_the_wide_space():
+    """levels/heldout_wide: 200 corridors of 1-15 walls, 3-6 m apart, openings >= 1.0 m,
+    cube and sphere, with consecutive shifts beyond the whole space's 1.2 m bound."""
+    from passnav.evaluation.difficulty import measures
+    from passnav.levels.model import load_level
+
+    dirs = sorted((LEVELS / "heldout_wide").iterdir())
+    assert len(dirs) == 200
+    levels = [load_level(d) for d in dirs]
+    walls = {len(lvl.walls) for lvl in levels}
+    shapes = {w.passage.shape for lvl in levels for w in lvl.walls}
+    m = [measures(lvl) for lvl in levels]
+    assert walls == set(range(1, 16)) and shapes == {"cube", "sphere"}
+    assert min(x["passage"] for x in m) >= 1.0
+    assert 3.0 <= min(x["spacing"] for x in m if x["walls"] > 1)
+    assert max(x["spacing"] for x in m if x["walls"] > 1) <= 6.0
+    assert max(abs(a.passage.y - b.passage.y) for lvl in levels
+               for a, b in zip(lvl.walls, lvl.walls[1:])) > 1.2
 
 
 # -- the shipped sets outside a checkout: generated into the user cache on first use ---------

@@ -88,3 +88,34 @@ def test_a_larger_budget_continues_the_runs(tmp_path):
     assert more[0]["status"] == "ok" and more[0]["steps"] == 64 and more[0]["budget"] == 64
     metrics = (tmp_path / "s" / "runs" / "base_s1" / "metrics.csv").read_text().splitlines()
     assert [line.split(",")[0] for line in metrics[1:]] == ["1", "2"]
+
+
+@pytest.mark.slow
+def test_a_dagger_study_evaluates_its_conditions_and_times_its_training(tmp_path):
+    """eval.conditions: named evaluations (wind, the run's own training corridors) written in
+    full with their difficulty bins; a DAgger run's final.pt is the one evaluated; the
+    training's CPU seconds land in train_time.json and result.json."""
+    cfg = SweepConfig.model_validate({
+        "preset": "pilot", "steps": 200, "seeds": [3], "workers": 1,
+        "base": {"dagger.steps_per_round": 100, "dagger.batch_size": 32,
+                 "dagger.max_updates_per_round": 2, "dagger.train_levels": 3,
+                 "dagger.val_levels": 1, "curriculum.random.walls": 1},
+        "eval": {"levels": [LEVEL], "episodes": 2,
+                 "conditions": [
+                     {"name": "windy", "levels": [LEVEL], "episodes": 2, "wind": 1.0,
+                      "tilt": 0.1},
+                     {"name": "train_gap", "levels": ["{run}/levels/train"], "episodes": 3,
+                      "max_steps": "auto"}]}})
+    (result,) = run_sweep(cfg, tmp_path / "s")
+    assert result["status"] == "ok", result.get("error")
+    run = tmp_path / "s" / "runs" / "base_s3"
+    assert set(result["eval"]) == {LEVEL, f"windy:{LEVEL}", f"train_gap:{run}/levels/train"}
+    gap = json.loads((run / "eval_train_gap.json").read_text())
+    assert gap["results"][0]["episodes_per_set"] == 3 and "by_difficulty" in gap["results"][0]
+    assert json.loads((run / "eval_windy.json").read_text())["meta"]["wind"] == 1.0
+    times = json.loads((run / "train_time.json").read_text())
+    assert times["train_cpu_s"] > 0 and times["sessions"] == 1 and times["finished"]
+    assert result["train_cpu_s"] == times["train_cpu_s"]
+    with pytest.raises(ValueError, match="duplicate"):
+        SweepConfig.model_validate({"eval": {"conditions": [{"name": "a", "levels": ["x"]},
+                                                            {"name": "a", "levels": ["y"]}]}})

@@ -33,6 +33,7 @@ PIP_CACHE = Path(tempfile.gettempdir()) / "passnav-test-pip-cache"
 IGNORE = shutil.ignore_patterns(".git", ".venv", "build", "dist", "*.egg-info", "__pycache__",
                                 "runs", ".pytest_cache", ".ruff_cache", ".hypothesis")
 DATA = ("passnav/data/curriculum/ladder.yaml", "passnav/data/curriculum/whole_space.yaml",
+        "passnav/data/curriculum/wide_space.yaml",
         "passnav/data/level_sets.yaml", "passnav/data/policies/paper_s2024/policy.pt",
         "passnav/data/policies/plr_reward1_s2024/policy.pt",
         "passnav/data/policies/dagger_s2025/policy.pt")

@@ -9,7 +9,6 @@ from typing import Optional
 
 import typer
 from rich.markup import escape
-from rich.table import Table
 
 from passnav.cli.common import (
     DEFAULT_POLICY,
@@ -25,6 +24,15 @@ from passnav.cli.common import (
     level_table,
     refuse_existing_reports,
     styled,
+)
+from passnav.cli.tables import (
+    Flight,
+    Measure,
+    Precision,
+    bench_table,
+    difficulty_table,
+    eval_table,
+    noise_table,
 )
 
 
@@ -45,17 +53,18 @@ def eval_cmd(
         None, "--max-steps", help="Episode step limit: N, or auto (from each corridor's "
         "length, for corridors longer than the policy trained on); default: the policy's "
         "training env."),
-    flight: str = typer.Option(
+    flight: Flight = typer.Option(
         "trained", help="Physics: trained (the policy's training env; pilots trained before "
-        "2026-12-15 fly 240 Hz, Euler gain) | current (today's default: 40 Hz, exact gain)."),
+        "2026-12-15 fly 240 Hz, Euler gain) or current (today's: 40 Hz, exact gain)."),
     out: Optional[Path] = typer.Option(None, help="Write OUT.json and OUT.csv."),
     force: bool = typer.Option(False, "--force", help="Replace existing OUT.json/OUT.csv."),
-    precision: str = typer.Option(
-        "float32", help="The policy's forward pass: float32 (as trained) | float64 (the same "
+    precision: Precision = typer.Option(
+        "float32", help="The policy's forward pass: float32 (as trained) or float64 (the same "
         "episodes on any CPU, measured; ~5 % slower)."),
-    by: Optional[list[str]] = typer.Option(
-        None, "--by", metavar="MEASURE", help="Also print success by difficulty: passage | spacing | walls | "
-        "offset (repeatable). The JSON has all four; --out also draws OUT_difficulty.png."),
+    by: Optional[list[Measure]] = typer.Option(
+        None, "--by", metavar="MEASURE", help="Also print success by difficulty: passage, "
+        "spacing, walls or offset (repeatable). The JSON has all four; --out also draws "
+        "OUT_difficulty.png."),
     video: Optional[Path] = typer.Option(None, help="Also record one episode per level dir "
                                          "as an animated GIF (camera view beside chase view)."),
 ) -> None:
@@ -65,23 +74,17 @@ def eval_cmd(
     """
     from rich.progress import Progress
 
-    from passnav.evaluation.difficulty import MEASURES
     from passnav.evaluation.evaluate import (
         EvalRequest,
         check_policy_matches,
         env_overrides,
         evaluate,
-        fmt,
         write_reports,
     )
-    from passnav.evaluation.policies import PRECISIONS, PolicySpec
+    from passnav.evaluation.policies import PolicySpec
 
     refuse_existing_reports(out, force)
-    if precision not in PRECISIONS:
-        fail(f"--precision: expected float32 or float64, got {precision!r}")
-    for measure in by or []:
-        if measure not in MEASURES:
-            fail(f"--by: expected one of {', '.join(MEASURES)}, got {measure!r}")
+    flight, precision = flight.value, precision.value
     overrides = env_overrides(noise, wind, tilt, max_steps, flight)
     env = check_policy_matches(str(policy), overrides)
     ensure_levels(levels)
@@ -93,21 +96,10 @@ def eval_cmd(
                               sets, episodes, seed, stochastic, workers, env)
             summary, _ = evaluate(req, progress=lambda n, t=task: bar.advance(t, n))
             summaries.append(summary)
-    table = Table(title=f"{policy} · {sets}×{episodes} episodes · "
-                        f"{'stochastic' if stochastic else 'deterministic'}"
-                        + (f" · noise {noise:g}" if noise else "")
-                        + (f" · wind {wind:g}" if wind else "")
-                        + (f" · tilt {tilt:g}" if tilt else "")
-                        + (" · current flight" if flight == "current" else "")
-                        + (" · float64" if precision == "float64" else ""))
-    for col in ("levels", "avg length", "avg reward", "success", "collision", "timeout"):
-        table.add_column(col)
-    for s in summaries:
-        table.add_row(s["levels"], fmt(s["length"], 1), fmt(s["reward"], 1), fmt(s["success"]),
-                      fmt(s["collision"]), fmt(s["timeout"]))
-    console.print(table)
+    console.print(eval_table(str(policy), sets, episodes, stochastic, noise, wind, tilt,
+                             flight, precision, summaries))
     for measure in by or []:
-        console.print(difficulty_table(measure, summaries))
+        console.print(difficulty_table(measure.value, summaries))
     if video:
         from passnav.evaluation.video import record_video
 
@@ -128,23 +120,6 @@ def eval_cmd(
         png = plot_by_difficulty([(s["levels"], s["by_difficulty"]) for s in summaries],
                                  report_path(out, "_difficulty.png"))
         console.print(f"wrote {png}")
-
-
-def difficulty_table(measure: str, summaries: list[dict]) -> Table:
-    """Success per bin of ``measure`` (rows), one column per evaluated level set."""
-    from passnav.evaluation.difficulty import TITLES, bin_labels
-
-    table = Table(title=f"success by {TITLES[measure]} (corridors in brackets)")
-    table.add_column(measure)
-    for s in summaries:
-        table.add_column(escape(s["levels"]))
-    for b in bin_labels([s["by_difficulty"] for s in summaries], measure):
-        cells = []
-        for s in summaries:
-            row = next((r for r in s["by_difficulty"][measure] if r["bin"] == b), None)
-            cells.append("–" if row is None else f"{row['success']:.3f} ({row['corridors']})")
-        table.add_row(b, *cells)
-    return table
 
 
 @app.command(short_help="Image-noise sweep (Table 4), action figures.")
@@ -169,12 +144,7 @@ def robustness(
     from rich.progress import Progress
 
     from passnav.core.files import atomic_write_bytes
-    from passnav.evaluation.evaluate import (
-        check_policy_matches,
-        disturbance_overrides,
-        fmt,
-        write_reports,
-    )
+    from passnav.evaluation.evaluate import check_policy_matches, disturbance_overrides, write_reports
     from passnav.evaluation.plots import action_gaussians_png, action_histograms_png, noise_summary_png
     from passnav.evaluation.policies import PolicySpec
     from passnav.evaluation.robustness import robustness as run_robustness
@@ -189,13 +159,8 @@ def robustness(
         summaries, actions = run_robustness(PolicySpec(checkpoint=str(policy)), str(levels),
                                             noise, env, sets, episodes, seed, workers,
                                             progress=lambda n: bar.advance(task, n))
-    table = Table(title=f"{policy} on {levels} · {sets}×{episodes} episodes per noise level")
-    for col in ("noise", "avg length", "avg reward", "success", "collision"):
-        table.add_column(col)
-    for s in summaries:
-        table.add_row(f"{s['noise']:.0%}", fmt(s["length"], 1), fmt(s["reward"], 1),
-                      fmt(s["success"]), fmt(s["collision"]))
-    console.print(table)
+    console.print(noise_table(f"{policy} on {levels} · {sets}×{episodes} episodes per noise "
+                              "level", summaries))
     meta = {"policy": str(policy), "levels": str(levels), "sets": sets, "episodes": episodes,
             "seed": seed, "wind": wind, "tilt": tilt, "command": " ".join(sys.argv)}
     written = write_reports(summaries, out / "robustness", meta)
@@ -243,15 +208,7 @@ def bench(
                 fail(f"--stack must be within 1-5, got {k}")
             status.update(f"benchmarking stack {k}")
             rows.append(bench_stack(k, calls, decisions, device))
-    table = Table(title=f"cost per stack size on {device} (median of {calls} calls, batch 1)")
-    for col in ("stack", "params", "paper params", "torch ms", "ONNX ms", "decisions/s",
-                "memory MB"):
-        table.add_column(col)
-    for r in rows:
-        table.add_row(str(r["stack"]), f"{r['params']:,}", f"{PAPER[r['stack']]['params']:,}",
-                      f"{r['inference_ms']:.3f}", f"{r.get('onnx_ms', float('nan')):.3f}",
-                      f"{r['decisions_per_s']:.1f}", f"{r['memory_mb']:.2f}")
-    console.print(table)
+    console.print(bench_table(rows, device, calls))
     console.print("paper (GTX 960M, 3-stack): 20.55 ms, 16.58 decisions/s, 12.95 MB VRAM")
     if out:
         import csv
@@ -313,6 +270,8 @@ def demo(
 
     spec = PolicySpec(checkpoint=str(DEFAULT_POLICY))
     env = check_policy_matches(str(DEFAULT_POLICY), {})
+    from rich.table import Table
+
     table = Table(title=f"shipped policy {DEFAULT_POLICY.parent.name}: 1 set of {episodes} "
                   "episodes")
     for col in ("levels", "avg length", "success", "collision"):

@@ -10,6 +10,7 @@ from rich.table import Table
 from rich.text import Text
 
 from passnav.cli.common import app, console, ensure_levels, fail, level_table, levels_app
+from passnav.core.errors import PassnavError
 from passnav.core.files import read_yaml
 from passnav.core.models import load_model
 
@@ -32,6 +33,12 @@ def generate(
         None, metavar="LO HI", help="Passage centre z range around mid-height, m (default -0.8 0.8)."),
     spacing: Optional[tuple[float, float]] = typer.Option(
         None, metavar="LO HI", help="Wall spacing range, m (default 4 4)."),
+    max_lateral_shift: Optional[str] = typer.Option(
+        None, metavar="M|none", help="Largest |dy| between consecutive passages, m, or none "
+        "(unbounded; default 1.2)."),
+    max_vertical_shift: Optional[str] = typer.Option(
+        None, metavar="M|none", help="Largest |dz| between consecutive passages, m, or none "
+        "(unbounded; default 0.8)."),
     first_shade: Optional[str] = typer.Option(
         None, help="Shade band of the first wall: dark (default) | light | random; the walls "
         "after it alternate, so a passage reads against the wall behind it."),
@@ -49,6 +56,7 @@ def generate(
     Example: passnav generate --shape sphere --count 3 --seed 7 --out /tmp/x
     """
     from passnav.levels.generator import GeneratorConfig
+    from passnav.levels.shipped import shift_bound
     from passnav.levels.writers import generate_set
 
     data = read_yaml(config) if config else {}
@@ -60,6 +68,13 @@ def generate(
              "spacing": spacing, "first_shade": first_shade, "dark_band": dark_band,
              "light_band": light_band, "corridor_shade": corridor_shade}
     data.update({k: v for k, v in flags.items() if v is not None})
+    for key, value in (("max_lateral_shift", max_lateral_shift),
+                       ("max_vertical_shift", max_vertical_shift)):
+        if value is not None:
+            try:
+                data[key] = shift_bound(value)
+            except PassnavError as exc:
+                fail(f"--{key.replace('_', '-')}: {exc}")
     cfg = load_model(GeneratorConfig, data, str(config) if config else "generator options")
     with console.status(f"generating {count} level(s)"):
         levels = generate_set(cfg, out, count, force=force, with_map=not no_map)

@@ -51,7 +51,7 @@ _UMASK = os.umask(0)
 os.umask(_UMASK)
 
 
-def atomic_write_bytes(path: str | Path, data: bytes) -> None:
+def atomic_write_bytes(path: str | Path, data: bytes | memoryview) -> None:
     """Write ``data`` to ``path`` through a temporary file in the same folder, then rename.
 
     The temp file is named ``.NAME.*.tmp``; a killed writer leaves at most such a file.

@@ -16,3 +16,11 @@ heldout:  # the held-out suite of the generator's whole space: 100 corridors of 
   args: [--shape, mixed, --count, "100", --seed, "4000", --walls, "3-8", --spacing, "3", "5",
          --passage-size, "1.6", "2.4", --first-shade, random, --dark-band, "0.08", "0.36",
          --light-band, "0.58", "0.9", --corridor-shade, "0.4", "0.7", --no-map]
+heldout_wide:  # the held-out suite of the wide space (passnav/data/curriculum/wide_space.yaml):
+  # 200 corridors of 1-15 walls 3-6 m apart, 1.05-2.4 m cube and sphere passages over the full
+  # offset ranges with no bound on consecutive shifts. The evaluation stream (seed 5000), which
+  # no training stream can produce. No maps (size).
+  args: [--shape, mixed, --count, "200", --seed, "5000", --walls, "1-15", --spacing, "3", "6",
+         --passage-size, "1.05", "2.4", --max-lateral-shift, none, --max-vertical-shift, none,
+         --first-shade, random, --dark-band, "0.08", "0.36", --light-band, "0.58", "0.9",
+         --corridor-shade, "0.4", "0.7", --no-map]

@@ -110,6 +110,10 @@ class PassageNavEnv(gym.Env):
         self._gust = np.zeros(3)
         self._gust_left = 0.0
         self._roll = 0.0
+        #: Skip the camera (observations stay the reset fill; noise is still drawn, so the
+        #: random streams, and with them the flight, are those of a rendered episode). For a
+        #: privileged teacher that never reads the image: its flights cost the physics only.
+        self.blind = False
 
     # -- public state (for scripted controllers and logging; never in the observation) ------
     @property
@@ -277,6 +281,11 @@ class PassageNavEnv(gym.Env):
         """Render a frame and roll it into the stack: float32 ``2 * img - 1`` or uint8
         ``round(255 * img)`` of the same (C, H, W) image ``img`` in [0, 1]."""
         cfg = self.config
+        if self.blind:
+            if cfg.noise.strength > 0:  # the draws a rendered frame would make
+                apply_noise(np.zeros(self.frame_shape[1:] + self.frame_shape[:1], np.float32),
+                            cfg.noise, self.np_random)
+            return
         rgb, depth = self.world.render(self._roll, depth=cfg.obs_mode == "depth")
         self._last_rgb = rgb
         if cfg.obs_mode == "depth":

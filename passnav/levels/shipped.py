@@ -47,7 +47,9 @@ _VALUE_OPTIONS = {"--shape": ("shape", 1), "--seed": ("seed", 1), "--walls": ("w
                   "--passage-size": ("passage_size", 2), "--lateral-offset": ("lateral_offset", 2),
                   "--vertical-offset": ("vertical_offset", 2), "--spacing": ("spacing", 2),
                   "--first-shade": ("first_shade", 1), "--dark-band": ("dark_band", 2),
-                  "--light-band": ("light_band", 2), "--corridor-shade": ("corridor_shade", 2)}
+                  "--light-band": ("light_band", 2), "--corridor-shade": ("corridor_shade", 2),
+                  "--max-lateral-shift": ("max_lateral_shift", 1),
+                  "--max-vertical-shift": ("max_vertical_shift", 1)}
 
 
 def spec_path() -> Path:
@@ -71,6 +73,17 @@ def shipped_sets() -> dict[str, tuple[str, ...]]:
     return out
 
 
+def shift_bound(text: str) -> float | None:
+    """``--max-lateral-shift`` / ``--max-vertical-shift``'s value: metres, or ``none``
+    (unbounded)."""
+    if text.strip().lower() == "none":
+        return None
+    try:
+        return float(text)
+    except ValueError:
+        raise PassnavError(f"expected metres or none, got {text!r}") from None
+
+
 def generator_options(args: tuple[str, ...] | list[str]) -> tuple[Any, int, bool]:
     """``(GeneratorConfig, count, with_map)`` of ``passnav generate`` options ``args``."""
     from passnav.levels.generator import GeneratorConfig
@@ -91,7 +104,8 @@ def generator_options(args: tuple[str, ...] | list[str]) -> tuple[Any, int, bool
             if len(rest) < n:
                 raise PassnavError(f"level set spec: {flag} needs {n} value(s)")
             values, rest = rest[:n], rest[n:]
-            fields[field] = values[0] if n == 1 else tuple(float(v) for v in values)
+            fields[field] = (shift_bound(values[0]) if field.startswith("max_")
+                             else values[0] if n == 1 else tuple(float(v) for v in values))
         else:
             raise PassnavError(f"level set spec: unsupported option {flag!r}")
     return GeneratorConfig(**fields), count, with_map

@@ -4,7 +4,9 @@
 preallocated arrays under a memory cap; once full, each new sample replaces the oldest
 (FIFO), so the states of the latest students are always kept. :func:`fit_actor` runs
 minibatch epochs of MSE (or Gaussian NLL) of the actor's mean to the labels. Both are
-deterministic given their torch generator; the dataset saves and loads itself as ``.npz``.
+deterministic given their torch generator. A run keeps its aggregate on disk as one ``.npz``
+per round (:func:`save_round`, :func:`load_rounds`): each sample is written once, and the
+aggregate of round k is the replay of rounds 1..k through the same FIFO.
 """
 
 from __future__ import annotations
@@ -101,6 +103,44 @@ class AggregateDataset:
             self._grow(max(size, 1))
             self._obs[:size], self._labels[:size] = data["obs"], data["labels"]
         self.size, self.head, self.seen = size, head, seen
+
+
+ROUND_FILE = "round_{:04d}.npz"
+
+
+def save_round(folder: str | Path, round_number: int, obs: np.ndarray,
+               labels: np.ndarray) -> Path:
+    """Write one round's samples, obs (B, C, H, W) uint8 and labels (B, 2), as
+    ``folder/round_NNNN.npz`` (1-based), atomically."""
+    buf = io.BytesIO()
+    np.savez(buf, obs=obs, labels=np.asarray(labels, np.float32))
+    path = Path(folder) / ROUND_FILE.format(round_number)
+    atomic_write_bytes(path, buf.getbuffer())
+    return path
+
+
+def round_files(folder: str | Path) -> dict[int, Path]:
+    """{round number: file} of the round files in ``folder`` (none if it does not exist)."""
+    folder = Path(folder)
+    if not folder.is_dir():
+        return {}
+    return {int(p.stem.split("_")[1]): p for p in folder.glob("round_*.npz")}
+
+
+def load_rounds(dataset: AggregateDataset, folder: str | Path, rounds: int,
+                first: int = 1) -> list[Path]:
+    """Replay rounds ``first``..``rounds`` of ``folder`` into ``dataset`` (in order, so the
+    FIFO holds what it held after round ``rounds``); returns the files of later rounds (a run
+    killed after writing a round's samples but before its checkpoint), for the caller to
+    discard."""
+    files = round_files(folder)
+    missing = [k for k in range(first, rounds + 1) if k not in files]
+    if missing:
+        raise FileNotFoundError(f"{folder}: the samples of round(s) {missing} are missing")
+    for k in range(first, rounds + 1):
+        with np.load(files[k]) as data:
+            dataset.add(data["obs"], data["labels"])
+    return [p for k, p in sorted(files.items()) if k > rounds]
 
 
 def actor_loss(policy: ActorCritic, obs: torch.Tensor, labels: torch.Tensor,

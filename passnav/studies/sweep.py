@@ -43,8 +43,29 @@ from passnav.core.files import atomic_write_bytes
 from passnav.core.models import StrictModel, load_yaml_model
 
 
+class EvalCondition(StrictModel):
+    """One named evaluation of every finished run: level sets under one set of conditions.
+    Its results are keyed ``NAME:LEVELS`` in ``result.json`` and written in full (with the
+    difficulty bins) to ``RUN/eval_NAME.json`` / ``.csv``."""
+
+    name: str = Field(pattern=r"^[A-Za-z0-9_.-]+$", description="Names the files and keys.")
+    levels: list[str] = Field(
+        min_length=1, description="Level dirs/sets; each is one evaluation. ``{run}`` stands "
+        "for the run's directory: ``{run}/levels/train`` is a DAgger run's training corridors "
+        "(the train-test gap).")
+    episodes: int = Field(100, ge=1, description="Episodes per evaluation set.")
+    sets: int = Field(1, ge=1, description="Evaluation sets of `episodes` each.")
+    seed: int = Field(0, ge=0, description="Seed of episode k is seed + k.")
+    noise: float = Field(0.0, ge=0, le=1, description="Image-noise strength.")
+    wind: float = Field(0.0, ge=0, description="Wind gust peak, m/s^2.")
+    tilt: float = Field(0.0, ge=0, description="Camera roll per lateral acceleration.")
+    max_steps: str | None = Field(None, description="Episode step limit: N, or auto (the "
+                                  "corridor's own); default: the policy's training env.")
+
+
 class SweepEval(StrictModel):
-    """Deterministic evaluation of every finished run."""
+    """Deterministic evaluation of every finished run: ``levels`` (keyed by the level set in
+    ``result.json``, as before conditions existed), then each of ``conditions``."""
 
     levels: list[str] = Field(default_factory=lambda: ["levels/main"],
                               description="Level dirs/sets; each is one evaluation.")
@@ -52,6 +73,16 @@ class SweepEval(StrictModel):
     sets: int = Field(1, ge=1, description="Evaluation sets of `episodes` each (the paper's "
                       "3 x 100 is sets 3); the figures are means over sets, with their std.")
     seed: int = Field(0, ge=0, description="Seed of episode k is seed + k.")
+    conditions: list[EvalCondition] = Field(
+        default_factory=list, description="Further named evaluations (noise, wind, tilt, "
+        "other sets, the run's own training corridors).")
+
+    @model_validator(mode="after")
+    def _names_unique(self) -> SweepEval:
+        names = [c.name for c in self.conditions]
+        if len(set(names)) != len(names):
+            raise ValueError(f"eval.conditions: duplicate names in {names}")
+        return self
 
 
 class SweepRow(StrictModel):
@@ -140,6 +171,7 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
 
     from passnav.evaluation.evaluate import EvalRequest, check_policy_matches, evaluate
     from passnav.evaluation.policies import PolicySpec
+    from passnav.rl.baselines import OFF_POLICY
     from passnav.training.config import resolve_config
     from passnav.training.curves import read_metrics
     from passnav.training.train import train
@@ -154,7 +186,7 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
         if done.get("budget") == budget:
             return done
     ckpt = out / "checkpoints"
-    final = ckpt / ("final.pt" if cfg.algo == "ppo" else "final.zip")
+    final = ckpt / ("final.zip" if cfg.algo in OFF_POLICY else "final.pt")
     trained = read_metrics(out / "metrics.csv")[-1]["global_step"] if final.exists() else 0
     if not final.exists() or trained < budget:
         # a larger budget than the run had: it continues from its last checkpoint
@@ -163,7 +195,8 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
             import shutil
 
             shutil.rmtree(out)  # started but never checkpointed: nothing to keep
-        train(cfg, out, resume=resumable, progress=False)
+        with _train_timer(out):
+            train(cfg, out, resume=resumable, progress=False)
     rows = read_metrics(out / "metrics.csv")
     last = rows[-1] if rows else {}
     evals = {}
@@ -173,10 +206,9 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
         summary, _ = evaluate(EvalRequest(PolicySpec(str(final)), levels, sets=sets,
                                           episodes=spec.eval["episodes"], seed=spec.eval["seed"],
                                           workers=1, env=env))
-        evals[levels] = {"success_rate": summary["success"]["mean"],
-                         "collision_rate": summary["collision"]["mean"],
-                         "reward": summary["reward"]["mean"], "length": summary["length"]["mean"],
-                         "sets": sets, "success_std_over_sets": summary["success"]["std"]}
+        evals[levels] = _eval_row(summary, sets)
+    for cond in spec.eval.get("conditions", []):
+        evals.update(_evaluate_condition(cond, final, out))
     result = {
         "name": spec.name, "row": spec.row, "seed": spec.seed, "status": "ok",
         "algo": cfg.algo, "frame_stack": cfg.env.frame_stack,
@@ -184,9 +216,83 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
         "final_policy_loss": last.get("policy_loss"), "final_value_loss": last.get("value_loss"),
         "final_rollout_success": last.get("success_rate"),
         "budget": budget, "eval": evals, "out": str(out),
+        **_read_train_time(out),
     }
     atomic_write_bytes(result_path, json.dumps(result, indent=1).encode())
     return result
+
+
+def _eval_row(summary: dict[str, Any], sets: int) -> dict[str, Any]:
+    return {"success_rate": summary["success"]["mean"],
+            "collision_rate": summary["collision"]["mean"],
+            "reward": summary["reward"]["mean"], "length": summary["length"]["mean"],
+            "sets": sets, "success_std_over_sets": summary["success"]["std"]}
+
+
+def _evaluate_condition(cond: dict[str, Any], final: Path, out: Path) -> dict[str, Any]:
+    """One :class:`EvalCondition` of a run: its rows, keyed ``NAME:LEVELS``; the full
+    summaries (difficulty bins included) go to ``RUN/eval_NAME.json`` / ``.csv``."""
+    from passnav.evaluation.evaluate import (
+        EvalRequest,
+        check_policy_matches,
+        env_overrides,
+        evaluate,
+        write_reports,
+    )
+    from passnav.evaluation.policies import PolicySpec
+
+    env = check_policy_matches(str(final), env_overrides(
+        cond["noise"], cond["wind"], cond["tilt"], cond["max_steps"], "trained"))
+    rows, summaries = {}, []
+    for levels in cond["levels"]:
+        levels = levels.replace("{run}", str(out))
+        summary, _ = evaluate(EvalRequest(PolicySpec(str(final)), levels, sets=cond["sets"],
+                                          episodes=cond["episodes"], seed=cond["seed"],
+                                          workers=1, env=env))
+        summaries.append(summary)
+        rows[f"{cond['name']}:{levels}"] = _eval_row(summary, cond["sets"])
+    meta = {"policy": str(final), **{k: cond[k] for k in ("sets", "episodes", "seed", "noise",
+                                                          "wind", "tilt", "max_steps")},
+            "condition": cond["name"], "command": "passnav sweep (eval.conditions)"}
+    write_reports(summaries, out / f"eval_{cond['name']}", meta)
+    return rows
+
+
+TRAIN_TIME = "train_time.json"
+
+
+class _train_timer:
+    """Adds this process's CPU seconds (user, system) and wall seconds spent training to
+    ``RUN/train_time.json`` (summed over resumes): the training cost of a run."""
+
+    def __init__(self, out: Path) -> None:
+        self.out = out
+
+    def __enter__(self) -> _train_timer:
+        import resource
+        import time
+
+        self.t0, self.r0 = time.monotonic(), resource.getrusage(resource.RUSAGE_SELF)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        import resource
+        import time
+
+        r1 = resource.getrusage(resource.RUSAGE_SELF)
+        path = self.out / TRAIN_TIME
+        old = json.loads(path.read_text()) if path.exists() else {}
+        new = {"train_cpu_s": old.get("train_cpu_s", 0.0) + r1.ru_utime - self.r0.ru_utime,
+               "train_sys_s": old.get("train_sys_s", 0.0) + r1.ru_stime - self.r0.ru_stime,
+               "train_wall_s": old.get("train_wall_s", 0.0) + time.monotonic() - self.t0,
+               "sessions": old.get("sessions", 0) + 1, "finished": exc[0] is None}
+        if self.out.exists():
+            atomic_write_bytes(path, json.dumps(new, indent=1).encode())
+
+
+def _read_train_time(out: Path) -> dict[str, Any]:
+    path = out / TRAIN_TIME
+    return json.loads(path.read_text()) if path.exists() else {}
 
 
 def _failed(spec: RunSpec, error: str, trace: str = "") -> dict[str, Any]:

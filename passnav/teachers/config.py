@@ -17,9 +17,14 @@ class TeacherConfig(StrictModel):
         1.5, gt=0, description="Seconds in which the command would close the offset to the "
         "target at full speed; 0.5 saturates off-centre (near bang-bang), 1.5 is proportional "
         "over +-0.9 m.")
-    lookahead: Literal["next", "blend"] = Field(
-        "next", description="After a wall is passed: steer to the next passage at once (next), "
-        "or once clear of the slab, sliding over blend_distance (blend).")
+    lookahead: Literal["next", "blend", "corner"] = Field(
+        "next", description="After a wall is passed: steer to the next passage at once (next); "
+        "once clear of the slab, sliding over blend_distance (blend); or from the moment the "
+        "drone enters a wall's slab, toward the next passage as far as the current passage's "
+        "opening allows with corner_margin to spare, then straight to it once clear (corner).")
     blend_distance: float = Field(
         1.0, gt=0, description="Metres over which the blended target slides to the next "
         "passage (lookahead blend).")
+    corner_margin: float = Field(
+        0.1, ge=0, description="Metres kept between the drone and a passage's edge while it "
+        "cuts toward the next passage inside a slab (lookahead corner).")

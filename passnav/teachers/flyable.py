@@ -36,17 +36,22 @@ class FlightResult:
 
 
 def fly_scripted(env: PassageNavEnv, seed: int = 0, level: Level | int | None = None,
-                 policy: Teacher = scripted_action) -> FlightResult:
+                 policy: Teacher = scripted_action, blind: bool = True) -> FlightResult:
     """One episode of ``policy`` (default the full-gain scripted pilot) from
-    ``env.reset(seed=seed)``."""
-    env.reset(seed=seed, options=None if level is None else {"level": level})
-    steps, total = 0, 0.0
-    while True:
-        _, r, term, trunc, info = env.step(policy(env))
-        steps, total = steps + 1, total + float(r)
-        if term or trunc:
-            break
+    ``env.reset(seed=seed)``. ``blind`` (a privileged teacher never reads the image) skips the
+    camera, about halving a flight's cost; the flight is the same as a rendered one."""
     u = env.unwrapped
+    was, u.blind = u.blind, blind
+    try:
+        env.reset(seed=seed, options=None if level is None else {"level": level})
+        steps, total = 0, 0.0
+        while True:
+            _, r, term, trunc, info = env.step(policy(env))
+            steps, total = steps + 1, total + float(r)
+            if term or trunc:
+                break
+    finally:
+        u.blind = was
     return FlightResult(u.level.name, len(u.level.walls), bool(info["is_success"]),
                         bool(info["collision"]), int(info["passages_passed"]), steps, total)
 

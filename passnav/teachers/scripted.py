@@ -16,7 +16,12 @@ is passed (the drone's centre beyond the wall's mid-plane):
 * ``next``: the target jumps to the next passage at once;
 * ``blend``: the target stays on the passed passage until the drone has cleared the slab
   (half its thickness plus the drone's radius), then slides linearly to the next passage over
-  ``blend_distance`` metres, so the drone does not clip the passage's back edge.
+  ``blend_distance`` metres, so the drone does not clip the passage's back edge;
+* ``corner``: while the drone is inside a wall's slab (its centre within half the thickness
+  plus its radius of the wall's mid-plane) the target is the point of that passage's safe
+  opening (the opening less the drone's radius and ``corner_margin``: a square for a cube, a
+  disc for a sphere) nearest the next passage's centre; elsewhere it is the next unpassed
+  passage's centre. It starts the shift to the next passage as early as the walls allow.
 """
 
 from __future__ import annotations
@@ -48,6 +53,8 @@ class ScriptedTeacher:
         walls = u.level.walls
         i = min(u.passages_passed, len(walls) - 1)
         nxt = np.array([walls[i].passage.y, walls[i].passage.z])
+        if self.config.lookahead == "corner":
+            return self._corner_target(u, nxt)
         if self.config.lookahead == "next" or u.passages_passed == 0:
             return nxt
         prev_wall = walls[u.passages_passed - 1]
@@ -55,6 +62,28 @@ class ScriptedTeacher:
         clear = prev_wall.x + prev_wall.thickness / 2 + u.config.drone.radius
         s = np.clip((u.drone_position[0] - clear) / self.config.blend_distance, 0.0, 1.0)
         return prev + s * (nxt - prev)
+
+    def _corner_target(self, u, nxt: np.ndarray) -> np.ndarray:
+        """``corner``: inside wall j's slab, aim at the point of passage j's safe opening
+        nearest passage j + 1's centre; else at the next unpassed passage's centre."""
+        walls, x, radius = u.level.walls, u.drone_position[0], u.config.drone.radius
+        for j in (u.passages_passed - 1, u.passages_passed):
+            if not 0 <= j < len(walls) - 1:
+                continue
+            w = walls[j]
+            if abs(x - w.x) >= w.thickness / 2 + radius:
+                continue
+            here = np.array([w.passage.y, w.passage.z])
+            there = np.array([walls[j + 1].passage.y, walls[j + 1].passage.z])
+            slack = max(w.passage.opening(w.thickness) / 2 - radius - self.config.corner_margin,
+                        0.0)
+            delta = there - here
+            if w.passage.shape == "cube":
+                delta = np.clip(delta, -slack, slack)
+            elif np.linalg.norm(delta) > slack:
+                delta = delta * (slack / np.linalg.norm(delta))
+            return here + delta
+        return nxt
 
     def __call__(self, env: PassageNavEnv) -> np.ndarray:
         u = env.unwrapped

@@ -24,6 +24,18 @@ def whole_space() -> GeneratorConfig:
     return load_yaml_model(GeneratorConfig, whole_space_path())
 
 
+def wide_space_path() -> Path:
+    """The shipped generator config of the wide space (package data)."""
+    return Path(str(resources.files("passnav") / "data" / "curriculum" / "wide_space.yaml"))
+
+
+def wide_space() -> GeneratorConfig:
+    """The wide space: the corridors the scripted teacher flies >= 0.99 of the time, calm and
+    disturbed (``passnav/data/curriculum/wide_space.yaml``; docs/levels.md, "The wide
+    space")."""
+    return load_yaml_model(GeneratorConfig, wide_space_path())
+
+
 class DaggerConfig(StrictModel):
     """DAgger (Ross et al. 2011) from a privileged teacher into the camera actor.
 
@@ -56,6 +68,9 @@ class DaggerConfig(StrictModel):
                                   "(observations and labels), MiB; FIFO beyond it.")
     train_levels: int = Field(300, ge=1, description="Training corridors drawn from the "
                               "training seed stream of curriculum.random (indices 0..n-1).")
+    val_every: int = Field(1, ge=1, description="Rounds between validations (the last round "
+                           "is always validated): a validation flies every validation corridor, "
+                           "which in long corridors costs as much as a round's collection.")
     val_levels: int = Field(20, ge=1, description="Validation corridors, flown once each by "
                             "the student after every round: the same stream's next indices, "
                             "or (curriculum.kind none) the last of the given levels, at most "

@@ -6,9 +6,9 @@ One run::
 
     corridors   train_levels + val_levels drawn from curriculum.random's TRAINING seed stream
                 (generator seed + ppo.seed; levels/ is never touched), written to
-                RUN/levels/; with check_teacher, the teacher flies each training corridor
-                once (wind_max on) and the ones it fails are dropped (counted in
-                RUN/teacher_check.json)
+                RUN/levels/train/ and RUN/levels/val/; with check_teacher, the teacher
+                flies each training corridor once (wind_max on; blind: the camera is
+                skipped) and the ones it fails are dropped (RUN/teacher_check.json)
     round k     collect steps_per_round env steps: the teacher labels every state, the
                 drone flies the teacher's action with probability beta_k, else the
                 student's (deterministic); labels join the aggregate (uint8, capped);
@@ -16,11 +16,13 @@ One run::
                 validation corridor (passnav.rl.episodes.evaluate_policy)
     files       metrics.csv (a row per round, DAGGER_COLUMNS), training_curves.png,
                 checkpoints/{last,best,final}.pt (ordinary ActorCritic checkpoints, so
-                eval, noise-test, export and demo take them), checkpoints/dataset.npz
+                eval, noise-test, export and demo take them), checkpoints/dataset/
+                round_NNNN.npz (each round's samples, written once)
 
 Every round's episodes are seeded from (ppo.seed, round), and each round starts fresh
-episodes, so a resumed run (from last.pt and dataset.npz, written at the end of a round)
-gives the same dataset and weights as an uninterrupted one.
+episodes, so a resumed run gives the same dataset and weights as an uninterrupted one. A
+round's samples are written before its last.pt; on resume the aggregate is the replay of the
+rounds last.pt counts, and a round written after it (a kill between the two) is discarded.
 """
 
 from __future__ import annotations
@@ -33,7 +35,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from passnav.core.errors import notice
+from passnav.core.errors import PassnavError, notice
 from passnav.core.files import atomic_write_bytes
 from passnav.envs.passage_nav import PassageNavEnv
 from passnav.levels.generator import layout
@@ -41,7 +43,13 @@ from passnav.levels.model import LEVEL_FILE, discover_all, load_level
 from passnav.levels.writers import write_level
 from passnav.rl.checkpoint import set_rng_state, training_checkpoint, write_checkpoint
 from passnav.rl.episodes import episode_stats, evaluate_policy
-from passnav.rl.imitation import AggregateDataset, actor_parameters, fit_actor
+from passnav.rl.imitation import (
+    AggregateDataset,
+    actor_parameters,
+    fit_actor,
+    load_rounds,
+    save_round,
+)
 from passnav.rl.networks import ActorCritic, actor_critic_for, policy_actor
 from passnav.rl.ppo import seed_everything
 from passnav.teachers.flyable import fly_scripted
@@ -59,6 +67,7 @@ DAGGER_COLUMNS = (
 ``success_rate`` / ``collision_rate`` those of the round's (mixed) rollouts,
 ``student_share`` the fraction of steps flown by the student, ``loss`` the last epoch's."""
 
+VAL_COLUMNS = ("val_success_rate", "val_collision_rate", "val_passages_mean")
 VAL_SEED_OFFSET = 1_000_000  # validation episodes never share seeds with collection
 
 
@@ -88,7 +97,8 @@ def _corridors(cfg: TrainConfig, root: Path) -> tuple[list[Path], list[Path]]:
     gen = base.model_copy(update={"seed": base.seed + cfg.ppo.seed})
     paths = []
     for index in range(d.train_levels + d.val_levels):
-        out = root / f"{'train' if index < d.train_levels else 'val'}_{index:05d}"
+        kind = "train" if index < d.train_levels else "val"
+        out = root / kind / f"{kind}_{index:05d}"
         if not (out / LEVEL_FILE).exists():
             level = layout(gen, index, name=out.name, training=True)
             write_level(level, out, force=True, with_map=False,
@@ -125,15 +135,43 @@ def _check_teacher(cfg: TrainConfig, teacher: ScriptedTeacher, train_dirs: list[
     return kept
 
 
+#: The folder (in checkpoints/) of the per-round sample files.
+DATASET_DIR = "dataset"
+#: The single-file aggregate of runs made before 2026-12-17 (rewritten whole every round).
+LEGACY_DATASET = "dataset.npz"
+
+
+def _reload_dataset(dataset: AggregateDataset, ckpt_dir: Path, rounds: int,
+                    steps_per_round: int) -> None:
+    """The aggregate after ``rounds`` rounds: a legacy ``dataset.npz`` if the run has one,
+    then the replay of the later rounds' files. A round file past ``rounds`` (a kill before
+    its last.pt) is removed, so the round is collected again, once."""
+    first = 1
+    if (ckpt_dir / LEGACY_DATASET).exists():
+        dataset.load(ckpt_dir / LEGACY_DATASET)
+        first, extra = divmod(dataset.seen, steps_per_round)
+        if extra or first > rounds:
+            raise PassnavError(
+                f"{ckpt_dir / LEGACY_DATASET}: {dataset.seen} samples ever added, but last.pt "
+                f"counts {rounds} round(s) of {steps_per_round}: the run was killed between "
+                "writing the two; start it again")
+        first += 1
+    for stale in load_rounds(dataset, ckpt_dir / DATASET_DIR, rounds, first):
+        notice(f"{stale}: samples of a round after the last checkpoint (a kill before "
+               "last.pt was written); discarded, the round is collected again")
+        stale.unlink()
+
+
 def beta_at(cfg: TrainConfig, round_index: int) -> float:
     """The teacher's share of round ``round_index`` (0-based)."""
     return cfg.dagger.beta_start * cfg.dagger.beta_decay ** round_index
 
 
 def collect_round(env: PassageNavEnv, policy: ActorCritic, teacher: ScriptedTeacher,
-                  train_dirs: list[Path], dataset: AggregateDataset, cfg: TrainConfig,
-                  round_index: int) -> dict[str, float]:
-    """One round of collection (steps_per_round steps) into ``dataset``; returns its stats."""
+                  train_dirs: list[Path], cfg: TrainConfig, round_index: int
+                  ) -> tuple[dict[str, float], np.ndarray, np.ndarray]:
+    """One round of collection (steps_per_round steps): its stats, the observations
+    (steps, C, H, W) and the teacher's labels (steps, 2) of every state, whoever flew it."""
     d = cfg.dagger
     rng = np.random.default_rng([cfg.ppo.seed, round_index, 0xDA66E4])
     beta = beta_at(cfg, round_index)
@@ -162,12 +200,12 @@ def collect_round(env: PassageNavEnv, policy: ActorCritic, teacher: ScriptedTeac
             if term or trunc:
                 finished.append((bool(info["is_success"]), bool(info["collision"])))
                 break
-    dataset.add(np.stack(obs_batch), np.stack(label_batch))
     n = len(finished)
-    return {"beta": beta, "episodes": n,
-            "success_rate": sum(s for s, _ in finished) / n if n else math.nan,
-            "collision_rate": sum(c for _, c in finished) / n if n else math.nan,
-            "student_share": student_steps / steps}
+    stats = {"beta": beta, "episodes": n,
+             "success_rate": sum(s for s, _ in finished) / n if n else math.nan,
+             "collision_rate": sum(c for _, c in finished) / n if n else math.nan,
+             "student_share": student_steps / steps}
+    return stats, np.stack(obs_batch), np.stack(label_batch)
 
 
 def validate(policy: ActorCritic, env: PassageNavEnv, cfg: TrainConfig) -> dict[str, float]:
@@ -223,7 +261,7 @@ def train_dagger(cfg: TrainConfig, out_dir: Path, checkpoint: dict | None,
         done = int(checkpoint["update"])
         best = checkpoint.get("extra", {}).get("best_eval")
         fit_gen.set_state(checkpoint["extra"]["fit_generator"])
-        dataset.load(ckpt_dir / "dataset.npz")
+        _reload_dataset(dataset, ckpt_dir, done, d.steps_per_round)
         set_rng_state(checkpoint["rng"])
     metrics = MetricsCSV(out_dir / "metrics.csv", done if checkpoint is not None else None,
                          DAGGER_COLUMNS)
@@ -241,21 +279,27 @@ def train_dagger(cfg: TrainConfig, out_dir: Path, checkpoint: dict | None,
                                 reward="-", cur="dagger")
             for k in range(done, rounds):
                 t0 = time.perf_counter()
-                stats = collect_round(env, policy, teacher, train_dirs, dataset, cfg, k)
+                stats, obs, labels = collect_round(env, policy, teacher, train_dirs, cfg, k)
+                dataset.add(obs, labels)
+                save_round(ckpt_dir / DATASET_DIR, k + 1, obs, labels)
+                del obs, labels
                 t1 = time.perf_counter()
                 fit = fit_actor(policy, optimizer, dataset, d.epochs, d.batch_size, fit_gen,
                                 d.loss, d.max_updates_per_round)
                 t2 = time.perf_counter()
-                val = validate(policy, val_env, cfg)
+                if (k + 1) % d.val_every == 0 or k + 1 == rounds:
+                    val = validate(policy, val_env, cfg)
+                else:
+                    val = {key: math.nan for key in VAL_COLUMNS}
                 row = {"update": k + 1, "global_step": (k + 1) * d.steps_per_round, **stats,
                        "dataset_size": dataset.size, **fit, **val,
                        "steps_per_s": d.steps_per_round / max(t1 - t0, 1e-9),
                        "collect_s": t1 - t0, "fit_s": t2 - t1}
-                if best is None or val["val_success_rate"] > best["val_success_rate"]:
+                if not math.isnan(val["val_success_rate"]) and (
+                        best is None or val["val_success_rate"] > best["val_success_rate"]):
                     best = {**val, "update": k + 1}
                     save("best", k + 1)
-                dataset.save(ckpt_dir / "dataset.npz")
-                save("last", k + 1)  # after the dataset: last.pt never points past it
+                save("last", k + 1)  # after the round's samples: never points past them
                 metrics.append(row)
                 bar.update(task, completed=(k + 1) * d.steps_per_round,
                            sps=f"{row['steps_per_s']:.0f}", success=fmt(val["val_success_rate"]),

@@ -1,0 +1,11 @@
+<?xml version="1.0"?>
+<robot name="level_051">
+<link name="shell"><inertial><mass value="0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>
+<visual name="floor"><origin xyz="2.5750 0.0000 -0.0500"/><geometry><box size="7.1500 6.2000 0.1000"/></geometry><material name="floor"><color rgba="0.550 0.550 0.550 1"/></material></visual><collision name="floor"><origin xyz="2.5750 0.0000 -0.0500"/><geometry><box size="7.1500 6.2000 0.1000"/></geometry></collision>
+<visual name="ceiling"><origin xyz="2.5750 0.0000 4.0500"/><geometry><box size="7.1500 6.2000 0.1000"/></geometry><material name="ceiling"><color rgba="0.962 0.962 0.962 1"/></material></visual><collision name="ceiling"><origin xyz="2.5750 0.0000 4.0500"/><geometry><box size="7.1500 6.2000 0.1000"/></geometry></collision>
+<visual name="left"><origin xyz="2.5750 3.0500 2.0000"/><geometry><box size="7.1500 0.1000 4.0000"/></geometry><material name="left"><color rgba="0.687 0.687 0.687 1"/></material></visual><collision name="left"><origin xyz="2.5750 3.0500 2.0000"/><geometry><box size="7.1500 0.1000 4.0000"/></geometry></collision>
+<visual name="right"><origin xyz="2.5750 -3.0500 2.0000"/><geometry><box size="7.1500 0.1000 4.0000"/></geometry><material name="right"><color rgba="0.687 0.687 0.687 1"/></material></visual><collision name="right"><origin xyz="2.5750 -3.0500 2.0000"/><geometry><box size="7.1500 0.1000 4.0000"/></geometry></collision>
+<visual name="back"><origin xyz="-1.0500 0.0000 2.0000"/><geometry><box size="0.1000 6.0000 4.0000"/></geometry><material name="back"><color rgba="0.687 0.687 0.687 1"/></material></visual><collision name="back"><origin xyz="-1.0500 0.0000 2.0000"/><geometry><box size="0.1000 6.0000 4.0000"/></geometry></collision>
+</link>
+<link name="wall_00" concave="yes"><inertial><mass value="0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial><visual><geometry><mesh filename="meshes/wall_00.obj"/></geometry><material name="wall_00"><color rgba="0.291 0.291 0.291 1"/></material></visual><collision concave="yes"><geometry><mesh filename="meshes/wall_00.obj"/></geometry></collision></link><joint name="fix_00" type="fixed"><parent link="shell"/><child link="wall_00"/></joint>
+</robot>

@@ -1,0 +1,15 @@
+format_version: 1
+name: level_110
+seed: 5000
+corridor: {length: 6.15, width: 6.0, height: 4.0, shade: 0.5428}
+start:
+  x: 0.0
+  y: [-0.5, 0.5]
+  z: [1.5, 2.5]
+exit_x: 4.15
+walls:
+- x: 3.6
+  thickness: 0.3
+  appearance: {shade: 0.6776, texture_seed: 78227592}
+  passage: {shape: sphere, y: 0.6237, z: 1.686, size: 1.8865}
+  mesh: meshes/wall_00.obj
