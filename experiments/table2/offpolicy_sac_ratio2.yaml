@@ -1,0 +1,18 @@
+# Table 2's SAC row with the off-policy recipe at ratio 1/2 (issue 24): as offpolicy_sac.yaml,
+# one change: a gradient step every 2 env steps (train_freq 2, 50k gradient steps in 100k),
+# the screen's best setting (docs/results.md, "Off-policy baselines that learn"). About 95 min
+# a run on one core here.
+#   bash experiments/table2/run.sh offpolicy_sac_ratio2
+preset: paper
+base:
+  levels: [levels/main]
+  n_envs: 1
+rows:
+  - {name: SAC_ratio2, overrides: {algo: sac, offpolicy.augment: shift, offpolicy.train_freq: 2}}
+seeds: [2024]
+steps: 100000
+eval:
+  levels: [levels/main, levels/gen1, levels/gen2]
+  episodes: 100
+  sets: 3
+backend: local

@@ -1,0 +1,19 @@
+# The wide pilot, confirmed (issue 26): 3 seeds of the screen's winner, each evaluated on every
+# test of the issue's goal table. Resumable: run it again and finished runs are skipped.
+#   passnav sweep --config experiments/wide/study.yaml --out runs/wide_study --workers 1
+# Each run: RUN/eval_NAME.{json,csv} (difficulty bins included), RUN/train_time.json (the
+# training process's CPU seconds), RUN/result.json.
+preset: pilot
+config: experiments/wide/blend.yaml   # the screen's winner (docs/results.md, "The wide pilot")
+seeds: [2024, 2025, 2026]
+workers: 1
+eval:
+  levels: []            # every evaluation is a named condition below
+  conditions:
+    - {name: heldout_wide_10x100, levels: [levels/heldout_wide], sets: 10, episodes: 100}
+    - {name: regression_10x100, levels: [levels/heldout, levels/main, levels/gen1, levels/gen2],
+       sets: 10, episodes: 100}
+    - {name: heldout_wide_wind_tilt_3x100, levels: [levels/heldout_wide], sets: 3, episodes: 100,
+       wind: 1.0, tilt: 0.1}
+    - {name: main_noise15_3x100, levels: [levels/main], sets: 3, episodes: 100, noise: 0.15}
+    - {name: train_gap_1x300, levels: ["{run}/levels/train"], sets: 1, episodes: 300}
