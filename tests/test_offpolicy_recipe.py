@@ -75,6 +75,30 @@ def test_with_the_critic_encoder_only_the_critic_trains_the_cnn(algo):
     assert changed(before, model)
 
 
+def test_the_preact_penalty_adds_its_gradient_to_the_actor_loss_only():
+    """lambda * mean(sum(u^2)) of the pre-tanh output: the actor's gradient with the penalty
+    equals the plain loss's plus the penalty's own, computed by hand."""
+    from passnav.rl.baselines import set_preact_penalty
+
+    obs = torch.as_tensor(np.stack([ImageEnv.observation_space.sample() for _ in range(8)]))
+    grads = {}
+    for lam in (0.0, 0.5):
+        model = model_of("td3", encoder="critic", actor_preact_penalty=lam)
+        set_preact_penalty(model, OffPolicyConfig(actor_preact_penalty=lam))
+        assert model.actor.preact_penalty == model.actor_target.preact_penalty == lam
+        model.actor.zero_grad()
+        (-model.critic.q1_forward(obs, model.actor(obs)).mean()).backward()
+        grads[lam] = [p.grad.clone() for p in model.actor.mu.parameters()]
+    model.actor.zero_grad()  # the penalty alone, by hand, on the same (seed 5) weights
+    features = model.actor.extract_features(obs, model.actor.features_extractor)
+    (0.5 * (model.actor.mu[:-1](features) ** 2).sum(1).mean()).backward()
+    by_hand = [p.grad for p in model.actor.mu.parameters()]
+    for g0, g1, h in zip(grads[0.0], grads[0.5], by_hand, strict=True):
+        assert torch.allclose(g1, g0 + h, atol=1e-6)
+    with pytest.raises(Exception, match="actor_preact_penalty"):
+        set_preact_penalty(model_of("sac"), OffPolicyConfig(actor_preact_penalty=0.5))
+
+
 def test_the_actor_encoder_is_sb3_sharing_and_separate_has_two_cnns():
     actor = model_of("sac", encoder="actor")
     assert actor.actor.features_extractor is actor.critic.features_extractor

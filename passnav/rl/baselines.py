@@ -105,6 +105,10 @@ class OffPolicyConfig(StrictModel):
     shift_pad: int = Field(
         2, ge=0, le=8, description="The largest shift of augment 'shift', px of a 50 px frame "
         "(DrQ: 4 px of 84). Small: the passage's place in the image is the steering signal.")
+    actor_preact_penalty: float = Field(
+        0.0, ge=0, description="TD3/DDPG with the critic encoder: lambda of a penalty "
+        "lambda * mean(sum(u^2)) on the actor's pre-tanh output u, added to the actor's loss, "
+        "against an actor pinned at +-1 (where tanh passes no gradient); 0 = off.")
     checkpoint_every: int = Field(
         10_000, ge=1, description="Env steps between last.zip (+ replay buffer) checkpoints.")
 
@@ -233,6 +237,21 @@ def build_model(algo: OffPolicyAlgo, env, cfg: OffPolicyConfig, seed: int, frame
         replay_buffer_kwargs=buffer_kwargs or None, policy_kwargs=policy_kwargs(cfg.encoder),
         seed=seed, device="cpu", verbose=0, **kwargs,
     )
+
+
+def set_preact_penalty(model, cfg: OffPolicyConfig) -> None:
+    """Give a TD3/DDPG model's actors the config's pre-tanh penalty (after a build or a load:
+    the value is a setting, not saved in the zip). SAC, or another encoder: must be 0."""
+    from passnav.rl.sb3_offpolicy import DetachedTD3Actor
+
+    if cfg.actor_preact_penalty == 0:
+        return
+    actor = getattr(model.policy, "actor", None)
+    if not isinstance(actor, DetachedTD3Actor):
+        raise PassnavError("offpolicy.actor_preact_penalty: needs td3 or ddpg with encoder "
+                           "'critic'")
+    for a in (model.policy.actor, model.policy.actor_target):
+        a.preact_penalty = cfg.actor_preact_penalty
 
 
 def load_model(algo: OffPolicyAlgo, path, env=None):

@@ -46,7 +46,24 @@ class DetachedSACActor(_DetachedFeatures, SACActor):
 
 
 class DetachedTD3Actor(_DetachedFeatures, TD3Actor):
-    """TD3/DDPG's actor on detached CNN features."""
+    """TD3/DDPG's actor on detached CNN features.
+
+    ``preact_penalty`` (``OffPolicyConfig.actor_preact_penalty``, set by
+    :func:`passnav.rl.baselines.set_preact_penalty`) adds ``lambda * mean_batch(sum(u^2))``
+    of the pre-tanh output ``u`` to whatever loss is backpropagated through the actor (in TD3
+    and DDPG only the actor's loss is): the gradient that a saturated tanh no longer passes
+    on pulls it back into range (the pre-tanh regulariser of the original SAC code).
+    """
+
+    preact_penalty = 0.0
+
+    def forward(self, obs: torch.Tensor) -> torch.Tensor:
+        features = self.extract_features(obs, self.features_extractor)
+        pre = self.mu[:-1](features)  # SB3's mu ends with the squashing Tanh
+        if self.preact_penalty > 0 and pre.requires_grad:
+            scale = 2.0 * self.preact_penalty / pre.shape[0]
+            pre.register_hook(lambda grad, u=pre.detach(): grad + scale * u)
+        return self.mu[-1](pre)
 
 
 class CriticOwnedQ(ContinuousCritic):

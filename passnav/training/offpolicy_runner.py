@@ -184,7 +184,7 @@ def q_mean(model, seed: int) -> float:
 def train_offpolicy(cfg: TrainConfig, out_dir: Path, resume: bool, make_env: EnvFactory,
                     progress: bool = True) -> TrainResult:
     """Train ``cfg.algo`` (sac | td3 | ddpg) into ``out_dir``; returns a TrainResult."""
-    from passnav.rl.baselines import build_model, load_model
+    from passnav.rl.baselines import build_model, load_model, set_preact_penalty
 
     ckpt = out_dir / "checkpoints"
     env = _vec_env(cfg, make_env)
@@ -202,6 +202,7 @@ def train_offpolicy(cfg: TrainConfig, out_dir: Path, resume: bool, make_env: Env
         else:
             frame_width = env.observation_space.shape[-1] // cfg.env.frame_stack
             model = build_model(cfg.algo, env, cfg.offpolicy, cfg.ppo.seed, frame_width)
+        set_preact_penalty(model, cfg.offpolicy)
         metrics = MetricsCSV(out_dir / "metrics.csv",
                              keep_up_to_update=first_update if resume else None,
                              columns=(*METRICS_COLUMNS, *OFFPOLICY_KEYS))

@@ -1,0 +1,3 @@
+offpolicy:
+  augment: shift
+  train_freq: 2
