@@ -216,6 +216,31 @@ def test_init_loads_a_student_and_changes_only_what_it_says(mirrored, tmp_path):
     assert not torch.equal(before["actor_mean.4.weight"], moved_sd["actor_mean.4.weight"])
 
 
+def test_init_defaults_to_fine_tuning_and_loads_into_a_separate_critic(mirrored, tmp_path):
+    """--init alone is the finetune preset (small std, critic warm-up, anchor); a run with a
+    separate critic starts both CNNs from the student's, and the anchor's weight and loss are
+    in metrics.csv."""
+    from passnav.training.config import resolve_run
+
+    cfg = resolve_run(None, None, {"init": "student.pt"})
+    assert cfg.algo == "ppo" and cfg.curriculum.kind == "random"
+    assert (cfg.ppo.log_std_init, cfg.ppo.critic_warmup_updates, cfg.ppo.anchor_coef) == \
+        (-1.5, 2, 1.0)
+    assert resolve_run(None, None, {"init": "s.pt", "levels": ["x"]}).curriculum.kind == "none"
+    student = train(dagger_config(mirrored, 400), tmp_path / "student", progress=False)
+    tuned = train(resolve_run(None, None, {
+        "init": str(student.final_checkpoint), "levels": [str(mirrored)],
+        "ppo.separate_critic": True, "ppo.n_steps": 128, "ppo.batch_size": 64,
+        "ppo.n_epochs": 1, "ppo.total_timesteps": 384, "ppo.critic_warmup_updates": 1,
+        "ppo.anchor_decay_updates": 4}), tmp_path / "tuned", progress=False)
+    before = load_policy(student.final_checkpoint).state_dict()
+    first = load_checkpoint(tuned.final_checkpoint)["model"]
+    assert all(k in first for k in before)
+    rows = read_metrics(tmp_path / "tuned" / "metrics.csv")
+    assert [r["anchor_weight"] for r in rows] == [1.0, 1.0, 0.75]  # warm-up, then decay
+    assert math.isnan(rows[0]["anchor_loss"]) and rows[1]["anchor_loss"] >= 0
+
+
 def test_bad_dagger_settings_fail_in_one_line(tmp_path):
     with pytest.raises(ConfigError, match="init: a DAgger run"):
         resolve_config("paper", overrides={"algo": "dagger", "init": "x.pt"})

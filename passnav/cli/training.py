@@ -18,6 +18,7 @@ from passnav.cli.common import (
     fail,
     styled,
 )
+from passnav.training.registry import BUILTIN_ALGOS
 
 #: What ``passnav train --curriculum`` (no value) trains with: the pilot preset's random
 #: corridors of the whole space, flown by the DAgger student under the teacher.
@@ -25,9 +26,20 @@ RECOMMENDED_CURRICULUM = "random"
 CURRICULA = ("ladder", "plr", "random")
 #: ``--preset`` choices: passnav.training.config.TRAIN_PRESETS's names (a test keeps them equal;
 #: the CLI module does not import torch to print its help).
-PRESETS = ("paper", "fast", "pilot", "pilot_ppo", "offpolicy_shared_cnn")
+PRESETS = ("paper", "fast", "pilot", "pilot_ppo", "offpolicy_shared_cnn", "finetune")
 Preset = Enum("Preset", {name: name for name in PRESETS}, type=str)
-Algo = Enum("Algo", {name: name for name in ("ppo", "sac", "td3", "ddpg", "dagger")}, type=str)
+
+
+def _algo(value: Optional[str]) -> Optional[str]:
+    """``--algo``: a registered runner (passnav.training.runners.RUNNERS), read when the command
+    runs, so a runner registered by a user's code is accepted too."""
+    from passnav.training.registry import runner_names
+
+    if value is not None and value not in runner_names():
+        raise typer.BadParameter(f"{value!r} is not one of {', '.join(runner_names())}")
+    return value
+
+
 Obs = Enum("Obs", {name: name for name in ("gray", "depth", "rgb")}, type=str)
 
 
@@ -53,8 +65,8 @@ def train_cmd(
                              help="Run directory."),
     resume: bool = typer.Option(False, "--resume", help="Continue the run in --out."),
     progress: bool = typer.Option(True, "--progress/--no-progress", help="Progress bar."),
-    algo: Optional[Algo] = typer.Option(
-        None,
+    algo: Optional[str] = typer.Option(
+        None, callback=_algo, metavar=f"<{'|'.join(BUILTIN_ALGOS)}>",
         help="ppo learns from reward (default); sac, td3, ddpg are the SB3 baselines; dagger "
         "imitates the scripted teacher."),
     obs: Optional[Obs] = typer.Option(
@@ -81,7 +93,7 @@ def train_cmd(
     --out; --resume continues a run, even a killed one. Presets, phases and every
     setting: docs/training.md.
     """
-    preset, algo, obs = (None if v is None else v.value for v in (preset, algo, obs))
+    preset, obs = (None if v is None else v.value for v in (preset, obs))
     from passnav.rl.ppo import TrainingDiverged
     from passnav.training.config import resolve_resume_config, resolve_run
     from passnav.training.train import train

@@ -148,6 +148,8 @@ LOG_KEYS = (
     "steps_per_s",
     "rollout_s",
     "optimize_s",
+    "anchor_weight",
+    "anchor_loss",
 )
 
 
@@ -505,6 +507,9 @@ class PPO:
                 n_minibatches += 1
         stats = {key: total / n_minibatches for key, total in sums.items()}
         stats["explained_variance"] = explained_variance(b_values, b_returns)
+        if self.anchor is not None:
+            stats["anchor_weight"] = anchor_weight
+            stats.setdefault("anchor_loss", math.nan)
         return stats
 
     def _anchor_weight(self) -> float:

@@ -10,9 +10,9 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from passnav.core.errors import PassnavError, notice
 from passnav.core.files import read_yaml
@@ -46,6 +46,13 @@ PILOT_DAGGER: dict[str, Any] = {
     "steps_per_round": 5000, "epochs": 4, "max_updates_per_round": 400,
     "teacher": {"closing_time": 1.5, "lookahead": "blend", "blend_distance": 1.0},
     "noise_max": 0.2, "wind_max": 1.0, "tilt_max": 0.1}
+#: What ``--init`` changes in PPO by default (the ``finetune`` preset, after
+#: experiments/dagger/finetune.yaml): a small action std around the student's mean, two
+#: updates of critic warm-up (a DAgger student's critic never learned), and an anchor to the
+#: student's mean that decays to 0 over 8 updates; 20k env steps.
+FINETUNE_PPO: dict[str, Any] = {
+    "log_std_init": -1.5, "total_timesteps": 20_000, "torch_threads": 1,
+    "critic_warmup_updates": 2, "anchor_coef": 1.0, "anchor_decay_updates": 8}
 TRAIN_PRESETS: dict[str, dict[str, Any]] = {
     "paper": {"ppo": dict(PRESETS["paper"])},
     "fast": {"ppo": dict(PRESETS["fast"])},
@@ -57,6 +64,9 @@ TRAIN_PRESETS: dict[str, dict[str, Any]] = {
     "pilot_ppo": {"ppo": {**PRESETS["fast"], "log_std_init": -1.0, "total_timesteps": 200_000},
                   "n_envs": 2, "env": {"reward": {"scale": 1.0}}, "curriculum": {"kind": "plr"}},
     "offpolicy_shared_cnn": {"ppo": dict(PRESETS["paper"]), "offpolicy": dict(SHARED_CNN_SETTINGS)},
+    "finetune": {"ppo": {**PRESETS["fast"], **FINETUNE_PPO}, "n_envs": 1, "eval_every_updates": 0,
+                 "env": {"obs_dtype": "uint8", "reward": {"scale": 1.0}},
+                 "curriculum": {"kind": "random", "random": whole_space().model_dump(mode="json")}},
 }
 #: The preset of ``passnav train --curriculum`` alone or ``--curriculum random`` (when no
 #: --preset is given); PPO_CURRICULUM_PRESET is that of ``--curriculum plr|ladder``, whose
@@ -65,11 +75,13 @@ CURRICULUM_PRESET = "pilot"
 PPO_CURRICULUM_PRESET = "pilot_ppo"
 
 
-def default_preset(curriculum: str | None, algo: str | None) -> str:
+def default_preset(curriculum: str | None, algo: str | None, init: str | None = None) -> str:
     """The preset of ``passnav train`` when none is named: ``paper`` on fixed levels, the
     DAgger ``pilot`` with ``--algo dagger`` or ``--curriculum random`` (or alone),
     ``pilot_ppo`` with a scheduler that drives PPO (``ladder``, ``plr``, or ``random`` with
-    ``--algo ppo``)."""
+    ``--algo ppo``), and ``finetune`` with ``--init`` (PPO from a student)."""
+    if init is not None:
+        return "finetune"
     if curriculum is None:
         return CURRICULUM_PRESET if algo == "dagger" else "paper"
     dagger = curriculum == "random" and algo in (None, "dagger")
@@ -84,12 +96,16 @@ def resolve_run(preset: str | None, yaml_path: str | Path | None,
     ``--algo dagger`` is the pilot recipe's DAgger: on the whole space's random corridors by
     default, on the given levels (``curriculum.kind`` none) when ``levels`` is overridden.
     So bare ``--curriculum``, ``--preset pilot`` and ``--algo dagger`` are the same run.
+    ``--init STUDENT`` alone is the ``finetune`` preset's PPO (small std, critic warm-up,
+    anchor) on the whole space's random corridors.
     """
     overrides = dict(overrides)
     curriculum, algo = overrides.get("curriculum.kind"), overrides.get("algo")
-    if preset is None and algo == "dagger" and curriculum is None and "levels" in overrides:
+    if preset is None and (algo == "dagger" or overrides.get("init")) and curriculum is None \
+            and "levels" in overrides:
         overrides["curriculum.kind"] = "none"
-    return resolve_config(preset or default_preset(curriculum, algo), yaml_path, overrides)
+    return resolve_config(preset or default_preset(curriculum, algo, overrides.get("init")),
+                          yaml_path, overrides)
 
 
 class ConfigError(PassnavError, ValueError):
@@ -113,9 +129,10 @@ class TrainConfig(BaseModel):
     )
     eval_episodes: int = Field(10, ge=1, description="Episodes per evaluation.")
     checkpoint_every_updates: int = Field(1, ge=1, description="Write last.pt every k updates.")
-    algo: Literal["ppo", "sac", "td3", "ddpg", "dagger"] = Field(
-        "ppo", description="ppo (ours, the paper's), an SB3 off-policy baseline, or dagger "
-        "(imitation of a privileged teacher, learns from no reward); every algo uses "
+    algo: str = Field(
+        "ppo", description="ppo (ours, the paper's), an SB3 off-policy baseline (sac, td3, "
+        "ddpg), dagger (imitation of a privileged teacher, learns from no reward), or any "
+        "runner registered in passnav.training.runners.RUNNERS; every algo uses "
         "ppo.total_timesteps as its budget and ppo.seed as its seed.")
     offpolicy: OffPolicyConfig = Field(
         default_factory=OffPolicyConfig, description="SAC/TD3/DDPG settings (algo != ppo).")
@@ -147,6 +164,16 @@ class TrainConfig(BaseModel):
             data.update(dagger=dagger, curriculum=curriculum)
             notice("dagger.generator is now curriculum.random (with curriculum.kind: random)")
         return data
+
+    @field_validator("algo")
+    @classmethod
+    def _registered(cls, value: str) -> str:
+        from passnav.training.registry import runner_names
+
+        if value not in runner_names():
+            raise ValueError(f"unknown algorithm {value!r} (registered: "
+                             f"{', '.join(runner_names())})")
+        return value
 
     @model_validator(mode="after")
     def _check_envs(self) -> TrainConfig:

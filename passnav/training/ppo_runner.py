@@ -104,8 +104,9 @@ def init_from_policy(ppo: PPO, path: str, fresh: bool = True):
     """Fine-tuning: start ``ppo.policy`` from the weights of the policy file ``path``.
 
     With ``fresh`` (a new run), every weight of the network (CNN, actor, critic) is copied
-    and ``log_std`` is set to ``ppo.config.log_std_init``; nothing else changes (the
-    optimiser, counters and env are the run's). On resume the checkpoint's weights stay.
+    and ``log_std`` is set to ``ppo.config.log_std_init``; a run with ``separate_critic``
+    starts its critic's CNN from the student's CNN. Nothing else changes (the optimiser,
+    counters and env are the run's). On resume the checkpoint's weights stay.
     Returns the loaded policy, frozen, as the anchor of ``ppo.config.anchor_coef``.
 
     Raises:
@@ -117,11 +118,16 @@ def init_from_policy(ppo: PPO, path: str, fresh: bool = True):
                               f"{tuple(student.obs_shape)}, the env gives "
                               f"{tuple(ppo.policy.obs_shape)}")
     if fresh:
+        state = student.state_dict()
+        if ppo.policy.critic_features is not None and student.critic_features is None:
+            # a separate critic starts from the student's CNN (a DAgger student has one)
+            state.update({f"critic_features.{k}": v for k, v in
+                          student.features.state_dict().items()})
         try:
-            ppo.policy.load_state_dict(student.state_dict())
+            ppo.policy.load_state_dict(state)
         except RuntimeError as exc:
-            raise CheckpointError(f"{path}: --init weights do not fit the run's network "
-                                  f"(separate_critic?): {str(exc).splitlines()[0]}") from None
+            raise CheckpointError(f"{path}: --init weights do not fit the run's network: "
+                                  f"{str(exc).splitlines()[0]}") from None
         with torch.no_grad():
             ppo.policy.log_std.fill_(ppo.config.log_std_init)
     for p in student.parameters():

@@ -1,4 +1,5 @@
-"""``train()``: prepare or reopen the run directory, then hand over to the algorithm's runner."""
+"""``train()``: prepare or reopen the run directory, then hand over to the algorithm's runner
+(:data:`passnav.training.registry.RUNNERS`), one path for every algorithm."""
 
 from __future__ import annotations
 
@@ -6,12 +7,11 @@ from pathlib import Path
 
 from passnav.core.files import read_yaml
 from passnav.curriculum.schedulers import Scheduler
-from passnav.rl.checkpoint import CheckpointError, load_checkpoint, remove_stale_temp_files
-from passnav.rl.ppo import seed_everything
+from passnav.rl.checkpoint import CheckpointError
+from passnav.training import runners  # noqa: F401  (registers the built-in runners)
 from passnav.training.config import ConfigError, TrainConfig, resume_config
-from passnav.training.env_factory import EnvFactory, default_env_factory
-from passnav.training.offpolicy_runner import train_offpolicy
-from passnav.training.ppo_runner import train_ppo
+from passnav.training.env_factory import EnvFactory
+from passnav.training.registry import RUNNERS, Runner, RunRequest
 from passnav.training.run_dir import TrainResult, prepare_new_run, write_config
 
 
@@ -30,7 +30,8 @@ def train(
         cfg: the resolved config. With ``resume`` it may be None (use the run's own
             config); if given it must equal the run's except ``ppo.total_timesteps``.
         out_dir: run directory; must be absent or empty unless ``resume``.
-        resume: continue from ``out_dir/checkpoints/last.pt`` (``last.zip`` for SB3 runs).
+        resume: continue from the run's last checkpoint (``checkpoints/last.pt``, ``last.zip``
+            for SB3 runs), with the run's own ``config.yaml``.
         make_env: ``make_env(rank, seed) -> Env``; default ``default_env_factory(cfg)``.
             Rank ``n_envs`` builds the evaluation env.
         progress: show a rich progress bar.
@@ -44,46 +45,33 @@ def train(
         (the last good checkpoint stays as it was).
     """
     out_dir = Path(out_dir)
-    ckpt_dir = out_dir / "checkpoints"
-    if resume and (ckpt_dir / "last.zip").exists() and not (ckpt_dir / "last.pt").exists():
-        saved = TrainConfig.model_validate(read_yaml(out_dir / "config.yaml"))
-        return _offpolicy(resume_config(saved, cfg), out_dir, True, make_env, progress)
-    from passnav.training.dagger_runner import train_dagger  # imports the simulator
-
-    if not resume and cfg is not None and cfg.algo == "dagger":
-        prepare_new_run(out_dir)
-        write_config(cfg, out_dir)
-        return train_dagger(cfg, out_dir, None, progress)
-    if not resume and cfg is not None and cfg.algo != "ppo":
-        prepare_new_run(out_dir)
-        return _offpolicy(cfg, out_dir, False, make_env, progress)
-    checkpoint = None
     if resume:
-        last = ckpt_dir / "last.pt"
+        saved = out_dir / "config.yaml"
+        if not saved.exists():
+            raise CheckpointError(f"{saved}: nothing to resume (no run here; start one "
+                                  "without --resume)")
+        cfg = resume_config(TrainConfig.model_validate(read_yaml(saved)), cfg)
+        runner = _runner(cfg)
+        last = out_dir / "checkpoints" / runner.last_checkpoint
         if not last.exists():
             raise CheckpointError(
                 f"{last}: nothing to resume (the run stopped before its first checkpoint; "
-                "delete the directory and start again)"
-            )
-        checkpoint = load_checkpoint(last)
-        cfg = resume_config(TrainConfig.model_validate(checkpoint["config"]), cfg)
-        remove_stale_temp_files(ckpt_dir)
+                "delete the directory and start again)")
     elif cfg is None:
         raise ValueError("train() needs a TrainConfig unless resuming")
     else:
+        runner = _runner(cfg)
         prepare_new_run(out_dir)
     write_config(cfg, out_dir)
-    if cfg.algo == "dagger":
-        return train_dagger(cfg, out_dir, checkpoint, progress)
-    return train_ppo(cfg, out_dir, make_env or default_env_factory(cfg), checkpoint, progress,
-                     device, scheduler)
+    return runner.train(RunRequest(cfg, out_dir, resume, make_env, progress, device, scheduler))
 
 
-def _offpolicy(cfg: TrainConfig, out_dir: Path, resume: bool, make_env: EnvFactory | None,
-               progress: bool) -> TrainResult:
-    if cfg.curriculum.kind != "none":
-        raise ConfigError(f"curriculum.kind = {cfg.curriculum.kind!r}: curricula drive PPO only "
-                          f"(algo = {cfg.algo!r})")
-    write_config(cfg, out_dir)
-    seed_everything(cfg.ppo.seed)
-    return train_offpolicy(cfg, out_dir, resume, make_env or default_env_factory(cfg), progress)
+def _runner(cfg: TrainConfig) -> Runner:
+    """The registered runner of ``cfg.algo``, after the checks every algorithm shares."""
+    runner = RUNNERS[cfg.algo]
+    if cfg.curriculum.kind not in runner.curricula:
+        raise ConfigError(
+            f"curriculum.kind = {cfg.curriculum.kind!r}: algo {cfg.algo!r} takes "
+            f"{' | '.join(runner.curricula)} (curricula drive PPO only; DAgger draws random "
+            "corridors)")
+    return runner

@@ -1,0 +1,37 @@
+"""Which seed to ship: picked on the training stream's validation, never on a held-out set.
+
+A held-out suite (``levels/heldout``, ``levels/heldout_wide``) measures a pilot; choosing the
+seed that scores best there would make its figure a maximum over seeds, not a measurement.
+The rule reads only the runs' own ``metrics.csv`` (validation corridors drawn from the
+training stream and never trained on).
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from passnav.training.curves import read_metrics
+
+#: Validated rounds averaged for the first tie-break.
+TIE_BREAK_ROUNDS = 4
+
+
+def validation_scores(metrics_csv: str | Path) -> tuple[float, float]:
+    """(the last validation's success, the mean of the last :data:`TIE_BREAK_ROUNDS`
+    validations) of a DAgger run's ``metrics.csv`` (rounds without a validation skipped)."""
+    values = [r["val_success_rate"] for r in read_metrics(metrics_csv)
+              if not math.isnan(r.get("val_success_rate", math.nan))]
+    if not values:
+        raise ValueError(f"{metrics_csv}: no validated round")
+    tail = values[-TIE_BREAK_ROUNDS:]
+    return values[-1], sum(tail) / len(tail)
+
+
+def pick_seed(runs: dict[int, str | Path]) -> int:
+    """The seed to ship from ``{seed: metrics.csv}``: the highest last validation; ties go to
+    the higher mean of the last validations, then to the lower seed."""
+    if not runs:
+        raise ValueError("pick_seed: no runs")
+    scores = {seed: validation_scores(path) for seed, path in runs.items()}
+    return min(scores, key=lambda s: (-scores[s][0], -scores[s][1], s))
