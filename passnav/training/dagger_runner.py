@@ -55,6 +55,7 @@ from passnav.rl.ppo import seed_everything
 from passnav.teachers.flyable import fly_scripted
 from passnav.teachers.scripted import ScriptedTeacher
 from passnav.training.config import TrainConfig
+from passnav.training.periodic_eval import eval_seed
 from passnav.training.run_dir import MetricsCSV, TrainResult, fmt, progress_bar
 
 DAGGER_COLUMNS = (
@@ -68,7 +69,6 @@ DAGGER_COLUMNS = (
 ``student_share`` the fraction of steps flown by the student, ``loss`` the last epoch's."""
 
 VAL_COLUMNS = ("val_success_rate", "val_collision_rate", "val_passages_mean")
-VAL_SEED_OFFSET = 1_000_000  # validation episodes never share seeds with collection
 
 
 #: At most this share of the given corridors is held back for validation (kind none).
@@ -211,7 +211,7 @@ def collect_round(env: PassageNavEnv, policy: ActorCritic, teacher: ScriptedTeac
 def validate(policy: ActorCritic, env: PassageNavEnv, cfg: TrainConfig) -> dict[str, float]:
     """The student, deterministic, once on each validation corridor (in order)."""
     n = len(env.levels)
-    episodes = evaluate_policy(policy_actor(policy), env, n, cfg.ppo.seed + VAL_SEED_OFFSET)
+    episodes = evaluate_policy(policy_actor(policy), env, n, eval_seed(cfg))
     stats = episode_stats(episodes)
     return {"val_success_rate": stats["success_rate"],
             "val_collision_rate": stats["collision_rate"],
