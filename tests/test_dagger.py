@@ -297,3 +297,20 @@ def test_eval_wind_and_tilt_reach_the_env_and_bad_values_fail_in_one_line(tmp_pa
     assert r.returncode == 0, r.stderr[-800:]
     meta = __import__("json").loads((tmp_path / "ev.json").read_text())["meta"]
     assert meta["wind"] == 1.0 and meta["tilt"] == 0.1
+
+
+def test_the_difficulty_mixture_draws_the_hard_corridors_four_times_as_often(tmp_path):
+    from passnav.levels.generator import GeneratorConfig, layout
+    from passnav.levels.writers import write_level
+    from passnav.training.dagger_runner import corridor_weights
+
+    easy = GeneratorConfig(walls=2, spacing=(6.0, 6.0), passage_size=(2.4, 2.4), seed=5)
+    mid = GeneratorConfig(walls=5, spacing=(4.5, 4.5), passage_size=(1.7, 1.7), seed=5)
+    hard = GeneratorConfig(walls=8, spacing=(3.0, 3.0), passage_size=(1.0, 1.0), seed=5)
+    dirs = []
+    for name, cfg in (("easy", easy), ("mid", mid), ("hard", hard)):
+        write_level(layout(cfg, 0, name=name), tmp_path / name, with_map=False)
+        dirs.append(tmp_path / name)
+    assert corridor_weights(dirs, "uniform") is None
+    w = corridor_weights(dirs, "difficulty")
+    assert w == pytest.approx(np.array([1.0, 2.5, 4.0]) / 7.5)

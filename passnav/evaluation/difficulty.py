@@ -44,16 +44,8 @@ SINGLE_WALL = "single wall"
 
 
 def measures(level: Level) -> dict[str, float]:
-    """The four difficulty measures of ``level`` (``spacing`` is NaN for one wall)."""
-    walls = level.walls
-    xs = [w.x for w in walls]
-    centres = [(w.passage.y, w.passage.z) for w in walls]
-    gaps = [b - a for a, b in zip(xs, xs[1:])]
-    shifts = [math.dist(a, b) for a, b in zip(centres, centres[1:])]
-    return {"passage": min(w.passage.opening(w.thickness) for w in walls),
-            "spacing": min(gaps) if gaps else math.nan,
-            "walls": float(len(walls)),
-            "offset": max(shifts, default=0.0)}
+    """The four difficulty measures of ``level`` (:meth:`Level.difficulty`)."""
+    return level.difficulty()
 
 
 @lru_cache(maxsize=4096)

@@ -205,6 +205,20 @@ class Level(StrictModel):
     def shapes(self) -> set[str]:
         return {w.passage.shape for w in self.walls}
 
+    def difficulty(self) -> dict[str, float]:
+        """The corridor's difficulty measures: ``passage`` (its narrowest opening, m),
+        ``spacing`` (the closest centre-to-centre distance of consecutive walls, m; NaN for
+        one wall), ``walls`` (their number) and ``offset`` (the largest (y, z) distance of
+        consecutive passage centres, m; 0 for one wall)."""
+        xs = [w.x for w in self.walls]
+        centres = [(w.passage.y, w.passage.z) for w in self.walls]
+        gaps = [b - a for a, b in zip(xs, xs[1:])]
+        shifts = [math.dist(a, b) for a, b in zip(centres, centres[1:])]
+        return {"passage": min(w.passage.opening(w.thickness) for w in self.walls),
+                "spacing": min(gaps) if gaps else math.nan,
+                "walls": float(len(self.walls)),
+                "offset": max(shifts, default=0.0)}
+
     def to_yaml(self) -> str:
         return dump_yaml(self.model_dump(mode="json"))
 

@@ -75,6 +75,11 @@ class DaggerConfig(StrictModel):
                             "the student after every round: the same stream's next indices, "
                             "or (curriculum.kind none) the last of the given levels, at most "
                             "a fifth, held back from training.")
+    mixture: Literal["uniform", "difficulty"] = Field(
+        "uniform", description="How a round draws its training corridors: uniform, or "
+        "weighted toward the long, narrow and close ones: weight 1 + z_walls + z_narrow + "
+        "z_close, each z in [0, 1] from the corridor's rank between the training corridors' "
+        "easiest and hardest (so the hardest corridor is drawn 4x as often as the easiest).")
     teacher: TeacherConfig = Field(default_factory=TeacherConfig,
                                    description="The scripted teacher's settings.")
     check_teacher: bool = Field(True, description="Fly the teacher once on every training "

@@ -162,16 +162,39 @@ def _reload_dataset(dataset: AggregateDataset, ckpt_dir: Path, rounds: int,
         stale.unlink()
 
 
+def corridor_weights(train_dirs: list[Path], mixture: str) -> np.ndarray | None:
+    """The draw probabilities of ``dagger.mixture`` over the training corridors (None:
+    uniform): ``1 + z_walls + z_narrow + z_close``, normalised, each z the corridor's place
+    between the easiest and the hardest training corridor on that measure."""
+    if mixture == "uniform":
+        return None
+    m = [load_level(p, check_files=False).difficulty() for p in train_dirs]
+
+    def z(values: list[float], harder_is_larger: bool) -> np.ndarray:
+        v = np.array(values, float)
+        lo, hi = np.nanmin(v), np.nanmax(v)
+        if not np.isfinite(lo) or hi <= lo:
+            return np.zeros(len(v))
+        out = (v - lo) / (hi - lo)
+        return np.nan_to_num(out if harder_is_larger else 1.0 - out, nan=0.0)
+
+    w = (1.0 + z([x["walls"] for x in m], True) + z([x["passage"] for x in m], False)
+         + z([x["spacing"] for x in m], False))
+    return w / w.sum()
+
+
 def beta_at(cfg: TrainConfig, round_index: int) -> float:
     """The teacher's share of round ``round_index`` (0-based)."""
     return cfg.dagger.beta_start * cfg.dagger.beta_decay ** round_index
 
 
 def collect_round(env: PassageNavEnv, policy: ActorCritic, teacher: ScriptedTeacher,
-                  train_dirs: list[Path], cfg: TrainConfig, round_index: int
+                  train_dirs: list[Path], cfg: TrainConfig, round_index: int,
+                  weights: np.ndarray | None = None
                   ) -> tuple[dict[str, float], np.ndarray, np.ndarray]:
     """One round of collection (steps_per_round steps): its stats, the observations
-    (steps, C, H, W) and the teacher's labels (steps, 2) of every state, whoever flew it."""
+    (steps, C, H, W) and the teacher's labels (steps, 2) of every state, whoever flew it.
+    ``weights``: the corridors' draw probabilities (:func:`corridor_weights`; None: uniform)."""
     d = cfg.dagger
     rng = np.random.default_rng([cfg.ppo.seed, round_index, 0xDA66E4])
     beta = beta_at(cfg, round_index)
@@ -180,7 +203,8 @@ def collect_round(env: PassageNavEnv, policy: ActorCritic, teacher: ScriptedTeac
     finished = []
     obs_batch, label_batch = [], []
     while steps < d.steps_per_round:
-        path = train_dirs[int(rng.integers(len(train_dirs)))]
+        path = train_dirs[int(rng.integers(len(train_dirs)) if weights is None
+                              else rng.choice(len(train_dirs), p=weights))]
         env.pending_level = {
             "id": path.name, "path": str(path),
             "noise": float(rng.uniform(0, d.noise_max)) if d.noise_max > 0 else None,
@@ -246,6 +270,7 @@ def train_dagger(cfg: TrainConfig, out_dir: Path, checkpoint: dict | None,
     train_dirs, val_dirs = _corridors(cfg, out_dir / "levels")
     if d.check_teacher:
         train_dirs = _check_teacher(cfg, teacher, train_dirs, out_dir)
+    weights = corridor_weights(train_dirs, d.mixture)
     env_cfg = cfg.env.model_dump(mode="json")
     env = PassageNavEnv(level=[load_level(p) for p in train_dirs[:1]], config=env_cfg)
     val_env = _ValEnv(level=[load_level(p) for p in val_dirs], config=env_cfg)
@@ -279,7 +304,8 @@ def train_dagger(cfg: TrainConfig, out_dir: Path, checkpoint: dict | None,
                                 reward="-", cur="dagger")
             for k in range(done, rounds):
                 t0 = time.perf_counter()
-                stats, obs, labels = collect_round(env, policy, teacher, train_dirs, cfg, k)
+                stats, obs, labels = collect_round(env, policy, teacher, train_dirs, cfg, k,
+                                                   weights)
                 dataset.add(obs, labels)
                 save_round(ckpt_dir / DATASET_DIR, k + 1, obs, labels)
                 del obs, labels
