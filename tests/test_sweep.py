@@ -116,6 +116,11 @@ def test_a_dagger_study_evaluates_its_conditions_and_times_its_training(tmp_path
     times = json.loads((run / "train_time.json").read_text())
     assert times["train_cpu_s"] > 0 and times["sessions"] == 1 and times["finished"]
     assert result["train_cpu_s"] == times["train_cpu_s"]
+    summary = json.loads((tmp_path / "s" / "summary.json").read_text())
+    gap = next(e for e in summary if e["evaluation"].startswith("train_gap:"))
+    assert gap["seeds"] == [3] and gap["success_min"] == gap["success_per_seed"][0]
+    assert gap["train_cpu_min_per_seed"][0] > 0
+    assert "**min**" in (tmp_path / "s" / "summary.md").read_text()
     with pytest.raises(ValueError, match="duplicate"):
         SweepConfig.model_validate({"eval": {"conditions": [{"name": "a", "levels": ["x"]},
                                                             {"name": "a", "levels": ["y"]}]}})
