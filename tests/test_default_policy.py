@@ -23,7 +23,7 @@ def test_the_default_policy_is_a_pilot_of_the_shipped_recipe():
     # trained before 2026-12-15, in the 240 Hz flight (no drone.response): evaluated in it
     assert raw["env"]["drone"]["physics_hz"] == 240 and "response" not in raw["env"]["drone"]
     saved = TrainConfig.model_validate(raw)
-    want = resolve_config("pilot", overrides={"ppo.seed": saved.ppo.seed,
+    want = resolve_config("dagger_pilot", overrides={"ppo.seed": saved.ppo.seed,
                                               "env.drone.physics_hz": 240})
     # the off-policy baselines' settings (unused by DAgger) have changed since it was trained
     assert saved.model_dump(exclude={"offpolicy"}) == want.model_dump(exclude={"offpolicy"})

@@ -1,4 +1,4 @@
-"""The entry points agree (issue 25): bare ``--curriculum``, ``--preset pilot`` and ``--algo
+"""The entry points agree (issue 25): bare ``--curriculum``, ``--preset dagger_pilot`` and ``--algo
 dagger`` on the default levels are one run, ``--algo dagger --levels X`` is the pilot's DAgger
 on X, and DAgger's validation corridors are split off from the training ones."""
 
@@ -12,7 +12,7 @@ from passnav.training.dagger_runner import split_validation
 
 def test_bare_curriculum_preset_pilot_and_algo_dagger_are_one_run():
     bare = resolve_run(None, None, {"curriculum.kind": "random"})  # --curriculum (alone)
-    pilot = resolve_run("pilot", None, {})
+    pilot = resolve_run("dagger_pilot", None, {})
     dagger = resolve_run(None, None, {"algo": "dagger"})
     assert bare.model_dump() == pilot.model_dump() == dagger.model_dump()
     assert pilot.algo == "dagger" and pilot.curriculum.kind == "random"
@@ -21,10 +21,20 @@ def test_bare_curriculum_preset_pilot_and_algo_dagger_are_one_run():
 
 def test_algo_dagger_on_given_levels_is_the_pilot_recipe_there():
     cfg = resolve_run(None, None, {"algo": "dagger", "levels": ["levels/gen1"]})
-    pilot = resolve_config("pilot")
+    pilot = resolve_config("dagger_pilot")
     assert cfg.curriculum.kind == "none" and cfg.levels == ["levels/gen1"]
     assert cfg.dagger == pilot.dagger and cfg.env == pilot.env
     assert cfg.ppo == pilot.ppo
+
+
+def test_the_old_preset_names_load_with_a_notice(capsys, monkeypatch):
+    import passnav.core.errors
+
+    monkeypatch.setattr(passnav.core.errors, "_SAID", set())
+    assert resolve_config("pilot") == resolve_config("dagger_pilot")
+    assert resolve_config("pilot_ppo") == resolve_config("ppo_plr")
+    err = capsys.readouterr().err
+    assert "preset 'pilot' is now 'dagger_pilot'" in err and "'pilot_ppo' is now 'ppo_plr'" in err
 
 
 def test_validation_corridors_are_held_back_from_training():

@@ -96,7 +96,7 @@ def test_a_dagger_study_evaluates_its_conditions_and_times_its_training(tmp_path
     full with their difficulty bins; a DAgger run's final.pt is the one evaluated; the
     training's CPU seconds land in train_time.json and result.json."""
     cfg = SweepConfig.model_validate({
-        "preset": "pilot", "steps": 200, "seeds": [3], "workers": 1,
+        "preset": "dagger_pilot", "steps": 200, "seeds": [3], "workers": 1,
         "base": {"dagger.steps_per_round": 100, "dagger.batch_size": 32,
                  "dagger.max_updates_per_round": 2, "dagger.train_levels": 3,
                  "dagger.val_levels": 1, "curriculum.random.walls": 1},

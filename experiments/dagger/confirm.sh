@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Confirmation of the pilot (issue: a camera pilot taught by a privileged teacher), one seed:
-# train the `pilot` preset exactly as a user does (`passnav train --curriculum`: DAgger from
+# train the `dagger_pilot` preset exactly as a user does (`passnav train --curriculum`: DAgger from
 # the scripted teacher, 80k env steps), then evaluate the final pilot deterministically:
 #   SETS x 100 on levels/main, gen1, gen2 and levels/heldout (step limit from each corridor);
 #   NSETS x 100 on levels/main at 5 / 10 / 15 % image noise (`passnav noise-test`, Table 4);

@@ -1,9 +1,9 @@
-# The wide pilot's screen, arm "blend" (issue 26): the pilot preset's DAgger (teacher closing
+# The wide pilot's screen, arm "blend" (issue 26): the dagger_pilot preset's DAgger (teacher closing
 # time 1.5 s, blended look-ahead; noise, wind and tilt drawn per episode) on training corridors
 # of the wide space (passnav/data/curriculum/wide_space.yaml: 1-15 walls 3-6 m apart,
 # 1.05-2.4 m cube and sphere passages, consecutive shifts unbounded), 100k env steps.
 # Validated on 100 corridors of the same training stream at rounds 5, 10, 15, 20.
-#   passnav train --preset pilot --config experiments/wide/blend.yaml --seed 2024 --out RUN
+#   passnav train --preset dagger_pilot --config experiments/wide/blend.yaml --seed 2024 --out RUN
 algo: dagger
 curriculum:
   kind: random

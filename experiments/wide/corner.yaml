@@ -3,7 +3,7 @@
 # training corridors of the wide space (passnav/data/curriculum/wide_space.yaml: 1-15 walls 3-6 m apart,
 # 1.05-2.4 m cube and sphere passages, consecutive shifts unbounded), 100k env steps.
 # Validated on 100 corridors of the same training stream at rounds 5, 10, 15, 20.
-#   passnav train --preset pilot --config experiments/wide/corner.yaml --seed 2024 --out RUN
+#   passnav train --preset dagger_pilot --config experiments/wide/corner.yaml --seed 2024 --out RUN
 algo: dagger
 curriculum:
   kind: random

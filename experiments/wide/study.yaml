@@ -3,7 +3,7 @@
 #   passnav sweep --config experiments/wide/study.yaml --out runs/wide_study --workers 1
 # Each run: RUN/eval_NAME.{json,csv} (difficulty bins included), RUN/train_time.json (the
 # training process's CPU seconds), RUN/result.json.
-preset: pilot
+preset: dagger_pilot
 config: experiments/wide/blend.yaml   # the screen's winner (docs/results.md, "The wide pilot")
 seeds: [2024, 2025, 2026]
 workers: 1

@@ -25,16 +25,16 @@ from passnav.rl.ppo import PRESETS, PPOConfig
 from passnav.training.dagger_config import DaggerConfig, whole_space
 
 #: Whole-run presets, the base layer of :func:`resolve_config`: the PPO presets of
-#: :data:`passnav.rl.ppo.PRESETS` (``paper`` is Table 1 exactly), ``pilot`` and ``pilot_ppo``.
+#: :data:`passnav.rl.ppo.PRESETS` (``paper`` is Table 1 exactly), ``dagger_pilot`` and ``ppo_plr``.
 #:
-#: * ``pilot``: the shipped default pilot's recipe, what ``passnav train --curriculum`` runs:
+#: * ``dagger_pilot`` (was ``pilot``): the shipped default pilot's recipe, what ``passnav train --curriculum`` runs:
 #:   DAgger from the privileged scripted teacher (soft gain, closing time 1.5 s, blended
 #:   look-ahead), 16 rounds of
 #:   5,000 env steps (80k), on 300 corridors of the generator's whole space from the training
 #:   seed stream, with image noise, wind and camera tilt drawn per episode. It learns from the
 #:   teacher, not from reward (docs/results.md, "A camera pilot taught by a privileged
 #:   teacher"; experiments/dagger/blend.yaml is the same recipe as a file).
-#: * ``pilot_ppo``: the earlier recipe, PPO from pixels and reward alone: PLR over generated
+#: * ``ppo_plr`` (was ``pilot_ppo``): the earlier recipe, PPO from pixels and reward alone: PLR over generated
 #:   5-wall corridors, the ``fast`` PPO settings, initial action std e^-1, reward x 1 and 200k
 #:   steps on 2 envs (docs/results.md, "A pilot for any corridor";
 #:   experiments/plr_reward1/config.yaml). ``passnav train --curriculum plr|ladder`` uses it.
@@ -56,12 +56,12 @@ FINETUNE_PPO: dict[str, Any] = {
 TRAIN_PRESETS: dict[str, dict[str, Any]] = {
     "paper": {"ppo": dict(PRESETS["paper"])},
     "fast": {"ppo": dict(PRESETS["fast"])},
-    "pilot": {"algo": "dagger", "ppo": {**PRESETS["paper"], "total_timesteps": 80_000,
+    "dagger_pilot": {"algo": "dagger", "ppo": {**PRESETS["paper"], "total_timesteps": 80_000,
                                         "torch_threads": 1},
               "env": {"obs_dtype": "uint8"},
               "curriculum": {"kind": "random", "random": whole_space().model_dump(mode="json")},
               "dagger": PILOT_DAGGER},
-    "pilot_ppo": {"ppo": {**PRESETS["fast"], "log_std_init": -1.0, "total_timesteps": 200_000},
+    "ppo_plr": {"ppo": {**PRESETS["fast"], "log_std_init": -1.0, "total_timesteps": 200_000},
                   "n_envs": 2, "env": {"reward": {"scale": 1.0}}, "curriculum": {"kind": "plr"}},
     "offpolicy_shared_cnn": {"ppo": dict(PRESETS["paper"]), "offpolicy": dict(SHARED_CNN_SETTINGS)},
     "finetune": {"ppo": {**PRESETS["fast"], **FINETUNE_PPO}, "n_envs": 1, "eval_every_updates": 0,
@@ -71,14 +71,16 @@ TRAIN_PRESETS: dict[str, dict[str, Any]] = {
 #: The preset of ``passnav train --curriculum`` alone or ``--curriculum random`` (when no
 #: --preset is given); PPO_CURRICULUM_PRESET is that of ``--curriculum plr|ladder``, whose
 #: schedulers drive PPO.
-CURRICULUM_PRESET = "pilot"
-PPO_CURRICULUM_PRESET = "pilot_ppo"
+CURRICULUM_PRESET = "dagger_pilot"
+PPO_CURRICULUM_PRESET = "ppo_plr"
+#: Presets renamed for what they do (2026-12-17): the old names still load, with a notice.
+PRESET_ALIASES = {"pilot": "dagger_pilot", "pilot_ppo": "ppo_plr"}
 
 
 def default_preset(curriculum: str | None, algo: str | None, init: str | None = None) -> str:
     """The preset of ``passnav train`` when none is named: ``paper`` on fixed levels, the
-    DAgger ``pilot`` with ``--algo dagger`` or ``--curriculum random`` (or alone),
-    ``pilot_ppo`` with a scheduler that drives PPO (``ladder``, ``plr``, or ``random`` with
+    DAgger ``dagger_pilot`` with ``--algo dagger`` or ``--curriculum random`` (or alone),
+    ``ppo_plr`` with a scheduler that drives PPO (``ladder``, ``plr``, or ``random`` with
     ``--algo ppo``), and ``finetune`` with ``--init`` (PPO from a student)."""
     if init is not None:
         return "finetune"
@@ -95,7 +97,7 @@ def resolve_run(preset: str | None, yaml_path: str | Path | None,
 
     ``--algo dagger`` is the pilot recipe's DAgger: on the whole space's random corridors by
     default, on the given levels (``curriculum.kind`` none) when ``levels`` is overridden.
-    So bare ``--curriculum``, ``--preset pilot`` and ``--algo dagger`` are the same run.
+    So bare ``--curriculum``, ``--preset dagger_pilot`` and ``--algo dagger`` are the same run.
     ``--init STUDENT`` alone is the ``finetune`` preset's PPO (small std, critic warm-up,
     anchor) on the whole space's random corridors.
     """
@@ -267,6 +269,9 @@ def resolve_config(
         ConfigError: unknown preset, unreadable YAML, or invalid values; one line naming
             where the bad value came from, the field and the value.
     """
+    if preset in PRESET_ALIASES:
+        notice(f"preset {preset!r} is now {PRESET_ALIASES[preset]!r}")
+        preset = PRESET_ALIASES[preset]
     if preset not in TRAIN_PRESETS:
         raise ConfigError(f"unknown preset {preset!r} (choose from {', '.join(TRAIN_PRESETS)})")
     return _resolve([(f"preset {preset!r}", TRAIN_PRESETS[preset])], yaml_path, overrides)
