@@ -28,8 +28,8 @@ from passnav.training.dagger_config import DaggerConfig, whole_space
 #: :data:`passnav.rl.ppo.PRESETS` (``paper`` is Table 1 exactly), ``dagger_pilot`` and ``ppo_plr``.
 #:
 #: * ``dagger_pilot`` (was ``pilot``): the shipped default pilot's recipe, what ``passnav
-#:   train --curriculum`` runs: DAgger from the privileged scripted teacher (soft gain, closing time 1.5 s, blended
-#:   look-ahead), 16 rounds of
+#:   train --curriculum`` runs: DAgger from the privileged scripted teacher (soft gain,
+#:   closing time 1.5 s, blended look-ahead), 16 rounds of
 #:   5,000 env steps (80k), on 300 corridors of the generator's whole space from the training
 #:   seed stream, with image noise, wind and camera tilt drawn per episode. It learns from the
 #:   teacher, not from reward (docs/results.md, "A camera pilot taught by a privileged
