@@ -33,7 +33,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from passnav.rl.imitation import AggregateDataset, actor_loss, save_round  # noqa: E402
 from passnav.rl.networks import actor_critic_for  # noqa: E402
 
-OBS = (1, 50, 450)  # 3 stacked 50x150 frames side by side, uint8
+OBS = (1, 50, 150)  # 3 stacked 50x50 frames side by side, uint8 (the pilot's observation)
 
 
 def _median_ms(fn, calls: int, repeats: int) -> list[float]:
