@@ -1,7 +1,8 @@
 # The wide pilot's screen, arm "corridors" (issue 26): as blend.yaml, one change: 1,000
 # training corridors instead of 300 (blend's students flew their own corridors at 0.85-0.97 but
-# fresh ones at 0.47-0.59: too few corridors to generalise from); corridors of the wide space (passnav/data/curriculum/wide_space.yaml: 1-15 walls 3-6 m apart,
-# 1.05-2.4 m cube and sphere passages, consecutive shifts unbounded), 100k env steps.
+# fresh ones at 0.47-0.59: too few corridors to generalise from); corridors of the wide space
+# (passnav/data/curriculum/wide_space.yaml: 1-15 walls 3-6 m apart, 1.05-2.4 m cube and sphere
+# passages, consecutive shifts unbounded), 100k env steps.
 # Validated on 100 corridors of the same training stream at rounds 5, 10, 15, 20.
 #   passnav train --preset dagger_pilot --config experiments/wide/corridors.yaml --seed 2024 --out RUN
 algo: dagger
