@@ -3,6 +3,7 @@ under its cap, and ``--init`` starts PPO from a student and changes only what it
 
 from __future__ import annotations
 
+import json
 import math
 
 import numpy as np
@@ -299,18 +300,38 @@ def test_eval_wind_and_tilt_reach_the_env_and_bad_values_fail_in_one_line(tmp_pa
     assert meta["wind"] == 1.0 and meta["tilt"] == 0.1
 
 
-def test_the_difficulty_mixture_draws_the_hard_corridors_four_times_as_often(tmp_path):
+def test_the_difficulty_mixture_draws_the_hard_corridors_four_times_as_often():
     from passnav.levels.generator import GeneratorConfig, layout
-    from passnav.levels.writers import write_level
     from passnav.training.dagger_runner import corridor_weights
 
     easy = GeneratorConfig(walls=2, spacing=(6.0, 6.0), passage_size=(2.4, 2.4), seed=5)
     mid = GeneratorConfig(walls=5, spacing=(4.5, 4.5), passage_size=(1.7, 1.7), seed=5)
     hard = GeneratorConfig(walls=8, spacing=(3.0, 3.0), passage_size=(1.0, 1.0), seed=5)
-    dirs = []
-    for name, cfg in (("easy", easy), ("mid", mid), ("hard", hard)):
-        write_level(layout(cfg, 0, name=name), tmp_path / name, with_map=False)
-        dirs.append(tmp_path / name)
-    assert corridor_weights(dirs, "uniform") is None
-    w = corridor_weights(dirs, "difficulty")
+    levels = [layout(cfg, 0, name=name) for name, cfg in
+              (("easy", easy), ("mid", mid), ("hard", hard))]
+    assert corridor_weights(levels, "uniform") is None
+    w = corridor_weights(levels, "difficulty")
     assert w == pytest.approx(np.array([1.0, 2.5, 4.0]) / 7.5)
+
+
+def test_lazy_corridors_are_prepared_when_drawn_and_resume_the_same(tmp_path):
+    """dagger.lazy_corridors: only drawn corridors are written and checked (recorded in
+    teacher_check.json), and a run resumed after round 1 ends with the same weights and the
+    same verdicts as an uninterrupted one."""
+    def cfg(steps):
+        return resolve_config("dagger_pilot", overrides={
+            "ppo.total_timesteps": steps, "ppo.seed": 5, "dagger.steps_per_round": 200,
+            "dagger.batch_size": 32, "dagger.max_updates_per_round": 2,
+            "dagger.train_levels": 50, "dagger.val_levels": 1, "dagger.lazy_corridors": True,
+            "curriculum.random.walls": 1})
+
+    whole = train(cfg(400), tmp_path / "whole", progress=False)
+    written = sorted(p.name for p in (tmp_path / "whole" / "levels" / "train").iterdir())
+    check = json.loads((tmp_path / "whole" / "teacher_check.json").read_text())
+    assert 0 < len(written) < 50 and check["flown"] == len(written) and check["lazy"]
+    assert sorted(f"train_{int(i):05d}" for i in check["verdicts"]) == written
+    train(cfg(200), tmp_path / "split", progress=False)
+    resumed = train(cfg(400), tmp_path / "split", resume=True, progress=False)
+    a, b = (load_checkpoint(r.final_checkpoint)["model"] for r in (whole, resumed))
+    assert all(torch.equal(a[k], b[k]) for k in a)
+    assert json.loads((tmp_path / "split" / "teacher_check.json").read_text()) == check

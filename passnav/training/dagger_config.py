@@ -80,6 +80,10 @@ class DaggerConfig(StrictModel):
         "weighted toward the long, narrow and close ones: weight 1 + z_walls + z_narrow + "
         "z_close, each z in [0, 1] from the corridor's rank between the training corridors' "
         "easiest and hardest (so the hardest corridor is drawn 4x as often as the easiest).")
+    lazy_corridors: bool = Field(
+        False, description="Write and check a training corridor when a round first draws it "
+        "(passnav.training.corridors), not all train_levels before round 1: a run pays only "
+        "for the corridors it flies (curriculum.kind random).")
     teacher: TeacherConfig = Field(default_factory=TeacherConfig,
                                    description="The scripted teacher's settings.")
     check_teacher: bool = Field(True, description="Fly the teacher once on every training "

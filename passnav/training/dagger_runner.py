@@ -38,8 +38,8 @@ import torch
 from passnav.core.errors import PassnavError, notice
 from passnav.core.files import atomic_write_bytes
 from passnav.envs.passage_nav import PassageNavEnv
-from passnav.levels.generator import layout
-from passnav.levels.model import LEVEL_FILE, discover_all, load_level
+from passnav.levels.generator import GeneratorConfig, layout
+from passnav.levels.model import LEVEL_FILE, Level, discover_all, load_level
 from passnav.levels.writers import write_level
 from passnav.rl.checkpoint import set_rng_state, training_checkpoint, write_checkpoint
 from passnav.rl.episodes import episode_stats, evaluate_policy
@@ -55,6 +55,7 @@ from passnav.rl.ppo import seed_everything
 from passnav.teachers.flyable import fly_scripted
 from passnav.teachers.scripted import ScriptedTeacher
 from passnav.training.config import TrainConfig
+from passnav.training.corridors import CorridorPool
 from passnav.training.periodic_eval import eval_seed
 from passnav.training.run_dir import MetricsCSV, TrainResult, fmt, progress_bar
 
@@ -88,23 +89,41 @@ def split_validation(dirs: list[Path], val_levels: int) -> tuple[list[Path], lis
     return dirs[:-n_val], dirs[-n_val:]
 
 
-def _corridors(cfg: TrainConfig, root: Path) -> tuple[list[Path], list[Path]]:
-    """The training and validation level directories (generated once, reused on resume)."""
+def _generator(cfg: TrainConfig) -> GeneratorConfig:
+    """The run's corridor generator: curriculum.random with its seed + ppo.seed."""
+    base = cfg.curriculum.random
+    return base.model_copy(update={"seed": base.seed + cfg.ppo.seed})
+
+
+def _corridors(cfg: TrainConfig, root: Path, train: bool = True
+               ) -> tuple[list[Path], list[Path]]:
+    """The training and validation level directories (generated once, reused on resume);
+    ``train=False`` writes the validation corridors only (lazy training corridors)."""
     d = cfg.dagger
     if cfg.curriculum.kind == "none":
         return split_validation(discover_all(cfg.levels), d.val_levels)
-    base = cfg.curriculum.random
-    gen = base.model_copy(update={"seed": base.seed + cfg.ppo.seed})
+    gen = _generator(cfg)
     paths = []
     for index in range(d.train_levels + d.val_levels):
         kind = "train" if index < d.train_levels else "val"
         out = root / kind / f"{kind}_{index:05d}"
-        if not (out / LEVEL_FILE).exists():
+        if kind == "val" or train:
+            paths.append(out)
+        if (kind == "val" or train) and not (out / LEVEL_FILE).exists():
             level = layout(gen, index, name=out.name, training=True)
             write_level(level, out, force=True, with_map=False,
                         sphere_subdivisions=gen.sphere_subdivisions)
-        paths.append(out)
-    return paths[: d.train_levels], paths[d.train_levels:]
+    n_train = d.train_levels if train else 0
+    return paths[:n_train], paths[n_train:]
+
+
+def _check_env(cfg: TrainConfig) -> dict:
+    """The env of the teacher check: the run's, with its largest wind and tilt."""
+    env_cfg = cfg.env.model_dump(mode="json")
+    dist = env_cfg["disturbances"]
+    dist["wind_accel"] = max(cfg.dagger.wind_max, dist["wind_accel"])
+    dist["camera_tilt_gain"] = max(cfg.dagger.tilt_max, dist["camera_tilt_gain"])
+    return env_cfg
 
 
 def _check_teacher(cfg: TrainConfig, teacher: ScriptedTeacher, train_dirs: list[Path],
@@ -115,10 +134,8 @@ def _check_teacher(cfg: TrainConfig, teacher: ScriptedTeacher, train_dirs: list[
     if report.exists():
         kept = set(json.loads(report.read_text())["kept"])
         return [p for p in train_dirs if p.name in kept]
-    env_cfg = cfg.env.model_dump(mode="json")
+    env_cfg = _check_env(cfg)
     dist = env_cfg["disturbances"]
-    dist["wind_accel"] = max(cfg.dagger.wind_max, dist["wind_accel"])
-    dist["camera_tilt_gain"] = max(cfg.dagger.tilt_max, dist["camera_tilt_gain"])
     levels = [load_level(p) for p in train_dirs]
     env = PassageNavEnv(level=levels, config=env_cfg)
     try:
@@ -162,13 +179,13 @@ def _reload_dataset(dataset: AggregateDataset, ckpt_dir: Path, rounds: int,
         stale.unlink()
 
 
-def corridor_weights(train_dirs: list[Path], mixture: str) -> np.ndarray | None:
+def corridor_weights(levels: list[Level], mixture: str) -> np.ndarray | None:
     """The draw probabilities of ``dagger.mixture`` over the training corridors (None:
     uniform): ``1 + z_walls + z_narrow + z_close``, normalised, each z the corridor's place
     between the easiest and the hardest training corridor on that measure."""
     if mixture == "uniform":
         return None
-    m = [load_level(p, check_files=False).difficulty() for p in train_dirs]
+    m = [level.difficulty() for level in levels]
 
     def z(values: list[float], harder_is_larger: bool) -> np.ndarray:
         v = np.array(values, float)
@@ -189,12 +206,13 @@ def beta_at(cfg: TrainConfig, round_index: int) -> float:
 
 
 def collect_round(env: PassageNavEnv, policy: ActorCritic, teacher: ScriptedTeacher,
-                  train_dirs: list[Path], cfg: TrainConfig, round_index: int,
+                  train_dirs: list[Path] | CorridorPool, cfg: TrainConfig, round_index: int,
                   weights: np.ndarray | None = None
                   ) -> tuple[dict[str, float], np.ndarray, np.ndarray]:
     """One round of collection (steps_per_round steps): its stats, the observations
     (steps, C, H, W) and the teacher's labels (steps, 2) of every state, whoever flew it.
-    ``weights``: the corridors' draw probabilities (:func:`corridor_weights`; None: uniform)."""
+    ``train_dirs``: the corridors, or a :class:`CorridorPool` that prepares them when drawn;
+    ``weights``: their draw probabilities (:func:`corridor_weights`; None: uniform)."""
     d = cfg.dagger
     rng = np.random.default_rng([cfg.ppo.seed, round_index, 0xDA66E4])
     beta = beta_at(cfg, round_index)
@@ -203,8 +221,11 @@ def collect_round(env: PassageNavEnv, policy: ActorCritic, teacher: ScriptedTeac
     finished = []
     obs_batch, label_batch = [], []
     while steps < d.steps_per_round:
-        path = train_dirs[int(rng.integers(len(train_dirs)) if weights is None
-                              else rng.choice(len(train_dirs), p=weights))]
+        if isinstance(train_dirs, CorridorPool):
+            path = train_dirs.draw(rng, weights)
+        else:
+            path = train_dirs[int(rng.integers(len(train_dirs)) if weights is None
+                                  else rng.choice(len(train_dirs), p=weights))]
         env.pending_level = {
             "id": path.name, "path": str(path),
             "noise": float(rng.uniform(0, d.noise_max)) if d.noise_max > 0 else None,
@@ -267,12 +288,22 @@ def train_dagger(cfg: TrainConfig, out_dir: Path, checkpoint: dict | None,
     if cfg.ppo.torch_threads is not None:
         torch.set_num_threads(cfg.ppo.torch_threads)
     teacher = ScriptedTeacher(d.teacher)
-    train_dirs, val_dirs = _corridors(cfg, out_dir / "levels")
-    if d.check_teacher:
-        train_dirs = _check_teacher(cfg, teacher, train_dirs, out_dir)
-    weights = corridor_weights(train_dirs, d.mixture)
+    lazy = d.lazy_corridors and cfg.curriculum.kind == "random"
+    train_dirs, val_dirs = _corridors(cfg, out_dir / "levels", train=not lazy)
+    pool = None
+    if lazy:
+        pool = CorridorPool(_generator(cfg), d.train_levels, out_dir / "levels" / "train",
+                            teacher if d.check_teacher else None, _check_env(cfg),
+                            cfg.ppo.seed, out_dir / "teacher_check.json")
+        weights = corridor_weights(pool.layouts(), d.mixture)
+    else:
+        if d.check_teacher:
+            train_dirs = _check_teacher(cfg, teacher, train_dirs, out_dir)
+        weights = corridor_weights([load_level(p, check_files=False) for p in train_dirs],
+                                   d.mixture)
     env_cfg = cfg.env.model_dump(mode="json")
-    env = PassageNavEnv(level=[load_level(p) for p in train_dirs[:1]], config=env_cfg)
+    env = PassageNavEnv(level=[load_level(p) for p in (train_dirs or val_dirs)[:1]],
+                        config=env_cfg)
     val_env = _ValEnv(level=[load_level(p) for p in val_dirs], config=env_cfg)
     policy = actor_critic_for(env.observation_space.shape, cfg.ppo.log_std_init)
     optimizer = torch.optim.Adam(actor_parameters(policy, d.loss == "nll"), lr=d.learning_rate)
@@ -304,8 +335,10 @@ def train_dagger(cfg: TrainConfig, out_dir: Path, checkpoint: dict | None,
                                 reward="-", cur="dagger")
             for k in range(done, rounds):
                 t0 = time.perf_counter()
-                stats, obs, labels = collect_round(env, policy, teacher, train_dirs, cfg, k,
-                                                   weights)
+                stats, obs, labels = collect_round(env, policy, teacher, pool or train_dirs,
+                                                   cfg, k, weights)
+                if pool is not None:
+                    pool.save()
                 dataset.add(obs, labels)
                 save_round(ckpt_dir / DATASET_DIR, k + 1, obs, labels)
                 del obs, labels
@@ -336,6 +369,8 @@ def train_dagger(cfg: TrainConfig, out_dir: Path, checkpoint: dict | None,
         env.close()
         val_env.close()
         metrics.close()
+        if pool is not None:
+            pool.close()
     plot_dagger_curves(out_dir / "metrics.csv", out_dir / "training_curves.png")
     return TrainResult(out_dir, rounds * d.steps_per_round, rounds, final, best)
 
