@@ -302,7 +302,7 @@ def test_eval_wind_and_tilt_reach_the_env_and_bad_values_fail_in_one_line(tmp_pa
 
 def test_the_difficulty_mixture_draws_the_hard_corridors_four_times_as_often():
     from passnav.levels.generator import GeneratorConfig, layout
-    from passnav.training.dagger_runner import corridor_weights
+    from passnav.training.corridors import corridor_weights
 
     easy = GeneratorConfig(walls=2, spacing=(6.0, 6.0), passage_size=(2.4, 2.4), seed=5)
     mid = GeneratorConfig(walls=5, spacing=(4.5, 4.5), passage_size=(1.7, 1.7), seed=5)

@@ -7,7 +7,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from passnav.training.config import resolve_config, resolve_run
-from passnav.training.dagger_runner import split_validation
+from passnav.training.corridors import split_validation
 
 
 def test_bare_curriculum_preset_pilot_and_algo_dagger_are_one_run():

@@ -1,4 +1,10 @@
-"""A DAgger run's training corridors, prepared when a round first draws them.
+"""A DAgger run's corridors: generated from the training stream (or split from given levels),
+checked by the teacher, weighted by difficulty, and (lazily) prepared when first drawn.
+
+:func:`corridors` writes the training and validation corridors of ``curriculum.random``
+(``RUN/levels/train/``, ``RUN/levels/val/``) or splits the given levels (kind none);
+:func:`check_teacher` flies the teacher on every training corridor with the run's largest
+disturbances and keeps those it flies; :func:`corridor_weights` is ``dagger.mixture``.
 
 With ``dagger.lazy_corridors`` a run does not write and check all ``train_levels`` corridors
 before its first round: a corridor is written (``RUN/levels/train/train_NNNNN``) and flown
@@ -18,13 +24,15 @@ from pathlib import Path
 
 import numpy as np
 
+from passnav.core.errors import notice
 from passnav.core.files import atomic_write_bytes
 from passnav.envs.passage_nav import PassageNavEnv
 from passnav.levels.generator import GeneratorConfig, layout
-from passnav.levels.model import LEVEL_FILE, Level, load_level
+from passnav.levels.model import LEVEL_FILE, Level, discover_all, load_level
 from passnav.levels.writers import write_level
 from passnav.teachers.flyable import fly_scripted
 from passnav.teachers.scripted import ScriptedTeacher
+from passnav.training.config import TrainConfig
 
 #: Draws of a failed corridor before a round gives up (a teacher that fails everything).
 MAX_REDRAWS = 1000
@@ -98,3 +106,104 @@ class CorridorPool:
         if self._env is not None:
             self._env.close()
             self._env = None
+
+
+#: At most this share of the given corridors is held back for validation (kind none).
+VAL_SHARE = 0.2
+
+
+def split_validation(dirs: list[Path], val_levels: int) -> tuple[list[Path], list[Path]]:
+    """Training and validation corridors of a given level set: the last ``val_levels`` (at
+    most :data:`VAL_SHARE` of them) are held back and never trained on. Fewer than 5
+    corridors cannot spare one: the student is then validated on its training corridors,
+    and the run says so."""
+    n_val = min(val_levels, int(len(dirs) * VAL_SHARE))
+    if n_val == 0:
+        notice(f"{len(dirs)} training corridor(s): too few to hold validation corridors back; "
+               "validating on the training corridors")
+        return dirs, dirs
+    return dirs[:-n_val], dirs[-n_val:]
+
+
+def generator(cfg: TrainConfig) -> GeneratorConfig:
+    """The run's corridor generator: curriculum.random with its seed + ppo.seed."""
+    base = cfg.curriculum.random
+    return base.model_copy(update={"seed": base.seed + cfg.ppo.seed})
+
+
+def corridors(cfg: TrainConfig, root: Path, train: bool = True
+               ) -> tuple[list[Path], list[Path]]:
+    """The training and validation level directories (generated once, reused on resume);
+    ``train=False`` writes the validation corridors only (lazy training corridors)."""
+    d = cfg.dagger
+    if cfg.curriculum.kind == "none":
+        return split_validation(discover_all(cfg.levels), d.val_levels)
+    gen = generator(cfg)
+    paths = []
+    for index in range(d.train_levels + d.val_levels):
+        kind = "train" if index < d.train_levels else "val"
+        out = root / kind / f"{kind}_{index:05d}"
+        if kind == "val" or train:
+            paths.append(out)
+        if (kind == "val" or train) and not (out / LEVEL_FILE).exists():
+            level = layout(gen, index, name=out.name, training=True)
+            write_level(level, out, force=True, with_map=False,
+                        sphere_subdivisions=gen.sphere_subdivisions)
+    n_train = d.train_levels if train else 0
+    return paths[:n_train], paths[n_train:]
+
+
+def check_env(cfg: TrainConfig) -> dict:
+    """The env of the teacher check: the run's, with its largest wind and tilt."""
+    env_cfg = cfg.env.model_dump(mode="json")
+    dist = env_cfg["disturbances"]
+    dist["wind_accel"] = max(cfg.dagger.wind_max, dist["wind_accel"])
+    dist["camera_tilt_gain"] = max(cfg.dagger.tilt_max, dist["camera_tilt_gain"])
+    return env_cfg
+
+
+def check_teacher(cfg: TrainConfig, teacher: ScriptedTeacher, train_dirs: list[Path],
+                   out_dir: Path) -> list[Path]:
+    """Fly the teacher once per training corridor (wind_max and tilt_max on); keep those it
+    flies."""
+    report = out_dir / "teacher_check.json"
+    if report.exists():
+        kept = set(json.loads(report.read_text())["kept"])
+        return [p for p in train_dirs if p.name in kept]
+    env_cfg = check_env(cfg)
+    dist = env_cfg["disturbances"]
+    levels = [load_level(p) for p in train_dirs]
+    env = PassageNavEnv(level=levels, config=env_cfg)
+    try:
+        flights = [fly_scripted(env, cfg.ppo.seed + i, lvl, teacher)
+                   for i, lvl in enumerate(levels)]
+    finally:
+        env.close()
+    kept = [p for p, f in zip(train_dirs, flights, strict=True) if f.success]
+    atomic_write_bytes(report, json.dumps({
+        "teacher": cfg.dagger.teacher.model_dump(), "disturbances": dist,
+        "flown": len(flights), "succeeded": len(kept),
+        "failed": [p.name for p, f in zip(train_dirs, flights, strict=True) if not f.success],
+        "kept": [p.name for p in kept]}, indent=1).encode())
+    return kept
+
+
+def corridor_weights(levels: list[Level], mixture: str) -> np.ndarray | None:
+    """The draw probabilities of ``dagger.mixture`` over the training corridors (None:
+    uniform): ``1 + z_walls + z_narrow + z_close``, normalised, each z the corridor's place
+    between the easiest and the hardest training corridor on that measure."""
+    if mixture == "uniform":
+        return None
+    m = [level.difficulty() for level in levels]
+
+    def z(values: list[float], harder_is_larger: bool) -> np.ndarray:
+        v = np.array(values, float)
+        lo, hi = np.nanmin(v), np.nanmax(v)
+        if not np.isfinite(lo) or hi <= lo:
+            return np.zeros(len(v))
+        out = (v - lo) / (hi - lo)
+        return np.nan_to_num(out if harder_is_larger else 1.0 - out, nan=0.0)
+
+    w = (1.0 + z([x["walls"] for x in m], True) + z([x["passage"] for x in m], False)
+         + z([x["spacing"] for x in m], False))
+    return w / w.sum()

@@ -78,3 +78,25 @@ def plot_training_curves(metrics_csv: str | Path, out_png: str | Path) -> Path:
             ax.grid(alpha=0.3)
     fig.savefig(out_png, dpi=100)
     return Path(out_png)
+
+
+def plot_dagger_curves(metrics_csv: Path, out_png: Path) -> Path:
+    """Loss, validation and rollout success, and the student's share vs env steps."""
+    from matplotlib.figure import Figure
+
+    rows = read_metrics(metrics_csv)
+    steps = [r["global_step"] for r in rows]
+    fig = Figure(figsize=(10, 7), layout="constrained")
+    panels = ((("loss", "last epoch"), ("loss_first_epoch", "first epoch")),
+              (("val_success_rate", "validation (student)"), ("success_rate", "rollouts (mixed)")),
+              (("val_collision_rate", "validation collisions"),),
+              (("student_share", "student's share of steps"), ("beta", "beta")))
+    titles = ("imitation loss", "success rate", "collision rate", "who flies")
+    for ax, lines, title in zip(fig.subplots(2, 2).flat, panels, titles, strict=True):
+        for key, label in lines:
+            ax.plot(steps, [r[key] for r in rows], "o-", ms=3, label=label)
+        ax.set(title=title, xlabel="env steps")
+        ax.grid(alpha=0.3)
+        ax.legend()
+    fig.savefig(out_png, dpi=100)
+    return Path(out_png)

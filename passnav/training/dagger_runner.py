@@ -27,7 +27,6 @@ rounds last.pt counts, and a round written after it (a kill between the two) is 
 
 from __future__ import annotations
 
-import json
 import math
 import time
 from pathlib import Path
@@ -36,11 +35,8 @@ import numpy as np
 import torch
 
 from passnav.core.errors import PassnavError, notice
-from passnav.core.files import atomic_write_bytes
 from passnav.envs.passage_nav import PassageNavEnv
-from passnav.levels.generator import GeneratorConfig, layout
-from passnav.levels.model import LEVEL_FILE, Level, discover_all, load_level
-from passnav.levels.writers import write_level
+from passnav.levels.model import load_level
 from passnav.rl.checkpoint import set_rng_state, training_checkpoint, write_checkpoint
 from passnav.rl.episodes import episode_stats, evaluate_policy
 from passnav.rl.imitation import (
@@ -52,10 +48,17 @@ from passnav.rl.imitation import (
 )
 from passnav.rl.networks import ActorCritic, actor_critic_for, policy_actor
 from passnav.rl.ppo import seed_everything
-from passnav.teachers.flyable import fly_scripted
 from passnav.teachers.scripted import ScriptedTeacher
 from passnav.training.config import TrainConfig
-from passnav.training.corridors import CorridorPool
+from passnav.training.corridors import (
+    CorridorPool,
+    check_env,
+    check_teacher,
+    corridor_weights,
+    corridors,
+    generator,
+)
+from passnav.training.curves import plot_dagger_curves
 from passnav.training.periodic_eval import eval_seed
 from passnav.training.run_dir import MetricsCSV, TrainResult, fmt, progress_bar
 
@@ -70,86 +73,6 @@ DAGGER_COLUMNS = (
 ``student_share`` the fraction of steps flown by the student, ``loss`` the last epoch's."""
 
 VAL_COLUMNS = ("val_success_rate", "val_collision_rate", "val_passages_mean")
-
-
-#: At most this share of the given corridors is held back for validation (kind none).
-VAL_SHARE = 0.2
-
-
-def split_validation(dirs: list[Path], val_levels: int) -> tuple[list[Path], list[Path]]:
-    """Training and validation corridors of a given level set: the last ``val_levels`` (at
-    most :data:`VAL_SHARE` of them) are held back and never trained on. Fewer than 5
-    corridors cannot spare one: the student is then validated on its training corridors,
-    and the run says so."""
-    n_val = min(val_levels, int(len(dirs) * VAL_SHARE))
-    if n_val == 0:
-        notice(f"{len(dirs)} training corridor(s): too few to hold validation corridors back; "
-               "validating on the training corridors")
-        return dirs, dirs
-    return dirs[:-n_val], dirs[-n_val:]
-
-
-def _generator(cfg: TrainConfig) -> GeneratorConfig:
-    """The run's corridor generator: curriculum.random with its seed + ppo.seed."""
-    base = cfg.curriculum.random
-    return base.model_copy(update={"seed": base.seed + cfg.ppo.seed})
-
-
-def _corridors(cfg: TrainConfig, root: Path, train: bool = True
-               ) -> tuple[list[Path], list[Path]]:
-    """The training and validation level directories (generated once, reused on resume);
-    ``train=False`` writes the validation corridors only (lazy training corridors)."""
-    d = cfg.dagger
-    if cfg.curriculum.kind == "none":
-        return split_validation(discover_all(cfg.levels), d.val_levels)
-    gen = _generator(cfg)
-    paths = []
-    for index in range(d.train_levels + d.val_levels):
-        kind = "train" if index < d.train_levels else "val"
-        out = root / kind / f"{kind}_{index:05d}"
-        if kind == "val" or train:
-            paths.append(out)
-        if (kind == "val" or train) and not (out / LEVEL_FILE).exists():
-            level = layout(gen, index, name=out.name, training=True)
-            write_level(level, out, force=True, with_map=False,
-                        sphere_subdivisions=gen.sphere_subdivisions)
-    n_train = d.train_levels if train else 0
-    return paths[:n_train], paths[n_train:]
-
-
-def _check_env(cfg: TrainConfig) -> dict:
-    """The env of the teacher check: the run's, with its largest wind and tilt."""
-    env_cfg = cfg.env.model_dump(mode="json")
-    dist = env_cfg["disturbances"]
-    dist["wind_accel"] = max(cfg.dagger.wind_max, dist["wind_accel"])
-    dist["camera_tilt_gain"] = max(cfg.dagger.tilt_max, dist["camera_tilt_gain"])
-    return env_cfg
-
-
-def _check_teacher(cfg: TrainConfig, teacher: ScriptedTeacher, train_dirs: list[Path],
-                   out_dir: Path) -> list[Path]:
-    """Fly the teacher once per training corridor (wind_max and tilt_max on); keep those it
-    flies."""
-    report = out_dir / "teacher_check.json"
-    if report.exists():
-        kept = set(json.loads(report.read_text())["kept"])
-        return [p for p in train_dirs if p.name in kept]
-    env_cfg = _check_env(cfg)
-    dist = env_cfg["disturbances"]
-    levels = [load_level(p) for p in train_dirs]
-    env = PassageNavEnv(level=levels, config=env_cfg)
-    try:
-        flights = [fly_scripted(env, cfg.ppo.seed + i, lvl, teacher)
-                   for i, lvl in enumerate(levels)]
-    finally:
-        env.close()
-    kept = [p for p, f in zip(train_dirs, flights, strict=True) if f.success]
-    atomic_write_bytes(report, json.dumps({
-        "teacher": cfg.dagger.teacher.model_dump(), "disturbances": dist,
-        "flown": len(flights), "succeeded": len(kept),
-        "failed": [p.name for p, f in zip(train_dirs, flights, strict=True) if not f.success],
-        "kept": [p.name for p in kept]}, indent=1).encode())
-    return kept
 
 
 #: The folder (in checkpoints/) of the per-round sample files.
@@ -177,27 +100,6 @@ def _reload_dataset(dataset: AggregateDataset, ckpt_dir: Path, rounds: int,
         notice(f"{stale}: samples of a round after the last checkpoint (a kill before "
                "last.pt was written); discarded, the round is collected again")
         stale.unlink()
-
-
-def corridor_weights(levels: list[Level], mixture: str) -> np.ndarray | None:
-    """The draw probabilities of ``dagger.mixture`` over the training corridors (None:
-    uniform): ``1 + z_walls + z_narrow + z_close``, normalised, each z the corridor's place
-    between the easiest and the hardest training corridor on that measure."""
-    if mixture == "uniform":
-        return None
-    m = [level.difficulty() for level in levels]
-
-    def z(values: list[float], harder_is_larger: bool) -> np.ndarray:
-        v = np.array(values, float)
-        lo, hi = np.nanmin(v), np.nanmax(v)
-        if not np.isfinite(lo) or hi <= lo:
-            return np.zeros(len(v))
-        out = (v - lo) / (hi - lo)
-        return np.nan_to_num(out if harder_is_larger else 1.0 - out, nan=0.0)
-
-    w = (1.0 + z([x["walls"] for x in m], True) + z([x["passage"] for x in m], False)
-         + z([x["spacing"] for x in m], False))
-    return w / w.sum()
 
 
 def beta_at(cfg: TrainConfig, round_index: int) -> float:
@@ -289,16 +191,16 @@ def train_dagger(cfg: TrainConfig, out_dir: Path, checkpoint: dict | None,
         torch.set_num_threads(cfg.ppo.torch_threads)
     teacher = ScriptedTeacher(d.teacher)
     lazy = d.lazy_corridors and cfg.curriculum.kind == "random"
-    train_dirs, val_dirs = _corridors(cfg, out_dir / "levels", train=not lazy)
+    train_dirs, val_dirs = corridors(cfg, out_dir / "levels", train=not lazy)
     pool = None
     if lazy:
-        pool = CorridorPool(_generator(cfg), d.train_levels, out_dir / "levels" / "train",
-                            teacher if d.check_teacher else None, _check_env(cfg),
+        pool = CorridorPool(generator(cfg), d.train_levels, out_dir / "levels" / "train",
+                            teacher if d.check_teacher else None, check_env(cfg),
                             cfg.ppo.seed, out_dir / "teacher_check.json")
         weights = corridor_weights(pool.layouts(), d.mixture)
     else:
         if d.check_teacher:
-            train_dirs = _check_teacher(cfg, teacher, train_dirs, out_dir)
+            train_dirs = check_teacher(cfg, teacher, train_dirs, out_dir)
         weights = corridor_weights([load_level(p, check_files=False) for p in train_dirs],
                                    d.mixture)
     env_cfg = cfg.env.model_dump(mode="json")
@@ -373,27 +275,3 @@ def train_dagger(cfg: TrainConfig, out_dir: Path, checkpoint: dict | None,
             pool.close()
     plot_dagger_curves(out_dir / "metrics.csv", out_dir / "training_curves.png")
     return TrainResult(out_dir, rounds * d.steps_per_round, rounds, final, best)
-
-
-def plot_dagger_curves(metrics_csv: Path, out_png: Path) -> Path:
-    """Loss, validation and rollout success, and the student's share vs env steps."""
-    from matplotlib.figure import Figure
-
-    from passnav.training.curves import read_metrics
-
-    rows = read_metrics(metrics_csv)
-    steps = [r["global_step"] for r in rows]
-    fig = Figure(figsize=(10, 7), layout="constrained")
-    panels = ((("loss", "last epoch"), ("loss_first_epoch", "first epoch")),
-              (("val_success_rate", "validation (student)"), ("success_rate", "rollouts (mixed)")),
-              (("val_collision_rate", "validation collisions"),),
-              (("student_share", "student's share of steps"), ("beta", "beta")))
-    titles = ("imitation loss", "success rate", "collision rate", "who flies")
-    for ax, lines, title in zip(fig.subplots(2, 2).flat, panels, titles, strict=True):
-        for key, label in lines:
-            ax.plot(steps, [r[key] for r in rows], "o-", ms=3, label=label)
-        ax.set(title=title, xlabel="env steps")
-        ax.grid(alpha=0.3)
-        ax.legend()
-    fig.savefig(out_png, dpi=100)
-    return Path(out_png)
