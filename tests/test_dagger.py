@@ -38,6 +38,24 @@ def mirrored(tmp_path_factory):
     return mirrored_set(tmp_path_factory.mktemp("mirrored"))
 
 
+#: Round 1 is not validated, round 2 (the last) is.
+EVERY2 = {"dagger.val_every": 2}
+
+
+@pytest.fixture(scope="module")
+def whole(mirrored, tmp_path_factory):
+    """An uninterrupted 2-round run, the reference of the resume tests."""
+    return train(dagger_config(mirrored, 800, **EVERY2), tmp_path_factory.mktemp("w") / "whole",
+                 progress=False)
+
+
+@pytest.fixture(scope="module")
+def student(mirrored, tmp_path_factory):
+    """A 1-round DAgger student, the start of the --init tests."""
+    return train(dagger_config(mirrored, 400), tmp_path_factory.mktemp("s") / "student",
+                 progress=False)
+
+
 @pytest.mark.slow
 def test_dagger_learns_what_no_constant_action_flies(mirrored, tmp_path):
     env = PassageNavEnv(level=mirrored)
@@ -61,18 +79,17 @@ def test_dagger_learns_what_no_constant_action_flies(mirrored, tmp_path):
     assert (tmp_path / "run" / "training_curves.png").stat().st_size > 0
 
 
-def test_resume_gives_the_same_dataset_and_weights(mirrored, tmp_path):
-    whole = train(dagger_config(mirrored, 800), tmp_path / "whole", progress=False)
-    train(dagger_config(mirrored, 400), tmp_path / "split", progress=False)
-    resumed = train(dagger_config(mirrored, 800), tmp_path / "split", resume=True,
+def test_resume_gives_the_same_dataset_and_weights(mirrored, whole, tmp_path):
+    train(dagger_config(mirrored, 400, **EVERY2), tmp_path / "split", progress=False)
+    resumed = train(dagger_config(mirrored, 800, **EVERY2), tmp_path / "split", resume=True,
                     progress=False)
     assert resumed.updates == whole.updates == 2
     a, b = (load_checkpoint(r.final_checkpoint)["model"] for r in (whole, resumed))
     assert all(torch.equal(a[k], b[k]) for k in a)
-    da, db = (_aggregate(tmp_path / run, 2) for run in ("whole", "split"))
+    da, db = (_aggregate(run, 2) for run in (whole.out_dir, tmp_path / "split"))
     assert np.array_equal(da[0], db[0]) and np.array_equal(da[1], db[1])
     assert len(da[1]) == 800
-    assert ((tmp_path / "whole" / "metrics.csv").read_text()
+    assert ((whole.out_dir / "metrics.csv").read_text()
             .count("\n") == (tmp_path / "split" / "metrics.csv").read_text().count("\n") == 3)
 
 
@@ -84,13 +101,12 @@ def _aggregate(run, rounds, cap_mb=2048.0):
 
 
 def test_a_kill_between_a_rounds_samples_and_its_checkpoint_collects_it_once(
-        mirrored, tmp_path, monkeypatch):
+        mirrored, whole, tmp_path, monkeypatch):
     """Round 2's samples are on disk, its last.pt is not: resume discards them, collects
     round 2 again, and ends where an uninterrupted run ends."""
     import passnav.training.dagger_runner as runner
 
-    every2 = {"dagger.val_every": 2}  # round 1 is not validated, round 2 (the last) is
-    whole = train(dagger_config(mirrored, 800, **every2), tmp_path / "whole", progress=False)
+    every2 = EVERY2
     real = runner.write_checkpoint
 
     def killed(ckpt, path):
@@ -108,7 +124,7 @@ def test_a_kill_between_a_rounds_samples_and_its_checkpoint_collects_it_once(
                     progress=False)
     a, b = (load_checkpoint(r.final_checkpoint)["model"] for r in (whole, resumed))
     assert all(torch.equal(a[k], b[k]) for k in a)
-    da, db = (_aggregate(tmp_path / run, 2) for run in ("whole", "killed"))
+    da, db = (_aggregate(run, 2) for run in (whole.out_dir, tmp_path / "killed"))
     assert np.array_equal(da[0], db[0]) and len(db[1]) == 800
     rows = read_metrics(tmp_path / "killed" / "metrics.csv")
     assert len(rows) == 2 and math.isnan(rows[0]["val_success_rate"])
@@ -143,7 +159,7 @@ def test_collection_is_dagger_not_behaviour_cloning(mirrored):
     from passnav.training.dagger_runner import beta_at, collect_round
 
     cfg = dagger_config(mirrored, 2400, **{"dagger.beta_start": 0.5, "dagger.beta_decay": 0.5,
-                                           "dagger.steps_per_round": 600})
+                                           "dagger.steps_per_round": 400})
     env = PassageNavEnv(level=mirrored, config=cfg.env.model_dump(mode="json"))
     said, flown = [], []
     inner = ScriptedTeacher(cfg.dagger.teacher)
@@ -170,7 +186,7 @@ def test_collection_is_dagger_not_behaviour_cloning(mirrored):
         executed = np.stack(flown)
         student = ~np.all(np.isclose(executed, labels, atol=1e-6), axis=1)
         assert abs(student.mean() - stats["student_share"]) < 0.02  # students' steps differ
-        assert obs.shape == (600, *env.observation_space.shape) and obs.dtype == np.uint8
+        assert obs.shape == (400, *env.observation_space.shape) and obs.dtype == np.uint8
     env.close()
 
 
@@ -190,8 +206,7 @@ def test_the_dataset_cap_holds_and_keeps_the_newest():
         data.add(np.zeros((1, *shape), np.float32), [[0, 0]])
 
 
-def test_init_loads_a_student_and_changes_only_what_it_says(mirrored, tmp_path):
-    student = train(dagger_config(mirrored, 400), tmp_path / "student", progress=False)
+def test_init_loads_a_student_and_changes_only_what_it_says(mirrored, student, tmp_path):
     ppo_overrides = {"levels": [str(mirrored)], "init": str(student.final_checkpoint),
                      "ppo.n_steps": 128, "ppo.batch_size": 64, "ppo.n_epochs": 2,
                      "ppo.total_timesteps": 128, "ppo.critic_warmup_updates": 1,
@@ -217,7 +232,8 @@ def test_init_loads_a_student_and_changes_only_what_it_says(mirrored, tmp_path):
     assert not torch.equal(before["actor_mean.4.weight"], moved_sd["actor_mean.4.weight"])
 
 
-def test_init_defaults_to_fine_tuning_and_loads_into_a_separate_critic(mirrored, tmp_path):
+def test_init_defaults_to_fine_tuning_and_loads_into_a_separate_critic(mirrored, student,
+                                                                       tmp_path):
     """--init alone is the finetune preset (small std, critic warm-up, anchor); a run with a
     separate critic starts both CNNs from the student's, and the anchor's weight and loss are
     in metrics.csv."""
@@ -228,7 +244,6 @@ def test_init_defaults_to_fine_tuning_and_loads_into_a_separate_critic(mirrored,
     assert (cfg.ppo.log_std_init, cfg.ppo.critic_warmup_updates, cfg.ppo.anchor_coef) == \
         (-1.5, 2, 1.0)
     assert resolve_run(None, None, {"init": "s.pt", "levels": ["x"]}).curriculum.kind == "none"
-    student = train(dagger_config(mirrored, 400), tmp_path / "student", progress=False)
     tuned = train(resolve_run(None, None, {
         "init": str(student.final_checkpoint), "levels": [str(mirrored)],
         "ppo.separate_critic": True, "ppo.n_steps": 128, "ppo.batch_size": 64,
@@ -320,18 +335,18 @@ def test_lazy_corridors_are_prepared_when_drawn_and_resume_the_same(tmp_path):
     same verdicts as an uninterrupted one."""
     def cfg(steps):
         return resolve_config("dagger_pilot", overrides={
-            "ppo.total_timesteps": steps, "ppo.seed": 5, "dagger.steps_per_round": 200,
+            "ppo.total_timesteps": steps, "ppo.seed": 5, "dagger.steps_per_round": 100,
             "dagger.batch_size": 32, "dagger.max_updates_per_round": 2,
             "dagger.train_levels": 50, "dagger.val_levels": 1, "dagger.lazy_corridors": True,
             "curriculum.random.walls": 1})
 
-    whole = train(cfg(400), tmp_path / "whole", progress=False)
+    whole = train(cfg(200), tmp_path / "whole", progress=False)
     written = sorted(p.name for p in (tmp_path / "whole" / "levels" / "train").iterdir())
     check = json.loads((tmp_path / "whole" / "teacher_check.json").read_text())
     assert 0 < len(written) < 50 and check["flown"] == len(written) and check["lazy"]
     assert sorted(f"train_{int(i):05d}" for i in check["verdicts"]) == written
-    train(cfg(200), tmp_path / "split", progress=False)
-    resumed = train(cfg(400), tmp_path / "split", resume=True, progress=False)
+    train(cfg(100), tmp_path / "split", progress=False)
+    resumed = train(cfg(200), tmp_path / "split", resume=True, progress=False)
     a, b = (load_checkpoint(r.final_checkpoint)["model"] for r in (whole, resumed))
     assert all(torch.equal(a[k], b[k]) for k in a)
     assert json.loads((tmp_path / "split" / "teacher_check.json").read_text()) == check
