@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 
 import pytest
-from helpers import LEVELS
+from helpers import LEVELS, passnav
 
 from passnav.core.errors import PassnavError
 from passnav.studies.compare import aggregate, plot_curves, write_table
@@ -121,6 +121,14 @@ def test_a_dagger_study_evaluates_its_conditions_and_times_its_training(tmp_path
     assert gap["seeds"] == [3] and gap["success_min"] == gap["success_per_seed"][0]
     assert gap["train_cpu_min_per_seed"][0] > 0
     assert "**min**" in (tmp_path / "s" / "summary.md").read_text()
+    # `passnav report` rewrites the same bytes from sweep.json alone
+    before = (tmp_path / "s" / "summary.md").read_bytes()
+    (tmp_path / "s" / "summary.md").unlink()
+    r = passnav("report", tmp_path / "s")
+    assert r.returncode == 0, r.stderr
+    assert (tmp_path / "s" / "summary.md").read_bytes() == before
+    r = passnav("report", tmp_path / "nothing")
+    assert r.returncode == 2 and "sweep.json" in r.stderr and "Traceback" not in r.stderr
     with pytest.raises(ValueError, match="duplicate"):
         SweepConfig.model_validate({"eval": {"conditions": [{"name": "a", "levels": ["x"]},
                                                             {"name": "a", "levels": ["y"]}]}})

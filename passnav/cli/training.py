@@ -186,14 +186,37 @@ def sweep_cmd(
 
     Each run is OUT/runs/NAME_sSEED (complete and resumable); finished runs are skipped on a
     rerun. A failed run is retried once and reported; it never stops the sweep. Writes
-    OUT/sweep.json and OUT/sweep.csv. Exit code 1 if any run failed twice.
+    OUT/sweep.json, OUT/sweep.csv and OUT/summary.{json,csv,md} (per seed, mean and min).
+    Exit code 1 if any run failed twice.
     """
     cfg = _sweep_config(config, backend, address, workers)
     results, failed = _run_sweep_with_progress(cfg, out)
     console.print(styled(("done", "green"), f": {len(results) - len(failed)}/{len(results)} "
-                  f"runs ok; {out}/sweep.csv"))
+                  f"runs ok; {out}/sweep.csv, {out}/summary.md"))
     if failed:
         raise typer.Exit(1)
+
+
+@app.command("report", short_help="Rewrite a sweep's summary from its results.")
+def report_cmd(
+    sweep: Path = typer.Argument(..., metavar="SWEEP_DIR", help="A sweep's --out directory."),
+) -> None:
+    """Rewrite SWEEP_DIR/summary.{json,csv,md} from SWEEP_DIR/sweep.json alone: every
+    evaluation per seed, the mean and the minimum, and the training CPU-minutes per seed.
+    The same results give the same bytes, so a committed summary can be checked."""
+    import json
+
+    from passnav.studies.report import seed_table, write_seed_table
+
+    path = sweep / "sweep.json"
+    if not path.is_file():
+        fail(f"{path}: no such file (run `passnav sweep --out {sweep}` first)")
+    try:
+        results = json.loads(path.read_text())
+    except ValueError as exc:
+        fail(f"{path}: not JSON ({exc})")
+    for written in write_seed_table(seed_table(results), sweep / "summary"):
+        console.print(f"wrote {written}")
 
 
 @app.command("compare", short_help="The paper's Table 2: rows x seeds.")
