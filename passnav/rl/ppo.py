@@ -19,7 +19,6 @@ the same ``step`` call, and its last observation and info come back in
 from __future__ import annotations
 
 import math
-import random
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -35,6 +34,7 @@ from torch import nn
 from passnav.rl.augment import photometric
 from passnav.rl.episodes import Episode, episode_stats, final_flag
 from passnav.rl.networks import ActorCritic, actor_critic_for
+from passnav.rl.seeding import seed_everything  # noqa: F401  (its old home; re-exported)
 
 
 class PPOConfig(BaseModel):
@@ -164,11 +164,6 @@ class Callback:
         return True
 
 
-def seed_everything(seed: int) -> None:
-    """Seed python, numpy and torch."""
-    random.seed(seed)
-    np.random.seed(seed)
-    torch.manual_seed(seed)
 
 
 def clip_range_at(progress: float, start: float, end: float) -> float:

@@ -47,7 +47,7 @@ from passnav.rl.imitation import (
     save_round,
 )
 from passnav.rl.networks import ActorCritic, actor_critic_for, policy_actor
-from passnav.rl.ppo import seed_everything
+from passnav.rl.seeding import seed_everything
 from passnav.teachers.scripted import ScriptedTeacher
 from passnav.training.config import TrainConfig
 from passnav.training.corridors import (

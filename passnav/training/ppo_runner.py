@@ -24,7 +24,8 @@ from passnav.curriculum.schedulers import Scheduler, describe, make_scheduler
 from passnav.curriculum.vec_feed import CurriculumVecEnv
 from passnav.rl.checkpoint import CheckpointError, load_policy, make_checkpoint, restore, write_checkpoint
 from passnav.rl.networks import policy_actor
-from passnav.rl.ppo import PPO, Callback, make_vector_env, seed_everything
+from passnav.rl.ppo import PPO, Callback, make_vector_env
+from passnav.rl.seeding import seed_everything
 from passnav.training.config import TrainConfig
 from passnav.training.curves import plot_training_curves
 from passnav.training.env_factory import EnvFactory

@@ -33,7 +33,7 @@ def _ppo(request: RunRequest) -> TrainResult:
 
 
 def _offpolicy(request: RunRequest) -> TrainResult:
-    from passnav.rl.ppo import seed_everything
+    from passnav.rl.seeding import seed_everything
     from passnav.training.env_factory import default_env_factory
     from passnav.training.offpolicy_runner import train_offpolicy
 
