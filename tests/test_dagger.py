@@ -127,8 +127,8 @@ def test_a_kill_between_a_rounds_samples_and_its_checkpoint_collects_it_once(
     da, db = (_aggregate(run, 2) for run in (whole.out_dir, tmp_path / "killed"))
     assert np.array_equal(da[0], db[0]) and len(db[1]) == 800
     rows = read_metrics(tmp_path / "killed" / "metrics.csv")
-    assert len(rows) == 2 and math.isnan(rows[0]["val_success_rate"])
-    assert not math.isnan(rows[1]["val_success_rate"])
+    assert len(rows) == 2 and math.isnan(rows[0]["eval_success_rate"])
+    assert not math.isnan(rows[1]["eval_success_rate"])
     assert load_checkpoint(tmp_path / "killed" / "checkpoints" / "best.pt")["update"] == 2
 
 

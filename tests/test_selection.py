@@ -34,3 +34,18 @@ def test_the_committed_pilot_runs_pick_seed_2026():
     (docs/results.md, "The shipped seed")."""
     runs = {s: PILOT / f"s{s}" / "metrics.csv" for s in (2024, 2025, 2026)}
     assert pick_seed(runs) == 2026
+
+
+def test_a_legacy_dagger_metrics_file_reads_and_resumes_under_the_new_names(tmp_path):
+    """DAgger's validation columns were val_* before 2026-12-17: read_metrics gives them as
+    eval_* too, and a resumed run's metrics.csv keeps their values under the new names."""
+    from passnav.training.curves import read_metrics
+    from passnav.training.dagger_runner import DAGGER_COLUMNS
+    from passnav.training.run_dir import MetricsCSV
+
+    path = _metrics(tmp_path / "metrics.csv", [0.5, 0.75, 1.0])
+    assert [r["eval_success_rate"] for r in read_metrics(path)] == [0.5, 0.75, 1.0]
+    MetricsCSV(path, keep_up_to_update=2, columns=DAGGER_COLUMNS).close()
+    rows = read_metrics(path)
+    assert [r["eval_success_rate"] for r in rows] == [0.5, 0.75]
+    assert "val_success_rate" not in path.read_text().splitlines()[0].split(",")

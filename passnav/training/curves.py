@@ -11,14 +11,29 @@ import matplotlib
 matplotlib.use("Agg")
 
 
+#: Columns renamed on 2026-12-17 (a DAgger run's validation is ``eval_*``, as every runner's
+#: periodic evaluation): :func:`read_metrics` gives old files the new names too.
+LEGACY_COLUMNS = {"val_success_rate": "eval_success_rate",
+                  "val_collision_rate": "eval_collision_rate",
+                  "val_passages_mean": "eval_passages_mean"}
+
+
+def legacy_keys(row: dict | None) -> dict | None:
+    """``row`` with the :data:`LEGACY_COLUMNS` keys also under their new names."""
+    if row is None:
+        return None
+    return {**row, **{new: row[old] for old, new in LEGACY_COLUMNS.items()
+                      if old in row and new not in row}}
+
+
 def read_metrics(path: str | Path) -> list[dict[str, float]]:
-    """metrics.csv rows as floats (empty cells -> NaN)."""
+    """metrics.csv rows as floats (empty cells -> NaN); renamed columns under both names."""
     with Path(path).open(newline="") as f:
         return [
-            {
+            legacy_keys({
                 key: float(value) if value not in ("", None) else math.nan
                 for key, value in row.items()
-            }
+            })
             for row in csv.DictReader(f)
         ]
 
@@ -88,8 +103,8 @@ def plot_dagger_curves(metrics_csv: Path, out_png: Path) -> Path:
     steps = [r["global_step"] for r in rows]
     fig = Figure(figsize=(10, 7), layout="constrained")
     panels = ((("loss", "last epoch"), ("loss_first_epoch", "first epoch")),
-              (("val_success_rate", "validation (student)"), ("success_rate", "rollouts (mixed)")),
-              (("val_collision_rate", "validation collisions"),),
+              (("eval_success_rate", "validation (student)"), ("success_rate", "rollouts (mixed)")),
+              (("eval_collision_rate", "validation collisions"),),
               (("student_share", "student's share of steps"), ("beta", "beta")))
     titles = ("imitation loss", "success rate", "collision rate", "who flies")
     for ax, lines, title in zip(fig.subplots(2, 2).flat, panels, titles, strict=True):

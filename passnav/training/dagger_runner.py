@@ -58,21 +58,24 @@ from passnav.training.corridors import (
     corridors,
     generator,
 )
-from passnav.training.curves import plot_dagger_curves
-from passnav.training.periodic_eval import eval_seed
+from passnav.training.curves import legacy_keys, plot_dagger_curves
+from passnav.training.periodic_eval import EVAL_KEYS, eval_seed, improves
 from passnav.training.run_dir import MetricsCSV, TrainResult, fmt, progress_bar
 
 DAGGER_COLUMNS = (
     "update", "global_step", "beta", "episodes", "success_rate", "collision_rate",
     "student_share", "dataset_size", "loss_first_epoch", "loss", "gradient_steps",
-    "val_success_rate", "val_collision_rate", "val_passages_mean", "steps_per_s",
+    *EVAL_KEYS, "eval_passages_mean", "steps_per_s",
     "collect_s", "fit_s",
 )
 """metrics.csv of a DAgger run: ``update`` is the round (1-based, rounds done),
 ``success_rate`` / ``collision_rate`` those of the round's (mixed) rollouts,
 ``student_share`` the fraction of steps flown by the student, ``loss`` the last epoch's."""
 
-VAL_COLUMNS = ("val_success_rate", "val_collision_rate", "val_passages_mean")
+VAL_COLUMNS = (*EVAL_KEYS, "eval_passages_mean")
+"""The validation columns: the ``eval_*`` of every runner (passnav.training.periodic_eval),
+and the mean passages passed. Runs made before 2026-12-17 wrote them as ``val_*``
+(:data:`passnav.training.curves.LEGACY_COLUMNS` reads those)."""
 
 
 #: The folder (in checkpoints/) of the per-round sample files.
@@ -160,9 +163,11 @@ def validate(policy: ActorCritic, env: PassageNavEnv, cfg: TrainConfig) -> dict[
     n = len(env.levels)
     episodes = evaluate_policy(policy_actor(policy), env, n, eval_seed(cfg))
     stats = episode_stats(episodes)
-    return {"val_success_rate": stats["success_rate"],
-            "val_collision_rate": stats["collision_rate"],
-            "val_passages_mean": float(np.mean([e.passages for e in episodes]))}
+    return {"eval_success_rate": stats["success_rate"],
+            "eval_collision_rate": stats["collision_rate"],
+            "eval_reward_mean": stats["ep_reward_mean"],
+            "eval_length_mean": stats["ep_length_mean"],
+            "eval_passages_mean": float(np.mean([e.passages for e in episodes]))}
 
 
 class _ValEnv(PassageNavEnv):
@@ -217,7 +222,7 @@ def train_dagger(cfg: TrainConfig, out_dir: Path, checkpoint: dict | None,
         policy.load_state_dict(checkpoint["model"])
         optimizer.load_state_dict(checkpoint["optimizer"])
         done = int(checkpoint["update"])
-        best = checkpoint.get("extra", {}).get("best_eval")
+        best = legacy_keys(checkpoint.get("extra", {}).get("best_eval"))
         fit_gen.set_state(checkpoint["extra"]["fit_generator"])
         _reload_dataset(dataset, ckpt_dir, done, d.steps_per_round)
         set_rng_state(checkpoint["rng"])
@@ -256,14 +261,13 @@ def train_dagger(cfg: TrainConfig, out_dir: Path, checkpoint: dict | None,
                        "dataset_size": dataset.size, **fit, **val,
                        "steps_per_s": d.steps_per_round / max(t1 - t0, 1e-9),
                        "collect_s": t1 - t0, "fit_s": t2 - t1}
-                if not math.isnan(val["val_success_rate"]) and (
-                        best is None or val["val_success_rate"] > best["val_success_rate"]):
+                if not math.isnan(val["eval_success_rate"]) and improves(val, best):
                     best = {**val, "update": k + 1}
                     save("best", k + 1)
                 save("last", k + 1)  # after the round's samples: never points past them
                 metrics.append(row)
                 bar.update(task, completed=(k + 1) * d.steps_per_round,
-                           sps=f"{row['steps_per_s']:.0f}", success=fmt(val["val_success_rate"]),
+                           sps=f"{row['steps_per_s']:.0f}", success=fmt(val["eval_success_rate"]),
                            reward=f"loss {fit['loss']:.3f}",
                            cur=f"round {k + 1}/{rounds} beta {stats['beta']:.2f}")
         final = save("final", rounds)

@@ -58,10 +58,13 @@ class MetricsCSV:
             self._file.flush()
 
     def _truncate(self, last_update: int) -> None:
-        """Keep complete rows with update <= last_update (a killed run may leave more)."""
+        """Keep complete rows with update <= last_update (a killed run may leave more); renamed
+        columns (``curves.LEGACY_COLUMNS``) move to their new names."""
+        from passnav.training.curves import legacy_keys
+
         with self.path.open(newline="") as f:
             rows = [
-                row
+                legacy_keys(row)
                 for row in csv.DictReader(f)
                 if None not in row.values()
                 and row["update"].isdigit()

@@ -20,8 +20,8 @@ TIE_BREAK_ROUNDS = 4
 def validation_scores(metrics_csv: str | Path) -> tuple[float, float]:
     """(the last validation's success, the mean of the last :data:`TIE_BREAK_ROUNDS`
     validations) of a DAgger run's ``metrics.csv`` (rounds without a validation skipped)."""
-    values = [r["val_success_rate"] for r in read_metrics(metrics_csv)
-              if not math.isnan(r.get("val_success_rate", math.nan))]
+    values = [r["eval_success_rate"] for r in read_metrics(metrics_csv)
+              if not math.isnan(r.get("eval_success_rate", math.nan))]
     if not values:
         raise ValueError(f"{metrics_csv}: no validated round")
     tail = values[-TIE_BREAK_ROUNDS:]
