@@ -16,7 +16,7 @@ trains a dummy algorithm through ``passnav train`` that way).
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -48,7 +48,7 @@ class Runner:
 
     Args:
         train: ``train(request) -> TrainResult``.
-        summary: one line for ``--help`` and docs.
+        summary: one line describing the algorithm.
         curricula: the ``curriculum.kind`` values it accepts (others fail in one line).
         last_checkpoint: the file in ``checkpoints/`` that makes a run resumable.
     """
@@ -57,7 +57,6 @@ class Runner:
     summary: str
     curricula: tuple[str, ...] = ("none",)
     last_checkpoint: str = "last.pt"
-    extra: dict[str, Any] = field(default_factory=dict)
 
 
 RUNNERS: dict[str, Runner] = {}
