@@ -36,6 +36,27 @@ def test_generate_from_config_file_with_flag_override(tmp_path):
     assert len(list((tmp_path / "o" / "level_000" / "meshes").iterdir())) == 2
 
 
+def test_generate_shift_bounds_take_metres_or_none(tmp_path):
+    """--max-lateral-shift none lifts the bound: consecutive passages then shift further
+    than the default 1.2 m allows (the wide space's corridors)."""
+    import yaml
+
+    def shifts(*flags):
+        out = tmp_path / "_".join(flags or ("default",))
+        r = passnav("generate", "--walls", 8, "--seed", 6, "--count", 4, "--no-map", *flags,
+                    "--out", out)
+        assert r.returncode == 0, r.stderr
+        ys = [[w["passage"]["y"] for w in yaml.safe_load((d / "level.yaml").read_text())["walls"]]
+              for d in sorted(out.iterdir())]
+        return max(abs(a - b) for y in ys for a, b in zip(y, y[1:]))
+
+    assert shifts() <= 1.2 + 1e-9 < shifts("--max-lateral-shift", "none")
+    assert shifts("--max-lateral-shift", "0.5") <= 0.5 + 1e-9
+    r = passnav("generate", "--max-lateral-shift", "far", "--out", tmp_path / "bad")
+    assert r.returncode == 2 and "--max-lateral-shift" in r.stderr and "far" in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1
+
+
 def test_bad_generator_input_is_one_line_error(tmp_path):
     cfg = tmp_path / "gen.yaml"
     cfg.write_text("shape: cube\nwals: 3\n")
