@@ -1,0 +1,3 @@
+offpolicy:
+  augment: shift
+  actor_preact_penalty: 0.1
