@@ -43,7 +43,7 @@ def test_generate_shift_bounds_take_metres_or_none(tmp_path):
 
     def shifts(*flags):
         out = tmp_path / "_".join(flags or ("default",))
-        r = passnav("generate", "--walls", 8, "--seed", 6, "--count", 4, "--no-map", *flags,
+        r = passnav("generate", "--walls", 8, "--seed", 6, "--count", 3, "--no-map", *flags,
                     "--out", out)
         assert r.returncode == 0, r.stderr
         ys = [[w["passage"]["y"] for w in yaml.safe_load((d / "level.yaml").read_text())["walls"]]

@@ -93,5 +93,5 @@ def test_an_unknown_precision_is_refused(tmp_path):
                               precision="float16"))
     r = passnav("eval", "--levels", ONE_WALL, "--sets", "1", "--episodes", "1",
                 "--precision", "half")
-    assert r.returncode == 2 and "--precision: expected float32 or float64" in r.stderr
-    assert "Traceback" not in r.stderr
+    assert r.returncode == 2 and "--precision" in r.stderr and "'half'" in r.stderr
+    assert "Traceback" not in r.stderr and len(r.stderr.strip().splitlines()) == 1

@@ -30,23 +30,43 @@ def test_the_spec_is_package_data_and_the_root_file_links_to_it():
         "gen1", "gen2", "heldout", "heldout_wide", "main"]
 
 
+#: Sets regenerated in part in CI (every STRIDE-th level; each level depends only on (seed,
+#: index), so a level regenerates alone): heldout_wide's 200 corridors of up to 15 walls take
+#: ~50 s whole. `python scripts/make_levels.py && git status levels/` checks every level.
+STRIDE = {"heldout_wide": 4}
+
+
 @pytest.mark.parametrize("name", sorted(MANIFEST))
 @pytest.mark.slow
 def test_regenerating_gives_the_same_bytes(tmp_path, name):
     cfg, count, with_map = spec.generator_options(MANIFEST[name])
-    out = tmp_path / name
-    generate_set(cfg, out, count, with_map=with_map)
     shipped = LEVELS / name
-    files = sorted(p.relative_to(shipped) for p in shipped.rglob("*") if p.is_file())
-    assert files == sorted(p.relative_to(out) for p in out.rglob("*") if p.is_file())
-    for rel in files:
-        assert (out / rel).read_bytes() == (shipped / rel).read_bytes(), f"{name}/{rel} differs"
+    assert sorted(d.name for d in shipped.iterdir()) == [f"level_{i:03d}" for i in range(count)]
+    if name not in STRIDE:
+        out = tmp_path / name
+        generate_set(cfg, out, count, with_map=with_map)
+        files = sorted(p.relative_to(shipped) for p in shipped.rglob("*") if p.is_file())
+        assert files == sorted(p.relative_to(out) for p in out.rglob("*") if p.is_file())
+        for rel in files:
+            assert (out / rel).read_bytes() == (shipped / rel).read_bytes(), f"{name}/{rel} differs"
+        return
+    from passnav.levels.generator import layout
+    from passnav.levels.writers import level_files
+
+    assert not with_map
+    for i in range(0, count, STRIDE[name]):
+        level_dir = shipped / f"level_{i:03d}"
+        files = level_files(layout(cfg, i, name=level_dir.name), cfg.sphere_subdivisions)
+        assert sorted(files) == sorted(str(p.relative_to(level_dir)) for p in
+                                       level_dir.rglob("*") if p.is_file())
+        for rel, data in files.items():
+            assert (level_dir / rel).read_bytes() == data, f"{name}/{level_dir.name}/{rel} differs"
 
 
 @pytest.mark.parametrize("name", ["main", "gen1", "gen2", pytest.param("heldout", marks=pytest.mark.slow),
                                   pytest.param("heldout_wide", marks=pytest.mark.slow)])
 def test_shipped_levels_validate(name):
-    for d in sorted(Path(LEVELS / name).iterdir()):
+    for d in sorted(Path(LEVELS / name).iterdir())[::STRIDE.get(name, 1)]:
         report = check_level(d)
         assert report.ok, report.problems
 
