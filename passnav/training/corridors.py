@@ -84,10 +84,10 @@ class CorridorPool:
         if self.teacher is None:
             return True
         if i not in self.verdict:
+            level = load_level(path)
             if self._env is None:
-                self._env = PassageNavEnv(level=[load_level(path)], config=self.check_env)
-            self.verdict[i] = fly_scripted(self._env, self.seed + i, load_level(path),
-                                           self.teacher).success
+                self._env = PassageNavEnv(level=[level], config=self.check_env)
+            self.verdict[i] = fly_scripted(self._env, self.seed + i, level, self.teacher).success
         return self.verdict[i]
 
     def save(self) -> None:

@@ -202,11 +202,12 @@ def train_dagger(cfg: TrainConfig, out_dir: Path, checkpoint: dict | None,
         pool = CorridorPool(generator(cfg), d.train_levels, out_dir / "levels" / "train",
                             teacher if d.check_teacher else None, check_env(cfg),
                             cfg.ppo.seed, out_dir / "teacher_check.json")
-        weights = corridor_weights(pool.layouts(), d.mixture)
-    else:
-        if d.check_teacher:
-            train_dirs = check_teacher(cfg, teacher, train_dirs, out_dir)
-        weights = corridor_weights([load_level(p, check_files=False) for p in train_dirs],
+    elif d.check_teacher:
+        train_dirs = check_teacher(cfg, teacher, train_dirs, out_dir)
+    weights = None  # uniform: no corridor needs laying out or loading for its weight
+    if d.mixture != "uniform":
+        weights = corridor_weights(pool.layouts() if pool is not None else
+                                   [load_level(p, check_files=False) for p in train_dirs],
                                    d.mixture)
     env_cfg = cfg.env.model_dump(mode="json")
     env = PassageNavEnv(level=[load_level(p) for p in (train_dirs or val_dirs)[:1]],
