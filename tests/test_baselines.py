@@ -36,7 +36,7 @@ def torch_zeros(shape):
 
 def tiny(algo, steps=64, **extra):
     return resolve_config("paper", None, {
-        "algo": algo, "ppo.total_timesteps": steps, "ppo.n_steps": 32, "ppo.batch_size": 32,
+        "algo": algo, "run.total_timesteps": steps, "ppo.n_steps": 32, "ppo.batch_size": 32,
         "levels": [LEVEL],
         "env.max_steps": 10, "eval_every_updates": 2, "eval_episodes": 1,
         "offpolicy.learning_starts": 48, "offpolicy.train_freq": 16, "offpolicy.batch_size": 8,
@@ -65,7 +65,7 @@ def test_one_update_smoke_run(tmp_path, algo):
 
 def test_depth_and_rgb_ppo(tmp_path):
     for obs in ("depth", "rgb"):
-        cfg = resolve_config("fast", None, {"ppo.total_timesteps": 32, "ppo.n_steps": 32,
+        cfg = resolve_config("fast", None, {"run.total_timesteps": 32, "ppo.n_steps": 32,
                                             "ppo.batch_size": 16, "ppo.n_epochs": 1,
                                             "levels": [LEVEL], "env.obs_mode": obs,
                                             "env.max_steps": 10, "eval_every_updates": 1,

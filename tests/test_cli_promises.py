@@ -70,7 +70,7 @@ def test_curriculum_alone_is_the_pilot_recipe_and_no_flag_is_the_paper(monkeypat
         assert result.exit_code == 0, result.output
     assert seen[0] == resolve_config("dagger_pilot")  # the shipped pilot's recipe, whole
     assert seen[0].algo == "dagger" and seen[0].curriculum.kind == "random"
-    assert seen[0].ppo.total_timesteps == 80_000
+    assert seen[0].run.total_timesteps == 80_000
     assert seen[1] == resolve_config("paper")  # Table 1 stays the plain default
 
 

@@ -175,7 +175,7 @@ def test_plr_scores_of_a_real_rollout_are_mean_abs_gae_of_each_episode(tmp_path)
 
 
 def tiny(tmp_path, kind, steps=128, **extra):
-    overrides = {"ppo.total_timesteps": steps, "ppo.n_steps": 64, "ppo.batch_size": 32,
+    overrides = {"run.total_timesteps": steps, "ppo.n_steps": 64, "ppo.batch_size": 32,
                  "ppo.n_epochs": 1, "eval_every_updates": 0, "levels": [str(LEVELS / "main" / "level_000")],
                  "env.max_steps": 20, "curriculum.kind": kind, **extra}
     return resolve_config("fast", None, overrides)

@@ -27,8 +27,8 @@ SEED = 700
 def dagger_config(levels, steps, **extra):
     """DAgger on the two mirrored corridors (curriculum none: it flies `levels`)."""
     return resolve_config("paper", overrides={
-        "algo": "dagger", "levels": [str(levels)], "ppo.total_timesteps": steps,
-        "ppo.seed": 3, "ppo.torch_threads": 1, "dagger.steps_per_round": 400,
+        "algo": "dagger", "levels": [str(levels)], "run.total_timesteps": steps,
+        "run.seed": 3, "run.torch_threads": 1, "dagger.steps_per_round": 400,
         "dagger.batch_size": 64, "dagger.epochs": 6, "dagger.learning_rate": 1e-3,
         "dagger.val_levels": 2, **extra})
 
@@ -209,8 +209,8 @@ def test_the_dataset_cap_holds_and_keeps_the_newest():
 def test_init_loads_a_student_and_changes_only_what_it_says(mirrored, student, tmp_path):
     ppo_overrides = {"levels": [str(mirrored)], "init": str(student.final_checkpoint),
                      "ppo.n_steps": 128, "ppo.batch_size": 64, "ppo.n_epochs": 2,
-                     "ppo.total_timesteps": 128, "ppo.critic_warmup_updates": 1,
-                     "ppo.log_std_init": -1.5, "ppo.torch_threads": 1,
+                     "run.total_timesteps": 128, "ppo.critic_warmup_updates": 1,
+                     "ppo.log_std_init": -1.5, "run.torch_threads": 1,
                      "eval_every_updates": 0, "env.obs_dtype": "uint8"}
     tuned = train(resolve_config("fast", overrides=ppo_overrides), tmp_path / "tuned",
                   progress=False)
@@ -247,7 +247,7 @@ def test_init_defaults_to_fine_tuning_and_loads_into_a_separate_critic(mirrored,
     tuned = train(resolve_run(None, None, {
         "init": str(student.final_checkpoint), "levels": [str(mirrored)],
         "ppo.separate_critic": True, "ppo.n_steps": 128, "ppo.batch_size": 64,
-        "ppo.n_epochs": 1, "ppo.total_timesteps": 384, "ppo.critic_warmup_updates": 1,
+        "ppo.n_epochs": 1, "run.total_timesteps": 384, "ppo.critic_warmup_updates": 1,
         "ppo.anchor_decay_updates": 4}), tmp_path / "tuned", progress=False)
     before = load_policy(student.final_checkpoint).state_dict()
     first = load_checkpoint(tuned.final_checkpoint)["model"]
@@ -335,7 +335,7 @@ def test_lazy_corridors_are_prepared_when_drawn_and_resume_the_same(tmp_path):
     same verdicts as an uninterrupted one."""
     def cfg(steps):
         return resolve_config("dagger_pilot", overrides={
-            "ppo.total_timesteps": steps, "ppo.seed": 5, "dagger.steps_per_round": 100,
+            "run.total_timesteps": steps, "run.seed": 5, "dagger.steps_per_round": 100,
             "dagger.batch_size": 32, "dagger.max_updates_per_round": 2,
             "dagger.train_levels": 50, "dagger.val_levels": 1, "dagger.lazy_corridors": True,
             "curriculum.random.walls": 1})

@@ -23,11 +23,11 @@ def test_the_default_policy_is_a_pilot_of_the_shipped_recipe():
     # trained before 2026-12-15, in the 240 Hz flight (no drone.response): evaluated in it
     assert raw["env"]["drone"]["physics_hz"] == 240 and "response" not in raw["env"]["drone"]
     saved = TrainConfig.model_validate(raw)
-    want = resolve_config("dagger_pilot", overrides={"ppo.seed": saved.ppo.seed,
+    want = resolve_config("dagger_pilot", overrides={"run.seed": saved.run.seed,
                                               "env.drone.physics_hz": 240})
     # the off-policy baselines' settings (unused by DAgger) have changed since it was trained
     assert saved.model_dump(exclude={"offpolicy"}) == want.model_dump(exclude={"offpolicy"})
-    assert DEFAULT_POLICY.parent.name.endswith(f"_s{saved.ppo.seed}")
+    assert DEFAULT_POLICY.parent.name.endswith(f"_s{saved.run.seed}")
     # the checkout's policies/ folder holds the same file as the package data
     assert (ROOT / "policies" / DEFAULT_POLICY.parent.name / "policy.pt").resolve() \
         == DEFAULT_POLICY.resolve()

@@ -188,7 +188,7 @@ def test_train_runs_on_uint8_obs(tmp_path, algo):
     from passnav.training.train import train
 
     cfg = resolve_config("fast", None, {
-        "algo": algo, "ppo.total_timesteps": 64, "ppo.n_steps": 32, "ppo.batch_size": 16,
+        "algo": algo, "run.total_timesteps": 64, "ppo.n_steps": 32, "ppo.batch_size": 16,
         "ppo.n_epochs": 1, "levels": [LEVEL], "env.obs_dtype": "uint8", "env.max_steps": 10,
         "eval_every_updates": 2, "eval_episodes": 1, "offpolicy.learning_starts": 48,
         "offpolicy.train_freq": 16, "offpolicy.batch_size": 8, "offpolicy.buffer_size": 200,

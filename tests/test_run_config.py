@@ -27,8 +27,8 @@ TINY = {
     "ppo.n_steps": 64,
     "ppo.batch_size": 32,
     "ppo.n_epochs": 1,
-    "ppo.total_timesteps": 64,
-    "ppo.torch_threads": 1,
+    "run.total_timesteps": 64,
+    "run.torch_threads": 1,
     "eval_every_updates": 1,
     "eval_episodes": 3,
     "env.max_steps": 25,
@@ -86,7 +86,7 @@ def test_training_evaluation_is_the_figure_passnav_eval_prints(tmp_path):
     row = read_metrics(run / "metrics.csv")[-1]
     summary, episodes = evaluate(EvalRequest(
         PolicySpec(str(result.final_checkpoint)), str(REPO / "levels" / "main"), sets=1,
-        episodes=cfg.eval_episodes, seed=cfg.ppo.seed + EVAL_SEED_OFFSET, workers=1))
+        episodes=cfg.eval_episodes, seed=cfg.run.seed + EVAL_SEED_OFFSET, workers=1))
     assert row["eval_success_rate"] == pytest.approx(summary["success"]["mean"])
     assert row["eval_collision_rate"] == pytest.approx(summary["collision"]["mean"])
     assert row["eval_reward_mean"] == pytest.approx(summary["reward"]["mean"], rel=1e-6)
@@ -106,3 +106,52 @@ def test_old_checkpoint_configs_with_partial_env_sections_still_load():
     old = {"ppo": {"seed": 3}, "levels": ["levels/main"], "env": {"reward": {"scale": 0.1}}}
     cfg = TrainConfig.model_validate(old)
     assert cfg.env.reward.scale == 0.1 and cfg.env.frame_stack == 3
+
+
+# ------------------------------------------------------------------ the run: section
+
+
+def test_what_every_algorithm_shares_is_the_run_section():
+    cfg = resolve_config("paper", overrides={"run.seed": 7, "run.total_timesteps": 4096})
+    assert (cfg.run.seed, cfg.run.total_timesteps, cfg.run.device) == (7, 4096, "cpu")
+    assert "seed" not in cfg.model_dump()["ppo"]
+    ppo = cfg.ppo_config()  # what the PPO algorithm reads: ppo: with run:'s seed and budget
+    assert (ppo.seed, ppo.total_timesteps, ppo.learning_rate) == (7, 4096, 7e-5)
+    dagger = resolve_config("dagger_pilot")
+    assert (dagger.run.total_timesteps, dagger.run.torch_threads) == (80_000, 1)
+
+
+def test_old_ppo_run_keys_load_into_run_with_a_notice(tmp_path, capsys):
+    old = tmp_path / "old.yaml"
+    old.write_text("ppo: {seed: 31, total_timesteps: 3000, torch_threads: 1, n_epochs: 2}\n")
+    cfg = resolve_config("dagger_pilot", old)  # the preset's run.total_timesteps is 80000
+    assert (cfg.run.seed, cfg.run.total_timesteps, cfg.run.torch_threads) == (31, 3000, 1)
+    assert cfg.ppo.n_epochs == 2
+    assert "ppo.total_timesteps is now run.total_timesteps" in capsys.readouterr().err
+    # a saved config.yaml of the old layout, and old dotted overrides, load the same way
+    assert TrainConfig.model_validate({"ppo": {"seed": 9}}).run.seed == 9
+    assert resolve_config("paper", overrides={"ppo.seed": 11}).run.seed == 11
+
+
+def test_a_run_key_given_twice_differently_fails_in_one_line(tmp_path):
+    both = tmp_path / "both.yaml"
+    both.write_text("ppo: {seed: 1}\nrun: {seed: 2}\n")
+    with pytest.raises(ConfigError, match=r"both.yaml: ppo.seed = 1 and run.seed = 2"):
+        resolve_config("paper", both)
+
+
+def test_dagger_refuses_a_device_it_does_not_use():
+    with pytest.raises(ConfigError, match="run.device"):
+        resolve_config("dagger_pilot", overrides={"run.device": "cuda"})
+
+
+def test_a_sweep_moves_old_run_keys_of_its_rows(tmp_path):
+    from passnav.studies.sweep import SweepConfig, expand
+
+    sweep = SweepConfig.model_validate({"base": {"ppo.torch_threads": 2}, "seeds": [4],
+                                        "rows": [{"name": "a", "overrides":
+                                                  {"ppo.total_timesteps": 500}}]})
+    (spec,) = expand(sweep, tmp_path)
+    assert spec.overrides["run.torch_threads"] == 2 and spec.overrides["run.seed"] == 4
+    assert spec.overrides["run.total_timesteps"] == 500
+    assert not any(k.startswith("ppo.") for k in spec.overrides)

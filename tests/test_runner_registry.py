@@ -34,7 +34,7 @@ def _constant(request: RunRequest):
     env.close()
     optimizer = torch.optim.Adam(policy.parameters())
     done = int(load_checkpoint(ckpt / "last.pt")["update"]) if request.resume else 0
-    updates = math.ceil(cfg.ppo.total_timesteps / cfg.ppo.n_steps)
+    updates = math.ceil(cfg.run.total_timesteps / cfg.ppo.n_steps)
     metrics = MetricsCSV(request.out_dir / "metrics.csv", done if request.resume else None,
                          ("update", "global_step"))
     config = cfg.model_dump(mode="json")

@@ -2,7 +2,7 @@
 
 The shipped evaluation sets are `passnav generate` sets (levels.yaml, parsed by
 passnav.levels.shipped). A curriculum's
-generator seed is its base seed plus ``ppo.seed``, so a run can be given exactly the seed of
+generator seed is its base seed plus ``run.seed``, so a run can be given exactly the seed of
 an evaluation set; its levels still come from the training stream.
 """
 

@@ -37,7 +37,7 @@ def test_the_evaluation_seed_changes_and_reproduces_its_episodes():
 
 
 def test_the_run_seed_reaches_the_evaluation_seed():
-    cfg5, cfg6 = (resolve_config("paper", overrides={"ppo.seed": s}) for s in (5, 6))
+    cfg5, cfg6 = (resolve_config("paper", overrides={"run.seed": s}) for s in (5, 6))
     assert eval_seed(cfg6) - eval_seed(cfg5) == 1 and eval_seed(cfg5) != 5
 
 
@@ -47,7 +47,7 @@ def test_the_dagger_seed_changes_and_reproduces_its_collection(tmp_path):
     out = {}
     for seed in (5, 5, 6):
         cfg = resolve_config("paper", overrides={
-            "algo": "dagger", "levels": [str(mirrored)], "ppo.seed": seed,
+            "algo": "dagger", "levels": [str(mirrored)], "run.seed": seed,
             "dagger.steps_per_round": 150, "dagger.batch_size": 32, "dagger.beta_start": 0.5,
             "dagger.wind_max": 1.0})
         env = PassageNavEnv(level=mirrored, config=cfg.env.model_dump(mode="json"))
@@ -65,8 +65,8 @@ def test_the_ppo_seed_changes_and_reproduces_its_weights(tmp_path):
 
     def run(seed, name):
         cfg = resolve_config("fast", overrides={
-            "levels": [level], "ppo.seed": seed, "ppo.n_steps": 64, "ppo.batch_size": 32,
-            "ppo.n_epochs": 1, "ppo.total_timesteps": 64, "ppo.torch_threads": 1,
+            "levels": [level], "run.seed": seed, "ppo.n_steps": 64, "ppo.batch_size": 32,
+            "ppo.n_epochs": 1, "run.total_timesteps": 64, "run.torch_threads": 1,
             "eval_every_updates": 0, "env.max_steps": 20})
         return load_checkpoint(train(cfg, tmp_path / name, progress=False)
                                .final_checkpoint)["model"]

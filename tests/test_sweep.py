@@ -30,7 +30,7 @@ def test_expand_grid_rows_and_seeds(tmp_path):
     specs = expand(cfg, tmp_path)
     assert len(specs) == 2 * 2 * 2
     assert specs[0].name == "PPO_frame_stack=1_s7" and specs[0].overrides["env.frame_stack"] == 1
-    assert all(s.overrides["ppo.total_timesteps"] == 100 for s in specs)
+    assert all(s.overrides["run.total_timesteps"] == 100 for s in specs)
     assert len({s.out for s in specs}) == 8
     with pytest.raises(ValueError, match="duplicate"):
         SweepConfig.model_validate({"rows": [{"name": "a"}, {"name": "a"}]})

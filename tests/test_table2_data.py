@@ -32,8 +32,9 @@ def test_each_run_is_a_full_budget_run_evaluated_3_x_100(path):
     # "steps" is the last metrics row's: PPO logs after each update (100,352 = 49 x 2048); the
     # SB3 runs train exactly 100k and log every 2,048 steps, so their last row is 98,304
     assert result["steps"] >= 100_000 - config["ppo"]["n_steps"]
-    assert config["ppo"]["total_timesteps"] == 100_000
-    assert config["ppo"]["seed"] == result["seed"]
+    run = config.get("run") or config["ppo"]  # ppo: held the run keys before 2026-12-17
+    assert run["total_timesteps"] == 100_000
+    assert run["seed"] == result["seed"]
     assert config["env"]["frame_stack"] == result["frame_stack"]
     assert config["algo"] == result["algo"]
     # trained in today's flight (40 Hz, exact gain), not the 240 Hz one before it
@@ -56,20 +57,16 @@ def test_the_committed_table_is_the_aggregate_of_the_committed_runs():
     assert json.dumps(aggregate(results), sort_keys=True) == json.dumps(table, sort_keys=True)
 
 
-def test_the_off_policy_recipe_runs_are_full_runs_and_their_table_is_their_aggregate():
-    """docs/data/table2_100k/offpolicy_recipe/ (issue 24): SAC with the recipe, 2 seeds."""
-    recipe = DATA / "offpolicy_recipe"
-    paths = sorted((recipe / "per_run").glob("*/result.json"))
-    assert [p.parent.name for p in paths] == ["SAC_s2024", "SAC_s2025"]
-    results = []
-    for path in paths:
-        r = json.loads(path.read_text())
-        config = read_yaml(path.parent / "config.yaml")
-        assert r["steps"] == 100_000 and config["algo"] == "sac"
-        off = config["offpolicy"]
-        assert (off["encoder"], off["augment"], off["train_freq"]) == ("critic", "shift", 4)
-        assert set(r["eval"]) == SETS and all(ev["sets"] == 3 for ev in r["eval"].values())
-        r["out"] = str(path.parent)
-        results.append(r)
-    table = json.loads((recipe / "compare.json").read_text())
-    assert json.dumps(aggregate(results), sort_keys=True) == json.dumps(table, sort_keys=True)
+def test_the_off_policy_rows_are_the_recipe_and_the_first_rows_are_kept():
+    """Issue 24: per_run/offpolicy/ holds the recipe's runs (the critic trains the CNN, the
+    shift); per_run/offpolicy_shared_cnn/ the first rows (shared actor-trained CNN, ratio
+    1/16: does not learn), kept."""
+    for path in sorted((DATA / "per_run" / "offpolicy").glob("*/config.yaml")):
+        off = read_yaml(path)["offpolicy"]
+        assert (off["encoder"], off["augment"]) == ("critic", "shift"), path
+        assert off["train_freq"] in (2, 4)
+    assert {p.name for p in (DATA / "per_run" / "offpolicy").iterdir()} >= {"SAC_s2024",
+                                                                             "SAC_s2025"}
+    for path in sorted((DATA / "per_run" / "offpolicy_shared_cnn").glob("*/config.yaml")):
+        off = read_yaml(path)["offpolicy"]
+        assert off["train_freq"] == 16 and off["share_features_extractor"] is True, path

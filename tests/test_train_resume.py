@@ -36,8 +36,8 @@ TINY = {
     "ppo.batch_size": 32,
     "ppo.n_epochs": 2,
     "ppo.learning_rate": 3e-4,
-    "ppo.total_timesteps": 128,
-    "ppo.torch_threads": 1,
+    "run.total_timesteps": 128,
+    "run.torch_threads": 1,
     "eval_every_updates": 0,
 }
 
@@ -65,7 +65,7 @@ train(cfg, sys.argv[2], make_env=partial(make_toy_env, step_sleep=0.01), progres
 
 @pytest.mark.slow
 def test_kill_and_resume(tmp_path):
-    cfg = tiny_config(**{"ppo.total_timesteps": 64 * 12})
+    cfg = tiny_config(**{"run.total_timesteps": 64 * 12})
     run = tmp_path / "run"
     proc = subprocess.Popen(
         [sys.executable, "-c", SUBPROCESS, cfg.model_dump_json(), str(run), str(REPO), str(TESTS)],
@@ -102,11 +102,11 @@ def test_kill_and_resume(tmp_path):
 
 def test_resume_restores_weights_and_refuses_other_config(tmp_path):
     run = tmp_path / "run"
-    train(tiny_config(**{"ppo.total_timesteps": 128}), run, make_env=make_toy_env, progress=False)
+    train(tiny_config(**{"run.total_timesteps": 128}), run, make_env=make_toy_env, progress=False)
     before = load_checkpoint(run / "checkpoints" / "last.pt")
     with pytest.raises(ConfigError, match="learning_rate"):
         train(tiny_config(**{"ppo.learning_rate": 1e-3}), run, resume=True, make_env=make_toy_env)
-    longer = tiny_config(**{"ppo.total_timesteps": 192})
+    longer = tiny_config(**{"run.total_timesteps": 192})
     result = train(longer, run, resume=True, make_env=make_toy_env, progress=False)
     assert result.global_step == 192
     assert metrics_updates(run) == [1, 2, 3]
@@ -118,11 +118,11 @@ def test_resume_with_a_new_budget_keeps_the_runs_own_settings(tmp_path):
     # not the preset, so a run trained on non-default settings can be extended.
     run = tmp_path / "run"
     train(tiny_config(**{"ppo.learning_rate": 1e-3}), run, make_env=make_toy_env, progress=False)
-    cfg = resolve_resume_config(run, overrides={"ppo.total_timesteps": 192})
-    assert cfg.ppo.learning_rate == 1e-3 and cfg.ppo.total_timesteps == 192
+    cfg = resolve_resume_config(run, overrides={"run.total_timesteps": 192})
+    assert cfg.ppo.learning_rate == 1e-3 and cfg.run.total_timesteps == 192
     assert train(cfg, run, resume=True, make_env=make_toy_env, progress=False).global_step == 192
     with pytest.raises(CheckpointError, match="nothing to resume"):
-        resolve_resume_config(tmp_path / "absent", overrides={"ppo.total_timesteps": 192})
+        resolve_resume_config(tmp_path / "absent", overrides={"run.total_timesteps": 192})
 
 
 def test_refuses_existing_run(tmp_path):
@@ -132,7 +132,7 @@ def test_refuses_existing_run(tmp_path):
 
 
 def test_best_checkpoint_and_eval(tmp_path):
-    cfg = tiny_config(**{"ppo.total_timesteps": 128, "eval_every_updates": 1, "eval_episodes": 3})
+    cfg = tiny_config(**{"run.total_timesteps": 128, "eval_every_updates": 1, "eval_episodes": 3})
     result = train(cfg, tmp_path / "run", make_env=make_toy_env, progress=False)
     assert (tmp_path / "run" / "checkpoints" / "best.pt").exists()
     assert result.best_eval is not None and 0.0 <= result.best_eval["eval_success_rate"] <= 1.0
@@ -165,7 +165,7 @@ def test_corrupt_and_foreign_checkpoints(tmp_path):
 
 def test_nan_keeps_last_good_checkpoint(tmp_path):
     run = tmp_path / "run"
-    cfg = tiny_config(**{"ppo.total_timesteps": 64 * 4})
+    cfg = tiny_config(**{"run.total_timesteps": 64 * 4})
     with pytest.raises(TrainingDiverged):
         train(cfg, run, make_env=partial(make_toy_env, nan_after=100), progress=False)
     last = load_checkpoint(run / "checkpoints" / "last.pt")
@@ -213,7 +213,7 @@ def test_precedence_flags_over_yaml_over_preset(tmp_path):
 
 
 def test_two_envs_async(tmp_path):
-    cfg = tiny_config(**{"n_envs": 2, "ppo.total_timesteps": 128})
+    cfg = tiny_config(**{"n_envs": 2, "run.total_timesteps": 128})
     result = train(cfg, tmp_path / "run", make_env=make_toy_env, progress=False)
     assert result.global_step == 128
     saved = json.loads(json.dumps(load_checkpoint(result.final_checkpoint)["config"]))

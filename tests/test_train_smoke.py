@@ -40,10 +40,10 @@ def test_short_training_beats_the_best_constant_action(tmp_path):
     env.close()
     assert best <= 0.7
     cfg = resolve_config("fast", overrides={
-        "levels": [str(levels)], "ppo.total_timesteps": 4096, "ppo.n_steps": 512,
-        "ppo.batch_size": 128, "ppo.n_epochs": 4, "ppo.learning_rate": 1e-3, "ppo.seed": 1,
+        "levels": [str(levels)], "run.total_timesteps": 4096, "ppo.n_steps": 512,
+        "ppo.batch_size": 128, "ppo.n_epochs": 4, "ppo.learning_rate": 1e-3, "run.seed": 1,
         "ppo.log_std_init": -1.0, "env.reward.scale": 0.1,
-        "ppo.torch_threads": 1, "eval_every_updates": 0})
+        "run.torch_threads": 1, "eval_every_updates": 0})
     result = train(cfg, tmp_path / "run", progress=False)
     assert result.global_step == 4096
     trained, _ = evaluate(EvalRequest(PolicySpec(checkpoint=str(result.final_checkpoint)),

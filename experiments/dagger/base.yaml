@@ -11,7 +11,7 @@ curriculum:  # the corridors: the generator's whole space (passnav/data/curricul
            first_shade: random, dark_band: [0.08, 0.36], light_band: [0.58, 0.9],
            corridor_shade: [0.4, 0.7]}
 n_envs: 1
-ppo: {total_timesteps: 80000, torch_threads: 1}
+run: {total_timesteps: 80000, torch_threads: 1}
 env: {obs_dtype: uint8}
 dagger:
   steps_per_round: 5000

@@ -3,12 +3,13 @@
 # episode (training seed stream), reward x 1, action std e^-1.5 around the student's mean, two
 # updates of critic warm-up (the student has no critic), then an anchor to the student's mean
 # that decays to 0 over 8 updates. The student comes from --init.
+run:
+  total_timesteps: 20000
+  torch_threads: 1
 ppo:
   learning_rate: 0.0003
   n_epochs: 10
   log_std_init: -1.5
-  total_timesteps: 20000
-  torch_threads: 1
   critic_warmup_updates: 2
   anchor_coef: 1.0
   anchor_decay_updates: 8

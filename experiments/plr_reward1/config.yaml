@@ -2,9 +2,10 @@
 # experiment's best arm on held-out corridors) with the reward left at x1 (the ablation's best
 # fixed-level configuration: fast preset + initial action std e^-1, no reward scale), trained
 # 200k steps from scratch. NOT the paper's Table 1: see docs/results.md.
+run:
+  total_timesteps: 200000
 ppo:
   log_std_init: -1.0
-  total_timesteps: 200000
 n_envs: 2
 env:
   reward:

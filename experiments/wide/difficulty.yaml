@@ -11,7 +11,7 @@ curriculum:
   random: {shape: mixed, walls: [1, 15], spacing: [3.0, 6.0], passage_size: [1.05, 2.4],
            max_lateral_shift: null, max_vertical_shift: null, first_shade: random,
            dark_band: [0.08, 0.36], light_band: [0.58, 0.9], corridor_shade: [0.4, 0.7]}
-ppo: {total_timesteps: 100000, torch_threads: 1}
+run: {total_timesteps: 100000, torch_threads: 1}
 env: {obs_dtype: uint8}
 dagger:
   steps_per_round: 5000

@@ -100,7 +100,7 @@ def train_cmd(
     from passnav.training.config import resolve_resume_config, resolve_run
     from passnav.training.train import train
 
-    overrides = {"ppo.total_timesteps": steps, "ppo.seed": seed, "env.frame_stack": stack,
+    overrides = {"run.total_timesteps": steps, "run.seed": seed, "env.frame_stack": stack,
                  "n_envs": envs, "levels": [str(p) for p in levels] if levels else None,
                  "algo": algo, "env.obs_mode": obs, "init": str(init) if init else None}
     overrides = {k: v for k, v in overrides.items() if v is not None}

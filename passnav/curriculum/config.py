@@ -74,7 +74,7 @@ class CurriculumSettings(StrictModel):
 
     ``kind`` none trains on ``TrainConfig.levels``; otherwise those levels are only the
     evaluation set, and the scheduler's levels are generated with generator seed
-    ``(its seed) + ppo.seed``, so two training seeds see different corridors.
+    ``(its seed) + run.seed``, so two training seeds see different corridors.
     """
 
     kind: CurriculumKind = Field("none", description="none | ladder | plr | random.")

@@ -3,7 +3,7 @@
 Optional: ``pip install passnav[baselines]``; this module imports SB3 only when a baseline
 is built, and says how to install it otherwise. ``passnav train --algo sac|td3|ddpg``
 drives it through :func:`passnav.training.train.train`, with the same env, levels, budget
-(``ppo.total_timesteps``), seed (``ppo.seed``) and run directory layout as PPO.
+(``run.total_timesteps``), seed (``run.seed``) and run directory layout as PPO.
 
 All three use :class:`PaperFeatures`, the paper's CNN (:func:`passnav.rl.networks.cnn_trunk`),
 as the feature extractor, and the paper's 64-64 tanh heads for the actor and the critics.
@@ -208,9 +208,10 @@ def replay_buffer(cfg: OffPolicyConfig, frame_width: int, seed: int) -> tuple[An
 AUGMENT_SEED_OFFSET = 7_919
 
 
-def build_model(algo: OffPolicyAlgo, env, cfg: OffPolicyConfig, seed: int, frame_width: int = 50):
+def build_model(algo: OffPolicyAlgo, env, cfg: OffPolicyConfig, seed: int, frame_width: int = 50,
+                device: str = "cpu"):
     """A fresh SB3 SAC/TD3/DDPG model on a VecEnv ``env`` (``frame_width``: px of one frame of
-    the stacked observation, for the shift augmentation)."""
+    the stacked observation, for the shift augmentation) on torch ``device``."""
     sb3 = _sb3()
     from stable_baselines3.common.noise import NormalActionNoise
 
@@ -235,7 +236,7 @@ def build_model(algo: OffPolicyAlgo, env, cfg: OffPolicyConfig, seed: int, frame
         batch_size=cfg.batch_size, tau=cfg.tau, gamma=cfg.gamma, train_freq=cfg.train_freq,
         gradient_steps=cfg.gradient_steps, replay_buffer_class=buffer_class,
         replay_buffer_kwargs=buffer_kwargs or None, policy_kwargs=policy_kwargs(cfg.encoder),
-        seed=seed, device="cpu", verbose=0, **kwargs,
+        seed=seed, device=device, verbose=0, **kwargs,
     )
 
 
@@ -254,8 +255,8 @@ def set_preact_penalty(model, cfg: OffPolicyConfig) -> None:
         a.preact_penalty = cfg.actor_preact_penalty
 
 
-def load_model(algo: OffPolicyAlgo, path, env=None):
+def load_model(algo: OffPolicyAlgo, path, env=None, device: str = "cpu"):
     """Load an SB3 model zip (SB3's loader unpickles parts of it: load only trusted files)."""
     sb3 = _sb3()
     classes = {"sac": sb3.SAC, "td3": sb3.TD3, "ddpg": sb3.DDPG}
-    return classes[algo].load(path, env=env, device="cpu")
+    return classes[algo].load(path, env=env, device=device)

@@ -37,12 +37,15 @@ from passnav.rl.networks import ActorCritic, actor_critic_for
 from passnav.rl.seeding import seed_everything  # noqa: F401  (its old home; re-exported)
 
 
-class PPOConfig(BaseModel):
-    """PPO hyperparameters; the defaults are the paper's Table 1 (the ``paper`` preset)."""
+class PPOHyperparameters(BaseModel):
+    """PPO's own hyperparameters; the defaults are the paper's Table 1 (the ``paper`` preset).
+
+    The ``ppo:`` section of a run config (:class:`passnav.training.config.TrainConfig`); what
+    every algorithm shares (seed, step budget, threads, device) is its ``run:`` section.
+    """
 
     model_config = ConfigDict(extra="forbid")
 
-    seed: int = Field(2024, description="Seed for torch, numpy, python and the envs.")
     learning_rate: float = Field(7e-5, gt=0, description="Adam learning rate (constant).")
     n_steps: int = Field(
         2048,
@@ -59,12 +62,6 @@ class PPOConfig(BaseModel):
     clip_end: float = Field(0.05, gt=0, lt=1, description="Clip range at the end (eq. 16).")
     ent_coef: float = Field(0.0, ge=0, description="Entropy coefficient c2 (eq. 17).")
     vf_coef: float = Field(1.0, ge=0, description="Value-loss coefficient c1 (eq. 17).")
-    total_timesteps: int = Field(
-        100_000,
-        ge=1,
-        description="Training budget; runs ceil(total / n_steps) updates, so the last "
-        "update may overshoot (100k -> 49 updates, 100,352 steps, as Stable-Baselines3).",
-    )
     norm_adv: bool = Field(
         True,
         description="Normalise advantages per minibatch to zero mean and unit std. The paper "
@@ -74,9 +71,6 @@ class PPOConfig(BaseModel):
     log_std_init: float = Field(
         0.0, ge=-5, le=2, description="Initial log-std of the action Normal (0: sigma 1, as "
         "SB3; the paper does not say).")
-    torch_threads: int | None = Field(
-        None, ge=1, description="torch.set_num_threads; None keeps torch's default."
-    )
     rollout_engine: Literal["torch", "onnxruntime"] = Field(
         "torch", description="What runs the policy's forward in the rollout: torch, or ONNX "
         "Runtime (needs passnav[export]; 2-3x faster at batch 1 on a CPU, the weights copied "
@@ -111,13 +105,31 @@ class PPOConfig(BaseModel):
         "critic warm-up).")
 
     @model_validator(mode="after")
-    def _check_consistency(self) -> PPOConfig:
+    def _check_consistency(self) -> PPOHyperparameters:
         if self.batch_size > self.n_steps:
             raise ValueError(
                 f"batch_size ({self.batch_size}) must be <= n_steps ({self.n_steps}), "
                 "the minibatch cannot exceed the rollout"
             )
         return self
+
+
+class PPOConfig(PPOHyperparameters):
+    """Everything :class:`PPO` reads: the hyperparameters, the seed, the budget and threads.
+
+    ``passnav train`` builds it from the run config's ``ppo:`` and ``run:`` sections.
+    """
+
+    seed: int = Field(2024, description="Seed for torch, numpy, python and the envs.")
+    total_timesteps: int = Field(
+        100_000,
+        ge=1,
+        description="Training budget; runs ceil(total / n_steps) updates, so the last "
+        "update may overshoot (100k -> 49 updates, 100,352 steps, as Stable-Baselines3).",
+    )
+    torch_threads: int | None = Field(
+        None, ge=1, description="torch.set_num_threads; None keeps torch's default."
+    )
 
 
 PAPER_PRESET: dict = PPOConfig().model_dump()

@@ -96,7 +96,7 @@ class SweepRow(StrictModel):
 class SweepConfig(StrictModel):
     """A grid of training runs (see the module docstring)."""
 
-    preset: str = Field("paper", description="Base preset: paper | fast | pilot "
+    preset: str = Field("paper", description="Base preset: paper | fast | dagger_pilot | ... "
                         "(passnav.training.config.TRAIN_PRESETS).")
     config: str | None = Field(None, description="Run YAML applied over the preset.")
     base: dict[str, Any] = Field(default_factory=dict,
@@ -106,7 +106,7 @@ class SweepConfig(StrictModel):
     rows: list[SweepRow] = Field(default_factory=list,
                                  description="Explicit runs (combined with the grid).")
     seeds: list[int] = Field(default_factory=lambda: [2024, 2025], min_length=1)
-    steps: int | None = Field(None, ge=1, description="Env steps per run (ppo.total_timesteps).")
+    steps: int | None = Field(None, ge=1, description="Env steps per run (run.total_timesteps).")
     eval: SweepEval = Field(default_factory=SweepEval)
     backend: Literal["local", "ray"] = Field("local")
     workers: int | None = Field(None, ge=1, description="Runs at a time (default: CPU count).")
@@ -144,6 +144,8 @@ def _slug(text: str) -> str:
 
 def expand(cfg: SweepConfig, out: str | Path) -> list[RunSpec]:
     """The runs of a sweep, in a fixed order: rows x grid product x seeds."""
+    from passnav.training.config import canonical_key
+
     rows = [(r.name, dict(r.overrides)) for r in cfg.rows] or [("base", {})]
     keys = list(cfg.grid)
     combos = list(itertools.product(*(cfg.grid[k] for k in keys))) if keys else [()]
@@ -153,10 +155,12 @@ def expand(cfg: SweepConfig, out: str | Path) -> list[RunSpec]:
         label = ",".join([*([row_name] if cfg.rows else []),
                           *(f"{k.split('.')[-1]}={v}" for k, v in grid_over.items())]) or "base"
         for seed in cfg.seeds:
-            overrides = {**cfg.base, **row_over, **grid_over, "ppo.seed": seed}
+            given = {**cfg.base, **row_over, **grid_over}
+            overrides = {canonical_key(k): v for k, v in given.items()}
+            overrides["run.seed"] = seed
             if cfg.steps is not None:
-                overrides["ppo.total_timesteps"] = cfg.steps
-            overrides.setdefault("ppo.torch_threads", 1)
+                overrides["run.total_timesteps"] = cfg.steps
+            overrides.setdefault("run.torch_threads", 1)
             name = f"{_slug(label)}_s{seed}"
             specs.append(RunSpec(name, label, seed, str(Path(out) / "runs" / name), cfg.preset,
                                  cfg.config, overrides, cfg.eval.model_dump()))
@@ -181,7 +185,7 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
     out = Path(spec.out)
     result_path = out / "result.json"
     cfg = resolve_config(spec.preset, spec.config, spec.overrides)
-    budget = cfg.ppo.total_timesteps
+    budget = cfg.run.total_timesteps
     if result_path.exists():
         done = json.loads(result_path.read_text())
         if done.get("budget") == budget:

@@ -21,7 +21,7 @@ from passnav.curriculum.config import CurriculumSettings
 from passnav.envs.config import EnvConfig
 from passnav.rl.baselines import OFF_POLICY, SHARED_CNN_SETTINGS, OffPolicyConfig
 from passnav.rl.checkpoint import CheckpointError
-from passnav.rl.ppo import PRESETS, PPOConfig
+from passnav.rl.ppo import PRESETS, PPOConfig, PPOHyperparameters
 from passnav.training.dagger_config import DaggerConfig, whole_space
 
 #: Whole-run presets, the base layer of :func:`resolve_config`: the PPO presets of
@@ -51,20 +51,34 @@ PILOT_DAGGER: dict[str, Any] = {
 #: updates of critic warm-up (a DAgger student's critic never learned), and an anchor to the
 #: student's mean that decays to 0 over 8 updates; 20k env steps.
 FINETUNE_PPO: dict[str, Any] = {
-    "log_std_init": -1.5, "total_timesteps": 20_000, "torch_threads": 1,
-    "critic_warmup_updates": 2, "anchor_coef": 1.0, "anchor_decay_updates": 8}
+    "log_std_init": -1.5, "critic_warmup_updates": 2, "anchor_coef": 1.0,
+    "anchor_decay_updates": 8}
+#: The keys of the ``run:`` section (:class:`RunSettings`), which lived in ``ppo:`` before
+#: 2026-12-17 and still load from there, with a notice.
+RUN_KEYS = ("seed", "total_timesteps", "torch_threads", "device")
+
+
+def _ppo_preset(name: str, ppo: Mapping[str, Any] | None = None, **run: Any) -> dict[str, Any]:
+    """A run preset's ``ppo:`` and ``run:`` sections from :data:`passnav.rl.ppo.PRESETS`."""
+    merged = {**PRESETS[name], **(ppo or {})}
+    hyper = {k: v for k, v in merged.items() if k not in RUN_KEYS}
+    return {"ppo": hyper, "run": {**{k: merged[k] for k in RUN_KEYS if k in merged}, **run}}
+
+
 TRAIN_PRESETS: dict[str, dict[str, Any]] = {
-    "paper": {"ppo": dict(PRESETS["paper"])},
-    "fast": {"ppo": dict(PRESETS["fast"])},
-    "dagger_pilot": {"algo": "dagger", "ppo": {**PRESETS["paper"], "total_timesteps": 80_000,
-                                        "torch_threads": 1},
-              "env": {"obs_dtype": "uint8"},
-              "curriculum": {"kind": "random", "random": whole_space().model_dump(mode="json")},
-              "dagger": PILOT_DAGGER},
-    "ppo_plr": {"ppo": {**PRESETS["fast"], "log_std_init": -1.0, "total_timesteps": 200_000},
-                  "n_envs": 2, "env": {"reward": {"scale": 1.0}}, "curriculum": {"kind": "plr"}},
-    "offpolicy_shared_cnn": {"ppo": dict(PRESETS["paper"]), "offpolicy": dict(SHARED_CNN_SETTINGS)},
-    "finetune": {"ppo": {**PRESETS["fast"], **FINETUNE_PPO}, "n_envs": 1, "eval_every_updates": 0,
+    "paper": _ppo_preset("paper"),
+    "fast": _ppo_preset("fast"),
+    "dagger_pilot": {"algo": "dagger", **_ppo_preset("paper", total_timesteps=80_000,
+                                                     torch_threads=1),
+                     "env": {"obs_dtype": "uint8"},
+                     "curriculum": {"kind": "random",
+                                    "random": whole_space().model_dump(mode="json")},
+                     "dagger": PILOT_DAGGER},
+    "ppo_plr": {**_ppo_preset("fast", {"log_std_init": -1.0}, total_timesteps=200_000),
+                "n_envs": 2, "env": {"reward": {"scale": 1.0}}, "curriculum": {"kind": "plr"}},
+    "offpolicy_shared_cnn": {**_ppo_preset("paper"), "offpolicy": dict(SHARED_CNN_SETTINGS)},
+    "finetune": {**_ppo_preset("fast", FINETUNE_PPO, total_timesteps=20_000, torch_threads=1),
+                 "n_envs": 1, "eval_every_updates": 0,
                  "env": {"obs_dtype": "uint8", "reward": {"scale": 1.0}},
                  "curriculum": {"kind": "random", "random": whole_space().model_dump(mode="json")}},
 }
@@ -114,12 +128,60 @@ class ConfigError(PassnavError, ValueError):
     """An invalid configuration; the message is one line naming source, field and value."""
 
 
+class RunSettings(BaseModel):
+    """What every algorithm shares: the ``run:`` section of a run config."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    seed: int = Field(2024, description="Seed of torch, numpy, python and the envs; every "
+                      "other seed of the run (evaluation, corridors, rounds) is offset from it.")
+    total_timesteps: int = Field(
+        100_000, ge=1, description="Env steps of training, the budget of every algorithm "
+        "(PPO runs ceil(total / ppo.n_steps) updates, DAgger ceil(total / "
+        "dagger.steps_per_round) rounds).")
+    torch_threads: int | None = Field(
+        None, ge=1, description="torch.set_num_threads; None keeps torch's default.")
+    device: str = Field("cpu", description="torch device of the networks (cpu, cuda, cuda:1).")
+
+
+def _moved_to_run(data: Any, source: str = "config") -> Any:
+    """``ppo.seed``, ``ppo.total_timesteps`` and ``ppo.torch_threads`` (configs written before
+    2026-12-17) move to ``run:``, with a notice; a key given in both places must agree."""
+    if not isinstance(data, dict) or not isinstance(data.get("ppo"), dict):
+        return data
+    moved = {k: data["ppo"][k] for k in RUN_KEYS if k in data["ppo"]}
+    if not moved:
+        return data
+    run = dict(data.get("run") or {})
+    for key, value in moved.items():
+        if key in run and run[key] != value:
+            raise ConfigError(f"{source}: ppo.{key} = {value!r} and run.{key} = "
+                              f"{run[key]!r}: give it once, in run:")
+    data = {**data, "ppo": {k: v for k, v in data["ppo"].items() if k not in RUN_KEYS},
+            "run": {**run, **moved}}
+    for key in moved:
+        notice(f"ppo.{key} is now run.{key}")
+    return data
+
+
+def canonical_key(dotted: str) -> str:
+    """Where a dotted override key lives now: ``ppo.seed`` is ``run.seed`` (with a notice)."""
+    section, _, leaf = dotted.partition(".")
+    if section == "ppo" and leaf in RUN_KEYS:
+        notice(f"ppo.{leaf} is now run.{leaf}")
+        return f"run.{leaf}"
+    return dotted
+
+
 class TrainConfig(BaseModel):
     """Everything ``passnav train`` needs besides the output directory."""
 
     model_config = ConfigDict(extra="forbid")
 
-    ppo: PPOConfig = Field(default_factory=PPOConfig, description="PPO hyperparameters.")
+    run: RunSettings = Field(default_factory=RunSettings,
+                             description="Seed, step budget, threads and device: every algo's.")
+    ppo: PPOHyperparameters = Field(default_factory=PPOHyperparameters,
+                                    description="PPO hyperparameters (algo ppo).")
     levels: list[str] = Field(
         default_factory=lambda: ["levels/main"], description="Level dirs to train on."
     )
@@ -134,8 +196,8 @@ class TrainConfig(BaseModel):
     algo: str = Field(
         "ppo", description="ppo (ours, the paper's), an SB3 off-policy baseline (sac, td3, "
         "ddpg), dagger (imitation of a privileged teacher, learns from no reward), or any "
-        "runner registered in passnav.training.runners.RUNNERS; every algo uses "
-        "ppo.total_timesteps as its budget and ppo.seed as its seed.")
+        "runner registered in passnav.training.registry.RUNNERS; every algo takes its "
+        "budget and seed from run:.")
     offpolicy: OffPolicyConfig = Field(
         default_factory=OffPolicyConfig, description="SAC/TD3/DDPG settings (algo != ppo).")
     init: str | None = Field(
@@ -155,7 +217,9 @@ class TrainConfig(BaseModel):
     @classmethod
     def _moved_keys(cls, data: Any) -> Any:
         """``dagger.generator`` (configs written before 2026-12-15) is ``curriculum.random``
-        now, with ``curriculum.kind: random``: DAgger draws its corridors from there."""
+        now, with ``curriculum.kind: random``: DAgger draws its corridors from there; the
+        run keys of ``ppo:`` are ``run:``'s (:func:`_moved_to_run`)."""
+        data = _moved_to_run(data)
         if isinstance(data, dict) and isinstance(data.get("dagger"), dict) \
                 and "generator" in data["dagger"]:
             data = dict(data)
@@ -184,6 +248,9 @@ class TrainConfig(BaseModel):
             # 100k-transition replay at 1.5 GB (float32: 6 GB)
             self.env = self.env.model_copy(update={"obs_dtype": "uint8"})
         if self.algo == "dagger":
+            if self.run.device != "cpu":
+                raise ValueError(f"run.device = {self.run.device!r}: dagger trains on the cpu "
+                                 "(its student is small; a GPU is not used)")
             if self.init is not None:
                 raise ValueError("init: a DAgger run starts from a fresh network (init is for "
                                  "PPO fine-tuning)")
@@ -197,6 +264,11 @@ class TrainConfig(BaseModel):
             )
         return self
 
+    def ppo_config(self) -> PPOConfig:
+        """What :class:`passnav.rl.ppo.PPO` reads: ``ppo:`` with ``run:``'s seed, budget and
+        threads."""
+        run = self.run.model_dump(exclude={"device"})
+        return PPOConfig(**self.ppo.model_dump(), **run)
 
 
 # ------------------------------------------------------------------ resolution
@@ -298,6 +370,9 @@ def _resolve(layers: list[tuple[str, dict]], yaml_path, overrides) -> TrainConfi
         layers.append((str(yaml_path), _read_yaml(Path(yaml_path))))
     if overrides:
         layers.append(("command line", _nest(overrides)))
+    # a layer's old ppo.seed / ppo.total_timesteps / ppo.torch_threads win over an earlier
+    # layer's run: keys, as they did before they moved
+    layers = [(name, _moved_to_run(layer, name)) for name, layer in layers]
     try:
         return TrainConfig.model_validate(_merged(layers))
     except ValidationError as exc:
@@ -305,16 +380,18 @@ def _resolve(layers: list[tuple[str, dict]], yaml_path, overrides) -> TrainConfi
 
 
 def resume_config(saved: TrainConfig, requested: TrainConfig | None) -> TrainConfig:
-    """The run's own config; a requested one may only change ppo.total_timesteps."""
+    """The run's own config; a requested one may only change run.total_timesteps (and
+    run.device: where a run goes on is not what it learns)."""
     if requested is None:
         return saved
     a, b = saved.model_dump(mode="json"), requested.model_dump(mode="json")
-    a["ppo"]["total_timesteps"] = b["ppo"]["total_timesteps"]
+    for key in ("total_timesteps", "device"):
+        a["run"][key] = b["run"][key]
     if a != b:
         changed = sorted(_diff(a, b))
         raise ConfigError(
             f"resume: the config differs from the run's ({', '.join(changed)}); only "
-            "ppo.total_timesteps may change on resume"
+            "run.total_timesteps (and run.device) may change on resume"
         )
     return requested
 

@@ -126,9 +126,9 @@ def split_validation(dirs: list[Path], val_levels: int) -> tuple[list[Path], lis
 
 
 def generator(cfg: TrainConfig) -> GeneratorConfig:
-    """The run's corridor generator: curriculum.random with its seed + ppo.seed."""
+    """The run's corridor generator: curriculum.random with its seed + run.seed."""
     base = cfg.curriculum.random
-    return base.model_copy(update={"seed": base.seed + cfg.ppo.seed})
+    return base.model_copy(update={"seed": base.seed + cfg.run.seed})
 
 
 def corridors(cfg: TrainConfig, root: Path, train: bool = True
@@ -175,7 +175,7 @@ def check_teacher(cfg: TrainConfig, teacher: ScriptedTeacher, train_dirs: list[P
     levels = [load_level(p) for p in train_dirs]
     env = PassageNavEnv(level=levels, config=env_cfg)
     try:
-        flights = [fly_scripted(env, cfg.ppo.seed + i, lvl, teacher)
+        flights = [fly_scripted(env, cfg.run.seed + i, lvl, teacher)
                    for i, lvl in enumerate(levels)]
     finally:
         env.close()

@@ -44,9 +44,9 @@ class DaggerConfig(StrictModel):
     beta_decay ** k`` (round k, from 0), else the student's deterministic action. The labels
     join an aggregate dataset (uint8 observations, at most ``max_dataset_mb``; the oldest
     samples go first), then the actor is fitted on the aggregate. The budget is
-    ``ppo.total_timesteps`` (rounds = ceil(total / steps_per_round)); the seed is ``ppo.seed``.
+    ``run.total_timesteps`` (rounds = ceil(total / steps_per_round)); the seed is ``run.seed``.
     The corridors come from ``curriculum.random`` (``curriculum.kind`` random; its seed +
-    ppo.seed seeds the training stream), or are ``levels`` (``curriculum.kind`` none).
+    run.seed seeds the training stream), or are ``levels`` (``curriculum.kind`` none).
     """
 
     steps_per_round: int = Field(5000, ge=1, description="Env steps collected per round.")

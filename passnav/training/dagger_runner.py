@@ -5,7 +5,7 @@ checkpoints, the episode runner, the progress bar).
 One run::
 
     corridors   train_levels + val_levels drawn from curriculum.random's TRAINING seed stream
-                (generator seed + ppo.seed; levels/ is never touched), written to
+                (generator seed + run.seed; levels/ is never touched), written to
                 RUN/levels/train/ and RUN/levels/val/; with check_teacher, the teacher
                 flies each training corridor once (wind_max on; blind: the camera is
                 skipped) and the ones it fails are dropped (RUN/teacher_check.json)
@@ -19,7 +19,7 @@ One run::
                 eval, noise-test, export and demo take them), checkpoints/dataset/
                 round_NNNN.npz (each round's samples, written once)
 
-Every round's episodes are seeded from (ppo.seed, round), and each round starts fresh
+Every round's episodes are seeded from (run.seed, round), and each round starts fresh
 episodes, so a resumed run gives the same dataset and weights as an uninterrupted one. A
 round's samples are written before its last.pt; on resume the aggregate is the replay of the
 rounds last.pt counts, and a round written after it (a kill between the two) is discarded.
@@ -47,7 +47,6 @@ from passnav.rl.imitation import (
     save_round,
 )
 from passnav.rl.networks import ActorCritic, actor_critic_for, policy_actor
-from passnav.rl.seeding import seed_everything
 from passnav.teachers.scripted import ScriptedTeacher
 from passnav.training.config import TrainConfig
 from passnav.training.corridors import (
@@ -119,7 +118,7 @@ def collect_round(env: PassageNavEnv, policy: ActorCritic, teacher: ScriptedTeac
     ``train_dirs``: the corridors, or a :class:`CorridorPool` that prepares them when drawn;
     ``weights``: their draw probabilities (:func:`corridor_weights`; None: uniform)."""
     d = cfg.dagger
-    rng = np.random.default_rng([cfg.ppo.seed, round_index, 0xDA66E4])
+    rng = np.random.default_rng([cfg.run.seed, round_index, 0xDA66E4])
     beta = beta_at(cfg, round_index)
     act = policy_actor(policy)
     steps = student_steps = 0
@@ -191,9 +190,6 @@ def train_dagger(cfg: TrainConfig, out_dir: Path, checkpoint: dict | None,
         progress: show a rich progress bar.
     """
     d, ckpt_dir = cfg.dagger, out_dir / "checkpoints"
-    seed_everything(cfg.ppo.seed)
-    if cfg.ppo.torch_threads is not None:
-        torch.set_num_threads(cfg.ppo.torch_threads)
     teacher = ScriptedTeacher(d.teacher)
     lazy = d.lazy_corridors and cfg.curriculum.kind == "random"
     train_dirs, val_dirs = corridors(cfg, out_dir / "levels", train=not lazy)
@@ -201,7 +197,7 @@ def train_dagger(cfg: TrainConfig, out_dir: Path, checkpoint: dict | None,
     if lazy:
         pool = CorridorPool(generator(cfg), d.train_levels, out_dir / "levels" / "train",
                             teacher if d.check_teacher else None, check_env(cfg),
-                            cfg.ppo.seed, out_dir / "teacher_check.json")
+                            cfg.run.seed, out_dir / "teacher_check.json")
     elif d.check_teacher:
         train_dirs = check_teacher(cfg, teacher, train_dirs, out_dir)
     weights = None  # uniform: no corridor needs laying out or loading for its weight
@@ -216,8 +212,8 @@ def train_dagger(cfg: TrainConfig, out_dir: Path, checkpoint: dict | None,
     policy = actor_critic_for(env.observation_space.shape, cfg.ppo.log_std_init)
     optimizer = torch.optim.Adam(actor_parameters(policy, d.loss == "nll"), lr=d.learning_rate)
     dataset = AggregateDataset(env.observation_space.shape, d.max_dataset_mb)
-    fit_gen = torch.Generator().manual_seed(cfg.ppo.seed)
-    rounds = math.ceil(cfg.ppo.total_timesteps / d.steps_per_round)
+    fit_gen = torch.Generator().manual_seed(cfg.run.seed)
+    rounds = math.ceil(cfg.run.total_timesteps / d.steps_per_round)
     done, best = 0, None
     if checkpoint is not None:
         policy.load_state_dict(checkpoint["model"])

@@ -54,7 +54,7 @@ def _atomic_save(save, path: Path) -> Path:
 def _vec_env(cfg, make_env):
     from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
 
-    fns = [partial(make_env, rank, cfg.ppo.seed + rank) for rank in range(cfg.n_envs)]
+    fns = [partial(make_env, rank, cfg.run.seed + rank) for rank in range(cfg.n_envs)]
     if cfg.n_envs == 1:
         return DummyVecEnv(fns)
     return SubprocVecEnv(fns, start_method="spawn")
@@ -196,17 +196,18 @@ def train_offpolicy(cfg: TrainConfig, out_dir: Path, resume: bool, make_env: Env
             if not last.exists():
                 raise CheckpointError(f"{last}: nothing to resume (no checkpoint yet; delete the "
                                       "directory and start again)")
-            model = load_model(cfg.algo, last, env=env)
+            model = load_model(cfg.algo, last, env=env, device=cfg.run.device)
             model.load_replay_buffer(ckpt / "replay_buffer.pkl")
             first_update = int((ckpt / "last_update.txt").read_text())
         else:
             frame_width = env.observation_space.shape[-1] // cfg.env.frame_stack
-            model = build_model(cfg.algo, env, cfg.offpolicy, cfg.ppo.seed, frame_width)
+            model = build_model(cfg.algo, env, cfg.offpolicy, cfg.run.seed, frame_width,
+                                device=cfg.run.device)
         set_preact_penalty(model, cfg.offpolicy)
         metrics = MetricsCSV(out_dir / "metrics.csv",
                              keep_up_to_update=first_update if resume else None,
                              columns=(*METRICS_COLUMNS, *OFFPOLICY_KEYS))
-        total = cfg.ppo.total_timesteps
+        total = cfg.run.total_timesteps
         with progress_bar(progress) as bar:
             task = bar.add_task("train", total=total, completed=model.num_timesteps, sps="-",
                                 success="-", reward="-", cur=cfg.algo)

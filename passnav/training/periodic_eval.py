@@ -3,10 +3,10 @@
 Every ``eval_every_updates`` updates a runner calls :func:`evaluate_during_training`, which
 runs :func:`passnav.rl.episodes.evaluate_policy` on the evaluation env (rank ``n_envs`` of
 the run's env factory: ``cfg.levels`` with ``cfg.env``) for ``cfg.eval_episodes`` episodes,
-episode ``k`` seeded ``cfg.ppo.seed + EVAL_SEED_OFFSET + k``. So the ``eval_*`` columns, and
+episode ``k`` seeded ``cfg.run.seed + EVAL_SEED_OFFSET + k``. So the ``eval_*`` columns, and
 the choice of ``best.pt``, are the figures that
 ``passnav eval CKPT --levels L --sets 1 --episodes N --seed S`` prints for that checkpoint
-(L = ``cfg.levels``, N = ``cfg.eval_episodes``, S = ``cfg.ppo.seed + 1000000``).
+(L = ``cfg.levels``, N = ``cfg.eval_episodes``, S = ``cfg.run.seed + 1000000``).
 """
 
 from __future__ import annotations
@@ -22,7 +22,7 @@ EVAL_KEYS = ("eval_success_rate", "eval_collision_rate", "eval_reward_mean", "ev
 
 def eval_seed(cfg: TrainConfig) -> int:
     """The base seed of a run's evaluations."""
-    return cfg.ppo.seed + EVAL_SEED_OFFSET
+    return cfg.run.seed + EVAL_SEED_OFFSET
 
 
 def evaluate_during_training(act: Actor, env: gym.Env, cfg: TrainConfig) -> dict[str, float]:

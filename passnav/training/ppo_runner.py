@@ -25,7 +25,6 @@ from passnav.curriculum.vec_feed import CurriculumVecEnv
 from passnav.rl.checkpoint import CheckpointError, load_policy, make_checkpoint, restore, write_checkpoint
 from passnav.rl.networks import policy_actor
 from passnav.rl.ppo import PPO, Callback, make_vector_env
-from passnav.rl.seeding import seed_everything
 from passnav.training.config import TrainConfig
 from passnav.training.curves import plot_training_curves
 from passnav.training.env_factory import EnvFactory
@@ -151,8 +150,7 @@ def train_ppo(cfg: TrainConfig, out_dir: Path, make_env: EnvFactory, checkpoint:
         scheduler: a user scheduler instead of ``cfg.curriculum``'s.
     """
     ckpt_dir = out_dir / "checkpoints"
-    seed = cfg.ppo.seed
-    seed_everything(seed)
+    seed = cfg.run.seed
     vec_env = make_vector_env([partial(make_env, rank, seed + rank) for rank in range(cfg.n_envs)])
     feed = None
     if cfg.curriculum.kind != "none" or scheduler is not None:
@@ -167,14 +165,14 @@ def train_ppo(cfg: TrainConfig, out_dir: Path, make_env: EnvFactory, checkpoint:
         )
     metrics = tb = run_cb = None
     try:
-        ppo = PPO(vec_env, cfg.ppo, device=device)
+        ppo = PPO(vec_env, cfg.ppo_config(), device=device)
         if cfg.init is not None:
             ppo.anchor = init_from_policy(ppo, cfg.init, fresh=checkpoint is None)
         best = None
         if checkpoint is not None:
             restore(ppo, checkpoint, ckpt_dir / "last.pt")
             best = checkpoint.get("extra", {}).get("best_eval")
-        n_updates = ppo.n_updates(cfg.ppo.total_timesteps)
+        n_updates = ppo.n_updates(cfg.run.total_timesteps)
         metrics = MetricsCSV(
             out_dir / "metrics.csv",
             keep_up_to_update=ppo.update if checkpoint is not None else None,
@@ -193,7 +191,7 @@ def train_ppo(cfg: TrainConfig, out_dir: Path, make_env: EnvFactory, checkpoint:
             run_cb = PPORunCallback(cfg, out_dir, n_updates, metrics, tb, bar, task,
                                     partial(make_env, cfg.n_envs, eval_seed(cfg)), best, feed)
             ppo.learn(
-                cfg.ppo.total_timesteps,
+                cfg.run.total_timesteps,
                 callback=run_cb,
                 progress=lambda step: bar.update(task, completed=step),
             )

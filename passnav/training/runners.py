@@ -33,12 +33,10 @@ def _ppo(request: RunRequest) -> TrainResult:
 
 
 def _offpolicy(request: RunRequest) -> TrainResult:
-    from passnav.rl.seeding import seed_everything
     from passnav.training.env_factory import default_env_factory
     from passnav.training.offpolicy_runner import train_offpolicy
 
     cfg = request.cfg
-    seed_everything(cfg.ppo.seed)
     return train_offpolicy(cfg, request.out_dir, request.resume,
                            request.make_env or default_env_factory(cfg), request.progress)
 

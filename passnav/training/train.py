@@ -9,7 +9,7 @@ from passnav.core.files import read_yaml
 from passnav.curriculum.schedulers import Scheduler
 from passnav.rl.checkpoint import CheckpointError
 from passnav.training import runners  # noqa: F401  (registers the built-in runners)
-from passnav.training.config import ConfigError, TrainConfig, resume_config
+from passnav.training.config import ConfigError, RunSettings, TrainConfig, resume_config
 from passnav.training.env_factory import EnvFactory
 from passnav.training.registry import RUNNERS, Runner, RunRequest
 from passnav.training.run_dir import TrainResult, prepare_new_run, write_config
@@ -21,21 +21,21 @@ def train(
     resume: bool = False,
     make_env: EnvFactory | None = None,
     progress: bool = True,
-    device: str = "cpu",
+    device: str | None = None,
     scheduler: Scheduler | None = None,
 ) -> TrainResult:
     """Train ``cfg.algo`` into ``out_dir``; see :mod:`passnav.training.run_dir` for its layout.
 
     Args:
         cfg: the resolved config. With ``resume`` it may be None (use the run's own
-            config); if given it must equal the run's except ``ppo.total_timesteps``.
+            config); if given it must equal the run's except ``run.total_timesteps``.
         out_dir: run directory; must be absent or empty unless ``resume``.
         resume: continue from the run's last checkpoint (``checkpoints/last.pt``, ``last.zip``
             for SB3 runs), with the run's own ``config.yaml``.
         make_env: ``make_env(rank, seed) -> Env``; default ``default_env_factory(cfg)``.
             Rank ``n_envs`` builds the evaluation env.
         progress: show a rich progress bar.
-        device: torch device (PPO).
+        device: torch device; None: the config's ``run.device``.
         scheduler: your own :class:`passnav.curriculum.schedulers.Scheduler` (see
             examples/custom_curriculum.py) instead of ``cfg.curriculum``'s; its ``state()``
             is checkpointed and restored on resume like a built-in one's.
@@ -62,8 +62,25 @@ def train(
     else:
         runner = _runner(cfg)
         prepare_new_run(out_dir)
+    if device is not None and device != cfg.run.device:
+        cfg = TrainConfig.model_validate({**cfg.model_dump(), "run": {**cfg.run.model_dump(),
+                                                                       "device": device}})
     write_config(cfg, out_dir)
-    return runner.train(RunRequest(cfg, out_dir, resume, make_env, progress, device, scheduler))
+    apply_run_settings(cfg.run)
+    return runner.train(RunRequest(cfg, out_dir, resume, make_env, progress, cfg.run.device,
+                                   scheduler))
+
+
+def apply_run_settings(run: RunSettings) -> None:
+    """What every runner starts from: Python, numpy and torch seeded with ``run.seed`` and
+    torch's thread count set (a resumed run then restores its checkpoint's RNG states)."""
+    import torch
+
+    from passnav.rl.seeding import seed_everything
+
+    seed_everything(run.seed)
+    if run.torch_threads is not None:
+        torch.set_num_threads(run.torch_threads)
 
 
 def _runner(cfg: TrainConfig) -> Runner:

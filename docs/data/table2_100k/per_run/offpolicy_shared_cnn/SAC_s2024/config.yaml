@@ -16,7 +16,6 @@ ppo:
   adam_eps: 1.0e-05
   log_std_init: 0.0
   torch_threads: 1
-  rollout_engine: torch
   separate_critic: false
   drac_coef: 0.0
   norm_return: false
@@ -83,16 +82,10 @@ offpolicy:
   batch_size: 64
   tau: 0.005
   gamma: 0.99
-  train_freq: 4
+  train_freq: 16
   gradient_steps: 1
-  encoder: critic
-  ent_coef: auto_0.1
-  n_step: 1
-  action_noise: 0.3
-  action_noise_final: 0.05
-  action_noise_decay_steps: 50000
-  augment: shift
-  shift_pad: 2
+  share_features_extractor: true
+  action_noise: 0.1
   checkpoint_every: 10000
 init: null
 dagger:
