@@ -1,6 +1,6 @@
 """The committed ablation summary (docs/data/ablation/summary.*) follows from the committed runs.
 
-`scripts/ablation_report.py` rebuilds the table of docs/results.md from each configuration's
+`experiments/ablation/report.py` rebuilds the table of docs/results.md from each configuration's
 committed metrics.csv and evaluation JSON; rerunning it must give the committed summary.json
 exactly, and every figure in it must be one of the committed evaluations' numbers.
 """
@@ -13,7 +13,7 @@ from helpers import ROOT, load_script
 
 
 def _report():
-    return load_script("ablation_report")
+    return load_script("report", "experiments/ablation")
 
 
 def test_summary_is_rebuilt_from_the_committed_runs(tmp_path, capsys):

@@ -12,7 +12,7 @@ DATA = ROOT / "docs" / "data" / "recipe"
 
 
 def _report():
-    return load_script("recipe_report")
+    return load_script("report", "experiments/recipe")
 
 
 def test_summary_is_rebuilt_from_the_committed_seeds():

@@ -12,7 +12,7 @@ DATA = ROOT / "docs" / "data" / "screening"
 
 
 def _report():
-    return load_script("screening_report")
+    return load_script("report", "experiments/screen")
 
 
 def test_summary_is_rebuilt_from_the_committed_runs():

@@ -1,7 +1,7 @@
 """The screening table: one row per screened candidate (experiments/screen/run.sh), from the
 committed evaluation files in docs/data/screening/NAME_sSEED/eval_screen.json.
 
-    .venv/bin/python scripts/screening_report.py            # writes docs/data/screening/summary.*
+    .venv/bin/python experiments/screen/report.py            # writes docs/data/screening/summary.*
 
 Writes ``summary.csv``, ``summary.json`` and ``summary.png`` (success per set, one bar group a
 candidate) next to the runs, and prints the table as Markdown. Each figure is the mean and std
@@ -20,7 +20,7 @@ from passnav.core.figures import figure_png
 from passnav.core.files import write_summary
 from passnav.evaluation.breakdown import success_by_shade_pattern, success_by_walls
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "docs" / "data" / "screening"
 SETS = ("levels/gen1", "levels/gen2", "levels/heldout")
 

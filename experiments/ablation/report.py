@@ -1,7 +1,7 @@
 """Collect the configurations of the trainer's real result (the ablation and the longer PLR
 runs of issue 4, "closing the gap on the paper's protocol") into one table and figure.
 
-    .venv/bin/python scripts/ablation_report.py [--out docs/data/ablation]
+    .venv/bin/python experiments/ablation/report.py [--out docs/data/ablation]
 
 Reads, for each configuration and seed in ``CONFIGS`` below (in table order; missing ones are
 skipped), the committed ``metrics.csv`` of its run and a deterministic ``passnav eval`` of its

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Reproduce docs/results.md's paper tables with the shipped policy (2-core CPU: ~30 min).
-#   bash scripts/paper_results.sh [POLICY]
+#   bash experiments/paper/run.sh [POLICY]
 set -euo pipefail
-cd "$(dirname "$0")/.."
+cd "$(dirname "$0")/../.."
 policy=${1:-policies/paper_s2024/policy.pt}
 out=$(dirname "$policy")
 export COLUMNS=140

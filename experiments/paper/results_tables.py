@@ -1,8 +1,8 @@
 """Print docs/results.md tables (markdown) from eval/robustness JSON files, paper beside ours.
 
-    .venv/bin/python scripts/results_tables.py eval policies/paper_s2024/eval_25x100.json
-    .venv/bin/python scripts/results_tables.py noise policies/paper_s2024/noise/robustness.json
-    .venv/bin/python scripts/results_tables.py bench docs/data/bench_cpu.json
+    .venv/bin/python experiments/paper/results_tables.py eval policies/paper_s2024/eval_25x100.json
+    .venv/bin/python experiments/paper/results_tables.py noise policies/paper_s2024/noise/robustness.json
+    .venv/bin/python experiments/paper/results_tables.py bench docs/data/bench_cpu.json
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """Collect the curriculum experiment (experiments/curriculum/run.sh) into data and a figure.
 
-    .venv/bin/python scripts/curriculum_report.py [RUNS_DIR] [--out docs/data/curriculum]
+    .venv/bin/python experiments/curriculum/report.py [RUNS_DIR] [--out docs/data/curriculum]
 
 Reads RUNS_DIR/cur_<arm>_s<seed>/{metrics.csv, eval_sets.json, eval_noise15.json,
 curriculum_state.json}; writes OUT.csv (one row per run), OUT.json (per run and per arm:

@@ -4,8 +4,8 @@ seeds, from the committed files of experiments/recipe/run.sh in docs/data/recipe
 experiments/dagger/confirm.sh in docs/data/pilot/sSEED/ (also wind_tilt_SETSx100.json and
 train_time.json; the teacher issue's bars).
 
-    .venv/bin/python scripts/recipe_report.py          # writes docs/data/recipe/summary.*
-    .venv/bin/python scripts/recipe_report.py --pilot  # writes docs/data/pilot/summary.*
+    .venv/bin/python experiments/recipe/report.py          # writes docs/data/recipe/summary.*
+    .venv/bin/python experiments/recipe/report.py --pilot  # writes docs/data/pilot/summary.*
 
 Writes ``summary.csv`` (one row per seed), ``summary.json`` (rows, and per test the mean, the
 minimum, the bar and whether the minimum meets it), ``summary.png`` (each seed per test, with
@@ -30,7 +30,7 @@ from passnav.evaluation.breakdown import (
     success_by_walls,
 )
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "docs" / "data" / "recipe"
 #: The issue's bars: test -> minimum success over seeds.
 BARS = {"main": 0.97, "gen1": 0.97, "gen2": 0.97, "heldout": 0.95,
