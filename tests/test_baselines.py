@@ -58,8 +58,11 @@ def test_one_update_smoke_run(tmp_path, algo):
                             str(result.final_checkpoint), "--levels", LEVEL, "--sets", "1",
                             "--episodes", "2", "--workers", "1"], capture_output=True, text=True)
         assert r.returncode == 0, r.stderr
+        assert (run / "checkpoints" / "best_eval.json").exists()
         more = train(tiny(algo, steps=96), run, resume=True, progress=False)
         assert more.global_step == 96
+        # update 3 is not evaluated: the best is the one before the resume, kept across it
+        assert result.best_eval is not None and more.best_eval == result.best_eval
         assert len((run / "metrics.csv").read_text().splitlines()) == 4
 
 

@@ -219,3 +219,25 @@ def test_two_envs_async(tmp_path):
     saved = json.loads(json.dumps(load_checkpoint(result.final_checkpoint)["config"]))
     assert saved["n_envs"] == 2
     assert os.path.exists(tmp_path / "run" / "config.yaml")
+
+
+def test_the_best_checkpoint_rule_every_runner_shares():
+    from passnav.training.periodic_eval import BestEvaluation
+
+    def ev(success, reward):
+        return {"eval_success_rate": success, "eval_collision_rate": 1 - success,
+                "eval_reward_mean": reward, "eval_length_mean": 50.0}
+
+    best = BestEvaluation()
+    assert not best.offer({}, 1)  # not evaluated this update
+    assert not best.offer({**ev(0.5, 1.0), "eval_success_rate": float("nan")}, 2)  # DAgger
+    assert best.offer(ev(0.2, 5.0), 3) and best.best["update"] == 3
+    assert not best.offer(ev(0.2, 4.0), 4)  # same success, less reward
+    assert best.offer(ev(0.2, 6.0), 5)  # same success, more reward
+    assert best.offer(ev(0.3, -9.0), 6)  # success first
+    assert not best.offer(ev(0.3, -9.0), 7)  # a tie keeps the earlier one
+    resumed = BestEvaluation(best.best)  # as a checkpoint restores it
+    assert not resumed.offer(ev(0.25, 99.0), 8) and resumed.best["update"] == 6
+    # DAgger runs before 2026-12-17 saved val_* names
+    old = BestEvaluation({"val_success_rate": 0.9, "val_collision_rate": 0.1, "update": 4})
+    assert not old.offer(ev(0.8, 9.0), 5) and old.offer(ev(0.95, 0.0), 6)

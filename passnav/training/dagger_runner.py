@@ -57,8 +57,8 @@ from passnav.training.corridors import (
     corridors,
     generator,
 )
-from passnav.training.curves import legacy_keys, plot_dagger_curves
-from passnav.training.periodic_eval import EVAL_KEYS, eval_seed, improves
+from passnav.training.curves import plot_dagger_curves
+from passnav.training.periodic_eval import EVAL_KEYS, BestEvaluation, eval_seed
 from passnav.training.run_dir import MetricsCSV, TrainResult, fmt, progress_bar
 
 DAGGER_COLUMNS = (
@@ -214,12 +214,12 @@ def train_dagger(cfg: TrainConfig, out_dir: Path, checkpoint: dict | None,
     dataset = AggregateDataset(env.observation_space.shape, d.max_dataset_mb)
     fit_gen = torch.Generator().manual_seed(cfg.run.seed)
     rounds = math.ceil(cfg.run.total_timesteps / d.steps_per_round)
-    done, best = 0, None
+    done, best = 0, BestEvaluation()
     if checkpoint is not None:
         policy.load_state_dict(checkpoint["model"])
         optimizer.load_state_dict(checkpoint["optimizer"])
         done = int(checkpoint["update"])
-        best = legacy_keys(checkpoint.get("extra", {}).get("best_eval"))
+        best = BestEvaluation(checkpoint.get("extra", {}).get("best_eval"))
         fit_gen.set_state(checkpoint["extra"]["fit_generator"])
         _reload_dataset(dataset, ckpt_dir, done, d.steps_per_round)
         set_rng_state(checkpoint["rng"])
@@ -228,7 +228,7 @@ def train_dagger(cfg: TrainConfig, out_dir: Path, checkpoint: dict | None,
     config = cfg.model_dump(mode="json")
 
     def save(name: str, k: int) -> Path:
-        extra = {"best_eval": best, "fit_generator": fit_gen.get_state(),
+        extra = {"best_eval": best.best, "fit_generator": fit_gen.get_state(),
                  "dataset_size": dataset.size}
         return write_checkpoint(training_checkpoint(policy, optimizer, k * d.steps_per_round,
                                                     k, config, extra), ckpt_dir / f"{name}.pt")
@@ -258,8 +258,7 @@ def train_dagger(cfg: TrainConfig, out_dir: Path, checkpoint: dict | None,
                        "dataset_size": dataset.size, **fit, **val,
                        "steps_per_s": d.steps_per_round / max(t1 - t0, 1e-9),
                        "collect_s": t1 - t0, "fit_s": t2 - t1}
-                if not math.isnan(val["eval_success_rate"]) and improves(val, best):
-                    best = {**val, "update": k + 1}
+                if best.offer(val, k + 1):
                     save("best", k + 1)
                 save("last", k + 1)  # after the round's samples: never points past them
                 metrics.append(row)
@@ -275,4 +274,4 @@ def train_dagger(cfg: TrainConfig, out_dir: Path, checkpoint: dict | None,
         if pool is not None:
             pool.close()
     plot_dagger_curves(out_dir / "metrics.csv", out_dir / "training_curves.png")
-    return TrainResult(out_dir, rounds * d.steps_per_round, rounds, final, best)
+    return TrainResult(out_dir, rounds * d.steps_per_round, rounds, final, best.best)

@@ -5,13 +5,16 @@ The run directory mirrors a PPO run (see :mod:`passnav.training.run_dir`): ``con
 is SB3's actor loss and ``value_loss`` its critic loss, plus :data:`OFFPOLICY_KEYS`: SAC's
 temperature, the mean Q of a replay batch, the share of actions at +-1 and TD3/DDPG's noise
 std), ``training_curves.png`` (those columns too) and
-``checkpoints/{last,best,final}.zip`` plus ``checkpoints/replay_buffer.pkl``. Checkpoints are
-written to a temp file and renamed. ``resume`` reloads ``last.zip`` and the replay buffer and
-continues with the same step count; metrics rows after that checkpoint are dropped.
+``checkpoints/{last,best,final}.zip`` plus ``checkpoints/replay_buffer.pkl``,
+``last_update.txt`` and ``best_eval.json`` (the best evaluation so far, written with
+``last.zip``). Checkpoints are written to a temp file and renamed. ``resume`` reloads
+``last.zip``, the replay buffer and the best evaluation and continues with the same step
+count; metrics rows after that checkpoint are dropped.
 """
 
 from __future__ import annotations
 
+import json
 import math
 import os
 import time
@@ -26,13 +29,15 @@ from passnav.rl.episodes import Episode, episode_stats
 from passnav.training.config import TrainConfig
 from passnav.training.curves import plot_training_curves
 from passnav.training.env_factory import EnvFactory
-from passnav.training.periodic_eval import eval_seed, evaluate_during_training, improves
+from passnav.training.periodic_eval import BestEvaluation, eval_seed, evaluate_during_training
 from passnav.training.run_dir import METRICS_COLUMNS, MetricsCSV, TrainResult, fmt, progress_bar
 
 #: The off-policy columns of metrics.csv, after the shared ones: ``ent_coef`` SAC's temperature
 #: (mean over the row's gradient steps), ``q_mean`` the critic's mean Q(s, a) (first Q head) on
 #: :data:`Q_PROBE` replay transitions at the row's end, ``action_saturation`` the share of the
 #: row's executed action components at +-1, ``noise_std`` TD3/DDPG's exploration std.
+#: The best periodic evaluation so far, beside ``last.zip`` (SB3's zip has no room for it).
+BEST_EVAL = "best_eval.json"
 OFFPOLICY_KEYS = ("ent_coef", "q_mean", "action_saturation", "noise_std")
 #: What SB3's train() logs that the rows report (actor and critic loss, SAC's temperature).
 TRAIN_KEYS = ("train/actor_loss", "train/critic_loss", "train/ent_coef")
@@ -74,7 +79,7 @@ def _callback(cfg, out_dir, metrics, bar, task, eval_env_fn, best, first_update)
             self.ret, self.len = np.zeros(n), np.zeros(n, dtype=int)
             self.episodes: list[Episode] = []
             self.losses: dict[str, list[float]] = {}
-            self.update, self.best, self.eval_env = first_update, best, None
+            self.update, self.best, self.eval_env = first_update, BestEvaluation(best), None
             self.t0, self.step0 = time.perf_counter(), self.num_timesteps
             self.last_ckpt = self.num_timesteps
             self.saturated, self.action_parts = 0, 0
@@ -122,6 +127,7 @@ def _callback(cfg, out_dir, metrics, bar, task, eval_env_fn, best, first_update)
             if name == "last":
                 _atomic_save(self.model.save_replay_buffer, ckpt / "replay_buffer.pkl")
                 atomic_write_bytes(ckpt / "last_update.txt", str(self.update).encode())
+                atomic_write_bytes(ckpt / BEST_EVAL, json.dumps(self.best.best).encode())
                 self.last_ckpt = self.num_timesteps
 
         def log_row(self, final: bool = False) -> None:
@@ -146,8 +152,7 @@ def _callback(cfg, out_dir, metrics, bar, task, eval_env_fn, best, first_update)
                     self.eval_env = eval_env_fn()
                 ev = evaluate_during_training(self.act, self.eval_env, cfg)
                 row.update(ev)
-                if improves(ev, self.best):
-                    self.best = {**ev, "update": self.update}
+                if self.best.offer(ev, self.update):
                     self.save("best")
             metrics.append(row)
             bar.update(task, sps=f"{row['steps_per_s']:.0f}", success=fmt(row["success_rate"]),
@@ -190,7 +195,7 @@ def train_offpolicy(cfg: TrainConfig, out_dir: Path, resume: bool, make_env: Env
     env = _vec_env(cfg, make_env)
     metrics = None
     try:
-        first_update = 0
+        first_update, best = 0, None
         if resume:
             last = ckpt / "last.zip"
             if not last.exists():
@@ -199,6 +204,8 @@ def train_offpolicy(cfg: TrainConfig, out_dir: Path, resume: bool, make_env: Env
             model = load_model(cfg.algo, last, env=env, device=cfg.run.device)
             model.load_replay_buffer(ckpt / "replay_buffer.pkl")
             first_update = int((ckpt / "last_update.txt").read_text())
+            if (ckpt / BEST_EVAL).exists():  # runs before 2026-12-17 kept no best on resume
+                best = json.loads((ckpt / BEST_EVAL).read_text())
         else:
             frame_width = env.observation_space.shape[-1] // cfg.env.frame_stack
             model = build_model(cfg.algo, env, cfg.offpolicy, cfg.run.seed, frame_width,
@@ -213,7 +220,7 @@ def train_offpolicy(cfg: TrainConfig, out_dir: Path, resume: bool, make_env: Env
                                 success="-", reward="-", cur=cfg.algo)
             cb = _callback(cfg, out_dir, metrics, bar, task,
                            partial(make_env, cfg.n_envs, eval_seed(cfg)),
-                           None, first_update)
+                           best, first_update)
             model.learn(total - model.num_timesteps, callback=cb, reset_num_timesteps=not resume)
         cb.save("last")
         final = _atomic_save(model.save, ckpt / "final.zip")
@@ -222,4 +229,4 @@ def train_offpolicy(cfg: TrainConfig, out_dir: Path, resume: bool, make_env: Env
         if metrics is not None:
             metrics.close()
     plot_training_curves(out_dir / "metrics.csv", out_dir / "training_curves.png")
-    return TrainResult(out_dir, model.num_timesteps, cb.update, final, cb.best)
+    return TrainResult(out_dir, model.num_timesteps, cb.update, final, cb.best.best)

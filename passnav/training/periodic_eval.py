@@ -11,6 +11,8 @@ the choice of ``best.pt``, are the figures that
 
 from __future__ import annotations
 
+import math
+
 import gymnasium as gym
 
 from passnav.rl.episodes import Actor, episode_stats, evaluate_policy
@@ -36,8 +38,34 @@ def evaluate_during_training(act: Actor, env: gym.Env, cfg: TrainConfig) -> dict
     }
 
 
+class BestEvaluation:
+    """The rule of ``best.pt`` (``best.zip``) that every runner shares: the best periodic
+    evaluation so far, by :func:`improves`; the checkpoint is saved when :meth:`offer` says so.
+
+    ``best`` is what the run's checkpoint keeps (``extra["best_eval"]``, or
+    ``checkpoints/best_eval.json`` for SB3 runs), so a resumed run compares against the best
+    of its whole history, not only of the part after the resume.
+    """
+
+    def __init__(self, best: dict[str, float] | None = None):
+        from passnav.training.curves import legacy_keys  # DAgger's val_* names, before 12-17
+
+        self.best = legacy_keys(best)
+
+    def offer(self, evaluation: dict[str, float], update: int) -> bool:
+        """Whether ``evaluation`` (the :data:`EVAL_KEYS` at ``update``; empty or NaN when the
+        update was not evaluated) is the new best; if so it is kept."""
+        if not evaluation or math.isnan(evaluation.get("eval_success_rate", math.nan)):
+            return False
+        if not improves(evaluation, self.best):
+            return False
+        self.best = {**evaluation, "update": update}
+        return True
+
+
 def improves(evaluation: dict[str, float], best: dict[str, float] | None) -> bool:
-    """Whether an evaluation beats the best so far: success first, then mean reward."""
+    """Whether an evaluation beats the best so far: success first, then mean reward (a best
+    saved without one, a DAgger run's before 2026-12-17, loses a tie)."""
     return best is None or (
         (evaluation["eval_success_rate"], evaluation["eval_reward_mean"])
-        > (best["eval_success_rate"], best["eval_reward_mean"]))
+        > (best["eval_success_rate"], best.get("eval_reward_mean", -math.inf)))

@@ -28,7 +28,7 @@ from passnav.rl.ppo import PPO, Callback, make_vector_env
 from passnav.training.config import TrainConfig
 from passnav.training.curves import plot_training_curves
 from passnav.training.env_factory import EnvFactory
-from passnav.training.periodic_eval import eval_seed, evaluate_during_training, improves
+from passnav.training.periodic_eval import BestEvaluation, eval_seed, evaluate_during_training
 from passnav.training.run_dir import (
     MetricsCSV,
     TrainResult,
@@ -46,7 +46,7 @@ class PPORunCallback(Callback):
         self.cfg, self.ckpt_dir, self.n_updates = cfg, out_dir / "checkpoints", n_updates
         self.out_dir, self.feed = out_dir, feed
         self.metrics, self.tb, self.bar, self.task = metrics, tb, bar, task
-        self.eval_env_fn, self.eval_env, self.best = eval_env_fn, None, best
+        self.eval_env_fn, self.eval_env, self.best = eval_env_fn, None, BestEvaluation(best)
 
     def _evaluate(self, ppo: PPO) -> dict[str, float]:
         if self.eval_env is None:
@@ -64,9 +64,7 @@ class PPORunCallback(Callback):
         if self.tb is not None:
             for key, value in row.items():
                 self.tb.add_scalar(key, value, ppo.global_step)
-        improved = bool(evaluation) and improves(evaluation, self.best)
-        if improved:
-            self.best = {**evaluation, "update": ppo.update}
+        improved = self.best.offer(evaluation, ppo.update)
         due = ppo.update % self.cfg.checkpoint_every_updates == 0 or last
         if due or improved:
             config = self.cfg.model_dump(mode="json")
@@ -89,7 +87,7 @@ class PPORunCallback(Callback):
 
     def extra(self) -> dict[str, Any]:
         """Checkpoint extras: the best evaluation and the scheduler state."""
-        extra: dict[str, Any] = {"best_eval": self.best}
+        extra: dict[str, Any] = {"best_eval": self.best.best}
         if self.feed is not None:
             extra["curriculum"] = self.feed.scheduler.state()
         return extra
@@ -205,4 +203,4 @@ def train_ppo(cfg: TrainConfig, out_dir: Path, make_env: EnvFactory, checkpoint:
             if closable is not None:
                 closable.close()
     plot_training_curves(out_dir / "metrics.csv", out_dir / "training_curves.png")
-    return TrainResult(out_dir, ppo.global_step, ppo.update, final, run_cb.best)
+    return TrainResult(out_dir, ppo.global_step, ppo.update, final, run_cb.best.best)
