@@ -26,7 +26,7 @@ from passnav.core.files import atomic_write_bytes
 from passnav.studies.compare import aggregate, plot_curves, write_table
 
 DEST = Path("docs/data/table2_100k")
-FILES = ("config.yaml", "metrics.csv", "result.json", "training_curves.png")
+FILES = ("config.yaml", "metrics.csv", "result.json", "training_curves.png", "train_time.json")
 #: The paper's Table 2: rollout success at 100k steps, PPO by stack size and the baselines,
 #: keyed by :func:`table_key`, in the paper's order.
 PAPER = {1: 0.00, 2: 0.74, 3: 0.79, 4: 0.67, 5: 0.67, "SAC": 0.75, "TD3": 0.53, "DDPG": 0.40}
