@@ -121,7 +121,10 @@ def test_what_every_algorithm_shares_is_the_run_section():
     assert (dagger.run.total_timesteps, dagger.run.torch_threads) == (80_000, 1)
 
 
-def test_old_ppo_run_keys_load_into_run_with_a_notice(tmp_path, capsys):
+def test_old_ppo_run_keys_load_into_run_with_a_notice(tmp_path, capsys, monkeypatch):
+    import passnav.core.errors
+
+    monkeypatch.setattr(passnav.core.errors, "_SAID", set())  # notices are once per process
     old = tmp_path / "old.yaml"
     old.write_text("ppo: {seed: 31, total_timesteps: 3000, torch_threads: 1, n_epochs: 2}\n")
     cfg = resolve_config("dagger_pilot", old)  # the preset's run.total_timesteps is 80000
