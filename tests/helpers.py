@@ -27,10 +27,11 @@ EXAMPLES = ROOT / "examples" / "levels"
 
 
 def passnav(*args, cwd=ROOT) -> subprocess.CompletedProcess:
-    """Run ``python -m passnav ARGS`` as a user would; capture its output."""
+    """Run ``python -m passnav ARGS`` as a user would; capture its output (the timeout guards
+    against a hang, not a speed: a loaded CI machine is slow)."""
     env = {**os.environ, "COLUMNS": "200"}
     return subprocess.run([sys.executable, "-m", "passnav", *map(str, args)], cwd=cwd,
-                          capture_output=True, text=True, env=env, timeout=300)
+                          capture_output=True, text=True, env=env, timeout=900)
 
 
 def load_script(name: str, folder: str = "scripts"):
