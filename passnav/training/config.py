@@ -160,7 +160,7 @@ def _moved_to_run(data: Any, source: str = "config") -> Any:
     data = {**data, "ppo": {k: v for k, v in data["ppo"].items() if k not in RUN_KEYS},
             "run": {**run, **moved}}
     for key in moved:
-        notice(f"ppo.{key} is now run.{key}")
+        canonical_key(f"ppo.{key}")  # its one-line notice
     return data
 
 
