@@ -8,6 +8,9 @@
 set -uo pipefail
 cd "$(dirname "$0")/.."
 PY=${PY:-.venv/bin/python}  # scripts/check_latest.sh points it at its own venv
+# one thread per run (and per CLI subprocess): two runs of two threads each on two cores
+# oversubscribe them, and every torch step then waits for a descheduled thread
+export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} MKL_NUM_THREADS=${MKL_NUM_THREADS:-1}
 log=$(mktemp -t passnav-wheel-test.XXXXXX)
 tmp=$(mktemp -d -t passnav-wheel-tmp.XXXXXX)  # its own pytest basetemp: no clash with the suite's
 trap 'rm -rf "$log" "$tmp"' EXIT

@@ -177,15 +177,18 @@ def test_an_old_config_loads_with_the_settings_it_ran_with(capsys, monkeypatch):
 @pytest.mark.slow
 def test_passnav_train_sac_writes_the_learning_columns(tmp_path):
     out = tmp_path / "sac"
-    # a replay of 4k (not the whole run's 100k): its checkpoint pickles every slot, 1.5 GB
+    # a replay of 2k (not the whole run's 100k): its checkpoint pickles every slot, 1.5 GB;
+    # 100 gradient steps of 32 (learning from step 400, one per 8 steps): enough for every
+    # column, a tenth of the recipe's cost
     small = tmp_path / "small_replay.yaml"
-    small.write_text("offpolicy:\n  buffer_size: 4000\n")
-    r = passnav("train", "--algo", "sac", "--steps", "2000", "--levels", LEVEL,
+    small.write_text("offpolicy:\n  buffer_size: 2000\n  learning_starts: 400\n"
+                     "  train_freq: 8\n  batch_size: 32\n")
+    r = passnav("train", "--algo", "sac", "--steps", "1200", "--levels", LEVEL,
                 "--config", small, "--out", out, "--no-progress")
     assert r.returncode == 0, r.stderr
     rows = list(csv.DictReader((out / "metrics.csv").open()))
     last = rows[-1]
-    assert int(last["global_step"]) == 2000
+    assert int(last["global_step"]) == 1200
     for key in ("ent_coef", "q_mean", "action_saturation", "policy_loss", "value_loss",
                 "ep_length_mean", "success_rate"):
         assert last[key] not in ("", "nan"), key

@@ -94,12 +94,17 @@ def test_a_larger_budget_continues_the_runs(tmp_path):
 def test_a_dagger_study_evaluates_its_conditions_and_times_its_training(tmp_path):
     """eval.conditions: named evaluations (wind, the run's own training corridors) written in
     full with their difficulty bins; a DAgger run's final.pt is the one evaluated; the
-    training's CPU seconds land in train_time.json and result.json."""
+    training's CPU seconds land in train_time.json and result.json. A row's own run YAML
+    applies, and ``publish`` copies each run's small files (never its checkpoints) and the
+    summary."""
+    arm = tmp_path / "arm.yaml"
+    arm.write_text("dagger: {max_updates_per_round: 2}\n")
     cfg = SweepConfig.model_validate({
         "preset": "dagger_pilot", "steps": 200, "seeds": [3], "workers": 1,
+        "rows": [{"name": "base", "config": str(arm)}], "publish": str(tmp_path / "pub"),
         "base": {"dagger.steps_per_round": 100, "dagger.batch_size": 32,
-                 "dagger.max_updates_per_round": 2, "dagger.train_levels": 3,
-                 "dagger.val_levels": 1, "curriculum.random.walls": 1},
+                 "dagger.train_levels": 3, "dagger.val_levels": 1,
+                 "curriculum.random.walls": 1},
         "eval": {"levels": [LEVEL], "episodes": 2,
                  "conditions": [
                      {"name": "windy", "levels": [LEVEL], "episodes": 2, "wind": 1.0,
@@ -121,6 +126,13 @@ def test_a_dagger_study_evaluates_its_conditions_and_times_its_training(tmp_path
     assert gap["seeds"] == [3] and gap["success_min"] == gap["success_per_seed"][0]
     assert gap["train_cpu_min_per_seed"][0] > 0
     assert "**min**" in (tmp_path / "s" / "summary.md").read_text()
+    assert "max_updates_per_round: 2" in (run / "config.yaml").read_text()  # the row's YAML
+    pub = tmp_path / "pub"
+    assert sorted(p.name for p in (pub / "base_s3").iterdir()) == sorted(
+        ["config.yaml", "metrics.csv", "training_curves.png", "train_time.json", "result.json",
+         "teacher_check.json", "eval_windy.json", "eval_windy.csv", "eval_train_gap.json",
+         "eval_train_gap.csv", *[p.name for p in run.glob("eval_*.png")]])
+    assert (pub / "summary.md").read_bytes() == (tmp_path / "s" / "summary.md").read_bytes()
     # `passnav report` rewrites the same bytes from sweep.json alone
     before = (tmp_path / "s" / "summary.md").read_bytes()
     (tmp_path / "s" / "summary.md").unlink()

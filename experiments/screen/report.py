@@ -1,4 +1,4 @@
-"""The screening table: one row per screened candidate (experiments/screen/run.sh), from the
+"""The screening table: one row per screened candidate (experiments/screen/study.yaml), from the
 committed evaluation files in docs/data/screening/NAME_sSEED/eval_screen.json.
 
     .venv/bin/python experiments/screen/report.py            # writes docs/data/screening/summary.*

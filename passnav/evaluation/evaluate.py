@@ -29,7 +29,7 @@ from passnav.core.models import merge_nested
 from passnav.evaluation.policies import PolicySpec, episode_generator, load_actor, sb3_run_config
 from passnav.levels.model import discover_levels
 from passnav.rl.episodes import Episode, episode_stats, evaluate_policy
-from passnav.sim.drone import LEGACY_FLIGHT
+from passnav.sim.drone import recorded_flight
 
 #: Fewer episodes than this per worker process run in the calling process instead.
 MIN_EPISODES_PER_WORKER = 25
@@ -254,9 +254,7 @@ def check_policy_matches(checkpoint: str, env_kwargs: dict) -> dict:
         ckpt = load_checkpoint(checkpoint, formats=("passnav-ckpt-v1", "passnav-policy-v1"))
         trained = dict(ckpt["config"].get("env", {}))
         stack = int(ckpt["meta"]["stack"])
-    drone = dict(trained.get("drone") or {})
-    if "response" not in drone:  # trained before 2026-12-15: in the 240 Hz Euler flight
-        trained["drone"] = {**LEGACY_FLIGHT, **drone}
+    trained = recorded_flight(trained)  # trained before 2026-12-15: the 240 Hz Euler flight
     merged = merge_nested(trained, env_kwargs)  # e.g. noise.strength keeps the other noise fields
     want = merged.get("frame_stack", 3)
     if want != stack:

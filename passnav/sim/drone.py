@@ -34,6 +34,16 @@ GRAVITY = 9.81
 LEGACY_FLIGHT = {"physics_hz": 240, "response": "euler"}
 
 
+def recorded_flight(env: dict) -> dict:
+    """A recorded env config (a run's config.yaml or a checkpoint's) with the flight it was
+    flown in: one that predates the ``response`` field (2026-12-15) flew
+    :data:`LEGACY_FLIGHT`; a newer one is returned as it is."""
+    drone = dict(env.get("drone") or {})
+    if "response" in drone:
+        return env
+    return {**env, "drone": {**LEGACY_FLIGHT, **drone}}
+
+
 class DroneConfig(StrictModel):
     """Size, speeds and response of the drone (defaults: the AirSim project the paper used)."""
 

@@ -87,10 +87,19 @@ class SweepEval(StrictModel):
 
 
 class SweepRow(StrictModel):
-    """One row of an explicit run list: a name and its dotted TrainConfig overrides."""
+    """One row of an explicit run list: a name, its dotted TrainConfig overrides, and
+    optionally its own preset and run YAML (a study of arms, each one YAML)."""
 
     name: str = Field(min_length=1)
     overrides: dict[str, Any] = Field(default_factory=dict)
+    preset: str | None = Field(None, description="This row's preset instead of the sweep's.")
+    config: str | None = Field(None, description="This row's run YAML instead of the sweep's.")
+
+
+#: The files of a finished run that ``publish`` copies (checkpoints never: a pilot is
+#: shipped by hand, with its evaluation).
+PUBLISHED = ("config.yaml", "metrics.csv", "training_curves.png", "train_time.json",
+             "result.json", "teacher_check.json", "curriculum_state.json")
 
 
 class SweepConfig(StrictModel):
@@ -112,6 +121,10 @@ class SweepConfig(StrictModel):
     workers: int | None = Field(None, ge=1, description="Runs at a time (default: CPU count).")
     address: str | None = Field(None, description="Ray cluster address (backend ray).")
     retries: int = Field(1, ge=0, description="Retries of a failed run.")
+    publish: str | None = Field(
+        None, description="A directory (relative to the working directory, e.g. docs/data/X) "
+        "that gets each finished run's small files (config, metrics, curves, evaluations, "
+        "result.json; never checkpoints) in PUBLISH/NAME_sSEED/, and the sweep's summary.")
 
     @model_validator(mode="after")
     def _names_unique(self) -> SweepConfig:
@@ -147,6 +160,7 @@ def expand(cfg: SweepConfig, out: str | Path) -> list[RunSpec]:
     from passnav.training.config import canonical_key
 
     rows = [(r.name, dict(r.overrides)) for r in cfg.rows] or [("base", {})]
+    rows_by_name = {r.name: r for r in cfg.rows}
     keys = list(cfg.grid)
     combos = list(itertools.product(*(cfg.grid[k] for k in keys))) if keys else [()]
     specs = []
@@ -162,8 +176,11 @@ def expand(cfg: SweepConfig, out: str | Path) -> list[RunSpec]:
                 overrides["run.total_timesteps"] = cfg.steps
             overrides.setdefault("run.torch_threads", 1)
             name = f"{_slug(label)}_s{seed}"
-            specs.append(RunSpec(name, label, seed, str(Path(out) / "runs" / name), cfg.preset,
-                                 cfg.config, overrides, cfg.eval.model_dump()))
+            row = rows_by_name.get(row_name)
+            preset = (row.preset if row and row.preset else None) or cfg.preset
+            config = (row.config if row and row.config else None) or cfg.config
+            specs.append(RunSpec(name, label, seed, str(Path(out) / "runs" / name), preset,
+                                 config, overrides, cfg.eval.model_dump()))
     names = [s.name for s in specs]
     if len(set(names)) != len(names):
         raise PassnavError("sweep: two runs get the same directory name; rename the rows")
@@ -385,6 +402,8 @@ def run_sweep(cfg: SweepConfig, out: str | Path,
             return True
         results[spec.name] = result
         _write_summary(out, [results[s.name] for s in specs if s.name in results])
+        if cfg.publish is not None and result["status"] == "ok":
+            publish_run(Path(spec.out), out, Path(cfg.publish))
         if on_result is not None:
             on_result(result)
         return False
@@ -425,6 +444,20 @@ def _write_summary(out: Path, results: list[dict[str, Any]]) -> None:
     from passnav.studies.report import seed_table, write_seed_table
 
     write_seed_table(seed_table(results), out / "summary")
+
+
+def publish_run(run: Path, sweep_out: Path, to: Path) -> None:
+    """Copy a finished run's small files (:data:`PUBLISHED` and its ``eval_*`` reports) to
+    ``TO/RUN_NAME/`` and the sweep's summary files to ``TO/``: what a study commits."""
+    dest = to / run.name
+    dest.mkdir(parents=True, exist_ok=True)
+    files = [run / f for f in PUBLISHED if (run / f).exists()]
+    files += sorted(f for f in run.glob("eval_*") if f.suffix in (".json", ".csv", ".png"))
+    for f in files:
+        atomic_write_bytes(dest / f.name, f.read_bytes())
+    for name in ("sweep.json", "sweep.csv", "summary.json", "summary.csv", "summary.md"):
+        if (sweep_out / name).exists():
+            atomic_write_bytes(to / name, (sweep_out / name).read_bytes())
 
 
 def load_sweep_config(path: str | Path) -> SweepConfig:

@@ -362,7 +362,12 @@ def resolve_resume_config(
     path = Path(out_dir) / "config.yaml"
     if not path.exists():
         raise CheckpointError(f"{path}: nothing to resume (no run config in {out_dir})")
-    return _resolve([(str(path), _read_yaml(path))], yaml_path, overrides)
+    data = _read_yaml(path)
+    if isinstance(data.get("env"), dict):  # a run of before 2026-12-15 resumes in its flight
+        from passnav.sim.drone import recorded_flight
+
+        data["env"] = recorded_flight(data["env"])
+    return _resolve([(str(path), data)], yaml_path, overrides)
 
 
 def _resolve(layers: list[tuple[str, dict]], yaml_path, overrides) -> TrainConfig:
