@@ -9,8 +9,8 @@ out=${OUT:-runs/ensemble}
 mkdir -p "$out"
 E="OMP_NUM_THREADS=1 .venv/bin/python experiments/ensemble/evaluate_ensemble.py"
 S4=policies/plr_reward1_s2024/policy.pt
-S5=runs/recipe/control_s2025/checkpoints/final.pt
-S6=runs/recipe/control_s2026/checkpoints/final.pt
+S5=runs/recipe/runs/control_s2025/checkpoints/final.pt
+S6=runs/recipe/runs/control_s2026/checkpoints/final.pt
 SETS="--levels levels/main --levels levels/gen1 --levels levels/gen2 --levels levels/heldout"
 (
   eval $E --policy $S4 --policy $S5 --policy $S6 $SETS --seed 100 --episodes 200 --out "$out/seeds3_sets23.json"

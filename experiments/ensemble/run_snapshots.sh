@@ -11,7 +11,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 seed=$1
 out=${OUT:-runs/ensemble}
-run=runs/recipe/control_s$seed
+run=runs/recipe/runs/control_s$seed
 mkdir -p "$out"
 if [ -n "${SETS23:-}" ]; then more=(--seed 100 --episodes 200); name=snapshots_s${seed}_sets23
 else more=(); name=snapshots_s$seed; fi

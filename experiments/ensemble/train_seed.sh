@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Third seed for the own-checkpoint ensemble (2026-12-15): train the recipe exactly as
-# experiments/recipe/run.sh does (PLR, `fast`, std e^-1, reward x 1, 200k steps) for SEED,
+# experiments/recipe/study.yaml does (PLR, `fast`, std e^-1, reward x 1, 200k steps) for SEED,
 # copying checkpoints/last.pt after updates 61, 74 and 86 (125k / 152k / 176k steps) to
 # snap_uN.pt as experiments/recipe/snapshots.sh does; then the final pilot alone and its
 # own-checkpoint ensemble (run_snapshots.sh), 1 x 100 on main/gen1/gen2/held-out.
@@ -8,7 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 seed=${1:?usage: train_seed.sh SEED}
-run=runs/recipe/control_s$seed; out=${OUT:-runs/ensemble}
+run=runs/recipe/runs/control_s$seed; out=${OUT:-runs/ensemble}
 export OMP_NUM_THREADS=1
 mkdir -p "$run" "$out"
 if [ ! -f "$run/checkpoints/final.pt" ]; then

@@ -1,6 +1,7 @@
 """A confirmation table: every seed against the issue's bars, the mean and the minimum over
-seeds, from the committed files of experiments/recipe/run.sh in docs/data/recipe/control_sSEED/
-(eval_SETSx100.json, noise_SETSx100/robustness.json, metrics.csv), or, with ``--pilot``, of
+seeds, from the committed files of experiments/recipe/study.yaml in
+docs/data/recipe/control_sSEED/ (eval_SETSx100.json, noise_SETSx100/robustness.json or the
+study's eval_noise_N_SETSx100.json, metrics.csv), or, with ``--pilot``, of
 experiments/dagger/confirm.sh in docs/data/pilot/sSEED/ (also wind_tilt_SETSx100.json and
 train_time.json; the teacher issue's bars).
 
@@ -49,6 +50,22 @@ def _largest(paths) -> Path | None:
     return max(paths, key=lambda p: int(re.search(r"_(\d+)x100", str(p)).group(1)), default=None)
 
 
+def _noise_results(run: Path) -> list[dict]:
+    """The image-noise evaluations of a run, each with its ``noise``: the largest
+    ``noise_SETSx100/robustness.json`` (``passnav noise-test``), else a study's conditions
+    ``eval_noise_LEVEL_SETSx100.json`` (``passnav sweep``; the level is in its meta)."""
+    robustness = _largest(run.glob("noise_*x100/robustness.json"))
+    if robustness is not None:
+        return json.loads(robustness.read_text())["results"]
+    by_noise: dict[float, Path] = {}
+    for path in run.glob("eval_noise_*x100.json"):
+        level = json.loads(path.read_text())["meta"]["noise"]
+        if level not in by_noise or _largest([path, by_noise[level]]) == path:
+            by_noise[level] = path
+    return [{**json.loads(p.read_text())["results"][0], "noise": n}
+            for n, p in sorted(by_noise.items())]
+
+
 def rows(data: Path = DATA) -> list[dict]:
     """One dict per seed: success mean/std and sets per test, steps, held-out breakdowns."""
     out = []
@@ -62,9 +79,10 @@ def rows(data: Path = DATA) -> list[dict]:
                 steps_at = {int(m["update"]): int(float(m["global_step"]))
                             for m in csv.DictReader(f)}
             row["steps"] = steps_at[max(steps_at)]
-        ev = _largest(run.glob("eval_*x100.json"))
-        noise = _largest(run.glob("noise_*x100/robustness.json"))
-        if ev is None or noise is None:
+        ev = _largest(p for p in run.glob("eval_*x100.json")
+                      if re.fullmatch(r"eval_\d+x100\.json", p.name))
+        noise = _noise_results(run)
+        if ev is None or not noise:
             continue
         for r in json.loads(ev.read_text())["results"]:
             key = r["levels"].split("/")[-1]
@@ -77,11 +95,11 @@ def rows(data: Path = DATA) -> list[dict]:
                                       ("shade_pattern", success_by_shade_pattern),
                                       ("narrowest_passage", success_by_narrowest_passage)):
                     row[f"heldout_success_by_{by}"] = breakdown(r["per_level"], ROOT / r["levels"])
-        for r in json.loads(noise.read_text())["results"]:  # levels/main at 5, 10, 15 %
+        for r in noise:  # levels/main at 5, 10, 15 %
             key = f"noise_{r['noise']:g}"
             row[f"{key}_success"], row[f"{key}_std"] = r["success"]["mean"], r["success"]["std"]
             row[f"{key}_sets"] = r["sets"]
-        wind = _largest(run.glob("wind_tilt_*x100.json"))
+        wind = _largest([*run.glob("wind_tilt_*x100.json"), *run.glob("eval_wind_tilt_*x100.json")])
         if wind is not None:
             r = json.loads(wind.read_text())["results"][0]
             row["heldout_wind_tilt_success"] = r["success"]["mean"]

@@ -1,0 +1,28 @@
+# Confirmation of the PPO recipe (issue: a pilot that flies any corridor; docs/results.md, "A
+# pilot for any corridor from reward"): experiments/plr_reward1/config.yaml (PLR over generated
+# 5-wall corridors, `fast` preset, action std e^-1, reward x 1) for its full 200k steps, three
+# seeds, then deterministic evaluations: 3 x 100 on levels/main, gen1, gen2 and the held-out
+# suite levels/heldout (step limit from each corridor's length), and 3 x 100 on levels/main at
+# 5 / 10 / 15 % image noise (Table 4's success; `passnav noise-test` draws its action figures).
+#   passnav sweep --config experiments/recipe/study.yaml --out runs/recipe --workers 1
+#   python experiments/recipe/report.py          # the table: docs/data/recipe/summary.*
+# Resumable: finished runs and evaluations are skipped, interrupted runs resume. Seed 2024's
+# committed run is the plr_reward1 run (policies/plr_reward1_s2024: the same config and seed),
+# evaluated by the shell script this replaced (noise in noise_3x100/robustness.json).
+preset: fast
+base:  # the flight the committed runs had (passnav.sim.drone.LEGACY_FLIGHT); drop for today's
+  env.drone.physics_hz: 240
+  env.drone.response: euler
+rows:
+  - {name: control, config: experiments/plr_reward1/config.yaml}
+seeds: [2024, 2025, 2026]
+workers: 1
+eval:
+  levels: []
+  conditions:
+    - {name: 3x100, levels: [levels/main, levels/gen1, levels/gen2, levels/heldout], sets: 3,
+       episodes: 100, max_steps: auto}
+    - {name: noise_0.05_3x100, levels: [levels/main], sets: 3, episodes: 100, noise: 0.05}
+    - {name: noise_0.1_3x100, levels: [levels/main], sets: 3, episodes: 100, noise: 0.1}
+    - {name: noise_0.15_3x100, levels: [levels/main], sets: 3, episodes: 100, noise: 0.15}
+publish: docs/data/recipe
