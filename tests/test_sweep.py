@@ -102,6 +102,8 @@ def test_a_dagger_study_evaluates_its_conditions_and_times_its_training(tmp_path
     cfg = SweepConfig.model_validate({
         "preset": "dagger_pilot", "steps": 200, "seeds": [3], "workers": 1,
         "rows": [{"name": "base", "config": str(arm)}], "publish": str(tmp_path / "pub"),
+        "level_sets": {"tiny": {"args": ["--shape", "cube", "--count", "1", "--seed", "7",
+                                         "--walls", "1", "--no-map"]}},
         "base": {"dagger.steps_per_round": 100, "dagger.batch_size": 32,
                  "dagger.train_levels": 3, "dagger.val_levels": 1,
                  "curriculum.random.walls": 1},
@@ -110,11 +112,15 @@ def test_a_dagger_study_evaluates_its_conditions_and_times_its_training(tmp_path
                      {"name": "windy", "levels": [LEVEL], "episodes": 2, "wind": 1.0,
                       "tilt": 0.1},
                      {"name": "train_gap", "levels": ["{run}/levels/train"], "episodes": 3,
-                      "max_steps": "auto"}]}})
+                      "max_steps": "auto"},
+                     {"name": "own", "levels": ["{sweep}/levels/tiny"], "episodes": 1}]}})
     (result,) = run_sweep(cfg, tmp_path / "s")
     assert result["status"] == "ok", result.get("error")
     run = tmp_path / "s" / "runs" / "base_s3"
-    assert set(result["eval"]) == {LEVEL, f"windy:{LEVEL}", f"train_gap:{run}/levels/train"}
+    # keyed as written ({run} kept), so the seeds of a study share one key
+    assert set(result["eval"]) == {LEVEL, f"windy:{LEVEL}", "train_gap:{run}/levels/train",
+                                   "own:{sweep}/levels/tiny"}
+    assert (tmp_path / "s" / "levels" / "tiny" / "level_000" / "level.yaml").exists()
     gap = json.loads((run / "eval_train_gap.json").read_text())
     assert gap["results"][0]["episodes_per_set"] == 3 and "by_difficulty" in gap["results"][0]
     assert json.loads((run / "eval_windy.json").read_text())["meta"]["wind"] == 1.0
@@ -131,7 +137,10 @@ def test_a_dagger_study_evaluates_its_conditions_and_times_its_training(tmp_path
     assert sorted(p.name for p in (pub / "base_s3").iterdir()) == sorted(
         ["config.yaml", "metrics.csv", "training_curves.png", "train_time.json", "result.json",
          "teacher_check.json", "eval_windy.json", "eval_windy.csv", "eval_train_gap.json",
-         "eval_train_gap.csv", *[p.name for p in run.glob("eval_*.png")]])
+         "eval_train_gap.csv", "eval_own.json", "eval_own.csv",
+         *[p.name for p in run.glob("eval_*.png")]])
+    with pytest.raises(ValueError, match="unsupported option '--bogus'"):
+        SweepConfig.model_validate({"level_sets": {"x": {"args": ["--bogus"]}}})
     assert (pub / "summary.md").read_bytes() == (tmp_path / "s" / "summary.md").read_bytes()
     # `passnav report` rewrites the same bytes from sweep.json alone
     before = (tmp_path / "s" / "summary.md").read_bytes()

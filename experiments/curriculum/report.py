@@ -1,8 +1,9 @@
-"""Collect the curriculum experiment (experiments/curriculum/run.sh) into data and a figure.
+"""Collect the curriculum experiment (experiments/curriculum/study.yaml) into data and a figure.
 
-    .venv/bin/python experiments/curriculum/report.py [RUNS_DIR] [--out docs/data/curriculum]
+    .venv/bin/python experiments/curriculum/report.py runs/curriculum/runs [--out docs/data/curriculum]
 
-Reads RUNS_DIR/cur_<arm>_s<seed>/{metrics.csv, eval_sets.json, eval_noise15.json,
+Reads RUNS_DIR/<arm>_s<seed>/ (the study's runs; the old script's were cur_<arm>_s<seed>)
+{metrics.csv, eval_sets.json, eval_noise15.json,
 curriculum_state.json}; writes OUT.csv (one row per run), OUT.json (per run and per arm:
 mean ± std over seeds), OUT_curves.png (evaluation success on levels/main, rollout success
 and ladder stage against steps) and prints the markdown tables of docs/results.md.
@@ -36,7 +37,7 @@ def first_reach(rows: list[dict[str, float]], key: str, threshold: float) -> flo
 
 
 def run_row(run: Path) -> dict:
-    arm, seed = re.fullmatch(r"cur_(\w+?)_s(\d+)", run.name).groups()
+    arm, seed = re.fullmatch(r"(?:cur_)?(\w+?)_s(\d+)", run.name).groups()
     rows = read_metrics(run / "metrics.csv")
     out: dict = {"arm": arm, "seed": int(seed), "steps": int(rows[-1]["global_step"]),
                  "train_min": sum(r["rollout_s"] + r["optimize_s"] for r in rows) / 60,
@@ -83,7 +84,7 @@ def plot(runs: list[Path], out_png: Path) -> None:
     fig = Figure(figsize=(13, 4), layout="constrained")
     ax_eval, ax_roll, ax_stage = fig.subplots(1, 3)
     for run in runs:
-        arm, seed = re.fullmatch(r"cur_(\w+?)_s(\d+)", run.name).groups()
+        arm, seed = re.fullmatch(r"(?:cur_)?(\w+?)_s(\d+)", run.name).groups()
         rows = read_metrics(run / "metrics.csv")
         steps = np.array([r["global_step"] for r in rows])
         style = "-" if seed.endswith("4") else "--"
@@ -118,7 +119,7 @@ def main() -> None:
     ap.add_argument("runs", nargs="?", type=Path, default=Path("runs"))
     ap.add_argument("--out", type=Path, default=Path("docs/data/curriculum"))
     args = ap.parse_args()
-    runs = sorted(p for p in args.runs.glob("cur_*_s*") if (p / "eval_noise15.json").exists())
+    runs = sorted(p for p in args.runs.glob("*_s*") if (p / "eval_noise15.json").exists())
     rows = [run_row(p) for p in runs]
     arms = summarize(rows)
     args.out.parent.mkdir(parents=True, exist_ok=True)

@@ -52,7 +52,8 @@ class EvalCondition(StrictModel):
     name: str = Field(pattern=r"^[A-Za-z0-9_.-]+$", description="Names the files and keys.")
     levels: list[str] = Field(
         min_length=1, description="Level dirs/sets; each is one evaluation. ``{run}`` stands "
-        "for the run's directory: ``{run}/levels/train`` is a DAgger run's training corridors "
+        "for the run's directory (``{sweep}`` for the sweep's, where ``level_sets`` go): "
+        "``{run}/levels/train`` is a DAgger run's training corridors "
         "(the train-test gap).")
     episodes: int = Field(100, ge=1, description="Episodes per evaluation set.")
     sets: int = Field(1, ge=1, description="Evaluation sets of `episodes` each.")
@@ -83,6 +84,23 @@ class SweepEval(StrictModel):
         names = [c.name for c in self.conditions]
         if len(set(names)) != len(names):
             raise ValueError(f"eval.conditions: duplicate names in {names}")
+        return self
+
+
+class LevelSetSpec(StrictModel):
+    """A level set a study generates for itself: ``passnav generate`` options, in the format
+    of ``levels.yaml`` (e.g. ``{args: [--shape, mixed, --count, "100", --seed, "9000"]}``)."""
+
+    args: list[str] = Field(min_length=1)
+
+    @model_validator(mode="after")
+    def _options_parse(self) -> LevelSetSpec:
+        from passnav.levels.shipped import generator_options
+
+        try:
+            generator_options(self.args)
+        except (PassnavError, ValueError) as exc:
+            raise ValueError(str(exc).split("\n")[0]) from None
         return self
 
 
@@ -121,6 +139,9 @@ class SweepConfig(StrictModel):
     workers: int | None = Field(None, ge=1, description="Runs at a time (default: CPU count).")
     address: str | None = Field(None, description="Ray cluster address (backend ray).")
     retries: int = Field(1, ge=0, description="Retries of a failed run.")
+    level_sets: dict[str, LevelSetSpec] = Field(
+        default_factory=dict, description="Level sets the study generates once, before its "
+        "runs, into OUT/levels/NAME; evaluations name them ``{sweep}/levels/NAME``.")
     publish: str | None = Field(
         None, description="A directory (relative to the working directory, e.g. docs/data/X) "
         "that gets each finished run's small files (config, metrics, curves, evaluations, "
@@ -224,10 +245,10 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
     evals = {}
     env = check_policy_matches(str(final), {})
     sets = spec.eval.get("sets", 1)
-    for levels in spec.eval["levels"]:
-        summary, _ = evaluate(EvalRequest(PolicySpec(str(final)), levels, sets=sets,
-                                          episodes=spec.eval["episodes"], seed=spec.eval["seed"],
-                                          workers=1, env=env))
+    for levels in spec.eval["levels"]:  # keyed as written, so seeds share a key
+        summary, _ = evaluate(EvalRequest(PolicySpec(str(final)), _placeholders(levels, out),
+                                          sets=sets, episodes=spec.eval["episodes"],
+                                          seed=spec.eval["seed"], workers=1, env=env))
         evals[levels] = _eval_row(summary, sets)
     for cond in spec.eval.get("conditions", []):
         evals.update(_evaluate_condition(cond, final, out))
@@ -242,6 +263,24 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
     }
     atomic_write_bytes(result_path, json.dumps(result, indent=1).encode())
     return result
+
+
+def _placeholders(levels: str, run: Path) -> str:
+    """``{run}``: the run's directory; ``{sweep}``: the sweep's (``OUT``, two levels up)."""
+    return levels.replace("{run}", str(run)).replace("{sweep}", str(run.parent.parent))
+
+
+def generate_level_sets(cfg: SweepConfig, out: Path) -> None:
+    """Generate each of ``cfg.level_sets`` into ``OUT/levels/NAME`` unless it is there (a set
+    is written whole or not at all, so a kill never leaves half of one)."""
+    from passnav.levels.shipped import generator_options
+    from passnav.levels.writers import generate_set
+
+    for name, spec in cfg.level_sets.items():
+        target = out / "levels" / name
+        if not target.is_dir():
+            gen, count, with_map = generator_options(spec.args)
+            generate_set(gen, target, count, with_map=with_map)
 
 
 def _eval_row(summary: dict[str, Any], sets: int) -> dict[str, Any]:
@@ -266,11 +305,10 @@ def _evaluate_condition(cond: dict[str, Any], final: Path, out: Path) -> dict[st
     env = check_policy_matches(str(final), env_overrides(
         cond["noise"], cond["wind"], cond["tilt"], cond["max_steps"], "trained"))
     rows, summaries = {}, []
-    for levels in cond["levels"]:
-        levels = levels.replace("{run}", str(out))
-        summary, _ = evaluate(EvalRequest(PolicySpec(str(final)), levels, sets=cond["sets"],
-                                          episodes=cond["episodes"], seed=cond["seed"],
-                                          workers=1, env=env))
+    for levels in cond["levels"]:  # keyed as written ({run} kept), so seeds share a key
+        summary, _ = evaluate(EvalRequest(PolicySpec(str(final)), _placeholders(levels, out),
+                                          sets=cond["sets"], episodes=cond["episodes"],
+                                          seed=cond["seed"], workers=1, env=env))
         summaries.append(summary)
         rows[f"{cond['name']}:{levels}"] = _eval_row(summary, cond["sets"])
     meta = {"policy": str(final), **{k: cond[k] for k in ("sets", "episodes", "seed", "noise",
@@ -392,6 +430,7 @@ def run_sweep(cfg: SweepConfig, out: str | Path,
     out = Path(out)
     specs = expand(cfg, out)
     out.mkdir(parents=True, exist_ok=True)
+    generate_level_sets(cfg, out)
     results: dict[str, dict[str, Any]] = {}
     attempts: dict[str, int] = {}
 
