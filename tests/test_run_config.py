@@ -94,9 +94,15 @@ def test_training_evaluation_is_the_figure_passnav_eval_prints(tmp_path):
     assert len({e.level for e in episodes}) >= 2  # seed + k picks different corridors
 
 
-def test_the_env_config_imports_without_pybullet():
-    code = ("import sys; import passnav.envs.config, passnav.training.config; "
-            "assert 'pybullet' not in sys.modules, 'pybullet imported'; print('ok')")
+def test_the_configs_and_the_cli_import_without_pybullet_or_torch():
+    """A config is read and a bad option answered before any network exists: the env and
+    run configs, the sweep config and the CLI load neither pybullet nor torch (a CLI error
+    took ~5 s of torch import before)."""
+    code = ("import sys; import passnav.envs.config, passnav.training.config, "
+            "passnav.studies.sweep, passnav.cli; "
+            "passnav.training.config.resolve_config('paper'); "
+            "bad = [m for m in ('pybullet', 'torch') if m in sys.modules]; "
+            "assert not bad, f'imported {bad}'; print('ok')")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert out.returncode == 0 and out.stdout.strip() == "ok", out.stderr
 

@@ -24,10 +24,20 @@ from passnav.cli import evaluation, levels, training  # noqa: F401  (they regist
 from passnav.cli.common import DEFAULT_POLICY, PAPER_POLICY, app, print_error
 from passnav.cli.training import RECOMMENDED_CURRICULUM
 from passnav.core.errors import PassnavError
-from passnav.evaluation.evaluate import disturbance_overrides
 
 __all__ = ["DEFAULT_POLICY", "PAPER_POLICY", "RECOMMENDED_CURRICULUM", "app", "main",
            "disturbance_overrides"]
+
+
+def __getattr__(name: str):
+    """``disturbance_overrides`` (the ``--wind``/``--tilt`` mapping, re-exported here), imported
+    on first use: the evaluation module pulls in torch, and ``passnav generate``, ``--help``
+    and every option error must not wait seconds for it."""
+    if name == "disturbance_overrides":
+        from passnav.evaluation.evaluate import disturbance_overrides
+
+        return disturbance_overrides
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def main() -> None:

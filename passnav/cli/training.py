@@ -96,9 +96,8 @@ def train_cmd(
     setting: docs/training.md.
     """
     preset, obs = (None if v is None else v.value for v in (preset, obs))
-    from passnav.rl.ppo import TrainingDiverged
+    # the config first, torch later: a bad option or YAML is answered in a second
     from passnav.training.config import resolve_resume_config, resolve_run
-    from passnav.training.train import train
 
     overrides = {"run.total_timesteps": steps, "run.seed": seed, "env.frame_stack": stack,
                  "n_envs": envs, "levels": [str(p) for p in levels] if levels else None,
@@ -126,6 +125,9 @@ def train_cmd(
             from passnav.rl.checkpoint import load_policy
 
             load_policy(cfg.init)  # a missing or foreign file fails here, in one line
+    from passnav.rl.ppo import TrainingDiverged
+    from passnav.training.train import train
+
     try:
         result = train(cfg, out, resume=resume, progress=progress)
     except TrainingDiverged as exc:

@@ -16,3 +16,7 @@ def notice(message: str) -> None:
     if message not in _SAID:
         _SAID.add(message)
         print(f"passnav: notice: {message}", file=sys.stderr)
+
+
+class CheckpointError(PassnavError):
+    """A checkpoint is missing, unreadable, or not a passnav checkpoint."""

@@ -21,7 +21,6 @@ from pydantic import Field, model_validator
 
 from passnav.core.errors import PassnavError, notice
 from passnav.core.models import StrictModel
-from passnav.rl.networks import HIDDEN_DIM
 
 OffPolicyAlgo = Literal["sac", "td3", "ddpg"]
 OFF_POLICY = ("sac", "td3", "ddpg")
@@ -167,6 +166,8 @@ def policy_kwargs(encoder: Encoder = "critic") -> dict[str, Any]:
     extractor as floats in [0, 255], which :class:`PaperFeatures` maps to ``x / 127.5 - 1``.
     """
     import torch
+
+    from passnav.rl.networks import HIDDEN_DIM
 
     return {
         "features_extractor_class": paper_features_class(),

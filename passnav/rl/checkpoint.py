@@ -25,7 +25,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import torch
 
-from passnav.core.errors import PassnavError
+from passnav.core.errors import CheckpointError, PassnavError  # noqa: F401  (CheckpointError: its old home)
 from passnav.core.files import atomic_write_bytes
 from passnav.rl.networks import ActorCritic
 
@@ -39,9 +39,6 @@ REQUIRED_KEYS = ("model", "optimizer", "global_step", "update", "config", "rng",
 POLICY_FORMAT = "passnav-policy-v1"
 POLICY_KEYS = ("model", "global_step", "config", "meta")
 
-
-class CheckpointError(PassnavError):
-    """A checkpoint is missing, unreadable, or not a passnav checkpoint."""
 
 
 def rng_state() -> dict[str, Any]:

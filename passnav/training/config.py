@@ -14,14 +14,13 @@ from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
-from passnav.core.errors import PassnavError, notice
+from passnav.core.errors import CheckpointError, PassnavError, notice
 from passnav.core.files import read_yaml
 from passnav.core.models import merge_nested
 from passnav.curriculum.config import CurriculumSettings
 from passnav.envs.config import EnvConfig
 from passnav.rl.baselines import OFF_POLICY, SHARED_CNN_SETTINGS, OffPolicyConfig
-from passnav.rl.checkpoint import CheckpointError
-from passnav.rl.ppo import PRESETS, PPOConfig, PPOHyperparameters
+from passnav.rl.ppo_config import PRESETS, PPOConfig, PPOHyperparameters
 from passnav.training.dagger_config import DaggerConfig, whole_space
 
 #: Whole-run presets, the base layer of :func:`resolve_config`: the PPO presets of
