@@ -41,7 +41,7 @@ PILOT = ROOT / "docs" / "data" / "pilot"
 
 
 def test_the_pilot_summary_is_rebuilt_from_the_committed_seeds():
-    """The DAgger pilot's confirmation (experiments/dagger/confirm.sh, 3 seeds)."""
+    """The DAgger pilot's confirmation (experiments/dagger/confirm.yaml, 3 seeds)."""
     report = _report()
     table = report.rows(PILOT)
     committed = json.loads((PILOT / "summary.json").read_text())
@@ -54,3 +54,23 @@ def test_the_pilot_summary_is_rebuilt_from_the_committed_seeds():
             assert r[f"{test}_sets"] == 10
         for test in ("noise_0.05", "noise_0.1", "noise_0.15", "heldout_wind_tilt"):
             assert r[f"{test}_sets"] >= 3
+
+
+def test_the_report_reads_a_study_s_files_as_the_old_script_s(tmp_path):
+    """A seed written by `passnav sweep` (experiments/dagger/confirm.yaml: eval_wind_tilt_*,
+    one eval_noise_* per noise level) gives the report the row that the shell script's files
+    (wind_tilt_*, noise_*/robustness.json) give."""
+    import shutil
+
+    report = _report()
+    old = tmp_path / "old" / "s2025"
+    shutil.copytree(PILOT / "s2025", old)
+    new = tmp_path / "new" / "s2025"
+    shutil.copytree(old, new, ignore=shutil.ignore_patterns("noise_*", "wind_tilt_*"))
+    (new / "eval_wind_tilt_3x100.json").write_bytes((old / "wind_tilt_3x100.json").read_bytes())
+    robustness = json.loads((old / "noise_3x100" / "robustness.json").read_text())
+    for r in robustness["results"]:
+        ev = {"meta": {**robustness.get("meta", {}), "noise": r["noise"]}, "results": [r]}
+        (new / f"eval_noise_{r['noise']:g}_3x100.json").write_text(json.dumps(ev))
+    assert report.rows(new.parent) == report.rows(old.parent)
+    assert report.rows(new.parent)[0]["noise_0.15_sets"] == 3

@@ -39,7 +39,7 @@ def test_every_study_loads_and_expands(tmp_path):
 
 @pytest.mark.parametrize("study", ["screen/study.yaml", "dagger/screen.yaml",
                                    "ablation/study.yaml", "recipe/study.yaml",
-                                   "plr_reward1/study.yaml"])
+                                   "plr_reward1/study.yaml", "dagger/confirm.yaml"])
 def test_a_published_study_resolves_to_its_committed_runs(study, monkeypatch):
     monkeypatch.chdir(ROOT)
     cfg = load_sweep_config(ROOT / "experiments" / study)

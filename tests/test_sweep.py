@@ -36,6 +36,15 @@ def test_expand_grid_rows_and_seeds(tmp_path):
         SweepConfig.model_validate({"rows": [{"name": "a"}, {"name": "a"}]})
     with pytest.raises(PassnavError, match="same directory"):
         expand(SweepConfig.model_validate({"rows": [{"name": "a b"}, {"name": "a_b"}]}), tmp_path)
+    # run_name: the folders of a one-row study may drop the row; it must name the seed
+    one = expand(SweepConfig.model_validate({"seeds": [7], "run_name": "s{seed}"}), tmp_path)
+    assert [s.name for s in one] == ["s7"] and one[0].out.endswith("runs/s7")
+    with pytest.raises(PassnavError, match="same directory"):
+        expand(SweepConfig.model_validate({"rows": [{"name": "a"}, {"name": "b"}],
+                                           "run_name": "s{seed}"}), tmp_path)
+    for bad in ("run", "{row}", "{row}_{step}"):
+        with pytest.raises(ValueError, match="run_name"):
+            SweepConfig.model_validate({"run_name": bad})
 
 
 def _numbers(results):

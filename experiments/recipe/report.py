@@ -2,7 +2,7 @@
 seeds, from the committed files of experiments/recipe/study.yaml in
 docs/data/recipe/control_sSEED/ (eval_SETSx100.json, noise_SETSx100/robustness.json or the
 study's eval_noise_N_SETSx100.json, metrics.csv), or, with ``--pilot``, of
-experiments/dagger/confirm.sh in docs/data/pilot/sSEED/ (also wind_tilt_SETSx100.json and
+experiments/dagger/confirm.yaml in docs/data/pilot/sSEED/ (also wind_tilt_SETSx100.json and
 train_time.json; the teacher issue's bars).
 
     .venv/bin/python experiments/recipe/report.py          # writes docs/data/recipe/summary.*

@@ -139,6 +139,9 @@ class SweepConfig(StrictModel):
     workers: int | None = Field(None, ge=1, description="Runs at a time (default: CPU count).")
     address: str | None = Field(None, description="Ray cluster address (backend ray).")
     retries: int = Field(1, ge=0, description="Retries of a failed run.")
+    run_name: str = Field(
+        "{row}_s{seed}", description="Each run's directory name under OUT/runs (and PUBLISH): "
+        "{row} is the row and grid label, {seed} the seed; a study of one row may drop {row}.")
     level_sets: dict[str, LevelSetSpec] = Field(
         default_factory=dict, description="Level sets the study generates once, before its "
         "runs, into OUT/levels/NAME; evaluations name them ``{sweep}/levels/NAME``.")
@@ -155,6 +158,13 @@ class SweepConfig(StrictModel):
         for key, values in self.grid.items():
             if not values:
                 raise ValueError(f"grid.{key}: no values")
+        try:
+            named = self.run_name.format(row="r", seed=1) != self.run_name.format(row="r", seed=2)
+        except (KeyError, IndexError, ValueError):
+            named = False
+        if not named:
+            raise ValueError(f"run_name: {self.run_name!r} must name {{seed}} (and may name "
+                             "{row}), nothing else")
         return self
 
 
@@ -196,7 +206,7 @@ def expand(cfg: SweepConfig, out: str | Path) -> list[RunSpec]:
             if cfg.steps is not None:
                 overrides["run.total_timesteps"] = cfg.steps
             overrides.setdefault("run.torch_threads", 1)
-            name = f"{_slug(label)}_s{seed}"
+            name = cfg.run_name.format(row=_slug(label), seed=seed)
             row = rows_by_name.get(row_name)
             preset = (row.preset if row and row.preset else None) or cfg.preset
             config = (row.config if row and row.config else None) or cfg.config
