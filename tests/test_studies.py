@@ -20,6 +20,11 @@ UNUSED = {"ppo": ("offpolicy.", "dagger."), "dagger": ("offpolicy.", "ppo."),
           "sac": ("dagger.",), "td3": ("dagger.",), "ddpg": ("dagger.",)}
 
 
+#: Keys whose value is a path the study moved: the fine-tuned student is the DAgger screen
+#: study's run (runs/dagger/runs/blend_s2024), the shell script's was runs/dagger/blend_s2024.
+MOVED = {"dagger/finetune_study.yaml": ("init",)}
+
+
 def _flat(d: dict, prefix: str = "") -> dict:
     out = {}
     for k, v in d.items():
@@ -39,7 +44,8 @@ def test_every_study_loads_and_expands(tmp_path):
 
 @pytest.mark.parametrize("study", ["screen/study.yaml", "dagger/screen.yaml",
                                    "ablation/study.yaml", "recipe/study.yaml",
-                                   "plr_reward1/study.yaml", "dagger/confirm.yaml"])
+                                   "plr_reward1/study.yaml", "dagger/confirm.yaml",
+                                   "dagger/finetune_study.yaml"])
 def test_a_published_study_resolves_to_its_committed_runs(study, monkeypatch):
     monkeypatch.chdir(ROOT)
     cfg = load_sweep_config(ROOT / "experiments" / study)
@@ -50,7 +56,7 @@ def test_a_published_study_resolves_to_its_committed_runs(study, monkeypatch):
             continue  # a row without committed data (e.g. dagger's blend: results.md's run)
         now = resolve_config(spec.preset, spec.config, spec.overrides)
         then = resolve_resume_config(committed.parent)
-        skip = ("run.torch_threads", *UNUSED[now.algo])
+        skip = ("run.torch_threads", *UNUSED[now.algo], *MOVED.get(study, ()))
         a, b = _flat(now.model_dump(mode="json")), _flat(then.model_dump(mode="json"))
         diff = {k: (a.get(k), b.get(k)) for k in set(a) | set(b)
                 if a.get(k) != b.get(k) and not k.startswith(skip)}
