@@ -15,11 +15,14 @@ log=$(mktemp -t passnav-wheel-test.XXXXXX)
 tmp=$(mktemp -d -t passnav-wheel-tmp.XXXXXX)  # its own pytest basetemp: no clash with the suite's
 trap 'rm -rf "$log" "$tmp"' EXIT
 BESIDE_TESTS=(tests/test_wheel.py tests/test_committed_results.py tests/test_train_smoke.py
-              tests/test_default_policy.py tests/test_dagger.py tests/test_seeds_reach.py)
-"$PY" -m pytest -p no:cacheprovider --basetemp "$tmp" "${BESIDE_TESTS[@]}" > "$log" 2>&1 &
+              tests/test_default_policy.py tests/test_dagger.py)
+start=$SECONDS
+( "$PY" -m pytest -p no:cacheprovider --basetemp "$tmp" "${BESIDE_TESTS[@]}" > "$log" 2>&1
+  code=$?; echo "side run: $((SECONDS - start)) s" >> "$log"; exit $code ) &
 wheel_pid=$!
 "$PY" -m pytest "${BESIDE_TESTS[@]/#/--ignore=}" "$@"
 main=$?
+echo "suite: $((SECONDS - start)) s"  # with the side run's time below: how to balance the two
 wait "$wheel_pid"
 wheel=$?
 echo "---- ${BESIDE_TESTS[*]} (ran beside the suite) ----"
