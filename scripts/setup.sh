@@ -32,11 +32,16 @@ fi
 if [ ! -x "$VENV/bin/python" ]; then
   "$PYTHON" -m venv "$VENV"
 fi
-pip=("$VENV/bin/python" -m pip install --quiet --disable-pip-version-check)
+# pip compiles every installed module to bytecode one file at a time (about 70 s of a 2-minute
+# setup here); install without that, then compile the venv's packages on every core at once
+pip=("$VENV/bin/python" -m pip install --quiet --disable-pip-version-check --no-compile)
 "${pip[@]}" "torch==2.13.0"
 if [ ${#lock[@]} -eq 0 ]; then  # the newest of everything but torch, which stays the CPU build
   "${pip[@]}" --upgrade --upgrade-strategy eager -e ".${extras}" "torch==2.13.0"
 else
   "${pip[@]}" "${lock[@]}" -e ".${extras}"
 fi
+site=$("$VENV/bin/python" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')
+# as pip does, a file that does not compile (a package's Python 2 test data) is skipped
+"$VENV/bin/python" -m compileall -q -j 0 "$site" > /dev/null 2>&1 || true
 echo "passnav is set up in $VENV ($("$VENV/bin/python" -c 'import passnav, torch; print("passnav", passnav.__version__, "torch", torch.__version__)'); $([ ${#lock[@]} -eq 0 ] && echo "newest allowed versions" || echo "versions from requirements-lock.txt"))"

@@ -42,9 +42,12 @@ DATA = ("passnav/data/curriculum/ladder.yaml", "passnav/data/curriculum/whole_sp
 def clean_env(**extra: str) -> dict[str, str]:
     """The environment minus anything that could reach the checkout or its venv."""
     env = {k: v for k, v in os.environ.items()
-           if k not in ("PYTHONPATH", "PYTHONHOME", "VIRTUAL_ENV", "PYTHONSTARTUP")}
+           if k not in ("PYTHONPATH", "PYTHONHOME", "VIRTUAL_ENV", "PYTHONSTARTUP",
+                        "PYTHONDONTWRITEBYTECODE")}
+    # the venv is installed --no-compile: its first commands compile what they import and
+    # keep it (in the tmp venv), instead of pip compiling every module of every package
     env.update(PIP_CACHE_DIR=str(PIP_CACHE), PIP_DISABLE_PIP_VERSION_CHECK="1",
-               PYTHONDONTWRITEBYTECODE="1", COLUMNS="120", **extra)
+               COLUMNS="120", **extra)
     return env
 
 
@@ -74,8 +77,8 @@ def installed(wheel, tmp_path_factory) -> dict:
     venv = base / "venv"
     run([sys.executable, "-m", "venv", venv], cwd=base, timeout=300)
     py = venv / "bin" / "python"
-    run([py, "-m", "pip", "install", "-q", TORCH], cwd=base, timeout=900)
-    run([py, "-m", "pip", "install", "-q", wheel], cwd=base, timeout=900)
+    run([py, "-m", "pip", "install", "-q", "--no-compile", TORCH], cwd=base, timeout=900)
+    run([py, "-m", "pip", "install", "-q", "--no-compile", wheel], cwd=base, timeout=900)
     work = base / "work"
     work.mkdir()
     return {"python": py, "passnav": venv / "bin" / "passnav", "work": work,
