@@ -44,10 +44,19 @@ PILOT_BARS = {"main": 0.99, "gen1": 0.99, "gen2": 0.99, "heldout": 0.97,
               "heldout_wind_tilt": 0.95}
 
 
+def _sets(path: Path) -> int:
+    return int(re.search(r"_(\d+)x100", str(path)).group(1))
+
+
+def _by_sets(paths) -> list[Path]:
+    """``.../*_SETSx100*`` evaluations, fewest sets first."""
+    return sorted(paths, key=_sets)
+
+
 def _largest(paths) -> Path | None:
     """The evaluation with the most sets among ``.../eval_SETSx100.json`` or
     ``.../noise_SETSx100/robustness.json``."""
-    return max(paths, key=lambda p: int(re.search(r"_(\d+)x100", str(p)).group(1)), default=None)
+    return max(paths, key=_sets, default=None)
 
 
 def _noise_results(run: Path) -> list[dict]:
@@ -57,11 +66,9 @@ def _noise_results(run: Path) -> list[dict]:
     robustness = _largest(run.glob("noise_*x100/robustness.json"))
     if robustness is not None:
         return json.loads(robustness.read_text())["results"]
-    by_noise: dict[float, Path] = {}
-    for path in run.glob("eval_noise_*x100.json"):
-        level = json.loads(path.read_text())["meta"]["noise"]
-        if level not in by_noise or _largest([path, by_noise[level]]) == path:
-            by_noise[level] = path
+    by_noise: dict[float, Path] = {}  # noise level -> its evaluation with the most sets
+    for path in _by_sets(run.glob("eval_noise_*x100.json")):
+        by_noise[json.loads(path.read_text())["meta"]["noise"]] = path
     return [{**json.loads(p.read_text())["results"][0], "noise": n}
             for n, p in sorted(by_noise.items())]
 

@@ -40,7 +40,6 @@ POLICY_FORMAT = "passnav-policy-v1"
 POLICY_KEYS = ("model", "global_step", "config", "meta")
 
 
-
 def rng_state() -> dict[str, Any]:
     """The torch, numpy and python global RNG states as tensors and ints."""
     _, keys, pos, has_gauss, cached = np.random.get_state(legacy=True)

@@ -190,28 +190,25 @@ def expand(cfg: SweepConfig, out: str | Path) -> list[RunSpec]:
     """The runs of a sweep, in a fixed order: rows x grid product x seeds."""
     from passnav.training.config import canonical_key
 
-    rows = [(r.name, dict(r.overrides)) for r in cfg.rows] or [("base", {})]
-    rows_by_name = {r.name: r for r in cfg.rows}
+    rows = cfg.rows or [SweepRow(name="base")]
     keys = list(cfg.grid)
     combos = list(itertools.product(*(cfg.grid[k] for k in keys))) if keys else [()]
     specs = []
-    for (row_name, row_over), combo in itertools.product(rows, combos):
+    for row, combo in itertools.product(rows, combos):
         grid_over = dict(zip(keys, combo, strict=True))
-        label = ",".join([*([row_name] if cfg.rows else []),
+        label = ",".join([*([row.name] if cfg.rows else []),
                           *(f"{k.split('.')[-1]}={v}" for k, v in grid_over.items())]) or "base"
         for seed in cfg.seeds:
-            given = {**cfg.base, **row_over, **grid_over}
+            given = {**cfg.base, **row.overrides, **grid_over}
             overrides = {canonical_key(k): v for k, v in given.items()}
             overrides["run.seed"] = seed
             if cfg.steps is not None:
                 overrides["run.total_timesteps"] = cfg.steps
             overrides.setdefault("run.torch_threads", 1)
             name = cfg.run_name.format(row=_slug(label), seed=seed)
-            row = rows_by_name.get(row_name)
-            preset = (row.preset if row and row.preset else None) or cfg.preset
-            config = (row.config if row and row.config else None) or cfg.config
-            specs.append(RunSpec(name, label, seed, str(Path(out) / "runs" / name), preset,
-                                 config, overrides, cfg.eval.model_dump()))
+            specs.append(RunSpec(name, label, seed, str(Path(out) / "runs" / name),
+                                 row.preset or cfg.preset, row.config or cfg.config,
+                                 overrides, cfg.eval.model_dump()))
     names = [s.name for s in specs]
     if len(set(names)) != len(names):
         raise PassnavError("sweep: two runs get the same directory name; rename the rows")
