@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
 
@@ -12,6 +13,7 @@ from helpers import LEVELS
 
 from passnav.rl.networks import ActorCritic, count_parameters
 from passnav.training.config import resolve_config
+from passnav.training.periodic_eval import improves
 from passnav.training.train import train
 
 pytest.importorskip("stable_baselines3")
@@ -58,11 +60,15 @@ def test_one_update_smoke_run(tmp_path, algo):
                             str(result.final_checkpoint), "--levels", LEVEL, "--sets", "1",
                             "--episodes", "2", "--workers", "1"], capture_output=True, text=True)
         assert r.returncode == 0, r.stderr
-        assert (run / "checkpoints" / "best_eval.json").exists()
+        state = json.loads((run / "checkpoints" / "last.json").read_text())  # the shared loop's
+        assert (state["update"], state["global_step"], state["checkpoint"]) == (2, 64, "last.zip")
+        assert result.best_eval is not None and state["best_eval"] == result.best_eval
         more = train(tiny(algo, steps=96), run, resume=True, progress=False)
         assert more.global_step == 96
-        # update 3 is not evaluated: the best is the one before the resume, kept across it
-        assert result.best_eval is not None and more.best_eval == result.best_eval
+        # the best is the whole run's: kept across the resume unless update 3 (the last one,
+        # evaluated) beats it
+        assert more.best_eval["update"] in (result.best_eval["update"], 3)
+        assert not improves(result.best_eval, more.best_eval)
         assert len((run / "metrics.csv").read_text().splitlines()) == 4
 
 

@@ -20,35 +20,46 @@ LEVEL = str(LEVELS / "main" / "level_000")
 
 def _constant(request: RunRequest):
     """A dummy algorithm: a fresh network whose actor flies straight ahead, one 'update' per
-    ppo.n_steps env steps, checkpointed as every runner does."""
+    ppo.n_steps env steps, handed to the shared loop as every runner does (the loop writes
+    the rows, the evaluations, best / last / final and the run state resume reads)."""
     from passnav.envs.passage_nav import PassageNavEnv
     from passnav.levels.model import discover_all, load_level
     from passnav.rl.checkpoint import load_checkpoint, training_checkpoint, write_checkpoint
-    from passnav.rl.networks import actor_critic_for
-    from passnav.training.run_dir import MetricsCSV, TrainResult
+    from passnav.rl.networks import actor_critic_for, policy_actor
+    from passnav.training.loop import TrainingLoop
 
     cfg, ckpt = request.cfg, request.out_dir / "checkpoints"
-    env = PassageNavEnv(level=[load_level(p) for p in discover_all(cfg.levels)],
-                        config=cfg.env.model_dump(mode="json"))
+
+    def make_env():
+        return PassageNavEnv(level=[load_level(p) for p in discover_all(cfg.levels)],
+                             config=cfg.env.model_dump(mode="json"))
+
+    env = make_env()
     policy = actor_critic_for(env.observation_space.shape, cfg.ppo.log_std_init)
     env.close()
     optimizer = torch.optim.Adam(policy.parameters())
-    done = int(load_checkpoint(ckpt / "last.pt")["update"]) if request.resume else 0
-    updates = math.ceil(cfg.run.total_timesteps / cfg.ppo.n_steps)
-    metrics = MetricsCSV(request.out_dir / "metrics.csv", done if request.resume else None,
-                         ("update", "global_step"))
-    config = cfg.model_dump(mode="json")
+    n, updates = cfg.ppo.n_steps, math.ceil(cfg.run.total_timesteps / cfg.ppo.n_steps)
+    done = 0
+    if request.state is not None:
+        policy.load_state_dict(load_checkpoint(ckpt / "last.pt")["model"])
+        done = request.state.update
     with torch.no_grad():
         for p in policy.actor_mean.parameters():
             p.zero_()
-    for k in range(done, updates):
-        metrics.append({"update": k + 1, "global_step": (k + 1) * cfg.ppo.n_steps})
-        write_checkpoint(training_checkpoint(policy, optimizer, (k + 1) * cfg.ppo.n_steps, k + 1,
-                                             config), ckpt / "last.pt")
-    metrics.close()
-    final = write_checkpoint(training_checkpoint(policy, optimizer, updates * cfg.ppo.n_steps,
-                                                 updates, config), ckpt / "final.pt")
-    return TrainResult(request.out_dir, updates * cfg.ppo.n_steps, updates, final, None)
+
+    def save(name, path):
+        write_checkpoint(training_checkpoint(policy, optimizer, k * n, k,
+                                             cfg.model_dump(mode="json")), path)
+
+    loop = TrainingLoop(request, save, columns=("update", "global_step", "eval_success_rate"),
+                        total=updates * n, eval_env=make_env, eval_episodes=1, eval_every=2,
+                        state=request.state)
+    with loop:
+        for k in range(done + 1, updates + 1):
+            evaluation = loop.evaluate(policy_actor(policy)) if loop.eval_due(k) else {}
+            loop.end_update({"update": k, "global_step": k * n}, evaluation, last_due=True)
+        k = updates
+        return loop.finish(updates, updates * n)
 
 
 def test_the_builtin_runners_are_the_help_s_list():
@@ -66,7 +77,11 @@ def test_a_registered_algorithm_trains_through_passnav_train(tmp_path, monkeypat
     r = cli.invoke(app, args, prog_name="passnav")
     assert r.exit_code == 0, r.output
     assert (run / "config.yaml").read_text().count("algo: constant") == 1
-    assert (run / "metrics.csv").read_text().splitlines()[1:] == ["1,128", "2,256"]
+    rows = [row.split(",") for row in (run / "metrics.csv").read_text().splitlines()[1:]]
+    assert [row[:2] for row in rows] == [["1", "128"], ["2", "256"]]
+    assert rows[0][2] == "" and float(rows[1][2]) in (0.0, 1.0)  # evaluated every 2 updates
+    assert (run / "checkpoints" / "best.pt").exists()
+    assert '"update": 2' in (run / "checkpoints" / "last.json").read_text()
     # resume with a larger budget: the same runner continues from its last.pt
     r = cli.invoke(app, ["train", "--out", str(run), "--resume", "--steps", "384",
                          "--no-progress"], prog_name="passnav")

@@ -119,9 +119,10 @@ def write_checkpoint(checkpoint: dict[str, Any], path: str | Path) -> Path:
 
 
 def remove_stale_temp_files(directory: str | Path) -> None:
-    """Delete temp files a killed ``write_checkpoint`` left behind."""
-    for tmp in Path(directory).glob(".*.tmp"):
-        tmp.unlink(missing_ok=True)
+    """Delete temp files a killed write left behind (``.NAME.tmp``; SB3's ``.NAME.tmp.zip``)."""
+    for pattern in (".*.tmp", ".*.tmp.*"):
+        for tmp in Path(directory).glob(pattern):
+            tmp.unlink(missing_ok=True)
 
 
 def load_checkpoint(path: str | Path, map_location: str | torch.device = "cpu",

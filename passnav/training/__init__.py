@@ -1,7 +1,8 @@
 """Training: the run config, the run directory, one runner per algorithm family, ``train()``.
 
-:func:`passnav.training.train.train` picks the runner: :mod:`.ppo_runner` (ours, the paper's
-PPO, with or without a curriculum) or :mod:`.offpolicy_runner` (SB3 SAC / TD3 / DDPG). The
-runners share :mod:`.run_dir`, :mod:`.env_factory` and :mod:`.periodic_eval`; neither imports
-the other.
+:func:`passnav.training.train.train` picks the runner from :data:`.registry.RUNNERS`:
+:mod:`.ppo_runner` (ours, the paper's PPO, with or without a curriculum),
+:mod:`.offpolicy_runner` (SB3 SAC / TD3 / DDPG) or :mod:`.dagger_runner`. Each hands its
+updates to the shared :class:`.loop.TrainingLoop` (metrics, evaluation, checkpoints, resume
+state, curves); no runner imports another.
 """

@@ -207,3 +207,27 @@ def corridor_weights(levels: list[Level], mixture: str) -> np.ndarray | None:
     w = (1.0 + z([x["walls"] for x in m], True) + z([x["passage"] for x in m], False)
          + z([x["spacing"] for x in m], False))
     return w / w.sum()
+
+
+def prepare_corridors(cfg: TrainConfig, out_dir: Path, teacher: ScriptedTeacher
+                      ) -> tuple[list[Path] | CorridorPool, list[Path], np.ndarray | None]:
+    """A DAgger run's corridors, ready to draw: ``(train, val_dirs, weights)``. ``train`` is
+    the list of training corridors (checked by ``teacher`` with ``dagger.check_teacher``) or,
+    with ``dagger.lazy_corridors``, a :class:`CorridorPool` that prepares each when first
+    drawn (the caller closes it); ``weights`` their draw probabilities (None: uniform)."""
+    d = cfg.dagger
+    lazy = d.lazy_corridors and cfg.curriculum.kind == "random"
+    train_dirs, val_dirs = corridors(cfg, out_dir / "levels", train=not lazy)
+    if lazy:
+        pool = CorridorPool(generator(cfg), d.train_levels, out_dir / "levels" / "train",
+                            teacher if d.check_teacher else None, check_env(cfg),
+                            cfg.run.seed, out_dir / "teacher_check.json")
+        return pool, val_dirs, (corridor_weights(pool.layouts(), d.mixture)
+                                if d.mixture != "uniform" else None)
+    if d.check_teacher:
+        train_dirs = check_teacher(cfg, teacher, train_dirs, out_dir)
+    weights = None  # uniform: no corridor needs laying out or loading for its weight
+    if d.mixture != "uniform":
+        weights = corridor_weights([load_level(p, check_files=False) for p in train_dirs],
+                                   d.mixture)
+    return train_dirs, val_dirs, weights

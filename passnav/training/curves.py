@@ -54,10 +54,13 @@ def _has(rows: list[dict[str, float]], key: str) -> bool:
 
 def plot_training_curves(metrics_csv: str | Path, out_png: str | Path) -> Path:
     """Episode reward, length, success and collision rate vs steps (the paper's Fig. 7); an
-    off-policy run adds its learning signals (:data:`OFFPOLICY_PANELS`)."""
+    off-policy run adds its learning signals (:data:`OFFPOLICY_PANELS`); a DAgger run (its
+    metrics have ``student_share``) gets its own panels (loss, success, who flies)."""
     from matplotlib.figure import Figure
 
     rows = read_metrics(metrics_csv)
+    if _has(rows, "student_share"):
+        return _plot_dagger(rows, out_png)
     steps = [row["global_step"] for row in rows]
     offpolicy = _has(rows, "q_mean")
     fig = Figure(figsize=(14, 10) if offpolicy else (10, 7), layout="constrained")
@@ -69,16 +72,16 @@ def plot_training_curves(metrics_csv: str | Path, out_png: str | Path) -> Path:
         ("collision_rate", "collision rate"),
     )
     for (key, title), ax in zip(panels, axes):
-        ax.plot(steps, [row[key] for row in rows], label="rollout")
+        ax.plot(steps, [row.get(key, math.nan) for row in rows], label="rollout")
         eval_key = {
             "success_rate": "eval_success_rate",
             "collision_rate": "eval_collision_rate",
         }.get(key)
-        if eval_key and any(not math.isnan(row[eval_key]) for row in rows):
+        if eval_key and _has(rows, eval_key):
             points = [
                 (s, row[eval_key])
                 for s, row in zip(steps, rows, strict=True)
-                if not math.isnan(row[eval_key])
+                if not math.isnan(row.get(eval_key, math.nan))
             ]
             ax.plot(*zip(*points, strict=True), "o--", label="eval (deterministic)")
             ax.legend()
@@ -95,11 +98,10 @@ def plot_training_curves(metrics_csv: str | Path, out_png: str | Path) -> Path:
     return Path(out_png)
 
 
-def plot_dagger_curves(metrics_csv: Path, out_png: Path) -> Path:
+def _plot_dagger(rows: list[dict[str, float]], out_png: str | Path) -> Path:
     """Loss, validation and rollout success, and the student's share vs env steps."""
     from matplotlib.figure import Figure
 
-    rows = read_metrics(metrics_csv)
     steps = [r["global_step"] for r in rows]
     fig = Figure(figsize=(10, 7), layout="constrained")
     panels = ((("loss", "last epoch"), ("loss_first_epoch", "first epoch")),
@@ -109,7 +111,7 @@ def plot_dagger_curves(metrics_csv: Path, out_png: Path) -> Path:
     titles = ("imitation loss", "success rate", "collision rate", "who flies")
     for ax, lines, title in zip(fig.subplots(2, 2).flat, panels, titles, strict=True):
         for key, label in lines:
-            ax.plot(steps, [r[key] for r in rows], "o-", ms=3, label=label)
+            ax.plot(steps, [r.get(key, math.nan) for r in rows], "o-", ms=3, label=label)
         ax.set(title=title, xlabel="env steps")
         ax.grid(alpha=0.3)
         ax.legend()

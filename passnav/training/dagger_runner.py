@@ -1,6 +1,7 @@
 """The DAgger runner (``passnav train --algo dagger``): a camera actor taught by a privileged
-teacher, on the same machinery as the PPO and off-policy runners (run directory, metrics,
-checkpoints, the episode runner, the progress bar).
+teacher. Its rounds go through the shared :class:`~passnav.training.loop.TrainingLoop`
+(metrics, validation, best / last / final, ``last.json``, curves, the progress bar), as the
+PPO and off-policy runners' updates do; this module holds the algorithm.
 
 One run::
 
@@ -13,7 +14,7 @@ One run::
                 drone flies the teacher's action with probability beta_k, else the
                 student's (deterministic); labels join the aggregate (uint8, capped);
                 fit the actor on it (passnav.rl.imitation); fly the student once on every
-                validation corridor (passnav.rl.episodes.evaluate_policy)
+                validation corridor (the loop's evaluation, every dagger.val_every rounds)
     files       metrics.csv (a row per round, DAGGER_COLUMNS), training_curves.png,
                 checkpoints/{last,best,final}.pt (ordinary ActorCritic checkpoints, so
                 eval, noise-test, export and demo take them), checkpoints/dataset/
@@ -37,8 +38,12 @@ import torch
 from passnav.core.errors import PassnavError, notice
 from passnav.envs.passage_nav import PassageNavEnv
 from passnav.levels.model import load_level
-from passnav.rl.checkpoint import set_rng_state, training_checkpoint, write_checkpoint
-from passnav.rl.episodes import episode_stats, evaluate_policy
+from passnav.rl.checkpoint import (
+    load_checkpoint,
+    set_rng_state,
+    training_checkpoint,
+    write_checkpoint,
+)
 from passnav.rl.imitation import (
     AggregateDataset,
     actor_parameters,
@@ -49,33 +54,21 @@ from passnav.rl.imitation import (
 from passnav.rl.networks import ActorCritic, actor_critic_for, policy_actor
 from passnav.teachers.scripted import ScriptedTeacher
 from passnav.training.config import TrainConfig
-from passnav.training.corridors import (
-    CorridorPool,
-    check_env,
-    check_teacher,
-    corridor_weights,
-    corridors,
-    generator,
-)
-from passnav.training.curves import plot_dagger_curves
-from passnav.training.periodic_eval import EVAL_KEYS, BestEvaluation, eval_seed
-from passnav.training.run_dir import MetricsCSV, TrainResult, fmt, progress_bar
+from passnav.training.corridors import CorridorPool, prepare_corridors
+from passnav.training.loop import TrainingLoop
+from passnav.training.periodic_eval import EVAL_KEYS
+from passnav.training.registry import RunRequest
+from passnav.training.run_dir import TrainResult
 
 DAGGER_COLUMNS = (
     "update", "global_step", "beta", "episodes", "success_rate", "collision_rate",
     "student_share", "dataset_size", "loss_first_epoch", "loss", "gradient_steps",
-    *EVAL_KEYS, "eval_passages_mean", "steps_per_s",
+    *EVAL_KEYS, "steps_per_s",
     "collect_s", "fit_s",
 )
 """metrics.csv of a DAgger run: ``update`` is the round (1-based, rounds done),
 ``success_rate`` / ``collision_rate`` those of the round's (mixed) rollouts,
 ``student_share`` the fraction of steps flown by the student, ``loss`` the last epoch's."""
-
-VAL_COLUMNS = (*EVAL_KEYS, "eval_passages_mean")
-"""The validation columns: the ``eval_*`` of every runner (passnav.training.periodic_eval),
-and the mean passages passed. Runs made before 2026-12-17 wrote them as ``val_*``
-(:data:`passnav.training.curves.LEGACY_COLUMNS` reads those)."""
-
 
 #: The folder (in checkpoints/) of the per-round sample files.
 DATASET_DIR = "dataset"
@@ -157,18 +150,6 @@ def collect_round(env: PassageNavEnv, policy: ActorCritic, teacher: ScriptedTeac
     return stats, np.stack(obs_batch), np.stack(label_batch)
 
 
-def validate(policy: ActorCritic, env: PassageNavEnv, cfg: TrainConfig) -> dict[str, float]:
-    """The student, deterministic, once on each validation corridor (in order)."""
-    n = len(env.levels)
-    episodes = evaluate_policy(policy_actor(policy), env, n, eval_seed(cfg))
-    stats = episode_stats(episodes)
-    return {"eval_success_rate": stats["success_rate"],
-            "eval_collision_rate": stats["collision_rate"],
-            "eval_reward_mean": stats["ep_reward_mean"],
-            "eval_length_mean": stats["ep_length_mean"],
-            "eval_passages_mean": float(np.mean([e.passages for e in episodes]))}
-
-
 class _ValEnv(PassageNavEnv):
     """The validation env: episode k flies validation corridor k mod n (not a random one)."""
 
@@ -179,99 +160,74 @@ class _ValEnv(PassageNavEnv):
         return super()._choose_level(options)
 
 
-def train_dagger(cfg: TrainConfig, out_dir: Path, checkpoint: dict | None,
-                 progress: bool = True) -> TrainResult:
-    """Train a DAgger student into ``out_dir`` (prepared by :func:`passnav.training.train.train`).
-
-    Args:
-        cfg: the resolved config (``algo`` dagger; its config.yaml is already written).
-        out_dir: the run directory.
-        checkpoint: the loaded ``last.pt`` to resume from, or None for a new run.
-        progress: show a rich progress bar.
-    """
+def train_dagger(request: RunRequest) -> TrainResult:
+    """Train a DAgger student into ``request.out_dir`` (prepared by
+    :func:`passnav.training.train.train`; ``request.state``: resume from ``last.pt``)."""
+    cfg, out_dir = request.cfg, request.out_dir
     d, ckpt_dir = cfg.dagger, out_dir / "checkpoints"
     teacher = ScriptedTeacher(d.teacher)
-    lazy = d.lazy_corridors and cfg.curriculum.kind == "random"
-    train_dirs, val_dirs = corridors(cfg, out_dir / "levels", train=not lazy)
-    pool = None
-    if lazy:
-        pool = CorridorPool(generator(cfg), d.train_levels, out_dir / "levels" / "train",
-                            teacher if d.check_teacher else None, check_env(cfg),
-                            cfg.run.seed, out_dir / "teacher_check.json")
-    elif d.check_teacher:
-        train_dirs = check_teacher(cfg, teacher, train_dirs, out_dir)
-    weights = None  # uniform: no corridor needs laying out or loading for its weight
-    if d.mixture != "uniform":
-        weights = corridor_weights(pool.layouts() if pool is not None else
-                                   [load_level(p, check_files=False) for p in train_dirs],
-                                   d.mixture)
+    train, val_dirs, weights = prepare_corridors(cfg, out_dir, teacher)
+    pool = train if isinstance(train, CorridorPool) else None
     env_cfg = cfg.env.model_dump(mode="json")
-    env = PassageNavEnv(level=[load_level(p) for p in (train_dirs or val_dirs)[:1]],
-                        config=env_cfg)
-    val_env = _ValEnv(level=[load_level(p) for p in val_dirs], config=env_cfg)
+    first = train[:1] if pool is None and train else val_dirs[:1]  # any corridor: reset draws
+    env = PassageNavEnv(level=[load_level(p) for p in first], config=env_cfg)
     policy = actor_critic_for(env.observation_space.shape, cfg.ppo.log_std_init)
     optimizer = torch.optim.Adam(actor_parameters(policy, d.loss == "nll"), lr=d.learning_rate)
     dataset = AggregateDataset(env.observation_space.shape, d.max_dataset_mb)
     fit_gen = torch.Generator().manual_seed(cfg.run.seed)
     rounds = math.ceil(cfg.run.total_timesteps / d.steps_per_round)
-    done, best = 0, BestEvaluation()
-    if checkpoint is not None:
+    done, state = 0, None
+    if request.state is not None:
+        checkpoint = load_checkpoint(ckpt_dir / "last.pt")
         policy.load_state_dict(checkpoint["model"])
         optimizer.load_state_dict(checkpoint["optimizer"])
         done = int(checkpoint["update"])
-        best = BestEvaluation(checkpoint.get("extra", {}).get("best_eval"))
         fit_gen.set_state(checkpoint["extra"]["fit_generator"])
         _reload_dataset(dataset, ckpt_dir, done, d.steps_per_round)
         set_rng_state(checkpoint["rng"])
-    metrics = MetricsCSV(out_dir / "metrics.csv", done if checkpoint is not None else None,
-                         DAGGER_COLUMNS)
+        state = request.state.at(done, done * d.steps_per_round, ckpt_dir / "last.pt")
     config = cfg.model_dump(mode="json")
 
-    def save(name: str, k: int) -> Path:
-        extra = {"best_eval": best.best, "fit_generator": fit_gen.get_state(),
+    def save(name: str, path: Path) -> None:
+        extra = {"best_eval": loop.best.best, "fit_generator": fit_gen.get_state(),
                  "dataset_size": dataset.size}
-        return write_checkpoint(training_checkpoint(policy, optimizer, k * d.steps_per_round,
-                                                    k, config, extra), ckpt_dir / f"{name}.pt")
+        write_checkpoint(training_checkpoint(policy, optimizer, k * d.steps_per_round, k,
+                                             config, extra), path)
+
+    k = done
     try:
-        with progress_bar(progress) as bar:
-            task = bar.add_task("train", total=rounds * d.steps_per_round,
-                                completed=done * d.steps_per_round, sps="-", success="-",
-                                reward="-", cur="dagger")
-            for k in range(done, rounds):
+        loop = TrainingLoop(request, save, columns=DAGGER_COLUMNS,
+                            total=rounds * d.steps_per_round,
+                            eval_env=lambda: _ValEnv(level=[load_level(p) for p in val_dirs],
+                                                     config=env_cfg),
+                            eval_episodes=len(val_dirs), eval_every=d.val_every, label="dagger",
+                            state=state)
+        with loop:
+            for k in range(done + 1, rounds + 1):  # k: rounds done once this one is
                 t0 = time.perf_counter()
-                stats, obs, labels = collect_round(env, policy, teacher, pool or train_dirs,
-                                                   cfg, k, weights)
+                stats, obs, labels = collect_round(env, policy, teacher, train, cfg, k - 1,
+                                                   weights)
                 if pool is not None:
                     pool.save()
                 dataset.add(obs, labels)
-                save_round(ckpt_dir / DATASET_DIR, k + 1, obs, labels)
+                save_round(ckpt_dir / DATASET_DIR, k, obs, labels)  # before its last.pt
                 del obs, labels
                 t1 = time.perf_counter()
                 fit = fit_actor(policy, optimizer, dataset, d.epochs, d.batch_size, fit_gen,
                                 d.loss, d.max_updates_per_round)
                 t2 = time.perf_counter()
-                if (k + 1) % d.val_every == 0 or k + 1 == rounds:
-                    val = validate(policy, val_env, cfg)
-                else:
-                    val = {key: math.nan for key in VAL_COLUMNS}
-                row = {"update": k + 1, "global_step": (k + 1) * d.steps_per_round, **stats,
-                       "dataset_size": dataset.size, **fit, **val,
-                       "steps_per_s": d.steps_per_round / max(t1 - t0, 1e-9),
-                       "collect_s": t1 - t0, "fit_s": t2 - t1}
-                if best.offer(val, k + 1):
-                    save("best", k + 1)
-                save("last", k + 1)  # after the round's samples: never points past them
-                metrics.append(row)
-                bar.update(task, completed=(k + 1) * d.steps_per_round,
-                           sps=f"{row['steps_per_s']:.0f}", success=fmt(val["eval_success_rate"]),
-                           reward=f"loss {fit['loss']:.3f}",
-                           cur=f"round {k + 1}/{rounds} beta {stats['beta']:.2f}")
-        final = save("final", rounds)
+                val = loop.evaluate(policy_actor(policy)) if loop.eval_due(k, k == rounds) else {}
+                sps = d.steps_per_round / max(t1 - t0, 1e-9)
+                loop.end_update({"update": k, "global_step": k * d.steps_per_round, **stats,
+                                 "dataset_size": dataset.size, **fit, "steps_per_s": sps,
+                                 "collect_s": t1 - t0, "fit_s": t2 - t1}, val, last_due=True)
+                loop.show(k * d.steps_per_round, sps=f"{sps:.0f}",
+                          success=val.get("eval_success_rate", math.nan),
+                          reward=f"loss {fit['loss']:.3f}",
+                          cur=f"round {k}/{rounds} beta {stats['beta']:.2f}")
+            k = rounds
+            return loop.finish(rounds, rounds * d.steps_per_round)
     finally:
         env.close()
-        val_env.close()
-        metrics.close()
         if pool is not None:
             pool.close()
-    plot_dagger_curves(out_dir / "metrics.csv", out_dir / "training_curves.png")
-    return TrainResult(out_dir, rounds * d.steps_per_round, rounds, final, best.best)

@@ -5,16 +5,14 @@ The run directory mirrors a PPO run (see :mod:`passnav.training.run_dir`): ``con
 is SB3's actor loss and ``value_loss`` its critic loss, plus :data:`OFFPOLICY_KEYS`: SAC's
 temperature, the mean Q of a replay batch, the share of actions at +-1 and TD3/DDPG's noise
 std), ``training_curves.png`` (those columns too) and
-``checkpoints/{last,best,final}.zip`` plus ``checkpoints/replay_buffer.pkl``,
-``last_update.txt`` and ``best_eval.json`` (the best evaluation so far, written with
-``last.zip``). Checkpoints are written to a temp file and renamed. ``resume`` reloads
-``last.zip``, the replay buffer and the best evaluation and continues with the same step
-count; metrics rows after that checkpoint are dropped.
+``checkpoints/{last,best,final}.zip`` plus ``checkpoints/replay_buffer.pkl`` and the shared
+loop's ``last.json`` (:mod:`passnav.training.loop`). Checkpoints are written to a temp file
+and renamed. ``resume`` reloads ``last.zip``, the replay buffer and the run state and
+continues with the same step count; metrics rows after that checkpoint are dropped.
 """
 
 from __future__ import annotations
 
-import json
 import math
 import os
 import time
@@ -23,21 +21,17 @@ from pathlib import Path
 
 import numpy as np
 
-from passnav.core.files import atomic_write_bytes
-from passnav.rl.checkpoint import CheckpointError
 from passnav.rl.episodes import Episode, episode_stats
-from passnav.training.config import TrainConfig
-from passnav.training.curves import plot_training_curves
-from passnav.training.env_factory import EnvFactory
-from passnav.training.periodic_eval import BestEvaluation, eval_seed, evaluate_during_training
-from passnav.training.run_dir import METRICS_COLUMNS, MetricsCSV, TrainResult, fmt, progress_bar
+from passnav.training.env_factory import default_env_factory
+from passnav.training.loop import TrainingLoop
+from passnav.training.periodic_eval import eval_seed
+from passnav.training.registry import RunRequest
+from passnav.training.run_dir import METRICS_COLUMNS, TrainResult
 
 #: The off-policy columns of metrics.csv, after the shared ones: ``ent_coef`` SAC's temperature
 #: (mean over the row's gradient steps), ``q_mean`` the critic's mean Q(s, a) (first Q head) on
 #: :data:`Q_PROBE` replay transitions at the row's end, ``action_saturation`` the share of the
 #: row's executed action components at +-1, ``noise_std`` TD3/DDPG's exploration std.
-#: The best periodic evaluation so far, beside ``last.zip`` (SB3's zip has no room for it).
-BEST_EVAL = "best_eval.json"
 OFFPOLICY_KEYS = ("ent_coef", "q_mean", "action_saturation", "noise_std")
 #: What SB3's train() logs that the rows report (actor and critic loss, SAC's temperature).
 TRAIN_KEYS = ("train/actor_loss", "train/critic_loss", "train/ent_coef")
@@ -65,21 +59,21 @@ def _vec_env(cfg, make_env):
     return SubprocVecEnv(fns, start_method="spawn")
 
 
-def _callback(cfg, out_dir, metrics, bar, task, eval_env_fn, best, first_update):
+def _callback(loop: TrainingLoop, first_update: int):
     from stable_baselines3.common.callbacks import BaseCallback
 
-    ckpt = out_dir / "checkpoints"
+    cfg = loop.cfg
     off = cfg.offpolicy
 
     class RunCallback(BaseCallback):
-        """Episode stats, metrics rows, evaluation, checkpoints and the progress bar."""
+        """Episode stats and the rows, evaluations and checkpoints of the shared loop."""
 
         def _on_training_start(self) -> None:
             n = self.training_env.num_envs
             self.ret, self.len = np.zeros(n), np.zeros(n, dtype=int)
             self.episodes: list[Episode] = []
             self.losses: dict[str, list[float]] = {}
-            self.update, self.best, self.eval_env = first_update, BestEvaluation(best), None
+            self.update = first_update
             self.t0, self.step0 = time.perf_counter(), self.num_timesteps
             self.last_ckpt = self.num_timesteps
             self.saturated, self.action_parts = 0, 0
@@ -107,9 +101,10 @@ def _callback(cfg, out_dir, metrics, bar, task, eval_env_fn, best, first_update)
                     bool(info.get("collision", False)),
                     bool(info.get("TimeLimit.truncated", False))))
                 self.ret[i], self.len[i] = 0.0, 0
-            bar.update(task, completed=self.num_timesteps)
+            loop.show(self.num_timesteps)
             if self.num_timesteps - self.last_ckpt >= off.checkpoint_every:
-                self.save("last")
+                loop.save_last(self.update, self.num_timesteps)
+                self.last_ckpt = self.num_timesteps
             if self.num_timesteps // cfg.ppo.n_steps > self.update:
                 self.log_row()
             return True
@@ -121,14 +116,6 @@ def _callback(cfg, out_dir, metrics, bar, task, eval_env_fn, best, first_update)
 
         def act(self, obs, generator=None):
             return self.model.predict(obs, deterministic=True)[0]
-
-        def save(self, name: str) -> None:
-            _atomic_save(self.model.save, ckpt / f"{name}.zip")
-            if name == "last":
-                _atomic_save(self.model.save_replay_buffer, ckpt / "replay_buffer.pkl")
-                atomic_write_bytes(ckpt / "last_update.txt", str(self.update).encode())
-                atomic_write_bytes(ckpt / BEST_EVAL, json.dumps(self.best.best).encode())
-                self.last_ckpt = self.num_timesteps
 
         def log_row(self, final: bool = False) -> None:
             # a row every ppo.n_steps env steps; the end of training logs the steps since
@@ -146,25 +133,16 @@ def _callback(cfg, out_dir, metrics, bar, task, eval_env_fn, best, first_update)
                    "action_saturation": self.saturated / max(self.action_parts, 1),
                    "noise_std": getattr(self.model.action_noise, "std", math.nan),
                    "steps_per_s": (self.num_timesteps - self.step0) / max(elapsed, 1e-9)}
-            every = cfg.eval_every_updates
-            if every and self.update % every == 0:
-                if self.eval_env is None:
-                    self.eval_env = eval_env_fn()
-                ev = evaluate_during_training(self.act, self.eval_env, cfg)
-                row.update(ev)
-                if self.best.offer(ev, self.update):
-                    self.save("best")
-            metrics.append(row)
-            bar.update(task, sps=f"{row['steps_per_s']:.0f}", success=fmt(row["success_rate"]),
-                       reward=fmt(row["ep_reward_mean"]))
+            evaluation = loop.evaluate(self.act) if loop.eval_due(self.update, final) else {}
+            loop.end_update(row, evaluation)
+            loop.show(sps=f"{row['steps_per_s']:.0f}", success=row["success_rate"],
+                      reward=row["ep_reward_mean"])
             self.episodes, self.t0, self.step0 = [], time.perf_counter(), self.num_timesteps
             self.saturated, self.action_parts, self.losses = 0, 0, {}
 
         def _on_training_end(self) -> None:
             if self.num_timesteps > self.update * cfg.ppo.n_steps:
                 self.log_row(final=True)
-            if self.eval_env is not None:
-                self.eval_env.close()
 
     return RunCallback()
 
@@ -186,47 +164,40 @@ def q_mean(model, seed: int) -> float:
         return float(model.critic.q1_forward(obs, act).mean())
 
 
-def train_offpolicy(cfg: TrainConfig, out_dir: Path, resume: bool, make_env: EnvFactory,
-                    progress: bool = True) -> TrainResult:
-    """Train ``cfg.algo`` (sac | td3 | ddpg) into ``out_dir``; returns a TrainResult."""
+def train_offpolicy(request: RunRequest) -> TrainResult:
+    """Train ``cfg.algo`` (sac | td3 | ddpg) into ``request.out_dir``; ``request.state``:
+    resume from ``last.zip`` and its replay buffer."""
     from passnav.rl.baselines import build_model, load_model, set_preact_penalty
 
-    ckpt = out_dir / "checkpoints"
+    cfg, ckpt = request.cfg, request.out_dir / "checkpoints"
+    make_env = request.make_env or default_env_factory(cfg)
     env = _vec_env(cfg, make_env)
-    metrics = None
     try:
-        first_update, best = 0, None
-        if resume:
-            last = ckpt / "last.zip"
-            if not last.exists():
-                raise CheckpointError(f"{last}: nothing to resume (no checkpoint yet; delete the "
-                                      "directory and start again)")
-            model = load_model(cfg.algo, last, env=env, device=cfg.run.device)
+        state = None
+        if request.state is not None:
+            model = load_model(cfg.algo, ckpt / "last.zip", env=env, device=cfg.run.device)
             model.load_replay_buffer(ckpt / "replay_buffer.pkl")
-            first_update = int((ckpt / "last_update.txt").read_text())
-            if (ckpt / BEST_EVAL).exists():  # runs before 2026-12-17 kept no best on resume
-                best = json.loads((ckpt / BEST_EVAL).read_text())
+            state = request.state.at(request.state.update, model.num_timesteps,
+                                     ckpt / "last.zip")
         else:
             frame_width = env.observation_space.shape[-1] // cfg.env.frame_stack
             model = build_model(cfg.algo, env, cfg.offpolicy, cfg.run.seed, frame_width,
                                 device=cfg.run.device)
         set_preact_penalty(model, cfg.offpolicy)
-        metrics = MetricsCSV(out_dir / "metrics.csv",
-                             keep_up_to_update=first_update if resume else None,
-                             columns=(*METRICS_COLUMNS, *OFFPOLICY_KEYS))
-        total = cfg.run.total_timesteps
-        with progress_bar(progress) as bar:
-            task = bar.add_task("train", total=total, completed=model.num_timesteps, sps="-",
-                                success="-", reward="-", cur=cfg.algo)
-            cb = _callback(cfg, out_dir, metrics, bar, task,
-                           partial(make_env, cfg.n_envs, eval_seed(cfg)),
-                           best, first_update)
-            model.learn(total - model.num_timesteps, callback=cb, reset_num_timesteps=not resume)
-        cb.save("last")
-        final = _atomic_save(model.save, ckpt / "final.zip")
+
+        def save(name: str, path: Path) -> None:
+            _atomic_save(model.save, path)
+            if name == "last":
+                _atomic_save(model.save_replay_buffer, ckpt / "replay_buffer.pkl")
+
+        loop = TrainingLoop(request, save, columns=(*METRICS_COLUMNS, *OFFPOLICY_KEYS),
+                            total=cfg.run.total_timesteps, suffix=".zip",
+                            eval_env=partial(make_env, cfg.n_envs, eval_seed(cfg)),
+                            label=cfg.algo, state=state)
+        with loop:
+            cb = _callback(loop, state.update if state is not None else 0)
+            model.learn(cfg.run.total_timesteps - model.num_timesteps, callback=cb,
+                        reset_num_timesteps=state is None)
+            return loop.finish(cb.update, model.num_timesteps)
     finally:
         env.close()
-        if metrics is not None:
-            metrics.close()
-    plot_training_curves(out_dir / "metrics.csv", out_dir / "training_curves.png")
-    return TrainResult(out_dir, model.num_timesteps, cb.update, final, cb.best.best)

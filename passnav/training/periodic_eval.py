@@ -14,12 +14,14 @@ from __future__ import annotations
 import math
 
 import gymnasium as gym
+import numpy as np
 
 from passnav.rl.episodes import Actor, episode_stats, evaluate_policy
 from passnav.training.config import TrainConfig
 
 EVAL_SEED_OFFSET = 1_000_000  # eval episodes never share seeds with training envs
-EVAL_KEYS = ("eval_success_rate", "eval_collision_rate", "eval_reward_mean", "eval_length_mean")
+EVAL_KEYS = ("eval_success_rate", "eval_collision_rate", "eval_reward_mean", "eval_length_mean",
+             "eval_passages_mean")
 
 
 def eval_seed(cfg: TrainConfig) -> int:
@@ -27,14 +29,19 @@ def eval_seed(cfg: TrainConfig) -> int:
     return cfg.run.seed + EVAL_SEED_OFFSET
 
 
-def evaluate_during_training(act: Actor, env: gym.Env, cfg: TrainConfig) -> dict[str, float]:
-    """The :data:`EVAL_KEYS` of ``cfg.eval_episodes`` deterministic episodes of ``act``."""
-    stats = episode_stats(evaluate_policy(act, env, cfg.eval_episodes, eval_seed(cfg)))
+def evaluate_during_training(act: Actor, env: gym.Env, cfg: TrainConfig,
+                             episodes: int | None = None) -> dict[str, float]:
+    """The :data:`EVAL_KEYS` of ``episodes`` (default ``cfg.eval_episodes``) deterministic
+    episodes of ``act``; ``eval_passages_mean`` is the mean number of passages passed."""
+    runs = evaluate_policy(act, env, cfg.eval_episodes if episodes is None else episodes,
+                           eval_seed(cfg))
+    stats = episode_stats(runs)
     return {
         "eval_success_rate": stats["success_rate"],
         "eval_collision_rate": stats["collision_rate"],
         "eval_reward_mean": stats["ep_reward_mean"],
         "eval_length_mean": stats["ep_length_mean"],
+        "eval_passages_mean": float(np.mean([e.passages for e in runs])) if runs else math.nan,
     }
 
 

@@ -4,9 +4,10 @@ training algorithm (the built-in runners register themselves in
 check ``algo`` against it).
 
 ``train()`` resolves the config, prepares (or reopens) the run directory, writes
-``config.yaml``, and calls ``RUNNERS[cfg.algo].train(request)``: one path for every algorithm.
-A runner owns its algorithm only; the run directory's layout (config.yaml, metrics.csv,
-checkpoints/{last,best,final}, training_curves.png) is the contract it keeps.
+``config.yaml``, reads the run state on resume, and calls ``RUNNERS[cfg.algo].train(request)``:
+one path for every algorithm. A runner owns its algorithm only and hands every update to the
+shared :class:`passnav.training.loop.TrainingLoop`, which writes the rest of the run
+directory (metrics.csv, checkpoints/{last,best,final} and last.json, training_curves.png).
 
 Adding an algorithm is one module and one :func:`register_runner` call; ``TrainConfig.algo``
 and ``passnav train --algo`` accept every registered name (tests/test_runner_registry.py
@@ -28,7 +29,9 @@ if TYPE_CHECKING:  # nothing of passnav.training: its config imports this module
 class RunRequest:
     """What a runner gets: the resolved config (its ``config.yaml`` is written) and the run.
 
-    ``resume``: continue from the runner's own last checkpoint in ``out_dir/checkpoints``.
+    ``resume``: continue from the runner's own last checkpoint in ``out_dir/checkpoints``;
+    ``state``: then where it stands (a :class:`passnav.training.loop.RunState`: update,
+    global step, best evaluation), None for a new run.
     ``make_env``: ``make_env(rank, seed) -> Env`` or None (the runner's default);
     ``scheduler``: a user curriculum scheduler (PPO). ``device``: torch device.
     """
@@ -40,6 +43,7 @@ class RunRequest:
     progress: bool = True
     device: str = "cpu"
     scheduler: Scheduler | None = None
+    state: Any = None  # passnav.training.loop.RunState when resuming
 
 
 @dataclass(frozen=True)

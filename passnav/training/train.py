@@ -7,10 +7,11 @@ from pathlib import Path
 
 from passnav.core.files import read_yaml
 from passnav.curriculum.schedulers import Scheduler
-from passnav.rl.checkpoint import CheckpointError
+from passnav.rl.checkpoint import CheckpointError, remove_stale_temp_files
 from passnav.training import runners  # noqa: F401  (registers the built-in runners)
 from passnav.training.config import ConfigError, RunSettings, TrainConfig, resume_config
 from passnav.training.env_factory import EnvFactory
+from passnav.training.loop import read_run_state
 from passnav.training.registry import RUNNERS, Runner, RunRequest
 from passnav.training.run_dir import TrainResult, prepare_new_run, write_config
 
@@ -57,10 +58,12 @@ def train(
             raise CheckpointError(
                 f"{last}: nothing to resume (the run stopped before its first checkpoint; "
                 "delete the directory and start again)")
+        remove_stale_temp_files(last.parent)
+        state = read_run_state(last.parent, runner.last_checkpoint)
     elif cfg is None:
         raise ValueError("train() needs a TrainConfig unless resuming")
     else:
-        runner = _runner(cfg)
+        runner, state = _runner(cfg), None
         prepare_new_run(out_dir)
     if device is not None and device != cfg.run.device:
         cfg = TrainConfig.model_validate({**cfg.model_dump(), "run": {**cfg.run.model_dump(),
@@ -68,7 +71,7 @@ def train(
     write_config(cfg, out_dir)
     apply_run_settings(cfg.run)
     return runner.train(RunRequest(cfg, out_dir, resume, make_env, progress, cfg.run.device,
-                                   scheduler))
+                                   scheduler, state))
 
 
 def apply_run_settings(run: RunSettings) -> None:

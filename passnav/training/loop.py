@@ -1,0 +1,230 @@
+"""The training loop every runner shares: metrics rows, periodic evaluation, the best / last /
+final checkpoints, the curves, the progress bar and the run state that resume reads.
+
+An algorithm's runner (:mod:`.ppo_runner`, :mod:`.offpolicy_runner`, :mod:`.dagger_runner`,
+or one of yours registered in :data:`passnav.training.registry.RUNNERS`) drives its own
+updates and hands each one to a :class:`TrainingLoop`::
+
+    loop = TrainingLoop(request, save, columns=..., total=...)   # save(name, path)
+    with loop:
+        for update in ...:
+            evaluation = loop.evaluate(act) if loop.eval_due(update, last) else {}
+            loop.end_update(row, evaluation, last_due=...)         # row: update, global_step
+    return loop.finish()
+
+The loop owns the rules, so they are the same for every algorithm:
+
+- **evaluation**: every ``eval_every_updates`` updates and after the last one,
+  :func:`passnav.training.periodic_eval.evaluate_during_training` (episode ``k`` seeded
+  ``run.seed + 1000000 + k``), the ``eval_*`` columns;
+- **best**: ``checkpoints/best.*`` whenever an evaluation beats the best so far
+  (:class:`~passnav.training.periodic_eval.BestEvaluation`: success, then mean reward);
+- **last**: ``checkpoints/last.*`` whenever the runner says it is due, then
+  ``checkpoints/last.json``, the run state (:class:`RunState`) that resume reads;
+- **final**: ``checkpoints/final.*`` and ``training_curves.png`` at the end;
+- **metrics**: a ``metrics.csv`` row per update (and TensorBoard when installed), written
+  before that update's checkpoint, so that resume drops rows past ``last`` and none repeats.
+
+The algorithm writes its own weights: ``save(name, path)`` writes ``path``
+(``checkpoints/{name}{suffix}``) atomically, whatever its format (a passnav ``.pt``, an SB3
+``.zip`` and replay buffer).
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable, Mapping
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+from passnav.core.errors import CheckpointError, notice
+from passnav.core.files import atomic_write_bytes
+from passnav.training.curves import plot_training_curves
+from passnav.training.periodic_eval import BestEvaluation, evaluate_during_training
+from passnav.training.run_dir import (
+    METRICS_COLUMNS,
+    MetricsCSV,
+    TrainResult,
+    fmt,
+    progress_bar,
+    tensorboard_writer,
+)
+
+#: The run state beside the last checkpoint, in every run directory's ``checkpoints/``.
+RUN_STATE = "last.json"
+RUN_STATE_FORMAT = "passnav-run-state-v1"
+#: ``save(name, path)``: write the algorithm's checkpoint ``name`` (last | best | final) at
+#: ``path`` (``checkpoints/{name}{suffix}``), atomically.
+Saver = Callable[[str, Path], Any]
+
+
+@dataclass
+class RunState:
+    """Where a run stands at its last checkpoint (``checkpoints/last.json``).
+
+    ``update``: updates done (PPO updates, off-policy rows of ``ppo.n_steps`` steps, DAgger
+    rounds); ``global_step``: env steps done; ``best_eval``: the best periodic evaluation so
+    far (the :data:`~passnav.training.periodic_eval.EVAL_KEYS` and its ``update``), or None.
+    """
+
+    update: int = 0
+    global_step: int = 0
+    best_eval: dict[str, float] | None = None
+
+    def at(self, update: int, global_step: int, checkpoint: Path) -> RunState:
+        """This state with the counters of the checkpoint a runner restored (they win: a
+        kill between writing ``last.*`` and ``last.json`` leaves the state one behind)."""
+        if update != self.update or (self.global_step and global_step != self.global_step):
+            notice(f"{checkpoint}: at update {update}, {RUN_STATE} at {self.update} (a kill "
+                   "between the two); resuming from the checkpoint")
+        return RunState(update, global_step, self.best_eval)
+
+
+def read_run_state(ckpt_dir: Path, last_checkpoint: str) -> RunState:
+    """The run state of a run to resume: ``last.json``, or, for a run made before
+    2026-12-17, what its last checkpoint recorded (a ``.pt``'s counters and
+    ``extra["best_eval"]``; an SB3 run's ``last_update.txt`` and ``best_eval.json``).
+
+    Raises:
+        CheckpointError: an unreadable state file.
+    """
+    path = ckpt_dir / RUN_STATE
+    if path.exists():
+        try:
+            data = json.loads(path.read_text())
+            if data.get("format") != RUN_STATE_FORMAT:
+                raise ValueError(f"format {data.get('format')!r}, expected {RUN_STATE_FORMAT!r}")
+            return RunState(int(data["update"]), int(data["global_step"]), data["best_eval"])
+        except (ValueError, KeyError, TypeError, AttributeError) as exc:
+            raise CheckpointError(f"{path}: not a run state ({exc})") from None
+    if last_checkpoint.endswith(".pt"):
+        from passnav.rl.checkpoint import load_checkpoint
+
+        ckpt = load_checkpoint(ckpt_dir / last_checkpoint)
+        return RunState(int(ckpt["update"]), int(ckpt["global_step"]),
+                        ckpt.get("extra", {}).get("best_eval"))
+    update = ckpt_dir / "last_update.txt"  # SB3 runs before 2026-12-17
+    best = ckpt_dir / "best_eval.json"
+    return RunState(int(update.read_text()) if update.exists() else 0, 0,
+                    json.loads(best.read_text()) if best.exists() else None)
+
+
+class TrainingLoop:
+    """What every runner does around its updates (see the module docstring).
+
+    Args:
+        request: the run (:class:`passnav.training.registry.RunRequest`): config, directory,
+            resume state, progress.
+        save: the algorithm's checkpoint writer, ``save(name, path)``.
+        columns: metrics.csv's header (default the PPO / off-policy columns).
+        total: the progress bar's total (env steps).
+        suffix: the checkpoint files' suffix (``.pt``; ``.zip`` for SB3).
+        eval_env: builds the evaluation env the first time it is needed (None: no periodic
+            evaluation); closed by the loop.
+        eval_episodes: episodes per evaluation (default ``cfg.eval_episodes``).
+        eval_every: evaluate every this many updates (default ``cfg.eval_every_updates``;
+            0: only after the last).
+        label: the progress bar's last column at the start.
+        state: where the restored checkpoint stands (:meth:`RunState.at`); None: a new run.
+    """
+
+    def __init__(self, request: Any, save: Saver, *, total: int,
+                 columns: tuple[str, ...] = METRICS_COLUMNS, suffix: str = ".pt",
+                 eval_env: Callable[[], Any] | None = None, eval_episodes: int | None = None,
+                 eval_every: int | None = None, label: str = "",
+                 state: RunState | None = None) -> None:
+        self.cfg, self.out_dir, self.save = request.cfg, Path(request.out_dir), save
+        self.ckpt_dir, self.suffix = self.out_dir / "checkpoints", suffix
+        self.state = state or RunState()
+        self.best = BestEvaluation(self.state.best_eval)
+        self._eval_env_fn, self._eval_env = eval_env, None
+        self.eval_episodes = eval_episodes
+        self.eval_every = self.cfg.eval_every_updates if eval_every is None else eval_every
+        self.metrics = MetricsCSV(self.out_dir / "metrics.csv",
+                                  self.state.update if state is not None else None, columns)
+        self.tb = tensorboard_writer(self.out_dir / "tensorboard")
+        self._bar = progress_bar(request.progress)
+        self._task = self._bar.add_task("train", total=total, completed=self.state.global_step,
+                                        sps="-", success="-", reward="-", cur=label)
+
+    def __enter__(self) -> TrainingLoop:
+        self._bar.__enter__()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self._bar.__exit__(*exc)
+        self.close()
+
+    def close(self) -> None:
+        """Close the metrics file, TensorBoard and the evaluation env (idempotent)."""
+        self.metrics.close()
+        if self.tb is not None:
+            self.tb.close()
+            self.tb = None
+        if self._eval_env is not None:
+            self._eval_env.close()
+            self._eval_env = None
+
+    # -- evaluation --------------------------------------------------------------------
+    def eval_due(self, update: int, last: bool = False) -> bool:
+        """Whether update ``update`` is evaluated: every ``eval_every`` updates, and the
+        last one (``eval_every`` 0: never)."""
+        every = self.eval_every
+        return self._eval_env_fn is not None and bool(every) and (update % every == 0 or last)
+
+    def evaluate(self, act: Any) -> dict[str, float]:
+        """The ``eval_*`` columns of ``act`` (``act(obs, generator) -> action``)."""
+        if self._eval_env is None:
+            self._eval_env = self._eval_env_fn()
+        return evaluate_during_training(act, self._eval_env, self.cfg, self.eval_episodes)
+
+    # -- one update --------------------------------------------------------------------
+    def end_update(self, row: Mapping[str, Any], evaluation: Mapping[str, float] | None = None,
+                   last_due: bool = False) -> None:
+        """Log ``row`` (with ``update`` and ``global_step``) and ``evaluation``; write best if
+        the evaluation is the best so far, then last if ``last_due``."""
+        update, step = int(row["update"]), int(row["global_step"])
+        evaluation = dict(evaluation or {})
+        self.log({**row, **evaluation})
+        if self.best.offer(evaluation, update):
+            self.save("best", self.path("best"))
+        if last_due:
+            self.save_last(update, step)
+
+    def log(self, row: Mapping[str, Any]) -> None:
+        """One metrics.csv row (and its TensorBoard scalars at ``row["global_step"]``)."""
+        self.metrics.append(row)
+        if self.tb is not None:
+            for key, value in row.items():
+                if isinstance(value, (int, float)):
+                    self.tb.add_scalar(key, value, int(row["global_step"]))
+
+    def save_last(self, update: int, global_step: int) -> Path:
+        """Write ``last`` and then the run state ``last.json`` that points at it."""
+        path = self.save("last", self.path("last")) or self.path("last")
+        self.state = RunState(update, global_step, self.best.best)
+        atomic_write_bytes(self.ckpt_dir / RUN_STATE, json.dumps(
+            {"format": RUN_STATE_FORMAT, "algo": self.cfg.algo, "checkpoint": path.name,
+             **asdict(self.state)}, indent=1).encode())
+        return path
+
+    def show(self, completed: int | None = None, **fields: Any) -> None:
+        """Move the progress bar (``completed`` env steps) and set its fields (``sps``,
+        ``success``, ``reward``, ``cur``); floats are shown with two decimals."""
+        shown = {k: fmt(v) if isinstance(v, float) else v for k, v in fields.items()}
+        self._bar.update(self._task, completed=completed, **shown)
+
+    def path(self, name: str) -> Path:
+        return self.ckpt_dir / f"{name}{self.suffix}"
+
+    def finish(self, update: int, global_step: int) -> TrainResult:
+        """Write ``last`` (if the last update did not) and ``final``, close, and plot the
+        curves; the run's :class:`TrainResult`."""
+        if (self.state.update, self.state.global_step) != (update, global_step):
+            self.save_last(update, global_step)
+        final = self.save("final", self.path("final")) or self.path("final")
+        self.close()
+        plot_training_curves(self.out_dir / "metrics.csv", self.out_dir / "training_curves.png")
+        return TrainResult(self.out_dir, global_step, update, Path(final), self.best.best)
+
