@@ -56,7 +56,9 @@ def test_a_published_study_resolves_to_its_committed_runs(study, monkeypatch):
             continue  # a row without committed data (e.g. dagger's blend: results.md's run)
         now = resolve_config(spec.preset, spec.config, spec.overrides)
         then = resolve_resume_config(committed.parent)
-        skip = ("run.torch_threads", *UNUSED[now.algo], *MOVED.get(study, ()))
+        # run.snapshots keeps checkpoint copies (the old runs' copies were taken by a script):
+        # it changes no training
+        skip = ("run.torch_threads", "run.snapshots", *UNUSED[now.algo], *MOVED.get(study, ()))
         a, b = _flat(now.model_dump(mode="json")), _flat(then.model_dump(mode="json"))
         diff = {k: (a.get(k), b.get(k)) for k in set(a) | set(b)
                 if a.get(k) != b.get(k) and not k.startswith(skip)}

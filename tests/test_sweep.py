@@ -10,6 +10,7 @@ from helpers import LEVELS, passnav
 from passnav.core.errors import PassnavError
 from passnav.studies.compare import aggregate, plot_curves, write_table
 from passnav.studies.sweep import SweepConfig, expand, run_sweep
+from passnav.training.config import resolve_config
 
 LEVEL = str(LEVELS / "main" / "level_000")
 TINY = {"ppo.n_steps": 32, "ppo.batch_size": 16, "ppo.n_epochs": 1, "eval_every_updates": 0,
@@ -93,10 +94,23 @@ def test_a_failed_run_is_retried_once_and_does_not_stop_the_sweep(tmp_path):
 def test_a_larger_budget_continues_the_runs(tmp_path):
     first = run_sweep(tiny_sweep(seeds=[1], workers=1), tmp_path / "s")
     assert first[0]["steps"] == 32
+    # run.snapshots keeps update 1's checkpoint; a condition evaluates it, not final.pt
+    early = {"name": "early", "checkpoint": "update_0001", "levels": [LEVEL], "episodes": 1}
+    more = run_sweep(tiny_sweep(seeds=[1], workers=1, steps=64,
+                                base={**TINY, "run.snapshots": [1]},
+                                eval={"levels": [LEVEL], "episodes": 2, "conditions": [early]}),
+                     tmp_path / "s2")
+    assert more[0]["status"] == "ok", more[0].get("error")
+    run = tmp_path / "s2" / "runs" / "base_s1"
+    assert sorted(p.name for p in (run / "checkpoints").glob("update_*")) == ["update_0001.pt"]
+    report = json.loads((run / "eval_early.json").read_text())
+    assert report["meta"]["policy"].endswith("update_0001.pt")
     more = run_sweep(tiny_sweep(seeds=[1], workers=1, steps=64), tmp_path / "s")
     assert more[0]["status"] == "ok" and more[0]["steps"] == 64 and more[0]["budget"] == 64
     metrics = (tmp_path / "s" / "runs" / "base_s1" / "metrics.csv").read_text().splitlines()
     assert [line.split(",")[0] for line in metrics[1:]] == ["1", "2"]
+    with pytest.raises(ValueError, match="counted from 1"):
+        resolve_config("fast", None, {"run.snapshots": [0]})
 
 
 @pytest.mark.slow

@@ -2,7 +2,7 @@
 # Third seed for the own-checkpoint ensemble (2026-12-15): train the recipe exactly as
 # experiments/recipe/study.yaml does (PLR, `fast`, std e^-1, reward x 1, 200k steps) for SEED,
 # copying checkpoints/last.pt after updates 61, 74 and 86 (125k / 152k / 176k steps) to
-# snap_uN.pt as experiments/recipe/snapshots.sh does; then the final pilot alone and its
+# snap_uN.pt (as the study's run.snapshots now does itself); then the final pilot alone and its
 # own-checkpoint ensemble (run_snapshots.sh), 1 x 100 on main/gen1/gen2/held-out.
 #   bash experiments/ensemble/train_seed.sh 2027
 set -euo pipefail

@@ -124,15 +124,16 @@ def rows(data: Path = DATA) -> list[dict]:
 
 
 def heldout_over_training(run: Path, steps_at: dict[int, int]) -> list[list[float]]:
-    """``[[env steps, success], ...]`` of the copies of ``last.pt`` taken during training
-    (``snapshots/snap_uUPDATE_heldout.json``: 1 x 100 on levels/heldout), by step;
-    ``steps_at`` maps an update to the env steps after it (the run's metrics.csv)."""
-    out = []
-    for f in run.glob("snapshots/snap_u*_heldout.json"):
+    """``[[env steps, success], ...]`` of the checkpoints kept during training (1 x 100 on
+    levels/heldout), by step: the study's ``eval_snap_uUPDATE.json`` (``run.snapshots``), or
+    ``snapshots/snap_uUPDATE_heldout.json`` (the copies of last.pt the shell script this
+    study replaced took); ``steps_at`` maps an update to the env steps after it."""
+    found = {}
+    for f in [*run.glob("snapshots/snap_u*_heldout.json"), *run.glob("eval_snap_u*.json")]:
         res = json.loads(f.read_text())["results"][0]
-        update = int(re.search(r"snap_u(\d+)_", f.name).group(1))
-        out.append([steps_at[update], res["success"]["mean"]])
-    return sorted(out)
+        update = int(re.search(r"snap_u(\d+)", f.name).group(1))
+        found[update] = [steps_at[update], res["success"]["mean"]]
+    return sorted(found.values())
 
 
 def weak_corridors(per_level: dict, below: float = 0.8) -> dict:

@@ -4,6 +4,8 @@
 # seeds, then deterministic evaluations: 3 x 100 on levels/main, gen1, gen2 and the held-out
 # suite levels/heldout (step limit from each corridor's length), and 3 x 100 on levels/main at
 # 5 / 10 / 15 % image noise (Table 4's success; `passnav noise-test` draws its action figures).
+# The held-out success during training: run.snapshots keeps the checkpoint after updates
+# 37 49 61 74 86 (~75k ... 176k steps), each evaluated 1 x 100 on levels/heldout (snap_uN).
 #   passnav sweep --config experiments/recipe/study.yaml --out runs/recipe --workers 1
 #   python experiments/recipe/report.py          # the table: docs/data/recipe/summary.*
 # Resumable: finished runs and evaluations are skipped, interrupted runs resume. Seed 2024's
@@ -13,6 +15,7 @@ preset: fast
 base:  # the flight the committed runs had (passnav.sim.drone.LEGACY_FLIGHT); drop for today's
   env.drone.physics_hz: 240
   env.drone.response: euler
+  run.snapshots: [37, 49, 61, 74, 86]  # the committed runs' snapshots/ (copies of last.pt)
 rows:
   - {name: control, config: experiments/plr_reward1/config.yaml}
 seeds: [2024, 2025, 2026]
@@ -25,4 +28,9 @@ eval:
     - {name: noise_0.05_3x100, levels: [levels/main], sets: 3, episodes: 100, noise: 0.05}
     - {name: noise_0.1_3x100, levels: [levels/main], sets: 3, episodes: 100, noise: 0.1}
     - {name: noise_0.15_3x100, levels: [levels/main], sets: 3, episodes: 100, noise: 0.15}
+    - {name: snap_u37, checkpoint: update_0037, levels: [levels/heldout], max_steps: auto}
+    - {name: snap_u49, checkpoint: update_0049, levels: [levels/heldout], max_steps: auto}
+    - {name: snap_u61, checkpoint: update_0061, levels: [levels/heldout], max_steps: auto}
+    - {name: snap_u74, checkpoint: update_0074, levels: [levels/heldout], max_steps: auto}
+    - {name: snap_u86, checkpoint: update_0086, levels: [levels/heldout], max_steps: auto}
 publish: docs/data/recipe

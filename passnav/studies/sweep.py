@@ -63,6 +63,9 @@ class EvalCondition(StrictModel):
     tilt: float = Field(0.0, ge=0, description="Camera roll per lateral acceleration.")
     max_steps: str | None = Field(None, description="Episode step limit: N, or auto (the "
                                   "corridor's own); default: the policy's training env.")
+    checkpoint: str = Field("final", pattern=r"^[A-Za-z0-9_.-]+$", description="The "
+                            "checkpoint evaluated (in the run's checkpoints/, no suffix): "
+                            "final, best, or update_NNNN (a run.snapshots copy).")
 
 
 class SweepEval(StrictModel):
@@ -258,7 +261,11 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
                                           seed=spec.eval["seed"], workers=1, env=env))
         evals[levels] = _eval_row(summary, sets)
     for cond in spec.eval.get("conditions", []):
-        evals.update(_evaluate_condition(cond, final, out))
+        policy = final.with_stem(cond.get("checkpoint", "final"))
+        if not policy.exists():
+            raise PassnavError(f"eval.conditions {cond['name']}: {policy} does not exist (a "
+                               "snapshot needs its update in run.snapshots)")
+        evals.update(_evaluate_condition(cond, policy, out))
     result = {
         "name": spec.name, "row": spec.row, "seed": spec.seed, "status": "ok",
         "algo": cfg.algo, "frame_stack": cfg.env.frame_stack,

@@ -141,6 +141,18 @@ class RunSettings(BaseModel):
     torch_threads: int | None = Field(
         None, ge=1, description="torch.set_num_threads; None keeps torch's default.")
     device: str = Field("cpu", description="torch device of the networks (cpu, cuda, cuda:1).")
+    snapshots: list[int] = Field(
+        default_factory=list, description="Updates (PPO updates, off-policy rows, DAgger "
+        "rounds) after which a copy of the checkpoint is kept as checkpoints/update_NNNN.pt "
+        "(.zip): success over training, or an ensemble of one run's checkpoints. A sweep "
+        "evaluates one with eval.conditions[].checkpoint.")
+
+    @field_validator("snapshots")
+    @classmethod
+    def _snapshots_positive(cls, value: list[int]) -> list[int]:
+        if any(u < 1 for u in value):
+            raise ValueError(f"updates are counted from 1, got {value}")
+        return sorted(set(value))
 
 
 def _moved_to_run(data: Any, source: str = "config") -> Any:
@@ -266,7 +278,7 @@ class TrainConfig(BaseModel):
     def ppo_config(self) -> PPOConfig:
         """What :class:`passnav.rl.ppo.PPO` reads: ``ppo:`` with ``run:``'s seed, budget and
         threads."""
-        run = self.run.model_dump(exclude={"device"})
+        run = self.run.model_dump(exclude={"device", "snapshots"})
         return PPOConfig(**self.ppo.model_dump(), **run)
 
 

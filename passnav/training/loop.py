@@ -22,6 +22,7 @@ The loop owns the rules, so they are the same for every algorithm:
 - **last**: ``checkpoints/last.*`` whenever the runner says it is due, then
   ``checkpoints/last.json``, the run state (:class:`RunState`) that resume reads;
 - **final**: ``checkpoints/final.*`` and ``training_curves.png`` at the end;
+- **snapshots**: ``checkpoints/update_NNNN.*`` after each update of ``run.snapshots``;
 - **metrics**: a ``metrics.csv`` row per update (and TensorBoard when installed), written
   before that update's checkpoint, so that resume drops rows past ``last`` and none repeats.
 
@@ -110,6 +111,12 @@ def read_run_state(ckpt_dir: Path, last_checkpoint: str) -> RunState:
                     json.loads(best.read_text()) if best.exists() else None)
 
 
+def snapshot_name(update: int) -> str:
+    """The checkpoint name (in ``checkpoints/``, without suffix) of ``run.snapshots``'s
+    copy after update ``update``."""
+    return f"update_{update:04d}"
+
+
 class TrainingLoop:
     """What every runner does around its updates (see the module docstring).
 
@@ -191,6 +198,8 @@ class TrainingLoop:
             self.save("best", self.path("best"))
         if last_due:
             self.save_last(update, step)
+        if update in self.cfg.run.snapshots:
+            self.save("snapshot", self.path(snapshot_name(update)))
 
     def log(self, row: Mapping[str, Any]) -> None:
         """One metrics.csv row (and its TensorBoard scalars at ``row["global_step"]``)."""
