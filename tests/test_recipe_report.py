@@ -1,52 +1,67 @@
-"""The committed confirmation of the recipe (docs/data/recipe/summary.json) follows from the
-committed evaluation files of its seeds, and its verdict is the minimum over seeds."""
+"""A study's table (``passnav report STUDY.yaml``, passnav.studies.tables): the committed
+confirmations of the recipe (docs/data/recipe) and of the DAgger pilot (docs/data/pilot)
+follow, byte for byte, from the committed evaluation files of their seeds, and the verdict
+is the minimum over seeds."""
 
 from __future__ import annotations
 
 import json
 import math
+import shutil
 
-from helpers import ROOT, load_script
+import pytest
+from helpers import ROOT, passnav
 
+from passnav.studies.sweep import SweepConfig, load_sweep_config
+from passnav.studies.tables import ReportSpec, rows, verdict
+
+RECIPE = ROOT / "experiments" / "recipe" / "study.yaml"
+PILOT_STUDY = ROOT / "experiments" / "dagger" / "confirm.yaml"
 DATA = ROOT / "docs" / "data" / "recipe"
+PILOT = ROOT / "docs" / "data" / "pilot"
 
 
-def _report():
-    return load_script("report", "experiments/recipe")
+def _study(path):
+    cfg = load_sweep_config(path)
+    return cfg.report, {c.name: c.model_dump() for c in cfg.eval.conditions}
+
+
+@pytest.fixture(autouse=True)
+def _at_root(monkeypatch):
+    monkeypatch.chdir(ROOT)  # the evaluations name their level sets from the repository root
 
 
 def test_summary_is_rebuilt_from_the_committed_seeds():
-    report = _report()
-    table = report.rows(DATA)
+    spec, conditions = _study(RECIPE)
+    table = rows(spec, DATA, conditions)
     committed = json.loads((DATA / "summary.json").read_text())
     assert table == committed["seeds"]
-    assert report.verdict(table) == committed["tests"]
+    assert verdict(spec, table) == committed["tests"]
     assert len({r["seed"] for r in table}) >= 3  # the claim is over 3 seeds
     for r in table:
         assert r["steps"] <= 200_704  # the issue's budget (200k, the last update overshoots)
-        for test in report.BARS:
-            assert r[f"{test}_sets"] >= 3
+        for test in spec.tests:
+            assert r[f"{test.name}_sets"] >= 3
+    # seeds 2025 and 2026 kept snapshots (2024 is an older run): five, then the final pilot
+    assert [len(r.get("heldout_over_training", [])) for r in table] == [0, 6, 6]
 
 
 def test_the_verdict_is_the_minimum_over_seeds_against_each_bar():
-    report = _report()
-    rows = [{"main_success": 0.99}, {"main_success": 0.96}, {"main_success": 0.98}]
-    got = report.verdict(rows)["main"]
+    spec = ReportSpec(title="t", tests=[{"name": "main", "eval": "c:levels/main", "bar": 0.97}])
+    table = [{"main_success": 0.99}, {"main_success": 0.96}, {"main_success": 0.98}]
+    got = verdict(spec, table)["main"]
     assert got["min"] == 0.96 and math.isclose(got["mean"], 0.9766666, rel_tol=1e-6)
     assert got["bar"] == 0.97 and got["met"] is False
-    assert report.verdict([{"main_success": 0.97}])["main"]["met"] is True
-
-
-PILOT = ROOT / "docs" / "data" / "pilot"
+    assert verdict(spec, [{"main_success": 0.97}])["main"]["met"] is True
 
 
 def test_the_pilot_summary_is_rebuilt_from_the_committed_seeds():
     """The DAgger pilot's confirmation (experiments/dagger/confirm.yaml, 3 seeds)."""
-    report = _report()
-    table = report.rows(PILOT)
+    spec, conditions = _study(PILOT_STUDY)
+    table = rows(spec, PILOT, conditions)
     committed = json.loads((PILOT / "summary.json").read_text())
     assert table == committed["seeds"]
-    assert report.verdict(table, report.PILOT_BARS) == committed["tests"]
+    assert verdict(spec, table) == committed["tests"]
     assert len({r["seed"] for r in table}) >= 3
     for r in table:
         assert r["steps"] <= 100_000  # the issue's budget, every phase
@@ -60,9 +75,7 @@ def test_the_report_reads_a_study_s_files_as_the_old_script_s(tmp_path):
     """A seed written by `passnav sweep` (experiments/dagger/confirm.yaml: eval_wind_tilt_*,
     one eval_noise_* per noise level) gives the report the row that the shell script's files
     (wind_tilt_*, noise_*/robustness.json) give."""
-    import shutil
-
-    report = _report()
+    spec, conditions = _study(PILOT_STUDY)
     old = tmp_path / "old" / "s2025"
     shutil.copytree(PILOT / "s2025", old)
     new = tmp_path / "new" / "s2025"
@@ -72,5 +85,30 @@ def test_the_report_reads_a_study_s_files_as_the_old_script_s(tmp_path):
     for r in robustness["results"]:
         ev = {"meta": {**robustness.get("meta", {}), "noise": r["noise"]}, "results": [r]}
         (new / f"eval_noise_{r['noise']:g}_3x100.json").write_text(json.dumps(ev))
-    assert report.rows(new.parent) == report.rows(old.parent)
-    assert report.rows(new.parent)[0]["noise_0.15_sets"] == 3
+    assert rows(spec, new.parent, conditions) == rows(spec, old.parent, conditions)
+    assert rows(spec, new.parent, conditions)[0]["noise_0.15_sets"] == 3
+
+
+@pytest.mark.parametrize("study, data", [(RECIPE, DATA), (PILOT_STUDY, PILOT)])
+def test_passnav_report_rewrites_the_committed_files_byte_for_byte(study, data, tmp_path):
+    copy = tmp_path / data.name
+    shutil.copytree(data, copy)
+    r = passnav("report", study, "--data", copy)
+    assert r.returncode == 0, r.stderr
+    assert "| **min** |" in r.stdout
+    for name in ("summary.csv", "summary.json", "summary.md", "summary.png", "curves.png"):
+        assert (copy / name).read_bytes() == (data / name).read_bytes(), name
+
+
+def test_a_report_that_names_no_evaluation_of_the_study_fails_in_one_line(tmp_path):
+    with pytest.raises(ValueError, match="not an evaluation of eval.conditions"):
+        SweepConfig.model_validate({
+            "publish": "x", "eval": {"conditions": [{"name": "a", "levels": ["levels/main"]}]},
+            "report": {"title": "t", "tests": [{"name": "m", "eval": "b:levels/main",
+                                                "bar": 0.9}]}})
+    with pytest.raises(ValueError, match="'gen9' is not a test"):
+        ReportSpec(title="t", tests=[{"name": "m", "eval": "a:x", "bar": 0.9}],
+                   breakdown="gen9")
+    r = passnav("report", ROOT / "experiments" / "screen" / "study.yaml")
+    assert r.returncode == 2 and "no report: section" in r.stderr
+    assert len(r.stderr.strip().splitlines()) == 1

@@ -150,11 +150,11 @@ def test_a_dagger_study_evaluates_its_conditions_and_times_its_training(tmp_path
     times = json.loads((run / "train_time.json").read_text())
     assert times["train_cpu_s"] > 0 and times["sessions"] == 1 and times["finished"]
     assert result["train_cpu_s"] == times["train_cpu_s"]
-    summary = json.loads((tmp_path / "s" / "summary.json").read_text())
+    summary = json.loads((tmp_path / "s" / "seeds.json").read_text())
     gap = next(e for e in summary if e["evaluation"].startswith("train_gap:"))
     assert gap["seeds"] == [3] and gap["success_min"] == gap["success_per_seed"][0]
     assert gap["train_cpu_min_per_seed"][0] > 0
-    assert "**min**" in (tmp_path / "s" / "summary.md").read_text()
+    assert "**min**" in (tmp_path / "s" / "seeds.md").read_text()
     assert "max_updates_per_round: 2" in (run / "config.yaml").read_text()  # the row's YAML
     pub = tmp_path / "pub"
     assert sorted(p.name for p in (pub / "base_s3").iterdir()) == sorted(
@@ -164,13 +164,13 @@ def test_a_dagger_study_evaluates_its_conditions_and_times_its_training(tmp_path
          *[p.name for p in run.glob("eval_*.png")]])
     with pytest.raises(ValueError, match="unsupported option '--bogus'"):
         SweepConfig.model_validate({"level_sets": {"x": {"args": ["--bogus"]}}})
-    assert (pub / "summary.md").read_bytes() == (tmp_path / "s" / "summary.md").read_bytes()
+    assert (pub / "seeds.md").read_bytes() == (tmp_path / "s" / "seeds.md").read_bytes()
     # `passnav report` rewrites the same bytes from sweep.json alone
-    before = (tmp_path / "s" / "summary.md").read_bytes()
-    (tmp_path / "s" / "summary.md").unlink()
+    before = (tmp_path / "s" / "seeds.md").read_bytes()
+    (tmp_path / "s" / "seeds.md").unlink()
     r = passnav("report", tmp_path / "s")
     assert r.returncode == 0, r.stderr
-    assert (tmp_path / "s" / "summary.md").read_bytes() == before
+    assert (tmp_path / "s" / "seeds.md").read_bytes() == before
     r = passnav("report", tmp_path / "nothing")
     assert r.returncode == 2 and "sweep.json" in r.stderr and "Traceback" not in r.stderr
     with pytest.raises(ValueError, match="duplicate"):

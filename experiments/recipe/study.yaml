@@ -7,7 +7,7 @@
 # The held-out success during training: run.snapshots keeps the checkpoint after updates
 # 37 49 61 74 86 (~75k ... 176k steps), each evaluated 1 x 100 on levels/heldout (snap_uN).
 #   passnav sweep --config experiments/recipe/study.yaml --out runs/recipe --workers 1
-#   python experiments/recipe/report.py          # the table: docs/data/recipe/summary.*
+#   passnav report experiments/recipe/study.yaml  # the table: docs/data/recipe/summary.*
 # Resumable: finished runs and evaluations are skipped, interrupted runs resume. Seed 2024's
 # committed run is the plr_reward1 run (policies/plr_reward1_s2024: the same config and seed),
 # evaluated by the shell script this replaced (noise in noise_3x100/robustness.json).
@@ -34,3 +34,18 @@ eval:
     - {name: snap_u74, checkpoint: update_0074, levels: [levels/heldout], max_steps: auto}
     - {name: snap_u86, checkpoint: update_0086, levels: [levels/heldout], max_steps: auto}
 publish: docs/data/recipe
+report:  # passnav report experiments/recipe/study.yaml -> docs/data/recipe/summary.*
+  title: the recipe
+  tests:  # issue 13's bars (minimum over seeds)
+    - {name: main, eval: "3x100:levels/main", bar: 0.97}
+    - {name: gen1, eval: "3x100:levels/gen1", bar: 0.97}
+    - {name: gen2, eval: "3x100:levels/gen2", bar: 0.97}
+    - {name: heldout, eval: "3x100:levels/heldout", bar: 0.95}
+    - {name: noise_0.05, eval: "noise_0.05_3x100:levels/main", bar: 0.97, label: "main, noise 0.05"}
+    - {name: noise_0.1, eval: "noise_0.1_3x100:levels/main", bar: 0.96, label: "main, noise 0.1"}
+    - {name: noise_0.15, eval: "noise_0.15_3x100:levels/main", bar: 0.95, label: "main, noise 0.15"}
+  weak_corridors: [main, gen1, gen2, heldout]
+  breakdown: heldout
+  over_training: heldout
+  eval_title: "periodic eval, levels/main (10 episodes)"
+  over_training_title: "levels/heldout during training (1 x 100; last: 3 x 100)"

@@ -18,6 +18,7 @@ from passnav.cli.common import (
     fail,
     styled,
 )
+from passnav.core.errors import PassnavError
 from passnav.training.registry import BUILTIN_ALGOS
 
 #: What ``passnav train --curriculum`` (no value) trains with: the pilot preset's random
@@ -188,36 +189,65 @@ def sweep_cmd(
 
     Each run is OUT/runs/NAME_sSEED (complete and resumable); finished runs are skipped on a
     rerun. A failed run is retried once and reported; it never stops the sweep. Writes
-    OUT/sweep.json, OUT/sweep.csv and OUT/summary.{json,csv,md} (per seed, mean and min).
+    OUT/sweep.json, OUT/sweep.csv and OUT/seeds.{json,csv,md} (per seed, mean and min).
     Exit code 1 if any run failed twice.
     """
     cfg = _sweep_config(config, backend, address, workers)
     results, failed = _run_sweep_with_progress(cfg, out)
     console.print(styled(("done", "green"), f": {len(results) - len(failed)}/{len(results)} "
-                  f"runs ok; {out}/sweep.csv, {out}/summary.md"))
+                  f"runs ok; {out}/sweep.csv, {out}/seeds.md"))
     if failed:
         raise typer.Exit(1)
 
 
-@app.command("report", short_help="Rewrite a sweep's summary from its results.")
+@app.command("report", short_help="A study's table, or a sweep's seed table.")
 def report_cmd(
-    sweep: Path = typer.Argument(..., metavar="SWEEP_DIR", help="A sweep's --out directory."),
+    target: Path = typer.Argument(..., metavar="STUDY.yaml|SWEEP_DIR",
+                                  help="A study YAML with report:, or a sweep's --out."),
+    data: Optional[Path] = typer.Option(None, "--data", help="Read the study's run folders "
+                                        "from here, and write there (default: its publish)."),
 ) -> None:
-    """Rewrite SWEEP_DIR/summary.{json,csv,md} from SWEEP_DIR/sweep.json alone: every
-    evaluation per seed, the mean and the minimum, and the training CPU-minutes per seed.
-    The same results give the same bytes, so a committed summary can be checked."""
+    """Write a study's table and figures, or rewrite a sweep's seed table.
+
+    STUDY.yaml: from the run folders of its publish directory, write summary.{csv,json,
+    md,png} and curves.png there (every seed per test, the mean, the minimum, the bars) and
+    print the table. SWEEP_DIR: rewrite seeds.{json,csv,md} from sweep.json alone. The same
+    files give the same bytes, so a committed table can be checked.
+    """
     import json
 
+    if target.is_file():
+        from passnav.studies.sweep import load_sweep_config
+        from passnav.studies.tables import write_report
+
+        try:
+            cfg = load_sweep_config(target)
+        except PassnavError as exc:
+            fail(str(exc))
+        if cfg.report is None:
+            fail(f"{target}: no report: section (a study's table spec)")
+        folder = data or Path(cfg.publish)
+        if not folder.is_dir():
+            fail(f"--data {folder}: no such directory (run the study first)")
+        conditions = {c.name: c.model_dump() for c in cfg.eval.conditions}
+        try:
+            md, written = write_report(cfg.report, folder, conditions)
+        except PassnavError as exc:
+            fail(str(exc))
+        typer.echo(md)  # unwrapped: Markdown to paste
+        console.print(f"wrote {', '.join(map(str, written))}", markup=False)
+        return
     from passnav.studies.report import seed_table, write_seed_table
 
-    path = sweep / "sweep.json"
+    path = target / "sweep.json"
     if not path.is_file():
-        fail(f"{path}: no such file (run `passnav sweep --out {sweep}` first)")
+        fail(f"{path}: no such file (run `passnav sweep --out {target}` first, or name a "
+             "study YAML)")
     try:
         results = json.loads(path.read_text())
     except ValueError as exc:
         fail(f"{path}: not JSON ({exc})")
-    for written in write_seed_table(seed_table(results), sweep / "summary"):
+    for written in write_seed_table(seed_table(results), target / "seeds"):
         console.print(f"wrote {written}")
 
 

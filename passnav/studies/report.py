@@ -1,7 +1,7 @@
 """A study's report: every evaluation of every row, per seed, with the mean and the minimum
 over seeds (the minimum is the claim), and the training cost per seed.
 
-``passnav sweep`` writes it after every finished run as ``OUT/summary.{json,csv,md}``, read
+``passnav sweep`` writes it after every finished run as ``OUT/seeds.{json,csv,md}``, read
 from the runs' ``result.json`` alone, so the same command on the committed results rewrites
 the same bytes.
 """

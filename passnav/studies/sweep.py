@@ -5,7 +5,7 @@ cartesian ``grid`` of dotted overrides and/or an explicit list of ``rows``), the
 and a step budget. Every (row, seed) is one run directory ``OUT/runs/NAME_sSEED``, trained
 with :func:`passnav.training.train.train` and then evaluated deterministically with
 :func:`passnav.evaluation.evaluate.evaluate` on ``eval.levels``; its summary goes to ``result.json`` in
-the run directory and into ``OUT/sweep.json`` / ``OUT/sweep.csv``; ``OUT/summary.{json,csv,md}``
+the run directory and into ``OUT/sweep.json`` / ``OUT/sweep.csv``; ``OUT/seeds.{json,csv,md}``
 (:mod:`passnav.studies.report`) gives every evaluation per seed, with the mean and the minimum.
 
 * Each run is complete and resumable on its own: a run whose ``result.json`` has the
@@ -42,6 +42,7 @@ from pydantic import Field, model_validator
 from passnav.core.errors import PassnavError
 from passnav.core.files import atomic_write_bytes
 from passnav.core.models import StrictModel, load_yaml_model
+from passnav.studies.tables import ReportSpec
 
 
 class EvalCondition(StrictModel):
@@ -148,10 +149,13 @@ class SweepConfig(StrictModel):
     level_sets: dict[str, LevelSetSpec] = Field(
         default_factory=dict, description="Level sets the study generates once, before its "
         "runs, into OUT/levels/NAME; evaluations name them ``{sweep}/levels/NAME``.")
+    report: ReportSpec | None = Field(
+        None, description="The study's table: tests (CONDITION:LEVELS) and bars; `passnav "
+        "report STUDY.yaml` writes it from the publish directory.")
     publish: str | None = Field(
         None, description="A directory (relative to the working directory, e.g. docs/data/X) "
         "that gets each finished run's small files (config, metrics, curves, evaluations, "
-        "result.json; never checkpoints) in PUBLISH/NAME_sSEED/, and the sweep's summary.")
+        "result.json; never checkpoints) in PUBLISH/NAME_sSEED/, and the sweep's seeds.*.")
 
     @model_validator(mode="after")
     def _names_unique(self) -> SweepConfig:
@@ -168,6 +172,15 @@ class SweepConfig(StrictModel):
         if not named:
             raise ValueError(f"run_name: {self.run_name!r} must name {{seed}} (and may name "
                              "{row}), nothing else")
+        if self.report is not None:
+            conditions = {c.name: c.levels for c in self.eval.conditions}
+            for test in self.report.tests:
+                name, levels = test.eval.split(":", 1)
+                if levels not in conditions.get(name, ()):
+                    raise ValueError(f"report.tests {test.name}: {test.eval!r} is not an "
+                                     "evaluation of eval.conditions (CONDITION:LEVELS)")
+            if self.publish is None:
+                raise ValueError("report: needs publish (the directory it reads)")
         return self
 
 
@@ -496,7 +509,7 @@ def _write_summary(out: Path, results: list[dict[str, Any]]) -> None:
     atomic_write_bytes(out / "sweep.csv", buf.getvalue().encode())
     from passnav.studies.report import seed_table, write_seed_table
 
-    write_seed_table(seed_table(results), out / "summary")
+    write_seed_table(seed_table(results), out / "seeds")
 
 
 def publish_run(run: Path, sweep_out: Path, to: Path) -> None:
@@ -508,7 +521,7 @@ def publish_run(run: Path, sweep_out: Path, to: Path) -> None:
     files += sorted(f for f in run.glob("eval_*") if f.suffix in (".json", ".csv", ".png"))
     for f in files:
         atomic_write_bytes(dest / f.name, f.read_bytes())
-    for name in ("sweep.json", "sweep.csv", "summary.json", "summary.csv", "summary.md"):
+    for name in ("sweep.json", "sweep.csv", "seeds.json", "seeds.csv", "seeds.md"):
         if (sweep_out / name).exists():
             atomic_write_bytes(to / name, (sweep_out / name).read_bytes())
 
