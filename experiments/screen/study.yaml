@@ -5,7 +5,7 @@
 # suite levels/heldout, each corridor's own step limit. Results in docs/results.md's history
 # (docs/history.md, "Screening") and docs/data/screening/NAME_sSEED/.
 #   passnav sweep --config experiments/screen/study.yaml --out runs/screen --workers 1
-#   python experiments/screen/report.py          # the table: docs/data/screening/summary.*
+#   passnav report experiments/screen/study.yaml  # the table: docs/data/screening/summary.*
 # Resumable: finished runs and evaluations are skipped, interrupted runs resume.
 preset: fast
 base:  # the flight the committed runs had (passnav.sim.drone.LEGACY_FLIGHT); drop for today's
@@ -28,3 +28,12 @@ eval:
     - {name: screen, levels: [levels/gen1, levels/gen2, levels/heldout], sets: 3,
        episodes: 100, max_steps: auto}
 publish: docs/data/screening
+report:  # passnav report experiments/screen/study.yaml -> docs/data/screening/summary.*
+  title: "screening: 100k steps, one seed, 3 x 100"
+  tests:
+    - {name: gen1, eval: "screen:levels/gen1"}
+    - {name: gen2, eval: "screen:levels/gen2"}
+    - {name: heldout, eval: "screen:levels/heldout", label: "held-out (whole space)"}
+  baseline: control
+  breakdown: heldout
+  eval_title: "periodic eval, levels/main (10 episodes)"

@@ -209,9 +209,9 @@ def report_cmd(
 ) -> None:
     """Write a study's table and figures, or rewrite a sweep's seed table.
 
-    STUDY.yaml: from the run folders of its publish directory, write summary.{csv,json,
-    md,png} and curves.png there (every seed per test, the mean, the minimum, the bars) and
-    print the table. SWEEP_DIR: rewrite seeds.{json,csv,md} from sweep.json alone. The same
+    STUDY.yaml: from the run folders of its publish directory, write
+    summary.{csv,json,md,png} and curves.png there (every seed per test, the mean, the
+    minimum, the bars) and print the table. SWEEP_DIR: rewrite seeds.{json,csv,md} from sweep.json alone. The same
     files give the same bytes, so a committed table can be checked.
     """
     import json

@@ -40,7 +40,8 @@ class ReportTest(StrictModel):
     name: str = Field(pattern=r"^[A-Za-z0-9_.-]+$", description="The column (and key) name.")
     eval: str = Field(pattern=r"^[A-Za-z0-9_.-]+:.+$",
                       description="CONDITION:LEVELS, an evaluation of the study's eval section.")
-    bar: float = Field(ge=0, le=1, description="The bar the minimum over seeds must meet.")
+    bar: float | None = Field(None, ge=0, le=1,
+                              description="The bar the minimum over seeds must meet (optional).")
     label: str | None = Field(None, description="The figure's tick label (default: name).")
 
 
@@ -58,6 +59,9 @@ class ReportSpec(StrictModel):
         "with a checkpoint update_NNNN (run.snapshots), and the final evaluation.")
     eval_title: str = Field("periodic evaluation", description="The curves' middle panel.")
     over_training_title: str = Field("during training", description="The curves' last panel.")
+    baseline: str | None = Field(None, description="A study row (e.g. control): every other "
+                                 "run gets TEST_vs_BASELINE, its success minus the baseline's "
+                                 "at the same seed.")
 
     @model_validator(mode="after")
     def _tests_named(self) -> ReportSpec:
@@ -139,13 +143,14 @@ def rows(spec: ReportSpec, data: Path, conditions: dict[str, dict]) -> list[dict
             key = test.name
             row[f"{key}_success"], row[f"{key}_std"] = r["success"]["mean"], r["success"]["std"]
             row[f"{key}_sets"] = r["sets"]
-            if key in spec.weak_corridors and "per_level" in r:
-                row[f"{key}_corridors"] = weak_corridors(r["per_level"])
-            if key == spec.breakdown and "per_level" in r:
+            per_level = r.get("per_level") or _legacy_per_level(run, r["levels"])
+            if key in spec.weak_corridors and per_level:
+                row[f"{key}_corridors"] = weak_corridors(per_level)
+            if key == spec.breakdown and per_level:
                 for by, breakdown in (("walls", success_by_walls),
                                       ("shade_pattern", success_by_shade_pattern),
                                       ("narrowest_passage", success_by_narrowest_passage)):
-                    row[f"{key}_success_by_{by}"] = breakdown(r["per_level"], Path(r["levels"]))
+                    row[f"{key}_success_by_{by}"] = breakdown(per_level, Path(r["levels"]))
         if not found:
             continue
         if (run / "train_time.json").is_file():
@@ -161,7 +166,23 @@ def rows(spec: ReportSpec, data: Path, conditions: dict[str, dict]) -> list[dict
             row[f"{spec.over_training}_over_training"] = sorted(points) + [
                 [row.get("steps", 0), row[f"{spec.over_training}_success"]]]
         out.append(row)
+    if spec.baseline is not None:
+        base = {r["seed"]: r for r in out if r["name"] == spec.baseline}
+        for r in out:
+            for test in spec.tests:
+                b = base.get(r["seed"], {}).get(f"{test.name}_success")
+                if r["name"] != spec.baseline and b is not None and f"{test.name}_success" in r:
+                    r[f"{test.name}_vs_{spec.baseline}"] = r[f"{test.name}_success"] - b
     return out
+
+
+def _legacy_per_level(run: Path, levels: str) -> dict | None:
+    """Per-corridor figures a run's evaluation lacks, from ``SET_per_level.json``
+    (scripts/per_level_failures.py: the same episodes), keyed by corridor; or None."""
+    path = run / f"{Path(levels).name}_per_level.json"
+    if not path.is_file():
+        return None
+    return {lv["level"]: lv for lv in json.loads(path.read_text())["levels"]}
 
 
 def _snapshot_conditions(spec: ReportSpec, conditions: dict[str, dict]) -> list[tuple[int, str]]:
@@ -179,30 +200,61 @@ def _snapshot_conditions(spec: ReportSpec, conditions: dict[str, dict]) -> list[
 
 
 def verdict(spec: ReportSpec, table: list[dict]) -> dict[str, dict]:
-    """Per test: every seed's success, the mean, the minimum, the bar, and min >= bar."""
+    """Per test: every seed's success, the mean, the minimum, and, with a bar, the bar and
+    min >= bar. A study of several rows gets this per row: ``{row: {test: ...}}``."""
+    names = list(dict.fromkeys(r.get("name", "") for r in table))
+    if len(names) > 1:
+        return {name: _verdict(spec, [r for r in table if r.get("name", "") == name])
+                for name in names}
+    return _verdict(spec, table)
+
+
+def _verdict(spec: ReportSpec, table: list[dict]) -> dict[str, dict]:
     out = {}
     for test in spec.tests:
         vals = [r[f"{test.name}_success"] for r in table if f"{test.name}_success" in r]
         if vals:
-            out[test.name] = {"seeds": vals, "mean": sum(vals) / len(vals), "min": min(vals),
-                              "bar": test.bar, "met": min(vals) >= test.bar}
+            out[test.name] = {"seeds": vals, "mean": sum(vals) / len(vals), "min": min(vals)}
+            if test.bar is not None:
+                out[test.name].update(bar=test.bar, met=min(vals) >= test.bar)
     return out
 
 
+def _multi(table: list[dict]) -> bool:
+    return len({r.get("name", "") for r in table}) > 1
+
+
+def _who(r: dict, multi: bool) -> str:
+    return f"{r['name']} s{r['seed']}" if multi else f"seed {r['seed']}"
+
+
 def markdown(spec: ReportSpec, table: list[dict], summary: dict[str, dict]) -> str:
-    """The table (seeds, mean, min, bar, met), then the weak corridors and the breakdowns."""
-    tests = list(summary)
-    lines = ["| seed | steps | " + " | ".join(tests) + " |", "|---" * (len(tests) + 2) + "|"]
+    """The table (seeds, mean, min, bar, met; a study of several rows: a line per run, with
+    the difference to the baseline), then the weak corridors and the breakdowns."""
+    multi = _multi(table)
+    tests = [t.name for t in spec.tests if any(f"{t.name}_success" in r for r in table)]
+    lines = (["| row | seed | steps | " + " | ".join(tests) + " |", "|---" * (len(tests) + 3) + "|"]
+             if multi else
+             ["| seed | steps | " + " | ".join(tests) + " |", "|---" * (len(tests) + 2) + "|"])
+
+    def cell(r: dict, t: str) -> str:
+        if t + "_success" not in r:
+            return "–"
+        text = f"{r[t + '_success']:.3f} ± {r[t + '_std']:.3f}"
+        vs = r.get(f"{t}_vs_{spec.baseline}")
+        return text if vs is None else f"{text} ({vs:+.3f})"
+
     for r in table:
-        lines.append(f"| {r['seed']} | {r.get('steps', 0):,} | " + " | ".join(
-            f"{r[t + '_success']:.3f} ± {r[t + '_std']:.3f}" if t + "_success" in r else "–"
-            for t in tests) + " |")
-    lines.append("| **mean** | | " + " | ".join(f"{summary[t]['mean']:.3f}" for t in tests) + " |")
-    lines.append("| **min** | | " + " | ".join(f"**{summary[t]['min']:.3f}**" for t in tests)
-                 + " |")
-    lines.append("| bar | | " + " | ".join(f"≥ {summary[t]['bar']:.2f}" for t in tests) + " |")
-    lines.append("| met | | " + " | ".join("yes" if summary[t]["met"] else "**no**"
-                                             for t in tests) + " |")
+        lines.append(("| " + r["name"] + " " if multi else "") + f"| {r['seed']} | "
+                     f"{r.get('steps', 0):,} | " + " | ".join(cell(r, t) for t in tests) + " |")
+    if not multi:
+        lines += _verdict_lines(summary, tests)
+    elif any(len(v["seeds"]) > 1 for row in summary.values() for v in row.values()):
+        for name, row in summary.items():
+            lines += ["", f"| {name} | | " + " | ".join(row) + " |",
+                      "|---" * (len(row) + 2) + "|", *_verdict_lines(row, list(row))]
+    if spec.baseline is not None and multi:
+        lines += ["", f"(In brackets: the difference to {spec.baseline} at the same seed.)"]
     if spec.weak_corridors:
         lines += ["", "| seed | test | corridors below 0.8 | worst (success, wall most failures "
                   "end at) |", "|---|---|---|---|"]
@@ -223,7 +275,7 @@ def markdown(spec: ReportSpec, table: list[dict], summary: dict[str, dict]) -> s
                   "|---" * (len(counts) + 3) + "|"]
         for r in walled:
             w, p = r[f"{b}_success_by_walls"], r[f"{b}_success_by_shade_pattern"]
-            lines.append(f"| seed {r['seed']} | " + " | ".join(
+            lines.append(f"| {_who(r, multi)} | " + " | ".join(
                 f"{w.get(str(c), math.nan):.2f}" for c in counts)
                 + f" | {p.get('same', math.nan):.2f} | {p.get('different', math.nan):.2f} |")
         bins = list(dict.fromkeys(k for r in walled for k in r[f"{b}_success_by_narrowest_passage"]))
@@ -231,32 +283,48 @@ def markdown(spec: ReportSpec, table: list[dict], summary: dict[str, dict]) -> s
                   "|---" * (len(bins) + 1) + "|"]
         for r in walled:
             n = r[f"{b}_success_by_narrowest_passage"]
-            lines.append(f"| seed {r['seed']} | "
+            lines.append(f"| {_who(r, multi)} | "
                          + " | ".join(f"{n.get(x, math.nan):.2f}" for x in bins) + " |")
     return "\n".join(lines)
 
 
+def _verdict_lines(summary: dict[str, dict], tests: list[str]) -> list[str]:
+    """The mean, min (and bar, met) lines of a table whose columns are ``tests``."""
+    lines = ["| **mean** | | " + " | ".join(f"{summary[t]['mean']:.3f}" for t in tests) + " |",
+             "| **min** | | " + " | ".join(f"**{summary[t]['min']:.3f}**" for t in tests) + " |"]
+    if any("bar" in summary[t] for t in tests):
+        lines.append("| bar | | " + " | ".join(f"≥ {summary[t]['bar']:.2f}" if "bar" in summary[t]
+                                                else "–" for t in tests) + " |")
+        lines.append("| met | | " + " | ".join(("yes" if summary[t]["met"] else "**no**")
+                                                if "bar" in summary[t] else "–" for t in tests)
+                     + " |")
+    return lines
+
+
 def figure(spec: ReportSpec, table: list[dict], summary: dict[str, dict]) -> bytes:
-    """Every seed's success per test (one dot per seed) and each test's bar."""
+    """Every run's success per test (one dot per run) and each test's bar."""
     import matplotlib.pyplot as plt
 
     from passnav.core.figures import figure_png
 
-    labels = {t.name: t.label or t.name for t in spec.tests}
-    tests = list(summary)
+    multi = _multi(table)
+    tests = [t for t in spec.tests if any(f"{t.name}_success" in r for r in table)]
     fig, ax = plt.subplots(figsize=(8, 3.6))
     for j, t in enumerate(tests):
         for i, r in enumerate(table):
-            if f"{t}_success" in r:
-                ax.plot(j + (i - (len(table) - 1) / 2) * 0.12, r[f"{t}_success"], "o",
-                        color=f"C{i}", label=f"seed {r['seed']}" if j == 0 else None)
-        ax.hlines(summary[t]["bar"], j - 0.35, j + 0.35, color="k", ls="--", lw=1,
-                  label="bar (min over seeds)" if j == 0 else None)
+            if f"{t.name}_success" in r:
+                ax.plot(j + (i - (len(table) - 1) / 2) * 0.12, r[f"{t.name}_success"], "o",
+                        color=f"C{i}", label=_who(r, multi) if j == 0 else None)
+        if t.bar is not None:
+            ax.hlines(t.bar, j - 0.35, j + 0.35, color="k", ls="--", lw=1,
+                      label="bar (min over seeds)" if j == 0 else None)
     ax.set_xticks(range(len(tests)))
-    ax.set_xticklabels([labels[t] for t in tests], fontsize=8)
+    ax.set_xticklabels([t.label or t.name for t in tests], fontsize=8)
     ax.set_ylabel("deterministic success")
-    ax.set_ylim(min(0.5, min(summary[t]["min"] for t in tests) - 0.05), 1.01)
-    ax.set_title(f"{spec.title}, every seed against the issue's bars")
+    low = min(r[f"{t.name}_success"] for t in tests for r in table if f"{t.name}_success" in r)
+    ax.set_ylim(min(0.5, low - 0.05), 1.01)
+    against = "against the issue's bars" if any(t.bar is not None for t in tests) else "per test"
+    ax.set_title(f"{spec.title}, every {'run' if multi else 'seed'} {against}")
     ax.legend(fontsize=8, loc="lower left")
     fig.tight_layout()
     return figure_png(fig)
@@ -280,15 +348,16 @@ def curves(spec: ReportSpec, data: Path, table: list[dict]) -> bytes:
             m = list(csv.DictReader(f))
         steps = [float(x["global_step"]) for x in m]
         roll = [float(x["success_rate"] or "nan") for x in m]
-        axes[0].plot(steps, roll, color=f"C{i}", lw=1, label=f"seed {r['seed']}")
+        who = _who(r, _multi(table))
+        axes[0].plot(steps, roll, color=f"C{i}", lw=1, label=who)
         key = "val_success_rate" if "val_success_rate" in m[0] else "eval_success_rate"
         ev = [(float(x["global_step"]), float(x[key])) for x in m
               if x.get(key) and x[key] != "nan"]
         if ev:
-            axes[1].plot(*zip(*ev), "o-", color=f"C{i}", lw=1, ms=3, label=f"seed {r['seed']}")
+            axes[1].plot(*zip(*ev), "o-", color=f"C{i}", lw=1, ms=3, label=who)
         over = r.get(f"{spec.over_training}_over_training")
         if over:
-            axes[2].plot(*zip(*over), "s-", color=f"C{i}", lw=1, ms=4, label=f"seed {r['seed']}")
+            axes[2].plot(*zip(*over), "s-", color=f"C{i}", lw=1, ms=4, label=who)
     axes[0].set_title("rollout success (training levels)", fontsize=9)
     if over_training:
         axes[2].set_title(spec.over_training_title, fontsize=9)
