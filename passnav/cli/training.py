@@ -211,8 +211,9 @@ def report_cmd(
 
     STUDY.yaml: from the run folders of its publish directory, write
     summary.{csv,json,md,png} and curves.png there (every seed per test, the mean, the
-    minimum, the bars) and print the table. SWEEP_DIR: rewrite seeds.{json,csv,md} from sweep.json alone. The same
-    files give the same bytes, so a committed table can be checked.
+    minimum, the bars) and print the table. SWEEP_DIR: rewrite seeds.{json,csv,md}
+    from sweep.json alone. The same files give the same bytes, so a committed table can
+    be checked.
     """
     import json
 
