@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 
 import pytest
-from helpers import LEVELS, passnav
+from helpers import LEVELS, ROOT, passnav
 
 from passnav.core.errors import PassnavError
 from passnav.studies.compare import aggregate, plot_curves, write_table
@@ -111,6 +111,37 @@ def test_a_larger_budget_continues_the_runs(tmp_path):
     assert [line.split(",")[0] for line in metrics[1:]] == ["1", "2"]
     with pytest.raises(ValueError, match="counted from 1"):
         resolve_config("fast", None, {"run.snapshots": [0]})
+    # a row that continues another study's run: a copy, resumed to this sweep's budget
+    source = tmp_path / "s2" / "runs" / "base_s{seed}"
+    (cont,) = run_sweep(tiny_sweep(seeds=[1], workers=1, steps=96,
+                                   rows=[{"name": "longer", "continues": str(source)}]),
+                        tmp_path / "s3")
+    assert cont["status"] == "ok", cont.get("error")
+    assert cont["steps"] == 96 and cont["budget"] == 96
+    copy = tmp_path / "s3" / "runs" / "longer_s1"
+    assert not (copy / "eval_early.json").exists()  # the source's evaluations stay behind
+    assert len((copy / "metrics.csv").read_text().splitlines()) == 4  # 2 copied + 1 more
+    assert len((run / "metrics.csv").read_text().splitlines()) == 3  # the source untouched
+    # a row that evaluates a policy file: no training, the same evaluations
+    shipped = "policies/paper_s{seed}/policy.pt"
+    (ev,) = run_sweep(SweepConfig.model_validate({
+        "rows": [{"name": "shipped", "policy": str(ROOT / shipped)}], "seeds": [2024],
+        "workers": 1, "retries": 0, "eval": {"levels": [LEVEL], "episodes": 1,
+                                              "conditions": [early]}}), tmp_path / "s4")
+    assert ev["status"] == "failed" and "update_0001.pt does not exist" in ev["error"]
+    (ev,) = run_sweep(SweepConfig.model_validate({
+        "rows": [{"name": "shipped", "policy": str(ROOT / shipped)}], "seeds": [2024],
+        "workers": 1, "eval": {"levels": [LEVEL], "episodes": 1}}), tmp_path / "s4")
+    assert ev["status"] == "ok", ev.get("error")
+    assert set(ev["eval"]) == {LEVEL} and ev["policy"].endswith("paper_s2024/policy.pt")
+    assert not (tmp_path / "s4" / "runs" / "shipped_s2024" / "checkpoints").exists()
+    (ev,) = run_sweep(SweepConfig.model_validate({
+        "rows": [{"name": "shipped", "policy": str(ROOT / shipped)}], "seeds": [2024],
+        "workers": 1, "eval": {"levels": [], "conditions": [{**early, "checkpoint": "final"}]}}),
+        tmp_path / "s5")
+    assert set(ev["eval"]) == {f"early:{LEVEL}"}
+    with pytest.raises(ValueError, match="continues takes the run's own config"):
+        SweepConfig.model_validate({"rows": [{"name": "x", "continues": "r", "preset": "fast"}]})
 
 
 @pytest.mark.slow

@@ -26,7 +26,7 @@ from passnav.evaluation.breakdown import success_by_narrowest_passage
 ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "docs" / "data" / "ensemble"
 RECIPE = ROOT / "docs" / "data" / "recipe"
-BEST = ROOT / "docs" / "data" / "best_checkpoint"  # experiments/best_checkpoint/run.sh
+BEST = ROOT / "docs" / "data" / "best_checkpoint"  # was best_checkpoint/run.sh; recipe study now
 SETS = ("main", "gen1", "gen2", "heldout")
 NOISE = ("0.05", "0.1", "0.15")
 

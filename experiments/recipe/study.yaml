@@ -33,6 +33,11 @@ eval:
     - {name: snap_u61, checkpoint: update_0061, levels: [levels/heldout], max_steps: auto}
     - {name: snap_u74, checkpoint: update_0074, levels: [levels/heldout], max_steps: auto}
     - {name: snap_u86, checkpoint: update_0086, levels: [levels/heldout], max_steps: auto}
+    # does the run's own checkpoint choice help? best.pt (10 episodes of levels/main every 5
+    # updates: success, then reward), 1 x 100 (was experiments/best_checkpoint/run.sh, whose
+    # committed files are docs/data/best_checkpoint/sSEED_{sets,heldout}.json)
+    - {name: best_1x100, checkpoint: best, levels: [levels/main, levels/gen1, levels/gen2,
+       levels/heldout], max_steps: auto}
 publish: docs/data/recipe
 report:  # passnav report experiments/recipe/study.yaml -> docs/data/recipe/summary.*
   title: the recipe

@@ -2,7 +2,9 @@
 # one change: a gradient step every 2 env steps (train_freq 2, 50k gradient steps in 100k),
 # the screen's best setting (docs/results.md, "Off-policy baselines that learn"). About 95 min
 # a run on one core here.
-#   bash experiments/table2/run.sh offpolicy_sac_ratio2
+#   bash scripts/frozen_run.sh table2_offpolicy_sac_ratio2 passnav compare \
+#     --config experiments/table2/offpolicy_sac_ratio2.yaml --out runs/table2_offpolicy_sac_ratio2 \
+#     --workers 1
 preset: paper
 base:
   levels: [levels/main]

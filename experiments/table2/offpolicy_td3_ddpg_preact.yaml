@@ -4,7 +4,9 @@
 # for TD3, <= 0.017 for DDPG; docs/data/offpolicy_screen/{td3,ddpg}_preact). Ratio 1/4,
 # batch 64, 2 px shift, noise 0.3 -> 0.05 over 50k steps. About 70 min a row on one core
 # here, the rows one after the other.
-#   bash experiments/table2/run.sh offpolicy_td3_ddpg_preact
+#   bash scripts/frozen_run.sh table2_offpolicy_td3_ddpg_preact passnav compare \
+#     --config experiments/table2/offpolicy_td3_ddpg_preact.yaml \
+#     --out runs/table2_offpolicy_td3_ddpg_preact --workers 1
 preset: paper
 base:
   levels: [levels/main]

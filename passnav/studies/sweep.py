@@ -116,6 +116,24 @@ class SweepRow(StrictModel):
     overrides: dict[str, Any] = Field(default_factory=dict)
     preset: str | None = Field(None, description="This row's preset instead of the sweep's.")
     config: str | None = Field(None, description="This row's run YAML instead of the sweep's.")
+    continues: str | None = Field(
+        None, description="A run directory this row continues to the sweep's steps ({seed}: "
+        "the seed): copied, without its evaluations, into the row's run folder on the first "
+        "start, then resumed with its own config.yaml (e.g. runs/curriculum/runs/plr_s{seed}).")
+
+    policy: str | None = Field(
+        None, description="A policy file this row evaluates instead of training one ({seed}: "
+        "the seed; e.g. policies/paper_s2024/policy.pt): an evaluation study.")
+
+    @model_validator(mode="after")
+    def _continues_alone(self) -> SweepRow:
+        for key in ("continues", "policy"):
+            if getattr(self, key) is not None and (self.preset or self.config or self.overrides):
+                raise ValueError(f"rows {self.name}: {key} takes the run's own config; give "
+                                 "no preset, config or overrides")
+        if self.continues is not None and self.policy is not None:
+            raise ValueError(f"rows {self.name}: continues or policy, not both")
+        return self
 
 
 #: The files of a finished run that ``publish`` copies (checkpoints never: a pilot is
@@ -196,6 +214,8 @@ class RunSpec:
     config: str | None
     overrides: dict[str, Any]
     eval: dict[str, Any]
+    continues: str | None = None  # a run directory to copy and resume (SweepRow.continues)
+    policy: str | None = None  # a policy file to evaluate, no training (SweepRow.policy)
 
 
 def _slug(text: str) -> str:
@@ -224,7 +244,9 @@ def expand(cfg: SweepConfig, out: str | Path) -> list[RunSpec]:
             name = cfg.run_name.format(row=_slug(label), seed=seed)
             specs.append(RunSpec(name, label, seed, str(Path(out) / "runs" / name),
                                  row.preset or cfg.preset, row.config or cfg.config,
-                                 overrides, cfg.eval.model_dump()))
+                                 overrides, cfg.eval.model_dump(),
+                                 row.continues.format(seed=seed) if row.continues else None,
+                                 row.policy.format(seed=seed) if row.policy else None))
     names = [s.name for s in specs]
     if len(set(names)) != len(names):
         raise PassnavError("sweep: two runs get the same directory name; rename the rows")
@@ -235,8 +257,6 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
     """Train (or resume, or skip) one run, evaluate it, write ``result.json``; in a worker."""
     import torch
 
-    from passnav.evaluation.evaluate import EvalRequest, check_policy_matches, evaluate
-    from passnav.evaluation.policies import PolicySpec
     from passnav.rl.baselines import OFF_POLICY
     from passnav.training.config import resolve_config
     from passnav.training.curves import read_metrics
@@ -245,7 +265,12 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
     torch.set_num_threads(1)
     out = Path(spec.out)
     result_path = out / "result.json"
-    cfg = resolve_config(spec.preset, spec.config, spec.overrides)
+    if spec.policy is not None:
+        return _evaluate_policy_row(spec, out)
+    if spec.continues is not None:
+        cfg = _continued_config(spec, out)
+    else:
+        cfg = resolve_config(spec.preset, spec.config, spec.overrides)
     budget = cfg.run.total_timesteps
     if result_path.exists():
         done = json.loads(result_path.read_text())
@@ -265,6 +290,47 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
             train(cfg, out, resume=resumable, progress=False)
     rows = read_metrics(out / "metrics.csv")
     last = rows[-1] if rows else {}
+    result = {
+        "name": spec.name, "row": spec.row, "seed": spec.seed, "status": "ok",
+        "algo": cfg.algo, "frame_stack": cfg.env.frame_stack,
+        "obs_mode": cfg.env.obs_mode, "steps": int(last.get("global_step", 0)),
+        "final_policy_loss": last.get("policy_loss"), "final_value_loss": last.get("value_loss"),
+        "final_rollout_success": last.get("success_rate"),
+        "budget": budget, "eval": _evaluations(spec, out, final), "out": str(out),
+        **_read_train_time(out),
+    }
+    atomic_write_bytes(result_path, json.dumps(result, indent=1).encode())
+    return result
+
+
+def _evaluate_policy_row(spec: RunSpec, out: Path) -> dict[str, Any]:
+    """A ``policy`` row: its evaluations of the given file, in ``out``; no training."""
+    from passnav.rl.checkpoint import policy_config
+
+    result_path = out / "result.json"
+    if result_path.exists():
+        return json.loads(result_path.read_text())
+    policy = Path(spec.policy)
+    if not policy.is_file():
+        raise PassnavError(f"rows policy: {policy}: no such file")
+    conf = policy_config(policy) if policy.suffix == ".pt" else {}
+    env = conf.get("env", {})
+    out.mkdir(parents=True, exist_ok=True)
+    result = {
+        "name": spec.name, "row": spec.row, "seed": spec.seed, "status": "ok",
+        "algo": conf.get("algo", "ppo" if conf else None), "policy": str(policy),
+        "frame_stack": env.get("frame_stack"), "obs_mode": env.get("obs_mode", "gray"),
+        "budget": None, "eval": _evaluations(spec, out, policy), "out": str(out)}
+    atomic_write_bytes(result_path, json.dumps(result, indent=1).encode())
+    return result
+
+
+def _evaluations(spec: RunSpec, out: Path, final: Path) -> dict[str, Any]:
+    """Every evaluation of a run's ``final`` (``eval.levels``, then each condition, which
+    may name another checkpoint beside it), keyed as written."""
+    from passnav.evaluation.evaluate import EvalRequest, check_policy_matches, evaluate
+    from passnav.evaluation.policies import PolicySpec
+
     evals = {}
     env = check_policy_matches(str(final), {})
     sets = spec.eval.get("sets", 1)
@@ -274,22 +340,31 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
                                           seed=spec.eval["seed"], workers=1, env=env))
         evals[levels] = _eval_row(summary, sets)
     for cond in spec.eval.get("conditions", []):
-        policy = final.with_stem(cond.get("checkpoint", "final"))
+        checkpoint = cond.get("checkpoint", "final")
+        policy = final if checkpoint == "final" else final.with_stem(checkpoint)
         if not policy.exists():
             raise PassnavError(f"eval.conditions {cond['name']}: {policy} does not exist (a "
                                "snapshot needs its update in run.snapshots)")
         evals.update(_evaluate_condition(cond, policy, out))
-    result = {
-        "name": spec.name, "row": spec.row, "seed": spec.seed, "status": "ok",
-        "algo": cfg.algo, "frame_stack": cfg.env.frame_stack,
-        "obs_mode": cfg.env.obs_mode, "steps": int(last.get("global_step", 0)),
-        "final_policy_loss": last.get("policy_loss"), "final_value_loss": last.get("value_loss"),
-        "final_rollout_success": last.get("success_rate"),
-        "budget": budget, "eval": evals, "out": str(out),
-        **_read_train_time(out),
-    }
-    atomic_write_bytes(result_path, json.dumps(result, indent=1).encode())
-    return result
+    return evals
+
+
+def _continued_config(spec: RunSpec, out: Path):
+    """A ``continues`` row's config: the source run's, copied into ``out`` on the first start
+    (its evaluations and result left behind), with the sweep's step budget."""
+    import shutil
+
+    from passnav.training.config import resolve_resume_config
+
+    if not (out / "config.yaml").exists():
+        src = Path(spec.continues)
+        if not (src / "checkpoints").is_dir():
+            raise PassnavError(f"rows continues: {src} holds no run to continue (run its "
+                               "study first)")
+        shutil.copytree(src, out, dirs_exist_ok=True,
+                        ignore=shutil.ignore_patterns("eval_*", "result.json"))
+    budget = {k: v for k, v in spec.overrides.items() if k == "run.total_timesteps"}
+    return resolve_resume_config(out, overrides=budget)
 
 
 def _placeholders(levels: str, run: Path) -> str:
