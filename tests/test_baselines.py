@@ -63,6 +63,10 @@ def test_one_update_smoke_run(tmp_path, algo):
         state = json.loads((run / "checkpoints" / "last.json").read_text())  # the shared loop's
         assert (state["update"], state["global_step"], state["checkpoint"]) == (2, 64, "last.zip")
         assert result.best_eval is not None and state["best_eval"] == result.best_eval
+        # resumed as a run made before last.json (last_update.txt and best_eval.json)
+        (run / "checkpoints" / "last.json").unlink()
+        (run / "checkpoints" / "last_update.txt").write_text("2")
+        (run / "checkpoints" / "best_eval.json").write_text(json.dumps(result.best_eval))
         more = train(tiny(algo, steps=96), run, resume=True, progress=False)
         assert more.global_step == 96
         # the best is the whole run's: kept across the resume unless update 3 (the last one,

@@ -241,3 +241,34 @@ def test_the_best_checkpoint_rule_every_runner_shares():
     # DAgger runs before 2026-12-17 saved val_* names
     old = BestEvaluation({"val_success_rate": 0.9, "val_collision_rate": 0.1, "update": 4})
     assert not old.offer(ev(0.8, 9.0), 5) and old.offer(ev(0.95, 0.0), 6)
+
+
+def test_one_run_state_file_and_the_older_ones_resume_the_same(tmp_path, capsys):
+    """checkpoints/last.json says where a run stands (every algorithm writes it through the
+    shared loop); a run made before it (its counters in last.pt only) and a run killed
+    between last.pt and last.json resume exactly as the intact one."""
+    cfg = tiny_config(**{"eval_every_updates": 1, "eval_episodes": 1})
+    run = tmp_path / "run"
+    first = train(cfg, run, make_env=make_toy_env, progress=False)
+    state = json.loads((run / "checkpoints" / "last.json").read_text())
+    assert state == {"format": "passnav-run-state-v1", "algo": "ppo", "checkpoint": "last.pt",
+                     "update": 2, "global_step": 128, "best_eval": first.best_eval}
+    older, behind = tmp_path / "older", tmp_path / "behind"
+    shutil.copytree(run, older)
+    (older / "checkpoints" / "last.json").unlink()
+    shutil.copytree(run, behind)
+    (behind / "checkpoints" / "last.json").write_text(json.dumps({**state, "update": 1,
+                                                                  "global_step": 64}))
+    more = tiny_config(**{"eval_every_updates": 1, "eval_episodes": 1,
+                          "run.total_timesteps": 192})
+    finals = []
+    for r in (run, older, behind):
+        result = train(more, r, resume=True, make_env=make_toy_env, progress=False)
+        assert result.updates == 3 and metrics_updates(r) == [1, 2, 3]
+        finals.append(load_checkpoint(r / "checkpoints" / "final.pt")["model"])
+    assert "at update 2, last.json at 1 (a kill between the two)" in capsys.readouterr().err
+    for other in finals[1:]:
+        assert all(torch.equal(finals[0][k], other[k]) for k in finals[0])
+    (run / "checkpoints" / "last.json").write_text("{")
+    with pytest.raises(CheckpointError, match="last.json: not a run state"):
+        train(None, run, resume=True, make_env=make_toy_env, progress=False)
