@@ -21,3 +21,12 @@ eval:
     - {name: screen, levels: [levels/gen1, levels/gen2, levels/heldout], sets: 3,
        episodes: 100}
 publish: docs/data/dagger
+report:  # passnav report experiments/dagger/screen.yaml -> docs/data/dagger/summary.*
+  title: "the DAgger screen: 80k steps, one seed, 3 x 100"
+  tests:
+    - {name: gen1, eval: "screen:levels/gen1"}
+    - {name: gen2, eval: "screen:levels/gen2"}
+    - {name: heldout, eval: "screen:levels/heldout"}
+  baseline: base
+  breakdown: heldout
+  eval_title: "validation: 20 training-stream corridors"

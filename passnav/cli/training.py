@@ -209,7 +209,7 @@ def report_cmd(
 ) -> None:
     """Write a study's table and figures, or rewrite a sweep's seed table.
 
-    STUDY.yaml: from the run folders of its publish directory, write
+    STUDY.yaml: from its run folders in its publish directory, write
     summary.{csv,json,md,png} and curves.png there (every seed per test, the mean, the
     minimum, the bars) and print the table. SWEEP_DIR: rewrite seeds.{json,csv,md}
     from sweep.json alone. The same files give the same bytes, so a committed table can
@@ -218,7 +218,7 @@ def report_cmd(
     import json
 
     if target.is_file():
-        from passnav.studies.sweep import load_sweep_config
+        from passnav.studies.sweep import expand, load_sweep_config
         from passnav.studies.tables import write_report
 
         try:
@@ -231,8 +231,9 @@ def report_cmd(
         if not folder.is_dir():
             fail(f"--data {folder}: no such directory (run the study first)")
         conditions = {c.name: c.model_dump() for c in cfg.eval.conditions}
+        names = {spec.name for spec in expand(cfg, "runs")}  # the study's own run folders
         try:
-            md, written = write_report(cfg.report, folder, conditions)
+            md, written = write_report(cfg.report, folder, conditions, names)
         except PassnavError as exc:
             fail(str(exc))
         typer.echo(md)  # unwrapped: Markdown to paste

@@ -72,10 +72,12 @@ class ReportSpec(StrictModel):
         return self
 
 
-def _run_folders(data: Path) -> list[tuple[Path, str, int]]:
-    """``(folder, row name, seed)`` of each run folder (``NAME_sSEED`` or ``sSEED``)."""
+def _run_folders(data: Path, names: set[str] | None = None) -> list[tuple[Path, str, int]]:
+    """``(folder, row name, seed)`` of each run folder (``NAME_sSEED`` or ``sSEED``), in name
+    order; ``names``: only these folders (a study's own runs in a shared directory)."""
     out = []
-    for run in sorted(p for p in data.glob("*s[0-9]*") if p.is_dir()):
+    for run in sorted(p for p in data.glob("*s[0-9]*") if p.is_dir()
+                      and (names is None or p.name in names)):
         m = re.fullmatch(r"(.*?)_?s(\d+)", run.name)
         if m:
             out.append((run, m.group(1), int(m.group(2))))
@@ -115,9 +117,11 @@ def weak_corridors(per_level: dict, below: float = 0.8) -> dict:
     return {"flown": len(per_level), "below": below, "weak": len(weak), "worst": worst}
 
 
-def rows(spec: ReportSpec, data: Path, conditions: dict[str, dict]) -> list[dict[str, Any]]:
-    """One dict per run folder with a test: success mean/std and sets per test, steps,
-    the breakdowns, the training cost and the success over training."""
+def rows(spec: ReportSpec, data: Path, conditions: dict[str, dict],
+         names: set[str] | None = None) -> list[dict[str, Any]]:
+    """One dict per run folder with a test (``names``: only these folders): success
+    mean/std and sets per test, steps, the breakdowns, the training cost and the success
+    over training."""
     from passnav.evaluation.breakdown import (
         success_by_narrowest_passage,
         success_by_shade_pattern,
@@ -126,7 +130,7 @@ def rows(spec: ReportSpec, data: Path, conditions: dict[str, dict]) -> list[dict
 
     snapshots = _snapshot_conditions(spec, conditions)
     out = []
-    for run, name, seed in _run_folders(data):
+    for run, name, seed in _run_folders(data, names):
         row: dict[str, Any] = {"name": name, "seed": seed}
         steps_at: dict[int, int] = {}  # update -> env steps after it
         if (run / "metrics.csv").is_file():
@@ -371,12 +375,14 @@ def curves(spec: ReportSpec, data: Path, table: list[dict]) -> bytes:
     return figure_png(fig)
 
 
-def write_report(spec: ReportSpec, data: Path, conditions: dict[str, dict]) -> tuple[str, list[Path]]:
-    """Write ``data/summary.{csv,json,md,png}`` and ``curves.png``; the Markdown and the
-    paths. Raises PassnavError when no run folder holds a test."""
+def write_report(spec: ReportSpec, data: Path, conditions: dict[str, dict],
+                 names: set[str] | None = None) -> tuple[str, list[Path]]:
+    """Write ``data/summary.{csv,json,md,png}`` and ``curves.png`` from the run folders
+    ``names`` (None: every one); the Markdown and the paths. Raises PassnavError when no
+    run folder holds a test."""
     from passnav.core.files import atomic_write_bytes, write_summary
 
-    table = rows(spec, data, conditions)
+    table = rows(spec, data, conditions, names)
     if not table:
         raise PassnavError(f"{data}: no run folder holds any of the report's tests "
                            f"({', '.join(t.eval for t in spec.tests)})")
