@@ -1,52 +1,56 @@
-"""experiments/ensemble/evaluate_ensemble.py: the action-averaging screen of docs/results.md."""
+"""Ensembles: ``passnav eval --policy A --policy B`` (PolicySpec.members) flies the mean of the
+pilots' actions, and the committed ensemble screen of docs/history.md follows from its files."""
 
 from __future__ import annotations
 
 import json
 
+import numpy as np
 import pytest
-from helpers import ROOT, load_script
+from helpers import ROOT, load_script, passnav
 
+from passnav.core.errors import PassnavError
 from passnav.evaluation.evaluate import EvalRequest, evaluate
-from passnav.evaluation.policies import PolicySpec
+from passnav.evaluation.policies import PolicySpec, load_actor
 
 PILOT = str(ROOT / "policies" / "plr_reward1_s2024" / "policy.pt")
 OTHER = str(ROOT / "policies" / "fast_tuned_s2024" / "policy.pt")  # also 3 stacked frames
 
 
-@pytest.fixture(scope="module")
-def screen():
-    return load_script("evaluate_ensemble", "experiments/ensemble")
-
-
-def test_one_pilot_and_copies_of_it_fly_as_passnav_eval(screen):
+def test_one_pilot_and_copies_of_it_fly_as_the_pilot_alone():
     levels = str(ROOT / "levels" / "main")
-    summary, _ = evaluate(EvalRequest(PolicySpec(checkpoint=PILOT), levels, sets=1, episodes=4,
-                                      seed=7, workers=1, env={"max_steps": None}))
-    want = summary["per_set"][0]
-    for pilots in ([PILOT], [PILOT, PILOT]):
-        got = screen.evaluate_ensemble(pilots, levels, episodes=4, seed=7)
-        assert {k: got[k] for k in want} == pytest.approx(want)
-        assert got["per_level"] == summary["per_level"]
+    env = {"max_steps": None}
+    alone, _ = evaluate(EvalRequest(PolicySpec(checkpoint=PILOT), levels, sets=1, episodes=4,
+                                    seed=7, workers=1, env=env))
+    copies, _ = evaluate(EvalRequest(PolicySpec(checkpoint=PILOT, members=(PILOT,)), levels,
+                                     sets=1, episodes=4, seed=7, workers=1, env=env))
+    assert copies["per_set"][0] == pytest.approx(alone["per_set"][0])
+    assert copies["per_level"] == alone["per_level"]
+    assert copies["policy"] == f"{PILOT} + {PILOT}"
 
 
-def test_the_mean_action_is_the_mean_of_the_pilots(screen):
-    import numpy as np
-
+def test_the_mean_action_is_the_mean_of_the_pilots():
     # the pilots see 3 gray 50 x 50 frames side by side: (1, 50, 150)
     obs = np.random.default_rng(0).uniform(0, 1, (1, 50, 150)).astype(np.float32)
-    a, b = (screen.load_actor(PolicySpec(checkpoint=p)) for p in (PILOT, OTHER))
-    both = screen.ensemble_actor([PILOT, OTHER])
+    a, b = (load_actor(PolicySpec(checkpoint=p)) for p in (PILOT, OTHER))
+    both = load_actor(PolicySpec(checkpoint=PILOT, members=(OTHER,)))
     assert both(obs, None) == pytest.approx((a(obs, None) + b(obs, None)) / 2, abs=1e-6)
+    with pytest.raises(PassnavError, match="no stochastic policy"):
+        both(obs, np.random.default_rng(0))
 
 
-def test_cli_writes_the_figures(screen, tmp_path, capsys):
-    out = tmp_path / "e.json"
-    screen.main(["--policy", PILOT, "--levels", str(ROOT / "levels" / "gen2"), "--episodes", "2",
-                 "--out", str(out)])
-    data = json.loads(out.read_text())
-    assert data["meta"]["policies"] == [PILOT] and len(data["results"]) == 1
-    assert data["results"][0]["episodes"] == 2 and "success" in capsys.readouterr().out
+def test_passnav_eval_takes_an_ensemble_and_writes_its_pilots(tmp_path):
+    out = tmp_path / "e"
+    r = passnav("eval", "--policy", PILOT, "--policy", OTHER, "--levels",
+                ROOT / "levels" / "gen2", "--sets", "1", "--episodes", "2", "--workers", "1",
+                "--out", out)
+    assert r.returncode == 0, r.stderr
+    data = json.loads((tmp_path / "e.json").read_text())
+    assert data["meta"]["policies"] == [PILOT, OTHER]
+    assert data["results"][0]["episodes_per_set"] == 2
+    r = passnav("eval", "--policy", PILOT, "--policy", OTHER, "--stochastic", "--levels",
+                ROOT / "levels" / "gen2", "--sets", "1", "--episodes", "1")
+    assert r.returncode == 2 and "ensemble" in r.stderr and "Traceback" not in r.stderr
 
 
 def test_the_committed_summary_is_rebuilt_from_the_committed_evaluations():

@@ -9,7 +9,7 @@ from helpers import LEVELS, ROOT, passnav
 
 from passnav.core.errors import PassnavError
 from passnav.studies.compare import aggregate, plot_curves, write_table
-from passnav.studies.sweep import SweepConfig, expand, run_sweep
+from passnav.studies.sweep import SweepConfig, expand, run_one, run_sweep
 from passnav.training.config import resolve_config
 
 LEVEL = str(LEVELS / "main" / "level_000")
@@ -124,22 +124,26 @@ def test_a_larger_budget_continues_the_runs(tmp_path):
     assert len((run / "metrics.csv").read_text().splitlines()) == 3  # the source untouched
     # a row that evaluates a policy file: no training, the same evaluations
     shipped = "policies/paper_s{seed}/policy.pt"
-    (ev,) = run_sweep(SweepConfig.model_validate({
-        "rows": [{"name": "shipped", "policy": str(ROOT / shipped)}], "seeds": [2024],
-        "workers": 1, "retries": 0, "eval": {"levels": [LEVEL], "episodes": 1,
-                                              "conditions": [early]}}), tmp_path / "s4")
-    assert ev["status"] == "failed" and "update_0001.pt does not exist" in ev["error"]
-    (ev,) = run_sweep(SweepConfig.model_validate({
-        "rows": [{"name": "shipped", "policy": str(ROOT / shipped)}], "seeds": [2024],
-        "workers": 1, "eval": {"levels": [LEVEL], "episodes": 1}}), tmp_path / "s4")
+    def policy_row(**eval_):  # in this process: no worker to start
+        (spec,) = expand(SweepConfig.model_validate({
+            "rows": [{"name": "shipped", "policy": str(ROOT / shipped)}], "seeds": [2024],
+            "eval": {"levels": [LEVEL], "episodes": 1, **eval_}}), tmp_path / "s4")
+        return run_one(spec)
+
+    with pytest.raises(PassnavError, match="update_0001.pt does not exist"):
+        policy_row(conditions=[early])
+    ev = policy_row()
     assert ev["status"] == "ok", ev.get("error")
     assert set(ev["eval"]) == {LEVEL} and ev["policy"].endswith("paper_s2024/policy.pt")
     assert not (tmp_path / "s4" / "runs" / "shipped_s2024" / "checkpoints").exists()
+    # several files: an ensemble (the mean of their actions), evaluated in each condition
     (ev,) = run_sweep(SweepConfig.model_validate({
-        "rows": [{"name": "shipped", "policy": str(ROOT / shipped)}], "seeds": [2024],
+        "rows": [{"name": "pair", "policy": [str(ROOT / shipped)] * 2}], "seeds": [2024],
         "workers": 1, "eval": {"levels": [], "conditions": [{**early, "checkpoint": "final"}]}}),
         tmp_path / "s5")
-    assert set(ev["eval"]) == {f"early:{LEVEL}"}
+    assert set(ev["eval"]) == {f"early:{LEVEL}"} and ev["policy"].count(" + ") == 1
+    report = json.loads((tmp_path / "s5" / "runs" / "pair_s2024" / "eval_early.json").read_text())
+    assert report["meta"]["policy"].count("paper_s2024/policy.pt") == 2
     with pytest.raises(ValueError, match="continues takes the run's own config"):
         SweepConfig.model_validate({"rows": [{"name": "x", "continues": "r", "preset": "fast"}]})
 

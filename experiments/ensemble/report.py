@@ -5,7 +5,8 @@ and of three of them, on the same episodes.
 
 Reads the single pilots' committed evaluations (docs/data/recipe/control_sSEED/eval_3x100.json
 and noise_3x100/robustness.json) and the screen's files in docs/data/ensemble/ (written by
-experiments/ensemble/run.sh and run_more.sh, then copied there). Every figure is a
+the shell scripts that experiments/ensemble/study.yaml replaced, then copied there; a rerun of
+the study writes per-condition files the report does not read yet). Every figure is a
 deterministic evaluation with episode k seeded k: ``first100`` is episodes 0-99 (the first set
 of the single pilots' 3 x 100), ``300`` is episodes 0-299 where all of them were flown. Writes
 ``summary.csv`` (a row per pilot, every column), ``summary.json`` and ``summary.png``; prints
@@ -110,8 +111,8 @@ def ensemble_rows(data: Path = DATA) -> list[dict]:
 def one_run_rows(data: Path = DATA, best: Path = BEST) -> list[dict]:
     """What one training run gives besides final.pt: its best.pt (chosen on 10 main episodes
     during training; episodes 0-99) and the mean action of its own checkpoints at 125k, 152k,
-    176k and 200k steps (experiments/ensemble/run_snapshots.sh), with a seed trained for this
-    screen only (experiments/ensemble/train_seed.sh) alone."""
+    176k and 200k steps (now experiments/ensemble/own_checkpoints.yaml), with a seed trained
+    for this screen only (2027) alone."""
     rows = [screen_row({"pilot": f.stem.removeprefix("final_"), "kind": "final", "members": 1},
                        _read(f), _rest(f))
             for f in sorted(data.glob("final_s*.json")) if not f.stem.endswith("_sets23")]

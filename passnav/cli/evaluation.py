@@ -40,7 +40,9 @@ from passnav.cli.tables import (
 def eval_cmd(
     levels: list[Path] = typer.Option([Path(p) for p in SHIPPED_SETS], metavar="PATH",
                                       help="Level dir or set (repeatable)."),
-    policy: Path = typer.Option(DEFAULT_POLICY, help=POLICY_HELP, show_default=False),
+    policy: list[Path] = typer.Option([DEFAULT_POLICY], metavar="PATH", show_default=False,
+                                      help=POLICY_HELP + " Repeat it for an ensemble: the "
+                                      "mean of the pilots' actions."),
     sets: int = typer.Option(10, min=1, help="Sets of episodes (paper: 25)."),
     episodes: int = typer.Option(100, min=1, help="Episodes per set (paper: 100)."),
     seed: int = typer.Option(0, help="Seed of episode k is seed + k."),
@@ -86,17 +88,22 @@ def eval_cmd(
     refuse_existing_reports(out, force)
     flight, precision = flight.value, precision.value
     overrides = env_overrides(noise, wind, tilt, max_steps, flight)
-    env = check_policy_matches(str(policy), overrides)
+    spec = PolicySpec(checkpoint=str(policy[0]), precision=precision,
+                      members=tuple(map(str, policy[1:])))
+    env = check_policy_matches(spec.checkpoint, overrides)
+    for member in spec.members:  # the ensemble flies the first pilot's env
+        check_policy_matches(member, {"frame_stack": env["frame_stack"]})
+    if spec.members and stochastic:
+        fail("--stochastic: an ensemble flies the mean of its pilots' deterministic actions")
     ensure_levels(levels)
     summaries = []
     with Progress(console=err_console, transient=True) as bar:
         for lv in levels:
             task = bar.add_task(escape(str(lv)), total=sets * episodes)
-            req = EvalRequest(PolicySpec(checkpoint=str(policy), precision=precision), str(lv),
-                              sets, episodes, seed, stochastic, workers, env)
+            req = EvalRequest(spec, str(lv), sets, episodes, seed, stochastic, workers, env)
             summary, _ = evaluate(req, progress=lambda n, t=task: bar.advance(t, n))
             summaries.append(summary)
-    console.print(eval_table(str(policy), sets, episodes, stochastic, noise, wind, tilt,
+    console.print(eval_table(spec.label(), sets, episodes, stochastic, noise, wind, tilt,
                              flight, precision, summaries))
     for measure in by or []:
         console.print(difficulty_table(measure.value, summaries))
@@ -105,10 +112,11 @@ def eval_cmd(
 
         for i, lv in enumerate(levels):
             path = video if len(levels) == 1 else video.with_name(f"{video.stem}_{i}{video.suffix}")
-            rec = record_video(PolicySpec(checkpoint=str(policy)), str(lv), env, path, seed=seed)
+            rec = record_video(spec, str(lv), env, path, seed=seed)
             console.print(f"wrote {rec['video']} ({rec['frames']} frames, {rec['episodes']})")
     if out:
-        meta = {"policy": str(policy), "sets": sets, "episodes": episodes, "seed": seed,
+        meta = {"policy": spec.label(), **({"policies": list(spec.checkpoints)} if spec.members
+                                             else {}), "sets": sets, "episodes": episodes, "seed": seed,
                 "stochastic": stochastic, "noise": noise, "wind": wind, "tilt": tilt,
                 "flight": flight, "drone": env.get("drone"), "precision": precision,
                 "command": " ".join(sys.argv)}

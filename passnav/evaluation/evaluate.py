@@ -139,6 +139,8 @@ def evaluate(req: EvalRequest, progress: Callable[[int], None] | None = None
     # a checkpoint flies the env it was trained in (reward scale, stack, ...) unless req.env
     # says otherwise, as `passnav eval` does
     env = check_policy_matches(req.spec.checkpoint, req.env) if req.spec.checkpoint else req.env
+    for member in req.spec.members:  # an ensemble flies the first pilot's env: one stack
+        check_policy_matches(member, {"frame_stack": env["frame_stack"]})
     episodes = evaluate_episodes(req.spec, [req.levels], env, req.sets * req.episodes,
                                  req.seed, req.stochastic, req.workers, req.record_actions,
                                  progress)
@@ -148,7 +150,7 @@ def evaluate(req: EvalRequest, progress: Callable[[int], None] | None = None
     summary["per_level"] = per_level_summary(episodes)
     summary["by_difficulty"] = difficulty_of(episodes, req.levels)
     summary.update(levels=req.levels, seed=req.seed, stochastic=req.stochastic,
-                   policy=req.spec.checkpoint or f"scripted:{req.spec.scripted}")
+                   policy=req.spec.label())
     return summary, episodes
 
 

@@ -25,6 +25,18 @@ class PolicySpec:
     #: The forward pass's float type: "float32" (as trained; the committed figures) or
     #: "float64" (the same episodes on any CPU, measured; see networks.policy_actor).
     precision: str = "float32"
+    #: Further checkpoints flown with ``checkpoint`` as one ensemble: the action is the mean
+    #: of every pilot's deterministic action (each (2,)), all seeing the same frames.
+    members: tuple[str, ...] = ()
+
+    @property
+    def checkpoints(self) -> tuple[str, ...]:
+        """Every checkpoint of the policy: ``checkpoint``, then ``members``."""
+        return (self.checkpoint, *self.members) if self.checkpoint else ()
+
+    def label(self) -> str:
+        """How tables name it: the file, or the files of an ensemble joined by " + "."""
+        return " + ".join(self.checkpoints) if self.checkpoint else f"scripted:{self.scripted}"
 
 
 #: The forward pass's float types of :attr:`PolicySpec.precision`.
@@ -46,18 +58,38 @@ def load_actor(spec: PolicySpec):
         raise PassnavError(f"unknown scripted policy {spec.scripted!r}")
     import torch
 
-    from passnav.rl.checkpoint import load_policy
-    from passnav.rl.networks import policy_actor
-
     torch.set_num_threads(1)
     if spec.precision not in PRECISIONS:
         raise PassnavError(f"precision: expected float32 or float64, got {spec.precision!r}")
-    if str(spec.checkpoint).endswith(".zip"):
-        if spec.precision != "float32":
-            raise PassnavError(f"{spec.checkpoint}: an SB3 checkpoint is evaluated in float32 "
+    if spec.members:
+        return ensemble_actor([_checkpoint_actor(c, spec.precision) for c in spec.checkpoints])
+    return _checkpoint_actor(spec.checkpoint, spec.precision)
+
+
+def _checkpoint_actor(checkpoint: str, precision: str):
+    import torch
+
+    from passnav.rl.checkpoint import load_policy
+    from passnav.rl.networks import policy_actor
+
+    if str(checkpoint).endswith(".zip"):
+        if precision != "float32":
+            raise PassnavError(f"{checkpoint}: an SB3 checkpoint is evaluated in float32 "
                                "only (--precision float64 is for passnav policies)")
-        return sb3_actor(spec.checkpoint)
-    return policy_actor(load_policy(spec.checkpoint), dtype=getattr(torch, spec.precision))
+        return sb3_actor(checkpoint)
+    return policy_actor(load_policy(checkpoint), dtype=getattr(torch, precision))
+
+
+def ensemble_actor(actors: list):
+    """``act(obs (C, H, W), None) -> action (2,)``: the mean of the actors' deterministic
+    actions. An ensemble does not sample (``--stochastic`` is refused)."""
+    def act(obs, gen):
+        if gen is not None:
+            raise PassnavError("an ensemble flies the mean of its pilots' deterministic "
+                               "actions; it has no stochastic policy (drop --stochastic)")
+        return np.mean([a(obs, None) for a in actors], axis=0).astype(np.float32)
+
+    return act
 
 
 def sb3_run_config(checkpoint: str | Path) -> dict:

@@ -121,9 +121,10 @@ class SweepRow(StrictModel):
         "the seed): copied, without its evaluations, into the row's run folder on the first "
         "start, then resumed with its own config.yaml (e.g. runs/curriculum/runs/plr_s{seed}).")
 
-    policy: str | None = Field(
+    policy: str | list[str] | None = Field(
         None, description="A policy file this row evaluates instead of training one ({seed}: "
-        "the seed; e.g. policies/paper_s2024/policy.pt): an evaluation study.")
+        "the seed; e.g. policies/paper_s2024/policy.pt), or several: an ensemble flying the "
+        "mean of their actions. An evaluation study.")
 
     @model_validator(mode="after")
     def _continues_alone(self) -> SweepRow:
@@ -215,7 +216,14 @@ class RunSpec:
     overrides: dict[str, Any]
     eval: dict[str, Any]
     continues: str | None = None  # a run directory to copy and resume (SweepRow.continues)
-    policy: str | None = None  # a policy file to evaluate, no training (SweepRow.policy)
+    policy: tuple[str, ...] | None = None  # policy files to evaluate, no training: an
+    # ensemble when several (SweepRow.policy)
+
+
+def _policies(policy: str | list[str] | None, seed: int) -> tuple[str, ...] | None:
+    if policy is None:
+        return None
+    return tuple(p.format(seed=seed) for p in ([policy] if isinstance(policy, str) else policy))
 
 
 def _slug(text: str) -> str:
@@ -246,7 +254,7 @@ def expand(cfg: SweepConfig, out: str | Path) -> list[RunSpec]:
                                  row.preset or cfg.preset, row.config or cfg.config,
                                  overrides, cfg.eval.model_dump(),
                                  row.continues.format(seed=seed) if row.continues else None,
-                                 row.policy.format(seed=seed) if row.policy else None))
+                                 _policies(row.policy, seed)))
     names = [s.name for s in specs]
     if len(set(names)) != len(names):
         raise PassnavError("sweep: two runs get the same directory name; rename the rows")
@@ -310,24 +318,28 @@ def _evaluate_policy_row(spec: RunSpec, out: Path) -> dict[str, Any]:
     result_path = out / "result.json"
     if result_path.exists():
         return json.loads(result_path.read_text())
-    policy = Path(spec.policy)
-    if not policy.is_file():
-        raise PassnavError(f"rows policy: {policy}: no such file")
+    for path in spec.policy:
+        if not Path(path).is_file():
+            raise PassnavError(f"rows policy: {path}: no such file")
+    policy = Path(spec.policy[0])
     conf = policy_config(policy) if policy.suffix == ".pt" else {}
     env = conf.get("env", {})
     out.mkdir(parents=True, exist_ok=True)
     result = {
         "name": spec.name, "row": spec.row, "seed": spec.seed, "status": "ok",
-        "algo": conf.get("algo", "ppo" if conf else None), "policy": str(policy),
+        "algo": conf.get("algo", "ppo" if conf else None), "policy": " + ".join(spec.policy),
         "frame_stack": env.get("frame_stack"), "obs_mode": env.get("obs_mode", "gray"),
-        "budget": None, "eval": _evaluations(spec, out, policy), "out": str(out)}
+        "budget": None, "eval": _evaluations(spec, out, policy, spec.policy[1:]),
+        "out": str(out)}
     atomic_write_bytes(result_path, json.dumps(result, indent=1).encode())
     return result
 
 
-def _evaluations(spec: RunSpec, out: Path, final: Path) -> dict[str, Any]:
+def _evaluations(spec: RunSpec, out: Path, final: Path,
+                 members: tuple[str, ...] = ()) -> dict[str, Any]:
     """Every evaluation of a run's ``final`` (``eval.levels``, then each condition, which
-    may name another checkpoint beside it), keyed as written."""
+    may name another checkpoint beside it), keyed as written; ``members``: further pilots
+    of an ensemble with ``final``."""
     from passnav.evaluation.evaluate import EvalRequest, check_policy_matches, evaluate
     from passnav.evaluation.policies import PolicySpec
 
@@ -335,7 +347,8 @@ def _evaluations(spec: RunSpec, out: Path, final: Path) -> dict[str, Any]:
     env = check_policy_matches(str(final), {})
     sets = spec.eval.get("sets", 1)
     for levels in spec.eval["levels"]:  # keyed as written, so seeds share a key
-        summary, _ = evaluate(EvalRequest(PolicySpec(str(final)), _placeholders(levels, out),
+        summary, _ = evaluate(EvalRequest(PolicySpec(str(final), members=members),
+                                          _placeholders(levels, out),
                                           sets=sets, episodes=spec.eval["episodes"],
                                           seed=spec.eval["seed"], workers=1, env=env))
         evals[levels] = _eval_row(summary, sets)
@@ -345,7 +358,7 @@ def _evaluations(spec: RunSpec, out: Path, final: Path) -> dict[str, Any]:
         if not policy.exists():
             raise PassnavError(f"eval.conditions {cond['name']}: {policy} does not exist (a "
                                "snapshot needs its update in run.snapshots)")
-        evals.update(_evaluate_condition(cond, policy, out))
+        evals.update(_evaluate_condition(cond, policy, out, members))
     return evals
 
 
@@ -392,7 +405,8 @@ def _eval_row(summary: dict[str, Any], sets: int) -> dict[str, Any]:
             "sets": sets, "success_std_over_sets": summary["success"]["std"]}
 
 
-def _evaluate_condition(cond: dict[str, Any], final: Path, out: Path) -> dict[str, Any]:
+def _evaluate_condition(cond: dict[str, Any], final: Path, out: Path,
+                        members: tuple[str, ...] = ()) -> dict[str, Any]:
     """One :class:`EvalCondition` of a run: its rows, keyed ``NAME:LEVELS``; the full
     summaries (difficulty bins included) go to ``RUN/eval_NAME.json`` / ``.csv``."""
     from passnav.evaluation.evaluate import (
@@ -408,13 +422,15 @@ def _evaluate_condition(cond: dict[str, Any], final: Path, out: Path) -> dict[st
         cond["noise"], cond["wind"], cond["tilt"], cond["max_steps"], "trained"))
     rows, summaries = {}, []
     for levels in cond["levels"]:  # keyed as written ({run} kept), so seeds share a key
-        summary, _ = evaluate(EvalRequest(PolicySpec(str(final)), _placeholders(levels, out),
+        summary, _ = evaluate(EvalRequest(PolicySpec(str(final), members=members),
+                                          _placeholders(levels, out),
                                           sets=cond["sets"], episodes=cond["episodes"],
                                           seed=cond["seed"], workers=1, env=env))
         summaries.append(summary)
         rows[f"{cond['name']}:{levels}"] = _eval_row(summary, cond["sets"])
-    meta = {"policy": str(final), **{k: cond[k] for k in ("sets", "episodes", "seed", "noise",
-                                                          "wind", "tilt", "max_steps")},
+    meta = {"policy": " + ".join((str(final), *members)),
+            **{k: cond[k] for k in ("sets", "episodes", "seed", "noise", "wind", "tilt",
+                                    "max_steps")},
             "condition": cond["name"], "command": "passnav sweep (eval.conditions)"}
     write_reports(summaries, out / f"eval_{cond['name']}", meta)
     return rows
