@@ -1,5 +1,6 @@
 """Ensembles: ``passnav eval --policy A --policy B`` (PolicySpec.members) flies the mean of the
-pilots' actions, and the committed ensemble screen of docs/history.md follows from its files."""
+pilots' actions, and the committed ensemble screen of docs/history.md follows from its files;
+``passnav eval --teacher`` flies the scripted teacher."""
 
 from __future__ import annotations
 
@@ -68,3 +69,16 @@ def test_merged_per_level_weights_by_episodes():
     b = {"x": {"episodes": 3, "success": 0.0}, "y": {"episodes": 2, "success": 0.5}}
     got = report._merged(a, b)
     assert got == {"x": {"episodes": 4, "success": 0.25}, "y": {"episodes": 2, "success": 0.5}}
+
+
+def test_passnav_eval_flies_the_teacher_alone(tmp_path):
+    """--teacher: the dagger_pilot preset's scripted teacher, from the simulator's state."""
+    r = passnav("eval", "--teacher", "--levels", ROOT / "levels" / "gen2", "--sets", "1",
+                "--episodes", "2", "--workers", "1", "--out", tmp_path / "t")
+    assert r.returncode == 0, r.stderr
+    data = json.loads((tmp_path / "t.json").read_text())
+    assert data["meta"]["policy"] == "scripted:teacher"
+    assert data["meta"]["teacher"]["lookahead"] == "blend"
+    assert data["results"][0]["success"]["mean"] == 1.0
+    r = passnav("eval", "--teacher", "--policy", PILOT, "--levels", ROOT / "levels" / "gen2")
+    assert r.returncode == 2 and "--teacher flies alone" in r.stderr

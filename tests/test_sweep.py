@@ -136,6 +136,17 @@ def test_a_larger_budget_continues_the_runs(tmp_path):
     assert ev["status"] == "ok", ev.get("error")
     assert set(ev["eval"]) == {LEVEL} and ev["policy"].endswith("paper_s2024/policy.pt")
     assert not (tmp_path / "s4" / "runs" / "shipped_s2024" / "checkpoints").exists()
+    # the privileged teacher, in the default env (blind: no camera), as a study row
+    (spec,) = expand(SweepConfig.model_validate({
+        "rows": [{"name": "teacher", "teacher": {"closing_time": 1.5, "lookahead": "blend"}}],
+        "seeds": [0], "eval": {"levels": [], "conditions": [
+            {"name": "windy", "levels": [LEVEL], "episodes": 2, "wind": 1.0}]}}), tmp_path / "s6")
+    ev = run_one(spec)
+    assert ev["algo"] == "teacher" and ev["eval"][f"windy:{LEVEL}"]["success_rate"] == 1.0
+    meta = json.loads((tmp_path / "s6" / "runs" / "teacher_s0" / "eval_windy.json").read_text())
+    assert meta["meta"]["policy"] == "scripted:teacher" and meta["meta"]["wind"] == 1.0
+    with pytest.raises(ValueError, match="lookahead"):
+        SweepConfig.model_validate({"rows": [{"name": "t", "teacher": {"lookahead": "far"}}]})
     # several files: an ensemble (the mean of their actions), evaluated in each condition
     (ev,) = run_sweep(SweepConfig.model_validate({
         "rows": [{"name": "pair", "policy": [str(ROOT / shipped)] * 2}], "seeds": [2024],

@@ -69,6 +69,8 @@ def eval_cmd(
         "OUT_difficulty.png."),
     video: Optional[Path] = typer.Option(None, help="Also record one episode per level dir "
                                          "as an animated GIF (camera view beside chase view)."),
+    teacher: bool = typer.Option(False, "--teacher", help="Fly the privileged scripted teacher "
+                                 "(the dagger_pilot preset's) instead of a policy."),
 ) -> None:
     """Evaluate a policy on level sets: length, reward, success, collision (mean ± std over sets).
 
@@ -88,9 +90,18 @@ def eval_cmd(
     refuse_existing_reports(out, force)
     flight, precision = flight.value, precision.value
     overrides = env_overrides(noise, wind, tilt, max_steps, flight)
-    spec = PolicySpec(checkpoint=str(policy[0]), precision=precision,
-                      members=tuple(map(str, policy[1:])))
-    env = check_policy_matches(spec.checkpoint, overrides)
+    if teacher:  # it reads the simulator's state: no frames, no sampling
+        if policy != [DEFAULT_POLICY] or stochastic or video:
+            fail("--teacher flies alone: give no --policy, --stochastic or --video")
+        from passnav.training.config import resolve_config
+
+        spec = PolicySpec(scripted="teacher", teacher=resolve_config(
+            "dagger_pilot").dagger.teacher.model_dump())
+        env = overrides  # the default env: the teacher trained on nothing
+    else:
+        spec = PolicySpec(checkpoint=str(policy[0]), precision=precision,
+                          members=tuple(map(str, policy[1:])))
+        env = check_policy_matches(spec.checkpoint, overrides)
     for member in spec.members:  # the ensemble flies the first pilot's env
         check_policy_matches(member, {"frame_stack": env["frame_stack"]})
     if spec.members and stochastic:
@@ -116,7 +127,9 @@ def eval_cmd(
             console.print(f"wrote {rec['video']} ({rec['frames']} frames, {rec['episodes']})")
     if out:
         meta = {"policy": spec.label(), **({"policies": list(spec.checkpoints)} if spec.members
-                                             else {}), "sets": sets, "episodes": episodes, "seed": seed,
+                                             else {}),
+                **({"teacher": spec.teacher} if spec.teacher else {}), "sets": sets,
+                "episodes": episodes, "seed": seed,
                 "stochastic": stochastic, "noise": noise, "wind": wind, "tilt": tilt,
                 "flight": flight, "drone": env.get("drone"), "precision": precision,
                 "command": " ".join(sys.argv)}
@@ -198,10 +211,7 @@ def bench(
     force: bool = typer.Option(False, "--force", help="Replace existing OUT.json/OUT.csv."),
 ) -> None:
     """Computational cost per stack size: inference ms, decisions/s, parameters, memory."""
-    import json
-
-    from passnav.core.files import atomic_write_bytes, report_path
-    from passnav.evaluation.bench import PAPER, bench_stack
+    from passnav.evaluation.bench import bench_stack, write_bench
 
     refuse_existing_reports(out, force)
     if device.startswith("cuda"):
@@ -219,17 +229,7 @@ def bench(
     console.print(bench_table(rows, device, calls))
     console.print("paper (GTX 960M, 3-stack): 20.55 ms, 16.58 decisions/s, 12.95 MB VRAM")
     if out:
-        import csv
-        import io
-
-        atomic_write_bytes(report_path(out, ".json"), json.dumps(
-            {"command": " ".join(sys.argv), "rows": rows, "paper": PAPER}, indent=2).encode())
-        buf = io.StringIO()
-        w = csv.DictWriter(buf, fieldnames=sorted({k for r in rows for k in r}))
-        w.writeheader()
-        w.writerows(rows)
-        atomic_write_bytes(report_path(out, ".csv"), buf.getvalue().encode())
-        console.print(f"wrote {report_path(out, '.json')}, {report_path(out, '.csv')}")
+        console.print("wrote " + ", ".join(write_bench(rows, out, " ".join(sys.argv))))
 
 
 @app.command(short_help="Export the actor as ONNX.")

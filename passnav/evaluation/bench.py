@@ -111,3 +111,22 @@ def bench_stack(stack: int, calls: int = 1000, decisions: int = 300, device: str
 PAPER = {1: {"params": 277_603}, 2: {"params": 736_355},
          3: {"params": 1_129_571, "inference_ms": 20.55, "fps": 16.58, "vram_mb": 12.95},
          4: {"params": 1_522_787}, 5: {"params": 1_916_003}}
+
+
+def write_bench(rows: list[dict[str, Any]], out: str, command: str) -> list[str]:
+    """``OUT.json`` (the command, the rows and the paper's figures) and ``OUT.csv`` (a row per
+    stack), atomically; their paths."""
+    import csv
+    import io
+    import json
+
+    from passnav.core.files import atomic_write_bytes, report_path
+
+    atomic_write_bytes(report_path(out, ".json"), json.dumps(
+        {"command": command, "rows": rows, "paper": PAPER}, indent=2).encode())
+    buf = io.StringIO()
+    w = csv.DictWriter(buf, fieldnames=sorted({k for r in rows for k in r}))
+    w.writeheader()
+    w.writerows(rows)
+    atomic_write_bytes(report_path(out, ".csv"), buf.getvalue().encode())
+    return [str(report_path(out, ".json")), str(report_path(out, ".csv"))]

@@ -26,7 +26,13 @@ import numpy as np
 from passnav.core.errors import PassnavError
 from passnav.core.files import atomic_write_bytes, report_path
 from passnav.core.models import merge_nested
-from passnav.evaluation.policies import PolicySpec, episode_generator, load_actor, sb3_run_config
+from passnav.evaluation.policies import (
+    PolicySpec,
+    episode_generator,
+    load_actor,
+    sb3_run_config,
+    teacher_actor,
+)
 from passnav.levels.model import discover_levels
 from passnav.rl.episodes import Episode, episode_stats, evaluate_policy
 from passnav.sim.drone import recorded_flight
@@ -42,8 +48,8 @@ def run_episodes(spec: PolicySpec, levels: list[str], env_kwargs: dict, indices:
     """Run the episodes ``indices`` in this process (one env, one policy)."""
     from passnav.envs.passage_nav import PassageNavEnv
 
-    act = load_actor(spec)
     env = PassageNavEnv(level=levels, **env_kwargs)
+    act = teacher_actor(spec, env) if spec.scripted == "teacher" else load_actor(spec)
     try:
         return evaluate_policy(act, env, indices, seed,
                                partial(episode_generator, spec, stochastic=stochastic),

@@ -21,13 +21,18 @@ class PolicySpec:
     """What a worker needs to rebuild the policy: a checkpoint path, or a scripted name."""
 
     checkpoint: str | None = None
-    scripted: str | None = None  # "collide" | "straight" | "random" (tests, baselines)
+    #: "collide" | "straight" | "random" (tests, baselines), or "teacher": the privileged
+    #: scripted teacher, flying from the simulator's state (see :func:`teacher_actor`)
+    scripted: str | None = None
     #: The forward pass's float type: "float32" (as trained; the committed figures) or
     #: "float64" (the same episodes on any CPU, measured; see networks.policy_actor).
     precision: str = "float32"
     #: Further checkpoints flown with ``checkpoint`` as one ensemble: the action is the mean
     #: of every pilot's deterministic action (each (2,)), all seeing the same frames.
     members: tuple[str, ...] = ()
+    #: The teacher's settings (:class:`passnav.teachers.config.TeacherConfig` fields) when
+    #: ``scripted`` is "teacher"; None: that config's defaults.
+    teacher: dict | None = None
 
     @property
     def checkpoints(self) -> tuple[str, ...]:
@@ -36,7 +41,9 @@ class PolicySpec:
 
     def label(self) -> str:
         """How tables name it: the file, or the files of an ensemble joined by " + "."""
-        return " + ".join(self.checkpoints) if self.checkpoint else f"scripted:{self.scripted}"
+        if self.checkpoint:
+            return " + ".join(self.checkpoints)
+        return f"scripted:{self.scripted}"
 
 
 #: The forward pass's float types of :attr:`PolicySpec.precision`.
@@ -55,6 +62,9 @@ def load_actor(spec: PolicySpec):
             return lambda obs, gen: np.array([1.0, 1.0], np.float32)
         if spec.scripted == "random":
             return lambda obs, gen: gen.uniform(-1, 1, 2).astype(np.float32)
+        if spec.scripted == "teacher":
+            raise PassnavError("the teacher flies from the simulator's state, not from frames: "
+                               "evaluate it with passnav eval --teacher (no --video)")
         raise PassnavError(f"unknown scripted policy {spec.scripted!r}")
     import torch
 
@@ -78,6 +88,18 @@ def _checkpoint_actor(checkpoint: str, precision: str):
                                "only (--precision float64 is for passnav policies)")
         return sb3_actor(checkpoint)
     return policy_actor(load_policy(checkpoint), dtype=getattr(torch, precision))
+
+
+def teacher_actor(spec: PolicySpec, env):
+    """``act(obs, generator) -> action (2,)`` of the scripted teacher on ``env`` (it reads
+    the drone's and the corridor's state, never the frames), for ``env`` alone; the env is
+    made blind (no camera rendering: the teacher's flight is the same, ~15x cheaper)."""
+    from passnav.teachers.config import TeacherConfig
+    from passnav.teachers.scripted import ScriptedTeacher
+
+    teacher = ScriptedTeacher(TeacherConfig(**(spec.teacher or {})))
+    env.blind = True
+    return lambda obs, gen: teacher(env)
 
 
 def ensemble_actor(actors: list):

@@ -125,15 +125,23 @@ class SweepRow(StrictModel):
         None, description="A policy file this row evaluates instead of training one ({seed}: "
         "the seed; e.g. policies/paper_s2024/policy.pt), or several: an ensemble flying the "
         "mean of their actions. An evaluation study.")
+    teacher: dict[str, Any] | None = Field(
+        None, description="Evaluate the privileged scripted teacher with these settings "
+        "(TeacherConfig fields, e.g. {closing_time: 1.5, lookahead: blend}) in the default "
+        "env instead of training a policy.")
 
     @model_validator(mode="after")
     def _continues_alone(self) -> SweepRow:
-        for key in ("continues", "policy"):
-            if getattr(self, key) is not None and (self.preset or self.config or self.overrides):
-                raise ValueError(f"rows {self.name}: {key} takes the run's own config; give "
-                                 "no preset, config or overrides")
-        if self.continues is not None and self.policy is not None:
-            raise ValueError(f"rows {self.name}: continues or policy, not both")
+        given = [k for k in ("continues", "policy", "teacher") if getattr(self, k) is not None]
+        if given and (self.preset or self.config or self.overrides):
+            raise ValueError(f"rows {self.name}: {given[0]} takes the run's own config; give "
+                             "no preset, config or overrides")
+        if len(given) > 1:
+            raise ValueError(f"rows {self.name}: one of continues, policy, teacher")
+        if self.teacher is not None:
+            from passnav.teachers.config import TeacherConfig
+
+            TeacherConfig(**self.teacher)  # a typo fails here, in one line
         return self
 
 
@@ -218,6 +226,7 @@ class RunSpec:
     continues: str | None = None  # a run directory to copy and resume (SweepRow.continues)
     policy: tuple[str, ...] | None = None  # policy files to evaluate, no training: an
     # ensemble when several (SweepRow.policy)
+    teacher: dict[str, Any] | None = None  # the teacher's settings to evaluate it with
 
 
 def _policies(policy: str | list[str] | None, seed: int) -> tuple[str, ...] | None:
@@ -254,7 +263,7 @@ def expand(cfg: SweepConfig, out: str | Path) -> list[RunSpec]:
                                  row.preset or cfg.preset, row.config or cfg.config,
                                  overrides, cfg.eval.model_dump(),
                                  row.continues.format(seed=seed) if row.continues else None,
-                                 _policies(row.policy, seed)))
+                                 _policies(row.policy, seed), row.teacher))
     names = [s.name for s in specs]
     if len(set(names)) != len(names):
         raise PassnavError("sweep: two runs get the same directory name; rename the rows")
@@ -265,6 +274,7 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
     """Train (or resume, or skip) one run, evaluate it, write ``result.json``; in a worker."""
     import torch
 
+    from passnav.evaluation.policies import PolicySpec
     from passnav.rl.baselines import OFF_POLICY
     from passnav.training.config import resolve_config
     from passnav.training.curves import read_metrics
@@ -273,7 +283,7 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
     torch.set_num_threads(1)
     out = Path(spec.out)
     result_path = out / "result.json"
-    if spec.policy is not None:
+    if spec.policy is not None or spec.teacher is not None:
         return _evaluate_policy_row(spec, out)
     if spec.continues is not None:
         cfg = _continued_config(spec, out)
@@ -304,7 +314,8 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
         "obs_mode": cfg.env.obs_mode, "steps": int(last.get("global_step", 0)),
         "final_policy_loss": last.get("policy_loss"), "final_value_loss": last.get("value_loss"),
         "final_rollout_success": last.get("success_rate"),
-        "budget": budget, "eval": _evaluations(spec, out, final), "out": str(out),
+        "budget": budget, "eval": _evaluations(spec, out, PolicySpec(str(final))),
+        "out": str(out),
         **_read_train_time(out),
     }
     atomic_write_bytes(result_path, json.dumps(result, indent=1).encode())
@@ -312,12 +323,21 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
 
 
 def _evaluate_policy_row(spec: RunSpec, out: Path) -> dict[str, Any]:
-    """A ``policy`` row: its evaluations of the given file, in ``out``; no training."""
+    """A ``policy`` or ``teacher`` row: its evaluations, in ``out``; no training."""
+    from passnav.evaluation.policies import PolicySpec
     from passnav.rl.checkpoint import policy_config
 
     result_path = out / "result.json"
     if result_path.exists():
         return json.loads(result_path.read_text())
+    if spec.teacher is not None:
+        out.mkdir(parents=True, exist_ok=True)
+        result = {"name": spec.name, "row": spec.row, "seed": spec.seed, "status": "ok",
+                  "algo": "teacher", "teacher": spec.teacher, "budget": None, "out": str(out),
+                  "eval": _evaluations(spec, out, PolicySpec(scripted="teacher",
+                                                             teacher=spec.teacher))}
+        atomic_write_bytes(result_path, json.dumps(result, indent=1).encode())
+        return result
     for path in spec.policy:
         if not Path(path).is_file():
             raise PassnavError(f"rows policy: {path}: no such file")
@@ -329,37 +349,49 @@ def _evaluate_policy_row(spec: RunSpec, out: Path) -> dict[str, Any]:
         "name": spec.name, "row": spec.row, "seed": spec.seed, "status": "ok",
         "algo": conf.get("algo", "ppo" if conf else None), "policy": " + ".join(spec.policy),
         "frame_stack": env.get("frame_stack"), "obs_mode": env.get("obs_mode", "gray"),
-        "budget": None, "eval": _evaluations(spec, out, policy, spec.policy[1:]),
-        "out": str(out)}
+        "budget": None, "out": str(out),
+        "eval": _evaluations(spec, out, PolicySpec(str(policy), members=spec.policy[1:]))}
     atomic_write_bytes(result_path, json.dumps(result, indent=1).encode())
     return result
 
 
-def _evaluations(spec: RunSpec, out: Path, final: Path,
-                 members: tuple[str, ...] = ()) -> dict[str, Any]:
-    """Every evaluation of a run's ``final`` (``eval.levels``, then each condition, which
-    may name another checkpoint beside it), keyed as written; ``members``: further pilots
-    of an ensemble with ``final``."""
-    from passnav.evaluation.evaluate import EvalRequest, check_policy_matches, evaluate
-    from passnav.evaluation.policies import PolicySpec
+def _evaluations(spec: RunSpec, out: Path, policy: Any) -> dict[str, Any]:
+    """Every evaluation of a run's ``policy`` (a PolicySpec: its final checkpoint, an
+    ensemble or the teacher; ``eval.levels``, then each condition, which may name another
+    checkpoint beside the final one), keyed as written."""
+    from dataclasses import replace
 
     evals = {}
-    env = check_policy_matches(str(final), {})
     sets = spec.eval.get("sets", 1)
     for levels in spec.eval["levels"]:  # keyed as written, so seeds share a key
-        summary, _ = evaluate(EvalRequest(PolicySpec(str(final), members=members),
-                                          _placeholders(levels, out),
-                                          sets=sets, episodes=spec.eval["episodes"],
-                                          seed=spec.eval["seed"], workers=1, env=env))
+        summary = _evaluate(policy, {}, levels, out, sets, spec.eval["episodes"],
+                            spec.eval["seed"])
         evals[levels] = _eval_row(summary, sets)
     for cond in spec.eval.get("conditions", []):
         checkpoint = cond.get("checkpoint", "final")
-        policy = final if checkpoint == "final" else final.with_stem(checkpoint)
-        if not policy.exists():
-            raise PassnavError(f"eval.conditions {cond['name']}: {policy} does not exist (a "
-                               "snapshot needs its update in run.snapshots)")
-        evals.update(_evaluate_condition(cond, policy, out, members))
+        this = policy
+        if checkpoint != "final":
+            path = Path(policy.checkpoint or "teacher").with_stem(checkpoint)
+            if policy.checkpoint is None or not path.exists():
+                raise PassnavError(f"eval.conditions {cond['name']}: {path} does not exist (a "
+                                   "snapshot needs its update in run.snapshots)")
+            this = replace(policy, checkpoint=str(path))
+        evals.update(_evaluate_condition(cond, this, out))
     return evals
+
+
+def _evaluate(policy: Any, overrides: dict, levels: str, out: Path, sets: int, episodes: int,
+              seed: int) -> dict[str, Any]:
+    """One evaluation (one worker) of ``policy`` on ``levels`` (placeholders filled): a
+    checkpoint flies the env it was trained in, with ``overrides``; the teacher, the env
+    of ``overrides``."""
+    from passnav.evaluation.evaluate import EvalRequest, check_policy_matches, evaluate
+
+    env = (check_policy_matches(policy.checkpoint, overrides) if policy.checkpoint
+           else overrides)
+    summary, _ = evaluate(EvalRequest(policy, _placeholders(levels, out), sets=sets,
+                                      episodes=episodes, seed=seed, workers=1, env=env))
+    return summary
 
 
 def _continued_config(spec: RunSpec, out: Path):
@@ -405,30 +437,21 @@ def _eval_row(summary: dict[str, Any], sets: int) -> dict[str, Any]:
             "sets": sets, "success_std_over_sets": summary["success"]["std"]}
 
 
-def _evaluate_condition(cond: dict[str, Any], final: Path, out: Path,
-                        members: tuple[str, ...] = ()) -> dict[str, Any]:
-    """One :class:`EvalCondition` of a run: its rows, keyed ``NAME:LEVELS``; the full
-    summaries (difficulty bins included) go to ``RUN/eval_NAME.json`` / ``.csv``."""
-    from passnav.evaluation.evaluate import (
-        EvalRequest,
-        check_policy_matches,
-        env_overrides,
-        evaluate,
-        write_reports,
-    )
-    from passnav.evaluation.policies import PolicySpec
+def _evaluate_condition(cond: dict[str, Any], policy: Any, out: Path) -> dict[str, Any]:
+    """One :class:`EvalCondition` of a run's ``policy`` (a PolicySpec): its rows, keyed
+    ``NAME:LEVELS``; the full summaries (difficulty bins included) go to
+    ``RUN/eval_NAME.json`` / ``.csv``."""
+    from passnav.evaluation.evaluate import env_overrides, write_reports
 
-    env = check_policy_matches(str(final), env_overrides(
-        cond["noise"], cond["wind"], cond["tilt"], cond["max_steps"], "trained"))
+    overrides = env_overrides(cond["noise"], cond["wind"], cond["tilt"], cond["max_steps"],
+                              "trained")
     rows, summaries = {}, []
     for levels in cond["levels"]:  # keyed as written ({run} kept), so seeds share a key
-        summary, _ = evaluate(EvalRequest(PolicySpec(str(final), members=members),
-                                          _placeholders(levels, out),
-                                          sets=cond["sets"], episodes=cond["episodes"],
-                                          seed=cond["seed"], workers=1, env=env))
+        summary = _evaluate(policy, overrides, levels, out, cond["sets"], cond["episodes"],
+                            cond["seed"])
         summaries.append(summary)
         rows[f"{cond['name']}:{levels}"] = _eval_row(summary, cond["sets"])
-    meta = {"policy": " + ".join((str(final), *members)),
+    meta = {"policy": policy.label(), **({"teacher": policy.teacher} if policy.teacher else {}),
             **{k: cond[k] for k in ("sets", "episodes", "seed", "noise", "wind", "tilt",
                                     "max_steps")},
             "condition": cond["name"], "command": "passnav sweep (eval.conditions)"}
