@@ -10,7 +10,8 @@ reads every run folder of the study's ``publish`` directory and writes there::
     summary.md    the tables as Markdown (also printed)
     summary.png   every seed per test, with the bars
     curves.png    the runs' training curves (rollout success, periodic evaluation, and a
-                  test's success over training from the study's snapshot conditions)
+                  test's success over training from the study's snapshot conditions); not
+                  for an evaluation study (rows of policy: or teacher:)
 
 Each figure is a deterministic evaluation, the mean over its sets. A run folder holds a test
 as ``eval_CONDITION.json`` (``passnav sweep``); runs made by the shell scripts the studies
@@ -249,8 +250,9 @@ def markdown(spec: ReportSpec, table: list[dict], summary: dict[str, dict]) -> s
         return text if vs is None else f"{text} ({vs:+.3f})"
 
     for r in table:
-        lines.append(("| " + r["name"] + " " if multi else "") + f"| {r['seed']} | "
-                     f"{r.get('steps', 0):,} | " + " | ".join(cell(r, t) for t in tests) + " |")
+        steps = f"{r['steps']:,}" if "steps" in r else "–"  # an evaluation row trains nothing
+        lines.append(("| " + r["name"] + " " if multi else "") + f"| {r['seed']} | {steps} | "
+                     + " | ".join(cell(r, t) for t in tests) + " |")
     if not multi:
         lines += _verdict_lines(summary, tests)
     elif any(len(v["seeds"]) > 1 for row in summary.values() for v in row.values()):
@@ -387,9 +389,10 @@ def write_report(spec: ReportSpec, data: Path, conditions: dict[str, dict],
         raise PassnavError(f"{data}: no run folder holds any of the report's tests "
                            f"({', '.join(t.eval for t in spec.tests)})")
     summary = verdict(spec, table)
-    write_summary(data, table, {"seeds": table, "tests": summary},
-                  {"summary.png": figure(spec, table, summary),
-                   "curves.png": curves(spec, data, table)})
+    figures = {"summary.png": figure(spec, table, summary)}
+    if any("steps" in r for r in table):  # curves of trained runs (an evaluation study has none)
+        figures["curves.png"] = curves(spec, data, table)
+    write_summary(data, table, {"seeds": table, "tests": summary}, figures)
     md = markdown(spec, table, summary)
     atomic_write_bytes(data / "summary.md", (md + "\n").encode())
-    return md, [data / f"summary.{s}" for s in ("csv", "json", "md", "png")] + [data / "curves.png"]
+    return md, [data / f"summary.{s}" for s in ("csv", "json", "md")] + [data / f for f in figures]
