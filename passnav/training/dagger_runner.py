@@ -35,7 +35,6 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from passnav.core.errors import PassnavError, notice
 from passnav.envs.passage_nav import PassageNavEnv
 from passnav.levels.model import load_level
 from passnav.rl.checkpoint import (
@@ -45,10 +44,11 @@ from passnav.rl.checkpoint import (
     write_checkpoint,
 )
 from passnav.rl.imitation import (
+    ROUNDS_DIR,
     AggregateDataset,
     actor_parameters,
     fit_actor,
-    load_rounds,
+    reload_aggregate,
     save_round,
 )
 from passnav.rl.networks import ActorCritic, actor_critic_for, policy_actor
@@ -69,33 +69,6 @@ DAGGER_COLUMNS = (
 """metrics.csv of a DAgger run: ``update`` is the round (1-based, rounds done),
 ``success_rate`` / ``collision_rate`` those of the round's (mixed) rollouts,
 ``student_share`` the fraction of steps flown by the student, ``loss`` the last epoch's."""
-
-#: The folder (in checkpoints/) of the per-round sample files.
-DATASET_DIR = "dataset"
-#: The single-file aggregate of runs made before 2026-12-17 (rewritten whole every round).
-LEGACY_DATASET = "dataset.npz"
-
-
-def _reload_dataset(dataset: AggregateDataset, ckpt_dir: Path, rounds: int,
-                    steps_per_round: int) -> None:
-    """The aggregate after ``rounds`` rounds: a legacy ``dataset.npz`` if the run has one,
-    then the replay of the later rounds' files. A round file past ``rounds`` (a kill before
-    its last.pt) is removed, so the round is collected again, once."""
-    first = 1
-    if (ckpt_dir / LEGACY_DATASET).exists():
-        dataset.load(ckpt_dir / LEGACY_DATASET)
-        first, extra = divmod(dataset.seen, steps_per_round)
-        if extra or first > rounds:
-            raise PassnavError(
-                f"{ckpt_dir / LEGACY_DATASET}: {dataset.seen} samples ever added, but last.pt "
-                f"counts {rounds} round(s) of {steps_per_round}: the run was killed between "
-                "writing the two; start it again")
-        first += 1
-    for stale in load_rounds(dataset, ckpt_dir / DATASET_DIR, rounds, first):
-        notice(f"{stale}: samples of a round after the last checkpoint (a kill before "
-               "last.pt was written); discarded, the round is collected again")
-        stale.unlink()
-
 
 def beta_at(cfg: TrainConfig, round_index: int) -> float:
     """The teacher's share of round ``round_index`` (0-based)."""
@@ -183,7 +156,7 @@ def train_dagger(request: RunRequest) -> TrainResult:
         optimizer.load_state_dict(checkpoint["optimizer"])
         done = int(checkpoint["update"])
         fit_gen.set_state(checkpoint["extra"]["fit_generator"])
-        _reload_dataset(dataset, ckpt_dir, done, d.steps_per_round)
+        reload_aggregate(dataset, ckpt_dir, done, d.steps_per_round)
         set_rng_state(checkpoint["rng"])
         state = request.state.at(done, done * d.steps_per_round, ckpt_dir / "last.pt")
     config = cfg.model_dump(mode="json")
@@ -210,7 +183,7 @@ def train_dagger(request: RunRequest) -> TrainResult:
                 if pool is not None:
                     pool.save()
                 dataset.add(obs, labels)
-                save_round(ckpt_dir / DATASET_DIR, k, obs, labels)  # before its last.pt
+                save_round(ckpt_dir / ROUNDS_DIR, k, obs, labels)  # before its last.pt
                 del obs, labels
                 t1 = time.perf_counter()
                 fit = fit_actor(policy, optimizer, dataset, d.epochs, d.batch_size, fit_gen,
