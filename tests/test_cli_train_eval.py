@@ -6,7 +6,10 @@ import json
 
 import pytest
 import torch
-from helpers import passnav
+from helpers import ROOT, passnav
+from typer.testing import CliRunner
+
+from passnav.cli import app
 
 
 def one_line_error(r, *needles):
@@ -61,26 +64,30 @@ def test_eval_refuses_bad_noise_and_empty_levels(tmp_path):
     assert r.returncode == 2
 
 
-def test_eval_step_limit_option(tmp_path):
+def test_eval_step_limit_option(tmp_path, monkeypatch):
     one_line_error(passnav("eval", "--max-steps", "soon", "--sets", "1", "--episodes", "1"),
                    "--max-steps", "soon")
-    r = passnav("eval", "--max-steps", "auto", "--levels", "levels/heldout", "--sets", "1",
-                "--episodes", "1", "--workers", "1", "--out", tmp_path / "e")
-    assert r.returncode == 0, r.stderr
+    monkeypatch.chdir(ROOT)  # in this process (the error above: a user's)
+    r = CliRunner().invoke(app, ["eval", "--max-steps", "auto", "--levels", "levels/heldout",
+                                 "--sets", "1", "--episodes", "1", "--workers", "1",
+                                 "--out", str(tmp_path / "e")])
+    assert r.exit_code == 0, r.output
     result = json.loads((tmp_path / "e.json").read_text())["results"][0]
     assert result["levels"] == "levels/heldout" and result["timeout"]["mean"] == 0.0
 
 
-def test_eval_flight_option(tmp_path):
+def test_eval_flight_option(tmp_path, monkeypatch):
     """The shipped pilot (trained in the 240 Hz Euler flight) flies it by default; --flight
     current flies today's 40 Hz exact-gain physics instead, recorded in the report."""
     one_line_error(passnav("eval", "--flight", "fast", "--sets", "1", "--episodes", "1"),
                    "--flight", "fast")
     drones = {}
-    for flight in ("trained", "current"):
-        r = passnav("eval", "--flight", flight, "--levels", "levels/main", "--sets", "1",
-                    "--episodes", "1", "--workers", "1", "--out", tmp_path / flight)
-        assert r.returncode == 0, r.stderr
+    monkeypatch.chdir(ROOT)
+    for flight in ("trained", "current"):  # in this process (the error above: a user's)
+        r = CliRunner().invoke(app, ["eval", "--flight", flight, "--levels", "levels/main",
+                                     "--sets", "1", "--episodes", "1", "--workers", "1",
+                                     "--out", str(tmp_path / flight)])
+        assert r.exit_code == 0, r.output
         data = json.loads((tmp_path / f"{flight}.json").read_text())
         assert data["meta"]["flight"] == flight
         assert data["results"][0]["success"]["mean"] == 1.0

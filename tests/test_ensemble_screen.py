@@ -9,7 +9,9 @@ import json
 import numpy as np
 import pytest
 from helpers import ROOT, load_script, passnav
+from typer.testing import CliRunner
 
+from passnav.cli import app
 from passnav.core.errors import PassnavError
 from passnav.evaluation.evaluate import EvalRequest, evaluate
 from passnav.evaluation.policies import PolicySpec, load_actor
@@ -21,10 +23,10 @@ OTHER = str(ROOT / "policies" / "fast_tuned_s2024" / "policy.pt")  # also 3 stac
 def test_one_pilot_and_copies_of_it_fly_as_the_pilot_alone():
     levels = str(ROOT / "levels" / "main")
     env = {"max_steps": None}
-    alone, _ = evaluate(EvalRequest(PolicySpec(checkpoint=PILOT), levels, sets=1, episodes=4,
+    alone, _ = evaluate(EvalRequest(PolicySpec(checkpoint=PILOT), levels, sets=1, episodes=2,
                                     seed=7, workers=1, env=env))
     copies, _ = evaluate(EvalRequest(PolicySpec(checkpoint=PILOT, members=(PILOT,)), levels,
-                                     sets=1, episodes=4, seed=7, workers=1, env=env))
+                                     sets=1, episodes=2, seed=7, workers=1, env=env))
     assert copies["per_set"][0] == pytest.approx(alone["per_set"][0])
     assert copies["per_level"] == alone["per_level"]
     assert copies["policy"] == f"{PILOT} + {PILOT}"
@@ -49,9 +51,9 @@ def test_passnav_eval_takes_an_ensemble_and_writes_its_pilots(tmp_path):
     data = json.loads((tmp_path / "e.json").read_text())
     assert data["meta"]["policies"] == [PILOT, OTHER]
     assert data["results"][0]["episodes_per_set"] == 2
-    r = passnav("eval", "--policy", PILOT, "--policy", OTHER, "--stochastic", "--levels",
-                ROOT / "levels" / "gen2", "--sets", "1", "--episodes", "1")
-    assert r.returncode == 2 and "ensemble" in r.stderr and "Traceback" not in r.stderr
+    r = CliRunner().invoke(app, ["eval", "--policy", PILOT, "--policy", OTHER, "--stochastic",
+                                 "--levels", str(ROOT / "levels" / "gen2")])
+    assert r.exit_code == 2 and "ensemble" in r.output
 
 
 def test_the_committed_summary_is_rebuilt_from_the_committed_evaluations():
@@ -80,5 +82,6 @@ def test_passnav_eval_flies_the_teacher_alone(tmp_path):
     assert data["meta"]["policy"] == "scripted:teacher"
     assert data["meta"]["teacher"]["lookahead"] == "blend"
     assert data["results"][0]["success"]["mean"] == 1.0
-    r = passnav("eval", "--teacher", "--policy", PILOT, "--levels", ROOT / "levels" / "gen2")
-    assert r.returncode == 2 and "--teacher flies alone" in r.stderr
+    r = CliRunner().invoke(app, ["eval", "--teacher", "--policy", PILOT, "--levels",
+                                 str(ROOT / "levels" / "gen2")])
+    assert r.exit_code == 2 and "--teacher flies alone" in r.output

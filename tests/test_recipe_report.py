@@ -11,7 +11,9 @@ import shutil
 
 import pytest
 from helpers import ROOT, passnav
+from typer.testing import CliRunner
 
+from passnav.cli import app
 from passnav.studies.sweep import SweepConfig, load_sweep_config
 from passnav.studies.tables import ReportSpec, rows, verdict
 
@@ -93,9 +95,9 @@ def test_the_report_reads_a_study_s_files_as_the_old_script_s(tmp_path):
 def test_passnav_report_rewrites_the_committed_files_byte_for_byte(study, data, tmp_path):
     copy = tmp_path / data.name
     shutil.copytree(data, copy)
-    r = passnav("report", study, "--data", copy)
-    assert r.returncode == 0, r.stderr
-    assert "| **min** |" in r.stdout
+    r = CliRunner().invoke(app, ["report", str(study), "--data", str(copy)])  # in this process
+    assert r.exit_code == 0, r.output
+    assert "| **min** |" in r.output
     for name in ("summary.csv", "summary.json", "summary.md", "summary.png", "curves.png"):
         assert (copy / name).read_bytes() == (data / name).read_bytes(), name
 

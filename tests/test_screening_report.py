@@ -8,8 +8,10 @@ import json
 import math
 import shutil
 
-from helpers import ROOT, passnav
+from helpers import ROOT
+from typer.testing import CliRunner
 
+from passnav.cli import app
 from passnav.studies.sweep import load_sweep_config
 from passnav.studies.tables import rows, verdict
 
@@ -44,7 +46,7 @@ def test_summary_is_rebuilt_from_the_committed_runs(monkeypatch):
 def test_passnav_report_rewrites_the_committed_screening_byte_for_byte(tmp_path):
     copy = tmp_path / "screening"
     shutil.copytree(DATA, copy)
-    r = passnav("report", STUDY, "--data", copy)
-    assert r.returncode == 0, r.stderr
+    r = CliRunner().invoke(app, ["report", str(STUDY), "--data", str(copy)])
+    assert r.exit_code == 0, r.output
     for name in ("summary.csv", "summary.json", "summary.md", "summary.png", "curves.png"):
         assert (copy / name).read_bytes() == (DATA / name).read_bytes(), name

@@ -96,11 +96,11 @@ def test_a_larger_budget_continues_the_runs(tmp_path):
     assert first[0]["steps"] == 32
     # run.snapshots keeps update 1's checkpoint; a condition evaluates it, not final.pt
     early = {"name": "early", "checkpoint": "update_0001", "levels": [LEVEL], "episodes": 1}
-    more = run_sweep(tiny_sweep(seeds=[1], workers=1, steps=64,
+    (spec,) = expand(tiny_sweep(seeds=[1], workers=1, steps=64,
                                 base={**TINY, "run.snapshots": [1]},
                                 eval={"levels": [LEVEL], "episodes": 2, "conditions": [early]}),
                      tmp_path / "s2")
-    assert more[0]["status"] == "ok", more[0].get("error")
+    assert run_one(spec)["status"] == "ok"  # in this process: no worker to start
     run = tmp_path / "s2" / "runs" / "base_s1"
     assert sorted(p.name for p in (run / "checkpoints").glob("update_*")) == ["update_0001.pt"]
     report = json.loads((run / "eval_early.json").read_text())
@@ -113,9 +113,10 @@ def test_a_larger_budget_continues_the_runs(tmp_path):
         resolve_config("fast", None, {"run.snapshots": [0]})
     # a row that continues another study's run: a copy, resumed to this sweep's budget
     source = tmp_path / "s2" / "runs" / "base_s{seed}"
-    (cont,) = run_sweep(tiny_sweep(seeds=[1], workers=1, steps=96,
-                                   rows=[{"name": "longer", "continues": str(source)}]),
-                        tmp_path / "s3")
+    (spec,) = expand(tiny_sweep(seeds=[1], workers=1, steps=96,
+                                rows=[{"name": "longer", "continues": str(source)}]),
+                     tmp_path / "s3")
+    cont = run_one(spec)  # in this process: no worker to start
     assert cont["status"] == "ok", cont.get("error")
     assert cont["steps"] == 96 and cont["budget"] == 96
     copy = tmp_path / "s3" / "runs" / "longer_s1"
@@ -148,10 +149,11 @@ def test_a_larger_budget_continues_the_runs(tmp_path):
     with pytest.raises(ValueError, match="lookahead"):
         SweepConfig.model_validate({"rows": [{"name": "t", "teacher": {"lookahead": "far"}}]})
     # several files: an ensemble (the mean of their actions), evaluated in each condition
-    (ev,) = run_sweep(SweepConfig.model_validate({
+    (spec,) = expand(SweepConfig.model_validate({
         "rows": [{"name": "pair", "policy": [str(ROOT / shipped)] * 2}], "seeds": [2024],
-        "workers": 1, "eval": {"levels": [], "conditions": [{**early, "checkpoint": "final"}]}}),
+        "eval": {"levels": [], "conditions": [{**early, "checkpoint": "final"}]}}),
         tmp_path / "s5")
+    ev = run_one(spec)
     assert set(ev["eval"]) == {f"early:{LEVEL}"} and ev["policy"].count(" + ") == 1
     report = json.loads((tmp_path / "s5" / "runs" / "pair_s2024" / "eval_early.json").read_text())
     assert report["meta"]["policy"].count("paper_s2024/policy.pt") == 2
