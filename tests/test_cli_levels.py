@@ -5,6 +5,17 @@ from __future__ import annotations
 from pathlib import Path
 
 from helpers import EXAMPLES, LEVELS, passnav
+from typer.testing import CliRunner
+
+from passnav.cli import app
+
+
+def in_process(*args):
+    """A command that succeeds, run in this process (the user's subprocess path is tested by
+    the error cases beside it)."""
+    r = CliRunner().invoke(app, [str(a) for a in args])
+    assert r.exit_code == 0, r.output
+    return r
 
 
 def tree(root: Path) -> dict[str, bytes]:
@@ -13,15 +24,13 @@ def tree(root: Path) -> dict[str, bytes]:
 
 def test_generate_twice_gives_identical_bytes_and_valid_levels(tmp_path):
     out = tmp_path / "x"
-    r = passnav("generate", "--shape", "sphere", "--count", 3, "--seed", 7, "--out", out)
-    assert r.returncode == 0, r.stderr
-    assert "level_002" in r.stdout
+    r = in_process("generate", "--shape", "sphere", "--count", 3, "--seed", 7, "--out", out)
+    assert "level_002" in r.output
     first = tree(out)
     r = passnav("generate", "--shape", "sphere", "--count", 3, "--seed", 7, "--out", out)
     assert r.returncode == 2 and "--force" in r.stderr and "Traceback" not in r.stderr
-    r = passnav("generate", "--shape", "sphere", "--count", 3, "--seed", 7, "--out", out,
-                "--force")
-    assert r.returncode == 0, r.stderr
+    in_process("generate", "--shape", "sphere", "--count", 3, "--seed", 7, "--out", out,
+               "--force")
     assert tree(out) == first
     r = passnav("levels", "validate", out)
     assert r.returncode == 0, r.stdout + r.stderr
@@ -43,9 +52,8 @@ def test_generate_shift_bounds_take_metres_or_none(tmp_path):
 
     def shifts(*flags):
         out = tmp_path / "_".join(flags or ("default",))
-        r = passnav("generate", "--walls", 8, "--seed", 6, "--count", 3, "--no-map", *flags,
-                    "--out", out)
-        assert r.returncode == 0, r.stderr
+        in_process("generate", "--walls", 8, "--seed", 6, "--count", 3, "--no-map", *flags,
+                   "--out", out)
         ys = [[w["passage"]["y"] for w in yaml.safe_load((d / "level.yaml").read_text())["walls"]]
               for d in sorted(out.iterdir())]
         return max(abs(a - b) for y in ys for a, b in zip(y, y[1:]))

@@ -97,8 +97,14 @@ def train_cmd(
     setting: docs/training.md.
     """
     preset, obs = (None if v is None else v.value for v in (preset, obs))
-    # the config first, torch later: a bad option or YAML is answered in a second
+    # the config first, torch later: a bad option, YAML or --out is answered in a second
     from passnav.training.config import resolve_resume_config, resolve_run
+
+    if not resume and out.is_dir() and any(out.iterdir()):  # train() says the same, later
+        fail(f"{out} already holds a run; resume it (--resume) or choose another output dir")
+    if resume and not (out / "config.yaml").exists():
+        fail(f"{out / 'config.yaml'}: nothing to resume (no run here; start one without "
+             "--resume)")
 
     overrides = {"run.total_timesteps": steps, "run.seed": seed, "env.frame_stack": stack,
                  "n_envs": envs, "levels": [str(p) for p in levels] if levels else None,
