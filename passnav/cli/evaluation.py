@@ -102,9 +102,7 @@ def eval_cmd(
         spec = PolicySpec(checkpoint=str(policy[0]), precision=precision,
                           members=tuple(map(str, policy[1:])))
         env = check_policy_matches(spec.checkpoint, overrides)
-    for member in spec.members:  # the ensemble flies the first pilot's env
-        check_policy_matches(member, {"frame_stack": env["frame_stack"]})
-    if spec.members and stochastic:
+    if spec.members and stochastic:  # (evaluate checks the members' frame stack)
         fail("--stochastic: an ensemble flies the mean of its pilots' deterministic actions")
     ensure_levels(levels)
     summaries = []

@@ -331,26 +331,20 @@ def _evaluate_policy_row(spec: RunSpec, out: Path) -> dict[str, Any]:
     if result_path.exists():
         return json.loads(result_path.read_text())
     if spec.teacher is not None:
-        out.mkdir(parents=True, exist_ok=True)
-        result = {"name": spec.name, "row": spec.row, "seed": spec.seed, "status": "ok",
-                  "algo": "teacher", "teacher": spec.teacher, "budget": None, "out": str(out),
-                  "eval": _evaluations(spec, out, PolicySpec(scripted="teacher",
-                                                             teacher=spec.teacher))}
-        atomic_write_bytes(result_path, json.dumps(result, indent=1).encode())
-        return result
-    for path in spec.policy:
-        if not Path(path).is_file():
-            raise PassnavError(f"rows policy: {path}: no such file")
-    policy = Path(spec.policy[0])
-    conf = policy_config(policy) if policy.suffix == ".pt" else {}
-    env = conf.get("env", {})
+        policy = PolicySpec(scripted="teacher", teacher=spec.teacher)
+        about: dict[str, Any] = {"algo": "teacher", "teacher": spec.teacher}
+    else:
+        for path in spec.policy:
+            if not Path(path).is_file():
+                raise PassnavError(f"rows policy: {path}: no such file")
+        policy = PolicySpec(spec.policy[0], members=spec.policy[1:])
+        conf = policy_config(spec.policy[0]) if spec.policy[0].endswith(".pt") else {}
+        env = conf.get("env", {})
+        about = {"algo": conf.get("algo", "ppo" if conf else None), "policy": policy.label(),
+                 "frame_stack": env.get("frame_stack"), "obs_mode": env.get("obs_mode", "gray")}
     out.mkdir(parents=True, exist_ok=True)
-    result = {
-        "name": spec.name, "row": spec.row, "seed": spec.seed, "status": "ok",
-        "algo": conf.get("algo", "ppo" if conf else None), "policy": " + ".join(spec.policy),
-        "frame_stack": env.get("frame_stack"), "obs_mode": env.get("obs_mode", "gray"),
-        "budget": None, "out": str(out),
-        "eval": _evaluations(spec, out, PolicySpec(str(policy), members=spec.policy[1:]))}
+    result = {"name": spec.name, "row": spec.row, "seed": spec.seed, "status": "ok", **about,
+              "budget": None, "out": str(out), "eval": _evaluations(spec, out, policy)}
     atomic_write_bytes(result_path, json.dumps(result, indent=1).encode())
     return result
 
@@ -371,8 +365,11 @@ def _evaluations(spec: RunSpec, out: Path, policy: Any) -> dict[str, Any]:
         checkpoint = cond.get("checkpoint", "final")
         this = policy
         if checkpoint != "final":
-            path = Path(policy.checkpoint or "teacher").with_stem(checkpoint)
-            if policy.checkpoint is None or not path.exists():
+            if policy.checkpoint is None:
+                raise PassnavError(f"eval.conditions {cond['name']}: checkpoint {checkpoint}: "
+                                   "the teacher has no checkpoints")
+            path = Path(policy.checkpoint).with_stem(checkpoint)
+            if not path.exists():
                 raise PassnavError(f"eval.conditions {cond['name']}: {path} does not exist (a "
                                    "snapshot needs its update in run.snapshots)")
             this = replace(policy, checkpoint=str(path))
@@ -382,15 +379,13 @@ def _evaluations(spec: RunSpec, out: Path, policy: Any) -> dict[str, Any]:
 
 def _evaluate(policy: Any, overrides: dict, levels: str, out: Path, sets: int, episodes: int,
               seed: int) -> dict[str, Any]:
-    """One evaluation (one worker) of ``policy`` on ``levels`` (placeholders filled): a
-    checkpoint flies the env it was trained in, with ``overrides``; the teacher, the env
-    of ``overrides``."""
-    from passnav.evaluation.evaluate import EvalRequest, check_policy_matches, evaluate
+    """One evaluation (one worker) of ``policy`` on ``levels`` (placeholders filled); a
+    checkpoint flies the env it was trained in with ``overrides`` (``evaluate`` merges them),
+    the teacher the env of ``overrides``."""
+    from passnav.evaluation.evaluate import EvalRequest, evaluate
 
-    env = (check_policy_matches(policy.checkpoint, overrides) if policy.checkpoint
-           else overrides)
     summary, _ = evaluate(EvalRequest(policy, _placeholders(levels, out), sets=sets,
-                                      episodes=episodes, seed=seed, workers=1, env=env))
+                                      episodes=episodes, seed=seed, workers=1, env=overrides))
     return summary
 
 

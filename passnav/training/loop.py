@@ -57,7 +57,7 @@ RUN_STATE = "last.json"
 RUN_STATE_FORMAT = "passnav-run-state-v1"
 #: ``save(name, path)``: write the algorithm's checkpoint ``name`` (last | best | final) at
 #: ``path`` (``checkpoints/{name}{suffix}``), atomically.
-Saver = Callable[[str, Path], Any]
+Saver = Callable[[str, Path], None]
 
 
 @dataclass
@@ -211,7 +211,8 @@ class TrainingLoop:
 
     def save_last(self, update: int, global_step: int) -> Path:
         """Write ``last`` and then the run state ``last.json`` that points at it."""
-        path = self.save("last", self.path("last")) or self.path("last")
+        path = self.path("last")
+        self.save("last", path)
         self.state = RunState(update, global_step, self.best.best)
         atomic_write_bytes(self.ckpt_dir / RUN_STATE, json.dumps(
             {"format": RUN_STATE_FORMAT, "algo": self.cfg.algo, "checkpoint": path.name,
@@ -232,8 +233,9 @@ class TrainingLoop:
         curves; the run's :class:`TrainResult`."""
         if (self.state.update, self.state.global_step) != (update, global_step):
             self.save_last(update, global_step)
-        final = self.save("final", self.path("final")) or self.path("final")
+        final = self.path("final")
+        self.save("final", final)
         self.close()
         plot_training_curves(self.out_dir / "metrics.csv", self.out_dir / "training_curves.png")
-        return TrainResult(self.out_dir, global_step, update, Path(final), self.best.best)
+        return TrainResult(self.out_dir, global_step, update, final, self.best.best)
 
