@@ -111,6 +111,6 @@ def test_a_report_that_names_no_evaluation_of_the_study_fails_in_one_line(tmp_pa
     with pytest.raises(ValueError, match="'gen9' is not a test"):
         ReportSpec(title="t", tests=[{"name": "m", "eval": "a:x", "bar": 0.9}],
                    breakdown="gen9")
-    r = passnav("report", ROOT / "experiments" / "curriculum" / "study.yaml")
+    r = passnav("report", ROOT / "experiments" / "ablation" / "study.yaml")
     assert r.returncode == 2 and "no report: section" in r.stderr
     assert len(r.stderr.strip().splitlines()) == 1

@@ -2,7 +2,8 @@
 
 Every committed run trained the full 100k steps in the flight of its config, was evaluated
 on main, gen1 and gen2 with 3 sets of 100 episodes, and the committed table is what
-:mod:`passnav.studies.compare` makes of the committed runs (``experiments/table2/collect.py``).
+:mod:`passnav.studies.compare` makes of the committed runs (``passnav report
+experiments/table2/report.yaml``, which also writes summary.* byte for byte).
 """
 
 from __future__ import annotations
@@ -10,10 +11,14 @@ from __future__ import annotations
 import json
 
 import pytest
-from helpers import ROOT, load_script
+from helpers import ROOT
+from typer.testing import CliRunner
 
+from passnav.cli import app
 from passnav.core.files import read_yaml
 from passnav.studies.compare import aggregate
+from passnav.studies.sweep import load_report
+from passnav.studies.tables import compare_results, rows
 
 DATA = ROOT / "docs" / "data" / "table2_100k"
 RESULTS = sorted((DATA / "per_run").glob("*/*/result.json"))
@@ -47,14 +52,22 @@ def test_each_run_is_a_full_budget_run_evaluated_3_x_100(path):
     assert int(rows[-1].split(",")[1]) == result["steps"]  # the last logged global step
 
 
-def test_the_committed_table_is_the_aggregate_of_the_committed_runs():
-    collect = load_script("collect", "experiments/table2")
-    assert collect.DEST.as_posix() == "docs/data/table2_100k"
-    results = collect.committed_results()
+def test_the_committed_table_is_the_aggregate_of_the_committed_runs(monkeypatch, tmp_path):
+    monkeypatch.chdir(ROOT)  # the report's sources are named from the repository root
+    spec, publish, conditions, _ = load_report(ROOT / "experiments" / "table2" / "report.yaml")
+    assert publish.as_posix() == "docs/data/table2_100k"
+    results = compare_results(rows(spec, None, conditions))
     assert len(results) == len(RESULTS)
+    assert {r["row"] for r in results} >= {"paper: PPO-3", "pilot_ppo: PPO-3", "offpolicy: SAC"}
     table = json.loads((DATA / "compare.json").read_text())
     # compared as JSON text: a NaN (a loss SB3 did not log) equals itself there
     assert json.dumps(aggregate(results), sort_keys=True) == json.dumps(table, sort_keys=True)
+    r = CliRunner().invoke(app, ["report", "experiments/table2/report.yaml", "--data",
+                                 str(tmp_path)])
+    assert r.exit_code == 0, r.output
+    for name in ("summary.csv", "summary.json", "summary.md", "summary.png", "curves.png",
+                 "compare.json", "compare.csv", "compare.md", "compare_curves.png"):
+        assert (tmp_path / name).read_bytes() == (DATA / name).read_bytes(), name
 
 
 def test_the_off_policy_rows_are_the_recipe_and_the_first_rows_are_kept():

@@ -9,7 +9,7 @@
 # deterministically on levels/main, gen1, gen2 over 10 sets x 100 episodes (seed 0).
 #   passnav sweep --config experiments/ablation/study.yaml --out runs/ablation --workers 1
 #   passnav sweep ... with seeds: [2025] (the second seed of no_reward_scale)
-#   python experiments/ablation/report.py        # the table: docs/data/ablation/summary.*
+#   passnav report experiments/ablation/report.yaml   # the table: docs/data/ablation/summary.*
 # Resumable: finished runs and evaluations are skipped, interrupted runs resume.
 preset: fast
 base:

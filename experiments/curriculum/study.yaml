@@ -5,7 +5,7 @@
 # levels/main, gen1, gen2 and 100 fresh held-out corridors (both shapes, the full offset range,
 # seed 9000, which no run trains on), and on levels/main at 15 % image noise.
 #   passnav sweep --config experiments/curriculum/study.yaml --out runs/curriculum --workers 1
-#   python experiments/curriculum/report.py runs/curriculum/runs   # docs/data/curriculum.*
+#   passnav report experiments/curriculum/study.yaml   # docs/data/curriculum/summary.*
 # Resumable: finished runs and evaluations are skipped, interrupted runs resume.
 preset: fast
 config: experiments/curriculum/base.yaml
@@ -27,3 +27,17 @@ eval:
     - {name: sets, levels: [levels/main, levels/gen1, levels/gen2, "{sweep}/levels/heldout_s9000"],
        episodes: 100}
     - {name: noise15, levels: [levels/main], episodes: 100, noise: 0.15}
+# Each finished run's small files go to docs/data/curriculum/ARM_sSEED/ (the committed
+# docs/data/curriculum.{csv,json} came before: their runs' files were never committed), and
+# `passnav report experiments/curriculum/study.yaml` tabulates them there.
+publish: docs/data/curriculum
+report:
+  title: Curriculum (fixed vs ladder vs PLR vs random), 100k steps
+  training: true
+  metrics: [collision]
+  tests:
+    - {name: main, eval: "sets:levels/main"}
+    - {name: gen1, eval: "sets:levels/gen1"}
+    - {name: gen2, eval: "sets:levels/gen2"}
+    - {name: heldout, eval: "sets:{sweep}/levels/heldout_s9000", label: "held-out 100"}
+    - {name: noise15, eval: "noise15:levels/main", label: "main, 15 % noise"}

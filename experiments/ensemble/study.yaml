@@ -4,12 +4,13 @@
 # episode k seeded k, each corridor's own step limit (max_steps: auto).
 #   passnav sweep --config experiments/recipe/study.yaml --out runs/recipe --workers 1
 #   passnav sweep --config experiments/ensemble/study.yaml --out runs/ensemble --workers 2
-#   python experiments/ensemble/report.py      # the table (docs/data/ensemble/summary.*)
+#   passnav report experiments/ensemble/report.yaml   # the table (docs/data/ensemble/summary.*)
 # The recipe study keeps the checkpoints after updates 61, 74 and 86 (125k / 152k / 176k
 # steps) that the own-checkpoint rows average; its third seed for them, 2027, is the recipe
 # study with seeds: [2027]. The committed files (docs/data/ensemble/*.json) were written by the
 # shell scripts this replaced (experiments/ensemble/run*.sh, evaluate_ensemble.py), one JSON
-# per ensemble; a rerun writes RUN/eval_NAME.json per condition instead.
+# per ensemble; a rerun writes RUN/eval_NAME.json per condition instead (report.yaml says
+# how a source reads them).
 rows:
   - name: seeds3  # the three recipe seeds' final pilots
     policy: [policies/plr_reward1_s2024/policy.pt, runs/recipe/runs/control_s2025/checkpoints/final.pt,

@@ -8,7 +8,7 @@
 #   passnav robustness --policy policies/paper_s2024/policy.pt --noise 0.05 --noise 0.1 \
 #     --noise 0.15 --levels levels/main --sets 10 --episodes 100 --out policies/paper_s2024/noise
 #   passnav bench --out docs/data/bench_cpu
-#   python experiments/paper/results_tables.py eval runs/paper/runs/paper_s2024/eval_25x100.json
+#   passnav report experiments/paper/report.yaml   # the table, beside the paper's figures
 rows:
   - {name: paper, policy: "policies/paper_s{seed}/policy.pt"}
 seeds: [2024]

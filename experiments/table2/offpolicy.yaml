@@ -20,3 +20,5 @@ eval:
   episodes: 100
   sets: 3
 backend: local
+# each finished run's small files go to the table's folder (experiments/table2/report.yaml)
+publish: docs/data/table2_100k/per_run/offpolicy_shared_cnn

@@ -215,31 +215,28 @@ def report_cmd(
 ) -> None:
     """Write a study's table and figures, or rewrite a sweep's seed table.
 
-    STUDY.yaml: from its run folders in its publish directory, write
-    summary.{csv,json,md,png} and curves.png there (every seed per test, the mean, the
-    minimum, the bars) and print the table. SWEEP_DIR: rewrite seeds.{json,csv,md}
-    from sweep.json alone. The same files give the same bytes, so a committed table can
-    be checked.
+    STUDY.yaml: from its run folders in its publish directory (and the folders its
+    report.sources name), write summary.{csv,json,md,png} and curves.png there (every
+    seed per test, the mean, the minimum, the bars) and print the table. A YAML of
+    publish: and report: alone tabulates other studies' runs. SWEEP_DIR: rewrite
+    seeds.{json,csv,md} from sweep.json alone. The same files give the same bytes, so
+    a committed table can be checked.
     """
     import json
 
     if target.is_file():
-        from passnav.studies.sweep import expand, load_sweep_config
+        from passnav.studies.sweep import load_report
         from passnav.studies.tables import write_report
 
         try:
-            cfg = load_sweep_config(target)
+            spec, publish, conditions, names = load_report(target)
         except PassnavError as exc:
             fail(str(exc))
-        if cfg.report is None:
-            fail(f"{target}: no report: section (a study's table spec)")
-        folder = data or Path(cfg.publish)
-        if not folder.is_dir():
+        folder = data or publish
+        if names and not folder.is_dir():
             fail(f"--data {folder}: no such directory (run the study first)")
-        conditions = {c.name: c.model_dump() for c in cfg.eval.conditions}
-        names = {spec.name for spec in expand(cfg, "runs")}  # the study's own run folders
         try:
-            md, written = write_report(cfg.report, folder, conditions, names)
+            md, written = write_report(spec, folder, conditions, names)
         except PassnavError as exc:
             fail(str(exc))
         typer.echo(md)  # unwrapped: Markdown to paste

@@ -91,11 +91,11 @@ def table_csv(rows: list[dict[str, Any]]) -> bytes:
 
 
 def write_summary(folder: str | Path, rows: list[dict[str, Any]], payload: Any,
-                  figures: dict[str, bytes]) -> None:
-    """A report's files in ``folder``, each atomically: ``summary.csv`` (:func:`table_csv` of
-    ``rows``), ``summary.json`` (``payload``, indented) and each ``{file name: PNG bytes}``."""
+                  figures: dict[str, bytes], stem: str = "summary") -> None:
+    """A report's files in ``folder``, each atomically: ``STEM.csv`` (:func:`table_csv` of
+    ``rows``), ``STEM.json`` (``payload``, indented) and each ``{file name: PNG bytes}``."""
     folder = Path(folder)
-    atomic_write_bytes(folder / "summary.csv", table_csv(rows))
-    atomic_write_bytes(folder / "summary.json", json.dumps(payload, indent=1).encode())
+    atomic_write_bytes(folder / f"{stem}.csv", table_csv(rows))
+    atomic_write_bytes(folder / f"{stem}.json", json.dumps(payload, indent=1).encode())
     for name, png in figures.items():
         atomic_write_bytes(folder / name, png)

@@ -203,7 +203,8 @@ class SweepConfig(StrictModel):
             conditions = {c.name: c.levels for c in self.eval.conditions}
             for test in self.report.tests:
                 name, levels = test.eval.split(":", 1)
-                if levels not in conditions.get(name, ()):
+                if levels not in conditions.get(name, ()) \
+                        and name not in self.report.source_conditions():
                     raise ValueError(f"report.tests {test.name}: {test.eval!r} is not an "
                                      "evaluation of eval.conditions (CONDITION:LEVELS)")
             if self.publish is None:
@@ -638,3 +639,28 @@ def publish_run(run: Path, sweep_out: Path, to: Path) -> None:
 def load_sweep_config(path: str | Path) -> SweepConfig:
     """A SweepConfig from YAML (unknown keys and bad values fail with one line)."""
     return load_yaml_model(SweepConfig, path)
+
+
+class ReportFile(StrictModel):
+    """A table of other studies' runs alone (no training, no evaluation of its own): the
+    directory its files go to and its ``report:`` (whose rows are ``sources``)."""
+
+    publish: str = Field(description="Where FILE.{csv,json,md,png} go.")
+    report: ReportSpec
+
+
+def load_report(path: str | Path) -> tuple[ReportSpec, Path, dict[str, dict], set[str]]:
+    """``(spec, publish directory, the study's conditions, its own run folders' names)`` of
+    a study YAML with ``report:``, or of a :class:`ReportFile` (no conditions, no runs of its
+    own). Raises PassnavError (one line) on a bad file or a YAML without ``report:``."""
+    from passnav.core.files import read_yaml
+
+    raw = read_yaml(path)
+    if isinstance(raw, dict) and raw and set(raw) <= {"publish", "report"}:
+        rep = load_yaml_model(ReportFile, path)
+        return rep.report, Path(rep.publish), {}, set()
+    cfg = load_sweep_config(path)
+    if cfg.report is None:
+        raise PassnavError(f"{path}: no report: section (a study's table spec)")
+    return (cfg.report, Path(cfg.publish), {c.name: c.model_dump() for c in cfg.eval.conditions},
+            {spec.name for spec in expand(cfg, "runs")})

@@ -18,16 +18,24 @@ as ``eval_CONDITION.json`` (``passnav sweep``); runs made by the shell scripts t
 replaced hold it as ``CONDITION.json``, ``snapshots/CONDITION_SET.json`` or, for a
 noise condition, ``noise_SETSx100/robustness.json`` (``passnav noise-test``), and are read
 too, so the committed tables regenerate from the committed files.
+
+A table may also hold rows from outside the study (``sources:``: other studies' published
+runs, shipped policies, a teacher's evaluation), each from the evaluation files it names,
+joined in order; a test may take the first N episodes of them (``episodes:``) or one noise
+level of a robustness file (``noise:``); ``references:`` are fixed figures (the paper's)
+printed and drawn beside. A report of sources alone is a YAML of ``publish:`` and
+``report:`` (e.g. ``experiments/ablation/report.yaml``).
 """
 
 from __future__ import annotations
 
 import csv
+import itertools
 import json
 import math
 import re
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 from pydantic import Field, model_validator
 
@@ -44,6 +52,38 @@ class ReportTest(StrictModel):
     bar: float | None = Field(None, ge=0, le=1,
                               description="The bar the minimum over seeds must meet (optional).")
     label: str | None = Field(None, description="The figure's tick label (default: name).")
+    episodes: int | None = Field(
+        None, ge=1, description="Only the first N episodes of the evaluation (whole sets or "
+        "files; a row with fewer has no figure here). Default: all of them.")
+    noise: float | None = Field(None, ge=0, le=1, description="The result at this image "
+                                "noise, of a source's file that holds several (robustness).")
+
+
+class ReportSource(StrictModel):
+    """Rows from run folders outside the study's own: other studies' published runs, a
+    shipped policy's folder, a folder of evaluation files."""
+
+    row: str = Field("{name}", description="The row's name; {name} is the folder's name "
+                     "without its _sSEED.")
+    runs: list[str] = Field(min_length=1, description="Run folders: paths or glob patterns, "
+                            "relative to the working directory.")
+    files: dict[str, list[str]] = Field(
+        default_factory=dict, description="Per CONDITION of a test: the files of the folder "
+        "that hold it (passnav eval JSON, a robustness.json, a sweep's result.json), joined "
+        "in order. A condition not named is found as in the study's own folders.")
+    seed: int | None = Field(None, description="The seed of a folder whose name has none.")
+
+
+class ReportReference(StrictModel):
+    """A row of fixed figures (e.g. the paper's), printed and drawn beside the runs."""
+
+    row: str = Field(description="The row's name, e.g. 'paper (Table 3)'.")
+    values: dict[str, float] = Field(min_length=1, description="Per test name (or "
+                                     "final_rollout_success): the figure.")
+
+
+#: The figures besides success a report can tabulate (``metrics:``).
+METRICS = ("collision", "timeout", "length", "reward")
 
 
 class ReportSpec(StrictModel):
@@ -63,6 +103,20 @@ class ReportSpec(StrictModel):
     baseline: str | None = Field(None, description="A study row (e.g. control): every other "
                                  "run gets TEST_vs_BASELINE, its success minus the baseline's "
                                  "at the same seed.")
+    sources: list[ReportSource] = Field(
+        default_factory=list, description="Rows from outside the study's own run folders, "
+        "after them, in order.")
+    references: list[ReportReference] = Field(
+        default_factory=list, description="Rows of fixed figures (the paper's), last.")
+    training: bool = Field(False, description="Add each run's final rollout success and its "
+                           "logged training minutes (the sum of its metrics' phase columns).")
+    metrics: list[Literal["collision", "timeout", "length", "reward"]] = Field(
+        default_factory=list, description="A table per figure besides success.")
+    compare: bool = Field(False, description="Also write passnav compare's table "
+                          "(compare.{json,csv,md}, compare_curves.png) of the rows' result.json.")
+    file: str = Field("summary", pattern=r"^[A-Za-z0-9_.-]+$", description="The stem of the "
+                      "files written: FILE.{csv,json,md,png} (and FILE_curves.png; "
+                      "summary: curves.png).")
 
     @model_validator(mode="after")
     def _tests_named(self) -> ReportSpec:
@@ -70,7 +124,16 @@ class ReportSpec(StrictModel):
         for key in (*self.weak_corridors, self.breakdown, self.over_training):
             if key is not None and key not in names:
                 raise ValueError(f"{key!r} is not a test (tests: {', '.join(names)})")
+        for ref in self.references:
+            for key in ref.values:
+                if key not in (*names, "final_rollout_success"):
+                    raise ValueError(f"references {ref.row}: {key!r} is not a test (tests: "
+                                     f"{', '.join(names)})")
         return self
+
+    def source_conditions(self) -> set[str]:
+        """The conditions the sources name files for."""
+        return {c for src in self.sources for c in src.files}
 
 
 def _run_folders(data: Path, names: set[str] | None = None) -> list[tuple[Path, str, int]]:
@@ -82,6 +145,39 @@ def _run_folders(data: Path, names: set[str] | None = None) -> list[tuple[Path, 
         m = re.fullmatch(r"(.*?)_?s(\d+)", run.name)
         if m:
             out.append((run, m.group(1), int(m.group(2))))
+    return out
+
+
+def _source_folders(source: ReportSource) -> list[tuple[Path, str, int | None]]:
+    """``(folder, row name, seed)`` of a source's folders, pattern by pattern, each in name
+    order; the seed from ``NAME_sSEED`` or ``sSEED``, else the source's."""
+    out = []
+    for pattern in source.runs:
+        folders = (sorted(p for p in Path().glob(pattern) if p.is_dir())
+                   if any(c in pattern for c in "*?[") else [Path(pattern)])
+        for run in folders:
+            if not run.is_dir():
+                raise PassnavError(f"report.sources {source.row}: {run}: no such directory")
+            m = re.fullmatch(r"(.*?)_?s(\d+)", run.name)
+            name, seed = (m.group(1), int(m.group(2))) if m else (run.name, source.seed)
+            out.append((run, source.row.format(name=name), seed))
+    return out
+
+
+def _results(path: Path) -> list[dict]:
+    """The results of an evaluation file: ``passnav eval`` / ``robustness`` JSON as they are;
+    a sweep or compare ``result.json`` as one result per level set (mean and std only)."""
+    data = json.loads(path.read_text())
+    if "results" in data:
+        return data["results"]
+    out = []
+    for key, ev in data.get("eval", {}).items():
+        out.append({"levels": key.split(":", 1)[-1], "sets": ev.get("sets", 1),
+                    "success": {"mean": ev["success_rate"],
+                                "std": ev.get("success_std_over_sets", math.nan)},
+                    **{m: {"mean": ev[f"{m}_rate" if m in ("collision", "timeout") else m]}
+                       for m in METRICS
+                       if (f"{m}_rate" if m in ("collision", "timeout") else m) in ev}})
     return out
 
 
@@ -98,12 +194,120 @@ def find_result(run: Path, evaluation: str, conditions: dict[str, dict]) -> dict
         if not path.is_file():
             continue
         for result in json.loads(path.read_text())["results"]:
-            if result.get("levels") != levels:
+            if not same_levels(result.get("levels", ""), levels):
                 continue
             if path.name == "robustness.json" and result.get("noise") != cond.get("noise"):
                 continue
             return result
     return None
+
+
+def same_levels(flown: str, named: str) -> bool:
+    """Whether a result's level set ``flown`` is the test's ``named`` one; a study's own set
+    ``{sweep}/levels/NAME`` is flown as ``SWEEP_OUT/levels/NAME``."""
+    if named.startswith("{sweep}/"):
+        return flown.endswith(named.removeprefix("{sweep}"))
+    return flown == named
+
+
+def _value(result: dict, key: str) -> float | None:
+    v = result.get(key)
+    return v["mean"] if isinstance(v, dict) else v
+
+
+def _chunks(result: dict) -> list[dict] | None:
+    """A result's blocks of episodes in order: its sets (``passnav eval``), or the whole
+    result as one block (an ensemble's file: one success over N episodes); None when only
+    the mean is known (a result.json)."""
+    if "per_set" in result:
+        return [{"episodes": result["episodes_per_set"], **s} for s in result["per_set"]]
+    if isinstance(result.get("success"), (int, float)):
+        return [{"episodes": result["episodes"],
+                 **{k: result[k] for k in ("success", *METRICS) if k in result}}]
+    return None
+
+
+def _merge_per_level(parts: list[dict]) -> dict:
+    """Per-corridor figures of several evaluations of the same corridors, as one."""
+    out: dict[str, dict] = {}
+    for part in parts:
+        for name, lv in part.items():
+            o = out.setdefault(name, {"episodes": 0, "wins": 0.0, "failed_after_passages": {}})
+            o["episodes"] += lv["episodes"]
+            o["wins"] += lv["success"] * lv["episodes"]
+            for k, n in lv.get("failed_after_passages", {}).items():
+                o["failed_after_passages"][k] = o["failed_after_passages"].get(k, 0) + n
+    return {name: {"episodes": o["episodes"], "success": o["wins"] / o["episodes"],
+                   "failed_after_passages": o["failed_after_passages"]}
+            for name, o in sorted(out.items())}
+
+
+def select(run: Path, test: ReportTest, conditions: dict[str, dict],
+           files: dict[str, list[str]] | None = None) -> dict | None:
+    """A test's figures in a run folder, or None: ``success``, ``std`` (over sets; NaN where
+    the blocks differ in size), ``sets``, ``levels``, ``per_level`` (None when unknown) and
+    each of :data:`METRICS` found. The study's own files (:func:`find_result`), or the
+    source's ``files`` of the test's condition joined in order; then the first
+    ``test.episodes`` episodes."""
+    name, levels = test.eval.split(":", 1)
+    if files and name in files:
+        found = []
+        for f in files[name]:
+            path = run / f
+            if not path.is_file():
+                return None
+            found += [r for r in _results(path) if same_levels(r.get("levels", ""), levels)
+                      and (r.get("noise") or 0.0) == (test.noise or 0.0)]
+    else:
+        one = find_result(run, test.eval, conditions)
+        found = [] if one is None else [one]
+    if not found:
+        return None
+    if len(found) == 1 and test.episodes is None:  # a result as it is (the committed tables)
+        r = found[0]
+        return {"success": r["success"]["mean"] if isinstance(r["success"], dict)
+                else r["success"],
+                "std": r["success"]["std"] if isinstance(r["success"], dict) else 0.0,
+                "sets": r.get("sets", 1), "levels": r["levels"],
+                "per_level": r.get("per_level") or _legacy_per_level(run, r["levels"]),
+                **{m: _value(r, m) for m in METRICS if _value(r, m) is not None}}
+    blocks: list[dict] = []
+    whole: list[dict | None] = []  # the per-corridor figures of each result taken whole
+    for r in found:
+        chunks = _chunks(r)
+        if chunks is None:
+            return None  # a mean alone does not join nor split
+        take = chunks
+        if test.episodes is not None:
+            room = test.episodes - sum(c["episodes"] for c in blocks)
+            take, n = [], 0
+            for c in chunks:
+                if n >= room:
+                    break
+                take.append(c)
+                n += c["episodes"]
+        blocks += take
+        whole.append(r.get("per_level") if len(take) == len(chunks) else None)
+        if test.episodes is not None and sum(c["episodes"] for c in blocks) >= test.episodes:
+            break
+    episodes = sum(c["episodes"] for c in blocks)
+    if test.episodes is not None and episodes != test.episodes:
+        return None  # fewer episodes than asked, or not on a block's end
+    rates = [c["success"] for c in blocks]
+    same = len({c["episodes"] for c in blocks}) == 1
+    out = {"success": sum(c["success"] * c["episodes"] for c in blocks) / episodes,
+           "std": float(_std(rates)) if same else math.nan, "sets": len(blocks),
+           "levels": levels,
+           "per_level": _merge_per_level(whole) if whole and all(whole) else None}
+    for m in METRICS:
+        if all(m in c for c in blocks):
+            out[m] = sum(c[m] * c["episodes"] for c in blocks) / episodes
+    return out
+
+
+def _std(values: list[float]) -> float:
+    mean = sum(values) / len(values)
+    return math.sqrt(sum((v - mean) ** 2 for v in values) / len(values))
 
 
 def weak_corridors(per_level: dict, below: float = 0.8) -> dict:
@@ -118,59 +322,21 @@ def weak_corridors(per_level: dict, below: float = 0.8) -> dict:
     return {"flown": len(per_level), "below": below, "weak": len(weak), "worst": worst}
 
 
-def rows(spec: ReportSpec, data: Path, conditions: dict[str, dict],
+def rows(spec: ReportSpec, data: Path | None, conditions: dict[str, dict],
          names: set[str] | None = None) -> list[dict[str, Any]]:
-    """One dict per run folder with a test (``names``: only these folders): success
-    mean/std and sets per test, steps, the breakdowns, the training cost and the success
-    over training."""
-    from passnav.evaluation.breakdown import (
-        success_by_narrowest_passage,
-        success_by_shade_pattern,
-        success_by_walls,
-    )
-
+    """One dict per run folder with a test (``names``: only these folders of ``data``; then
+    the sources' folders): success mean/std and sets per test, steps, the breakdowns, the
+    training cost and the success over training."""
     snapshots = _snapshot_conditions(spec, conditions)
     out = []
-    for run, name, seed in _run_folders(data, names):
-        row: dict[str, Any] = {"name": name, "seed": seed}
-        steps_at: dict[int, int] = {}  # update -> env steps after it
-        if (run / "metrics.csv").is_file():
-            with (run / "metrics.csv").open(newline="") as f:
-                steps_at = {int(m["update"]): int(float(m["global_step"]))
-                            for m in csv.DictReader(f)}
-            row["steps"] = steps_at[max(steps_at)]
-        found = False
-        for test in spec.tests:
-            r = find_result(run, test.eval, conditions)
-            if r is None:
-                continue
-            found = True
-            key = test.name
-            row[f"{key}_success"], row[f"{key}_std"] = r["success"]["mean"], r["success"]["std"]
-            row[f"{key}_sets"] = r["sets"]
-            per_level = r.get("per_level") or _legacy_per_level(run, r["levels"])
-            if key in spec.weak_corridors and per_level:
-                row[f"{key}_corridors"] = weak_corridors(per_level)
-            if key == spec.breakdown and per_level:
-                for by, breakdown in (("walls", success_by_walls),
-                                      ("shade_pattern", success_by_shade_pattern),
-                                      ("narrowest_passage", success_by_narrowest_passage)):
-                    row[f"{key}_success_by_{by}"] = breakdown(per_level, Path(r["levels"]))
-        if not found:
-            continue
-        if (run / "train_time.json").is_file():
-            cost = json.loads((run / "train_time.json").read_text())
-            row["train_cpu_min"] = round((cost["train_cpu_s"] + cost["train_sys_s"]) / 60, 1)
-            row["train_wall_min"] = round(cost["train_wall_s"] / 60, 1)
-        points = []
-        for update, evaluation in snapshots:
-            r = find_result(run, evaluation, conditions)
-            if r is not None and update in steps_at:
-                points.append([steps_at[update], r["success"]["mean"]])
-        if points and f"{spec.over_training}_success" in row:
-            row[f"{spec.over_training}_over_training"] = sorted(points) + [
-                [row.get("steps", 0), row[f"{spec.over_training}_success"]]]
-        out.append(row)
+    folders = [(run, name, seed, None) for run, name, seed in
+               (_run_folders(data, names) if data is not None else [])]
+    folders += [(run, name, seed, src) for src in spec.sources
+                for run, name, seed in _source_folders(src)]
+    for run, name, seed, src in folders:
+        row = _row(spec, run, name, seed, conditions, src, snapshots)
+        if row is not None:
+            out.append(row)
     if spec.baseline is not None:
         base = {r["seed"]: r for r in out if r["name"] == spec.baseline}
         for r in out:
@@ -179,6 +345,70 @@ def rows(spec: ReportSpec, data: Path, conditions: dict[str, dict],
                 if r["name"] != spec.baseline and b is not None and f"{test.name}_success" in r:
                     r[f"{test.name}_vs_{spec.baseline}"] = r[f"{test.name}_success"] - b
     return out
+
+
+def _row(spec: ReportSpec, run: Path, name: str, seed: int | None,
+         conditions: dict[str, dict], src: ReportSource | None,
+         snapshots: list[tuple[int, str]]) -> dict[str, Any] | None:
+    """One run folder's row, or None when it holds no test."""
+    from passnav.evaluation.breakdown import (
+        success_by_narrowest_passage,
+        success_by_shade_pattern,
+        success_by_walls,
+    )
+
+    row: dict[str, Any] = {"name": name, "seed": seed}
+    if src is not None:
+        row["folder"] = run.as_posix()
+    steps_at: dict[int, int] = {}  # update -> env steps after it
+    metrics: list[dict[str, str]] = []
+    if (run / "metrics.csv").is_file():
+        with (run / "metrics.csv").open(newline="") as f:
+            metrics = list(csv.DictReader(f))
+        steps_at = {int(m["update"]): int(float(m["global_step"])) for m in metrics}
+        row["steps"] = steps_at[max(steps_at)]
+    found = False
+    for test in spec.tests:
+        r = select(run, test, conditions, src.files if src is not None else None)
+        if r is None:
+            continue
+        found = True
+        key = test.name
+        row[f"{key}_success"], row[f"{key}_std"] = r["success"], r["std"]
+        row[f"{key}_sets"] = r["sets"]
+        for m in spec.metrics:
+            if m in r:
+                row[f"{key}_{m}"] = r[m]
+        per_level = r["per_level"]
+        if key in spec.weak_corridors and per_level:
+            row[f"{key}_corridors"] = weak_corridors(per_level)
+        if key == spec.breakdown and per_level:
+            for by, breakdown in (("walls", success_by_walls),
+                                  ("shade_pattern", success_by_shade_pattern),
+                                  ("narrowest_passage", success_by_narrowest_passage)):
+                row[f"{key}_success_by_{by}"] = breakdown(per_level, Path(r["levels"]))
+    if not found:
+        return None
+    if (run / "train_time.json").is_file():
+        cost = json.loads((run / "train_time.json").read_text())
+        row["train_cpu_min"] = round((cost["train_cpu_s"] + cost["train_sys_s"]) / 60, 1)
+        row["train_wall_min"] = round(cost["train_wall_s"] / 60, 1)
+    if spec.training and metrics:
+        last = metrics[-1].get("success_rate") or "nan"
+        row["final_rollout_success"] = float(last)
+        phases = [k for k in ("rollout_s", "optimize_s", "collect_s", "fit_s") if k in metrics[0]]
+        minutes = sum(float(m[k] or 0) for m in metrics for k in phases) / 60
+        if minutes > 0:  # SB3's runs log no phases (their cost: train_cpu_min)
+            row["train_min"] = round(minutes, 1)
+    points = []
+    for update, evaluation in snapshots:
+        r = find_result(run, evaluation, conditions)
+        if r is not None and update in steps_at:
+            points.append([steps_at[update], r["success"]["mean"]])
+    if points and f"{spec.over_training}_success" in row:
+        row[f"{spec.over_training}_over_training"] = sorted(points) + [
+            [row.get("steps", 0), row[f"{spec.over_training}_success"]]]
+    return row
 
 
 def _legacy_per_level(run: Path, levels: str) -> dict | None:
@@ -230,7 +460,19 @@ def _multi(table: list[dict]) -> bool:
 
 
 def _who(r: dict, multi: bool) -> str:
+    if r["seed"] is None:
+        return r["name"]
     return f"{r['name']} s{r['seed']}" if multi else f"seed {r['seed']}"
+
+
+def _extra_columns(spec: ReportSpec) -> list[tuple[str, str]]:
+    """``(key, header)`` of the columns after the tests."""
+    return ([("final_rollout_success", "final rollout"), ("train_min", "train min")]
+            if spec.training else [])
+
+
+def _number(v: Any, digits: int = 3) -> str:
+    return "–" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.{digits}f}"
 
 
 def markdown(spec: ReportSpec, table: list[dict], summary: dict[str, dict]) -> str:
@@ -238,29 +480,49 @@ def markdown(spec: ReportSpec, table: list[dict], summary: dict[str, dict]) -> s
     the difference to the baseline), then the weak corridors and the breakdowns."""
     multi = _multi(table)
     tests = [t.name for t in spec.tests if any(f"{t.name}_success" in r for r in table)]
-    lines = (["| row | seed | steps | " + " | ".join(tests) + " |", "|---" * (len(tests) + 3) + "|"]
+    extra = _extra_columns(spec)
+    heads = tests + [h for _, h in extra]
+    lines = (["| row | seed | steps | " + " | ".join(heads) + " |", "|---" * (len(heads) + 3) + "|"]
              if multi else
-             ["| seed | steps | " + " | ".join(tests) + " |", "|---" * (len(tests) + 2) + "|"])
+             ["| seed | steps | " + " | ".join(heads) + " |", "|---" * (len(heads) + 2) + "|"])
 
     def cell(r: dict, t: str) -> str:
         if t + "_success" not in r:
             return "–"
-        text = f"{r[t + '_success']:.3f} ± {r[t + '_std']:.3f}"
+        std = r[t + "_std"]
+        text = f"{r[t + '_success']:.3f}" + ("" if math.isnan(std) else f" ± {std:.3f}")
         vs = r.get(f"{t}_vs_{spec.baseline}")
         return text if vs is None else f"{text} ({vs:+.3f})"
 
+    def extras(r: dict) -> list[str]:
+        return [_number(r.get(k), 1 if k == "train_min" else 3) for k, _ in extra]
+
     for r in table:
         steps = f"{r['steps']:,}" if "steps" in r else "–"  # an evaluation row trains nothing
-        lines.append(("| " + r["name"] + " " if multi else "") + f"| {r['seed']} | {steps} | "
-                     + " | ".join(cell(r, t) for t in tests) + " |")
+        seed = "–" if r["seed"] is None else r["seed"]
+        lines.append(("| " + r["name"] + " " if multi else "") + f"| {seed} | {steps} | "
+                     + " | ".join([cell(r, t) for t in tests] + extras(r)) + " |")
+    for ref in spec.references:
+        lines.append(f"| {ref.row} | – | – | " if multi else f"| {ref.row} | – | ")
+        lines[-1] += " | ".join([_number(ref.values.get(t)) for t in tests]
+                                + [_number(ref.values.get(k)) for k, _ in extra]) + " |"
     if not multi:
         lines += _verdict_lines(summary, tests)
     elif any(len(v["seeds"]) > 1 for row in summary.values() for v in row.values()):
         for name, row in summary.items():
+            if spec.sources and all(len(v["seeds"]) == 1 for v in row.values()):
+                continue  # a row of one run: its line is the table's
             lines += ["", f"| {name} | | " + " | ".join(row) + " |",
                       "|---" * (len(row) + 2) + "|", *_verdict_lines(row, list(row))]
     if spec.baseline is not None and multi:
         lines += ["", f"(In brackets: the difference to {spec.baseline} at the same seed.)"]
+    for m in spec.metrics:  # a table per figure besides success, mean over the episodes
+        cols = [t for t in tests if any(f"{t}_{m}" in r for r in table)]
+        digits = 3 if m in ("collision", "timeout") else 1
+        if cols:
+            lines += ["", f"| {m} | " + " | ".join(cols) + " |", "|---" * (len(cols) + 1) + "|"]
+            lines += [f"| {_who(r, multi)} | " + " | ".join(
+                _number(r.get(f"{t}_{m}"), digits) for t in cols) + " |" for r in table]
     if spec.weak_corridors:
         lines += ["", "| seed | test | corridors below 0.8 | worst (success, wall most failures "
                   "end at) |", "|---|---|---|---|"]
@@ -315,15 +577,32 @@ def figure(spec: ReportSpec, table: list[dict], summary: dict[str, dict]) -> byt
 
     multi = _multi(table)
     tests = [t for t in spec.tests if any(f"{t.name}_success" in r for r in table)]
-    fig, ax = plt.subplots(figsize=(8, 3.6))
+    by_row = bool(spec.sources)  # many runs: a colour per row, its seeds side by side
+    names = list(dict.fromkeys(r["name"] for r in table))
+    fig, ax = plt.subplots(figsize=(11, 4.2) if by_row else (8, 3.6))
+    labelled: set[str] = set()
     for j, t in enumerate(tests):
         for i, r in enumerate(table):
-            if f"{t.name}_success" in r:
+            if f"{t.name}_success" not in r:
+                continue
+            if by_row:
+                k = names.index(r["name"])
+                x = j + (k - (len(names) - 1) / 2) * 0.7 / max(len(names), 1)
+                label = None if r["name"] in labelled else r["name"]
+                labelled.add(r["name"])
+                ax.plot(x, r[f"{t.name}_success"], "o", ms=4, alpha=0.8, label=label,
+                        color=plt.get_cmap("tab20")(k % 20) if len(names) > 10 else f"C{k}")
+            else:
                 ax.plot(j + (i - (len(table) - 1) / 2) * 0.12, r[f"{t.name}_success"], "o",
                         color=f"C{i}", label=_who(r, multi) if j == 0 else None)
         if t.bar is not None:
             ax.hlines(t.bar, j - 0.35, j + 0.35, color="k", ls="--", lw=1,
                       label="bar (min over seeds)" if j == 0 else None)
+        for m, ref in zip("D^vs", spec.references, strict=False):
+            if t.name in ref.values:
+                ax.plot(j + 0.42, ref.values[t.name], m, color="k", ms=5,
+                        label=ref.row if ref.row not in labelled else None)
+                labelled.add(ref.row)
     ax.set_xticks(range(len(tests)))
     ax.set_xticklabels([t.label or t.name for t in tests], fontsize=8)
     ax.set_ylabel("deterministic success")
@@ -331,7 +610,10 @@ def figure(spec: ReportSpec, table: list[dict], summary: dict[str, dict]) -> byt
     ax.set_ylim(min(0.5, low - 0.05), 1.01)
     against = "against the issue's bars" if any(t.bar is not None for t in tests) else "per test"
     ax.set_title(f"{spec.title}, every {'run' if multi else 'seed'} {against}")
-    ax.legend(fontsize=8, loc="lower left")
+    if by_row:
+        ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5))
+    else:
+        ax.legend(fontsize=8, loc="lower left")
     fig.tight_layout()
     return figure_png(fig)
 
@@ -343,11 +625,16 @@ def curves(spec: ReportSpec, data: Path, table: list[dict]) -> bytes:
     from passnav.core.figures import figure_png
 
     over_training = spec.over_training is not None
-    fig, axes = plt.subplots(1, 3 if over_training else 2,
-                             figsize=(12 if over_training else 8, 3.4), sharex=True)
+    panels = 2 + over_training + spec.training
+    fig, axes = plt.subplots(1, panels, figsize=(4 * panels, 3.4), sharex=not spec.training)
+    axes = list(axes)
+    by_minutes = axes.pop() if spec.training else None
+    names = list(dict.fromkeys(r["name"] for r in table))
+    colour = (plt.get_cmap("tab20") if len(names) > 10 else None)
+    labelled: set[str] = set()
     for i, r in enumerate(table):
         folder = f"{r['name']}_s{r['seed']}" if r["name"] else f"s{r['seed']}"
-        path = data / folder / "metrics.csv"
+        path = (Path(r["folder"]) if "folder" in r else data / folder) / "metrics.csv"
         if not path.is_file():
             continue
         with path.open(newline="") as f:
@@ -355,15 +642,27 @@ def curves(spec: ReportSpec, data: Path, table: list[dict]) -> bytes:
         steps = [float(x["global_step"]) for x in m]
         roll = [float(x["success_rate"] or "nan") for x in m]
         who = _who(r, _multi(table))
-        axes[0].plot(steps, roll, color=f"C{i}", lw=1, label=who)
+        c = f"C{i}"
+        if spec.sources:  # many runs: a colour per row, one legend entry
+            k, who = names.index(r["name"]), (None if r["name"] in labelled else r["name"])
+            c = colour(k % 20) if colour else f"C{k}"
+            labelled.add(r["name"])
+        axes[0].plot(steps, roll, color=c, lw=1, label=who)
+        if by_minutes is not None and "steps_per_s" in m[0]:
+            # the logged throughput's integral: sum(steps between rows / steps_per_s), so the
+            # periodic evaluations are left out
+            minutes = list(itertools.accumulate(
+                (b - a) / float(x["steps_per_s"]) / 60
+                for a, b, x in zip([0.0, *steps], steps, m, strict=False)))
+            by_minutes.plot(minutes, roll, color=c, lw=1)
         key = "val_success_rate" if "val_success_rate" in m[0] else "eval_success_rate"
         ev = [(float(x["global_step"]), float(x[key])) for x in m
               if x.get(key) and x[key] != "nan"]
         if ev:
-            axes[1].plot(*zip(*ev), "o-", color=f"C{i}", lw=1, ms=3, label=who)
+            axes[1].plot(*zip(*ev), "o-", color=c, lw=1, ms=3, label=who)
         over = r.get(f"{spec.over_training}_over_training")
         if over:
-            axes[2].plot(*zip(*over), "s-", color=f"C{i}", lw=1, ms=4, label=who)
+            axes[2].plot(*zip(*over), "s-", color=c, lw=1, ms=4, label=who)
     axes[0].set_title("rollout success (training levels)", fontsize=9)
     if over_training:
         axes[2].set_title(spec.over_training_title, fontsize=9)
@@ -371,28 +670,70 @@ def curves(spec: ReportSpec, data: Path, table: list[dict]) -> bytes:
     for ax in axes:
         ax.set_xlabel("env steps")
         ax.set_ylim(0, 1.02)
-        if ax.get_legend_handles_labels()[0]:
+        if ax.get_legend_handles_labels()[0] and not spec.sources:
             ax.legend(fontsize=8)
-    fig.tight_layout()
+    if by_minutes is not None:
+        by_minutes.set_title("rollout success against training minutes", fontsize=9)
+        by_minutes.set_xlabel("minutes (logged throughput)")
+        by_minutes.set_ylim(0, 1.02)
+    if spec.sources:  # one legend of the rows, beside the panels
+        fig.legend(*axes[0].get_legend_handles_labels(), fontsize=7, loc="center right")
+        fig.tight_layout(rect=(0, 0, 0.8, 1))
+    else:
+        fig.tight_layout()
     return figure_png(fig)
 
 
 def write_report(spec: ReportSpec, data: Path, conditions: dict[str, dict],
                  names: set[str] | None = None) -> tuple[str, list[Path]]:
-    """Write ``data/summary.{csv,json,md,png}`` and ``curves.png`` from the run folders
-    ``names`` (None: every one); the Markdown and the paths. Raises PassnavError when no
-    run folder holds a test."""
+    """Write ``data/FILE.{csv,json,md,png}`` and the curves (``spec.file``: summary, and
+    ``curves.png``) from the run folders ``names`` of ``data`` (None: every one) and the
+    sources' (with ``compare``: passnav compare's table too); the Markdown and the paths.
+    Raises PassnavError when no run folder holds a test."""
     from passnav.core.files import atomic_write_bytes, write_summary
 
     table = rows(spec, data, conditions, names)
     if not table:
-        raise PassnavError(f"{data}: no run folder holds any of the report's tests "
+        where = ", ".join([str(data)] + [p for src in spec.sources for p in src.runs])
+        raise PassnavError(f"{where}: no run folder holds any of the report's tests "
                            f"({', '.join(t.eval for t in spec.tests)})")
     summary = verdict(spec, table)
-    figures = {"summary.png": figure(spec, table, summary)}
+    stem = spec.file
+    figures = {f"{stem}.png": figure(spec, table, summary)}
     if any("steps" in r for r in table):  # curves of trained runs (an evaluation study has none)
-        figures["curves.png"] = curves(spec, data, table)
-    write_summary(data, table, {"seeds": table, "tests": summary}, figures)
+        figures["curves.png" if stem == "summary" else f"{stem}_curves.png"] = \
+            curves(spec, data, table)
+    payload: dict[str, Any] = {"seeds": table, "tests": summary}
+    if spec.references:
+        payload["references"] = [ref.model_dump() for ref in spec.references]
+    write_summary(data, table, payload, figures, stem=stem)
     md = markdown(spec, table, summary)
-    atomic_write_bytes(data / "summary.md", (md + "\n").encode())
-    return md, [data / f"summary.{s}" for s in ("csv", "json", "md")] + [data / f for f in figures]
+    atomic_write_bytes(data / f"{stem}.md", (md + "\n").encode())
+    written = [data / f"{stem}.{s}" for s in ("csv", "json", "md")] + [data / f for f in figures]
+    if spec.compare:
+        written += write_compare(table, data)
+    return md, written
+
+
+def write_compare(table: list[dict], data: Path) -> list[Path]:
+    """``passnav compare``'s table (mean ± std over seeds per row and level set) and curves
+    of the rows whose folder holds a ``result.json``, named by their report row."""
+    from passnav.studies.compare import aggregate, plot_curves, write_table
+
+    results = compare_results(table)
+    if not results:
+        raise PassnavError(f"{data}: report.compare: no row's folder holds a result.json")
+    paths = list(write_table(aggregate(results), data / "compare"))
+    return paths + [plot_curves(results, data / "compare_curves.png")]
+
+
+def compare_results(table: list[dict]) -> list[dict]:
+    """The ``result.json`` of each row's folder, with the report's row name as ``row`` and the
+    folder as ``out``."""
+    out = []
+    for r in table:
+        folder = Path(r.get("folder", ""))
+        if "folder" in r and (folder / "result.json").is_file():
+            result = json.loads((folder / "result.json").read_text())
+            out.append({**result, "row": r["name"], "out": str(folder)})
+    return out
