@@ -34,16 +34,6 @@ def passnav(*args, cwd=ROOT) -> subprocess.CompletedProcess:
                           capture_output=True, text=True, env=env, timeout=900)
 
 
-def load_script(name: str, folder: str = "scripts"):
-    """Import ``FOLDER/NAME.py`` (a script, not a package module) as a module."""
-    import importlib.util
-
-    spec = importlib.util.spec_from_file_location(name, ROOT / folder / f"{name}.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
-
-
 #: What a committed evaluation reproduces to on another machine (docs/results.md,
 #: "Reproducibility"), per 100-episode set of deterministic episodes, with the versions of
 #: requirements-lock.txt. torch's CPU kernels round differently on different processors, and a

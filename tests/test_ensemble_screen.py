@@ -8,7 +8,7 @@ import json
 
 import numpy as np
 import pytest
-from helpers import ROOT, load_script, passnav
+from helpers import ROOT, passnav
 from typer.testing import CliRunner
 
 from passnav.cli import app
@@ -56,21 +56,28 @@ def test_passnav_eval_takes_an_ensemble_and_writes_its_pilots(tmp_path):
     assert r.exit_code == 2 and "ensemble" in r.output
 
 
-def test_the_committed_summary_is_rebuilt_from_the_committed_evaluations():
-    report = load_script("report", "experiments/ensemble")
-    committed = json.loads((report.DATA / "summary.json").read_text())
-    assert report.table() == committed["rows"]
-    finals = [r for r in committed["rows"] if r["kind"] == "final"]
+def test_the_committed_summary_holds_the_screen_s_pilots():
+    """The table itself is rebuilt byte for byte by `passnav report
+    experiments/ensemble/report.yaml` (tests/test_study_reports.py)."""
+    table = json.loads((ROOT / "docs/data/ensemble/summary.json").read_text())["seeds"]
+    finals = [r for r in table if r["name"] == "final, alone"]
     assert len(finals) >= 3  # the recipe's seeds alone, each flown on the same episodes
-    assert all(r["members"] == 4 for r in committed["rows"] if r["kind"] == "own checkpoints")
+    assert all("heldout_300_success" in r for r in finals)  # episodes 0-299 of each
+    own = [r for r in table if r["name"].startswith("own ")]
+    assert {r["seed"] for r in own} == {2025, 2026, 2027}
+    three = next(r for r in table if r["name"] == "s2024+s2025+s2026")
+    assert three["heldout_300_success"] > max(r["heldout_300_success"] for r in finals[:3])
 
 
 def test_merged_per_level_weights_by_episodes():
-    report = load_script("report", "experiments/ensemble")
-    a = {"x": {"episodes": 1, "success": 1.0}}
-    b = {"x": {"episodes": 3, "success": 0.0}, "y": {"episodes": 2, "success": 0.5}}
-    got = report._merged(a, b)
-    assert got == {"x": {"episodes": 4, "success": 0.25}, "y": {"episodes": 2, "success": 0.5}}
+    from passnav.studies.tables import _merge_per_level
+
+    a = {"x": {"episodes": 1, "success": 1.0, "failed_after_passages": {}}}
+    b = {"x": {"episodes": 3, "success": 0.0, "failed_after_passages": {"2": 3}},
+         "y": {"episodes": 2, "success": 0.5, "failed_after_passages": {"0": 1}}}
+    got = _merge_per_level([a, b])
+    assert got == {"x": {"episodes": 4, "success": 0.25, "failed_after_passages": {"2": 3}},
+                   "y": {"episodes": 2, "success": 0.5, "failed_after_passages": {"0": 1}}}
 
 
 def test_passnav_eval_flies_the_teacher_alone(tmp_path):

@@ -45,7 +45,10 @@ def test_every_study_loads_and_expands(tmp_path):
 @pytest.mark.parametrize("study", ["screen/study.yaml", "dagger/screen.yaml",
                                    "ablation/study.yaml", "recipe/study.yaml",
                                    "plr_reward1/study.yaml", "dagger/confirm.yaml",
-                                   "dagger/finetune_study.yaml"])
+                                   "dagger/finetune_study.yaml", "table2/paper.yaml",
+                                   "table2/pilot_ppo.yaml", "table2/offpolicy.yaml",
+                                   "table2/offpolicy_sac.yaml", "table2/offpolicy_sac_ratio2.yaml",
+                                   "table2/offpolicy_td3_ddpg_preact.yaml"])
 def test_a_published_study_resolves_to_its_committed_runs(study, monkeypatch):
     monkeypatch.chdir(ROOT)
     cfg = load_sweep_config(ROOT / "experiments" / study)

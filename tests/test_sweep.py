@@ -224,3 +224,20 @@ def test_a_dagger_study_evaluates_its_conditions_and_times_its_training(tmp_path
     with pytest.raises(ValueError, match="duplicate"):
         SweepConfig.model_validate({"eval": {"conditions": [{"name": "a", "levels": ["x"]},
                                                             {"name": "a", "levels": ["y"]}]}})
+
+
+def test_publish_summary_false_copies_the_runs_alone(tmp_path):
+    """Sweeps that publish their runs to one directory (experiments/table2/offpolicy_*.yaml)
+    set publish_summary: false, so one's sweep.json never overwrites another's."""
+    from passnav.studies.sweep import publish_run
+
+    run, out = tmp_path / "s" / "runs" / "a_s1", tmp_path / "s"
+    run.mkdir(parents=True)
+    (run / "config.yaml").write_text("algo: sac\n")
+    (out / "sweep.json").write_text("[]")
+    publish_run(run, None, tmp_path / "pub")
+    assert (tmp_path / "pub" / "a_s1" / "config.yaml").is_file()
+    assert not (tmp_path / "pub" / "sweep.json").exists()
+    publish_run(run, out, tmp_path / "pub")
+    assert (tmp_path / "pub" / "sweep.json").read_text() == "[]"
+    assert SweepConfig.model_validate({"publish_summary": False}).publish_summary is False

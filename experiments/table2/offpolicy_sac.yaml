@@ -21,3 +21,4 @@ eval:
 backend: local
 # each finished run's small files go to the table's folder (experiments/table2/report.yaml)
 publish: docs/data/table2_100k/per_run/offpolicy
+publish_summary: false  # three sweeps publish their runs to per_run/offpolicy

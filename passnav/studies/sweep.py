@@ -183,6 +183,9 @@ class SweepConfig(StrictModel):
         None, description="A directory (relative to the working directory, e.g. docs/data/X) "
         "that gets each finished run's small files (config, metrics, curves, evaluations, "
         "result.json; never checkpoints) in PUBLISH/NAME_sSEED/, and the sweep's seeds.*.")
+    publish_summary: bool = Field(
+        True, description="Copy the sweep's sweep.* and seeds.* to PUBLISH too; false where "
+        "several sweeps publish their runs to one directory (they would overwrite each other's).")
 
     @model_validator(mode="after")
     def _names_unique(self) -> SweepConfig:
@@ -579,7 +582,7 @@ def run_sweep(cfg: SweepConfig, out: str | Path,
         results[spec.name] = result
         _write_summary(out, [results[s.name] for s in specs if s.name in results])
         if cfg.publish is not None and result["status"] == "ok":
-            publish_run(Path(spec.out), out, Path(cfg.publish))
+            publish_run(Path(spec.out), out if cfg.publish_summary else None, Path(cfg.publish))
         if on_result is not None:
             on_result(result)
         return False
@@ -622,9 +625,10 @@ def _write_summary(out: Path, results: list[dict[str, Any]]) -> None:
     write_seed_table(seed_table(results), out / "seeds")
 
 
-def publish_run(run: Path, sweep_out: Path, to: Path) -> None:
+def publish_run(run: Path, sweep_out: Path | None, to: Path) -> None:
     """Copy a finished run's small files (:data:`PUBLISHED` and its ``eval_*`` reports) to
-    ``TO/RUN_NAME/`` and the sweep's summary files to ``TO/``: what a study commits."""
+    ``TO/RUN_NAME/`` and the sweep's summary files (``sweep_out``: None, not them) to
+    ``TO/``: what a study commits."""
     dest = to / run.name
     dest.mkdir(parents=True, exist_ok=True)
     files = [run / f for f in PUBLISHED if (run / f).exists()]
@@ -632,7 +636,7 @@ def publish_run(run: Path, sweep_out: Path, to: Path) -> None:
     for f in files:
         atomic_write_bytes(dest / f.name, f.read_bytes())
     for name in ("sweep.json", "sweep.csv", "seeds.json", "seeds.csv", "seeds.md"):
-        if (sweep_out / name).exists():
+        if sweep_out is not None and (sweep_out / name).exists():
             atomic_write_bytes(to / name, (sweep_out / name).read_bytes())
 
 
