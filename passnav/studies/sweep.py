@@ -41,7 +41,7 @@ from pydantic import Field, model_validator
 
 from passnav.core.errors import PassnavError
 from passnav.core.files import atomic_write_bytes
-from passnav.core.models import StrictModel, load_yaml_model
+from passnav.core.models import StrictModel, load_model, load_yaml_model
 from passnav.studies.tables import ReportSpec
 
 
@@ -659,11 +659,11 @@ def load_report(path: str | Path) -> tuple[ReportSpec, Path, dict[str, dict], se
     own). Raises PassnavError (one line) on a bad file or a YAML without ``report:``."""
     from passnav.core.files import read_yaml
 
-    raw = read_yaml(path)
+    raw = read_yaml(path)  # read once: a ReportFile, else a study
     if isinstance(raw, dict) and raw and set(raw) <= {"publish", "report"}:
-        rep = load_yaml_model(ReportFile, path)
+        rep = load_model(ReportFile, raw, str(path))
         return rep.report, Path(rep.publish), {}, set()
-    cfg = load_sweep_config(path)
+    cfg = load_model(SweepConfig, raw, str(path))
     if cfg.report is None:
         raise PassnavError(f"{path}: no report: section (a study's table spec)")
     return (cfg.report, Path(cfg.publish), {c.name: c.model_dump() for c in cfg.eval.conditions},

@@ -37,6 +37,7 @@ import re
 from pathlib import Path
 from typing import Any, Literal
 
+import numpy as np
 from pydantic import Field, model_validator
 
 from passnav.core.errors import PassnavError
@@ -142,10 +143,17 @@ def _run_folders(data: Path, names: set[str] | None = None) -> list[tuple[Path, 
     out = []
     for run in sorted(p for p in data.glob("*s[0-9]*") if p.is_dir()
                       and (names is None or p.name in names)):
-        m = re.fullmatch(r"(.*?)_?s(\d+)", run.name)
-        if m:
-            out.append((run, m.group(1), int(m.group(2))))
+        name, seed = _name_seed(run.name)
+        if seed is not None:
+            out.append((run, name, seed))
     return out
+
+
+def _name_seed(folder: str) -> tuple[str, int | None]:
+    """``(NAME, SEED)`` of a run folder named ``NAME_sSEED`` or ``sSEED``; else ``(folder,
+    None)``."""
+    m = re.fullmatch(r"(.*?)_?s(\d+)", folder)
+    return (m.group(1), int(m.group(2))) if m else (folder, None)
 
 
 def _source_folders(source: ReportSource) -> list[tuple[Path, str, int | None]]:
@@ -158,9 +166,8 @@ def _source_folders(source: ReportSource) -> list[tuple[Path, str, int | None]]:
         for run in folders:
             if not run.is_dir():
                 raise PassnavError(f"report.sources {source.row}: {run}: no such directory")
-            m = re.fullmatch(r"(.*?)_?s(\d+)", run.name)
-            name, seed = (m.group(1), int(m.group(2))) if m else (run.name, source.seed)
-            out.append((run, source.row.format(name=name), seed))
+            name, seed = _name_seed(run.name)
+            out.append((run, source.row.format(name=name), source.seed if seed is None else seed))
     return out
 
 
@@ -170,15 +177,13 @@ def _results(path: Path) -> list[dict]:
     data = json.loads(path.read_text())
     if "results" in data:
         return data["results"]
-    out = []
-    for key, ev in data.get("eval", {}).items():
-        out.append({"levels": key.split(":", 1)[-1], "sets": ev.get("sets", 1),
-                    "success": {"mean": ev["success_rate"],
-                                "std": ev.get("success_std_over_sets", math.nan)},
-                    **{m: {"mean": ev[f"{m}_rate" if m in ("collision", "timeout") else m]}
-                       for m in METRICS
-                       if (f"{m}_rate" if m in ("collision", "timeout") else m) in ev}})
-    return out
+    keys = {"collision": "collision_rate", "timeout": "timeout_rate", "length": "length",
+            "reward": "reward"}  # a METRICS figure -> its result.json key
+    return [{"levels": key.split(":", 1)[-1], "sets": ev.get("sets", 1),
+             "success": {"mean": ev["success_rate"],
+                         "std": ev.get("success_std_over_sets", math.nan)},
+             **{m: {"mean": ev[k]} for m, k in keys.items() if k in ev}}
+            for key, ev in data.get("eval", {}).items()]
 
 
 def find_result(run: Path, evaluation: str, conditions: dict[str, dict]) -> dict | None:
@@ -265,49 +270,40 @@ def select(run: Path, test: ReportTest, conditions: dict[str, dict],
         return None
     if len(found) == 1 and test.episodes is None:  # a result as it is (the committed tables)
         r = found[0]
-        return {"success": r["success"]["mean"] if isinstance(r["success"], dict)
-                else r["success"],
-                "std": r["success"]["std"] if isinstance(r["success"], dict) else 0.0,
-                "sets": r.get("sets", 1), "levels": r["levels"],
+        std = r["success"]["std"] if isinstance(r["success"], dict) else 0.0  # one block
+        return {"success": _value(r, "success"), "std": std, "sets": r.get("sets", 1),
+                "levels": r["levels"],
                 "per_level": r.get("per_level") or _legacy_per_level(run, r["levels"]),
                 **{m: _value(r, m) for m in METRICS if _value(r, m) is not None}}
+    want = test.episodes or math.inf
     blocks: list[dict] = []
     whole: list[dict | None] = []  # the per-corridor figures of each result taken whole
+    episodes = 0
     for r in found:
+        if episodes >= want:
+            break
         chunks = _chunks(r)
         if chunks is None:
             return None  # a mean alone does not join nor split
-        take = chunks
-        if test.episodes is not None:
-            room = test.episodes - sum(c["episodes"] for c in blocks)
-            take, n = [], 0
-            for c in chunks:
-                if n >= room:
-                    break
-                take.append(c)
-                n += c["episodes"]
+        take = []
+        for c in chunks:
+            if episodes >= want:
+                break
+            take.append(c)
+            episodes += c["episodes"]
         blocks += take
         whole.append(r.get("per_level") if len(take) == len(chunks) else None)
-        if test.episodes is not None and sum(c["episodes"] for c in blocks) >= test.episodes:
-            break
-    episodes = sum(c["episodes"] for c in blocks)
     if test.episodes is not None and episodes != test.episodes:
         return None  # fewer episodes than asked, or not on a block's end
-    rates = [c["success"] for c in blocks]
-    same = len({c["episodes"] for c in blocks}) == 1
+    same = len({c["episodes"] for c in blocks}) == 1  # alike sets: their std, as evaluate's
     out = {"success": sum(c["success"] * c["episodes"] for c in blocks) / episodes,
-           "std": float(_std(rates)) if same else math.nan, "sets": len(blocks),
-           "levels": levels,
+           "std": float(np.std([c["success"] for c in blocks])) if same else math.nan,
+           "sets": len(blocks), "levels": levels,
            "per_level": _merge_per_level(whole) if whole and all(whole) else None}
     for m in METRICS:
         if all(m in c for c in blocks):
             out[m] = sum(c[m] * c["episodes"] for c in blocks) / episodes
     return out
-
-
-def _std(values: list[float]) -> float:
-    mean = sum(values) / len(values)
-    return math.sqrt(sum((v - mean) ** 2 for v in values) / len(values))
 
 
 def weak_corridors(per_level: dict, below: float = 0.8) -> dict:
@@ -503,9 +499,8 @@ def markdown(spec: ReportSpec, table: list[dict], summary: dict[str, dict]) -> s
         lines.append(("| " + r["name"] + " " if multi else "") + f"| {seed} | {steps} | "
                      + " | ".join([cell(r, t) for t in tests] + extras(r)) + " |")
     for ref in spec.references:
-        lines.append(f"| {ref.row} | – | – | " if multi else f"| {ref.row} | – | ")
-        lines[-1] += " | ".join([_number(ref.values.get(t)) for t in tests]
-                                + [_number(ref.values.get(k)) for k, _ in extra]) + " |"
+        cells = [_number(ref.values.get(k)) for k in tests + [k for k, _ in extra]]
+        lines.append(f"| {ref.row} | – | " + ("– | " if multi else "") + " | ".join(cells) + " |")
     if not multi:
         lines += _verdict_lines(summary, tests)
     elif any(len(v["seeds"]) > 1 for row in summary.values() for v in row.values()):
@@ -569,6 +564,13 @@ def _verdict_lines(summary: dict[str, dict], tests: list[str]) -> list[str]:
     return lines
 
 
+def _row_colour(k: int, rows: int) -> Any:
+    """The colour of row ``k`` of ``rows`` (a report of many rows: tab20's twenty)."""
+    import matplotlib.pyplot as plt
+
+    return plt.get_cmap("tab20")(k % 20) if rows > 10 else f"C{k}"
+
+
 def figure(spec: ReportSpec, table: list[dict], summary: dict[str, dict]) -> bytes:
     """Every run's success per test (one dot per run) and each test's bar."""
     import matplotlib.pyplot as plt
@@ -591,7 +593,7 @@ def figure(spec: ReportSpec, table: list[dict], summary: dict[str, dict]) -> byt
                 label = None if r["name"] in labelled else r["name"]
                 labelled.add(r["name"])
                 ax.plot(x, r[f"{t.name}_success"], "o", ms=4, alpha=0.8, label=label,
-                        color=plt.get_cmap("tab20")(k % 20) if len(names) > 10 else f"C{k}")
+                        color=_row_colour(k, len(names)))
             else:
                 ax.plot(j + (i - (len(table) - 1) / 2) * 0.12, r[f"{t.name}_success"], "o",
                         color=f"C{i}", label=_who(r, multi) if j == 0 else None)
@@ -630,7 +632,6 @@ def curves(spec: ReportSpec, data: Path, table: list[dict]) -> bytes:
     axes = list(axes)
     by_minutes = axes.pop() if spec.training else None
     names = list(dict.fromkeys(r["name"] for r in table))
-    colour = (plt.get_cmap("tab20") if len(names) > 10 else None)
     labelled: set[str] = set()
     for i, r in enumerate(table):
         folder = f"{r['name']}_s{r['seed']}" if r["name"] else f"s{r['seed']}"
@@ -645,7 +646,7 @@ def curves(spec: ReportSpec, data: Path, table: list[dict]) -> bytes:
         c = f"C{i}"
         if spec.sources:  # many runs: a colour per row, one legend entry
             k, who = names.index(r["name"]), (None if r["name"] in labelled else r["name"])
-            c = colour(k % 20) if colour else f"C{k}"
+            c = _row_colour(k, len(names))
             labelled.add(r["name"])
         axes[0].plot(steps, roll, color=c, lw=1, label=who)
         if by_minutes is not None and "steps_per_s" in m[0]:
