@@ -6,6 +6,8 @@
         --count 200 --training --seed 2024                             # what a training run sees
     python scripts/check_flyable.py levels/heldout --closing-time 1.5 --lookahead blend \
         --wind 1.0 --tilt 0.1                                          # a teacher, disturbed
+    python scripts/check_flyable.py levels/heldout --closing-time 1.5 --lookahead blend \
+        --wind 1.0 --drone quadrotor                                   # on the quadrotor
 
 With ``--generator`` the levels are drawn as a curriculum draws them (``--training``: the
 training seed stream, generator seed ``--seed``) into a temporary directory. Each level is
@@ -61,6 +63,8 @@ def main(argv: list[str] | None = None) -> int:
                     help="Teacher: target after a wall is passed.")
     ap.add_argument("--blend-distance", type=float, default=1.0,
                     help="Teacher: metres of the blend (--lookahead blend).")
+    ap.add_argument("--drone", choices=("sphere", "quadrotor"), default="sphere",
+                    help="The body (quadrotor: camera tilt is its own, --tilt must be 0).")
     ap.add_argument("--wind", type=float, default=0.0, help="Wind gust peak, m/s^2.")
     ap.add_argument("--tilt", type=float, default=0.0,
                     help="Camera roll per lateral acceleration, rad per m/s^2.")
@@ -82,6 +86,8 @@ def main(argv: list[str] | None = None) -> int:
             env_config = {"max_steps": args.max_steps,
                           "disturbances": {"wind_accel": args.wind,
                                            "camera_tilt_gain": args.tilt}}
+            if args.drone != "sphere":
+                env_config["drone"] = {"model": args.drone}
             flights = check_flyable(levels, args.starts, env_config=env_config, teacher=teacher)
     except PassnavError as exc:
         print(f"error: {exc}", file=sys.stderr)
@@ -97,7 +103,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.out:
         data = {"source": args.generator and str(args.generator) or args.levels,
                 "seed": args.seed, "training_stream": args.training, "starts": args.starts,
-                "teacher": teacher.config.model_dump(), "wind": args.wind, "tilt": args.tilt,
+                "teacher": teacher.config.model_dump(), "drone": args.drone,
+                "wind": args.wind, "tilt": args.tilt,
                 "levels": len(levels), "succeeded": len(flights) - len(failed),
                 "flights": [asdict(f) for f in flights]}
         atomic_write_bytes(args.out, json.dumps(data, indent=1).encode())

@@ -1,6 +1,6 @@
 """Check that the tests notice deliberate bugs (mutations). Not part of CI.
 
-    .venv/bin/python scripts/mutation_check.py [NAME ...]
+    .venv/bin/python scripts/mutation_check.py [NAME ...]   # NAME: a name or its start (dagger:)
 
 For each mutation: copy passnav/, tests/, levels/, examples/ and pyproject.toml to a temp
 dir, apply the bug by an exact string replacement (the script fails loudly if the target
@@ -64,6 +64,41 @@ MUTATIONS = [
         ("tests/test_checks.py", "tests/test_cli_levels.py")),
 ]
 
+#: DAgger's two faults that a test of the runner must see, each against each test of a real
+#: run (tests/test_dagger_runner.py): the teacher flies every step (behaviour cloning), and
+#: the labels are the actions flown (the student's own, where it flies).
+DAGGER_FAULTS = {
+    "behaviour cloning": ("            if rng.random() < beta:\n", "            if True:\n"),
+    "student labels": ("            label_batch.append(label)\n",
+                       "            label_batch.append(action)\n"),
+}
+MUTATIONS += [
+    Mutation(f"dagger: {fault} ({test.split('_', 2)[2]})", "passnav/training/dagger_runner.py",
+             old, new, (f"tests/test_dagger_runner.py::{test}",))
+    for fault, (old, new) in DAGGER_FAULTS.items()
+    for test in ("test_the_student_flies_a_share_of_the_later_rounds",
+                 "test_the_stored_labels_are_the_teachers_actions_on_the_stored_states")
+]
+
+#: Seeds that stop reaching what they seed (tests/test_seeds_reach.py).
+SEEDS = "tests/test_seeds_reach.py::"
+MUTATIONS += [
+    Mutation("seeds: sb3 unseeded", "passnav/rl/baselines.py",
+             "        seed=seed, device=device,", "        seed=0, device=device,",
+             (SEEDS + "test_the_offpolicy_seed_reaches_sb3",)),
+    Mutation("seeds: corridors unseeded", "passnav/training/corridors.py",
+             '"seed": base.seed + cfg.run.seed}', '"seed": base.seed}',
+             (SEEDS + "test_the_dagger_seed_reaches_its_corridors_and_check_flights_in_a_real_run",)),
+    Mutation("seeds: check flights unseeded", "passnav/training/corridors.py",
+             "fly_scripted(env, cfg.run.seed + i, lvl, teacher)",
+             "fly_scripted(env, i, lvl, teacher)",
+             (SEEDS + "test_the_dagger_seed_reaches_its_corridors_and_check_flights_in_a_real_run",)),
+    Mutation("seeds: stochastic evaluation generator fixed", "passnav/evaluation/policies.py",
+             "    return torch.Generator().manual_seed(seed)\n",
+             "    return torch.Generator().manual_seed(0)\n",
+             (SEEDS + "test_the_stochastic_evaluation_seed_changes_and_reproduces_its_actions",)),
+]
+
 
 def _copy_repo(dst: Path) -> None:
     for name in COPY:
@@ -106,7 +141,9 @@ def run(m: Mutation) -> bool:
 
 
 def main(argv: list[str]) -> int:
-    chosen = [m for m in MUTATIONS if not argv or m.name in argv]
+    """Run the mutations named in ``argv`` (a name, or the start of names: ``dagger:``),
+    all without one."""
+    chosen = [m for m in MUTATIONS if not argv or any(m.name.startswith(a) for a in argv)]
     survived = 0
     lines = []
     for m in chosen:

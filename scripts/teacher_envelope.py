@@ -32,6 +32,7 @@ from passnav.core.errors import PassnavError
 from passnav.core.files import atomic_write_bytes
 from passnav.levels.generator import GeneratorConfig, layout
 from passnav.levels.writers import write_level
+from passnav.sim.drone import DroneConfig
 from passnav.teachers import ScriptedTeacher, TeacherConfig, check_flyable
 
 #: The drone's diameter plus validation's 0.1 m margin: the narrowest opening a level may have.
@@ -61,9 +62,13 @@ def cell_config(opening: float, spacing: float, walls: tuple[int, int], seed: in
 
 
 def sweep(sizes, spacings, corridors: int, walls: tuple[int, int], seed: int,
-          teacher: ScriptedTeacher, wind: float, tilt: float, tmp: Path) -> list[dict]:
+          teacher: ScriptedTeacher, wind: float, tilt: float, tmp: Path,
+          drone: str = "sphere") -> list[dict]:
     cells = []
-    disturbed = {"disturbances": {"wind_accel": wind, "camera_tilt_gain": tilt}}
+    body = {} if drone == "sphere" else {"drone": {"model": drone}}
+    radius = DroneConfig(**body.get("drone", {})).cross_section_radius
+    calm = body or None
+    disturbed = {**body, "disturbances": {"wind_accel": wind, "camera_tilt_gain": tilt}}
     for k, (size, spacing) in enumerate((s, sp) for s in sizes for sp in spacings):
         configs = {shape: cell_config(size, spacing, walls, seed + k, shape)
                    for shape in ("cube", "sphere")}
@@ -71,14 +76,14 @@ def sweep(sizes, spacings, corridors: int, walls: tuple[int, int], seed: int,
         for i in range(corridors):  # cube and sphere corridors in turn
             try:
                 lvl = layout(configs["cube" if i % 2 == 0 else "sphere"], i,
-                             name=f"c{k:03d}_{i:03d}")
+                             name=f"c{k:03d}_{i:03d}", drone_radius=radius)
             except PassnavError as exc:  # a layout validation refuses (the reason is kept)
                 skipped.append(str(exc))
                 continue
             levels.append(write_level(lvl, tmp / lvl.name, force=True, with_map=False))
         row = {"size": size, "spacing": spacing, "seed": seed + k, "corridors": len(levels),
                "skipped": skipped, "failures": []}
-        for name, env in (("calm", None), ("disturbed", disturbed)):
+        for name, env in (("calm", calm), ("disturbed", disturbed)):
             flights = check_flyable(levels, starts=1, seed=seed, env_config=env,
                                     teacher=teacher) if levels else []
             row[name] = float(np.mean([f.success for f in flights])) if flights else math.nan
@@ -122,14 +127,19 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--corridors", type=int, default=20, help="corridors per cell")
     ap.add_argument("--walls", nargs=2, type=int, default=[1, 15], metavar=("LO", "HI"))
     ap.add_argument("--seed", type=int, default=50_000)
+    ap.add_argument("--drone", choices=("sphere", "quadrotor"), default="sphere",
+                    help="The body (quadrotor: camera tilt is its own, --tilt must be 0).")
     ap.add_argument("--wind", type=float, default=1.0)
-    ap.add_argument("--tilt", type=float, default=0.1)
+    ap.add_argument("--tilt", type=float, default=None,
+                    help="Camera tilt gain when disturbed (default 0.1; the quadrotor: 0)")
     ap.add_argument("--closing-time", type=float, default=1.5)
     ap.add_argument("--lookahead", default="blend", choices=("next", "blend", "corner"))
     ap.add_argument("--blend-distance", type=float, default=1.0)
     ap.add_argument("--out", type=Path)
     ap.add_argument("--figure", type=Path)
     args = ap.parse_args(argv)
+    if args.tilt is None:
+        args.tilt = 0.1 if args.drone == "sphere" else 0.0
     if min(args.sizes) < MIN_OPENING:
         print(f"--sizes: below the validation minimum {MIN_OPENING} m", file=sys.stderr)
         return 2
@@ -139,11 +149,12 @@ def main(argv: list[str] | None = None) -> int:
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory(prefix="passnav-envelope-") as tmp:
         cells = sweep(args.sizes, args.spacings, args.corridors, tuple(args.walls), args.seed,
-                      teacher, args.wind, args.tilt, Path(tmp))
+                      teacher, args.wind, args.tilt, Path(tmp), args.drone)
     report = {"command": " ".join(["python scripts/teacher_envelope.py", *sys.argv[1:]]),
               "date": time.strftime("%Y-%m-%d"), "seconds": time.perf_counter() - t0,
               "teacher": teacher.config.model_dump(),
-              "wind": args.wind, "tilt": args.tilt, "walls": args.walls, "cells": cells}
+              "drone": args.drone, "wind": args.wind, "tilt": args.tilt, "walls": args.walls,
+              "cells": cells}
     if args.out:
         args.out.parent.mkdir(parents=True, exist_ok=True)
         atomic_write_bytes(args.out, json.dumps(report, indent=1).encode())

@@ -43,7 +43,10 @@ def test_spaces_and_observation_format(main_env):
     assert np.std(obs[:, :, 100:]) > 0.05
     obs2, *_ = main_env.step(np.zeros(2))
     np.testing.assert_array_equal(obs2[:, :, 50:100], obs[:, :, 100:])  # rolled along width
-    assert "position" not in info and set(info) >= {"passages_passed", "distance_to_passage"}
+    # the body's state is in info (for a user's controller, plot or reward), never in obs
+    assert set(info) >= {"passages_passed", "distance_to_passage", "position", "velocity",
+                         "attitude"}
+    assert "rotor_commands" not in info  # the sphere has no rotors
 
 
 @pytest.mark.parametrize("stack", [1, 2, 5])

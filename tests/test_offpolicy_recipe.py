@@ -189,9 +189,63 @@ def test_passnav_train_sac_writes_the_learning_columns(tmp_path):
     rows = list(csv.DictReader((out / "metrics.csv").open()))
     last = rows[-1]
     assert int(last["global_step"]) == 1200
-    for key in ("ent_coef", "q_mean", "action_saturation", "policy_loss", "value_loss",
-                "ep_length_mean", "success_rate"):
+    for key in ("ent_coef", "entropy", "q_mean", "action_saturation", "policy_loss",
+                "value_loss", "ep_length_mean", "success_rate"):
         assert last[key] not in ("", "nan"), key
     assert 0 < float(last["ent_coef"]) < 0.2  # learned from 0.1
     assert 0.0 <= float(last["action_saturation"]) <= 1.0
     assert (out / "training_curves.png").exists()
+
+
+def linear_widths(module) -> list[tuple[int, int]]:
+    return [(m.in_features, m.out_features) for m in module.modules()
+            if isinstance(m, torch.nn.Linear)]
+
+
+# (algo, heads) -> (features after the CNN's 512, hidden widths, activation)
+HEAD_SHAPES = {
+    ("sac", "paper"): (512, [64, 64], torch.nn.Tanh), ("td3", "paper"): (512, [64, 64], torch.nn.Tanh),
+    ("sac", "sb3"): (512, [256, 256], torch.nn.ReLU), ("td3", "sb3"): (512, [400, 300], torch.nn.ReLU),
+    ("ddpg", "sb3"): (512, [400, 300], torch.nn.ReLU),
+    ("sac", "drq"): (50, [1024, 1024], torch.nn.ReLU), ("td3", "drq"): (50, [1024, 1024], torch.nn.ReLU),
+}
+
+
+@pytest.mark.parametrize(("algo", "heads"), list(HEAD_SHAPES))
+def test_each_heads_choice_builds_its_layer_sizes(algo, heads):
+    features, widths, activation = HEAD_SHAPES[(algo, heads)]
+    model = model_of(algo, heads=heads)
+    extractor = model.actor.features_extractor
+    trunk = linear_widths(extractor)[1:]  # the CNN's own Linear (-> 512) comes first
+    assert trunk == ([] if features == 512 else [(512, features)])
+    if features != 512:
+        assert any(isinstance(m, torch.nn.LayerNorm) for m in extractor.modules())
+    dims = [features, *widths]
+    hidden = list(zip(dims[:-1], dims[1:]))
+    head = model.actor.latent_pi if algo == "sac" else model.actor.mu
+    assert linear_widths(head)[:len(hidden)] == hidden
+    assert any(isinstance(m, activation) for m in head.modules())
+    for q_net in model.critic.q_networks:  # Q(s, a): the 2 actions join the features
+        assert linear_widths(q_net) == [(features + 2, widths[0]), *hidden[1:], (widths[-1], 1)]
+        assert sum(isinstance(m, activation) for m in q_net.modules()) == len(widths)
+
+
+def test_a_config_without_heads_means_the_paper_heads():
+    assert OffPolicyConfig().heads == "paper"
+    assert OffPolicyConfig.model_validate({"train_freq": 2}).heads == "paper"
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("heads", ["sb3", "drq"])
+def test_a_short_sac_run_trains_with_other_heads(tmp_path, heads):
+    out = tmp_path / heads
+    small = tmp_path / "small.yaml"
+    small.write_text(f"offpolicy:\n  heads: {heads}\n  buffer_size: 2000\n"
+                     "  learning_starts: 400\n  train_freq: 8\n  batch_size: 32\n")
+    r = passnav("train", "--algo", "sac", "--steps", "2000", "--levels", LEVEL,
+                "--config", small, "--out", out, "--no-progress")
+    assert r.returncode == 0, r.stderr
+    last = list(csv.DictReader((out / "metrics.csv").open()))[-1]
+    assert int(last["global_step"]) == 2000
+    for key in ("value_loss", "q_mean", "entropy"):
+        assert last[key] not in ("", "nan"), key

@@ -2,10 +2,15 @@
 
 from __future__ import annotations
 
+import shutil
+import subprocess
+import sys
+
 import pytest
+import torch
 from helpers import ROOT
 
-from passnav.training.selection import pick_seed, validation_scores
+from passnav.training.selection import pick_run, pick_seed, validation_scores
 
 PILOT = ROOT / "docs" / "data" / "pilot"
 
@@ -28,12 +33,47 @@ def test_the_rule_on_hand_made_runs(tmp_path):
 
 
 def test_the_committed_pilot_runs_pick_seed_2026():
-    """The rule on the committed DAgger pilot runs picks 2026 (final validation 1.0, the last
-    four 1.0), not the shipped 2025 (chosen as the held-out median before the rule); 2026's
-    weights were not kept, so the shipped pilot stays 2025 until a new one is trained
-    (docs/results.md, "The shipped seed")."""
-    runs = {s: PILOT / f"s{s}" / "metrics.csv" for s in (2024, 2025, 2026)}
-    assert pick_seed(runs) == 2026
+    """The rule on the committed DAgger pilot runs (their recorded seeds and the validation
+    columns of their metrics.csv: 20 corridors of each run's training stream, one flight
+    each, every round) picks 2026 (final validation 1.00, the last four 1.00), not the shipped
+    2025 (0.95, 0.96; chosen as the held-out median before the rule); 2026's weights were
+    not kept, so the shipped pilot stays 2025 until a new one is trained (docs/results.md,
+    "A camera pilot taught by a privileged teacher")."""
+    seed, folder, scores = pick_run([PILOT / f"s{s}" for s in (2024, 2025, 2026)])
+    assert (seed, folder) == (2026, PILOT / "s2026")
+    assert scores[2026] == (1.0, 1.0) and scores[2024] == (1.0, 0.975)
+    assert scores[2025] == (0.95, pytest.approx(0.9625))
+    r = subprocess.run([sys.executable, ROOT / "scripts" / "ship_policy.py", "--pick-only",
+                        *(PILOT / f"s{s}" for s in (2025, 2024, 2026))],
+                       capture_output=True, text=True, check=True)
+    assert "2026  1.000            1.000  <- picked" in r.stdout
+
+
+def test_ship_policy_ships_the_run_the_rule_picks(tmp_path):
+    """Given the three seeds' runs, scripts/ship_policy.py ships the picked one, named by its
+    seed (the runs here: the committed config.yaml and metrics.csv, made-up weights)."""
+    from passnav.rl.checkpoint import load_policy, training_checkpoint, write_checkpoint
+    from passnav.rl.networks import actor_critic_for
+
+    runs = []
+    for seed in (2024, 2025, 2026):
+        run = tmp_path / f"s{seed}"
+        (run / "checkpoints").mkdir(parents=True)
+        for name in ("config.yaml", "metrics.csv", "training_curves.png"):
+            shutil.copy2(PILOT / f"s{seed}" / name, run / name)
+        torch.manual_seed(seed)
+        policy = actor_critic_for((1, 50, 150), 0.0)
+        write_checkpoint(training_checkpoint(policy, torch.optim.Adam(policy.parameters()),
+                                             80_000, 16, {"run": {"seed": seed}}),
+                         run / "checkpoints" / "final.pt")
+        runs.append(run)
+    subprocess.run([sys.executable, ROOT / "scripts" / "ship_policy.py", *runs,
+                    tmp_path / "policies" / "dagger_s{seed}", "--command", "made up"],
+                   capture_output=True, text=True, check=True)
+    shipped = tmp_path / "policies" / "dagger_s2026"
+    assert (shipped / "metrics.csv").read_bytes() == (runs[2] / "metrics.csv").read_bytes()
+    assert load_policy(shipped / "policy.pt") is not None
+    assert sorted(p.name for p in (tmp_path / "policies").iterdir()) == ["dagger_s2026"]
 
 
 def test_a_legacy_dagger_metrics_file_reads_and_resumes_under_the_new_names(tmp_path):

@@ -48,7 +48,9 @@ def test_every_study_loads_and_expands(tmp_path):
                                    "dagger/finetune_study.yaml", "table2/paper.yaml",
                                    "table2/pilot_ppo.yaml", "table2/offpolicy.yaml",
                                    "table2/offpolicy_sac.yaml", "table2/offpolicy_sac_ratio2.yaml",
-                                   "table2/offpolicy_td3_ddpg_preact.yaml"])
+                                   "table2/offpolicy_td3_ddpg_preact.yaml",
+                                   "table2/offpolicy_sac_heads_screen.yaml",
+                                   "table2/offpolicy_td3_ddpg_lr_screen.yaml"])
 def test_a_published_study_resolves_to_its_committed_runs(study, monkeypatch):
     monkeypatch.chdir(ROOT)
     cfg = load_sweep_config(ROOT / "experiments" / study)

@@ -19,7 +19,9 @@ from passnav.studies.tables import ReportSpec, ReportTest, rows, select
 
 REPORTS = {"ensemble": ("experiments/ensemble/report.yaml", "summary"),
            "comparison": ("experiments/dagger/compare.yaml", "comparison"),
-           "paper": ("experiments/paper/report.yaml", "summary")}
+           "paper": ("experiments/paper/report.yaml", "summary"),
+           "offpolicy screens": ("experiments/table2/offpolicy_screen_report.yaml", "screens"),
+           "sac ratio 1": ("experiments/table2/offpolicy_sac_ratio1_report.yaml", "ratio1")}
 
 
 @pytest.fixture(autouse=True)

@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 
 from passnav.envs.passage_nav import PassageNavEnv
-from passnav.levels.generator import GeneratorConfig
-from passnav.levels.writers import generate_level
+from passnav.levels.generator import GeneratorConfig, layout
+from passnav.levels.writers import write_level
 from passnav.sim.checks import solid_point
 from passnav.sim.drone import DroneConfig, command_velocity, response_gain
 from passnav.sim.world import open_loop_flight
@@ -53,7 +53,9 @@ def _thin_level(tmp_path, thickness: float, shape: str):
     cfg = GeneratorConfig(walls=1, shape=shape, wall_thickness=thickness, textures=False,
                           passage_size=(1.2, 1.2), lateral_offset=(1.0, 1.0),
                           vertical_offset=(0.0, 0.0), seed=3)
-    return generate_level(cfg, tmp_path / f"wall_{shape}_{thickness}", with_map=False)
+    out = tmp_path / f"wall_{shape}_{thickness}"
+    return write_level(layout(cfg, 0, name=out.name), out, with_map=False,
+                       sphere_subdivisions=cfg.sphere_subdivisions)
 
 
 @pytest.mark.parametrize("thickness,shape", [(0.001, "cube"), (0.3, "sphere"), (1.0, "cube")])

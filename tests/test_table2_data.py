@@ -18,7 +18,7 @@ from passnav.cli import app
 from passnav.core.files import read_yaml
 from passnav.studies.compare import aggregate
 from passnav.studies.sweep import load_report
-from passnav.studies.tables import compare_results, rows
+from passnav.studies.tables import compare_results, pooled_rollout, rows, update_work
 
 DATA = ROOT / "docs" / "data" / "table2_100k"
 RESULTS = sorted((DATA / "per_run").glob("*/*/result.json"))
@@ -77,9 +77,26 @@ def test_the_off_policy_rows_are_the_recipe_and_the_first_rows_are_kept():
     for path in sorted((DATA / "per_run" / "offpolicy").glob("*/config.yaml")):
         off = read_yaml(path)["offpolicy"]
         assert (off["encoder"], off["augment"]) == ("critic", "shift"), path
-        assert off["train_freq"] in (2, 4)
+        assert off["train_freq"] in (1, 2, 4)
     assert {p.name for p in (DATA / "per_run" / "offpolicy").iterdir()} >= {"SAC_s2024",
                                                                              "SAC_s2025"}
     for path in sorted((DATA / "per_run" / "offpolicy_shared_cnn").glob("*/config.yaml")):
         off = read_yaml(path)["offpolicy"]
         assert off["train_freq"] == 16 and off["share_features_extractor"] is True, path
+
+
+def test_the_table_pools_the_rollouts_and_states_the_update_work():
+    """Issue 36: the rollout column pools 75-100k (each row weighted by its episodes) with its
+    episode count; the update work is batch x gradient steps / train_freq (PPO: its epochs)."""
+    metrics = [{"global_step": "74000", "episodes": "10", "success_rate": "1.0"},
+               {"global_step": "80000", "episodes": "30", "success_rate": "0.1"},
+               {"global_step": "100000", "episodes": "10", "success_rate": "0.6"}]
+    assert pooled_rollout(metrics, 75_000, 100_000) == (pytest.approx(0.225), 40)
+    sac = {"algo": "sac", "offpolicy": {"batch_size": 64, "train_freq": 2, "gradient_steps": 1}}
+    assert update_work(sac) == 32
+    assert update_work({"algo": "ppo", "ppo": {"n_epochs": 30}}) == 30
+    table = json.loads((DATA / "summary.json").read_text())["seeds"]
+    row = next(r for r in table if r["name"] == "offpolicy: SAC_ratio2")
+    assert row["update_work"] == 32 and row["window_episodes"] == 379
+    assert row["window_rollout_success"] == pytest.approx(18 / 379)  # 0.047: the issue's read
+    assert round(row["window_ep_length"], 1) == 69.1

@@ -12,6 +12,7 @@ from rich.markup import escape
 
 from passnav.cli.common import (
     DEFAULT_POLICY,
+    DRONE_HELP,
     POLICY_HELP,
     SHIPPED_SETS,
     TILT_HELP,
@@ -26,6 +27,7 @@ from passnav.cli.common import (
     styled,
 )
 from passnav.cli.tables import (
+    Drone,
     Flight,
     Measure,
     Precision,
@@ -51,6 +53,7 @@ def eval_cmd(
     noise: float = typer.Option(0.0, help="Image-noise strength in [0, 1]."),
     wind: float = typer.Option(0.0, help=WIND_HELP),
     tilt: float = typer.Option(0.0, help=TILT_HELP),
+    drone: Optional[Drone] = typer.Option(None, help=DRONE_HELP, show_default=False),
     max_steps: Optional[str] = typer.Option(
         None, "--max-steps", help="Episode step limit: N, or auto (from each corridor's "
         "length, for corridors longer than the policy trained on); default: the policy's "
@@ -80,6 +83,7 @@ def eval_cmd(
 
     from passnav.evaluation.evaluate import (
         EvalRequest,
+        body_note,
         check_policy_matches,
         env_overrides,
         evaluate,
@@ -89,7 +93,8 @@ def eval_cmd(
 
     refuse_existing_reports(out, force)
     flight, precision = flight.value, precision.value
-    overrides = env_overrides(noise, wind, tilt, max_steps, flight)
+    drone = drone.value if drone else None
+    overrides = env_overrides(noise, wind, tilt, max_steps, flight, drone)
     if teacher:  # it reads the simulator's state: no frames, no sampling
         if policy != [DEFAULT_POLICY] or stochastic or video:
             fail("--teacher flies alone: give no --policy, --stochastic or --video")
@@ -102,6 +107,7 @@ def eval_cmd(
         spec = PolicySpec(checkpoint=str(policy[0]), precision=precision,
                           members=tuple(map(str, policy[1:])))
         env = check_policy_matches(spec.checkpoint, overrides)
+    body = body_note(None if teacher else spec.checkpoint, env)
     if spec.members and stochastic:  # (evaluate checks the members' frame stack)
         fail("--stochastic: an ensemble flies the mean of its pilots' deterministic actions")
     ensure_levels(levels)
@@ -113,7 +119,7 @@ def eval_cmd(
             summary, _ = evaluate(req, progress=lambda n, t=task: bar.advance(t, n))
             summaries.append(summary)
     console.print(eval_table(spec.label(), sets, episodes, stochastic, noise, wind, tilt,
-                             flight, precision, summaries))
+                             flight, precision, summaries, body["note"]))
     for measure in by or []:
         console.print(difficulty_table(measure.value, summaries))
     if video:
@@ -129,7 +135,9 @@ def eval_cmd(
                 **({"teacher": spec.teacher} if spec.teacher else {}), "sets": sets,
                 "episodes": episodes, "seed": seed,
                 "stochastic": stochastic, "noise": noise, "wind": wind, "tilt": tilt,
-                "flight": flight, "drone": env.get("drone"), "precision": precision,
+                "flight": flight, "drone": env.get("drone"),
+                "drone_model": body["model"], "trained_drone_model": body["trained"],
+                "precision": precision,
                 "command": " ".join(sys.argv)}
         from passnav.core.files import report_path
         from passnav.evaluation.difficulty import plot_by_difficulty
@@ -153,6 +161,7 @@ def robustness(
     workers: int = typer.Option(os.cpu_count() or 1, min=1, help="Worker processes."),
     wind: float = typer.Option(0.0, help=WIND_HELP),
     tilt: float = typer.Option(0.0, help=TILT_HELP),
+    drone: Optional[Drone] = typer.Option(None, help=DRONE_HELP, show_default=False),
     out: Path = typer.Option(Path("runs/robustness"), help="Folder for tables and figures."),
 ) -> None:
     """Evaluate under image noise (Table 4) and draw the action distributions (Figs. 12-14).
@@ -163,7 +172,13 @@ def robustness(
     from rich.progress import Progress
 
     from passnav.core.files import atomic_write_bytes
-    from passnav.evaluation.evaluate import check_policy_matches, disturbance_overrides, write_reports
+    from passnav.evaluation.evaluate import (
+        body_note,
+        check_policy_matches,
+        disturbance_overrides,
+        drone_override,
+        write_reports,
+    )
     from passnav.evaluation.plots import action_gaussians_png, action_histograms_png, noise_summary_png
     from passnav.evaluation.policies import PolicySpec
     from passnav.evaluation.robustness import robustness as run_robustness
@@ -171,7 +186,11 @@ def robustness(
     bad = [s for s in noise if not 0.0 <= s <= 1.0]
     if bad:
         fail(f"--noise must be within [0, 1], got {bad[0]}")
-    env = check_policy_matches(str(policy), disturbance_overrides(wind, tilt))
+    if drone == Drone.quadrotor and tilt:
+        fail("--tilt: the quadrotor's camera is fixed to its body, which tilts itself")
+    env = check_policy_matches(str(policy), {**disturbance_overrides(wind, tilt),
+                                             **drone_override(drone.value if drone else None)})
+    body = body_note(str(policy), env)
     ensure_levels([levels])
     with Progress(console=err_console, transient=True) as bar:
         task = bar.add_task("robustness", total=len(noise) * sets * episodes)
@@ -179,9 +198,11 @@ def robustness(
                                             noise, env, sets, episodes, seed, workers,
                                             progress=lambda n: bar.advance(task, n))
     console.print(noise_table(f"{policy} on {levels} · {sets}×{episodes} episodes per noise "
-                              "level", summaries))
+                              "level" + (f" · {body['note']}" if body["note"] else ""),
+                              summaries))
     meta = {"policy": str(policy), "levels": str(levels), "sets": sets, "episodes": episodes,
-            "seed": seed, "wind": wind, "tilt": tilt, "command": " ".join(sys.argv)}
+            "seed": seed, "wind": wind, "tilt": tilt, "drone_model": body["model"],
+            "trained_drone_model": body["trained"], "command": " ".join(sys.argv)}
     written = write_reports(summaries, out / "robustness", meta)
     for name, png in (("action_gaussians.png", action_gaussians_png(actions)),
                       ("action_histograms.png", action_histograms_png(actions)),
@@ -246,6 +267,7 @@ def demo(
     out: Path = typer.Option(Path("runs/demo"), "--out", "-o", help="Where the demo writes."),
     force: bool = typer.Option(False, "--force", help="Replace a previous demo output."),
     episodes: int = typer.Option(20, min=1, help="Episodes flown per level set."),
+    drone: Optional[Drone] = typer.Option(None, help=DRONE_HELP, show_default=False),
 ):
     """The main job on the shipped defaults: generate and validate the default levels, then fly
     the shipped policy on main, gen1 and gen2 and record a GIF of one episode."""
@@ -260,7 +282,12 @@ def demo(
     console.print(level_table(levels, f"default levels written to {out / 'levels'}"))
     ensure_levels(SHIPPED_SETS)
     dirs = discover_all([out / "levels", *SHIPPED_SETS])
-    bad = [r for r in map(check_level, dirs) if not r.ok]
+    size = {}  # the levels are checked for the body flown (the quadrotor is wider)
+    if drone is not None and drone.value != "sphere":
+        from passnav.sim.drone import DroneConfig
+
+        size = {"drone_radius": DroneConfig(model=drone.value).cross_section_radius}
+    bad = [r for r in (check_level(d, **size) for d in dirs) if not r.ok]
     for r in bad:
         err_console.print(f"{r.path}: {r.problems[0]}")
     if bad:
@@ -270,16 +297,25 @@ def demo(
     if not DEFAULT_POLICY.is_file():
         console.print(f"no shipped policy at {DEFAULT_POLICY}; train one with `passnav train`")
         return
-    from passnav.evaluation.evaluate import EvalRequest, check_policy_matches, evaluate, fmt
+    from passnav.evaluation.evaluate import (
+        EvalRequest,
+        body_note,
+        check_policy_matches,
+        drone_override,
+        evaluate,
+        fmt,
+    )
     from passnav.evaluation.policies import PolicySpec
     from passnav.evaluation.video import record_video
 
     spec = PolicySpec(checkpoint=str(DEFAULT_POLICY))
-    env = check_policy_matches(str(DEFAULT_POLICY), {})
+    env = check_policy_matches(str(DEFAULT_POLICY), drone_override(drone.value if drone
+                                                                   else None))
+    body = body_note(str(DEFAULT_POLICY), env)
     from rich.table import Table
 
     table = Table(title=f"shipped policy {DEFAULT_POLICY.parent.name}: 1 set of {episodes} "
-                  "episodes")
+                  "episodes" + (f" · {body['note']}" if body["note"] else ""))
     for col in ("levels", "avg length", "success", "collision"):
         table.add_column(col)
     with console.status("flying the shipped policy"):

@@ -10,6 +10,7 @@ from rich.table import Table
 from rich.text import Text
 
 from passnav.cli.common import app, console, ensure_levels, fail, level_table, levels_app
+from passnav.cli.tables import Drone
 from passnav.core.errors import PassnavError
 from passnav.core.files import read_yaml
 from passnav.core.models import load_model
@@ -50,6 +51,10 @@ def generate(
         None, metavar="LO HI", help="Gray range of the corridor shell, 0..1 (default 0.55 0.55)."),
     force: bool = typer.Option(False, "--force", help="Replace a non-empty output directory."),
     no_map: bool = typer.Option(False, "--no-map", help="Skip drawing map.png."),
+    drone: Optional[Drone] = typer.Option(
+        None, help="Also check that this body fits every passage (quadrotor: its arms and "
+        "rotors, 0.277 m in the passage plane; the sphere's 0.25 m is always checked).",
+        show_default=False),
 ) -> None:
     """Generate a set of corridor levels: level.yaml + level.urdf + meshes/*.obj + map.png each.
 
@@ -77,13 +82,26 @@ def generate(
                 fail(f"--{key.replace('_', '-')}: {exc}")
     cfg = load_model(GeneratorConfig, data, str(config) if config else "generator options")
     with console.status(f"generating {count} level(s)"):
-        levels = generate_set(cfg, out, count, force=force, with_map=not no_map)
+        levels = generate_set(cfg, out, count, force=force, with_map=not no_map,
+                              drone_radius=_drone_radius(drone))
     console.print(level_table(levels, f"{count} level(s) written to {out} (seed {cfg.seed})"))
+
+
+def _drone_radius(drone) -> float | None:
+    """The body's size in the passage plane, m (None: the sphere's, the default)."""
+    if drone is None:
+        return None
+    from passnav.sim.drone import DroneConfig
+
+    return DroneConfig(model=drone.value).cross_section_radius
 
 
 @levels_app.command("validate", short_help="Check levels end to end.")
 def levels_validate(
     paths: list[Path] = typer.Argument(..., metavar="PATH...", help="Level directories or sets."),
+    drone: Optional[Drone] = typer.Option(
+        None, help="The body the probes have the size of: sphere (default) or quadrotor "
+        "(its cross-section in the passage plane).", show_default=False),
 ):
     """Check levels end to end: schema, meshes, URDF in PyBullet, passage and wall probes."""
     from passnav.levels.model import discover_all
@@ -96,7 +114,7 @@ def levels_validate(
         table.add_column(col)
     bad = 0
     for d in dirs:
-        r = check_level(d)
+        r = check_level(d, **({} if drone is None else {"drone_radius": _drone_radius(drone)}))
         bad += not r.ok
         table.add_row(str(d), Text("ok", "green") if r.ok else Text("FAIL", "red"), str(r.checks),
                       r.problems[0] if r.problems else "")

@@ -8,6 +8,7 @@ from rich.markup import escape
 from rich.table import Table
 
 Flight = Enum("Flight", {name: name for name in ("trained", "current")}, type=str)
+Drone = Enum("Drone", {name: name for name in ("sphere", "quadrotor")}, type=str)
 Precision = Enum("Precision", {name: name for name in ("float32", "float64")}, type=str)
 Measure = Enum("Measure", {name: name for name in ("passage", "spacing", "walls", "offset")},
                type=str)
@@ -15,11 +16,14 @@ Measure = Enum("Measure", {name: name for name in ("passage", "spacing", "walls"
 
 def eval_table(policy: str, sets: int, episodes: int, stochastic: bool, noise: float,
                wind: float, tilt: float, flight: str, precision: str,
-               summaries: list[dict]) -> Table:
-    """``passnav eval``'s table: a row per level set (mean ± std over sets)."""
+               summaries: list[dict], body: str = "") -> Table:
+    """``passnav eval``'s table: a row per level set (mean ± std over sets); ``body`` names
+    the drone when it is not the sphere or not the policy's own."""
     from passnav.evaluation.evaluate import fmt
 
     table = Table(title=f"{policy} · {sets}×{episodes} episodes · "
+                        + (f"{body} · " if body else "")
+                        +
                         f"{'stochastic' if stochastic else 'deterministic'}"
                         + (f" · noise {noise:g}" if noise else "")
                         + (f" · wind {wind:g}" if wind else "")

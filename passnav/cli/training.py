@@ -18,6 +18,7 @@ from passnav.cli.common import (
     fail,
     styled,
 )
+from passnav.cli.tables import Drone
 from passnav.core.errors import PassnavError
 from passnav.training.registry import BUILTIN_ALGOS
 
@@ -85,6 +86,9 @@ def train_cmd(
     init: Optional[Path] = typer.Option(
         None, metavar="POLICY", help="Fine-tune with PPO from this policy file (a DAgger "
         "student)."),
+    drone: Optional[Drone] = typer.Option(
+        None, help="The body (env.drone.model): sphere (default) or quadrotor.",
+        show_default=False),
 ) -> None:
     """Train a pilot: flags override the YAML, the YAML overrides the preset.
 
@@ -96,7 +100,7 @@ def train_cmd(
     --out; --resume continues a run, even a killed one. Presets, phases and every
     setting: docs/training.md.
     """
-    preset, obs = (None if v is None else v.value for v in (preset, obs))
+    preset, obs, drone = (None if v is None else v.value for v in (preset, obs, drone))
     # the config first, torch later: a bad option, YAML or --out is answered in a second
     from passnav.training.config import resolve_resume_config, resolve_run
 
@@ -108,7 +112,8 @@ def train_cmd(
 
     overrides = {"run.total_timesteps": steps, "run.seed": seed, "env.frame_stack": stack,
                  "n_envs": envs, "levels": [str(p) for p in levels] if levels else None,
-                 "algo": algo, "env.obs_mode": obs, "init": str(init) if init else None}
+                 "algo": algo, "env.obs_mode": obs, "init": str(init) if init else None,
+                 "env.drone.model": drone}
     overrides = {k: v for k, v in overrides.items() if v is not None}
     if curriculum is not None or curriculum_config is not None:
         from passnav.curriculum.config import load_curriculum_file

@@ -32,7 +32,6 @@ from typing import Any
 import numpy as np
 
 from passnav.core.files import atomic_write_bytes
-from passnav.core.models import load_yaml_model
 from passnav.curriculum.config import CurriculumSettings, LadderConfig, PLRConfig
 from passnav.levels.generator import GeneratorConfig
 
@@ -117,10 +116,6 @@ class LadderScheduler(Scheduler):
         self.window: deque[bool] = deque(maxlen=config.window)
         self.history: list[tuple[int, int]] = []  # (episode, new stage)
         self.episodes = 0
-
-    @classmethod
-    def from_yaml(cls, path: str | Path) -> LadderScheduler:
-        return cls(load_yaml_model(LadderConfig, path))
 
     def _stage_config(self) -> GeneratorConfig:
         st = self.config.stages[self.stage]

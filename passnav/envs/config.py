@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from typing import Literal
 
-from pydantic import Field
+from pydantic import Field, model_validator
 
 from passnav.core.models import StrictModel
 from passnav.envs.noise import NoiseConfig
@@ -42,6 +42,15 @@ class EnvConfig(StrictModel):
     reward: RewardConfig = RewardConfig()
     noise: NoiseConfig = NoiseConfig()
     disturbances: DisturbanceConfig = DisturbanceConfig()
+
+    @model_validator(mode="after")
+    def _tilt_is_the_spheres(self) -> EnvConfig:
+        if self.drone.model == "quadrotor" and self.disturbances.camera_tilt_gain > 0:
+            raise ValueError(
+                f"disturbances.camera_tilt_gain: {self.disturbances.camera_tilt_gain:g} is the "
+                "sphere's stand-in for a body's tilt; the quadrotor's camera is fixed to its "
+                "body, which tilts itself (set it to 0)")
+        return self
 
 
 #: The automatic step limit allows this many times the actions of a straight flight.

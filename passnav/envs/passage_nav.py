@@ -16,7 +16,14 @@
   maximum speeds; the forward speed is constant. Values outside [-1, 1] are clipped
   (documented); NaN or a wrong shape raises ``ValueError``.
 * Reward: :mod:`passnav.envs.reward`; each term is in ``info``.
-* End: a collision (checked at every 40 Hz physics sub-step) terminates with
+* Body: ``config.drone.model``, the sphere (default) or the quadrotor (a rigid body whose
+  camera rolls and pitches with it; :mod:`passnav.sim.quadrotor`).
+* ``info`` after every step (and reset) holds the body's state as arrays, world frame (x
+  forward, y left, z up): ``position`` (3,) m, ``velocity`` (3,) m/s, ``attitude`` (3,)
+  roll, pitch, yaw in rad (the sphere's is zero, or its camera roll with
+  ``camera_tilt_gain``), and on the quadrotor ``rotor_commands`` (4,), the motor commands in
+  [0, 1] (front-left, front-right, rear-left, rear-right).
+* End: a collision (checked at every physics sub-step: 40 Hz sphere, 100 Hz quadrotor) terminates with
   ``info["collision"]``; crossing the exit line after the last wall terminates with
   ``info["is_success"]``; the step limit (``max_steps``, by default from the corridor's
   length: :func:`~passnav.envs.config.auto_step_limit`) truncates.
@@ -73,6 +80,8 @@ class PassageNavEnv(gym.Env):
 
         self.config = load_model(EnvConfig, data, "env config")
         self.levels = _as_levels(level)
+        for lvl in self.levels:
+            self._check_fits(lvl)
         self.render_mode = render_mode
         cfg = self.config
         cam = cfg.camera
@@ -163,19 +172,34 @@ class PassageNavEnv(gym.Env):
                 return lvl
         return _as_levels(choice)[0]
 
+    def _check_fits(self, level: Level) -> None:
+        """A level too narrow for this body (the quadrotor's arms) is a one-line error."""
+        drone = self.config.drone
+        if drone.model == "sphere":
+            return  # the level's own validation is the sphere's
+        problems = level.geometry_problems(drone.cross_section_radius)
+        if problems:
+            where = level.root if level._root is not None else level.name
+            raise PassnavError(f"{where}: {problems[0]} ({drone.model})")
+
     def _apply_pending(self) -> Level:
         spec = self.pending_level
         missing = {"id", "path"} - set(spec)
         if missing:
             raise ValueError(f"pending_level lacks {sorted(missing)}: {spec!r}")
         noise, wind, tilt = spec.get("noise"), spec.get("wind"), spec.get("tilt")
+        if tilt and self.world.quad is not None:
+            raise PassnavError(f"pending_level: tilt={tilt!r}: the quadrotor's camera is fixed "
+                               "to its body, which tilts itself (no camera_tilt_gain)")
         self.config.noise.strength = self._base_noise if noise is None else float(noise)
         self.config.disturbances.wind_accel = self._base_wind if wind is None else float(wind)
         self.config.disturbances.camera_tilt_gain = (self._base_tilt if tilt is None
                                                      else float(tilt))
         self._overridden = True
         self.level_id = str(spec["id"])
-        return load_level(spec["path"])
+        level = load_level(spec["path"])
+        self._check_fits(level)
+        return level
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
@@ -209,7 +233,18 @@ class PassageNavEnv(gym.Env):
         dist = self._passage_offset()
         return self._stack.copy(), {"level": self.level.name, "level_id": self.level_id,
                                     "passages_passed": 0,
-                                    "distance_to_passage": float(np.hypot(dist[1], dist[2]))}
+                                    "distance_to_passage": float(np.hypot(dist[1], dist[2])),
+                                    **self._body_state()}
+
+    def _body_state(self) -> dict[str, np.ndarray]:
+        """``info``'s body state: position, velocity, attitude (and the rotor commands)."""
+        w = self.world
+        state = {"position": w.position.copy(), "velocity": w.velocity.copy()}
+        if w.quad is None:
+            state["attitude"] = np.array([self._roll, 0.0, 0.0])
+        else:
+            state.update(attitude=w.attitude, rotor_commands=w.rotor_commands)
+        return state
 
     def _passage_offset(self) -> np.ndarray:
         """(dx, dy, dz) from the drone to the current (next unpassed, else last) passage."""
@@ -273,6 +308,7 @@ class PassageNavEnv(gym.Env):
             "r1_passage": r1, "r2_centre": r2, "r3_exit": r3, "r_collision": rc,
             "level": self.level.name,
             "level_id": self.level_id,
+            **self._body_state(),
         }
         return self._stack.copy(), float(reward), terminated, truncated, info
 

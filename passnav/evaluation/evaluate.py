@@ -35,7 +35,7 @@ from passnav.evaluation.policies import (
 )
 from passnav.levels.model import discover_levels
 from passnav.rl.episodes import Episode, episode_stats, evaluate_policy
-from passnav.sim.drone import recorded_flight
+from passnav.sim.drone import SPHERE_FIELDS, recorded_flight, with_model
 
 #: Fewer episodes than this per worker process run in the calling process instead.
 MIN_EPISODES_PER_WORKER = 25
@@ -223,13 +223,28 @@ def disturbance_overrides(wind: float, tilt: float) -> dict:
     return {"disturbances": {**gusts, **roll}} if wind or tilt else {}
 
 
+#: The bodies a policy can be flown on (``--drone``).
+DRONES = ("sphere", "quadrotor")
+
+
+def drone_override(drone: str | None) -> dict:
+    """The env override of ``--drone`` (None: the body the policy trained on)."""
+    if drone is None:
+        return {}
+    if drone not in DRONES:
+        raise PassnavError(f"--drone: expected sphere or quadrotor, got {drone!r}")
+    return {"drone": {"model": drone}}
+
+
 def env_overrides(noise: float = 0.0, wind: float = 0.0, tilt: float = 0.0,
-                  max_steps: str | None = None, flight: str = "trained") -> dict:
+                  max_steps: str | None = None, flight: str = "trained",
+                  drone: str | None = None) -> dict:
     """The env overrides of an evaluation's options (``passnav eval``), on top of the env the
     policy trained in: image-noise strength in [0, 1], wind and tilt, an episode step limit
-    (``N``, ``"auto"`` from each corridor's length, None: the training env's) and the flight
-    (:data:`FLIGHTS`: ``current`` is today's 40 Hz exact-gain physics). Bad values are a
-    one-line :class:`PassnavError` naming the option."""
+    (``N``, ``"auto"`` from each corridor's length, None: the training env's), the flight
+    (:data:`FLIGHTS`: ``current`` is today's 40 Hz exact-gain physics of the sphere) and the
+    body (``drone``: None flies the policy's own). Bad values are a one-line
+    :class:`PassnavError` naming the option."""
     from passnav.sim.drone import DroneConfig
 
     if not 0.0 <= noise <= 1.0:
@@ -245,24 +260,67 @@ def env_overrides(noise: float = 0.0, wind: float = 0.0, tilt: float = 0.0,
     if flight == "current":
         now = DroneConfig()
         out["drone"] = {"physics_hz": now.physics_hz, "response": now.response}
+    if drone is not None:
+        if drone == "quadrotor" and tilt:
+            raise PassnavError("--tilt: the quadrotor's camera is fixed to its body, which "
+                               "tilts itself; --tilt is the sphere's stand-in for that")
+        out = merge_nested(out, drone_override(drone))
     return out
+
+
+def drone_model(env: dict) -> str:
+    """The body an env config (a dict) flies: ``drone.model``, the sphere if absent."""
+    return str((env.get("drone") or {}).get("model", "sphere"))
+
+
+def fly_on(trained: dict, env_kwargs: dict) -> tuple[dict, dict]:
+    """(trained, env_kwargs) made to agree on the body: when ``env_kwargs`` names another
+    ``drone.model`` than the recorded env ``trained``, the recorded drone keeps only its
+    speeds and action period (:func:`passnav.sim.drone.with_model`); the sphere's own
+    settings (``--flight current``) are dropped for a quadrotor."""
+    model = str((env_kwargs.get("drone") or {}).get("model", drone_model(trained)))
+    if model != drone_model(trained):
+        trained = with_model(trained, model)
+    if model == "quadrotor" and "drone" in env_kwargs:
+        drone = {k: v for k, v in env_kwargs["drone"].items() if k not in SPHERE_FIELDS}
+        env_kwargs = {**env_kwargs, "drone": drone}
+    return trained, env_kwargs
+
+
+def recorded_env(checkpoint: str) -> tuple[dict, int]:
+    """The env config a checkpoint (``.pt`` or an SB3 ``.zip``) recorded, as a dict, and the
+    frame stack its network was built for."""
+    from passnav.rl.checkpoint import load_checkpoint
+
+    if str(checkpoint).endswith(".zip"):
+        env = dict(sb3_run_config(checkpoint).get("env", {}))
+        return env, int(env.get("frame_stack", 3))
+    ckpt = load_checkpoint(checkpoint, formats=("passnav-ckpt-v1", "passnav-policy-v1"))
+    return dict(ckpt["config"].get("env", {})), int(ckpt["meta"]["stack"])
+
+
+def body_note(checkpoint: str | None, env: dict) -> dict[str, Any]:
+    """Which body an evaluation flies (``model``), which one the policy trained on
+    (``trained``; None for the teacher) and a note for the table: empty for a sphere pilot
+    on the sphere, else e.g. "quadrotor (trained on the sphere: zero-shot)"."""
+    model = drone_model(env)
+    trained = None if checkpoint is None else drone_model(recorded_env(checkpoint)[0])
+    if trained is not None and trained != model:
+        note = f"{model} (trained on the {trained}: zero-shot)"
+    else:
+        note = "" if model == "sphere" else model
+    return {"model": model, "trained": trained, "note": note}
 
 
 def check_policy_matches(checkpoint: str, env_kwargs: dict) -> dict:
     """The env kwargs a checkpoint was trained with, merged with ``env_kwargs``; refuses a
-    stack size the network was not built for. A checkpoint whose config predates the drone's
+    stack size the network was not built for. ``env_kwargs`` naming another ``drone.model``
+    flies the policy on that body (:func:`fly_on`). A checkpoint whose config predates the drone's
     ``response`` field flies :data:`passnav.sim.drone.LEGACY_FLIGHT` (240 Hz, Euler gain),
     the flight it was trained in."""
-    from passnav.rl.checkpoint import load_checkpoint
-
-    if str(checkpoint).endswith(".zip"):
-        trained = dict(sb3_run_config(checkpoint).get("env", {}))
-        stack = int(trained.get("frame_stack", 3))
-    else:
-        ckpt = load_checkpoint(checkpoint, formats=("passnav-ckpt-v1", "passnav-policy-v1"))
-        trained = dict(ckpt["config"].get("env", {}))
-        stack = int(ckpt["meta"]["stack"])
+    trained, stack = recorded_env(checkpoint)
     trained = recorded_flight(trained)  # trained before 2026-12-15: the 240 Hz Euler flight
+    trained, env_kwargs = fly_on(trained, env_kwargs)  # --drone: another body
     merged = merge_nested(trained, env_kwargs)  # e.g. noise.strength keeps the other noise fields
     want = merged.get("frame_stack", 3)
     if want != stack:

@@ -22,6 +22,7 @@ from pydantic import Field, field_validator, model_validator
 from passnav.core.errors import PassnavError
 from passnav.core.models import StrictModel
 from passnav.levels.model import (
+    DRONE_RADIUS,
     Appearance,
     Corridor,
     Level,
@@ -145,8 +146,10 @@ EXTRAS_STREAM = 0x78747261  # "xtra"
 
 
 def layout(cfg: GeneratorConfig, index: int = 0, name: str | None = None, *,
+           drone_radius: float = DRONE_RADIUS,
            training: bool = False) -> Level:
-    """Draw one level's layout (no files).
+    """Draw one level's layout (no files). ``drone_radius`` above the sphere's (a
+    quadrotor's cross-section radius) also checks that the body fits every passage.
 
     Level ``index`` of a set uses ``numpy.random.default_rng([seed, index])``: every set that
     ``passnav generate`` writes (all shipped and documented evaluation sets). With
@@ -208,7 +211,7 @@ def layout(cfg: GeneratorConfig, index: int = 0, name: str | None = None, *,
         )
     exit_x = x + cfg.wall_thickness / 2 + cfg.exit_gap
     try:
-        return Level(
+        level = Level(
             name=name or f"level_{index:03d}",
             seed=cfg.seed,
             corridor=Corridor(
@@ -224,3 +227,9 @@ def layout(cfg: GeneratorConfig, index: int = 0, name: str | None = None, *,
         msg = (errors()[0]["msg"].removeprefix("Value error, ") if callable(errors)
                else str(exc).splitlines()[-1].strip())
         raise PassnavError(f"generator config (seed {cfg.seed}), level {index}: {msg}") from None
+    if drone_radius != DRONE_RADIUS:  # a larger body (the quadrotor's arms): does it fit?
+        problems = level.geometry_problems(drone_radius)
+        if problems:
+            raise PassnavError(f"generator config (seed {cfg.seed}), level {index}: "
+                               f"{problems[0]}")
+    return level

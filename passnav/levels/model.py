@@ -131,11 +131,15 @@ class Level(StrictModel):
             raise ValueError(problems[0])
         return self
 
-    def geometry_problems(self) -> list[str]:
-        """Every geometric rule this level breaks, each as ``field.path: message``."""
+    def geometry_problems(self, drone_radius: float = DRONE_RADIUS) -> list[str]:
+        """Every geometric rule this level breaks, each as ``field.path: message``.
+
+        ``drone_radius`` (m) is the body's size in the passage plane: the sphere's radius (a
+        level's own validity), or a quadrotor's cross-section radius (``DroneConfig.
+        cross_section_radius``) to ask whether that body fits."""
         c = self.corridor
         out: list[str] = []
-        min_open = 2 * DRONE_RADIUS + MIN_CLEARANCE
+        min_open = 2 * drone_radius + MIN_CLEARANCE
         for i, w in enumerate(self.walls):
             p = w.passage
             where = f"walls.{i}.passage"
@@ -154,7 +158,7 @@ class Level(StrictModel):
             if p.opening(w.thickness) < min_open - 1e-9:
                 out.append(
                     f"{where}.size: opening {p.opening(w.thickness):.3f} m is too narrow for the "
-                    f"drone: needs at least {min_open:g} m (diameter {2 * DRONE_RADIUS:g} + "
+                    f"drone: needs at least {min_open:g} m (diameter {2 * drone_radius:g} + "
                     f"clearance {MIN_CLEARANCE:g})"
                 )
             if w.x - w.thickness / 2 <= self.start.x:
@@ -174,8 +178,8 @@ class Level(StrictModel):
         if self.exit_x > c.length + 1e-9:
             out.append(f"exit_x: exit x={self.exit_x:g} lies beyond the corridor length {c.length:g}")
         for axis, (lo, hi), (bound_lo, bound_hi) in (
-            ("y", self.start.y, (-c.width / 2 + DRONE_RADIUS, c.width / 2 - DRONE_RADIUS)),
-            ("z", self.start.z, (DRONE_RADIUS, c.height - DRONE_RADIUS)),
+            ("y", self.start.y, (-c.width / 2 + drone_radius, c.width / 2 - drone_radius)),
+            ("z", self.start.z, (drone_radius, c.height - drone_radius)),
         ):
             if lo > hi:
                 out.append(f"start.{axis}: range ({lo:g}, {hi:g}) has lo > hi")

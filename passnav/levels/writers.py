@@ -199,17 +199,10 @@ def write_level(level: Level, out: str | Path, *, force: bool = False, with_map:
     return level
 
 
-def generate_level(cfg: GeneratorConfig, out: str | Path, *, index: int = 0, force: bool = False,
-                   with_map: bool = True) -> Level:
-    """Generate level ``index`` of ``cfg`` into directory ``out``."""
-    lvl = layout(cfg, index, name=Path(out).name)
-    return write_level(lvl, out, force=force, with_map=with_map,
-                       sphere_subdivisions=cfg.sphere_subdivisions)
-
-
 def generate_set(cfg: GeneratorConfig, out: str | Path, count: int, *, force: bool = False,
-                 with_map: bool = True) -> list[Level]:
+                 with_map: bool = True, drone_radius: float | None = None) -> list[Level]:
     """Generate a level set: ``out/level_000 .. level_{count-1}``, written atomically as a whole.
+    ``drone_radius`` (a quadrotor's cross-section radius) also checks that body fits.
 
     ``count == 1`` still writes a set with one level directory, so a set path is stable.
     """
@@ -223,7 +216,8 @@ def generate_set(cfg: GeneratorConfig, out: str | Path, count: int, *, force: bo
     try:
         for i in range(count):
             name = f"level_{i:03d}"
-            lvl = layout(cfg, i, name=name)
+            lvl = layout(cfg, i, name=name,
+                         **({} if drone_radius is None else {"drone_radius": drone_radius}))
             sub = tmp / name
             _write_tree(sub, level_files(lvl, cfg.sphere_subdivisions))
             if with_map:

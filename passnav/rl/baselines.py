@@ -6,7 +6,8 @@ drives it through :func:`passnav.training.train.train`, with the same env, level
 (``run.total_timesteps``), seed (``run.seed``) and run directory layout as PPO.
 
 All three use :class:`PaperFeatures`, the paper's CNN (:func:`passnav.rl.networks.cnn_trunk`),
-as the feature extractor, and the paper's 64-64 tanh heads for the actor and the critics.
+as the feature extractor, and by default the paper's 64-64 tanh heads for the actor and the
+critics (``OffPolicyConfig.heads``: SB3's or DrQ's instead, :data:`HEADS`).
 The image-specific settings (:class:`OffPolicyConfig`) are documented where they are
 declared; they are SB3's defaults except where a 50x150 float image or the 2-core CPU asks
 for something else.
@@ -41,6 +42,22 @@ _ADDED_KEYS = ("encoder", "ent_coef", "n_step", "action_noise_final", "action_no
 
 Encoder = Literal["critic", "separate", "actor"]
 Augment = Literal["none", "shift", "photometric"]
+Heads = Literal["paper", "sb3", "drq"]
+
+#: The actor's and critics' MLPs of each ``OffPolicyConfig.heads`` choice, per algorithm:
+#: (hidden widths, activation name, trunk). ``trunk``: the width of a Linear + LayerNorm + tanh
+#: layer after the CNN's 512 features, part of the features extractor (so with encoder
+#: "critic" the critic's loss trains it and the actor reads its output detached, as in DrQ),
+#: or None. "paper": the paper's 64-64 tanh (Table 1's PPO heads; every run before 2026-12-20).
+#: "sb3": Stable-Baselines3's defaults, 256-256 ReLU for SAC, 400-300 ReLU for TD3 and DDPG
+#: (SB3's per-algorithm defaults, after Fujimoto et al. 2018). "drq": DrQ's / DrQ-v2's 50-d
+#: LayerNorm + tanh trunk, then 1024-1024 ReLU heads (Kostrikov et al. 2020, Yarats et al. 2021).
+HEADS: dict[str, dict[str, tuple[list[int], str, int | None]]] = {
+    "paper": {algo: ([64, 64], "tanh", None) for algo in ("sac", "td3", "ddpg")},
+    "sb3": {"sac": ([256, 256], "relu", None), "td3": ([400, 300], "relu", None),
+            "ddpg": ([400, 300], "relu", None)},
+    "drq": {algo: ([1024, 1024], "relu", 50) for algo in ("sac", "td3", "ddpg")},
+}
 
 
 class OffPolicyConfig(StrictModel):
@@ -104,6 +121,13 @@ class OffPolicyConfig(StrictModel):
     shift_pad: int = Field(
         2, ge=0, le=8, description="The largest shift of augment 'shift', px of a 50 px frame "
         "(DrQ: 4 px of 84). Small: the passage's place in the image is the steering signal.")
+    heads: Heads = Field(
+        "paper",
+        description="The actor's and critics' MLPs after the CNN (passnav.rl.baselines.HEADS). "
+        "'paper': 64-64 tanh on the 512 CNN features (Table 1's heads; every run before "
+        "2026-12-20, and a config without the key); 'sb3': SB3's defaults, 256-256 ReLU for "
+        "SAC, 400-300 ReLU for TD3/DDPG; 'drq': a 50-d Linear + LayerNorm + tanh trunk after the "
+        "CNN (trained with it by the encoder's loss), then 1024-1024 ReLU (DrQ, DrQ-v2).")
     actor_preact_penalty: float = Field(
         0.0, ge=0, description="TD3/DDPG with the critic encoder: lambda of a penalty "
         "lambda * mean(sum(u^2)) on the actor's pre-tanh output u, added to the actor's loss, "
@@ -157,23 +181,26 @@ def paper_features_class():
     return PaperFeatures
 
 
-def policy_kwargs(encoder: Encoder = "critic") -> dict[str, Any]:
-    """SB3 policy kwargs: paper CNN, 64-64 tanh heads, no image rescaling by SB3, and which
-    loss trains the CNN (``encoder``; "critic" takes a policy class of its own, see
-    :func:`policy_class`).
+def policy_kwargs(encoder: Encoder = "critic", heads: Heads = "paper",
+                  algo: OffPolicyAlgo = "sac") -> dict[str, Any]:
+    """SB3 policy kwargs: paper CNN, the ``heads`` of ``algo`` (:data:`HEADS`; by default
+    the paper's 64-64 tanh), no image rescaling by SB3, and which loss trains the CNN
+    (``encoder``; "critic" takes a policy class of its own, see :func:`policy_class`).
 
     A float32 obs is already in [-1, 1]; a uint8 one (``obs_dtype="uint8"``) reaches the
     extractor as floats in [0, 255], which :class:`PaperFeatures` maps to ``x / 127.5 - 1``.
     """
     import torch
 
-    from passnav.rl.networks import HIDDEN_DIM
-
+    widths, activation, trunk = HEADS[heads][algo]
+    extractor_kwargs: dict[str, Any] = {"normalize_images": False}
+    if trunk is not None:
+        extractor_kwargs["trunk_dim"] = trunk
     return {
         "features_extractor_class": paper_features_class(),
-        "features_extractor_kwargs": {"normalize_images": False},
-        "net_arch": [HIDDEN_DIM, HIDDEN_DIM],
-        "activation_fn": torch.nn.Tanh,
+        "features_extractor_kwargs": extractor_kwargs,
+        "net_arch": list(widths),
+        "activation_fn": {"tanh": torch.nn.Tanh, "relu": torch.nn.ReLU}[activation],
         "normalize_images": False,
         "share_features_extractor": encoder == "actor",
     }
@@ -236,7 +263,8 @@ def build_model(algo: OffPolicyAlgo, env, cfg: OffPolicyConfig, seed: int, frame
         buffer_size=cfg.buffer_size, learning_starts=cfg.learning_starts,
         batch_size=cfg.batch_size, tau=cfg.tau, gamma=cfg.gamma, train_freq=cfg.train_freq,
         gradient_steps=cfg.gradient_steps, replay_buffer_class=buffer_class,
-        replay_buffer_kwargs=buffer_kwargs or None, policy_kwargs=policy_kwargs(cfg.encoder),
+        replay_buffer_kwargs=buffer_kwargs or None,
+        policy_kwargs=policy_kwargs(cfg.encoder, cfg.heads, algo),
         seed=seed, device=device, verbose=0, **kwargs,
     )
 

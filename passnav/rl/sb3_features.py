@@ -11,7 +11,9 @@ from passnav.rl.networks import FEATURES_DIM, cnn_trunk
 
 
 class PaperFeatures(BaseFeaturesExtractor):
-    """obs (B, C, H, W*stack) -> (B, 512) through :func:`passnav.rl.networks.cnn_trunk`.
+    """obs (B, C, H, W*stack) -> (B, 512) through :func:`passnav.rl.networks.cnn_trunk`; with
+    ``trunk_dim`` then -> (B, trunk_dim) through Linear + LayerNorm + tanh (DrQ's encoder
+    output; ``OffPolicyConfig.heads`` "drq").
 
     Its parameter count equals the ``features`` part of our ActorCritic for the same stack,
     and it feeds the CNN the same [-1, 1] values as ActorCritic for either observation dtype:
@@ -29,14 +31,20 @@ class PaperFeatures(BaseFeaturesExtractor):
     Args:
         observation_space: ``Box`` of shape (C, H, W*stack), float32 or uint8.
         normalize_images: the SB3 policy's ``normalize_images`` (matters for uint8 only).
+        trunk_dim: None (the 512 CNN features), or the width of a Linear + LayerNorm + tanh
+            layer after them.
     """
 
-    def __init__(self, observation_space: gym.spaces.Box, normalize_images: bool = True) -> None:
-        super().__init__(observation_space, features_dim=FEATURES_DIM)
+    def __init__(self, observation_space: gym.spaces.Box, normalize_images: bool = True,
+                 trunk_dim: int | None = None) -> None:
+        super().__init__(observation_space, features_dim=trunk_dim or FEATURES_DIM)
         channels, height, width = observation_space.shape
         self.uint8_space = observation_space.dtype == np.uint8
         self.normalize_images = normalize_images
         self.cnn = cnn_trunk(channels, height, width)
+        self.trunk = None if trunk_dim is None else torch.nn.Sequential(
+            torch.nn.Linear(FEATURES_DIM, trunk_dim), torch.nn.LayerNorm(trunk_dim),
+            torch.nn.Tanh())
 
     def forward(self, obs: torch.Tensor) -> torch.Tensor:
         if self.uint8_space and obs.dtype != torch.uint8:
@@ -49,4 +57,5 @@ class PaperFeatures(BaseFeaturesExtractor):
                     "{'normalize_images': False} too")
             else:
                 obs = obs * 2.0 - 1.0
-        return self.cnn(obs)
+        features = self.cnn(obs)
+        return features if self.trunk is None else self.trunk(features)

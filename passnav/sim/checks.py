@@ -29,15 +29,17 @@ class LevelReport:
         return not self.problems
 
 
-def solid_point(level: Level, index: int) -> tuple[float, float]:
+def solid_point(level: Level, index: int, radius: float = DRONE_RADIUS) -> tuple[float, float]:
     """A (y, z) point of wall ``index`` that is solid and far from its passage."""
     c, p = level.corridor, level.walls[index].passage
-    y = (c.width / 2 - DRONE_RADIUS - 0.05) * (-1.0 if p.y >= 0 else 1.0)
+    y = (c.width / 2 - radius - 0.05) * (-1.0 if p.y >= 0 else 1.0)
     return y, p.z
 
 
-def check_level(path: str | Path) -> LevelReport:
-    """Validate one level directory end to end.
+def check_level(path: str | Path, drone_radius: float = DRONE_RADIUS) -> LevelReport:
+    """Validate one level directory end to end, for a body of ``drone_radius`` in the
+    passage plane (the sphere's by default; a quadrotor's cross-section radius, 0.277 m, for
+    ``passnav levels validate --drone quadrotor``).
 
     1. ``level.yaml`` against the schema and geometry rules; mesh and URDF files exist.
     2. Every wall mesh loads and is watertight.
@@ -53,6 +55,8 @@ def check_level(path: str | Path) -> LevelReport:
         report.problems.append(str(exc))
         return report
     report.level = level
+    if drone_radius != DRONE_RADIUS:
+        report.problems.extend(f"{path}: {p}" for p in level.geometry_problems(drone_radius))
     for i, _ in enumerate(level.walls):
         mesh = trimesh.load(level.mesh_path(i), force="mesh", process=True)
         report.checks += 1
@@ -73,11 +77,11 @@ def check_level(path: str | Path) -> LevelReport:
                 f"{len(level.walls)} walls in level.yaml"
             )
             return report
-        shape = pb.createCollisionShape(pb.GEOM_SPHERE, radius=DRONE_RADIUS, **cid)
+        shape = pb.createCollisionShape(pb.GEOM_SPHERE, radius=drone_radius, **cid)
         probe = pb.createMultiBody(0, shape, basePosition=[0, 0, -50], **cid)
         for i, w in enumerate(level.walls):
             p = w.passage
-            sy, sz = solid_point(level, i)
+            sy, sz = solid_point(level, i, drone_radius)
             for (y, z), want_hit, what in (((p.y, p.z), False, "passage centre"),
                                           ((sy, sz), True, "solid wall")):
                 hit = pb.rayTest([w.x - 1.0, y, z], [w.x + 1.0, y, z], **cid)[0][0] == body

@@ -1,4 +1,10 @@
-"""The drone: a 0.5 m, 0.5 kg rigid sphere whose velocity follows commands with inertia.
+"""The drone's settings, and the sphere: a 0.5 m, 0.5 kg rigid sphere whose velocity follows
+commands with inertia.
+
+``DroneConfig.model`` picks the body: ``sphere`` (below, the flight of every run made before
+2026-12-20) or ``quadrotor`` (:mod:`passnav.sim.quadrotor`: a rigid body with four rotors and
+a cascaded controller). Both take the same action: a velocity command at constant forward
+speed.
 
 A velocity controller computes, at every physics sub-step (40 Hz by default, 20 a 0.5 s
 action), the acceleration of a first-order response toward the commanded velocity,
@@ -20,13 +26,14 @@ flight stays within 1 cm of it after every action (``benchmarks/substeps.py``,
 from __future__ import annotations
 
 import math
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
-from pydantic import Field
+from pydantic import Field, PrivateAttr, model_serializer, model_validator
 
 from passnav.core.models import StrictModel
 from passnav.levels.model import DRONE_RADIUS
+from passnav.sim.quadrotor import Airframe, QuadrotorConfig
 
 GRAVITY = 9.81
 #: The flight of every run and checkpoint made before 2026-12-15 (their configs have no
@@ -34,19 +41,42 @@ GRAVITY = 9.81
 LEGACY_FLIGHT = {"physics_hz": 240, "response": "euler"}
 
 
+DroneModel = Literal["sphere", "quadrotor"]
+#: The fields only the sphere has; the quadrotor's own settings are ``DroneConfig.quadrotor``.
+SPHERE_FIELDS = ("radius", "mass", "response_time", "max_accel", "physics_hz", "response")
+
+
 def recorded_flight(env: dict) -> dict:
     """A recorded env config (a run's config.yaml or a checkpoint's) with the flight it was
-    flown in: one that predates the ``response`` field (2026-12-15) flew
-    :data:`LEGACY_FLIGHT`; a newer one is returned as it is."""
+    flown in: a sphere's config that predates the ``response`` field (2026-12-15) flew
+    :data:`LEGACY_FLIGHT`; a config without ``drone.model`` flew the sphere (a sphere's
+    config never records its model: its files stay as they were); a newer one is returned
+    as it is."""
     drone = dict(env.get("drone") or {})
-    if "response" in drone:
+    if drone.get("model", "sphere") != "sphere" or "response" in drone:
         return env
     return {**env, "drone": {**LEGACY_FLIGHT, **drone}}
 
 
-class DroneConfig(StrictModel):
-    """Size, speeds and response of the drone (defaults: the AirSim project the paper used)."""
+def with_model(env: dict, model: DroneModel) -> dict:
+    """The env config ``env`` (a dict) flown on ``model`` instead: the speeds and the action
+    period stay, the other body's own settings are dropped (``eval --drone``)."""
+    drone = {k: v for k, v in dict(env.get("drone") or {}).items()
+             if k not in (*SPHERE_FIELDS, "model", "quadrotor")}
+    if model == "quadrotor":
+        drone["model"] = "quadrotor"
+    return {**env, "drone": drone}
 
+
+class DroneConfig(StrictModel):
+    """The body, speeds and response of the drone (defaults: the AirSim project the paper
+    used). ``model`` picks the body; ``radius`` ... ``response`` are the sphere's own
+    settings and ``quadrotor`` the quadrotor's: giving one to the other body is an error."""
+
+    model: DroneModel = Field(
+        "sphere", description="The body: sphere (a 0.5 m sphere whose velocity follows the "
+        "command through a first-order lag) or quadrotor (AirSim's 1 kg QuadX as a 6-DoF "
+        "rigid body under a cascaded velocity controller, passnav.sim.quadrotor).")
     radius: float = Field(DRONE_RADIUS, gt=0, description="Collision sphere radius, m.")
     mass: float = Field(0.5, gt=0, description="Mass, kg.")
     forward_speed: float = Field(0.4, gt=0, description="Constant forward (x) speed, m/s.")
@@ -61,11 +91,62 @@ class DroneConfig(StrictModel):
         "exact", description="Controller gain: exact discrete first-order lag, or Euler "
         "1/response_time (the 240 Hz flight before 2026-12-15).")
     action_duration: float = Field(0.5, gt=0, description="Seconds each action is held.")
+    quadrotor: QuadrotorConfig = Field(
+        default_factory=QuadrotorConfig,
+        description="The quadrotor's airframe, rotors and controller (model quadrotor only).")
+
+    #: the quadrotor's derived constants, built once by validation (None: the sphere)
+    _airframe: Airframe | None = PrivateAttr(None)
+
+    @model_validator(mode="after")
+    def _one_body(self) -> DroneConfig:
+        given = self.model_fields_set
+        if self.model == "quadrotor":
+            wrong = [k for k in SPHERE_FIELDS if k in given]
+            if wrong:
+                raise ValueError(f"{wrong[0]}: {getattr(self, wrong[0])!r} is a sphere setting; "
+                                 "the quadrotor has none (its own are drone.quadrotor.*)")
+        elif "quadrotor" in given:
+            raise ValueError("quadrotor: settings of the quadrotor, but model is sphere "
+                             "(set drone.model: quadrotor)")
+        if self.model == "quadrotor":
+            # a mass the rotors cannot lift fails here; the teacher reads the sizes every step
+            self._airframe = Airframe.from_config(self.quadrotor)
+        return self
+
+    @model_serializer(mode="wrap")
+    def _dump(self, handler) -> dict[str, Any]:
+        """A sphere dumps as it always did (no ``model``, no ``quadrotor``: recorded configs
+        stay byte for byte); a quadrotor dumps its model, the shared fields and its own."""
+        data = handler(self)
+        if self.model == "sphere":
+            data.pop("model", None)
+            data.pop("quadrotor", None)
+        else:
+            for key in SPHERE_FIELDS:
+                data.pop(key, None)
+        return data
 
     @property
     def substeps(self) -> int:
         """Physics steps per action."""
-        return max(1, round(self.action_duration * self.physics_hz))
+        hz = self.quadrotor.physics_hz if self.model == "quadrotor" else self.physics_hz
+        return max(1, round(self.action_duration * hz))
+
+    @property
+    def half_extent(self) -> tuple[float, float, float]:
+        """The body's half size along x, y and z, m (the sphere: its radius each way)."""
+        if self.model == "quadrotor":
+            return self._airframe.half_extent
+        return (self.radius,) * 3
+
+    @property
+    def cross_section_radius(self) -> float:
+        """Radius (m) that a passage must clear in the y-z plane (the sphere: its radius;
+        the quadrotor: its arms and rotor discs at any roll, 0.277 m)."""
+        if self.model == "quadrotor":
+            return self._airframe.cross_section_radius
+        return self.radius
 
 
 class DisturbanceConfig(StrictModel):

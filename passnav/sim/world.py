@@ -8,9 +8,16 @@ the physics about 3.5 us a sub-step (a fixed-base multibody is stepped), so the 
 cache is one level. Least-recently-used levels are removed when the cache is full. Switching
 levels never reconnects and never keeps more than ``max_cached_levels`` level bodies.
 
-The drone's own sphere is transparent too, except in :meth:`World.render_view` (chase
+The drone's own body is transparent too, except in :meth:`World.render_view` (chase
 cameras): the nose camera sits in front of it looking forward, so it never sees it, and
 TinyRenderer would still rasterise it (about 4 % of a frame).
+
+The sphere is a PyBullet body that PyBullet integrates under the controller's force. The
+quadrotor (``drone.model: quadrotor``) is integrated by :class:`QuadrotorDynamics`; its
+PyBullet body (the airframe's shape: the body box, two crossed arms and four rotor discs) is
+moved to the integrated pose every ``contact_every`` physics steps and at the end of each
+action, and asked for contacts there, and its
+camera is fixed to the body: it rolls, pitches and yaws with it.
 """
 
 from __future__ import annotations
@@ -27,6 +34,7 @@ from passnav.core.errors import PassnavError
 from passnav.levels.model import Level
 from passnav.sim.camera import CameraConfig
 from passnav.sim.drone import GRAVITY, DroneConfig, command_velocity, response_gain
+from passnav.sim.quadrotor import QuadrotorConfig, QuadrotorDynamics
 
 PARK_DEPTH = -1000.0  # z of parked levels, far outside the camera's far plane
 #: TinyRenderer never returns from getCameraImage when the eye lies exactly in the plane of a
@@ -83,10 +91,17 @@ class World:
         self.active_key: str | None = None
         self._faces = np.zeros(0)  # x of the active level's wall faces
         self.active_body: int | None = None
-        shape = pb.createCollisionShape(pb.GEOM_SPHERE, radius=drone.radius, **self._cid)
-        visual = pb.createVisualShape(pb.GEOM_SPHERE, radius=drone.radius,
-                                      rgbaColor=[0.9, 0.3, 0.1, 1], **self._cid)
-        self.drone = pb.createMultiBody(drone.mass, shape, visual, basePosition=[0, 0, 2],
+        #: the quadrotor's dynamics (None: the sphere)
+        self.quad = QuadrotorDynamics(drone.quadrotor) if drone.model == "quadrotor" else None
+        if self.quad is None:
+            shape = pb.createCollisionShape(pb.GEOM_SPHERE, radius=drone.radius, **self._cid)
+            visual = pb.createVisualShape(pb.GEOM_SPHERE, radius=drone.radius,
+                                          rgbaColor=[0.9, 0.3, 0.1, 1], **self._cid)
+            mass = drone.mass
+        else:
+            shape, visual = self._airframe_shapes(drone.quadrotor)
+            mass = drone.quadrotor.mass
+        self.drone = pb.createMultiBody(mass, shape, visual, basePosition=[0, 0, 2],
                                         **self._cid)
         pb.changeDynamics(self.drone, -1, linearDamping=0.0, angularDamping=0.0, **self._cid)
         pb.setCollisionFilterGroupMask(self.drone, -1, DRONE_GROUP, LEVEL_GROUP, **self._cid)
@@ -96,6 +111,43 @@ class World:
                                                    camera.near, camera.far)
         self.position = np.zeros(3)
         self.velocity = np.zeros(3)
+
+    def _airframe_shapes(self, cfg: QuadrotorConfig) -> tuple[int, int]:
+        """The quadrotor's collision and visual shapes (body frame): the body box, two arms
+        along the diagonals (2 cm square) and a rotor disc (a cylinder of the propeller's
+        diameter and swept height) at each arm's end, ``rotor_z`` above the centre."""
+        lev = cfg.arm_length * math.sqrt(0.5)
+        bx, by, bz = cfg.body_box
+        half_turn = [(0.0, 0.0, math.sin(a / 2), math.cos(a / 2)) for a in (math.pi / 4,
+                                                                         -math.pi / 4)]
+        types = [pb.GEOM_BOX, pb.GEOM_BOX, pb.GEOM_BOX] + [pb.GEOM_CYLINDER] * 4
+        halves = [[bx / 2, by / 2, bz / 2]] + [[cfg.arm_length, 0.01, 0.01]] * 2 + [[0, 0, 0]] * 4
+        radii = [0.0] * 3 + [cfg.propeller_diameter / 2] * 4
+        lengths = [0.0] * 3 + [cfg.propeller_height] * 4
+        where = ([[0.0, 0.0, 0.0]] * 3
+                 + [[sx * lev, sy * lev, cfg.rotor_z] for sx, sy in ((1, 1), (1, -1), (-1, 1),
+                                                                     (-1, -1))])
+        turns = [[0.0, 0.0, 0.0, 1.0], *half_turn] + [[0.0, 0.0, 0.0, 1.0]] * 4
+        shape = pb.createCollisionShapeArray(types, radii=radii, halfExtents=halves,
+                                             lengths=lengths, collisionFramePositions=where,
+                                             collisionFrameOrientations=turns, **self._cid)
+        colours = [[0.2, 0.2, 0.25, 1]] * 3 + [[0.9, 0.3, 0.1, 1]] * 4
+        visual = pb.createVisualShapeArray(types, radii=radii, halfExtents=halves,
+                                           lengths=lengths, rgbaColors=colours,
+                                           visualFramePositions=where,
+                                           visualFrameOrientations=turns, **self._cid)
+        return shape, visual
+
+    @property
+    def attitude(self) -> np.ndarray:
+        """(roll, pitch, yaw) of the body, rad (3,); the sphere's is zero."""
+        return np.zeros(3) if self.quad is None else np.array(self.quad.attitude)
+
+    @property
+    def rotor_commands(self) -> np.ndarray | None:
+        """The quadrotor's last motor commands (4,) in [0, 1] (front-left, front-right,
+        rear-left, rear-right); None for the sphere."""
+        return None if self.quad is None else np.array(self.quad.outputs)
 
     # -- levels ----------------------------------------------------------------------------
     @staticmethod
@@ -193,6 +245,8 @@ class World:
     def reset_drone(self, position: np.ndarray, velocity: np.ndarray) -> None:
         self.position = np.asarray(position, dtype=float).copy()
         self.velocity = np.asarray(velocity, dtype=float).copy()
+        if self.quad is not None:
+            self.quad.reset(self.position, self.velocity)
         pb.resetBasePositionAndOrientation(self.drone, self.position.tolist(), [0, 0, 0, 1],
                                            **self._cid)
         pb.resetBaseVelocity(self.drone, self.velocity.tolist(), [0, 0, 0], **self._cid)
@@ -203,6 +257,8 @@ class World:
         ``extra_accel`` (3,) is a disturbance (wind) acceleration during the action.
         Returns ``(collided, substeps_run)``; flight stops at the first contact.
         """
+        if self.quad is not None:
+            return self._fly_quadrotor(v_cmd, extra_accel)
         cfg = self.drone_cfg
         dt = 1.0 / cfg.physics_hz
         m, amax, gain = cfg.mass, cfg.max_accel, self._gain
@@ -235,17 +291,51 @@ class World:
         self.velocity = np.array(lin)
         return collided, k
 
+    def _fly_quadrotor(self, v_cmd: np.ndarray,
+                       extra_accel: np.ndarray | None) -> tuple[bool, int]:
+        """:meth:`fly` for the quadrotor: the dynamics integrate, and after every physics
+        step the airframe's shape is moved to the new pose and asked for contacts with the
+        active level. The wind acceleration acts as the force ``mass * wind``."""
+        quad, drone, level, cid = self.quad, self.drone, self.active_body, self._cid
+        reset, closest = pb.resetBasePositionAndOrientation, pb.getClosestPoints
+        hit = []
+
+        def contact(pos, q) -> bool:
+            reset(drone, pos, (q[1], q[2], q[3], q[0]), **cid)
+            if closest(drone, level, 0.0, **cid):
+                hit.append(True)
+                return True
+            return False
+
+        steps = quad.fly(v_cmd, self.drone_cfg.substeps, extra_accel,
+                         None if level is None else contact)
+        self.position = np.array(quad.position)
+        self.velocity = np.array(quad.velocity)
+        return bool(hit), steps
+
     # -- camera ----------------------------------------------------------------------------
     def render(self, roll: float = 0.0, depth: bool = False,
                position: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray | None]:
-        """Render the nose camera. Returns rgb (H, W, 3) uint8 and, if asked, depth (H, W) m."""
+        """Render the nose camera. Returns rgb (H, W, 3) uint8 and, if asked, depth (H, W) m.
+
+        The sphere's camera looks along +x, rolled by ``roll``; the quadrotor's is fixed to
+        the body at the front of its body box (``roll`` must be 0: the body's own attitude
+        turns it)."""
         cam = self.camera
         pos = self.position if position is None else position
-        eye = [pos[0] + self.drone_cfg.radius * 1.05, pos[1], pos[2]]
+        if self.quad is None:
+            eye = [pos[0] + self.drone_cfg.radius * 1.05, pos[1], pos[2]]
+            forward = (1.0, 0.0, 0.0)
+            up = [0.0, -math.sin(roll), math.cos(roll)]
+        else:
+            w, x, y, z = self.quad.quaternion
+            forward = (1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y))
+            up = [2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)]
+            nose = self.drone_cfg.quadrotor.body_box[0] / 2 + 0.01
+            eye = [pos[i] + nose * forward[i] for i in range(3)]
         if self._faces.size and np.min(np.abs(self._faces - eye[0])) < FACE_EPS:
             eye[0] -= FACE_NUDGE  # see FACE_EPS
-        target = [eye[0] + 1.0, eye[1], eye[2]]
-        up = [0.0, -math.sin(roll), math.cos(roll)]
+        target = [eye[i] + forward[i] for i in range(3)]
         view = pb.computeViewMatrix(eye, target, up)
         flags = pb.ER_NO_SEGMENTATION_MASK
         _, _, rgba, zbuf, _ = pb.getCameraImage(

@@ -64,6 +64,9 @@ class EvalCondition(StrictModel):
     tilt: float = Field(0.0, ge=0, description="Camera roll per lateral acceleration.")
     max_steps: str | None = Field(None, description="Episode step limit: N, or auto (the "
                                   "corridor's own); default: the policy's training env.")
+    drone: Literal["sphere", "quadrotor"] | None = Field(
+        None, description="The body flown (default: the one the policy trained on; the "
+        "teacher: the sphere).")
     checkpoint: str = Field("final", pattern=r"^[A-Za-z0-9_.-]+$", description="The "
                             "checkpoint evaluated (in the run's checkpoints/, no suffix): "
                             "final, best, or update_NNNN (a run.snapshots copy).")
@@ -443,7 +446,7 @@ def _evaluate_condition(cond: dict[str, Any], policy: Any, out: Path) -> dict[st
     from passnav.evaluation.evaluate import env_overrides, write_reports
 
     overrides = env_overrides(cond["noise"], cond["wind"], cond["tilt"], cond["max_steps"],
-                              "trained")
+                              "trained", cond.get("drone"))
     rows, summaries = {}, []
     for levels in cond["levels"]:  # keyed as written ({run} kept), so seeds share a key
         summary = _evaluate(policy, overrides, levels, out, cond["sets"], cond["episodes"],
@@ -453,6 +456,7 @@ def _evaluate_condition(cond: dict[str, Any], policy: Any, out: Path) -> dict[st
     meta = {"policy": policy.label(), **({"teacher": policy.teacher} if policy.teacher else {}),
             **{k: cond[k] for k in ("sets", "episodes", "seed", "noise", "wind", "tilt",
                                     "max_steps")},
+            **({"drone": cond["drone"]} if cond.get("drone") else {}),
             "condition": cond["name"], "command": "passnav sweep (eval.conditions)"}
     write_reports(summaries, out / f"eval_{cond['name']}", meta)
     return rows

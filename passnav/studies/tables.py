@@ -38,6 +38,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 import numpy as np
+import yaml
 from pydantic import Field, model_validator
 
 from passnav.core.errors import PassnavError
@@ -111,6 +112,15 @@ class ReportSpec(StrictModel):
         default_factory=list, description="Rows of fixed figures (the paper's), last.")
     training: bool = Field(False, description="Add each run's final rollout success and its "
                            "logged training minutes (the sum of its metrics' phase columns).")
+    rollout_window: tuple[int, int] | None = Field(
+        None, description="With training: the rollout success and length pooled over the "
+        "metrics rows with START < global_step <= END (each row weighted by its episodes), "
+        "and that episode count, in place of the final rollout (the last row's few "
+        "episodes); a run folder with a metrics.csv and no test is a row too (a screen's).")
+    update_work: bool = Field(
+        False, description="A column of each run's update work from its config.yaml: samples "
+        "updated per env step (SAC/TD3/DDPG: batch_size x gradient_steps / train_freq; PPO: "
+        "n_epochs, each sample once per epoch).")
     metrics: list[Literal["collision", "timeout", "length", "reward"]] = Field(
         default_factory=list, description="A table per figure besides success.")
     compare: bool = Field(False, description="Also write passnav compare's table "
@@ -127,7 +137,7 @@ class ReportSpec(StrictModel):
                 raise ValueError(f"{key!r} is not a test (tests: {', '.join(names)})")
         for ref in self.references:
             for key in ref.values:
-                if key not in (*names, "final_rollout_success"):
+                if key not in (*names, *(k for k, _ in _extra_columns(self))):
                     raise ValueError(f"references {ref.row}: {key!r} is not a test (tests: "
                                      f"{', '.join(names)})")
         return self
@@ -383,13 +393,23 @@ def _row(spec: ReportSpec, run: Path, name: str, seed: int | None,
                                   ("shade_pattern", success_by_shade_pattern),
                                   ("narrowest_passage", success_by_narrowest_passage)):
                 row[f"{key}_success_by_{by}"] = breakdown(per_level, Path(r["levels"]))
-    if not found:
-        return None
+    if not found and not (spec.training and spec.rollout_window is not None and metrics):
+        return None  # (a run's rollouts alone make a row of a report with a rollout window)
     if (run / "train_time.json").is_file():
         cost = json.loads((run / "train_time.json").read_text())
         row["train_cpu_min"] = round((cost["train_cpu_s"] + cost["train_sys_s"]) / 60, 1)
         row["train_wall_min"] = round(cost["train_wall_s"] / 60, 1)
-    if spec.training and metrics:
+    if spec.update_work and (run / "config.yaml").is_file():
+        work = update_work(yaml.safe_load((run / "config.yaml").read_text()))
+        if work is not None:
+            row["update_work"] = work
+    if spec.training and metrics and spec.rollout_window is not None:
+        success, episodes = pooled_rollout(metrics, *spec.rollout_window)
+        row["window_rollout_success"], row["window_episodes"] = success, episodes
+        for key, column in (("ep_length_mean", "window_ep_length"),
+                            ("ep_reward_mean", "window_ep_reward")):
+            row[column] = pooled_rollout(metrics, *spec.rollout_window, key)[0]
+    elif spec.training and metrics:
         last = metrics[-1].get("success_rate") or "nan"
         row["final_rollout_success"] = float(last)
         phases = [k for k in ("rollout_s", "optimize_s", "collect_s", "fit_s") if k in metrics[0]]
@@ -405,6 +425,32 @@ def _row(spec: ReportSpec, run: Path, name: str, seed: int | None,
         row[f"{spec.over_training}_over_training"] = sorted(points) + [
             [row.get("steps", 0), row[f"{spec.over_training}_success"]]]
     return row
+
+
+def pooled_rollout(metrics: list[dict[str, str]], start: int, end: int,
+                   key: str = "success_rate") -> tuple[float, int]:
+    """(mean, episodes) of ``key`` (success_rate, ep_length_mean, ep_reward_mean) over the
+    training rollouts of the metrics rows with ``start < global_step <= end``: each row's
+    value weighted by its episodes (NaN, 0: none)."""
+    n = total = 0.0
+    for m in metrics:
+        episodes = float(m.get("episodes") or 0)
+        if start < float(m["global_step"]) <= end and episodes > 0:
+            n += episodes
+            total += episodes * float(m[key])
+    return (total / n if n else math.nan), int(n)
+
+
+def update_work(config: dict[str, Any]) -> float | None:
+    """Samples updated per env step of a run's config.yaml (as :class:`ReportSpec`'s
+    ``update_work`` says), None for another trainer (DAgger)."""
+    algo = config.get("algo", "ppo")
+    if algo in ("sac", "td3", "ddpg"):
+        off = {"batch_size": 256, "gradient_steps": 1, "train_freq": 1, **config["offpolicy"]}
+        return off["batch_size"] * off["gradient_steps"] / off["train_freq"]
+    if algo == "ppo" and "n_epochs" in config.get("ppo", {}):
+        return float(config["ppo"]["n_epochs"])
+    return None
 
 
 def _legacy_per_level(run: Path, levels: str) -> dict | None:
@@ -463,8 +509,21 @@ def _who(r: dict, multi: bool) -> str:
 
 def _extra_columns(spec: ReportSpec) -> list[tuple[str, str]]:
     """``(key, header)`` of the columns after the tests."""
-    return ([("final_rollout_success", "final rollout"), ("train_min", "train min")]
-            if spec.training else [])
+    work = [("update_work", "samples updated / env step")] if spec.update_work else []
+    if not spec.training:
+        return work
+    if spec.rollout_window is None:
+        return [*work, ("final_rollout_success", "final rollout"), ("train_min", "train min")]
+    start, end = (f"{x / 1000:g}k" for x in spec.rollout_window)
+    return [*work, ("window_rollout_success", f"rollout success {start}–{end}"),
+            ("window_ep_length", f"rollout length {start}–{end}"),
+            ("window_ep_reward", f"rollout reward {start}–{end}"),
+            ("window_episodes", "its episodes"), ("train_cpu_min", "train CPU-min")]
+
+
+#: Decimals of the columns after the tests (default 3).
+DIGITS = {"train_min": 1, "train_cpu_min": 1, "update_work": 1, "window_episodes": 0,
+          "window_ep_length": 1, "window_ep_reward": 1}
 
 
 def _number(v: Any, digits: int = 3) -> str:
@@ -491,7 +550,7 @@ def markdown(spec: ReportSpec, table: list[dict], summary: dict[str, dict]) -> s
         return text if vs is None else f"{text} ({vs:+.3f})"
 
     def extras(r: dict) -> list[str]:
-        return [_number(r.get(k), 1 if k == "train_min" else 3) for k, _ in extra]
+        return [_number(r.get(k), DIGITS.get(k, 3)) for k, _ in extra]
 
     for r in table:
         steps = f"{r['steps']:,}" if "steps" in r else "–"  # an evaluation row trains nothing
@@ -608,7 +667,8 @@ def figure(spec: ReportSpec, table: list[dict], summary: dict[str, dict]) -> byt
     ax.set_xticks(range(len(tests)))
     ax.set_xticklabels([t.label or t.name for t in tests], fontsize=8)
     ax.set_ylabel("deterministic success")
-    low = min(r[f"{t.name}_success"] for t in tests for r in table if f"{t.name}_success" in r)
+    low = min((r[f"{t.name}_success"] for t in tests for r in table if f"{t.name}_success" in r),
+              default=1.0)
     ax.set_ylim(min(0.5, low - 0.05), 1.01)
     against = "against the issue's bars" if any(t.bar is not None for t in tests) else "per test"
     ax.set_title(f"{spec.title}, every {'run' if multi else 'seed'} {against}")

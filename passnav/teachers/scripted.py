@@ -15,7 +15,7 @@ is passed (the drone's centre beyond the wall's mid-plane):
 
 * ``next``: the target jumps to the next passage at once;
 * ``blend``: the target stays on the passed passage until the drone has cleared the slab
-  (half its thickness plus the drone's radius), then slides linearly to the next passage over
+  (half its thickness plus the drone's half length), then slides linearly to the next passage over
   ``blend_distance`` metres, so the drone does not clip the passage's back edge;
 * ``corner``: while the drone is inside a wall's slab (its centre within half the thickness
   plus its radius of the wall's mid-plane) the target is the point of that passage's safe
@@ -59,19 +59,20 @@ class ScriptedTeacher:
             return nxt
         prev_wall = walls[u.passages_passed - 1]
         prev = np.array([prev_wall.passage.y, prev_wall.passage.z])
-        clear = prev_wall.x + prev_wall.thickness / 2 + u.config.drone.radius
+        clear = prev_wall.x + prev_wall.thickness / 2 + u.config.drone.half_extent[0]
         s = np.clip((u.drone_position[0] - clear) / self.config.blend_distance, 0.0, 1.0)
         return prev + s * (nxt - prev)
 
     def _corner_target(self, u, nxt: np.ndarray) -> np.ndarray:
         """``corner``: inside wall j's slab, aim at the point of passage j's safe opening
         nearest passage j + 1's centre; else at the next unpassed passage's centre."""
-        walls, x, radius = u.level.walls, u.drone_position[0], u.config.drone.radius
+        walls, x, drone = u.level.walls, u.drone_position[0], u.config.drone
+        radius, reach = drone.cross_section_radius, drone.half_extent[0]
         for j in (u.passages_passed - 1, u.passages_passed):
             if not 0 <= j < len(walls) - 1:
                 continue
             w = walls[j]
-            if abs(x - w.x) >= w.thickness / 2 + radius:
+            if abs(x - w.x) >= w.thickness / 2 + reach:
                 continue
             here = np.array([w.passage.y, w.passage.z])
             there = np.array([walls[j + 1].passage.y, walls[j + 1].passage.z])

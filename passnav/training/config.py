@@ -269,6 +269,11 @@ class TrainConfig(BaseModel):
                 raise ValueError(f"curriculum.kind {self.curriculum.kind!r}: dagger draws its "
                                  "corridors uniformly (random, from curriculum.random) or flies "
                                  "`levels` (none)")
+            if self.env.drone.model == "quadrotor" and self.dagger.tilt_max > 0:
+                # the sphere's camera-tilt randomisation: the quadrotor's body tilts its camera
+                notice(f"dagger.tilt_max {self.dagger.tilt_max:g} is the sphere's camera-tilt "
+                       "randomisation; on the quadrotor the body tilts the camera: set to 0")
+                self.dagger = self.dagger.model_copy(update={"tilt_max": 0.0})
         if self.ppo.n_steps % self.n_envs:
             raise ValueError(
                 f"ppo.n_steps ({self.ppo.n_steps}) must be divisible by n_envs ({self.n_envs})"

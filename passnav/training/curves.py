@@ -42,6 +42,7 @@ def read_metrics(path: str | Path) -> list[dict[str, float]]:
 OFFPOLICY_PANELS = (
     (("q_mean",), "mean Q (replay batch)"),
     (("ent_coef", "noise_std"), "SAC temperature / TD3-DDPG noise std"),
+    (("entropy",), "SAC policy entropy (replay states)"),
     (("action_saturation",), "share of actions at ±1"),
     (("policy_loss",), "actor loss"),
     (("value_loss",), "critic loss"),
@@ -63,8 +64,8 @@ def plot_training_curves(metrics_csv: str | Path, out_png: str | Path) -> Path:
         return _plot_dagger(rows, out_png)
     steps = [row["global_step"] for row in rows]
     offpolicy = _has(rows, "q_mean")
-    fig = Figure(figsize=(14, 10) if offpolicy else (10, 7), layout="constrained")
-    axes = iter(fig.subplots(3, 3).flat if offpolicy else fig.subplots(2, 2).flat)
+    fig = Figure(figsize=(18, 10) if offpolicy else (10, 7), layout="constrained")
+    axes = iter(fig.subplots(3, 4).flat if offpolicy else fig.subplots(2, 2).flat)
     panels = (
         ("ep_reward_mean", "episode reward"),
         ("ep_length_mean", "episode length"),
@@ -94,6 +95,8 @@ def plot_training_curves(metrics_csv: str | Path, out_png: str | Path) -> Path:
                     ax.plot(steps, [row.get(key, math.nan) for row in rows], label=key)
             ax.set(title=title, xlabel="steps")
             ax.grid(alpha=0.3)
+        for ax in axes:  # the grid's unused panels
+            ax.set_axis_off()
     fig.savefig(out_png, dpi=100)
     return Path(out_png)
 

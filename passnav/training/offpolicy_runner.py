@@ -2,9 +2,10 @@
 
 The run directory mirrors a PPO run (see :mod:`passnav.training.run_dir`): ``config.yaml``,
 ``metrics.csv`` (one row per ``ppo.n_steps`` env steps, the same columns; ``policy_loss``
-is SB3's actor loss and ``value_loss`` its critic loss, plus :data:`OFFPOLICY_KEYS`: SAC's
-temperature, the mean Q of a replay batch, the share of actions at +-1 and TD3/DDPG's noise
-std), ``training_curves.png`` (those columns too) and
+is SB3's actor loss and ``value_loss`` its critic loss, ``entropy`` SAC's policy entropy on
+replay states (:func:`policy_entropy`; empty for TD3/DDPG, whose actors are deterministic),
+plus :data:`OFFPOLICY_KEYS`: SAC's temperature, the mean Q of a replay batch, the share of
+actions at +-1 and TD3/DDPG's noise std), ``training_curves.png`` (those columns too) and
 ``checkpoints/{last,best,final}.zip`` plus ``checkpoints/replay_buffer.pkl`` and the shared
 loop's ``last.json`` (:mod:`passnav.training.loop`). Checkpoints are written to a temp file
 and renamed. ``resume`` reloads ``last.zip``, the replay buffer and the run state and
@@ -128,6 +129,7 @@ def _callback(loop: TrainingLoop, first_update: int):
                    "policy_loss": self.train_mean("train/actor_loss"),
                    "value_loss": self.train_mean("train/critic_loss"),
                    "learning_rate": off.learning_rate,
+                   "entropy": policy_entropy(self.model, self.update),
                    "ent_coef": self.train_mean("train/ent_coef"),
                    "q_mean": q_mean(self.model, self.update),
                    "action_saturation": self.saturated / max(self.action_parts, 1),
@@ -153,15 +155,41 @@ def q_mean(model, seed: int) -> float:
     NaN while the buffer is empty."""
     import torch
 
+    probe = _probe(model, seed)
+    if probe is None:
+        return math.nan
+    with torch.no_grad():
+        return float(model.critic.q1_forward(*probe).mean())
+
+
+def _probe(model, seed: int):
+    """:data:`Q_PROBE` stored (obs, action) pairs as tensors, drawn by a generator of its own
+    from the replay arrays (no augmentation); None while the buffer is empty."""
+    import torch
+
     buf = model.replay_buffer
     size = buf.buffer_size if buf.full else buf.pos
     if size == 0:
-        return math.nan
+        return None
     idx = np.random.default_rng(seed).integers(0, size, Q_PROBE)
-    obs = torch.as_tensor(buf.observations[idx, 0])
-    act = torch.as_tensor(buf.actions[idx, 0])
-    with torch.no_grad():
-        return float(model.critic.q1_forward(obs, act).mean())
+    return torch.as_tensor(buf.observations[idx, 0]), torch.as_tensor(buf.actions[idx, 0])
+
+
+def policy_entropy(model, seed: int) -> float:
+    """SAC's policy entropy, estimated as minus the mean log-probability (tanh-squashed, as
+    SAC's loss uses it) of one action sampled per state for :data:`Q_PROBE` replay states (the
+    ``q_mean`` probe's). Sampled under a forked torch RNG seeded by ``seed``, so the training's
+    random streams are untouched. NaN for TD3/DDPG (deterministic actors) and an empty buffer."""
+    import torch
+
+    actor = getattr(model, "actor", None)
+    probe = _probe(model, seed)
+    if probe is None or not hasattr(actor, "action_log_prob"):
+        return math.nan
+    with torch.no_grad(), torch.random.fork_rng(devices=[]):
+        torch.manual_seed(seed)
+        _, log_prob = actor.action_log_prob(probe[0].to(model.device))
+    return float(-log_prob.mean())
 
 
 def train_offpolicy(request: RunRequest) -> TrainResult:

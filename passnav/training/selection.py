@@ -35,3 +35,21 @@ def pick_seed(runs: dict[int, str | Path]) -> int:
         raise ValueError("pick_seed: no runs")
     scores = {seed: validation_scores(path) for seed, path in runs.items()}
     return min(scores, key=lambda s: (-scores[s][0], -scores[s][1], s))
+
+
+def pick_run(run_dirs: list[str | Path]) -> tuple[int, Path, dict[int, tuple[float, float]]]:
+    """The run to ship among ``run_dirs`` (run folders of one recipe, one seed each, as
+    ``passnav train`` or a sweep writes them, or their published copies): ``(seed, folder,
+    {seed: validation_scores})`` by :func:`pick_seed`. Each folder's seed is its recorded
+    ``config.yaml``'s ``run.seed``; only its ``metrics.csv`` is read for the choice."""
+    from passnav.training.config import resolve_resume_config
+
+    folders: dict[int, Path] = {}
+    for run in map(Path, run_dirs):
+        seed = resolve_resume_config(run).run.seed
+        if seed in folders:
+            raise ValueError(f"{run} and {folders[seed]}: both are seed {seed}")
+        folders[seed] = run
+    seed = pick_seed({s: run / "metrics.csv" for s, run in folders.items()})
+    scores = {s: validation_scores(run / "metrics.csv") for s, run in sorted(folders.items())}
+    return seed, folders[seed], scores
