@@ -1,0 +1,146 @@
+"""Where and how a pilot fails on a body: per failed episode, the wall, its passage, the
+bearing the pilot had to steer for, how far off the passage centre it hit, and how tilted.
+
+    .venv/bin/python scripts/flight_failures.py POLICY LEVELS [--drone quadrotor]
+        [--wind 1.0] [--episodes 300] [--out F.json]
+
+Flies the same deterministic episodes as ``passnav eval`` (episode k reset with seed k, the
+policy's training env with ``--drone`` / ``--wind`` on top) and records every step's body
+state from ``info`` (position (3,), velocity (3,), attitude (roll, pitch, yaw) (3,)). For a
+failed episode (a collision, or the step limit) it writes:
+
+- ``wall``: the wall it failed at (1-based) and its passage (shape, size m, opening m);
+- ``shift_m``: the passage centre's (lateral, vertical) shift from the previous passage (the
+  first wall: from the start);
+- ``bearing_deg``: the passage centre's (lateral, vertical) bearing from the drone 2 m before
+  the wall (atan of the offset over the distance): what the pilot had to steer for;
+- ``off_centre_m``: the drone's (lateral, vertical) offset from the passage centre at the
+  end, and ``margin_m``: the opening's half-width minus the largest of the two (negative:
+  the body's centre was outside the opening);
+- ``tilt_deg``: roll and pitch at the end, and the largest |roll|, |pitch| of the last 2 s;
+- ``speed_ms``: the lateral and vertical speeds at the end.
+
+Every episode adds its largest |roll| and |pitch| and, per passage flown through, its
+(lateral, vertical) offset from the centre at the wall's plane: the summary compares
+failures with the flights that pass (medians, 95th percentiles).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+
+from passnav.core.files import atomic_write_bytes
+from passnav.evaluation.evaluate import check_policy_matches, env_overrides
+from passnav.evaluation.policies import PolicySpec, load_actor
+from passnav.levels.model import discover_levels, load_level
+
+#: Seconds before the end whose tilt counts as "the last moments".
+TAIL_S = 2.0
+#: Distance before a wall (m) at which the bearing to its passage is read.
+BEARING_AT_M = 2.0
+
+
+def fly(policy: str, levels: str, episodes: int, drone: str | None, wind: float) -> dict:
+    """Fly ``episodes`` deterministic episodes; returns ``{"failures": [...], "summary": {}}``."""
+    from passnav.envs.passage_nav import PassageNavEnv
+
+    env_kwargs = check_policy_matches(policy, env_overrides(wind=wind, drone=drone))
+    discover_levels(levels)
+    env = PassageNavEnv(level=[levels], **env_kwargs)
+    act = load_actor(PolicySpec(checkpoint=policy))
+    dt = env.config.drone.action_duration
+    tail = max(1, round(TAIL_S / dt))
+    failures, max_tilts, pass_offsets = [], [], []
+    try:
+        for k in range(episodes):
+            obs, info = env.reset(seed=k)
+            level = load_level(Path(levels) / info["level"], check_files=False)
+            walls = level.walls
+            track = [info]
+            while True:
+                obs, _, term, trunc, info = env.step(act(obs, None))
+                track.append(info)
+                if term or trunc:
+                    break
+            pos = np.array([t["position"] for t in track])
+            att = np.degrees(np.array([t["attitude"] for t in track]))
+            vel = np.array([t["velocity"] for t in track])
+            max_tilts.append(np.abs(att[:, :2]).max(axis=0))
+            for w in walls[:info["passages_passed"]]:  # the offset where it crossed the wall
+                i = int(np.searchsorted(pos[:, 0], w.x))
+                i = min(max(i, 1), len(pos) - 1)
+                f = (w.x - pos[i - 1, 0]) / max(pos[i, 0] - pos[i - 1, 0], 1e-9)
+                at = pos[i - 1] + f * (pos[i] - pos[i - 1])
+                pass_offsets.append([at[1] - w.passage.y, at[2] - w.passage.z])
+            if info["is_success"]:
+                continue
+            j = info["passages_passed"]
+            w = walls[min(j, len(walls) - 1)]
+            prev = (walls[j - 1].passage.y, walls[j - 1].passage.z) if j else (pos[0, 1], pos[0, 2])
+            before = pos[pos[:, 0] <= w.x - BEARING_AT_M]
+            ref = before[-1] if len(before) else pos[0]
+            dist = max(w.x - ref[0], 1e-6)
+            end = pos[-1]
+            off = (end[1] - w.passage.y, end[2] - w.passage.z)
+            half = w.passage.opening(w.thickness) / 2
+            failures.append({
+                "episode": k, "level": info["level"], "collision": bool(info["collision"]),
+                "wall": j + 1, "walls": len(walls), "shape": w.passage.shape,
+                "size": round(w.passage.size, 3),
+                "opening": round(2 * half, 3),
+                "shift_m": [round(w.passage.y - prev[0], 3), round(w.passage.z - prev[1], 3)],
+                "bearing_deg": [round(math.degrees(math.atan2(w.passage.y - ref[1], dist)), 1),
+                                round(math.degrees(math.atan2(w.passage.z - ref[2], dist)), 1)],
+                "distance_to_wall_m": round(w.x - end[0], 3),
+                "off_centre_m": [round(off[0], 3), round(off[1], 3)],
+                "margin_m": round(half - max(abs(off[0]), abs(off[1])), 3),
+                "tilt_deg": [round(att[-1, 0], 1), round(att[-1, 1], 1)],
+                "tail_max_tilt_deg": np.round(np.abs(att[-tail:, :2]).max(axis=0), 1).tolist(),
+                "speed_ms": [round(vel[-1, 1], 3), round(vel[-1, 2], 3)],
+            })
+    finally:
+        env.close()
+    tilts = np.array(max_tilts)
+    offs = np.abs(np.array(pass_offsets)) if pass_offsets else np.zeros((0, 2))
+
+    def q(a: np.ndarray, p: float) -> list[float]:
+        return np.round(np.percentile(a, p, axis=0), 3).tolist() if len(a) else []
+
+    return {"failures": failures, "summary": {
+        "episodes": episodes, "failed": len(failures),
+        "max_tilt_deg_median": q(tilts, 50), "max_tilt_deg_p95": q(tilts, 95),
+        "passed_offset_m_median": q(offs, 50), "passed_offset_m_p95": q(offs, 95),
+        "passages_flown": len(offs)}}
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("policy")
+    ap.add_argument("levels")
+    ap.add_argument("--drone", choices=("sphere", "quadrotor"))
+    ap.add_argument("--wind", type=float, default=0.0)
+    ap.add_argument("--episodes", type=int, default=300)
+    ap.add_argument("--out", type=Path)
+    args = ap.parse_args(argv)
+    got = fly(args.policy, args.levels, args.episodes, args.drone, args.wind)
+    for f in got["failures"]:
+        print(f"ep {f['episode']:3d} {f['level']}: wall {f['wall']}/{f['walls']} {f['shape']} "
+              f"{f['opening']} m, shift {f['shift_m']}, bearing {f['bearing_deg']} deg, "
+              f"off centre {f['off_centre_m']} (margin {f['margin_m']}), tilt "
+              f"{f['tilt_deg']} (last 2 s max {f['tail_max_tilt_deg']})")
+    print(json.dumps(got["summary"]))
+    if args.out is not None:
+        meta = {"policy": args.policy, "levels": args.levels, "drone": args.drone,
+                "wind": args.wind, "episodes": args.episodes, "seed": 0, "stochastic": False,
+                "command": "python scripts/flight_failures.py " + " ".join(argv or [])}
+        atomic_write_bytes(args.out, json.dumps({**meta, **got}, indent=1).encode())
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
