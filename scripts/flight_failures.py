@@ -9,11 +9,19 @@ policy's training env with ``--drone`` / ``--wind`` on top) and records every st
 state from ``info`` (position (3,), velocity (3,), attitude (roll, pitch, yaw) (3,)). For a
 failed episode (a collision, or the step limit) it writes:
 
-- ``wall``: the wall it failed at (1-based) and its passage (shape, size m, opening m);
+- ``where``: ``exit edge`` (ended within the body's half length, plus 0.1 m, past the back
+  face of the wall just flown through: it clipped that wall's exit edge), ``rim`` (ended at
+  the entry face, or inside the slab, of the wall ahead: it hit the passage's rim),
+  ``before the wall`` or ``after the last wall`` (other collisions, the step limit);
+- ``wall``: the wall it failed at (1-based: the one clipped, else the one ahead) and its
+  passage (shape, size m, opening m);
 - ``shift_m``: the passage centre's (lateral, vertical) shift from the previous passage (the
   first wall: from the start);
 - ``bearing_deg``: the passage centre's (lateral, vertical) bearing from the drone 2 m before
   the wall (atan of the offset over the distance): what the pilot had to steer for;
+- ``distance_to_wall_m``: how far before the wall's centre it ended, and
+  ``past_previous_wall_m``: how far past the back face of the wall just flown through (a
+  body still within its own half-length of that face can clip that wall's exit edge);
 - ``off_centre_m``: the drone's (lateral, vertical) offset from the passage centre at the
   end, and ``margin_m``: the opening's half-width minus the largest of the two (negative:
   the body's centre was outside the opening);
@@ -30,6 +38,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -41,6 +50,8 @@ from passnav.levels.model import discover_levels, load_level
 
 #: Seconds before the end whose tilt counts as "the last moments".
 TAIL_S = 2.0
+#: Beyond the body's half length (m), what still counts as touching a wall's face or edge.
+CLIP_MARGIN_M = 0.1
 #: Distance before a wall (m) at which the bearing to its passage is read.
 BEARING_AT_M = 2.0
 
@@ -54,6 +65,7 @@ def fly(policy: str, levels: str, episodes: int, drone: str | None, wind: float)
     env = PassageNavEnv(level=[levels], **env_kwargs)
     act = load_actor(PolicySpec(checkpoint=policy))
     dt = env.config.drone.action_duration
+    reach = env.config.drone.half_extent[0]  # the body's half length along x, m
     tail = max(1, round(TAIL_S / dt))
     failures, max_tilts, pass_offsets = [], [], []
     try:
@@ -80,23 +92,35 @@ def fly(policy: str, levels: str, episodes: int, drone: str | None, wind: float)
             if info["is_success"]:
                 continue
             j = info["passages_passed"]
-            w = walls[min(j, len(walls) - 1)]
-            prev = (walls[j - 1].passage.y, walls[j - 1].passage.z) if j else (pos[0, 1], pos[0, 2])
+            end = pos[-1]
+            last = walls[j - 1] if j else None  # the wall just flown through, if any
+            past = None if last is None else float(end[0] - last.x - last.thickness / 2)
+            if past is not None and past < reach + CLIP_MARGIN_M:
+                where, w = "exit edge", last  # its rear still within the wall just passed
+            elif j == len(walls):
+                where, w = "after the last wall", last
+            else:
+                w = walls[j]
+                near = w.x - end[0] < w.thickness / 2 + reach + CLIP_MARGIN_M
+                where = "rim" if near else "before the wall"
+            i_w = walls.index(w)
+            prev = ((walls[i_w - 1].passage.y, walls[i_w - 1].passage.z) if i_w
+                    else (pos[0, 1], pos[0, 2]))
             before = pos[pos[:, 0] <= w.x - BEARING_AT_M]
             ref = before[-1] if len(before) else pos[0]
             dist = max(w.x - ref[0], 1e-6)
-            end = pos[-1]
-            off = (end[1] - w.passage.y, end[2] - w.passage.z)
+            off = (float(end[1] - w.passage.y), float(end[2] - w.passage.z))
             half = w.passage.opening(w.thickness) / 2
             failures.append({
                 "episode": k, "level": info["level"], "collision": bool(info["collision"]),
-                "wall": j + 1, "walls": len(walls), "shape": w.passage.shape,
-                "size": round(w.passage.size, 3),
+                "where": where, "wall": i_w + 1, "walls": len(walls),
+                "shape": w.passage.shape, "size": round(w.passage.size, 3),
                 "opening": round(2 * half, 3),
                 "shift_m": [round(w.passage.y - prev[0], 3), round(w.passage.z - prev[1], 3)],
                 "bearing_deg": [round(math.degrees(math.atan2(w.passage.y - ref[1], dist)), 1),
                                 round(math.degrees(math.atan2(w.passage.z - ref[2], dist)), 1)],
-                "distance_to_wall_m": round(w.x - end[0], 3),
+                "distance_to_wall_m": round(float(w.x - end[0]), 3),
+                "past_previous_wall_m": None if past is None else round(past, 3),
                 "off_centre_m": [round(off[0], 3), round(off[1], 3)],
                 "margin_m": round(half - max(abs(off[0]), abs(off[1])), 3),
                 "tilt_deg": [round(att[-1, 0], 1), round(att[-1, 1], 1)],
@@ -111,8 +135,11 @@ def fly(policy: str, levels: str, episodes: int, drone: str | None, wind: float)
     def q(a: np.ndarray, p: float) -> list[float]:
         return np.round(np.percentile(a, p, axis=0), 3).tolist() if len(a) else []
 
+    where: dict[str, int] = {}
+    for f in failures:
+        where[f["where"]] = where.get(f["where"], 0) + 1
     return {"failures": failures, "summary": {
-        "episodes": episodes, "failed": len(failures),
+        "episodes": episodes, "failed": len(failures), "where": where,
         "max_tilt_deg_median": q(tilts, 50), "max_tilt_deg_p95": q(tilts, 95),
         "passed_offset_m_median": q(offs, 50), "passed_offset_m_p95": q(offs, 95),
         "passages_flown": len(offs)}}
@@ -129,15 +156,19 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     got = fly(args.policy, args.levels, args.episodes, args.drone, args.wind)
     for f in got["failures"]:
-        print(f"ep {f['episode']:3d} {f['level']}: wall {f['wall']}/{f['walls']} {f['shape']} "
-              f"{f['opening']} m, shift {f['shift_m']}, bearing {f['bearing_deg']} deg, "
+        print(f"ep {f['episode']:3d} {f['level']}: {f['where']}, wall {f['wall']}/{f['walls']} "
+              f"{f['shape']} "
+              f"{f['opening']} m, {f['distance_to_wall_m']} m before it "
+              f"({f['past_previous_wall_m']} m past the last), shift {f['shift_m']}, "
+              f"bearing {f['bearing_deg']} deg, "
               f"off centre {f['off_centre_m']} (margin {f['margin_m']}), tilt "
               f"{f['tilt_deg']} (last 2 s max {f['tail_max_tilt_deg']})")
     print(json.dumps(got["summary"]))
     if args.out is not None:
         meta = {"policy": args.policy, "levels": args.levels, "drone": args.drone,
                 "wind": args.wind, "episodes": args.episodes, "seed": 0, "stochastic": False,
-                "command": "python scripts/flight_failures.py " + " ".join(argv or [])}
+                "command": "python scripts/flight_failures.py "
+                + " ".join(sys.argv[1:] if argv is None else argv)}
         atomic_write_bytes(args.out, json.dumps({**meta, **got}, indent=1).encode())
     return 0
 

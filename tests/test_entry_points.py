@@ -19,6 +19,24 @@ def test_bare_curriculum_preset_pilot_and_algo_dagger_are_one_run():
     assert resolve_run(None, None, {}).model_dump() == resolve_config("paper").model_dump()
 
 
+def test_a_named_body_picks_its_own_dagger_recipe():
+    """--curriculum --drone quadrotor is the dagger_quad preset (no camera-tilt stand-in on a
+    body whose camera tilts with it), --drone sphere the sphere's dagger_pilot."""
+    quad = resolve_run(None, None, {"curriculum.kind": "random", "env.drone.model": "quadrotor"})
+    assert quad.model_dump() == resolve_config("dagger_quad").model_dump()
+    assert quad.env.drone.model == "quadrotor" and quad.dagger.tilt_max == 0.0
+    sphere = resolve_run(None, None, {"algo": "dagger", "env.drone.model": "sphere"})
+    assert sphere.model_dump() == resolve_config("dagger_pilot").model_dump()
+    # the two recipes differ in the body and the tilt stand-in only
+    a, b = quad.model_dump(), sphere.model_dump()
+    assert a["dagger"] == {**b["dagger"], "tilt_max": 0.0}
+    assert {k: v for k, v in a.items() if k not in ("env", "dagger")} \
+        == {k: v for k, v in b.items() if k not in ("env", "dagger")}
+    # PPO presets keep the body they are given
+    ppo = resolve_run(None, None, {"curriculum.kind": "plr", "env.drone.model": "quadrotor"})
+    assert ppo.algo == "ppo" and ppo.env.drone.model == "quadrotor"
+
+
 def test_algo_dagger_on_given_levels_is_the_pilot_recipe_there():
     cfg = resolve_run(None, None, {"algo": "dagger", "levels": ["levels/gen1"]})
     pilot = resolve_config("dagger_pilot")

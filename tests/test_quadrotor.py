@@ -255,6 +255,23 @@ def test_check_env_is_clean_on_the_quadrotor():
     assert not [str(w.message) for w in caught]
 
 
+def test_the_chase_view_captions_the_bodys_roll_and_pitch():
+    """A video of the quadrotor says how tilted the body (and so the camera) is: the chase
+    panel's top band is dark with light text on the quadrotor, and is not on the sphere."""
+    frames = {}
+    for name, cfg in (("quad", QUAD), ("sphere", {})):
+        env = PassageNavEnv(str(LEVELS / "main"), config=cfg, render_mode="rgb_array")
+        env.reset(seed=3)
+        for a in (1.0, 1.0, -1.0):  # a lateral reversal: the quadrotor rolls
+            env.step(np.array([a, 0.0]))
+        frames[name] = env.render()
+        env.close()
+    band = frames["quad"][:14, 250:]
+    assert frames["quad"].shape == frames["sphere"].shape == (250, 500, 3)
+    assert np.median(band) <= 20 and band.max() >= 200  # the band, and its text
+    assert np.median(frames["sphere"][:14, 250:]) > 20
+
+
 def test_the_same_seed_flies_the_same_quadrotor_episode():
     def episode(seed):
         env = PassageNavEnv(str(LEVELS / "main"), config={**QUAD, "disturbances":

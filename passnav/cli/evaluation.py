@@ -283,10 +283,15 @@ def demo(
     ensure_levels(SHIPPED_SETS)
     dirs = discover_all([out / "levels", *SHIPPED_SETS])
     size = {}  # the levels are checked for the body flown (the quadrotor is wider)
-    if drone is not None and drone.value != "sphere":
+    body = drone.value if drone is not None else "sphere"
+    if drone is None and DEFAULT_POLICY.is_file():  # the body the shipped pilot trained on
+        from passnav.evaluation.evaluate import drone_model, recorded_env
+
+        body = drone_model(recorded_env(str(DEFAULT_POLICY))[0])
+    if body != "sphere":
         from passnav.sim.drone import DroneConfig
 
-        size = {"drone_radius": DroneConfig(model=drone.value).cross_section_radius}
+        size = {"drone_radius": DroneConfig(model=body).cross_section_radius}
     bad = [r for r in (check_level(d, **size) for d in dirs) if not r.ok]
     for r in bad:
         err_console.print(f"{r.path}: {r.problems[0]}")

@@ -28,7 +28,8 @@ RECOMMENDED_CURRICULUM = "random"
 CURRICULA = ("ladder", "plr", "random")
 #: ``--preset`` choices: passnav.training.config.TRAIN_PRESETS's names (a test keeps them equal;
 #: the CLI module does not import torch to print its help).
-PRESETS = ("paper", "fast", "dagger_pilot", "ppo_plr", "offpolicy_shared_cnn", "finetune")
+PRESETS = ("paper", "fast", "dagger_pilot", "dagger_quad", "ppo_plr", "offpolicy_shared_cnn",
+           "finetune")
 #: Old preset names that still load (passnav.training.config.PRESET_ALIASES), with a notice.
 OLD_PRESETS = ("pilot", "pilot_ppo")
 Preset = Enum("Preset", {name: name for name in (*PRESETS, *OLD_PRESETS)}, type=str)
@@ -56,9 +57,10 @@ def train_cmd(
     config: Optional[Path] = typer.Option(
         None, "--config", "-c", metavar="YAML", help="Run YAML; it overrides the preset."),
     preset: Optional[Preset] = typer.Option(
-        None, metavar=f"<{'|'.join(PRESETS)}>",
-        help="Base settings (docs/training.md). Default: paper; dagger_pilot with "
-        "--curriculum alone; ppo_plr with --curriculum plr|ladder; finetune with --init."),
+        None, metavar="NAME",
+        help=f"Base settings: {', '.join(PRESETS)} (docs/training.md). Default: paper; "
+        "dagger_pilot with --curriculum alone (dagger_quad with --drone quadrotor); ppo_plr "
+        "with --curriculum plr|ladder; finetune with --init."),
     stack: Optional[int] = typer.Option(None, metavar="N", help="Frames in the stack, 1-5."),
     steps: Optional[int] = typer.Option(None, metavar="N", help="Total env steps."),
     seed: Optional[int] = typer.Option(None, metavar="N", help="Seed (paper: 2024)."),

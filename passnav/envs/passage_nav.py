@@ -347,7 +347,8 @@ class PassageNavEnv(gym.Env):
 
         Returns (250, 500, 3) uint8: left 250x250 the last observation frame, right a chase
         camera 0.9 m behind and 0.4 m above the drone. With image noise on, the clean view is
-        added in the middle: (250, 750, 3), noisy | clean | chase.
+        added in the middle: (250, 750, 3), noisy | clean | chase. On the quadrotor the chase
+        view is captioned with the body's roll and pitch (degrees), which the camera shares.
         """
         if self.render_mode != "rgb_array":
             return None
@@ -358,8 +359,11 @@ class PassageNavEnv(gym.Env):
         if self.config.noise.strength > 0:
             panels.append(self._panel(self._last_clean, size))
         pos = self.world.position
-        panels.append(self.world.render_view(pos + [-0.9, 0, 0.4], pos + [2.0, 0, 0], size, size,
-                                             75))
+        chase = self.world.render_view(pos + [-0.9, 0, 0.4], pos + [2.0, 0, 0], size, size, 75)
+        if self.world.quad is not None:
+            chase = _caption(chase, "roll {:+5.1f} pitch {:+5.1f} deg".format(
+                *np.degrees(self.world.attitude[:2])))
+        panels.append(chase)
         return np.concatenate(panels, axis=1)
 
     @staticmethod
@@ -376,6 +380,17 @@ class PassageNavEnv(gym.Env):
         if getattr(self, "world", None) is not None:
             self.world.close()
             self.world = None
+
+
+def _caption(img: np.ndarray, text: str) -> np.ndarray:
+    """``img`` (H, W, 3) uint8 with ``text`` in white on a dark band along its top."""
+    from PIL import Image, ImageDraw
+
+    out = Image.fromarray(np.ascontiguousarray(img))
+    draw = ImageDraw.Draw(out)
+    draw.rectangle((0, 0, img.shape[1], 14), fill=(20, 20, 20))
+    draw.text((4, 2), text, fill=(255, 255, 255))
+    return np.asarray(out)
 
 
 class ImageNoise(gym.Wrapper):

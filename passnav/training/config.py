@@ -33,6 +33,9 @@ from passnav.training.dagger_config import DaggerConfig, whole_space
 #:   seed stream, with image noise, wind and camera tilt drawn per episode. It learns from the
 #:   teacher, not from reward (docs/results.md, "A camera pilot taught by a privileged
 #:   teacher"; experiments/dagger/blend.yaml is the same recipe as a file).
+#: * ``dagger_quad``: ``dagger_pilot`` on the quadrotor (``env.drone.model: quadrotor``,
+#:   AirSim's generic quad, :mod:`passnav.sim.quadrotor`), with no camera-tilt stand-in
+#:   (``dagger.tilt_max`` 0: its camera tilts with the body); experiments/quadrotor/pilot.yaml.
 #: * ``ppo_plr`` (was ``pilot_ppo``): the earlier recipe, PPO from pixels and reward alone: PLR over generated
 #:   5-wall corridors, the ``fast`` PPO settings, initial action std e^-1, reward x 1 and 200k
 #:   steps on 2 envs (docs/results.md, "A pilot for any corridor";
@@ -73,6 +76,12 @@ TRAIN_PRESETS: dict[str, dict[str, Any]] = {
                      "curriculum": {"kind": "random",
                                     "random": whole_space().model_dump(mode="json")},
                      "dagger": PILOT_DAGGER},
+    "dagger_quad": {"algo": "dagger", **_ppo_preset("paper", total_timesteps=80_000,
+                                                    torch_threads=1),
+                    "env": {"obs_dtype": "uint8", "drone": {"model": "quadrotor"}},
+                    "curriculum": {"kind": "random",
+                                   "random": whole_space().model_dump(mode="json")},
+                    "dagger": {**PILOT_DAGGER, "tilt_max": 0.0}},
     "ppo_plr": {**_ppo_preset("fast", {"log_std_init": -1.0}, total_timesteps=200_000),
                 "n_envs": 2, "env": {"reward": {"scale": 1.0}}, "curriculum": {"kind": "plr"}},
     "offpolicy_shared_cnn": {**_ppo_preset("paper"), "offpolicy": dict(SHARED_CNN_SETTINGS)},
@@ -86,21 +95,26 @@ TRAIN_PRESETS: dict[str, dict[str, Any]] = {
 #: schedulers drive PPO.
 CURRICULUM_PRESET = "dagger_pilot"
 PPO_CURRICULUM_PRESET = "ppo_plr"
+#: The DAgger recipe's preset per body (``--drone``): a named body picks its own recipe.
+DAGGER_PRESETS = {"sphere": "dagger_pilot", "quadrotor": "dagger_quad"}
 #: Presets renamed for what they do (2026-12-17): the old names still load, with a notice.
 PRESET_ALIASES = {"pilot": "dagger_pilot", "pilot_ppo": "ppo_plr"}
 
 
-def default_preset(curriculum: str | None, algo: str | None, init: str | None = None) -> str:
+def default_preset(curriculum: str | None, algo: str | None, init: str | None = None,
+                   drone: str | None = None) -> str:
     """The preset of ``passnav train`` when none is named: ``paper`` on fixed levels, the
-    DAgger ``dagger_pilot`` with ``--algo dagger`` or ``--curriculum random`` (or alone),
+    DAgger recipe (:data:`CURRICULUM_PRESET`; with ``--drone``, that body's own of
+    :data:`DAGGER_PRESETS`) with ``--algo dagger`` or ``--curriculum random`` (or alone),
     ``ppo_plr`` with a scheduler that drives PPO (``ladder``, ``plr``, or ``random`` with
     ``--algo ppo``), and ``finetune`` with ``--init`` (PPO from a student)."""
+    dagger_preset = DAGGER_PRESETS.get(drone or "", CURRICULUM_PRESET)
     if init is not None:
         return "finetune"
     if curriculum is None:
-        return CURRICULUM_PRESET if algo == "dagger" else "paper"
+        return dagger_preset if algo == "dagger" else "paper"
     dagger = curriculum == "random" and algo in (None, "dagger")
-    return CURRICULUM_PRESET if dagger else PPO_CURRICULUM_PRESET
+    return dagger_preset if dagger else PPO_CURRICULUM_PRESET
 
 
 def resolve_run(preset: str | None, yaml_path: str | Path | None,
@@ -119,7 +133,8 @@ def resolve_run(preset: str | None, yaml_path: str | Path | None,
     if preset is None and (algo == "dagger" or overrides.get("init")) and curriculum is None \
             and "levels" in overrides:
         overrides["curriculum.kind"] = "none"
-    return resolve_config(preset or default_preset(curriculum, algo, overrides.get("init")),
+    return resolve_config(preset or default_preset(curriculum, algo, overrides.get("init"),
+                                                   overrides.get("env.drone.model")),
                           yaml_path, overrides)
 
 
