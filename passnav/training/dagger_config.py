@@ -91,7 +91,9 @@ class DaggerConfig(StrictModel):
     noise_max: float = Field(0.0, ge=0, le=1, description="Image-noise strength drawn per "
                              "episode from U(0, noise_max) (0: the env's own).")
     wind_max: float = Field(0.0, ge=0, description="Wind gust peak drawn per episode from "
-                            "U(0, wind_max), m/s^2 (0: the env's own).")
+                            "U(wind_min, wind_max), m/s^2 (0: the env's own).")
+    wind_min: float = Field(0.0, ge=0, description="The lower end of that draw, m/s^2 (at most "
+                            "wind_max; wind_max for every episode at the same peak).")
     tilt_max: float = Field(0.0, ge=0, description="Camera tilt gain drawn per episode from "
                             "U(0, tilt_max), rad per m/s^2 (0: the env's own). Training "
                             "disturbances live here, not in `env`, so the pilot's own env (what "
@@ -99,6 +101,8 @@ class DaggerConfig(StrictModel):
 
     @model_validator(mode="after")
     def _batch(self) -> DaggerConfig:
+        if self.wind_min > self.wind_max:
+            raise ValueError(f"wind_min ({self.wind_min}) must be <= wind_max ({self.wind_max})")
         if self.batch_size > self.steps_per_round:
             raise ValueError(f"batch_size ({self.batch_size}) must be <= steps_per_round "
                              f"({self.steps_per_round})")

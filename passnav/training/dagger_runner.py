@@ -99,7 +99,7 @@ def collect_round(env: PassageNavEnv, policy: ActorCritic, teacher: ScriptedTeac
         env.pending_level = {
             "id": path.name, "path": str(path),
             "noise": float(rng.uniform(0, d.noise_max)) if d.noise_max > 0 else None,
-            "wind": float(rng.uniform(0, d.wind_max)) if d.wind_max > 0 else None,
+            "wind": float(rng.uniform(d.wind_min, d.wind_max)) if d.wind_max > 0 else None,
             "tilt": float(rng.uniform(0, d.tilt_max)) if d.tilt_max > 0 else None}
         obs, _ = env.reset(seed=int(rng.integers(2**31)))
         while steps < d.steps_per_round:
