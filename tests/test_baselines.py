@@ -38,7 +38,7 @@ def torch_zeros(shape):
 
 def tiny(algo, steps=64, **extra):
     return resolve_config("paper", None, {
-        "algo": algo, "run.total_timesteps": steps, "ppo.n_steps": 32, "ppo.batch_size": 32,
+        "algo": algo, "run.total_timesteps": steps, "offpolicy.steps_per_row": 32,
         "levels": [LEVEL],
         "env.max_steps": 10, "eval_every_updates": 2, "eval_episodes": 1,
         "offpolicy.learning_starts": 48, "offpolicy.train_freq": 16, "offpolicy.batch_size": 8,

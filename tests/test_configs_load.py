@@ -10,7 +10,7 @@ import pytest
 import yaml
 from helpers import ROOT
 
-from passnav.rl.checkpoint import load_policy
+from passnav.rl.checkpoint import load_policy, policy_config
 from passnav.studies.sweep import load_sweep_config
 from passnav.training.config import TrainConfig
 
@@ -48,3 +48,7 @@ def test_the_moved_dagger_generator_becomes_the_random_curriculum(capsys, monkey
 def test_every_shipped_policy_loads(path: Path):
     policy = load_policy(path)
     assert policy.obs_shape[0] >= 1
+    # and the run config inside it validates, holding its runner's own section only
+    cfg = TrainConfig.model_validate(policy_config(path))
+    dumped = cfg.model_dump()
+    assert cfg.settings is not None and sum(k in dumped for k in ("ppo", "offpolicy", "dagger")) == 1

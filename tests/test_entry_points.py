@@ -42,7 +42,7 @@ def test_algo_dagger_on_given_levels_is_the_pilot_recipe_there():
     pilot = resolve_config("dagger_pilot")
     assert cfg.curriculum.kind == "none" and cfg.levels == ["levels/gen1"]
     assert cfg.dagger == pilot.dagger and cfg.env == pilot.env
-    assert cfg.ppo == pilot.ppo
+    assert cfg.settings == pilot.settings and "ppo" not in cfg.model_dump()  # its own only
 
 
 def test_the_old_preset_names_load_with_a_notice(capsys, monkeypatch):

@@ -192,7 +192,7 @@ def test_train_runs_on_uint8_obs(tmp_path, algo):
         "ppo.n_epochs": 1, "levels": [LEVEL], "env.obs_dtype": "uint8", "env.max_steps": 10,
         "eval_every_updates": 2, "eval_episodes": 1, "offpolicy.learning_starts": 48,
         "offpolicy.train_freq": 16, "offpolicy.batch_size": 8, "offpolicy.buffer_size": 200,
-        "offpolicy.checkpoint_every": 32})
+        "offpolicy.checkpoint_every": 32, "offpolicy.steps_per_row": 32})
     result = train(cfg, tmp_path / algo, progress=False)
     assert result.global_step == 64
     assert "eval_success_rate" in (tmp_path / algo / "metrics.csv").read_text()

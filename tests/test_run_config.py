@@ -17,6 +17,7 @@ from passnav.envs.config import EnvConfig
 from passnav.evaluation.evaluate import EvalRequest, evaluate
 from passnav.evaluation.policies import PolicySpec
 from passnav.levels.generator import GeneratorConfig
+from passnav.rl.ppo_config import PPOConfig
 from passnav.training.config import ConfigError, TrainConfig, resolve_config
 from passnav.training.curves import read_metrics
 from passnav.training.periodic_eval import EVAL_SEED_OFFSET
@@ -67,7 +68,9 @@ def test_config_yaml_holds_every_field_and_reproduces_the_run(tmp_path):
     # every field, fully resolved: the dump of the model, not the overrides
     assert saved == cfg.model_dump(mode="json")
     assert saved["env"]["camera"]["width"] == 50 and "noise" in saved["env"]
-    assert saved["curriculum"]["kind"] == "none" and "offpolicy" in saved
+    # run:, then the chosen runner's own section; no other runner's
+    assert list(saved)[:2] == ["run", "ppo"] and saved["curriculum"]["kind"] == "none"
+    assert "offpolicy" not in saved and "dagger" not in saved
     # --config RUN/config.yaml gives the same config whatever the preset
     for preset in ("paper", "fast"):
         assert resolve_config(preset, run / "config.yaml") == cfg
@@ -121,7 +124,7 @@ def test_what_every_algorithm_shares_is_the_run_section():
     cfg = resolve_config("paper", overrides={"run.seed": 7, "run.total_timesteps": 4096})
     assert (cfg.run.seed, cfg.run.total_timesteps, cfg.run.device) == (7, 4096, "cpu")
     assert "seed" not in cfg.model_dump()["ppo"]
-    ppo = cfg.ppo_config()  # what the PPO algorithm reads: ppo: with run:'s seed and budget
+    ppo = PPOConfig.from_run(cfg)  # what the PPO algorithm reads: ppo: with run:'s seed, budget
     assert (ppo.seed, ppo.total_timesteps, ppo.learning_rate) == (7, 4096, 7e-5)
     dagger = resolve_config("dagger_pilot")
     assert (dagger.run.total_timesteps, dagger.run.torch_threads) == (80_000, 1)
@@ -133,7 +136,7 @@ def test_old_ppo_run_keys_load_into_run_with_a_notice(tmp_path, capsys, monkeypa
     monkeypatch.setattr(passnav.core.errors, "_SAID", set())  # notices are once per process
     old = tmp_path / "old.yaml"
     old.write_text("ppo: {seed: 31, total_timesteps: 3000, torch_threads: 1, n_epochs: 2}\n")
-    cfg = resolve_config("dagger_pilot", old)  # the preset's run.total_timesteps is 80000
+    cfg = resolve_config("finetune", old)  # the preset's run.total_timesteps is 20000
     assert (cfg.run.seed, cfg.run.total_timesteps, cfg.run.torch_threads) == (31, 3000, 1)
     assert cfg.ppo.n_epochs == 2
     assert "ppo.total_timesteps is now run.total_timesteps" in capsys.readouterr().err
@@ -164,3 +167,52 @@ def test_a_sweep_moves_old_run_keys_of_its_rows(tmp_path):
     assert spec.overrides["run.torch_threads"] == 2 and spec.overrides["run.seed"] == 4
     assert spec.overrides["run.total_timesteps"] == 500
     assert not any(k.startswith("ppo.") for k in spec.overrides)
+
+
+# ------------------------------------------------------------------ runners' own sections
+
+
+def test_a_config_holds_the_chosen_runner_s_section_and_checks_the_others():
+    """Each runner's settings are its own section; another runner's section given with it is
+    validated (a typo fails) and dropped, so a sweep's base keys for PPO reach its SAC rows."""
+    sac = resolve_config("paper", overrides={"algo": "sac", "ppo.n_epochs": 3})
+    assert [k for k in sac.model_dump() if k in ("ppo", "offpolicy", "dagger")] == ["offpolicy"]
+    assert sac.settings is sac.offpolicy and sac.env.obs_dtype == "uint8"  # it stores frames
+    with pytest.raises(ConfigError, match=r"command line: ppo\.n_epoch = 3: Extra inputs"):
+        resolve_config("paper", overrides={"algo": "sac", "ppo.n_epoch": 3})
+    with pytest.raises(ConfigError, match=r"command line: nope = 1: Extra inputs"):
+        resolve_config("paper", overrides={"nope": 1})
+    # the PPO runner's own check; another runner's n_envs is not PPO's business
+    with pytest.raises(ConfigError, match=r"ppo\.n_steps \(2048\) must be divisible by n_envs"):
+        resolve_config("paper", overrides={"n_envs": 3})
+    assert resolve_config("dagger_pilot", overrides={"n_envs": 3}).n_envs == 3
+
+
+def test_what_dagger_and_sac_read_from_ppo_before_2026_12_24_moves_to_their_own(
+        capsys, monkeypatch):
+    """DAgger's student log-std and the off-policy rows' size were ppo.log_std_init and
+    ppo.n_steps: a config that gives those (and not the new keys) trains as it did."""
+    import passnav.core.errors
+
+    monkeypatch.setattr(passnav.core.errors, "_SAID", set())
+    old = {"algo": "dagger", "ppo": {"log_std_init": -1.0, "n_steps": 512, "batch_size": 64}}
+    assert TrainConfig.model_validate(old).dagger.log_std_init == -1.0
+    sac = TrainConfig.model_validate({**old, "algo": "sac"})
+    assert sac.offpolicy.steps_per_row == 512
+    err = capsys.readouterr().err
+    assert "dagger read ppo.log_std_init before 2026-12-24; it is dagger.log_std_init" in err
+    assert "sac read ppo.n_steps before 2026-12-24; it is offpolicy.steps_per_row" in err
+    # the new key wins; PPO's defaults (the new keys' defaults) move silently
+    given = {**old, "dagger": {"log_std_init": -2.0}}
+    assert TrainConfig.model_validate(given).dagger.log_std_init == -2.0
+    paper = resolve_config("paper", overrides={"algo": "sac"})
+    assert paper.offpolicy.steps_per_row == 2048 and capsys.readouterr().err == ""
+    # every committed DAgger and off-policy run loads with what it trained with
+    for path in sorted((REPO / "docs" / "data").rglob("config.yaml")):
+        raw = read_yaml(path)
+        if raw.get("algo") in ("dagger", "sac", "td3", "ddpg"):
+            cfg = TrainConfig.model_validate(raw)
+            borrowed = raw["ppo"].get("log_std_init" if cfg.algo == "dagger" else "n_steps")
+            mine = cfg.dagger.log_std_init if cfg.algo == "dagger" else \
+                cfg.offpolicy.steps_per_row
+            assert borrowed in (None, mine), path

@@ -1,27 +1,49 @@
-"""One runner contract: an algorithm registered in passnav.training.runners trains through
-``passnav train`` with no other edit, and what it writes is an ordinary run."""
+"""One runner contract: an algorithm registered in one place (its module and one
+:func:`register_runner` line, here this file) trains through ``passnav train`` with its own
+settings and no other edit, and what it writes is an ordinary run."""
 
 from __future__ import annotations
 
 import math
+import re
 
+import pytest
 import torch
-from helpers import LEVELS
+from helpers import LEVELS, ROOT
+from pydantic import BaseModel, ConfigDict, Field
 from typer.testing import CliRunner
 
 from passnav.cli import app
+from passnav.core.files import read_yaml
 from passnav.evaluation.evaluate import EvalRequest, evaluate
 from passnav.evaluation.policies import PolicySpec
-from passnav.training import runners  # noqa: F401  (the built-in runners)
-from passnav.training.registry import BUILTIN_ALGOS, RUNNERS, Runner, RunRequest, register_runner
+from passnav.training.config import ConfigError, resolve_config
+from passnav.training.registry import RUNNERS, Runner, RunRequest, register_runner
+from passnav.training.runners import BUILTIN_ALGOS
 
 LEVEL = str(LEVELS / "main" / "level_000")
 
 
+class ConstantSettings(BaseModel):
+    """The dummy algorithm's own section (``constant:``): nothing borrowed from PPO."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    steps_per_update: int = Field(64, ge=1, description="Env steps per 'update'.")
+    log_std_init: float = Field(0.0, description="The fresh network's action log-std.")
+
+
+def _check(cfg) -> None:
+    """The dummy runner's own check of a whole config."""
+    if cfg.constant.steps_per_update % cfg.n_envs:
+        raise ValueError("constant.steps_per_update must be divisible by n_envs")
+
+
 def _constant(request: RunRequest):
     """A dummy algorithm: a fresh network whose actor flies straight ahead, one 'update' per
-    ppo.n_steps env steps, handed to the shared loop as every runner does (the loop writes
-    the rows, the evaluations, best / last / final and the run state resume reads)."""
+    constant.steps_per_update env steps, handed to the shared loop as every runner does (the
+    loop writes the rows, the evaluations, best / last / final and the run state resume
+    reads)."""
     from passnav.envs.passage_nav import PassageNavEnv
     from passnav.levels.model import discover_all, load_level
     from passnav.rl.checkpoint import load_checkpoint, training_checkpoint, write_checkpoint
@@ -35,10 +57,11 @@ def _constant(request: RunRequest):
                              config=cfg.env.model_dump(mode="json"))
 
     env = make_env()
-    policy = actor_critic_for(env.observation_space.shape, cfg.ppo.log_std_init)
+    policy = actor_critic_for(env.observation_space.shape, cfg.settings.log_std_init)
     env.close()
     optimizer = torch.optim.Adam(policy.parameters())
-    n, updates = cfg.ppo.n_steps, math.ceil(cfg.run.total_timesteps / cfg.ppo.n_steps)
+    n = cfg.settings.steps_per_update
+    updates = math.ceil(cfg.run.total_timesteps / n)
     done = 0
     if request.state is not None:
         policy.load_state_dict(load_checkpoint(ckpt / "last.pt")["model"])
@@ -62,21 +85,43 @@ def _constant(request: RunRequest):
         return loop.finish(updates, updates * n)
 
 
+@pytest.fixture
+def constant(monkeypatch):
+    """The dummy runner, registered for one test (removed again after it)."""
+    monkeypatch.setitem(RUNNERS, "constant", None)
+    register_runner("constant", Runner(_constant, "flies straight", settings=ConstantSettings,
+                                       check=_check))
+
+
 def test_the_builtin_runners_are_the_help_s_list():
     assert tuple(RUNNERS)[:5] == BUILTIN_ALGOS
 
 
-def test_a_registered_algorithm_trains_through_passnav_train(tmp_path, monkeypatch):
-    monkeypatch.setitem(RUNNERS, "constant", None)  # removed again after the test
-    register_runner("constant", Runner(_constant, "flies straight"))
+def test_a_registered_runner_owns_its_section(constant):
+    cfg = resolve_config("paper", overrides={"algo": "constant", "constant.steps_per_update": 32})
+    assert cfg.settings == ConstantSettings(steps_per_update=32)
+    dumped = cfg.model_dump()
+    assert "constant" in dumped and "ppo" not in dumped  # the preset's ppo: is not its own
+    with pytest.raises(ConfigError, match=r"constant\.steps_per_updat = 1: Extra inputs"):
+        resolve_config("paper", overrides={"algo": "constant", "constant.steps_per_updat": 1})
+    with pytest.raises(ConfigError, match="constant.steps_per_update must be divisible"):
+        resolve_config("paper", overrides={"algo": "constant", "n_envs": 3})
+    # a PPO config keeps to its own section
+    assert "constant" not in resolve_config("paper").model_dump()
+
+
+def test_a_registered_algorithm_trains_through_passnav_train(tmp_path, constant):
     run = tmp_path / "run"
-    (tmp_path / "run.yaml").write_text("ppo: {n_steps: 128, batch_size: 64}\n")
+    (tmp_path / "run.yaml").write_text("constant: {steps_per_update: 128}\n")
     cli = CliRunner()
     args = ["train", "--algo", "constant", "--config", str(tmp_path / "run.yaml"), "--levels",
             LEVEL, "--steps", "256", "--out", str(run), "--no-progress"]
     r = cli.invoke(app, args, prog_name="passnav")
     assert r.exit_code == 0, r.output
     assert (run / "config.yaml").read_text().count("algo: constant") == 1
+    saved = read_yaml(run / "config.yaml")
+    assert saved["constant"] == {"steps_per_update": 128, "log_std_init": 0.0}
+    assert "ppo" not in saved
     rows = [row.split(",") for row in (run / "metrics.csv").read_text().splitlines()[1:]]
     assert [row[:2] for row in rows] == [["1", "128"], ["2", "256"]]
     assert rows[0][2] == "" and float(rows[1][2]) in (0.0, 1.0)  # evaluated every 2 updates
@@ -95,3 +140,15 @@ def test_a_registered_algorithm_trains_through_passnav_train(tmp_path, monkeypat
     r = cli.invoke(app, ["train", "--algo", "nope", "--out", str(tmp_path / "x")],
                    prog_name="passnav")
     assert r.exit_code == 2 and "constant" in r.output
+
+
+def test_only_the_ppo_runner_and_its_config_read_the_ppo_section():
+    """Every runner reads its own section: none but PPO's runner and config reads ``ppo:``
+    (DAgger's log-std, the off-policy rows and every check of n_steps are their own)."""
+    read = re.compile(r"""(cfg|config|self)\.ppo\b|\[["']ppo["']\]|get\(["']ppo["']""")
+    ppo = {"passnav/rl/ppo.py", "passnav/rl/ppo_config.py", "passnav/training/ppo_runner.py"}
+    found = [f"{path.relative_to(ROOT)}:{n}: {line.strip()}"
+             for path in sorted((ROOT / "passnav").rglob("*.py"))
+             if str(path.relative_to(ROOT)) not in ppo
+             for n, line in enumerate(path.read_text().splitlines(), 1) if read.search(line)]
+    assert not found, "\n".join(found)

@@ -20,7 +20,7 @@ from passnav.cli.common import (
 )
 from passnav.cli.tables import Drone
 from passnav.core.errors import PassnavError
-from passnav.training.registry import BUILTIN_ALGOS
+from passnav.training.registry import runner_names
 
 #: What ``passnav train --curriculum`` (no value) trains with: the pilot preset's random
 #: corridors of the whole space, flown by the DAgger student under the teacher.
@@ -36,10 +36,8 @@ Preset = Enum("Preset", {name: name for name in (*PRESETS, *OLD_PRESETS)}, type=
 
 
 def _algo(value: Optional[str]) -> Optional[str]:
-    """``--algo``: a registered runner (passnav.training.runners.RUNNERS), read when the command
+    """``--algo``: a registered runner (passnav.training.registry.RUNNERS), read when the command
     runs, so a runner registered by a user's code is accepted too."""
-    from passnav.training.registry import runner_names
-
     if value is not None and value not in runner_names():
         raise typer.BadParameter(f"{value!r} is not one of {', '.join(runner_names())}")
     return value
@@ -72,9 +70,9 @@ def train_cmd(
     resume: bool = typer.Option(False, "--resume", help="Continue the run in --out."),
     progress: bool = typer.Option(True, "--progress/--no-progress", help="Progress bar."),
     algo: Optional[str] = typer.Option(
-        None, callback=_algo, metavar=f"<{'|'.join(BUILTIN_ALGOS)}>",
-        help="ppo learns from reward (default); sac, td3, ddpg are the SB3 baselines; dagger "
-        "imitates the scripted teacher."),
+        None, callback=_algo, metavar=f"<{'|'.join(runner_names())}>",
+        help="The runner that trains (default ppo); its section of the run YAML holds its "
+        "settings (docs/training.md)."),
     obs: Optional[Obs] = typer.Option(
         None,
         help="Camera image (paper: gray)."),

@@ -18,5 +18,9 @@ def notice(message: str) -> None:
         print(f"passnav: notice: {message}", file=sys.stderr)
 
 
+class ConfigError(PassnavError, ValueError):
+    """An invalid configuration; the message is one line naming source, field and value."""
+
+
 class CheckpointError(PassnavError):
     """A checkpoint is missing, unreadable, or not a passnav checkpoint."""

@@ -30,7 +30,6 @@ from passnav.evaluation.policies import (
     PolicySpec,
     episode_generator,
     load_actor,
-    sb3_run_config,
     teacher_actor,
 )
 from passnav.levels.model import discover_levels
@@ -290,13 +289,10 @@ def fly_on(trained: dict, env_kwargs: dict) -> tuple[dict, dict]:
 def recorded_env(checkpoint: str) -> tuple[dict, int]:
     """The env config a checkpoint (``.pt`` or an SB3 ``.zip``) recorded, as a dict, and the
     frame stack its network was built for."""
-    from passnav.rl.checkpoint import load_checkpoint
+    from passnav.rl.formats import checkpoint_format
 
-    if str(checkpoint).endswith(".zip"):
-        env = dict(sb3_run_config(checkpoint).get("env", {}))
-        return env, int(env.get("frame_stack", 3))
-    ckpt = load_checkpoint(checkpoint, formats=("passnav-ckpt-v1", "passnav-policy-v1"))
-    return dict(ckpt["config"].get("env", {})), int(ckpt["meta"]["stack"])
+    config, stack = checkpoint_format(checkpoint).recorded(str(checkpoint))
+    return dict(config.get("env", {})), stack
 
 
 def body_note(checkpoint: str | None, env: dict) -> dict[str, Any]:

@@ -1,4 +1,6 @@
-"""Policies to evaluate: a checkpoint (ours or an SB3 ``.zip``) or a scripted baseline.
+"""Policies to evaluate: a checkpoint (read by its runner's format,
+:func:`passnav.rl.formats.checkpoint_format`: ours or an SB3 ``.zip``) or a scripted
+baseline.
 
 :func:`load_actor` turns a :class:`PolicySpec` into ``act(obs, generator) -> action`` for
 :func:`passnav.rl.episodes.evaluate_policy`; a spec is small and picklable, so worker
@@ -8,12 +10,10 @@ processes rebuild the policy themselves.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
 from passnav.core.errors import PassnavError
-from passnav.core.files import read_yaml
 
 
 @dataclass
@@ -77,17 +77,10 @@ def load_actor(spec: PolicySpec):
 
 
 def _checkpoint_actor(checkpoint: str, precision: str):
-    import torch
+    """The actor of a checkpoint, read by the format of the runner that wrote it."""
+    from passnav.rl.formats import checkpoint_format
 
-    from passnav.rl.checkpoint import load_policy
-    from passnav.rl.networks import policy_actor
-
-    if str(checkpoint).endswith(".zip"):
-        if precision != "float32":
-            raise PassnavError(f"{checkpoint}: an SB3 checkpoint is evaluated in float32 "
-                               "only (--precision float64 is for passnav policies)")
-        return sb3_actor(checkpoint)
-    return policy_actor(load_policy(checkpoint), dtype=getattr(torch, precision))
+    return checkpoint_format(checkpoint).actor(str(checkpoint), precision)
 
 
 def teacher_actor(spec: PolicySpec, env):
@@ -110,30 +103,6 @@ def ensemble_actor(actors: list):
             raise PassnavError("an ensemble flies the mean of its pilots' deterministic "
                                "actions; it has no stochastic policy (drop --stochastic)")
         return np.mean([a(obs, None) for a in actors], axis=0).astype(np.float32)
-
-    return act
-
-
-def sb3_run_config(checkpoint: str | Path) -> dict:
-    """The TrainConfig of the run an SB3 ``.zip`` checkpoint belongs to (RUN/checkpoints/X.zip)."""
-    cfg_path = Path(checkpoint).resolve().parent.parent / "config.yaml"
-    if not Path(checkpoint).exists():
-        raise PassnavError(f"{checkpoint}: no such checkpoint")
-    if not cfg_path.exists():
-        raise PassnavError(f"{checkpoint}: an SB3 checkpoint must sit in its run directory "
-                           f"(RUN/checkpoints/*.zip beside RUN/config.yaml); {cfg_path} is missing")
-    return read_yaml(cfg_path) or {}
-
-
-def sb3_actor(checkpoint: str):
-    """Deterministic ``act`` of an SB3 SAC/TD3/DDPG checkpoint (stochastic: SB3's sampling)."""
-    from passnav.rl.baselines import load_model
-
-    algo = sb3_run_config(checkpoint).get("algo", "sac")
-    model = load_model(algo, checkpoint)
-
-    def act(obs, gen):
-        return model.predict(obs, deterministic=gen is None)[0]
 
     return act
 

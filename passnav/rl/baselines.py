@@ -134,6 +134,11 @@ class OffPolicyConfig(StrictModel):
         "against an actor pinned at +-1 (where tanh passes no gradient); 0 = off.")
     checkpoint_every: int = Field(
         10_000, ge=1, description="Env steps between last.zip (+ replay buffer) checkpoints.")
+    steps_per_row: int = Field(
+        2048, ge=1, description="Env steps per metrics.csv row (an 'update': what "
+        "eval_every_updates and run.snapshots count); 2,048, PPO's rollout, so Table 2's "
+        "curves line up. A config written before 2026-12-24 took it from the PPO section "
+        "(its n_steps).")
 
     @model_validator(mode="before")
     @classmethod
@@ -161,6 +166,13 @@ class OffPolicyConfig(StrictModel):
             return self.action_noise
         frac = min(max(step, 0) / self.action_noise_decay_steps, 1.0)
         return self.action_noise + frac * (self.action_noise_final - self.action_noise)
+
+
+def update_work(config: dict) -> float:
+    """Samples updated per env step of an off-policy run's config.yaml: a gradient step of
+    ``batch_size`` per ``train_freq`` env steps (SB3's defaults where a key is missing)."""
+    off = {"batch_size": 256, "gradient_steps": 1, "train_freq": 1, **config["offpolicy"]}
+    return off["batch_size"] * off["gradient_steps"] / off["train_freq"]
 
 
 def _sb3():

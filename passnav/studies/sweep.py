@@ -282,9 +282,9 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
     import torch
 
     from passnav.evaluation.policies import PolicySpec
-    from passnav.rl.baselines import OFF_POLICY
     from passnav.training.config import resolve_config
     from passnav.training.curves import read_metrics
+    from passnav.training.registry import RUNNERS
     from passnav.training.train import train
 
     torch.set_num_threads(1)
@@ -301,12 +301,12 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
         done = json.loads(result_path.read_text())
         if done.get("budget") == budget:
             return done
-    ckpt = out / "checkpoints"
-    final = ckpt / ("final.zip" if cfg.algo in OFF_POLICY else "final.pt")
+    ckpt, runner = out / "checkpoints", RUNNERS[cfg.algo]
+    final = ckpt / f"final{runner.checkpoint.suffix}"
     trained = read_metrics(out / "metrics.csv")[-1]["global_step"] if final.exists() else 0
     if not final.exists() or trained < budget:
         # a larger budget than the run had: it continues from its last checkpoint
-        resumable = (ckpt / "last.pt").exists() or (ckpt / "last.zip").exists()
+        resumable = (ckpt / runner.last_checkpoint).exists()
         if out.exists() and not resumable:
             import shutil
 

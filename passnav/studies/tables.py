@@ -443,14 +443,14 @@ def pooled_rollout(metrics: list[dict[str, str]], start: int, end: int,
 
 def update_work(config: dict[str, Any]) -> float | None:
     """Samples updated per env step of a run's config.yaml (as :class:`ReportSpec`'s
-    ``update_work`` says), None for another trainer (DAgger)."""
-    algo = config.get("algo", "ppo")
-    if algo in ("sac", "td3", "ddpg"):
-        off = {"batch_size": 256, "gradient_steps": 1, "train_freq": 1, **config["offpolicy"]}
-        return off["batch_size"] * off["gradient_steps"] / off["train_freq"]
-    if algo == "ppo" and "n_epochs" in config.get("ppo", {}):
-        return float(config["ppo"]["n_epochs"])
-    return None
+    ``update_work`` says), as its runner counts it (:attr:`Runner.update_work`); None for a
+    runner that does not (DAgger)."""
+    from passnav.training.config import TrainConfig
+    from passnav.training.registry import RUNNERS
+
+    runner = RUNNERS.get(config.get("algo", TrainConfig.model_fields["algo"].default))
+    work = runner.update_work if runner is not None else None
+    return work(config) if work is not None else None
 
 
 def _legacy_per_level(run: Path, levels: str) -> dict | None:

@@ -1,5 +1,9 @@
 """The run config (:class:`TrainConfig`) and its resolution: preset < YAML < overrides.
 
+A run config is ``run:`` and the keys every algorithm shares, plus the section of the chosen
+runner (``ppo:``, ``offpolicy:``, ``dagger:`` or a user runner's), whose settings model,
+checks and dated conversions the runner declares in :mod:`passnav.training.registry`.
+
 ``config.yaml`` in a run directory is ``TrainConfig.model_dump(mode="json")``: every field,
 fully resolved (env, curriculum and generator sections included), so
 ``passnav train --config RUN/config.yaml --out NEW`` repeats RUN's settings exactly and a
@@ -12,19 +16,28 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationError,
+    field_validator,
+    model_serializer,
+    model_validator,
+)
 
-from passnav.core.errors import CheckpointError, PassnavError, notice
+from passnav.core.errors import CheckpointError, ConfigError, PassnavError, notice
 from passnav.core.files import read_yaml
 from passnav.core.models import merge_nested
 from passnav.curriculum.config import CurriculumSettings
 from passnav.envs.config import EnvConfig
-from passnav.rl.baselines import OFF_POLICY, SHARED_CNN_SETTINGS, OffPolicyConfig
-from passnav.rl.ppo_config import PRESETS, PPOConfig, PPOHyperparameters
-from passnav.training.dagger_config import DaggerConfig, whole_space
+from passnav.rl.baselines import SHARED_CNN_SETTINGS
+from passnav.rl.ppo_config import PRESETS, RUN_KEYS, canonical_key  # noqa: F401  (re-exported)
+from passnav.training.dagger_config import whole_space
+from passnav.training.registry import RUNNERS, migrate_config, runner_sections
 
 #: Whole-run presets, the base layer of :func:`resolve_config`: the PPO presets of
-#: :data:`passnav.rl.ppo.PRESETS` (``paper`` is Table 1 exactly), ``dagger_pilot`` and ``ppo_plr``.
+#: :data:`passnav.rl.ppo_config.PRESETS` (``paper`` is Table 1 exactly), ``dagger_pilot`` and ``ppo_plr``.
 #:
 #: * ``dagger_pilot`` (was ``pilot``): the shipped default pilot's recipe, what ``passnav
 #:   train --curriculum`` runs: DAgger from the privileged scripted teacher (soft gain,
@@ -55,13 +68,10 @@ PILOT_DAGGER: dict[str, Any] = {
 FINETUNE_PPO: dict[str, Any] = {
     "log_std_init": -1.5, "critic_warmup_updates": 2, "anchor_coef": 1.0,
     "anchor_decay_updates": 8}
-#: The keys of the ``run:`` section (:class:`RunSettings`), which lived in ``ppo:`` before
-#: 2026-12-17 and still load from there, with a notice.
-RUN_KEYS = ("seed", "total_timesteps", "torch_threads", "device")
 
 
 def _ppo_preset(name: str, ppo: Mapping[str, Any] | None = None, **run: Any) -> dict[str, Any]:
-    """A run preset's ``ppo:`` and ``run:`` sections from :data:`passnav.rl.ppo.PRESETS`."""
+    """A run preset's ``ppo:`` and ``run:`` sections from :data:`passnav.rl.ppo_config.PRESETS`."""
     merged = {**PRESETS[name], **(ppo or {})}
     hyper = {k: v for k, v in merged.items() if k not in RUN_KEYS}
     return {"ppo": hyper, "run": {**{k: merged[k] for k in RUN_KEYS if k in merged}, **run}}
@@ -138,10 +148,6 @@ def resolve_run(preset: str | None, yaml_path: str | Path | None,
                           yaml_path, overrides)
 
 
-class ConfigError(PassnavError, ValueError):
-    """An invalid configuration; the message is one line naming source, field and value."""
-
-
 class RunSettings(BaseModel):
     """What every algorithm shares: the ``run:`` section of a run config."""
 
@@ -151,8 +157,8 @@ class RunSettings(BaseModel):
                       "other seed of the run (evaluation, corridors, rounds) is offset from it.")
     total_timesteps: int = Field(
         100_000, ge=1, description="Env steps of training, the budget of every algorithm "
-        "(PPO runs ceil(total / ppo.n_steps) updates, DAgger ceil(total / "
-        "dagger.steps_per_round) rounds).")
+        "(each runner counts its updates in its own section: PPO's rollouts, DAgger's "
+        "rounds).")
     torch_threads: int | None = Field(
         None, ge=1, description="torch.set_num_threads; None keeps torch's default.")
     device: str = Field("cpu", description="torch device of the networks (cpu, cuda, cuda:1).")
@@ -170,44 +176,15 @@ class RunSettings(BaseModel):
         return sorted(set(value))
 
 
-def _moved_to_run(data: Any, source: str = "config") -> Any:
-    """``ppo.seed``, ``ppo.total_timesteps`` and ``ppo.torch_threads`` (configs written before
-    2026-12-17) move to ``run:``, with a notice; a key given in both places must agree."""
-    if not isinstance(data, dict) or not isinstance(data.get("ppo"), dict):
-        return data
-    moved = {k: data["ppo"][k] for k in RUN_KEYS if k in data["ppo"]}
-    if not moved:
-        return data
-    run = dict(data.get("run") or {})
-    for key, value in moved.items():
-        if key in run and run[key] != value:
-            raise ConfigError(f"{source}: ppo.{key} = {value!r} and run.{key} = "
-                              f"{run[key]!r}: give it once, in run:")
-    data = {**data, "ppo": {k: v for k, v in data["ppo"].items() if k not in RUN_KEYS},
-            "run": {**run, **moved}}
-    for key in moved:
-        canonical_key(f"ppo.{key}")  # its one-line notice
-    return data
-
-
-def canonical_key(dotted: str) -> str:
-    """Where a dotted override key lives now: ``ppo.seed`` is ``run.seed`` (with a notice)."""
-    section, _, leaf = dotted.partition(".")
-    if section == "ppo" and leaf in RUN_KEYS:
-        notice(f"ppo.{leaf} is now run.{leaf}")
-        return f"run.{leaf}"
-    return dotted
-
-
 class TrainConfig(BaseModel):
-    """Everything ``passnav train`` needs besides the output directory."""
+    """Everything ``passnav train`` needs besides the output directory: the keys every
+    algorithm shares and, as an extra key, the chosen runner's section (``cfg.<section>``,
+    :attr:`settings`), validated by the settings model its registry entry declares."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="allow")  # the runner's section; other keys fail
 
     run: RunSettings = Field(default_factory=RunSettings,
                              description="Seed, step budget, threads and device: every algo's.")
-    ppo: PPOHyperparameters = Field(default_factory=PPOHyperparameters,
-                                    description="PPO hyperparameters (algo ppo).")
     levels: list[str] = Field(
         default_factory=lambda: ["levels/main"], description="Level dirs to train on."
     )
@@ -223,16 +200,11 @@ class TrainConfig(BaseModel):
         "ppo", description="ppo (ours, the paper's), an SB3 off-policy baseline (sac, td3, "
         "ddpg), dagger (imitation of a privileged teacher, learns from no reward), or any "
         "runner registered in passnav.training.registry.RUNNERS; every algo takes its "
-        "budget and seed from run:.")
-    offpolicy: OffPolicyConfig = Field(
-        default_factory=OffPolicyConfig, description="SAC/TD3/DDPG settings (algo != ppo).")
+        "budget and seed from run:, its own settings from its section.")
     init: str | None = Field(
         None, description="PPO fine-tuning: a checkpoint or policy file (e.g. a DAgger student) "
-        "whose CNN, actor and critic weights start the run; log_std is reset to "
-        "ppo.log_std_init. It is also the anchor of ppo.anchor_coef. None: a fresh network.")
-    dagger: DaggerConfig = Field(
-        default_factory=DaggerConfig, description="DAgger settings (algo dagger); its corridors "
-        "come from curriculum.random (kind random) or are `levels` (kind none).")
+        "whose CNN, actor and critic weights start the run; the PPO section's log_std_init "
+        "resets log_std, and it is the anchor of its anchor_coef. None: a fresh network.")
     curriculum: CurriculumSettings = Field(
         default_factory=CurriculumSettings,
         description="Training levels from a scheduler (ladder | plr | random); `levels` is then "
@@ -241,65 +213,49 @@ class TrainConfig(BaseModel):
 
     @model_validator(mode="before")
     @classmethod
-    def _moved_keys(cls, data: Any) -> Any:
-        """``dagger.generator`` (configs written before 2026-12-15) is ``curriculum.random``
-        now, with ``curriculum.kind: random``: DAgger draws its corridors from there; the
-        run keys of ``ppo:`` are ``run:``'s (:func:`_moved_to_run`)."""
-        data = _moved_to_run(data)
-        if isinstance(data, dict) and isinstance(data.get("dagger"), dict) \
-                and "generator" in data["dagger"]:
-            data = dict(data)
-            dagger = dict(data["dagger"])
-            generator = dagger.pop("generator")
-            curriculum = dict(data.get("curriculum") or {})
-            curriculum.update(kind="random", random=generator)
-            data.update(dagger=dagger, curriculum=curriculum)
-            notice("dagger.generator is now curriculum.random (with curriculum.kind: random)")
-        return data
+    def _sections(cls, data: Any) -> Any:
+        """Every runner's dated conversions, then the runners' sections
+        (:func:`~passnav.training.registry.runner_sections`: the chosen one's is kept)."""
+        data = migrate_config(data)
+        if not isinstance(data, dict):
+            return data
+        return runner_sections(data, set(cls.model_fields), cls.model_fields["algo"].default)
 
     @field_validator("algo")
     @classmethod
     def _registered(cls, value: str) -> str:
-        from passnav.training.registry import runner_names
-
-        if value not in runner_names():
+        if value not in RUNNERS:
             raise ValueError(f"unknown algorithm {value!r} (registered: "
-                             f"{', '.join(runner_names())})")
+                             f"{', '.join(RUNNERS)})")
         return value
 
     @model_validator(mode="after")
-    def _check_envs(self) -> TrainConfig:
-        if self.algo in ("dagger", *OFF_POLICY) and self.env.obs_dtype != "uint8":
-            # the DAgger aggregate and the replay buffer store the env's frames: uint8 keeps a
-            # 100k-transition replay at 1.5 GB (float32: 6 GB)
-            self.env = self.env.model_copy(update={"obs_dtype": "uint8"})
-        if self.algo == "dagger":
-            if self.run.device != "cpu":
-                raise ValueError(f"run.device = {self.run.device!r}: dagger trains on the cpu "
-                                 "(its student is small; a GPU is not used)")
-            if self.init is not None:
-                raise ValueError("init: a DAgger run starts from a fresh network (init is for "
-                                 "PPO fine-tuning)")
-            if self.curriculum.kind not in ("none", "random"):
-                raise ValueError(f"curriculum.kind {self.curriculum.kind!r}: dagger draws its "
-                                 "corridors uniformly (random, from curriculum.random) or flies "
-                                 "`levels` (none)")
-            if self.env.drone.model == "quadrotor" and self.dagger.tilt_max > 0:
-                # the sphere's camera-tilt randomisation: the quadrotor's body tilts its camera
-                notice(f"dagger.tilt_max {self.dagger.tilt_max:g} is the sphere's camera-tilt "
-                       "randomisation; on the quadrotor the body tilts the camera: set to 0")
-                self.dagger = self.dagger.model_copy(update={"tilt_max": 0.0})
-        if self.ppo.n_steps % self.n_envs:
+    def _runner_checks(self) -> TrainConfig:
+        runner = RUNNERS[self.algo]
+        if self.curriculum.kind not in runner.curricula:
             raise ValueError(
-                f"ppo.n_steps ({self.ppo.n_steps}) must be divisible by n_envs ({self.n_envs})"
-            )
+                f"curriculum.kind {self.curriculum.kind!r}: algo {self.algo!r} takes "
+                f"{' | '.join(runner.curricula)} (curricula drive PPO only; DAgger draws "
+                "random corridors)")
+        if runner.obs_dtype is not None and self.env.obs_dtype != runner.obs_dtype:
+            # e.g. the DAgger aggregate and the replay buffer store the env's frames: uint8
+            # keeps a 100k-transition replay at 1.5 GB (float32: 6 GB)
+            self.env = self.env.model_copy(update={"obs_dtype": runner.obs_dtype})
+        if runner.check is not None:
+            runner.check(self)
         return self
 
-    def ppo_config(self) -> PPOConfig:
-        """What :class:`passnav.rl.ppo.PPO` reads: ``ppo:`` with ``run:``'s seed, budget and
-        threads."""
-        run = self.run.model_dump(exclude={"device", "snapshots"})
-        return PPOConfig(**self.ppo.model_dump(), **run)
+    @model_serializer(mode="wrap")
+    def _section_second(self, handler: Any) -> Any:
+        """config.yaml lists ``run:``, then the runner's section, then the rest."""
+        data = handler(self)
+        first = [k for k in ("run", *(self.__pydantic_extra__ or {})) if k in data]
+        return {**{k: data[k] for k in first}, **data}
+
+    @property
+    def settings(self) -> BaseModel | None:
+        """The chosen runner's section (None: a runner without settings)."""
+        return (self.__pydantic_extra__ or {}).get(RUNNERS[self.algo].section)
 
 
 # ------------------------------------------------------------------ resolution
@@ -318,7 +274,7 @@ def _read_yaml(path: Path) -> dict[str, Any]:
 
 
 def _nest(overrides: Mapping[str, Any]) -> dict[str, Any]:
-    """{"ppo.learning_rate": 1e-4} -> {"ppo": {"learning_rate": 1e-4}}."""
+    """{"env.reward.scale": 0.1} -> {"env": {"reward": {"scale": 0.1}}}."""
     nested: dict[str, Any] = {}
     for dotted, value in overrides.items():
         *parents, leaf = dotted.split(".")
@@ -364,7 +320,7 @@ def resolve_config(
     yaml_path: str | Path | None = None,
     overrides: Mapping[str, Any] | None = None,
 ) -> TrainConfig:
-    """Preset < YAML file < overrides (dotted keys such as ``"ppo.learning_rate"``).
+    """Preset < YAML file < overrides (dotted keys such as ``"env.reward.scale"``).
 
     The YAML mirrors TrainConfig: ``{ppo: {...}, levels: [...], n_envs: 4, env: {...}}``.
 
@@ -406,9 +362,9 @@ def _resolve(layers: list[tuple[str, dict]], yaml_path, overrides) -> TrainConfi
         layers.append((str(yaml_path), _read_yaml(Path(yaml_path))))
     if overrides:
         layers.append(("command line", _nest(overrides)))
-    # a layer's old ppo.seed / ppo.total_timesteps / ppo.torch_threads win over an earlier
-    # layer's run: keys, as they did before they moved
-    layers = [(name, _moved_to_run(layer, name)) for name, layer in layers]
+    # each layer in today's layout first: e.g. a layer's old (PPO-section) seed wins over an
+    # earlier layer's run.seed, as it did before it moved
+    layers = [(name, migrate_config(layer, name)) for name, layer in layers]
     try:
         return TrainConfig.model_validate(_merged(layers))
     except ValidationError as exc:

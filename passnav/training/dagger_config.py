@@ -1,13 +1,15 @@
-"""``TrainConfig.dagger``: the settings of ``passnav train --algo dagger`` (imports no simulator)."""
+"""``TrainConfig.dagger``: the settings of ``passnav train --algo dagger``, the DAgger runner's
+checks of a run config and its dated conversions (imports no simulator)."""
 
 from __future__ import annotations
 
 from importlib import resources
 from pathlib import Path
-from typing import Literal
+from typing import Any, Literal
 
 from pydantic import Field, model_validator
 
+from passnav.core.errors import notice
 from passnav.core.models import StrictModel, load_yaml_model
 from passnav.levels.generator import GeneratorConfig
 from passnav.teachers.config import TeacherConfig
@@ -92,6 +94,10 @@ class DaggerConfig(StrictModel):
                              "episode from U(0, noise_max) (0: the env's own).")
     wind_max: float = Field(0.0, ge=0, description="Wind gust peak drawn per episode from "
                             "U(0, wind_max), m/s^2 (0: the env's own).")
+    log_std_init: float = Field(
+        0.0, ge=-5, le=2, description="Initial log-std of the student's action Normal (0: "
+        "sigma 1); loss mse leaves it there (the pilot flies the mean), nll fits it. A config "
+        "written before 2026-12-24 took it from the PPO section (its log_std_init).")
     tilt_max: float = Field(0.0, ge=0, description="Camera tilt gain drawn per episode from "
                             "U(0, tilt_max), rad per m/s^2 (0: the env's own). Training "
                             "disturbances live here, not in `env`, so the pilot's own env (what "
@@ -103,3 +109,32 @@ class DaggerConfig(StrictModel):
             raise ValueError(f"batch_size ({self.batch_size}) must be <= steps_per_round "
                              f"({self.steps_per_round})")
         return self
+
+
+def check_dagger_run(cfg: Any) -> None:
+    """The DAgger runner's checks of a whole run config: the CPU, a fresh network, and no
+    camera-tilt stand-in on a body whose camera tilts with it (set to 0, with a notice)."""
+    if cfg.run.device != "cpu":
+        raise ValueError(f"run.device = {cfg.run.device!r}: dagger trains on the cpu (its "
+                         "student is small; a GPU is not used)")
+    if cfg.init is not None:
+        raise ValueError("init: a DAgger run starts from a fresh network (init is for PPO "
+                         "fine-tuning)")
+    if cfg.env.drone.model == "quadrotor" and cfg.dagger.tilt_max > 0:
+        # the sphere's camera-tilt randomisation: the quadrotor's body tilts its camera
+        notice(f"dagger.tilt_max {cfg.dagger.tilt_max:g} is the sphere's camera-tilt "
+               "randomisation; on the quadrotor the body tilts the camera: set to 0")
+        cfg.dagger = cfg.dagger.model_copy(update={"tilt_max": 0.0})
+
+
+def moved_generator(data: Any, source: str = "config") -> Any:
+    """``dagger.generator`` (configs written before 2026-12-15) is ``curriculum.random`` now,
+    with ``curriculum.kind: random``: DAgger draws its corridors from there."""
+    if not isinstance(data, dict) or not isinstance(data.get("dagger"), dict) \
+            or "generator" not in data["dagger"]:
+        return data
+    dagger = dict(data["dagger"])
+    generator = dagger.pop("generator")
+    curriculum = {**(data.get("curriculum") or {}), "kind": "random", "random": generator}
+    notice("dagger.generator is now curriculum.random (with curriculum.kind: random)")
+    return {**data, "dagger": dagger, "curriculum": curriculum}

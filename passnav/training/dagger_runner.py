@@ -144,7 +144,7 @@ def train_dagger(request: RunRequest) -> TrainResult:
     env_cfg = cfg.env.model_dump(mode="json")
     first = train[:1] if pool is None and train else val_dirs[:1]  # any corridor: reset draws
     env = PassageNavEnv(level=[load_level(p) for p in first], config=env_cfg)
-    policy = actor_critic_for(env.observation_space.shape, cfg.ppo.log_std_init)
+    policy = actor_critic_for(env.observation_space.shape, d.log_std_init)
     optimizer = torch.optim.Adam(actor_parameters(policy, d.loss == "nll"), lr=d.learning_rate)
     dataset = AggregateDataset(env.observation_space.shape, d.max_dataset_mb)
     fit_gen = torch.Generator().manual_seed(cfg.run.seed)

@@ -64,9 +64,10 @@ Saver = Callable[[str, Path], None]
 class RunState:
     """Where a run stands at its last checkpoint (``checkpoints/last.json``).
 
-    ``update``: updates done (PPO updates, off-policy rows of ``ppo.n_steps`` steps, DAgger
-    rounds); ``global_step``: env steps done; ``best_eval``: the best periodic evaluation so
-    far (the :data:`~passnav.training.periodic_eval.EVAL_KEYS` and its ``update``), or None.
+    ``update``: updates done (PPO updates, off-policy rows of ``offpolicy.steps_per_row``
+    steps, DAgger rounds); ``global_step``: env steps done; ``best_eval``: the best periodic
+    evaluation so far (the :data:`~passnav.training.periodic_eval.EVAL_KEYS` and its
+    ``update``), or None.
     """
 
     update: int = 0

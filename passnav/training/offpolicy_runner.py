@@ -1,11 +1,12 @@
 """Runs of the off-policy baselines (``passnav train --algo sac|td3|ddpg``).
 
 The run directory mirrors a PPO run (see :mod:`passnav.training.run_dir`): ``config.yaml``,
-``metrics.csv`` (one row per ``ppo.n_steps`` env steps, the same columns; ``policy_loss``
-is SB3's actor loss and ``value_loss`` its critic loss, ``entropy`` SAC's policy entropy on
-replay states (:func:`policy_entropy`; empty for TD3/DDPG, whose actors are deterministic),
-plus :data:`OFFPOLICY_KEYS`: SAC's temperature, the mean Q of a replay batch, the share of
-actions at +-1 and TD3/DDPG's noise std), ``training_curves.png`` (those columns too) and
+``metrics.csv`` (one row per ``offpolicy.steps_per_row`` env steps, the same columns;
+``policy_loss`` is SB3's actor loss and ``value_loss`` its critic loss, ``entropy`` SAC's
+policy entropy on replay states (:func:`policy_entropy`; empty for TD3/DDPG, whose actors
+are deterministic), plus :data:`OFFPOLICY_KEYS`: SAC's temperature, the mean Q of a replay
+batch, the share of actions at +-1 and TD3/DDPG's noise std), ``training_curves.png`` (those
+columns too) and
 ``checkpoints/{last,best,final}.zip`` plus ``checkpoints/replay_buffer.pkl`` and the shared
 loop's ``last.json`` (:mod:`passnav.training.loop`). Checkpoints are written to a temp file
 and renamed. ``resume`` reloads ``last.zip``, the replay buffer and the run state and
@@ -106,7 +107,7 @@ def _callback(loop: TrainingLoop, first_update: int):
             if self.num_timesteps - self.last_ckpt >= off.checkpoint_every:
                 loop.save_last(self.update, self.num_timesteps)
                 self.last_ckpt = self.num_timesteps
-            if self.num_timesteps // cfg.ppo.n_steps > self.update:
+            if self.num_timesteps // off.steps_per_row > self.update:
                 self.log_row()
             return True
 
@@ -119,9 +120,9 @@ def _callback(loop: TrainingLoop, first_update: int):
             return self.model.predict(obs, deterministic=True)[0]
 
         def log_row(self, final: bool = False) -> None:
-            # a row every ppo.n_steps env steps; the end of training logs the steps since
+            # a row every steps_per_row env steps; the end of training logs the steps since
             # the last row too (100k = 48 rows of 2,048 + 1,696 steps), as update 49
-            n = cfg.ppo.n_steps
+            n = off.steps_per_row
             self.update = math.ceil(self.num_timesteps / n) if final else self.num_timesteps // n
             elapsed = time.perf_counter() - self.t0
             row = {"update": self.update, "global_step": self.num_timesteps,
@@ -143,7 +144,7 @@ def _callback(loop: TrainingLoop, first_update: int):
             self.saturated, self.action_parts, self.losses = 0, 0, {}
 
         def _on_training_end(self) -> None:
-            if self.num_timesteps > self.update * cfg.ppo.n_steps:
+            if self.num_timesteps > self.update * off.steps_per_row:
                 self.log_row(final=True)
 
     return RunCallback()

@@ -33,6 +33,7 @@ from passnav.rl.checkpoint import (
 )
 from passnav.rl.networks import policy_actor
 from passnav.rl.ppo import PPO, Callback, make_vector_env
+from passnav.rl.ppo_config import PPOConfig
 from passnav.training.env_factory import default_env_factory
 from passnav.training.loop import TrainingLoop
 from passnav.training.periodic_eval import eval_seed
@@ -117,7 +118,7 @@ def train_ppo(request: RunRequest) -> TrainResult:
             score=plr.score if plr is not None else "abs_gae",
         )
     try:
-        ppo = PPO(vec_env, cfg.ppo_config(), device=request.device)
+        ppo = PPO(vec_env, PPOConfig.from_run(cfg), device=request.device)
         if cfg.init is not None:
             ppo.anchor = init_from_policy(ppo, cfg.init, fresh=checkpoint is None)
         if checkpoint is not None:

@@ -1,11 +1,17 @@
 """The built-in runners (PPO, SAC / TD3 / DDPG, DAgger), registered in
-:data:`passnav.training.registry.RUNNERS`. Each imports its module only when it runs, so
-importing this one stays cheap."""
+:data:`passnav.training.registry.RUNNERS`: each with its settings model, its checks and dated
+conversions of a run config and its checkpoint format. Each imports its training module only
+when it runs, so importing this one stays cheap (no torch, no simulator)."""
 
 from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+from passnav.rl import baselines, ppo_config
+from passnav.rl.baselines import OFF_POLICY, OffPolicyConfig
+from passnav.rl.formats import SB3_CHECKPOINT
+from passnav.rl.ppo_config import PPOHyperparameters, from_ppo
+from passnav.training.dagger_config import DaggerConfig, check_dagger_run, moved_generator
 from passnav.training.registry import Runner, RunRequest, register_runner
 
 if TYPE_CHECKING:
@@ -31,9 +37,24 @@ def _dagger(request: RunRequest) -> TrainResult:
 
 
 register_runner("ppo", Runner(_ppo, "PPO from pixels and reward (ours, the paper's)",
-                              curricula=("none", "ladder", "plr", "random")))
-for _name, _what in (("sac", "SAC"), ("td3", "TD3"), ("ddpg", "DDPG")):
+                              settings=PPOHyperparameters,
+                              curricula=("none", "ladder", "plr", "random"),
+                              check=ppo_config.check_ppo_run,
+                              migrations=(ppo_config.moved_to_run,),
+                              update_work=ppo_config.update_work))
+for _name, _what in zip(OFF_POLICY, ("SAC", "TD3", "DDPG")):
     register_runner(_name, Runner(_offpolicy, f"{_what} (Stable-Baselines3; Table 2's baseline)",
-                                  last_checkpoint="last.zip"))
+                                  settings=OffPolicyConfig, section="offpolicy",
+                                  checkpoint=SB3_CHECKPOINT, obs_dtype="uint8",
+                                  update_work=baselines.update_work,
+                                  migrations=(from_ppo(_name, "offpolicy",
+                                                       n_steps="steps_per_row"),)))
 register_runner("dagger", Runner(_dagger, "DAgger from the privileged scripted teacher (the "
-                                 "pilot recipe)", curricula=("none", "random")))
+                                 "pilot recipe)", settings=DaggerConfig,
+                                 curricula=("none", "random"), obs_dtype="uint8",
+                                 check=check_dagger_run,
+                                 migrations=(moved_generator,
+                                             from_ppo("dagger", "dagger",
+                                                      log_std_init="log_std_init"))))
+#: The runners this module registers (in this order).
+BUILTIN_ALGOS = ("ppo", *OFF_POLICY, "dagger")

@@ -8,11 +8,10 @@ from pathlib import Path
 from passnav.core.files import read_yaml
 from passnav.curriculum.schedulers import Scheduler
 from passnav.rl.checkpoint import CheckpointError, remove_stale_temp_files
-from passnav.training import runners  # noqa: F401  (registers the built-in runners)
-from passnav.training.config import ConfigError, RunSettings, TrainConfig, resume_config
+from passnav.training.config import RunSettings, TrainConfig, resume_config
 from passnav.training.env_factory import EnvFactory
 from passnav.training.loop import read_run_state
-from passnav.training.registry import RUNNERS, Runner, RunRequest
+from passnav.training.registry import RUNNERS, RunRequest
 from passnav.training.run_dir import TrainResult, prepare_new_run, write_config
 
 
@@ -52,7 +51,7 @@ def train(
             raise CheckpointError(f"{saved}: nothing to resume (no run here; start one "
                                   "without --resume)")
         cfg = resume_config(TrainConfig.model_validate(read_yaml(saved)), cfg)
-        runner = _runner(cfg)
+        runner = RUNNERS[cfg.algo]
         last = out_dir / "checkpoints" / runner.last_checkpoint
         if not last.exists():
             raise CheckpointError(
@@ -63,7 +62,7 @@ def train(
     elif cfg is None:
         raise ValueError("train() needs a TrainConfig unless resuming")
     else:
-        runner, state = _runner(cfg), None
+        runner, state = RUNNERS[cfg.algo], None
         prepare_new_run(out_dir)
     if device is not None and device != cfg.run.device:
         cfg = TrainConfig.model_validate({**cfg.model_dump(), "run": {**cfg.run.model_dump(),
@@ -85,13 +84,3 @@ def apply_run_settings(run: RunSettings) -> None:
     if run.torch_threads is not None:
         torch.set_num_threads(run.torch_threads)
 
-
-def _runner(cfg: TrainConfig) -> Runner:
-    """The registered runner of ``cfg.algo``, after the checks every algorithm shares."""
-    runner = RUNNERS[cfg.algo]
-    if cfg.curriculum.kind not in runner.curricula:
-        raise ConfigError(
-            f"curriculum.kind = {cfg.curriculum.kind!r}: algo {cfg.algo!r} takes "
-            f"{' | '.join(runner.curricula)} (curricula drive PPO only; DAgger draws random "
-            "corridors)")
-    return runner
