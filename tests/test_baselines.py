@@ -93,5 +93,5 @@ def test_depth_and_rgb_ppo(tmp_path):
 def test_curriculum_with_an_off_policy_algo_is_refused(tmp_path):
     from passnav.core.errors import PassnavError
 
-    with pytest.raises(PassnavError, match="curricula drive PPO only"):
+    with pytest.raises(PassnavError, match=r"algo 'sac' takes none \(random drives ppo \| dagger\)"):
         train(tiny("sac", **{"curriculum.kind": "random"}), tmp_path / "x", progress=False)

@@ -231,12 +231,12 @@ class TrainConfig(BaseModel):
 
     @model_validator(mode="after")
     def _runner_checks(self) -> TrainConfig:
-        runner = RUNNERS[self.algo]
-        if self.curriculum.kind not in runner.curricula:
-            raise ValueError(
-                f"curriculum.kind {self.curriculum.kind!r}: algo {self.algo!r} takes "
-                f"{' | '.join(runner.curricula)} (curricula drive PPO only; DAgger draws "
-                "random corridors)")
+        runner, kind = RUNNERS[self.algo], self.curriculum.kind
+        if kind not in runner.curricula:
+            takers = [name for name, r in RUNNERS.items() if r is not None and kind in r.curricula]
+            raise ValueError(f"curriculum.kind {kind!r}: algo {self.algo!r} takes "
+                             f"{' | '.join(runner.curricula)} ({kind} drives "
+                             f"{' | '.join(takers) or 'no registered runner'})")
         if runner.obs_dtype is not None and self.env.obs_dtype != runner.obs_dtype:
             # e.g. the DAgger aggregate and the replay buffer store the env's frames: uint8
             # keeps a 100k-transition replay at 1.5 GB (float32: 6 GB)

@@ -12,7 +12,7 @@ from passnav.rl.baselines import OFF_POLICY, OffPolicyConfig
 from passnav.rl.formats import SB3_CHECKPOINT
 from passnav.rl.ppo_config import PPOHyperparameters, from_ppo
 from passnav.training.dagger_config import DaggerConfig, check_dagger_run, moved_generator
-from passnav.training.registry import Runner, RunRequest, register_runner
+from passnav.training.registry import RUNNERS, Runner, RunRequest, register_runner
 
 if TYPE_CHECKING:
     from passnav.training.run_dir import TrainResult
@@ -57,4 +57,4 @@ register_runner("dagger", Runner(_dagger, "DAgger from the privileged scripted t
                                              from_ppo("dagger", "dagger",
                                                       log_std_init="log_std_init"))))
 #: The runners this module registers (in this order).
-BUILTIN_ALGOS = ("ppo", *OFF_POLICY, "dagger")
+BUILTIN_ALGOS = tuple(RUNNERS)
