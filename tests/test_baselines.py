@@ -38,7 +38,7 @@ def torch_zeros(shape):
 
 def tiny(algo, steps=64, **extra):
     return resolve_config("paper", None, {
-        "algo": algo, "run.total_timesteps": steps, "ppo.n_steps": 32, "ppo.batch_size": 32,
+        "algo": algo, "run.total_timesteps": steps, "offpolicy.steps_per_row": 32,
         "levels": [LEVEL],
         "env.max_steps": 10, "eval_every_updates": 2, "eval_episodes": 1,
         "offpolicy.learning_starts": 48, "offpolicy.train_freq": 16, "offpolicy.batch_size": 8,
@@ -93,5 +93,5 @@ def test_depth_and_rgb_ppo(tmp_path):
 def test_curriculum_with_an_off_policy_algo_is_refused(tmp_path):
     from passnav.core.errors import PassnavError
 
-    with pytest.raises(PassnavError, match="curricula drive PPO only"):
+    with pytest.raises(PassnavError, match=r"algo 'sac' takes none \(random drives ppo \| dagger\)"):
         train(tiny("sac", **{"curriculum.kind": "random"}), tmp_path / "x", progress=False)
