@@ -37,6 +37,7 @@ eval:
 publish: docs/data/quadrotor/screen
 report:
   title: the quadrotor pilot's screen (seed 2024; the screening set, never levels/heldout)
+  training: true
   tests:
     - {name: screen_wind, eval: "screen_wind:{sweep}/levels/screen_s4500", label: "screen\nwind 1.0"}
     - {name: screen_calm, eval: "screen_calm:{sweep}/levels/screen_s4500", label: "screen\ncalm"}

@@ -219,9 +219,11 @@ def find_result(run: Path, evaluation: str, conditions: dict[str, dict]) -> dict
 
 def same_levels(flown: str, named: str) -> bool:
     """Whether a result's level set ``flown`` is the test's ``named`` one; a study's own set
-    ``{sweep}/levels/NAME`` is flown as ``SWEEP_OUT/levels/NAME``."""
-    if named.startswith("{sweep}/"):
-        return flown.endswith(named.removeprefix("{sweep}"))
+    ``{sweep}/levels/NAME`` is flown as ``SWEEP_OUT/levels/NAME``, a run's own
+    ``{run}/levels/NAME`` (e.g. a DAgger run's training corridors) as ``RUN/levels/NAME``."""
+    for placeholder in ("{sweep}", "{run}"):
+        if named.startswith(placeholder + "/"):
+            return flown.endswith(named.removeprefix(placeholder))
     return flown == named
 
 
