@@ -241,3 +241,35 @@ def test_publish_summary_false_copies_the_runs_alone(tmp_path):
     publish_run(run, out, tmp_path / "pub")
     assert (tmp_path / "pub" / "sweep.json").read_text() == "[]"
     assert SweepConfig.model_validate({"publish_summary": False}).publish_summary is False
+
+
+def test_a_resumed_sweep_redoes_only_the_evaluations_it_had_not_finished(tmp_path, monkeypatch):
+    """A sweep killed between two evaluations of a run keeps the finished one: the rerun reads
+    RUN/eval_NAME.json back (same settings, same level sets) and flies only what is missing;
+    other settings, or a policy newer than the file, are flown again."""
+    import passnav.studies.sweep as sweep
+
+    shipped = str(ROOT / "policies" / "paper_s2024" / "policy.pt")
+    conds = [{"name": "calm", "levels": [LEVEL], "episodes": 2, "seed": 3},
+             {"name": "windy", "levels": [LEVEL], "episodes": 2, "seed": 3, "wind": 1.0}]
+
+    def study(conditions):
+        (spec,) = expand(SweepConfig.model_validate({
+            "rows": [{"name": "shipped", "policy": shipped}], "seeds": [2024],
+            "eval": {"levels": [], "conditions": conditions}}), tmp_path / "s")
+        return spec
+
+    first = run_one(study(conds))
+    assert first["status"] == "ok", first.get("error")
+    run = tmp_path / "s" / "runs" / "shipped_s2024"
+    (run / "result.json").unlink()  # killed after both files were written
+    (run / "eval_windy.json").unlink()  # ... or before the second one
+    flown = []
+    real = sweep._evaluate
+    monkeypatch.setattr(sweep, "_evaluate", lambda *a, **k: flown.append(a[2]) or real(*a, **k))
+    again = run_one(study(conds))
+    assert again["eval"] == first["eval"] and flown == [LEVEL]  # windy only
+    (run / "result.json").unlink()
+    flown.clear()
+    changed = [conds[0], {**conds[1], "episodes": 3}]
+    assert run_one(study(changed))["status"] == "ok" and flown == [LEVEL]  # windy again

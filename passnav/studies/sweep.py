@@ -445,6 +445,14 @@ def _evaluate_condition(cond: dict[str, Any], policy: Any, out: Path) -> dict[st
     ``RUN/eval_NAME.json`` / ``.csv``."""
     from passnav.evaluation.evaluate import env_overrides, write_reports
 
+    meta = {"policy": policy.label(), **({"teacher": policy.teacher} if policy.teacher else {}),
+            **{k: cond[k] for k in ("sets", "episodes", "seed", "noise", "wind", "tilt",
+                                    "max_steps")},
+            **({"drone": cond["drone"]} if cond.get("drone") else {}),
+            "condition": cond["name"], "command": "passnav sweep (eval.conditions)"}
+    done = _finished_condition(cond, out, meta, policy)
+    if done is not None:
+        return done
     overrides = env_overrides(cond["noise"], cond["wind"], cond["tilt"], cond["max_steps"],
                               "trained", cond.get("drone"))
     rows, summaries = {}, []
@@ -453,13 +461,26 @@ def _evaluate_condition(cond: dict[str, Any], policy: Any, out: Path) -> dict[st
                             cond["seed"])
         summaries.append(summary)
         rows[f"{cond['name']}:{levels}"] = _eval_row(summary, cond["sets"])
-    meta = {"policy": policy.label(), **({"teacher": policy.teacher} if policy.teacher else {}),
-            **{k: cond[k] for k in ("sets", "episodes", "seed", "noise", "wind", "tilt",
-                                    "max_steps")},
-            **({"drone": cond["drone"]} if cond.get("drone") else {}),
-            "condition": cond["name"], "command": "passnav sweep (eval.conditions)"}
     write_reports(summaries, out / f"eval_{cond['name']}", meta)
     return rows
+
+
+def _finished_condition(cond: dict[str, Any], out: Path, meta: dict[str, Any],
+                        policy: Any) -> dict[str, Any] | None:
+    """The rows of a condition a killed sweep already evaluated (``RUN/eval_NAME.json`` with
+    the same settings and level sets, newer than the policy's checkpoint), else None: a
+    resumed sweep redoes only the evaluations it had not finished."""
+    path = out / f"eval_{cond['name']}.json"
+    if not path.is_file():
+        return None
+    if policy.checkpoint and path.stat().st_mtime < Path(policy.checkpoint).stat().st_mtime:
+        return None  # the policy changed after it was evaluated
+    data = json.loads(path.read_text())
+    levels = [_placeholders(lv, out) for lv in cond["levels"]]
+    if data.get("meta") != meta or [r.get("levels") for r in data["results"]] != levels:
+        return None
+    return {f"{cond['name']}:{lv}": _eval_row(summary, cond["sets"])
+            for lv, summary in zip(cond["levels"], data["results"], strict=True)}
 
 
 TRAIN_TIME = "train_time.json"
