@@ -63,7 +63,8 @@ def reproduce_first_set(policy, committed, levels) -> dict:
 
     data = json.loads((ROOT / committed).read_text())
     result = next(r for r in data["results"] if r["levels"] == levels)
-    assert data["meta"]["stochastic"] is False and data["meta"]["noise"] == 0.0
+    # deterministic and clean (a sweep's condition file names no stochastic: it never is)
+    assert not data["meta"].get("stochastic", False) and not data["meta"].get("noise", 0.0)
     expected = result["per_set"][0]
     summary, _ = evaluate(EvalRequest(
         PolicySpec(checkpoint=str(ROOT / policy)), str(ROOT / levels), sets=1,
