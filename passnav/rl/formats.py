@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from passnav.core.errors import PassnavError
-from passnav.core.files import read_yaml
+from passnav.rl.run_folder import CHECKPOINTS, CONFIG, RecordedConfig, RunFolder
 
 
 @dataclass(frozen=True)
@@ -50,15 +50,17 @@ def _passnav_recorded(path: str) -> tuple[dict, int]:
     return ckpt["config"], int(ckpt["meta"]["stack"])
 
 
-def sb3_run_config(checkpoint: str | Path) -> dict:
-    """The config of the run an SB3 ``.zip`` checkpoint belongs to (RUN/checkpoints/X.zip)."""
-    cfg_path = Path(checkpoint).resolve().parent.parent / "config.yaml"
+def sb3_run_config(checkpoint: str | Path) -> RecordedConfig:
+    """The recorded config of the run an SB3 ``.zip`` checkpoint belongs to (its run folder's,
+    :meth:`passnav.rl.run_folder.RunFolder.of_checkpoint`)."""
+    folder = RunFolder.of_checkpoint(checkpoint)
     if not Path(checkpoint).exists():
         raise PassnavError(f"{checkpoint}: no such checkpoint")
-    if not cfg_path.exists():
+    if not folder.config.exists():
         raise PassnavError(f"{checkpoint}: an SB3 checkpoint must sit in its run directory "
-                           f"(RUN/checkpoints/*.zip beside RUN/config.yaml); {cfg_path} is missing")
-    return read_yaml(cfg_path) or {}
+                           f"(RUN/{CHECKPOINTS}/*.zip beside RUN/{CONFIG}); {folder.config} is "
+                           "missing")
+    return folder.recorded_config()
 
 
 def _sb3_actor(path: str, precision: str):
@@ -68,7 +70,7 @@ def _sb3_actor(path: str, precision: str):
     if precision != "float32":
         raise PassnavError(f"{path}: an SB3 checkpoint is evaluated in float32 only "
                            "(--precision float64 is for passnav policies)")
-    model = load_model(sb3_run_config(path).get("algo", "sac"), path)
+    model = load_model(sb3_run_config(path).algo or "sac", path)
 
     def act(obs, gen):
         return model.predict(obs, deterministic=gen is None)[0]
@@ -78,7 +80,7 @@ def _sb3_actor(path: str, precision: str):
 
 def _sb3_recorded(path: str) -> tuple[dict, int]:
     config = sb3_run_config(path)
-    return config, int(config.get("env", {}).get("frame_stack", 3))
+    return config.data, config.frame_stack
 
 
 #: A passnav checkpoint or policy file (:mod:`passnav.rl.checkpoint`): an ActorCritic with the

@@ -22,6 +22,7 @@ from torch.distributions import Normal
 from passnav.core.errors import PassnavError, notice
 from passnav.core.files import atomic_write_bytes
 from passnav.rl.networks import ActorCritic
+from passnav.rl.run_folder import RunFolder
 
 LABEL_DIM = 2
 
@@ -144,28 +145,23 @@ def load_rounds(dataset: AggregateDataset, folder: str | Path, rounds: int,
     return [p for k, p in sorted(files.items()) if k > rounds]
 
 
-#: The folder (in a run's checkpoints/) of the per-round sample files.
-ROUNDS_DIR = "dataset"
-#: The single-file aggregate of runs made before 2026-12-17 (rewritten whole every round).
-LEGACY_DATASET = "dataset.npz"
-
-
-def reload_aggregate(dataset: AggregateDataset, ckpt_dir: Path, rounds: int,
+def reload_aggregate(dataset: AggregateDataset, folder: RunFolder, rounds: int,
                      steps_per_round: int) -> None:
-    """The aggregate after ``rounds`` rounds: a legacy ``dataset.npz`` if the run has one,
-    then the replay of the later rounds' files (``ckpt_dir/dataset/``). A round file past
-    ``rounds`` (a kill before its last.pt) is removed, so the round is collected again, once."""
+    """The aggregate after ``rounds`` rounds of the run ``folder``: a legacy ``dataset.npz``
+    (:data:`passnav.rl.run_folder.LEGACY_DATASET`) if the run has one, then the replay of the
+    later rounds' files (``checkpoints/dataset/``). A round file past ``rounds`` (a kill before
+    its last.pt) is removed, so the round is collected again, once."""
     first = 1
-    if (ckpt_dir / LEGACY_DATASET).exists():
-        dataset.load(ckpt_dir / LEGACY_DATASET)
+    if folder.legacy_dataset.exists():
+        dataset.load(folder.legacy_dataset)
         first, extra = divmod(dataset.seen, steps_per_round)
         if extra or first > rounds:
             raise PassnavError(
-                f"{ckpt_dir / LEGACY_DATASET}: {dataset.seen} samples ever added, but last.pt "
+                f"{folder.legacy_dataset}: {dataset.seen} samples ever added, but last.pt "
                 f"counts {rounds} round(s) of {steps_per_round}: the run was killed between "
                 "writing the two; start it again")
         first += 1
-    for stale in load_rounds(dataset, ckpt_dir / ROUNDS_DIR, rounds, first):
+    for stale in load_rounds(dataset, folder.rounds, rounds, first):
         notice(f"{stale}: samples of a round after the last checkpoint (a kill before "
                "last.pt was written); discarded, the round is collected again")
         stale.unlink()

@@ -33,6 +33,7 @@ from passnav.curriculum.config import CurriculumSettings
 from passnav.envs.config import EnvConfig
 from passnav.rl.baselines import SHARED_CNN_SETTINGS
 from passnav.rl.ppo_config import PRESETS, RUN_KEYS, canonical_key  # noqa: F401  (re-exported)
+from passnav.rl.run_folder import RunFolder
 from passnav.training.dagger_config import whole_space
 from passnav.training.registry import RUNNERS, migrate_config, runner_sections
 
@@ -346,7 +347,7 @@ def resolve_resume_config(
     So ``passnav train --out RUN --resume --steps 300000`` extends RUN with its own settings
     (the preset is not applied again); ``train`` then refuses any change but the step budget.
     """
-    path = Path(out_dir) / "config.yaml"
+    path = RunFolder(out_dir).config
     if not path.exists():
         raise CheckpointError(f"{path}: nothing to resume (no run config in {out_dir})")
     data = _read_yaml(path)

@@ -30,6 +30,7 @@ from passnav.envs.passage_nav import PassageNavEnv
 from passnav.levels.generator import GeneratorConfig, layout
 from passnav.levels.model import LEVEL_FILE, Level, discover_all, load_level
 from passnav.levels.writers import write_level
+from passnav.rl.run_folder import RunFolder
 from passnav.teachers.flyable import fly_scripted
 from passnav.teachers.scripted import ScriptedTeacher
 from passnav.training.config import TrainConfig
@@ -163,10 +164,10 @@ def check_env(cfg: TrainConfig) -> dict:
 
 
 def check_teacher(cfg: TrainConfig, teacher: ScriptedTeacher, train_dirs: list[Path],
-                   out_dir: Path) -> list[Path]:
+                   folder: RunFolder) -> list[Path]:
     """Fly the teacher once per training corridor (wind_max and tilt_max on); keep those it
-    flies."""
-    report = out_dir / "teacher_check.json"
+    flies (the verdicts: the run ``folder``'s ``teacher_check.json``)."""
+    report = folder.teacher_check
     if report.exists():
         kept = set(json.loads(report.read_text())["kept"])
         return [p for p in train_dirs if p.name in kept]
@@ -209,7 +210,7 @@ def corridor_weights(levels: list[Level], mixture: str) -> np.ndarray | None:
     return w / w.sum()
 
 
-def prepare_corridors(cfg: TrainConfig, out_dir: Path, teacher: ScriptedTeacher
+def prepare_corridors(cfg: TrainConfig, folder: RunFolder, teacher: ScriptedTeacher
                       ) -> tuple[list[Path] | CorridorPool, list[Path], np.ndarray | None]:
     """A DAgger run's corridors, ready to draw: ``(train, val_dirs, weights)``. ``train`` is
     the list of training corridors (checked by ``teacher`` with ``dagger.check_teacher``) or,
@@ -217,15 +218,15 @@ def prepare_corridors(cfg: TrainConfig, out_dir: Path, teacher: ScriptedTeacher
     drawn (the caller closes it); ``weights`` their draw probabilities (None: uniform)."""
     d = cfg.dagger
     lazy = d.lazy_corridors and cfg.curriculum.kind == "random"
-    train_dirs, val_dirs = corridors(cfg, out_dir / "levels", train=not lazy)
+    train_dirs, val_dirs = corridors(cfg, folder.levels, train=not lazy)
     if lazy:
-        pool = CorridorPool(generator(cfg), d.train_levels, out_dir / "levels" / "train",
+        pool = CorridorPool(generator(cfg), d.train_levels, folder.levels / "train",
                             teacher if d.check_teacher else None, check_env(cfg),
-                            cfg.run.seed, out_dir / "teacher_check.json")
+                            cfg.run.seed, folder.teacher_check)
         return pool, val_dirs, (corridor_weights(pool.layouts(), d.mixture)
                                 if d.mixture != "uniform" else None)
     if d.check_teacher:
-        train_dirs = check_teacher(cfg, teacher, train_dirs, out_dir)
+        train_dirs = check_teacher(cfg, teacher, train_dirs, folder)
     weights = None  # uniform: no corridor needs laying out or loading for its weight
     if d.mixture != "uniform":
         weights = corridor_weights([load_level(p, check_files=False) for p in train_dirs],

@@ -43,8 +43,8 @@ from passnav.rl.checkpoint import (
     training_checkpoint,
     write_checkpoint,
 )
+from passnav.rl.formats import PASSNAV_CHECKPOINT
 from passnav.rl.imitation import (
-    ROUNDS_DIR,
     AggregateDataset,
     actor_parameters,
     fit_actor,
@@ -52,6 +52,7 @@ from passnav.rl.imitation import (
     save_round,
 )
 from passnav.rl.networks import ActorCritic, actor_critic_for, policy_actor
+from passnav.rl.run_folder import LAST
 from passnav.teachers.scripted import ScriptedTeacher
 from passnav.training.config import TrainConfig
 from passnav.training.corridors import CorridorPool, prepare_corridors
@@ -136,10 +137,10 @@ class _ValEnv(PassageNavEnv):
 def train_dagger(request: RunRequest) -> TrainResult:
     """Train a DAgger student into ``request.out_dir`` (prepared by
     :func:`passnav.training.train.train`; ``request.state``: resume from ``last.pt``)."""
-    cfg, out_dir = request.cfg, request.out_dir
-    d, ckpt_dir = cfg.dagger, out_dir / "checkpoints"
+    cfg, folder = request.cfg, request.folder
+    d, last_pt = cfg.dagger, folder.checkpoint(LAST, PASSNAV_CHECKPOINT.suffix)
     teacher = ScriptedTeacher(d.teacher)
-    train, val_dirs, weights = prepare_corridors(cfg, out_dir, teacher)
+    train, val_dirs, weights = prepare_corridors(cfg, folder, teacher)
     pool = train if isinstance(train, CorridorPool) else None
     env_cfg = cfg.env.model_dump(mode="json")
     first = train[:1] if pool is None and train else val_dirs[:1]  # any corridor: reset draws
@@ -151,14 +152,14 @@ def train_dagger(request: RunRequest) -> TrainResult:
     rounds = math.ceil(cfg.run.total_timesteps / d.steps_per_round)
     done, state = 0, None
     if request.state is not None:
-        checkpoint = load_checkpoint(ckpt_dir / "last.pt")
+        checkpoint = load_checkpoint(last_pt)
         policy.load_state_dict(checkpoint["model"])
         optimizer.load_state_dict(checkpoint["optimizer"])
         done = int(checkpoint["update"])
         fit_gen.set_state(checkpoint["extra"]["fit_generator"])
-        reload_aggregate(dataset, ckpt_dir, done, d.steps_per_round)
+        reload_aggregate(dataset, folder, done, d.steps_per_round)
         set_rng_state(checkpoint["rng"])
-        state = request.state.at(done, done * d.steps_per_round, ckpt_dir / "last.pt")
+        state = request.state.at(done, done * d.steps_per_round, last_pt)
     config = cfg.model_dump(mode="json")
 
     def save(name: str, path: Path) -> None:
@@ -183,7 +184,7 @@ def train_dagger(request: RunRequest) -> TrainResult:
                 if pool is not None:
                     pool.save()
                 dataset.add(obs, labels)
-                save_round(ckpt_dir / ROUNDS_DIR, k, obs, labels)  # before its last.pt
+                save_round(folder.rounds, k, obs, labels)  # before its last.pt
                 del obs, labels
                 t1 = time.perf_counter()
                 fit = fit_actor(policy, optimizer, dataset, d.epochs, d.batch_size, fit_gen,

@@ -20,7 +20,8 @@ The loop owns the rules, so they are the same for every algorithm:
 - **best**: ``checkpoints/best.*`` whenever an evaluation beats the best so far
   (:class:`~passnav.training.periodic_eval.BestEvaluation`: success, then mean reward);
 - **last**: ``checkpoints/last.*`` whenever the runner says it is due, then
-  ``checkpoints/last.json``, the run state (:class:`RunState`) that resume reads;
+  ``checkpoints/last.json``, the run state (:class:`~passnav.rl.run_folder.RunState`) that
+  resume reads;
 - **final**: ``checkpoints/final.*`` and ``training_curves.png`` at the end;
 - **snapshots**: ``checkpoints/update_NNNN.*`` after each update of ``run.snapshots``;
 - **metrics**: a ``metrics.csv`` row per update (and TensorBoard when installed), written
@@ -33,14 +34,11 @@ The algorithm writes its own weights: ``save(name, path)`` writes ``path``
 
 from __future__ import annotations
 
-import json
 from collections.abc import Callable, Mapping
-from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
-from passnav.core.errors import CheckpointError, notice
-from passnav.core.files import atomic_write_bytes
+from passnav.rl.run_folder import BEST, FINAL, LAST, RunFolder, RunState, snapshot_name
 from passnav.training.curves import plot_training_curves
 from passnav.training.periodic_eval import BestEvaluation, evaluate_during_training
 from passnav.training.run_dir import (
@@ -52,70 +50,9 @@ from passnav.training.run_dir import (
     tensorboard_writer,
 )
 
-#: The run state beside the last checkpoint, in every run directory's ``checkpoints/``.
-RUN_STATE = "last.json"
-RUN_STATE_FORMAT = "passnav-run-state-v1"
 #: ``save(name, path)``: write the algorithm's checkpoint ``name`` (last | best | final) at
 #: ``path`` (``checkpoints/{name}{suffix}``), atomically.
 Saver = Callable[[str, Path], None]
-
-
-@dataclass
-class RunState:
-    """Where a run stands at its last checkpoint (``checkpoints/last.json``).
-
-    ``update``: updates done (PPO updates, off-policy rows of ``offpolicy.steps_per_row``
-    steps, DAgger rounds); ``global_step``: env steps done; ``best_eval``: the best periodic
-    evaluation so far (the :data:`~passnav.training.periodic_eval.EVAL_KEYS` and its
-    ``update``), or None.
-    """
-
-    update: int = 0
-    global_step: int = 0
-    best_eval: dict[str, float] | None = None
-
-    def at(self, update: int, global_step: int, checkpoint: Path) -> RunState:
-        """This state with the counters of the checkpoint a runner restored (they win: a
-        kill between writing ``last.*`` and ``last.json`` leaves the state one behind)."""
-        if update != self.update or (self.global_step and global_step != self.global_step):
-            notice(f"{checkpoint}: at update {update}, {RUN_STATE} at {self.update} (a kill "
-                   "between the two); resuming from the checkpoint")
-        return RunState(update, global_step, self.best_eval)
-
-
-def read_run_state(ckpt_dir: Path, last_checkpoint: str) -> RunState:
-    """The run state of a run to resume: ``last.json``, or, for a run made before
-    2026-12-17, what its last checkpoint recorded (a ``.pt``'s counters and
-    ``extra["best_eval"]``; an SB3 run's ``last_update.txt`` and ``best_eval.json``).
-
-    Raises:
-        CheckpointError: an unreadable state file.
-    """
-    path = ckpt_dir / RUN_STATE
-    if path.exists():
-        try:
-            data = json.loads(path.read_text())
-            if data.get("format") != RUN_STATE_FORMAT:
-                raise ValueError(f"format {data.get('format')!r}, expected {RUN_STATE_FORMAT!r}")
-            return RunState(int(data["update"]), int(data["global_step"]), data["best_eval"])
-        except (ValueError, KeyError, TypeError, AttributeError) as exc:
-            raise CheckpointError(f"{path}: not a run state ({exc})") from None
-    if last_checkpoint.endswith(".pt"):
-        from passnav.rl.checkpoint import load_checkpoint
-
-        ckpt = load_checkpoint(ckpt_dir / last_checkpoint)
-        return RunState(int(ckpt["update"]), int(ckpt["global_step"]),
-                        ckpt.get("extra", {}).get("best_eval"))
-    update = ckpt_dir / "last_update.txt"  # SB3 runs before 2026-12-17
-    best = ckpt_dir / "best_eval.json"
-    return RunState(int(update.read_text()) if update.exists() else 0, 0,
-                    json.loads(best.read_text()) if best.exists() else None)
-
-
-def snapshot_name(update: int) -> str:
-    """The checkpoint name (in ``checkpoints/``, without suffix) of ``run.snapshots``'s
-    copy after update ``update``."""
-    return f"update_{update:04d}"
 
 
 class TrainingLoop:
@@ -143,15 +80,15 @@ class TrainingLoop:
                  eval_every: int | None = None, label: str = "",
                  state: RunState | None = None) -> None:
         self.cfg, self.out_dir, self.save = request.cfg, Path(request.out_dir), save
-        self.ckpt_dir, self.suffix = self.out_dir / "checkpoints", suffix
+        self.folder, self.suffix = RunFolder(self.out_dir), suffix
         self.state = state or RunState()
         self.best = BestEvaluation(self.state.best_eval)
         self._eval_env_fn, self._eval_env = eval_env, None
         self.eval_episodes = eval_episodes
         self.eval_every = self.cfg.eval_every_updates if eval_every is None else eval_every
-        self.metrics = MetricsCSV(self.out_dir / "metrics.csv",
+        self.metrics = MetricsCSV(self.folder.metrics,
                                   self.state.update if state is not None else None, columns)
-        self.tb = tensorboard_writer(self.out_dir / "tensorboard")
+        self.tb = tensorboard_writer(self.folder.tensorboard)
         self._bar = progress_bar(request.progress)
         self._task = self._bar.add_task("train", total=total, completed=self.state.global_step,
                                         sps="-", success="-", reward="-", cur=label)
@@ -196,7 +133,7 @@ class TrainingLoop:
         evaluation = dict(evaluation or {})
         self.log({**row, **evaluation})
         if self.best.offer(evaluation, update):
-            self.save("best", self.path("best"))
+            self.save(BEST, self.path(BEST))
         if last_due:
             self.save_last(update, step)
         if update in self.cfg.run.snapshots:
@@ -212,12 +149,10 @@ class TrainingLoop:
 
     def save_last(self, update: int, global_step: int) -> Path:
         """Write ``last`` and then the run state ``last.json`` that points at it."""
-        path = self.path("last")
-        self.save("last", path)
+        path = self.path(LAST)
+        self.save(LAST, path)
         self.state = RunState(update, global_step, self.best.best)
-        atomic_write_bytes(self.ckpt_dir / RUN_STATE, json.dumps(
-            {"format": RUN_STATE_FORMAT, "algo": self.cfg.algo, "checkpoint": path.name,
-             **asdict(self.state)}, indent=1).encode())
+        self.folder.write_run_state(self.state, self.cfg.algo, path)
         return path
 
     def show(self, completed: int | None = None, **fields: Any) -> None:
@@ -227,16 +162,16 @@ class TrainingLoop:
         self._bar.update(self._task, completed=completed, **shown)
 
     def path(self, name: str) -> Path:
-        return self.ckpt_dir / f"{name}{self.suffix}"
+        return self.folder.checkpoint(name, self.suffix)
 
     def finish(self, update: int, global_step: int) -> TrainResult:
         """Write ``last`` (if the last update did not) and ``final``, close, and plot the
         curves; the run's :class:`TrainResult`."""
         if (self.state.update, self.state.global_step) != (update, global_step):
             self.save_last(update, global_step)
-        final = self.path("final")
-        self.save("final", final)
+        final = self.path(FINAL)
+        self.save(FINAL, final)
         self.close()
-        plot_training_curves(self.out_dir / "metrics.csv", self.out_dir / "training_curves.png")
+        plot_training_curves(self.folder.metrics, self.folder.curves)
         return TrainResult(self.out_dir, global_step, update, final, self.best.best)
 

@@ -24,6 +24,8 @@ from pathlib import Path
 import numpy as np
 
 from passnav.rl.episodes import Episode, episode_stats
+from passnav.rl.formats import SB3_CHECKPOINT
+from passnav.rl.run_folder import LAST
 from passnav.training.env_factory import default_env_factory
 from passnav.training.loop import TrainingLoop
 from passnav.training.periodic_eval import eval_seed
@@ -198,16 +200,16 @@ def train_offpolicy(request: RunRequest) -> TrainResult:
     resume from ``last.zip`` and its replay buffer."""
     from passnav.rl.baselines import build_model, load_model, set_preact_penalty
 
-    cfg, ckpt = request.cfg, request.out_dir / "checkpoints"
+    cfg, folder = request.cfg, request.folder
+    last = folder.checkpoint(LAST, SB3_CHECKPOINT.suffix)
     make_env = request.make_env or default_env_factory(cfg)
     env = _vec_env(cfg, make_env)
     try:
         state = None
         if request.state is not None:
-            model = load_model(cfg.algo, ckpt / "last.zip", env=env, device=cfg.run.device)
-            model.load_replay_buffer(ckpt / "replay_buffer.pkl")
-            state = request.state.at(request.state.update, model.num_timesteps,
-                                     ckpt / "last.zip")
+            model = load_model(cfg.algo, last, env=env, device=cfg.run.device)
+            model.load_replay_buffer(folder.replay_buffer)
+            state = request.state.at(request.state.update, model.num_timesteps, last)
         else:
             frame_width = env.observation_space.shape[-1] // cfg.env.frame_stack
             model = build_model(cfg.algo, env, cfg.offpolicy, cfg.run.seed, frame_width,
@@ -216,11 +218,11 @@ def train_offpolicy(request: RunRequest) -> TrainResult:
 
         def save(name: str, path: Path) -> None:
             _atomic_save(model.save, path)
-            if name == "last":
-                _atomic_save(model.save_replay_buffer, ckpt / "replay_buffer.pkl")
+            if name == LAST:
+                _atomic_save(model.save_replay_buffer, folder.replay_buffer)
 
         loop = TrainingLoop(request, save, columns=(*METRICS_COLUMNS, *OFFPOLICY_KEYS),
-                            total=cfg.run.total_timesteps, suffix=".zip",
+                            total=cfg.run.total_timesteps, suffix=SB3_CHECKPOINT.suffix,
                             eval_env=partial(make_env, cfg.n_envs, eval_seed(cfg)),
                             label=cfg.algo, state=state)
         with loop:

@@ -31,9 +31,11 @@ from passnav.rl.checkpoint import (
     restore,
     write_checkpoint,
 )
+from passnav.rl.formats import PASSNAV_CHECKPOINT
 from passnav.rl.networks import policy_actor
 from passnav.rl.ppo import PPO, Callback, make_vector_env
 from passnav.rl.ppo_config import PPOConfig
+from passnav.rl.run_folder import LAST
 from passnav.training.env_factory import default_env_factory
 from passnav.training.loop import TrainingLoop
 from passnav.training.periodic_eval import eval_seed
@@ -100,9 +102,9 @@ def train_ppo(request: RunRequest) -> TrainResult:
     ``request.make_env`` (default :func:`default_env_factory`), ``request.scheduler`` (a
     user scheduler instead of ``cfg.curriculum``'s), ``request.state`` (resume from
     ``last.pt``)."""
-    cfg, out_dir = request.cfg, request.out_dir
+    cfg, folder = request.cfg, request.folder
     make_env = request.make_env or default_env_factory(cfg)
-    last_pt = out_dir / "checkpoints" / "last.pt"
+    last_pt = folder.checkpoint(LAST, PASSNAV_CHECKPOINT.suffix)
     checkpoint = load_checkpoint(last_pt) if request.state is not None else None
     seed = cfg.run.seed
     vec_env = make_vector_env([partial(make_env, rank, seed + rank) for rank in range(cfg.n_envs)])
@@ -114,7 +116,7 @@ def train_ppo(request: RunRequest) -> TrainResult:
             scheduler.load_state(state)
         plr = cfg.curriculum.plr
         feed = vec_env = CurriculumVecEnv(
-            vec_env, scheduler, LevelCache(out_dir / "level_cache", cfg.curriculum.cache_size),
+            vec_env, scheduler, LevelCache(folder.level_cache, cfg.curriculum.cache_size),
             score=plr.score if plr is not None else "abs_gae",
         )
     try:
@@ -131,8 +133,8 @@ def train_ppo(request: RunRequest) -> TrainResult:
             if feed is not None:
                 extra["curriculum"] = feed.scheduler.state()
             write_checkpoint(make_checkpoint(ppo, config, extra), path)
-            if name == "last" and feed is not None:
-                feed.scheduler.save(out_dir / "curriculum_state.json")
+            if name == LAST and feed is not None:
+                feed.scheduler.save(folder.curriculum_state)
 
         loop = TrainingLoop(
             request, save, total=n_updates * cfg.ppo.n_steps,

@@ -1,14 +1,5 @@
-"""The run directory: metrics.csv, config.yaml, the progress bar, TensorBoard, the result.
-
-A run directory holds::
-
-    config.yaml            the fully resolved TrainConfig (every field)
-    metrics.csv            one row per update (METRICS_COLUMNS)
-    checkpoints/           last / best / final (.pt for PPO, .zip for the SB3 baselines)
-    training_curves.png    reward, length, success and collision rate vs steps (Fig. 7)
-    curriculum_state.json  the scheduler state at the last checkpoint (curriculum runs)
-    level_cache/           generated training levels (curriculum runs; at most cache_size)
-    tensorboard/           only when tensorboard is installed
+"""The run directory's training side: metrics.csv, config.yaml, the progress bar, TensorBoard,
+the result. The folder's layout and file names are :mod:`passnav.rl.run_folder`'s.
 """
 
 from __future__ import annotations
@@ -21,12 +12,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from passnav.core.errors import PassnavError
-from passnav.core.files import atomic_write_bytes
 from passnav.curriculum.vec_feed import CURRICULUM_KEYS
 from passnav.rl.ppo import LOG_KEYS
+from passnav.rl.run_folder import RunFolder
 from passnav.training.config import TrainConfig
 from passnav.training.periodic_eval import EVAL_KEYS
 
@@ -136,8 +125,7 @@ def fmt(value: float) -> str:
 
 def write_config(cfg: TrainConfig, out_dir: Path) -> None:
     """The fully resolved config.yaml of a run (every field), written atomically."""
-    text = yaml.safe_dump(cfg.model_dump(mode="json"), sort_keys=False)  # block style, model order
-    atomic_write_bytes(out_dir / "config.yaml", text.encode())
+    RunFolder(out_dir).write_config(cfg.model_dump(mode="json"))
 
 
 def prepare_new_run(out_dir: Path) -> None:
@@ -145,4 +133,4 @@ def prepare_new_run(out_dir: Path) -> None:
         raise RunExistsError(
             f"{out_dir} already holds a run; resume it (--resume) or choose another output dir"
         )
-    (out_dir / "checkpoints").mkdir(parents=True, exist_ok=True)
+    RunFolder(out_dir).checkpoints.mkdir(parents=True, exist_ok=True)

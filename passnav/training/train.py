@@ -5,12 +5,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from passnav.core.files import read_yaml
 from passnav.curriculum.schedulers import Scheduler
 from passnav.rl.checkpoint import CheckpointError, remove_stale_temp_files
+from passnav.rl.run_folder import LAST, RunFolder
 from passnav.training.config import RunSettings, TrainConfig, resume_config
 from passnav.training.env_factory import EnvFactory
-from passnav.training.loop import read_run_state
 from passnav.training.registry import RUNNERS, RunRequest
 from passnav.training.run_dir import TrainResult, prepare_new_run, write_config
 
@@ -24,7 +23,7 @@ def train(
     device: str | None = None,
     scheduler: Scheduler | None = None,
 ) -> TrainResult:
-    """Train ``cfg.algo`` into ``out_dir``; see :mod:`passnav.training.run_dir` for its layout.
+    """Train ``cfg.algo`` into ``out_dir``; see :mod:`passnav.rl.run_folder` for its layout.
 
     Args:
         cfg: the resolved config. With ``resume`` it may be None (use the run's own
@@ -46,19 +45,19 @@ def train(
     """
     out_dir = Path(out_dir)
     if resume:
-        saved = out_dir / "config.yaml"
-        if not saved.exists():
-            raise CheckpointError(f"{saved}: nothing to resume (no run here; start one "
+        folder = RunFolder(out_dir)
+        if not folder.config.exists():
+            raise CheckpointError(f"{folder.config}: nothing to resume (no run here; start one "
                                   "without --resume)")
-        cfg = resume_config(TrainConfig.model_validate(read_yaml(saved)), cfg)
+        cfg = resume_config(TrainConfig.model_validate(folder.recorded_config().data), cfg)
         runner = RUNNERS[cfg.algo]
-        last = out_dir / "checkpoints" / runner.last_checkpoint
+        last = folder.checkpoint(LAST, runner.checkpoint.suffix)
         if not last.exists():
             raise CheckpointError(
                 f"{last}: nothing to resume (the run stopped before its first checkpoint; "
                 "delete the directory and start again)")
-        remove_stale_temp_files(last.parent)
-        state = read_run_state(last.parent, runner.last_checkpoint)
+        remove_stale_temp_files(folder.checkpoints)
+        state = folder.read_run_state(runner.checkpoint.suffix)
     elif cfg is None:
         raise ValueError("train() needs a TrainConfig unless resuming")
     else:
