@@ -20,6 +20,7 @@ from passnav.cli.common import (
 )
 from passnav.cli.tables import Drone
 from passnav.core.errors import PassnavError
+from passnav.rl.run_folder import RunFolder
 from passnav.training.registry import runner_names
 
 #: What ``passnav train --curriculum`` (no value) trains with: the pilot preset's random
@@ -106,8 +107,8 @@ def train_cmd(
 
     if not resume and out.is_dir() and any(out.iterdir()):  # train() says the same, later
         fail(f"{out} already holds a run; resume it (--resume) or choose another output dir")
-    if resume and not (out / "config.yaml").exists():
-        fail(f"{out / 'config.yaml'}: nothing to resume (no run here; start one without "
+    if resume and not RunFolder(out).config.exists():
+        fail(f"{RunFolder(out).config}: nothing to resume (no run here; start one without "
              "--resume)")
 
     overrides = {"run.total_timesteps": steps, "run.seed": seed, "env.frame_stack": stack,
@@ -143,10 +144,11 @@ def train_cmd(
     try:
         result = train(cfg, out, resume=resume, progress=progress)
     except TrainingDiverged as exc:
-        fail(f"training stopped: {exc} (the last good checkpoint is kept in {out}/checkpoints)")
+        fail(f"training stopped: {exc} (the last good checkpoint is kept in "
+             f"{RunFolder(out).checkpoints})")
     console.print(styled(("done", "green"), f": {result.global_step} steps in {result.updates} "
                   f"updates; final checkpoint {result.final_checkpoint}; curves "
-                  f"{out}/training_curves.png"))
+                  f"{RunFolder(out).curves}"))
 
 
 def _sweep_config(config: Path, backend: Optional[str], address: Optional[str],
@@ -293,7 +295,7 @@ def plot(run_dir: Path = typer.Argument(..., help="A run directory with metrics.
     """Redraw training_curves.png of a run from its metrics.csv."""
     from passnav.training.curves import plot_training_curves
 
-    metrics = run_dir / "metrics.csv"
-    if not metrics.is_file():
-        fail(f"{metrics}: file not found (not a run directory)")
-    console.print(f"wrote {plot_training_curves(metrics, run_dir / 'training_curves.png')}")
+    folder = RunFolder(run_dir)
+    if not folder.metrics.is_file():
+        fail(f"{folder.metrics}: file not found (not a run directory)")
+    console.print(f"wrote {plot_training_curves(folder.metrics, folder.curves)}")

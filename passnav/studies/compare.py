@@ -21,6 +21,7 @@ from typing import Any
 import numpy as np
 
 from passnav.core.files import atomic_write_bytes, report_path
+from passnav.rl.run_folder import RunFolder
 
 COLUMNS = ("length", "reward", "success_rate", "collision_rate", "final_loss", "rollout_success")
 
@@ -34,10 +35,11 @@ def _loss(r: dict[str, Any]) -> float:
 def _rollout_success(r: dict[str, Any]) -> float:
     """Success rate of the last logged training rollout (the paper's Table 2 column)."""
     value = r.get("final_rollout_success")
-    if value is None and (Path(r.get("out", "")) / "metrics.csv").exists():
+    metrics = RunFolder(Path(r.get("out", ""))).metrics
+    if value is None and metrics.exists():
         from passnav.training.curves import read_metrics
 
-        rows = read_metrics(Path(r["out"]) / "metrics.csv")
+        rows = read_metrics(metrics)
         value = rows[-1]["success_rate"] if rows else None
     return math.nan if value is None else float(value)
 
@@ -96,7 +98,7 @@ def plot_curves(results: list[dict[str, Any]], out_png: str | Path) -> Path:
     axes = fig.subplots(1, 2)
     rows: dict[str, list[list[dict[str, float]]]] = {}
     for r in results:
-        metrics = Path(r.get("out", "")) / "metrics.csv"
+        metrics = RunFolder(Path(r.get("out", ""))).metrics
         if r["status"] == "ok" and metrics.exists():
             rows.setdefault(r["row"], []).append(read_metrics(metrics))
     for row, runs in rows.items():

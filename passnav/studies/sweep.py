@@ -42,6 +42,7 @@ from pydantic import Field, model_validator
 from passnav.core.errors import PassnavError
 from passnav.core.files import atomic_write_bytes
 from passnav.core.models import StrictModel, load_model, load_yaml_model
+from passnav.rl.run_folder import EVALUATION_FILES, FINAL, LAST, RunFolder
 from passnav.studies.tables import ReportSpec
 
 
@@ -67,7 +68,7 @@ class EvalCondition(StrictModel):
     drone: Literal["sphere", "quadrotor"] | None = Field(
         None, description="The body flown (default: the one the policy trained on; the "
         "teacher: the sphere).")
-    checkpoint: str = Field("final", pattern=r"^[A-Za-z0-9_.-]+$", description="The "
+    checkpoint: str = Field(FINAL, pattern=r"^[A-Za-z0-9_.-]+$", description="The "
                             "checkpoint evaluated (in the run's checkpoints/, no suffix): "
                             "final, best, or update_NNNN (a run.snapshots copy).")
 
@@ -146,12 +147,6 @@ class SweepRow(StrictModel):
 
             TeacherConfig(**self.teacher)  # a typo fails here, in one line
         return self
-
-
-#: The files of a finished run that ``publish`` copies (checkpoints never: a pilot is
-#: shipped by hand, with its evaluation).
-PUBLISHED = ("config.yaml", "metrics.csv", "training_curves.png", "train_time.json",
-             "result.json", "teacher_check.json", "curriculum_state.json")
 
 
 class SweepConfig(StrictModel):
@@ -289,7 +284,7 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
 
     torch.set_num_threads(1)
     out = Path(spec.out)
-    result_path = out / "result.json"
+    folder = RunFolder(out)
     if spec.policy is not None or spec.teacher is not None:
         return _evaluate_policy_row(spec, out)
     if spec.continues is not None:
@@ -297,23 +292,22 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
     else:
         cfg = resolve_config(spec.preset, spec.config, spec.overrides)
     budget = cfg.run.total_timesteps
-    if result_path.exists():
-        done = json.loads(result_path.read_text())
-        if done.get("budget") == budget:
-            return done
-    ckpt, runner = out / "checkpoints", RUNNERS[cfg.algo]
-    final = ckpt / f"final{runner.checkpoint.suffix}"
-    trained = read_metrics(out / "metrics.csv")[-1]["global_step"] if final.exists() else 0
+    done = folder.read_result()
+    if done is not None and done.get("budget") == budget:
+        return done
+    suffix = RUNNERS[cfg.algo].checkpoint.suffix
+    final = folder.final_policy(suffix)
+    trained = read_metrics(folder.metrics)[-1]["global_step"] if final.exists() else 0
     if not final.exists() or trained < budget:
         # a larger budget than the run had: it continues from its last checkpoint
-        resumable = (ckpt / runner.last_checkpoint).exists()
+        resumable = folder.checkpoint(LAST, suffix).exists()
         if out.exists() and not resumable:
             import shutil
 
             shutil.rmtree(out)  # started but never checkpointed: nothing to keep
-        with _train_timer(out):
+        with _train_timer(folder):
             train(cfg, out, resume=resumable, progress=False)
-    rows = read_metrics(out / "metrics.csv")
+    rows = read_metrics(folder.metrics)
     last = rows[-1] if rows else {}
     result = {
         "name": spec.name, "row": spec.row, "seed": spec.seed, "status": "ok",
@@ -323,9 +317,9 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
         "final_rollout_success": last.get("success_rate"),
         "budget": budget, "eval": _evaluations(spec, out, PolicySpec(str(final))),
         "out": str(out),
-        **_read_train_time(out),
+        **folder.read_train_time(),
     }
-    atomic_write_bytes(result_path, json.dumps(result, indent=1).encode())
+    folder.write_result(result)
     return result
 
 
@@ -333,10 +327,12 @@ def _evaluate_policy_row(spec: RunSpec, out: Path) -> dict[str, Any]:
     """A ``policy`` or ``teacher`` row: its evaluations, in ``out``; no training."""
     from passnav.evaluation.policies import PolicySpec
     from passnav.rl.checkpoint import policy_config
+    from passnav.rl.formats import PASSNAV_CHECKPOINT
 
-    result_path = out / "result.json"
-    if result_path.exists():
-        return json.loads(result_path.read_text())
+    folder = RunFolder(out)
+    done = folder.read_result()
+    if done is not None:
+        return done
     if spec.teacher is not None:
         policy = PolicySpec(scripted="teacher", teacher=spec.teacher)
         about: dict[str, Any] = {"algo": "teacher", "teacher": spec.teacher}
@@ -345,14 +341,15 @@ def _evaluate_policy_row(spec: RunSpec, out: Path) -> dict[str, Any]:
             if not Path(path).is_file():
                 raise PassnavError(f"rows policy: {path}: no such file")
         policy = PolicySpec(spec.policy[0], members=spec.policy[1:])
-        conf = policy_config(spec.policy[0]) if spec.policy[0].endswith(".pt") else {}
+        passnav_file = spec.policy[0].endswith(PASSNAV_CHECKPOINT.suffix)
+        conf = policy_config(spec.policy[0]) if passnav_file else {}
         env = conf.get("env", {})
         about = {"algo": conf.get("algo", "ppo" if conf else None), "policy": policy.label(),
                  "frame_stack": env.get("frame_stack"), "obs_mode": env.get("obs_mode", "gray")}
     out.mkdir(parents=True, exist_ok=True)
     result = {"name": spec.name, "row": spec.row, "seed": spec.seed, "status": "ok", **about,
               "budget": None, "out": str(out), "eval": _evaluations(spec, out, policy)}
-    atomic_write_bytes(result_path, json.dumps(result, indent=1).encode())
+    folder.write_result(result)
     return result
 
 
@@ -369,9 +366,9 @@ def _evaluations(spec: RunSpec, out: Path, policy: Any) -> dict[str, Any]:
                             spec.eval["seed"])
         evals[levels] = _eval_row(summary, sets)
     for cond in spec.eval.get("conditions", []):
-        checkpoint = cond.get("checkpoint", "final")
+        checkpoint = cond.get("checkpoint", FINAL)
         this = policy
-        if checkpoint != "final":
+        if checkpoint != FINAL:
             if policy.checkpoint is None:
                 raise PassnavError(f"eval.conditions {cond['name']}: checkpoint {checkpoint}: "
                                    "the teacher has no checkpoints")
@@ -403,13 +400,13 @@ def _continued_config(spec: RunSpec, out: Path):
 
     from passnav.training.config import resolve_resume_config
 
-    if not (out / "config.yaml").exists():
+    if not RunFolder(out).config.exists():
         src = Path(spec.continues)
-        if not (src / "checkpoints").is_dir():
+        if not RunFolder(src).checkpoints.is_dir():
             raise PassnavError(f"rows continues: {src} holds no run to continue (run its "
                                "study first)")
         shutil.copytree(src, out, dirs_exist_ok=True,
-                        ignore=shutil.ignore_patterns("eval_*", "result.json"))
+                        ignore=shutil.ignore_patterns(*EVALUATION_FILES))
     budget = {k: v for k, v in spec.overrides.items() if k == "run.total_timesteps"}
     return resolve_resume_config(out, overrides=budget)
 
@@ -458,19 +455,16 @@ def _evaluate_condition(cond: dict[str, Any], policy: Any, out: Path) -> dict[st
                                     "max_steps")},
             **({"drone": cond["drone"]} if cond.get("drone") else {}),
             "condition": cond["name"], "command": "passnav sweep (eval.conditions)"}
-    write_reports(summaries, out / f"eval_{cond['name']}", meta)
+    write_reports(summaries, RunFolder(out).eval_report(cond["name"]), meta)
     return rows
 
 
-TRAIN_TIME = "train_time.json"
-
-
 class _train_timer:
-    """Adds this process's CPU seconds (user, system) and wall seconds spent training to
-    ``RUN/train_time.json`` (summed over resumes): the training cost of a run."""
+    """Adds this process's CPU seconds (user, system) and wall seconds spent training to the
+    run's ``train_time.json`` (summed over resumes): the training cost of a run."""
 
-    def __init__(self, out: Path) -> None:
-        self.out = out
+    def __init__(self, folder: RunFolder) -> None:
+        self.folder = folder
 
     def __enter__(self) -> _train_timer:
         import resource
@@ -484,19 +478,8 @@ class _train_timer:
         import time
 
         r1 = resource.getrusage(resource.RUSAGE_SELF)
-        path = self.out / TRAIN_TIME
-        old = json.loads(path.read_text()) if path.exists() else {}
-        new = {"train_cpu_s": old.get("train_cpu_s", 0.0) + r1.ru_utime - self.r0.ru_utime,
-               "train_sys_s": old.get("train_sys_s", 0.0) + r1.ru_stime - self.r0.ru_stime,
-               "train_wall_s": old.get("train_wall_s", 0.0) + time.monotonic() - self.t0,
-               "sessions": old.get("sessions", 0) + 1, "finished": exc[0] is None}
-        if self.out.exists():
-            atomic_write_bytes(path, json.dumps(new, indent=1).encode())
-
-
-def _read_train_time(out: Path) -> dict[str, Any]:
-    path = out / TRAIN_TIME
-    return json.loads(path.read_text()) if path.exists() else {}
+        self.folder.add_train_time(r1.ru_utime - self.r0.ru_utime, r1.ru_stime - self.r0.ru_stime,
+                                   time.monotonic() - self.t0, exc[0] is None)
 
 
 def _failed(spec: RunSpec, error: str, trace: str = "") -> dict[str, Any]:
@@ -630,14 +613,12 @@ def _write_summary(out: Path, results: list[dict[str, Any]]) -> None:
 
 
 def publish_run(run: Path, sweep_out: Path | None, to: Path) -> None:
-    """Copy a finished run's small files (:data:`PUBLISHED` and its ``eval_*`` reports) to
-    ``TO/RUN_NAME/`` and the sweep's summary files (``sweep_out``: None, not them) to
-    ``TO/``: what a study commits."""
+    """Copy a finished run's small files (:meth:`RunFolder.published_files`: never its
+    checkpoints) to ``TO/RUN_NAME/`` and the sweep's summary files (``sweep_out``: None, not
+    them) to ``TO/``: what a study commits."""
     dest = to / run.name
     dest.mkdir(parents=True, exist_ok=True)
-    files = [run / f for f in PUBLISHED if (run / f).exists()]
-    files += sorted(f for f in run.glob("eval_*") if f.suffix in (".json", ".csv", ".png"))
-    for f in files:
+    for f in RunFolder(run).published_files():
         atomic_write_bytes(dest / f.name, f.read_bytes())
     for name in ("sweep.json", "sweep.csv", "seeds.json", "seeds.csv", "seeds.md"):
         if sweep_out is not None and (sweep_out / name).exists():

@@ -38,11 +38,11 @@ from pathlib import Path
 from typing import Any, Literal
 
 import numpy as np
-import yaml
 from pydantic import Field, model_validator
 
 from passnav.core.errors import PassnavError
 from passnav.core.models import StrictModel
+from passnav.rl.run_folder import FINAL, LEGACY_ROBUSTNESS, RunFolder, snapshot_update
 
 
 class ReportTest(StrictModel):
@@ -201,17 +201,14 @@ def find_result(run: Path, evaluation: str, conditions: dict[str, dict]) -> dict
     None; see the module docstring for the files read."""
     name, levels = evaluation.split(":", 1)
     cond = conditions.get(name, {})
-    candidates = [run / f"eval_{name}.json", run / f"{name}.json",
-                  run / "snapshots" / f"{name}_{Path(levels).name}.json"]
-    if cond.get("noise"):
-        candidates.append(run / f"noise_{cond.get('sets', 1)}x100" / "robustness.json")
-    for path in candidates:
+    noise_sets = cond.get("sets", 1) if cond.get("noise") else None
+    for path in RunFolder(run).evaluation_files(name, levels, noise_sets):
         if not path.is_file():
             continue
         for result in json.loads(path.read_text())["results"]:
             if not same_levels(result.get("levels", ""), levels):
                 continue
-            if path.name == "robustness.json" and result.get("noise") != cond.get("noise"):
+            if path.name == LEGACY_ROBUSTNESS and result.get("noise") != cond.get("noise"):
                 continue
             return result
     return None
@@ -366,10 +363,11 @@ def _row(spec: ReportSpec, run: Path, name: str, seed: int | None,
     row: dict[str, Any] = {"name": name, "seed": seed}
     if src is not None:
         row["folder"] = run.as_posix()
+    folder = RunFolder(run)
     steps_at: dict[int, int] = {}  # update -> env steps after it
     metrics: list[dict[str, str]] = []
-    if (run / "metrics.csv").is_file():
-        with (run / "metrics.csv").open(newline="") as f:
+    if folder.metrics.is_file():
+        with folder.metrics.open(newline="") as f:
             metrics = list(csv.DictReader(f))
         steps_at = {int(m["update"]): int(float(m["global_step"])) for m in metrics}
         row["steps"] = steps_at[max(steps_at)]
@@ -395,12 +393,12 @@ def _row(spec: ReportSpec, run: Path, name: str, seed: int | None,
                 row[f"{key}_success_by_{by}"] = breakdown(per_level, Path(r["levels"]))
     if not found and not (spec.training and spec.rollout_window is not None and metrics):
         return None  # (a run's rollouts alone make a row of a report with a rollout window)
-    if (run / "train_time.json").is_file():
-        cost = json.loads((run / "train_time.json").read_text())
+    cost = folder.read_train_time()
+    if cost:
         row["train_cpu_min"] = round((cost["train_cpu_s"] + cost["train_sys_s"]) / 60, 1)
         row["train_wall_min"] = round(cost["train_wall_s"] / 60, 1)
-    if spec.update_work and (run / "config.yaml").is_file():
-        work = update_work(yaml.safe_load((run / "config.yaml").read_text()))
+    if spec.update_work and folder.config.is_file():
+        work = update_work(folder.recorded_config().data)
         if work is not None:
             row["update_work"] = work
     if spec.training and metrics and spec.rollout_window is not None:
@@ -456,7 +454,7 @@ def update_work(config: dict[str, Any]) -> float | None:
 def _legacy_per_level(run: Path, levels: str) -> dict | None:
     """Per-corridor figures a run's evaluation lacks, from ``SET_per_level.json``
     (scripts/per_level_failures.py: the same episodes), keyed by corridor; or None."""
-    path = run / f"{Path(levels).name}_per_level.json"
+    path = RunFolder(run).legacy_per_level(levels)
     if not path.is_file():
         return None
     return {lv["level"]: lv for lv in json.loads(path.read_text())["levels"]}
@@ -470,9 +468,9 @@ def _snapshot_conditions(spec: ReportSpec, conditions: dict[str, dict]) -> list[
     levels = next(t for t in spec.tests if t.name == spec.over_training).eval.split(":", 1)[1]
     out = []
     for name, cond in conditions.items():
-        m = re.fullmatch(r"update_(\d+)", cond.get("checkpoint", "final"))
-        if m and levels in cond.get("levels", []):
-            out.append((int(m.group(1)), f"{name}:{levels}"))
+        update = snapshot_update(cond.get("checkpoint", FINAL))
+        if update is not None and levels in cond.get("levels", []):
+            out.append((update, f"{name}:{levels}"))
     return out
 
 
@@ -695,7 +693,7 @@ def curves(spec: ReportSpec, data: Path, table: list[dict]) -> bytes:
     labelled: set[str] = set()
     for i, r in enumerate(table):
         folder = f"{r['name']}_s{r['seed']}" if r["name"] else f"s{r['seed']}"
-        path = (Path(r["folder"]) if "folder" in r else data / folder) / "metrics.csv"
+        path = RunFolder(Path(r["folder"]) if "folder" in r else data / folder).metrics
         if not path.is_file():
             continue
         with path.open(newline="") as f:
@@ -794,7 +792,7 @@ def compare_results(table: list[dict]) -> list[dict]:
     out = []
     for r in table:
         folder = Path(r.get("folder", ""))
-        if "folder" in r and (folder / "result.json").is_file():
-            result = json.loads((folder / "result.json").read_text())
+        result = RunFolder(folder).read_result() if "folder" in r else None
+        if result is not None:
             out.append({**result, "row": r["name"], "out": str(folder)})
     return out

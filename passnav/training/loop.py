@@ -38,6 +38,7 @@ from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
+from passnav.rl.formats import PASSNAV_CHECKPOINT
 from passnav.rl.run_folder import BEST, FINAL, LAST, RunFolder, RunState, snapshot_name
 from passnav.training.curves import plot_training_curves
 from passnav.training.periodic_eval import BestEvaluation, evaluate_during_training
@@ -75,7 +76,8 @@ class TrainingLoop:
     """
 
     def __init__(self, request: Any, save: Saver, *, total: int,
-                 columns: tuple[str, ...] = METRICS_COLUMNS, suffix: str = ".pt",
+                 columns: tuple[str, ...] = METRICS_COLUMNS,
+                 suffix: str = PASSNAV_CHECKPOINT.suffix,
                  eval_env: Callable[[], Any] | None = None, eval_episodes: int | None = None,
                  eval_every: int | None = None, label: str = "",
                  state: RunState | None = None) -> None:

@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+from passnav.rl.run_folder import RunFolder
 from passnav.training.curves import read_metrics
 
 #: Validated rounds averaged for the first tie-break.
@@ -50,6 +51,6 @@ def pick_run(run_dirs: list[str | Path]) -> tuple[int, Path, dict[int, tuple[flo
         if seed in folders:
             raise ValueError(f"{run} and {folders[seed]}: both are seed {seed}")
         folders[seed] = run
-    seed = pick_seed({s: run / "metrics.csv" for s, run in folders.items()})
-    scores = {s: validation_scores(run / "metrics.csv") for s, run in sorted(folders.items())}
+    seed = pick_seed({s: RunFolder(run).metrics for s, run in folders.items()})
+    scores = {s: validation_scores(RunFolder(run).metrics) for s, run in sorted(folders.items())}
     return seed, folders[seed], scores
