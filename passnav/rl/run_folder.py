@@ -35,7 +35,7 @@ from typing import Any
 
 import yaml
 
-from passnav.core.errors import CheckpointError, PassnavError, notice
+from passnav.core.errors import CheckpointError, notice
 from passnav.core.files import atomic_write_bytes, read_yaml
 
 CONFIG = "config.yaml"
@@ -317,10 +317,3 @@ def legacy_run_state(folder: RunFolder, suffix: str) -> RunState:
     return RunState(int(update.read_text()) if update.exists() else 0, 0,
                     json.loads(best.read_text()) if best.exists() else None)
 
-
-def require_run(root: str | Path) -> RunFolder:
-    """The run folder ``root``, which must hold a ``config.yaml`` (else a PassnavError)."""
-    folder = RunFolder(Path(root))
-    if not folder.config.is_file():
-        raise PassnavError(f"{folder.config}: file not found (not a run directory)")
-    return folder

@@ -1,6 +1,6 @@
 """Runs of the off-policy baselines (``passnav train --algo sac|td3|ddpg``).
 
-The run directory mirrors a PPO run (see :mod:`passnav.training.run_dir`): ``config.yaml``,
+The run directory mirrors a PPO run (see :mod:`passnav.rl.run_folder`): ``config.yaml``,
 ``metrics.csv`` (one row per ``offpolicy.steps_per_row`` env steps, the same columns;
 ``policy_loss`` is SB3's actor loss and ``value_loss`` its critic loss, ``entropy`` SAC's
 policy entropy on replay states (:func:`policy_entropy`; empty for TD3/DDPG, whose actors
