@@ -108,11 +108,11 @@ def test_the_recorded_config_is_typed(tmp_path):
 
 def test_train_time_adds_up_over_sessions(tmp_path):
     folder = RunFolder(tmp_path)
-    folder.add_train_time(1.0, 0.5, 2.0, False)
-    folder.add_train_time(2.0, 0.5, 3.0, True)
+    folder.add_train_time((0.0, 1.0), (1.0, 1.5), (10.0, 12.0), False)
+    folder.add_train_time((1.0, 3.0), (1.5, 2.0), (12.0, 15.0), True)
     assert folder.read_train_time() == {"train_cpu_s": 3.0, "train_sys_s": 1.0,
                                         "train_wall_s": 5.0, "sessions": 2, "finished": True}
-    RunFolder(tmp_path / "absent").add_train_time(1.0, 1.0, 1.0, True)  # no folder: nothing
+    RunFolder(tmp_path / "absent").add_train_time((0, 1), (0, 1), (0, 1), True)  # no folder: nothing
     assert not (tmp_path / "absent").exists()
 
 
@@ -126,6 +126,7 @@ def test_published_files_and_snapshots(tmp_path):
     assert rf.snapshot_name(12) == "update_0012" and rf.snapshot_update("update_0012") == 12
     assert rf.snapshot_update(rf.FINAL) is None
     assert [p.relative_to(tmp_path).as_posix() for p in
-            folder.evaluation_files("noise", "levels/heldout", 10)] == [
-        "eval_noise.json", "noise.json", "snapshots/noise_heldout.json",
+            folder.evaluation_files("noise_0.1", "levels/heldout", 10)] == [
+        "eval_noise_0.1.json", "noise_0.1.json", "snapshots/noise_0.1_heldout.json",
         "noise_10x100/robustness.json"]
+    assert len(folder.evaluation_files("main", "levels/heldout")) == 3

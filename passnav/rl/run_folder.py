@@ -218,7 +218,7 @@ class RunFolder:
         shell scripts the studies replaced hold: ``NAME.json``, ``snapshots/NAME_SET.json``
         and, for a noise condition of ``noise_sets`` sets, ``noise_SETSx100/robustness.json``
         (``passnav noise-test``); read so the committed tables regenerate."""
-        out = [self.eval_report(name).with_suffix(".json"), self.root / f"{name}.json",
+        out = [self.root / f"{EVAL_PREFIX}{name}.json", self.root / f"{name}.json",
                self.root / "snapshots" / f"{name}_{Path(levels).name}.json"]
         if noise_sets is not None:
             out.append(self.root / f"noise_{noise_sets}x100" / LEGACY_ROBUSTNESS)
@@ -250,12 +250,14 @@ class RunFolder:
         """``train_time.json`` (empty if there is none)."""
         return json.loads(self.train_time.read_text()) if self.train_time.exists() else {}
 
-    def add_train_time(self, cpu_s: float, sys_s: float, wall_s: float, finished: bool) -> None:
-        """Add one training session's seconds to ``train_time.json`` (if the folder exists)."""
+    def add_train_time(self, cpu_s: tuple[float, float], sys_s: tuple[float, float],
+                       wall_s: tuple[float, float], finished: bool) -> None:
+        """Add one training session to ``train_time.json`` (if the folder exists): each figure
+        a ``(start, end)`` clock reading, added as ``total + end - start``."""
         old = self.read_train_time()
-        new = {"train_cpu_s": old.get("train_cpu_s", 0.0) + cpu_s,
-               "train_sys_s": old.get("train_sys_s", 0.0) + sys_s,
-               "train_wall_s": old.get("train_wall_s", 0.0) + wall_s,
+        new = {"train_cpu_s": old.get("train_cpu_s", 0.0) + cpu_s[1] - cpu_s[0],
+               "train_sys_s": old.get("train_sys_s", 0.0) + sys_s[1] - sys_s[0],
+               "train_wall_s": old.get("train_wall_s", 0.0) + wall_s[1] - wall_s[0],
                "sessions": old.get("sessions", 0) + 1, "finished": finished}
         if self.root.exists():
             atomic_write_bytes(self.train_time, json.dumps(new, indent=1).encode())

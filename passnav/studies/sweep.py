@@ -478,8 +478,8 @@ class _train_timer:
         import time
 
         r1 = resource.getrusage(resource.RUSAGE_SELF)
-        self.folder.add_train_time(r1.ru_utime - self.r0.ru_utime, r1.ru_stime - self.r0.ru_stime,
-                                   time.monotonic() - self.t0, exc[0] is None)
+        self.folder.add_train_time((self.r0.ru_utime, r1.ru_utime), (self.r0.ru_stime, r1.ru_stime),
+                                   (self.t0, time.monotonic()), exc[0] is None)
 
 
 def _failed(spec: RunSpec, error: str, trace: str = "") -> dict[str, Any]:
