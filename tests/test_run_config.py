@@ -207,12 +207,14 @@ def test_what_dagger_and_sac_read_from_ppo_before_2026_12_24_moves_to_their_own(
     assert TrainConfig.model_validate(given).dagger.log_std_init == -2.0
     paper = resolve_config("paper", overrides={"algo": "sac"})
     assert paper.offpolicy.steps_per_row == 2048 and capsys.readouterr().err == ""
-    # every committed DAgger and off-policy run loads with what it trained with
+    # every committed DAgger and off-policy run loads with what it trained with (a run
+    # written since 2026-12-24 holds its own section only: it borrows nothing)
     for path in sorted((REPO / "docs" / "data").rglob("config.yaml")):
         raw = read_yaml(path)
         if raw.get("algo") in ("dagger", "sac", "td3", "ddpg"):
             cfg = TrainConfig.model_validate(raw)
-            borrowed = raw["ppo"].get("log_std_init" if cfg.algo == "dagger" else "n_steps")
+            borrowed = (raw.get("ppo") or {}).get(
+                "log_std_init" if cfg.algo == "dagger" else "n_steps")
             mine = cfg.dagger.log_std_init if cfg.algo == "dagger" else \
                 cfg.offpolicy.steps_per_row
             assert borrowed in (None, mine), path
