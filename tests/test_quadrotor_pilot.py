@@ -17,7 +17,7 @@ from passnav.studies.sweep import load_report
 from passnav.training.config import TrainConfig, resolve_config
 from passnav.training.selection import pick_run
 
-STUDIES = ["pilot", "screen", "screen2", "teacher", "sphere_pilot"]
+STUDIES = ["pilot", "screen", "screen2", "screen3", "teacher", "sphere_pilot"]
 QUAD_PILOT = "policies/dagger_quad_s{seed}"
 
 
