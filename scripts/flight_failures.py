@@ -39,6 +39,7 @@ import argparse
 import json
 import math
 import sys
+from collections import Counter
 from pathlib import Path
 
 import numpy as np
@@ -68,11 +69,14 @@ def fly(policy: str, levels: str, episodes: int, drone: str | None, wind: float)
     reach = env.config.drone.half_extent[0]  # the body's half length along x, m
     tail = max(1, round(TAIL_S / dt))
     failures, max_tilts, pass_offsets = [], [], []
+    layouts = {}
     try:
         for k in range(episodes):
             obs, info = env.reset(seed=k)
-            level = load_level(Path(levels) / info["level"], check_files=False)
-            walls = level.walls
+            if info["level"] not in layouts:  # each corridor's level.yaml read once
+                layouts[info["level"]] = load_level(Path(levels) / info["level"],
+                                                    check_files=False)
+            walls = layouts[info["level"]].walls
             track = [info]
             while True:
                 obs, _, term, trunc, info = env.step(act(obs, None))
@@ -116,16 +120,16 @@ def fly(policy: str, levels: str, episodes: int, drone: str | None, wind: float)
                 "where": where, "wall": i_w + 1, "walls": len(walls),
                 "shape": w.passage.shape, "size": round(w.passage.size, 3),
                 "opening": round(2 * half, 3),
-                "shift_m": [round(w.passage.y - prev[0], 3), round(w.passage.z - prev[1], 3)],
+                "shift_m": [round(float(w.passage.y - prev[0]), 3), round(float(w.passage.z - prev[1]), 3)],
                 "bearing_deg": [round(math.degrees(math.atan2(w.passage.y - ref[1], dist)), 1),
                                 round(math.degrees(math.atan2(w.passage.z - ref[2], dist)), 1)],
                 "distance_to_wall_m": round(float(w.x - end[0]), 3),
                 "past_previous_wall_m": None if past is None else round(past, 3),
                 "off_centre_m": [round(off[0], 3), round(off[1], 3)],
                 "margin_m": round(half - max(abs(off[0]), abs(off[1])), 3),
-                "tilt_deg": [round(att[-1, 0], 1), round(att[-1, 1], 1)],
+                "tilt_deg": np.round(att[-1, :2], 1).tolist(),
                 "tail_max_tilt_deg": np.round(np.abs(att[-tail:, :2]).max(axis=0), 1).tolist(),
-                "speed_ms": [round(vel[-1, 1], 3), round(vel[-1, 2], 3)],
+                "speed_ms": np.round(vel[-1, 1:], 3).tolist(),
             })
     finally:
         env.close()
@@ -135,9 +139,7 @@ def fly(policy: str, levels: str, episodes: int, drone: str | None, wind: float)
     def q(a: np.ndarray, p: float) -> list[float]:
         return np.round(np.percentile(a, p, axis=0), 3).tolist() if len(a) else []
 
-    where: dict[str, int] = {}
-    for f in failures:
-        where[f["where"]] = where.get(f["where"], 0) + 1
+    where = dict(Counter(f["where"] for f in failures))
     return {"failures": failures, "summary": {
         "episodes": episodes, "failed": len(failures), "where": where,
         "max_tilt_deg_median": q(tilts, 50), "max_tilt_deg_p95": q(tilts, 95),

@@ -172,13 +172,7 @@ def robustness(
     from rich.progress import Progress
 
     from passnav.core.files import atomic_write_bytes
-    from passnav.evaluation.evaluate import (
-        body_note,
-        check_policy_matches,
-        disturbance_overrides,
-        drone_override,
-        write_reports,
-    )
+    from passnav.evaluation.evaluate import body_note, check_policy_matches, env_overrides, write_reports
     from passnav.evaluation.plots import action_gaussians_png, action_histograms_png, noise_summary_png
     from passnav.evaluation.policies import PolicySpec
     from passnav.evaluation.robustness import robustness as run_robustness
@@ -186,10 +180,8 @@ def robustness(
     bad = [s for s in noise if not 0.0 <= s <= 1.0]
     if bad:
         fail(f"--noise must be within [0, 1], got {bad[0]}")
-    if drone == Drone.quadrotor and tilt:
-        fail("--tilt: the quadrotor's camera is fixed to its body, which tilts itself")
-    env = check_policy_matches(str(policy), {**disturbance_overrides(wind, tilt),
-                                             **drone_override(drone.value if drone else None)})
+    env = check_policy_matches(str(policy), env_overrides(wind=wind, tilt=tilt,
+                                                          drone=drone.value if drone else None))
     body = body_note(str(policy), env)
     ensure_levels([levels])
     with Progress(console=err_console, transient=True) as bar:
@@ -282,16 +274,24 @@ def demo(
     console.print(level_table(levels, f"default levels written to {out / 'levels'}"))
     ensure_levels(SHIPPED_SETS)
     dirs = discover_all([out / "levels", *SHIPPED_SETS])
-    size = {}  # the levels are checked for the body flown (the quadrotor is wider)
-    body = drone.value if drone is not None else "sphere"
-    if drone is None and DEFAULT_POLICY.is_file():  # the body the shipped pilot trained on
-        from passnav.evaluation.evaluate import drone_model, recorded_env
+    from passnav.evaluation.evaluate import (
+        EvalRequest,
+        body_note,
+        check_policy_matches,
+        drone_model,
+        drone_override,
+        evaluate,
+        fmt,
+    )
 
-        body = drone_model(recorded_env(str(DEFAULT_POLICY))[0])
-    if body != "sphere":
+    # the env flown: the shipped pilot's own (its body) unless --drone names another
+    asked = drone_override(drone.value if drone else None)
+    env = check_policy_matches(str(DEFAULT_POLICY), asked) if DEFAULT_POLICY.is_file() else asked
+    size = {}  # the levels are checked for the body flown (the quadrotor is wider)
+    if drone_model(env) != "sphere":
         from passnav.sim.drone import DroneConfig
 
-        size = {"drone_radius": DroneConfig(model=body).cross_section_radius}
+        size = {"drone_radius": DroneConfig(model=drone_model(env)).cross_section_radius}
     bad = [r for r in (check_level(d, **size) for d in dirs) if not r.ok]
     for r in bad:
         err_console.print(f"{r.path}: {r.problems[0]}")
@@ -302,20 +302,10 @@ def demo(
     if not DEFAULT_POLICY.is_file():
         console.print(f"no shipped policy at {DEFAULT_POLICY}; train one with `passnav train`")
         return
-    from passnav.evaluation.evaluate import (
-        EvalRequest,
-        body_note,
-        check_policy_matches,
-        drone_override,
-        evaluate,
-        fmt,
-    )
     from passnav.evaluation.policies import PolicySpec
     from passnav.evaluation.video import record_video
 
     spec = PolicySpec(checkpoint=str(DEFAULT_POLICY))
-    env = check_policy_matches(str(DEFAULT_POLICY), drone_override(drone.value if drone
-                                                                   else None))
     body = body_note(str(DEFAULT_POLICY), env)
     from rich.table import Table
 

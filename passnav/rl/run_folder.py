@@ -211,6 +211,10 @@ class RunFolder:
         """The stem of a sweep condition's report (``RUN/eval_NAME``; ``.json`` and ``.csv``)."""
         return self.root / f"{EVAL_PREFIX}{name}"
 
+    def eval_file(self, name: str) -> Path:
+        """A sweep condition's report as JSON: ``RUN/eval_NAME.json``."""
+        return self.root / f"{EVAL_PREFIX}{name}.json"
+
     def evaluation_files(self, name: str, levels: str, noise_sets: int | None = None
                          ) -> list[Path]:
         """Where the run may hold its evaluation ``NAME`` of ``levels``, in the order read:
@@ -218,7 +222,7 @@ class RunFolder:
         shell scripts the studies replaced hold: ``NAME.json``, ``snapshots/NAME_SET.json``
         and, for a noise condition of ``noise_sets`` sets, ``noise_SETSx100/robustness.json``
         (``passnav noise-test``); read so the committed tables regenerate."""
-        out = [self.root / f"{EVAL_PREFIX}{name}.json", self.root / f"{name}.json",
+        out = [self.eval_file(name), self.root / f"{name}.json",
                self.root / "snapshots" / f"{name}_{Path(levels).name}.json"]
         if noise_sets is not None:
             out.append(self.root / f"noise_{noise_sets}x100" / LEGACY_ROBUSTNESS)

@@ -467,7 +467,7 @@ def _finished_condition(cond: dict[str, Any], out: Path, meta: dict[str, Any],
     """The rows of a condition a killed sweep already evaluated (the run's report of it with
     the same settings and level sets, newer than the policy's checkpoint), else None: a
     resumed sweep redoes only the evaluations it had not finished."""
-    path = RunFolder(out).evaluation_files(cond["name"], cond["levels"][0])[0]
+    path = RunFolder(out).eval_file(cond["name"])
     if not path.is_file():
         return None
     if policy.checkpoint and path.stat().st_mtime < Path(policy.checkpoint).stat().st_mtime:

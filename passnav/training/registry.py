@@ -132,7 +132,7 @@ def migrate_config(data: Any, source: str = "config") -> Any:
         return data
     done: list[Migration] = []
     for runner in RUNNERS.values():
-        for migration in runner.migrations if runner is not None else ():
+        for migration in runner.migrations:
             if migration not in done:
                 data = migration(data, source)
                 done.append(migration)
@@ -149,8 +149,7 @@ def runner_sections(data: Mapping[str, Any], fields: set[str], default_algo: str
         ValidationError: located at ``section.field`` (or the unknown key).
     """
     chosen = RUNNERS.get(data.get("algo", default_algo))
-    models = {r.section: r.settings for r in RUNNERS.values()
-              if r is not None and r.settings is not None}
+    models = {r.section: r.settings for r in RUNNERS.values() if r.settings is not None}
     errors: list[dict[str, Any]] = [{"type": "extra_forbidden", "loc": (key,), "input": value}
                                     for key, value in data.items()
                                     if key not in fields and key not in models]
