@@ -78,20 +78,17 @@ def _ppo_preset(name: str, ppo: Mapping[str, Any] | None = None, **run: Any) -> 
     return {"ppo": hyper, "run": {**{k: merged[k] for k in RUN_KEYS if k in merged}, **run}}
 
 
+_DAGGER_PILOT: dict[str, Any] = {
+    "algo": "dagger", **_ppo_preset("paper", total_timesteps=80_000, torch_threads=1),
+    "env": {"obs_dtype": "uint8"},
+    "curriculum": {"kind": "random", "random": whole_space().model_dump(mode="json")},
+    "dagger": PILOT_DAGGER}
 TRAIN_PRESETS: dict[str, dict[str, Any]] = {
     "paper": _ppo_preset("paper"),
     "fast": _ppo_preset("fast"),
-    "dagger_pilot": {"algo": "dagger", **_ppo_preset("paper", total_timesteps=80_000,
-                                                     torch_threads=1),
-                     "env": {"obs_dtype": "uint8"},
-                     "curriculum": {"kind": "random",
-                                    "random": whole_space().model_dump(mode="json")},
-                     "dagger": PILOT_DAGGER},
-    "dagger_quad": {"algo": "dagger", **_ppo_preset("paper", total_timesteps=80_000,
-                                                    torch_threads=1),
-                    "env": {"obs_dtype": "uint8", "drone": {"model": "quadrotor"}},
-                    "curriculum": {"kind": "random",
-                                   "random": whole_space().model_dump(mode="json")},
+    "dagger_pilot": _DAGGER_PILOT,
+    "dagger_quad": {**_DAGGER_PILOT,  # the same recipe on the other body
+                    "env": {**_DAGGER_PILOT["env"], "drone": {"model": "quadrotor"}},
                     "dagger": {**PILOT_DAGGER, "tilt_max": 0.0}},
     "ppo_plr": {**_ppo_preset("fast", {"log_std_init": -1.0}, total_timesteps=200_000),
                 "n_envs": 2, "env": {"reward": {"scale": 1.0}}, "curriculum": {"kind": "plr"}},
@@ -234,7 +231,7 @@ class TrainConfig(BaseModel):
     def _runner_checks(self) -> TrainConfig:
         runner, kind = RUNNERS[self.algo], self.curriculum.kind
         if kind not in runner.curricula:
-            takers = [name for name, r in RUNNERS.items() if r is not None and kind in r.curricula]
+            takers = [name for name, r in RUNNERS.items() if kind in r.curricula]
             raise ValueError(f"curriculum.kind {kind!r}: algo {self.algo!r} takes "
                              f"{' | '.join(runner.curricula)} ({kind} drives "
                              f"{' | '.join(takers) or 'no registered runner'})")
