@@ -65,7 +65,7 @@ def fly(policy: str, levels: str, episodes: int, drone: str | None, wind: float)
     discover_levels(levels)
     env = PassageNavEnv(level=[levels], **env_kwargs)
     act = load_actor(PolicySpec(checkpoint=policy))
-    dt = env.config.drone.action_duration
+    dt = env.config.drone.action_period
     reach = env.config.drone.half_extent[0]  # the body's half length along x, m
     tail = max(1, round(TAIL_S / dt))
     failures, max_tilts, pass_offsets = [], [], []

@@ -145,5 +145,7 @@ SHIPPED_SETS = ("levels/main", "levels/gen1", "levels/gen2")
 WIND_HELP = "Wind gusts: peak acceleration in m/s^2 (0: off; 1.0 in the pilot's tests)."
 TILT_HELP = ("Camera roll per lateral acceleration, rad per m/s^2 (0: off; 0.1 is about a "
              "quadrotor's small-angle roll a/g). Sphere only.")
+SPEED_HELP = ("Speed scale K: speeds times K, each action 0.5/K s (the same path per "
+              "action, K^2 the accelerations). Default: the policy's own (1).")
 DRONE_HELP = ("The body: sphere or quadrotor (a rigid body whose camera tilts with it). "
               "Default: the one the policy trained on.")

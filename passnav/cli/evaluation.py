@@ -15,6 +15,7 @@ from passnav.cli.common import (
     DRONE_HELP,
     POLICY_HELP,
     SHIPPED_SETS,
+    SPEED_HELP,
     TILT_HELP,
     WIND_HELP,
     app,
@@ -54,6 +55,8 @@ def eval_cmd(
     wind: float = typer.Option(0.0, help=WIND_HELP),
     tilt: float = typer.Option(0.0, help=TILT_HELP),
     drone: Optional[Drone] = typer.Option(None, help=DRONE_HELP, show_default=False),
+    speed: Optional[float] = typer.Option(None, "--speed", metavar="K", help=SPEED_HELP,
+                                          show_default=False),
     max_steps: Optional[str] = typer.Option(
         None, "--max-steps", help="Episode step limit: N, or auto (from each corridor's "
         "length, for corridors longer than the policy trained on); default: the policy's "
@@ -94,7 +97,7 @@ def eval_cmd(
     refuse_existing_reports(out, force)
     flight, precision = flight.value, precision.value
     drone = drone.value if drone else None
-    overrides = env_overrides(noise, wind, tilt, max_steps, flight, drone)
+    overrides = env_overrides(noise, wind, tilt, max_steps, flight, drone, speed)
     if teacher:  # it reads the simulator's state: no frames, no sampling
         if policy != [DEFAULT_POLICY] or stochastic or video:
             fail("--teacher flies alone: give no --policy, --stochastic or --video")
@@ -137,7 +140,7 @@ def eval_cmd(
                 "stochastic": stochastic, "noise": noise, "wind": wind, "tilt": tilt,
                 "flight": flight, "drone": env.get("drone"),
                 "drone_model": body["model"], "trained_drone_model": body["trained"],
-                "precision": precision,
+                **_speeds(body), "precision": precision,
                 "command": " ".join(sys.argv)}
         from passnav.core.files import report_path
         from passnav.evaluation.difficulty import plot_by_difficulty
@@ -147,6 +150,12 @@ def eval_cmd(
         png = plot_by_difficulty([(s["levels"], s["by_difficulty"]) for s in summaries],
                                  report_path(out, "_difficulty.png"))
         console.print(f"wrote {png}")
+
+
+def _speeds(body: dict) -> dict:
+    """A report's speed-scale keys (only where a K is not 1: older reports stay as they
+    were)."""
+    return {k: body[k] for k in ("speed_scale", "trained_speed_scale") if k in body}
 
 
 @app.command(short_help="Image-noise sweep (Table 4), action figures.")
@@ -162,6 +171,8 @@ def robustness(
     wind: float = typer.Option(0.0, help=WIND_HELP),
     tilt: float = typer.Option(0.0, help=TILT_HELP),
     drone: Optional[Drone] = typer.Option(None, help=DRONE_HELP, show_default=False),
+    speed: Optional[float] = typer.Option(None, "--speed", metavar="K", help=SPEED_HELP,
+                                          show_default=False),
     out: Path = typer.Option(Path("runs/robustness"), help="Folder for tables and figures."),
 ) -> None:
     """Evaluate under image noise (Table 4) and draw the action distributions (Figs. 12-14).
@@ -180,8 +191,8 @@ def robustness(
     bad = [s for s in noise if not 0.0 <= s <= 1.0]
     if bad:
         fail(f"--noise must be within [0, 1], got {bad[0]}")
-    env = check_policy_matches(str(policy), env_overrides(wind=wind, tilt=tilt,
-                                                          drone=drone.value if drone else None))
+    env = check_policy_matches(str(policy), env_overrides(
+        wind=wind, tilt=tilt, drone=drone.value if drone else None, speed=speed))
     body = body_note(str(policy), env)
     ensure_levels([levels])
     with Progress(console=err_console, transient=True) as bar:
@@ -194,7 +205,8 @@ def robustness(
                               summaries))
     meta = {"policy": str(policy), "levels": str(levels), "sets": sets, "episodes": episodes,
             "seed": seed, "wind": wind, "tilt": tilt, "drone_model": body["model"],
-            "trained_drone_model": body["trained"], "command": " ".join(sys.argv)}
+            "trained_drone_model": body["trained"], **_speeds(body),
+            "command": " ".join(sys.argv)}
     written = write_reports(summaries, out / "robustness", meta)
     for name, png in (("action_gaussians.png", action_gaussians_png(actions)),
                       ("action_histograms.png", action_histograms_png(actions)),
@@ -260,6 +272,8 @@ def demo(
     force: bool = typer.Option(False, "--force", help="Replace a previous demo output."),
     episodes: int = typer.Option(20, min=1, help="Episodes flown per level set."),
     drone: Optional[Drone] = typer.Option(None, help=DRONE_HELP, show_default=False),
+    speed: Optional[float] = typer.Option(None, "--speed", metavar="K", help=SPEED_HELP,
+                                          show_default=False),
 ):
     """The main job on the shipped defaults: generate and validate the default levels, then fly
     the shipped policy on main, gen1 and gen2 and record a GIF of one episode."""
@@ -282,10 +296,12 @@ def demo(
         drone_override,
         evaluate,
         fmt,
+        speed_override,
     )
+    from passnav.core.models import merge_nested
 
-    # the env flown: the shipped pilot's own (its body) unless --drone names another
-    asked = drone_override(drone.value if drone else None)
+    # the env flown: the shipped pilot's own (its body, its K) unless --drone/--speed say
+    asked = merge_nested(drone_override(drone.value if drone else None), speed_override(speed))
     env = check_policy_matches(str(DEFAULT_POLICY), asked) if DEFAULT_POLICY.is_file() else asked
     size = {}  # the levels are checked for the body flown (the quadrotor is wider)
     if drone_model(env) != "sphere":

@@ -90,6 +90,10 @@ def train_cmd(
     drone: Optional[Drone] = typer.Option(
         None, help="The body (env.drone.model): sphere (default) or quadrotor.",
         show_default=False),
+    speed: Optional[float] = typer.Option(
+        None, "--speed", metavar="K", min=0.125, max=8.0, show_default=False,
+        help="Speed scale (env.drone.speed_scale, default 1): speeds times K, each action "
+        "0.5/K s, the same path per action."),
 ) -> None:
     """Train a pilot: flags override the YAML, the YAML overrides the preset.
 
@@ -114,7 +118,7 @@ def train_cmd(
     overrides = {"run.total_timesteps": steps, "run.seed": seed, "env.frame_stack": stack,
                  "n_envs": envs, "levels": [str(p) for p in levels] if levels else None,
                  "algo": algo, "env.obs_mode": obs, "init": str(init) if init else None,
-                 "env.drone.model": drone}
+                 "env.drone.model": drone, "env.drone.speed_scale": speed}
     overrides = {k: v for k, v in overrides.items() if v is not None}
     if curriculum is not None or curriculum_config is not None:
         from passnav.curriculum.config import load_curriculum_file

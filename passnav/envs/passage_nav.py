@@ -144,8 +144,8 @@ class PassageNavEnv(gym.Env):
         if self.config.max_steps is not None:
             return self.config.max_steps
         d = self.config.drone
-        return auto_step_limit(self.level.exit_x - self.level.start.x, d.forward_speed,
-                               d.action_duration)
+        return auto_step_limit(self.level.exit_x - self.level.start.x, d.cruise_speed,
+                               d.action_period)
 
     def set_noise(self, noise: NoiseConfig | dict) -> None:
         """Change the image-noise model (used by :class:`ImageNoise` and robustness runs)."""
@@ -221,7 +221,7 @@ class PassageNavEnv(gym.Env):
             z = float(self.np_random.uniform(*start.z))
         else:
             y, z = sum(start.y) / 2, sum(start.z) / 2
-        speed = self.config.drone.forward_speed
+        speed = self.config.drone.cruise_speed
         self.world.reset_drone(np.array([start.x, y, z]), np.array([speed, 0.0, 0.0]))
         self._steps = 0
         self._passed = 0
@@ -252,19 +252,27 @@ class PassageNavEnv(gym.Env):
         pos = self.world.position
         return np.array([pos[0] - w.x, pos[1] - w.passage.y, pos[2] - w.passage.z])
 
+    @property
+    def _gust_chance(self) -> float:
+        """The chance that a gust starts at an action: ``gust_probability`` is per 0.5 s
+        action at K = 1; at speed_scale K an action is 1/K as long, so gusts come as often
+        per second (the air does not know how fast the drone flies)."""
+        p, k = self.config.disturbances.gust_probability, self.config.drone.speed_scale
+        return p if k == 1.0 else 1.0 - (1.0 - p) ** (1.0 / k)
+
     def _wind(self) -> np.ndarray | None:
         d = self.config.disturbances
         if d.wind_accel <= 0:
             return None
         if self._gust_left <= 0:
-            if self.np_random.random() < d.gust_probability:
+            if self.np_random.random() < self._gust_chance:
                 ang = self.np_random.uniform(0, 2 * np.pi)
                 mag = self.np_random.uniform(0.3, 1.0) * d.wind_accel
                 self._gust = np.array([0.0, mag * np.cos(ang), mag * np.sin(ang)])
                 self._gust_left = d.gust_duration
             else:
                 self._gust[:] = 0
-        self._gust_left -= self.config.drone.action_duration
+        self._gust_left -= self.config.drone.action_period
         return self._gust
 
     def step(self, action):
@@ -279,7 +287,7 @@ class PassageNavEnv(gym.Env):
         collided, _ = self.world.fly(command_velocity(a, cfg.drone), self._wind())
         tilt = cfg.disturbances.camera_tilt_gain
         if tilt > 0:
-            accel_y = (self.world.velocity[1] - vy_before) / cfg.drone.action_duration
+            accel_y = (self.world.velocity[1] - vy_before) / cfg.drone.action_period
             self._roll = float(np.clip(tilt * accel_y, -cfg.disturbances.max_tilt,
                                        cfg.disturbances.max_tilt))
         self._steps += 1

@@ -237,13 +237,14 @@ def drone_override(drone: str | None) -> dict:
 
 def env_overrides(noise: float = 0.0, wind: float = 0.0, tilt: float = 0.0,
                   max_steps: str | None = None, flight: str = "trained",
-                  drone: str | None = None) -> dict:
+                  drone: str | None = None, speed: float | None = None) -> dict:
     """The env overrides of an evaluation's options (``passnav eval``), on top of the env the
     policy trained in: image-noise strength in [0, 1], wind and tilt, an episode step limit
     (``N``, ``"auto"`` from each corridor's length, None: the training env's), the flight
-    (:data:`FLIGHTS`: ``current`` is today's 40 Hz exact-gain physics of the sphere) and the
-    body (``drone``: None flies the policy's own). Bad values are a one-line
-    :class:`PassnavError` naming the option."""
+    (:data:`FLIGHTS`: ``current`` is today's 40 Hz exact-gain physics of the sphere), the
+    body (``drone``: None flies the policy's own) and the speed scale K (``speed``: None
+    flies the policy's own). Bad values are a one-line :class:`PassnavError` naming the
+    option."""
     from passnav.sim.drone import DroneConfig
 
     if not 0.0 <= noise <= 1.0:
@@ -264,7 +265,21 @@ def env_overrides(noise: float = 0.0, wind: float = 0.0, tilt: float = 0.0,
             raise PassnavError("--tilt: the quadrotor's camera is fixed to its body, which "
                                "tilts itself; --tilt is the sphere's stand-in for that")
         out = merge_nested(out, drone_override(drone))
-    return out
+    return merge_nested(out, speed_override(speed))
+
+
+def speed_override(speed: float | None) -> dict:
+    """The env override of ``--speed K`` (None: the policy's own K)."""
+    if speed is None:
+        return {}
+    if not 0 < speed <= 8:
+        raise PassnavError(f"--speed: expected a speed scale K in (0, 8], got {speed:g}")
+    return {"drone": {"speed_scale": float(speed)}}
+
+
+def speed_scale(env: dict) -> float:
+    """The speed scale K an env config (a dict) flies: ``drone.speed_scale``, 1 if absent."""
+    return float((env.get("drone") or {}).get("speed_scale", 1.0))
 
 
 def drone_model(env: dict) -> str:
@@ -299,13 +314,22 @@ def body_note(checkpoint: str | None, env: dict) -> dict[str, Any]:
     """Which body an evaluation flies (``model``), which one the policy trained on
     (``trained``; None for the teacher) and a note for the table: empty for a sphere pilot
     on the sphere, else e.g. "quadrotor (trained on the sphere: zero-shot)"."""
-    model = drone_model(env)
-    trained = None if checkpoint is None else drone_model(recorded_env(checkpoint)[0])
+    model, k = drone_model(env), speed_scale(env)
+    recorded = None if checkpoint is None else recorded_env(checkpoint)[0]
+    trained = None if recorded is None else drone_model(recorded)
+    trained_k = None if recorded is None else speed_scale(recorded)
     if trained is not None and trained != model:
         note = f"{model} (trained on the {trained}: zero-shot)"
     else:
         note = "" if model == "sphere" else model
-    return {"model": model, "trained": trained, "note": note}
+    if k != 1.0 or (trained_k is not None and trained_k != k):
+        pace = f"speed x{k:g}" + (f" (trained at x{trained_k:g}: zero-shot)"
+                                  if trained_k is not None and trained_k != k else "")
+        note = f"{note} · {pace}" if note else pace
+    out = {"model": model, "trained": trained, "note": note}
+    if k != 1.0 or (trained_k or 1.0) != 1.0:  # recorded in a report's meta when not 1
+        out.update(speed_scale=k, trained_speed_scale=trained_k)
+    return out
 
 
 def check_policy_matches(checkpoint: str, env_kwargs: dict) -> dict:

@@ -91,6 +91,11 @@ class DroneConfig(StrictModel):
         "exact", description="Controller gain: exact discrete first-order lag, or Euler "
         "1/response_time (the 240 Hz flight before 2026-12-15).")
     action_duration: float = Field(0.5, gt=0, description="Seconds each action is held.")
+    speed_scale: float = Field(
+        1.0, gt=0, le=8, description="K: the speeds (forward, lateral and vertical) times K, "
+        "each action held action_duration / K s, and the physics rate times K. Each action "
+        "covers the same path and an episode the same steps and frames per metre; only the "
+        "dynamics change (the accelerations needed grow as K^2). Recorded when not 1.")
     quadrotor: QuadrotorConfig = Field(
         default_factory=QuadrotorConfig,
         description="The quadrotor's airframe, rotors and controller (model quadrotor only).")
@@ -119,6 +124,8 @@ class DroneConfig(StrictModel):
         """A sphere dumps as it always did (no ``model``, no ``quadrotor``: recorded configs
         stay byte for byte); a quadrotor dumps its model, the shared fields and its own."""
         data = handler(self)
+        if self.speed_scale == 1.0:
+            data.pop("speed_scale", None)  # configs recorded before K existed stay as they were
         if self.model == "sphere":
             data.pop("model", None)
             data.pop("quadrotor", None)
@@ -127,11 +134,34 @@ class DroneConfig(StrictModel):
                 data.pop(key, None)
         return data
 
+    # -- the flight at speed_scale K: what the env, the world and the teacher read ----------
+    @property
+    def cruise_speed(self) -> float:
+        """The forward (x) speed flown, m/s: ``forward_speed * K``."""
+        return self.forward_speed * self.speed_scale
+
+    @property
+    def speed_limits(self) -> tuple[float, float]:
+        """(|v_y|, |v_z|) at action +-1, m/s: the lateral and vertical limits times K."""
+        return (self.max_lateral_speed * self.speed_scale,
+                self.max_vertical_speed * self.speed_scale)
+
+    @property
+    def action_period(self) -> float:
+        """Seconds each action is held: ``action_duration / K``."""
+        return self.action_duration / self.speed_scale
+
+    @property
+    def sim_hz(self) -> int:
+        """Physics steps per second flown: the body's ``physics_hz`` times K, so that every
+        action has the same sub-steps, and contact checks per metre, at any K."""
+        hz = self.quadrotor.physics_hz if self.model == "quadrotor" else self.physics_hz
+        return round(hz * self.speed_scale)
+
     @property
     def substeps(self) -> int:
-        """Physics steps per action."""
-        hz = self.quadrotor.physics_hz if self.model == "quadrotor" else self.physics_hz
-        return max(1, round(self.action_duration * hz))
+        """Physics steps per action (the same at any K)."""
+        return max(1, round(self.action_period * self.sim_hz))
 
     @property
     def half_extent(self) -> tuple[float, float, float]:
@@ -156,7 +186,8 @@ class DisturbanceConfig(StrictModel):
         0.0, ge=0, description="Peak gust acceleration in the y-z plane, m/s^2 (0: no wind)."
     )
     gust_probability: float = Field(
-        0.2, ge=0, le=1, description="Chance that a new gust starts at each action."
+        0.2, ge=0, le=1, description="Chance that a new gust starts at each 0.5 s action (at "
+        "speed_scale K, at each action of 0.5 / K s with 1 - (1 - p)^(1/K): as often per second)."
     )
     gust_duration: float = Field(1.0, gt=0, description="Length of a gust, s.")
     camera_tilt_gain: float = Field(
@@ -173,12 +204,11 @@ def response_gain(cfg: DroneConfig) -> float:
     """
     if cfg.response == "euler":
         return 1.0 / cfg.response_time
-    dt = 1.0 / cfg.physics_hz
+    dt = 1.0 / cfg.sim_hz
     return (1.0 - math.exp(-dt / cfg.response_time)) / dt
 
 
 def command_velocity(action: np.ndarray, cfg: DroneConfig) -> np.ndarray:
-    """Map an action (2,) in [-1, 1] (lateral, vertical) to a world velocity (3,)."""
-    return np.array(
-        [cfg.forward_speed, action[0] * cfg.max_lateral_speed, action[1] * cfg.max_vertical_speed]
-    )
+    """Map an action (2,) in [-1, 1] (lateral, vertical) to a world velocity (3,), m/s."""
+    lateral, vertical = cfg.speed_limits
+    return np.array([cfg.cruise_speed, action[0] * lateral, action[1] * vertical])

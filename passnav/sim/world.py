@@ -82,7 +82,7 @@ class World:
         self.client = pb.connect(pb.DIRECT)
         self._cid = {"physicsClientId": self.client}
         pb.setGravity(0, 0, -GRAVITY, **self._cid)
-        pb.setTimeStep(1.0 / drone.physics_hz, **self._cid)
+        pb.setTimeStep(1.0 / drone.sim_hz, **self._cid)
         self._levels: OrderedDict[str, int] = OrderedDict()
         #: each loaded body's visual shapes: (link, shape index, rgba), to hide and show it
         self._shapes: dict[int, list[tuple[int, int, tuple[float, ...]]]] = {}
@@ -92,7 +92,8 @@ class World:
         self._faces = np.zeros(0)  # x of the active level's wall faces
         self.active_body: int | None = None
         #: the quadrotor's dynamics (None: the sphere)
-        self.quad = QuadrotorDynamics(drone.quadrotor) if drone.model == "quadrotor" else None
+        self.quad = (QuadrotorDynamics(drone.quadrotor.model_copy(
+            update={"physics_hz": drone.sim_hz})) if drone.model == "quadrotor" else None)
         if self.quad is None:
             shape = pb.createCollisionShape(pb.GEOM_SPHERE, radius=drone.radius, **self._cid)
             visual = pb.createVisualShape(pb.GEOM_SPHERE, radius=drone.radius,
@@ -260,7 +261,7 @@ class World:
         if self.quad is not None:
             return self._fly_quadrotor(v_cmd, extra_accel)
         cfg = self.drone_cfg
-        dt = 1.0 / cfg.physics_hz
+        dt = 1.0 / cfg.sim_hz
         m, amax, gain = cfg.mass, cfg.max_accel, self._gain
         # Plain floats: this loop runs every sub-step, numpy would triple its cost.
         vx, vy, vz = (float(c) for c in self.velocity)
@@ -393,7 +394,7 @@ def open_loop_flight(drone: DroneConfig, seed: int, actions: int,
     """
     world = World(drone, CameraConfig())
     rng = np.random.default_rng(seed)
-    world.reset_drone(np.array([0.0, 0.0, 2.0]), np.array([drone.forward_speed, 0.0, 0.0]))
+    world.reset_drone(np.array([0.0, 0.0, 2.0]), np.array([drone.cruise_speed, 0.0, 0.0]))
     out, action, hold = [world.position], np.zeros(2), 0
     for _ in range(actions):
         if hold == 0:

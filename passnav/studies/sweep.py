@@ -68,6 +68,9 @@ class EvalCondition(StrictModel):
     drone: Literal["sphere", "quadrotor"] | None = Field(
         None, description="The body flown (default: the one the policy trained on; the "
         "teacher: the sphere).")
+    speed: float | None = Field(
+        None, gt=0, le=8, description="The speed scale K flown (drone.speed_scale; default: "
+        "the policy's own, the teacher: 1).")
     checkpoint: str = Field(FINAL, pattern=r"^[A-Za-z0-9_.-]+$", description="The "
                             "checkpoint evaluated (in the run's checkpoints/, no suffix): "
                             "final, best, or update_NNNN (a run.snapshots copy).")
@@ -446,12 +449,13 @@ def _evaluate_condition(cond: dict[str, Any], policy: Any, out: Path) -> dict[st
             **{k: cond[k] for k in ("sets", "episodes", "seed", "noise", "wind", "tilt",
                                     "max_steps")},
             **({"drone": cond["drone"]} if cond.get("drone") else {}),
+            **({"speed": cond["speed"]} if cond.get("speed") else {}),
             "condition": cond["name"], "command": "passnav sweep (eval.conditions)"}
     done = _finished_condition(cond, out, meta, policy)
     if done is not None:
         return done
     overrides = env_overrides(cond["noise"], cond["wind"], cond["tilt"], cond["max_steps"],
-                              "trained", cond.get("drone"))
+                              "trained", cond.get("drone"), cond.get("speed"))
     rows, summaries = {}, []
     for levels in cond["levels"]:  # keyed as written ({run} kept), so seeds share a key
         summary = _evaluate(policy, overrides, levels, out, cond["sets"], cond["episodes"],

@@ -4,7 +4,9 @@ It steers the drone's lateral and vertical velocity toward a target point in the
 
     action = clip((target - position) / (v_max * closing_time), -1, 1)        (2,)
 
-``closing_time`` is the time in which the commanded velocity would close the offset. At 0.5 s
+``closing_time`` is the time in which the commanded velocity would close the offset (at
+``drone.speed_scale`` K, ``closing_time / K`` with K times the speed limits: the same action
+for the same offset, so the teacher's path is the same at every K; only the flight differs). At 0.5 s
 (the historical feasibility pilot, ``TeacherConfig(closing_time=0.5)``) it saturates whenever
 the drone is more than 0.3 m off-centre, a near bang-bang law; at 1.5 s (the default) it is
 proportional over +-0.9 m, which a camera student imitates far better (docs/results.md,
@@ -90,8 +92,10 @@ class ScriptedTeacher:
         u = env.unwrapped
         d = u.config.drone
         err = self.target(env) - u.drone_position[1:3]
-        v_max = np.array([d.max_lateral_speed, d.max_vertical_speed])
-        return np.clip(err / (v_max * self.config.closing_time), -1.0, 1.0)
+        # at speed_scale K the limits are K times higher and the closing time 1/K as long:
+        # the same action for the same offset, so the teacher's path is K's for every K
+        v_max = np.array(d.speed_limits)
+        return np.clip(err / (v_max * (self.config.closing_time / d.speed_scale)), -1.0, 1.0)
 
 
 def scripted_action(env: PassageNavEnv) -> np.ndarray:
