@@ -114,3 +114,52 @@ def test_speed_options_refuse_bad_values_in_one_line(tmp_path):
                    "--speed", "0")
     one_line_error(passnav("eval", "--speed", "9", "--sets", "1", "--episodes", "1"),
                    "--speed", "9")
+
+
+def _flyability():
+    import importlib.util
+
+    from helpers import ROOT
+
+    spec = importlib.util.spec_from_file_location(
+        "speed_flyability", ROOT / "scripts" / "speed_flyability.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_the_flyability_probe_flies_the_same_episode_as_eval():
+    """scripts/speed_flyability.py watches every physics step of the quadrotor: its wrapped
+    flight must be the one ``passnav eval`` flies, contact checks included."""
+    mod = _flyability()
+    tracks = []
+    for probed in (False, True):
+        env = PassageNavEnv(str(LEVELS / "main"), config={
+            "drone": {"model": "quadrotor", "speed_scale": 4.0},
+            "disturbances": {"wind_accel": 1.0}})
+        probe = mod.Probe(env) if probed else None
+        teacher = ScriptedTeacher(mod.TEACHER)
+        env.reset(seed=11)
+        track = []
+        for _ in range(60):
+            a = teacher(env)
+            if probe is not None:
+                probe.before(command_velocity(a, env.config.drone))
+            _, _, term, trunc, info = env.step(a)
+            track.append(info["position"])
+            if term or trunc:
+                break
+        tracks.append(np.array(track))
+        env.close()
+    np.testing.assert_array_equal(tracks[0], tracks[1])
+    assert len(tracks[0]) < 60  # K = 4 with the path-invariant law: it crashes (the table's)
+
+
+def test_a_failure_is_the_dynamics_only_where_k_1_flies_it():
+    cause = _flyability().cause
+    ok, bad = {"success": True}, {"success": False, "tilted": False, "saturated": False}
+    assert cause(ok, ok) is None
+    assert cause(bad, bad) == "geometry"
+    assert cause(bad, ok) == "lag"
+    assert cause({**bad, "saturated": True}, ok) == "saturation"
+    assert cause({**bad, "saturated": True, "tilted": True}, ok) == "tilt limit"

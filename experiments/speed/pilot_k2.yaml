@@ -9,7 +9,7 @@
 # The shipped seed is picked on the runs' own validation corridors (scripts/ship_policy.py),
 # never on levels/heldout.
 #   passnav sweep --config experiments/speed/pilot_k2.yaml --out runs/pilot_k2 --workers 1
-#   passnav report experiments/speed/pilot_k2.yaml  # docs/data/speed/pilot_k2/summary.*
+#   passnav report experiments/speed/pilot_k2.yaml  # docs/data/speed_scale/pilot_k2/summary.*
 preset: dagger_quad
 base:
   env.drone.speed_scale: 2.0
@@ -25,7 +25,7 @@ eval:
        levels: [levels/main, levels/heldout]}
     - {name: k1_3x100, speed: 1.0, sets: 3, episodes: 100,
        levels: [levels/main, levels/heldout]}
-publish: docs/data/speed/pilot_k2
+publish: docs/data/speed_scale/pilot_k2
 report:
   title: the quadrotor pilot at speed x2 (DAgger, 3 x 100 a set)
   tests:  # the issue's bars (minimum over seeds)

@@ -1,0 +1,225 @@
+"""The teacher's flyability at speed scale K, and why it fails where it does (issue 39).
+
+    .venv/bin/python scripts/speed_flyability.py [--k 1 --k 2 --k 4] [--episodes 300]
+        [--out docs/data/speed_scale/flyability_causes]
+
+Flies the dagger_pilot preset's scripted teacher (the one every DAgger pilot learns from; its
+closing time is 1.5 s / K, so it gives the same action for the same offset at every K) on
+the sphere and the quadrotor, on ``levels/main`` and ``levels/heldout``, calm and with wind
+gusts of 1.0 m/s^2: the episodes of ``passnav eval --teacher`` (episode k reset with seed k,
+three sets of 100). K multiplies the speeds and divides the action period, so every K flies
+the same path per action: a failure at K > 1 of an episode the teacher flies at K = 1 is the
+dynamics'. Each such failure is put down to the first of these that held in its last four
+actions (the same path at every K, 0.8 m of corridor):
+
+- ``tilt limit``: the quadrotor's roll or pitch within 2 % of its limit (simple_flight's
+  pi / 5.5) at a physics step;
+- ``saturation``: a rotor command at 0 or 1 (quadrotor), or the sphere's acceleration at its
+  ``max_accel`` (its one limit) at the start of an action;
+- ``lag``: neither: the body follows the command within its limits, too slowly for the
+  path (the velocity error at the action's end is reported);
+
+and a failure of an episode that fails at K = 1 too is ``geometry`` (the corridor or the
+teacher's law, not the speed). Writes ``causes.csv`` / ``causes.json`` (per body, K, wind and
+level set: success per set, mean and std, the failures by cause, the median velocity error
+and largest tilt) and ``flyability.png`` (success against K) into ``--out``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import json
+import math
+import sys
+from collections import Counter
+from pathlib import Path
+
+import numpy as np
+
+from passnav.core.files import atomic_write_bytes
+from passnav.evaluation.evaluate import env_overrides
+from passnav.levels.model import discover_levels
+from passnav.teachers.scripted import ScriptedTeacher
+
+TEACHER = {"closing_time": 1.5, "lookahead": "blend", "blend_distance": 1.0}  # dagger_pilot's
+LEVEL_SETS = ("levels/main", "levels/heldout")
+BODIES = ("sphere", "quadrotor")
+WINDS = (0.0, 1.0)
+TAIL_ACTIONS = 4  # the last actions a failure's cause is read from
+TILT_NEAR = 0.98  # a tilt at this share of the limit counts as at the limit
+CAUSES = ("tilt limit", "saturation", "lag", "geometry")
+
+
+class Probe:
+    """Per physics step of the quadrotor (its ``fly`` wrapped, with the same contact checks)
+    or per action of the sphere: whether a limit was reached during the current action."""
+
+    def __init__(self, env):
+        self.u = env.unwrapped
+        self.world = self.u.world
+        self.tilted = self.saturated = False
+        quad = self.world.quad
+        if quad is not None:
+            self.limit = quad.cfg.max_tilt * TILT_NEAR
+            fly, every = quad.fly, quad.cfg.contact_every
+
+            def stepwise(v_cmd, steps, wind=None, each=None):
+                hit, k = [], 0
+
+                def check(pos, q) -> bool:
+                    hit.append(each(pos, q))
+                    return hit[-1]
+
+                for k in range(1, steps + 1):  # one step at a time, the same contact checks
+                    fly(v_cmd, 1, wind, check if each and (k % every == 0 or k == steps)
+                        else None)
+                    roll, pitch, _ = quad.attitude
+                    self.tilted |= max(abs(roll), abs(pitch)) >= self.limit
+                    self.saturated |= any(o <= 0.0 or o >= 1.0 for o in quad.outputs)
+                    if hit and hit[-1]:
+                        break
+                return k
+
+            quad.fly = stepwise
+
+    def before(self, v_cmd: np.ndarray) -> None:
+        """Called with the action's velocity command (3,) before it is flown."""
+        self.tilted = self.saturated = False
+        if self.world.quad is None:  # the sphere: its first sub-step has the largest error
+            d = self.u.config.drone
+            err = np.abs(v_cmd[1:] - self.world.velocity[1:]).max()
+            self.saturated = err * self.world._gain > d.max_accel
+
+
+def fly(body: str, k: float, wind: float, levels: str, episodes: int,
+        teacher_cfg: dict) -> list[dict]:
+    """Per episode: success, and for the last actions the limits reached and the velocity
+    error |v_cmd - v| (lateral, vertical) at each action's end, m/s."""
+    from passnav.envs.passage_nav import PassageNavEnv
+    from passnav.sim.drone import command_velocity
+
+    discover_levels(levels)
+    env = PassageNavEnv(level=[levels], **env_overrides(wind=wind, drone=body, speed=k))
+    teacher, probe = ScriptedTeacher(teacher_cfg), Probe(env)
+    out = []
+    try:
+        for ep in range(episodes):
+            env.reset(seed=ep)
+            tail, tilt, errs = [], 0.0, []
+            while True:
+                a = teacher(env)
+                v_cmd = command_velocity(np.clip(a, -1, 1), env.config.drone)
+                probe.before(v_cmd)
+                _, _, term, trunc, info = env.step(a)
+                tilt = max(tilt, float(np.abs(info["attitude"][:2]).max()))
+                errs.append(float(np.abs(v_cmd[1:] - info["velocity"][1:]).max()))
+                tail = [*tail[-(TAIL_ACTIONS - 1):], (probe.tilted, probe.saturated)]
+                if term or trunc:
+                    break
+            out.append({"success": bool(info["is_success"]), "tilted": any(t for t, _ in tail),
+                        "saturated": any(s for _, s in tail), "max_tilt_deg": math.degrees(tilt),
+                        "tail_error": max(errs[-TAIL_ACTIONS:])})
+    finally:
+        env.close()
+    return out
+
+
+def cause(ep: dict, at_k1: dict) -> str | None:
+    if ep["success"]:
+        return None
+    if not at_k1["success"]:
+        return "geometry"
+    return "tilt limit" if ep["tilted"] else "saturation" if ep["saturated"] else "lag"
+
+
+def table(ks: list[float], episodes: int, sets: int, teacher_cfg: dict,
+          bodies=BODIES) -> list[dict]:
+    rows = []
+    for body in bodies:
+        for wind in WINDS:
+            for levels in LEVEL_SETS:
+                flights = {k: fly(body, k, wind, levels, episodes, teacher_cfg)
+                           for k in sorted({1.0, *ks})}
+                for k in ks:
+                    eps = flights[k]
+                    per_set = [float(np.mean([e["success"] for e in chunk]))
+                               for chunk in np.array_split(np.array(eps, dtype=object), sets)]
+                    causes = Counter(c for e, e1 in zip(eps, flights[1.0], strict=True)
+                                     if (c := cause(e, e1)) is not None)
+                    failed = [e for e in eps if not e["success"]]
+                    rows.append({
+                        "body": body, "k": k, "wind": wind, "levels": levels,
+                        "episodes": episodes, "success_mean": round(float(np.mean(per_set)), 4),
+                        "success_std": round(float(np.std(per_set)), 4),
+                        "failed": len(failed), **{c: causes.get(c, 0) for c in CAUSES},
+                        "max_tilt_deg_median": round(float(np.median(
+                            [e["max_tilt_deg"] for e in eps])), 1),
+                        "failed_tail_error_median": round(float(np.median(
+                            [e["tail_error"] for e in failed])), 3) if failed else None})
+                    print(json.dumps(rows[-1]), flush=True)
+    return rows
+
+
+def figure(rows: list[dict], ks: list[float]) -> bytes:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
+    for ax, levels in zip(axes, LEVEL_SETS, strict=True):
+        for body, colour in zip(BODIES, ("tab:orange", "tab:blue"), strict=True):
+            if not any(r["body"] == body for r in rows):
+                continue
+            for wind, style in zip(WINDS, ("-", "--"), strict=True):
+                pts = [r for r in rows if (r["body"], r["wind"], r["levels"]) == (body, wind, levels)]
+                ax.errorbar([r["k"] for r in pts], [r["success_mean"] for r in pts],
+                            yerr=[r["success_std"] for r in pts], color=colour, ls=style,
+                            marker="o", capsize=3,
+                            label=f"{body}, {'wind 1.0' if wind else 'calm'}")
+        ax.set_xscale("log", base=2)
+        ax.set_xticks(ks, [f"{k:g}" for k in ks])
+        ax.set_xlabel("speed scale K (0.4 K m/s forward)")
+        ax.set_title(f"the teacher on {levels}")
+        ax.set_ylim(-0.02, 1.02)
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel("success (3 x 100, mean ± std over sets)")
+    axes[0].legend(fontsize=8, loc="lower left")
+    fig.tight_layout()
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=110)
+    plt.close(fig)
+    return buf.getvalue()
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--k", type=float, action="append", help="speed scales (default 1 2 4)")
+    ap.add_argument("--body", choices=BODIES, action="append", help="default: both")
+    ap.add_argument("--episodes", type=int, default=300)
+    ap.add_argument("--sets", type=int, default=3)
+    ap.add_argument("--closing-time", type=float, default=TEACHER["closing_time"],
+                    help="the teacher's closing time at K = 1, s (flown as this / K)")
+    ap.add_argument("--out", type=Path, default=Path("docs/data/speed_scale/flyability_causes"))
+    args = ap.parse_args(argv)
+    ks = sorted(args.k or [1.0, 2.0, 4.0])
+    teacher_cfg = {**TEACHER, "closing_time": args.closing_time}
+    rows = table(ks, args.episodes, args.sets, teacher_cfg, tuple(args.body or BODIES))
+    buf = io.StringIO()
+    writer = csv.DictWriter(buf, fieldnames=list(rows[0]))
+    writer.writeheader()
+    writer.writerows(rows)
+    command = "python scripts/speed_flyability.py " + " ".join(sys.argv[1:] if argv is None else argv)
+    atomic_write_bytes(args.out / "causes.csv", buf.getvalue().encode())
+    atomic_write_bytes(args.out / "causes.json", json.dumps(
+        {"command": command, "teacher": teacher_cfg, "tail_actions": TAIL_ACTIONS,
+         "rows": rows}, indent=1).encode())
+    atomic_write_bytes(args.out / "flyability.png", figure(rows, ks))
+    print(f"wrote {args.out}/causes.csv, causes.json, flyability.png")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
