@@ -70,12 +70,12 @@ def test_the_committed_summary_holds_the_screen_s_pilots():
 
 
 def test_merged_per_level_weights_by_episodes():
-    from passnav.studies.tables import _merge_per_level
+    from passnav.rl.run_record import merge_per_level
 
     a = {"x": {"episodes": 1, "success": 1.0, "failed_after_passages": {}}}
     b = {"x": {"episodes": 3, "success": 0.0, "failed_after_passages": {"2": 3}},
          "y": {"episodes": 2, "success": 0.5, "failed_after_passages": {"0": 1}}}
-    got = _merge_per_level([a, b])
+    got = merge_per_level([a, b])
     assert got == {"x": {"episodes": 4, "success": 0.25, "failed_after_passages": {"2": 3}},
                    "y": {"episodes": 2, "success": 0.5, "failed_after_passages": {"0": 1}}}
 

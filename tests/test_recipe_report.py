@@ -5,6 +5,7 @@ is the minimum over seeds."""
 
 from __future__ import annotations
 
+import importlib.util
 import json
 import math
 import shutil
@@ -73,22 +74,51 @@ def test_the_pilot_summary_is_rebuilt_from_the_committed_seeds():
             assert r[f"{test}_sets"] >= 3
 
 
-def test_the_report_reads_a_study_s_files_as_the_old_script_s(tmp_path):
-    """A seed written by `passnav sweep` (experiments/dagger/confirm.yaml: eval_wind_tilt_*,
-    one eval_noise_* per noise level) gives the report the row that the shell script's files
-    (wind_tilt_*, noise_*/robustness.json) give."""
+def test_the_converter_turns_the_old_script_s_files_into_the_study_s(tmp_path):
+    """scripts/convert_run_folders.py: a seed of the shell script's layout (wind_tilt_*,
+    noise_*/robustness.json, snapshots/NAME_SET.json, SET_per_level.json) becomes one of
+    `passnav sweep`'s (one eval_NAME.json per condition), with the same row; twice is once."""
+    convert = _converter()
     spec, conditions = _study(PILOT_STUDY)
-    old = tmp_path / "old" / "s2025"
-    shutil.copytree(PILOT / "s2025", old)
-    new = tmp_path / "new" / "s2025"
-    shutil.copytree(old, new, ignore=shutil.ignore_patterns("noise_*", "wind_tilt_*"))
-    (new / "eval_wind_tilt_3x100.json").write_bytes((old / "wind_tilt_3x100.json").read_bytes())
-    robustness = json.loads((old / "noise_3x100" / "robustness.json").read_text())
-    for r in robustness["results"]:
-        ev = {"meta": {**robustness.get("meta", {}), "noise": r["noise"]}, "results": [r]}
-        (new / f"eval_noise_{r['noise']:g}_3x100.json").write_text(json.dumps(ev))
-    assert rows(spec, new.parent, conditions) == rows(spec, old.parent, conditions)
-    assert rows(spec, new.parent, conditions)[0]["noise_0.15_sets"] == 3
+    new = PILOT / "s2025"
+    old = tmp_path / "pilot" / "s2025"
+    shutil.copytree(new, old, ignore=shutil.ignore_patterns("eval_noise_*", "eval_wind_*"))
+    (old / "wind_tilt_3x100.json").write_bytes((new / "eval_wind_tilt_3x100.json").read_bytes())
+    noise = [json.loads((new / f"eval_noise_{n}_3x100.json").read_text())
+             for n in ("0.05", "0.1", "0.15")]
+    (old / "noise_3x100").mkdir(exist_ok=True)
+    (old / "noise_3x100" / "robustness.json").write_text(json.dumps(
+        {"meta": noise[0]["meta"], "results": [ev["results"][0] for ev in noise]}))
+    ev = json.loads((old / "eval_10x100.json").read_text())
+    held = next(r for r in ev["results"] if r["levels"] == "levels/heldout")
+    (old / "heldout_per_level.json").write_text(json.dumps(
+        {"levels": [{"level": k, **v} for k, v in held.pop("per_level").items()]}))
+    held["per_level"] = {}
+    (old / "eval_10x100.json").write_text(json.dumps(ev))
+    done = [p for name, cond in conditions.items()
+            for p in convert.convert_condition(old, name, cond)]
+    done += convert.merge_per_level(old, [old / "eval_10x100.json"])
+    assert {p.name for p in done} == {"robustness.json", "heldout_per_level.json"}
+    assert (old / "eval_wind_tilt_3x100.json").is_file() and not (old / "wind_tilt_3x100.json").exists()
+    assert rows(spec, old.parent, conditions) == rows(spec, PILOT, conditions)[1:2]
+    assert not [p for name, cond in conditions.items()
+                for p in convert.convert_condition(old, name, cond)]
+
+
+def _converter():
+    spec = importlib.util.spec_from_file_location(
+        "convert_run_folders", ROOT / "scripts" / "convert_run_folders.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_no_committed_run_folder_holds_an_older_layout():
+    """Every study reads one layout (eval_NAME.json): the committed folders were converted."""
+    old = [p for base in ("docs/data", "policies") for pattern in
+           ("**/snapshots/*.json", "**/*_per_level.json", "**/noise_*x100/robustness.json")
+           for p in (ROOT / base).glob(pattern)]
+    assert not old, old
 
 
 @pytest.mark.parametrize("study, data", [(RECIPE, DATA), (PILOT_STUDY, PILOT)])

@@ -19,7 +19,7 @@ PACKAGE = Path(__file__).resolve().parent.parent / "passnav"
 RUN_FILE_NAMES = {rf.CONFIG, rf.METRICS, rf.CURVES, rf.TRAIN_TIME, rf.RESULT, rf.TEACHER_CHECK,
                   rf.CURRICULUM_STATE, rf.CHECKPOINTS, rf.RUN_STATE, rf.REPLAY_BUFFER,
                   rf.LEVEL_CACHE, rf.TENSORBOARD, rf.LEGACY_DATASET, rf.LEGACY_SB3_UPDATE,
-                  rf.LEGACY_SB3_BEST, rf.LEGACY_ROBUSTNESS, "final.pt", "last.pt", "best.pt",
+                  rf.LEGACY_SB3_BEST, "final.pt", "last.pt", "best.pt",
                   "final.zip", "last.zip", "best.zip", rf.LAST, rf.BEST, rf.FINAL,
                   rf.EVAL_PREFIX}
 #: The module that owns them.
@@ -125,8 +125,4 @@ def test_published_files_and_snapshots(tmp_path):
         "config.yaml", "metrics.csv", "eval_noise.csv", "eval_noise.json"]
     assert rf.snapshot_name(12) == "update_0012" and rf.snapshot_update("update_0012") == 12
     assert rf.snapshot_update(rf.FINAL) is None
-    assert [p.relative_to(tmp_path).as_posix() for p in
-            folder.evaluation_files("noise_0.1", "levels/heldout", 10)] == [
-        "eval_noise_0.1.json", "noise_0.1.json", "snapshots/noise_0.1_heldout.json",
-        "noise_10x100/robustness.json"]
-    assert len(folder.evaluation_files("main", "levels/heldout")) == 3
+    assert folder.eval_files() == {"noise": tmp_path / "eval_noise.json"}

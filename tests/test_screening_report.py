@@ -40,7 +40,7 @@ def test_summary_is_rebuilt_from_the_committed_runs(monkeypatch):
         if r is not control:
             assert math.isclose(r["heldout_vs_control"],
                                 r["heldout_success"] - control["heldout_success"])
-        assert "heldout_success_by_walls" in r  # the control's from heldout_per_level.json
+        assert "heldout_success_by_walls" in r  # the control's: scripts/per_level_failures.py's, converted
 
 
 def test_passnav_report_rewrites_the_committed_screening_byte_for_byte(tmp_path):

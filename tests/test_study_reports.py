@@ -14,6 +14,7 @@ from helpers import ROOT, passnav
 from typer.testing import CliRunner
 
 from passnav.cli import app
+from passnav.rl.run_record import RunRecord
 from passnav.studies.sweep import load_report
 from passnav.studies.tables import ReportSpec, ReportTest, rows, select
 
@@ -62,7 +63,7 @@ def test_a_test_joins_the_files_and_takes_the_first_episodes():
     assert single["main_300_std"] == pytest.approx(main["success"]["std"])
     # more episodes than a folder holds: no figure
     test = ReportTest(name="m", eval="all:levels/main", episodes=400)
-    assert select(ROOT / "docs/data/recipe/control_s2024", test, {},
+    assert select(RunRecord.read(ROOT / "docs/data/recipe/control_s2024"), test,
                   {"all": ["eval_3x100.json"]}) is None
 
 

@@ -16,9 +16,10 @@ from typer.testing import CliRunner
 
 from passnav.cli import app
 from passnav.core.files import read_yaml
+from passnav.rl.run_record import RunRecord
 from passnav.studies.compare import aggregate
 from passnav.studies.sweep import load_report
-from passnav.studies.tables import compare_results, pooled_rollout, rows, update_work
+from passnav.studies.tables import compare_results, rows, update_work
 
 DATA = ROOT / "docs" / "data" / "table2_100k"
 RESULTS = sorted((DATA / "per_run").glob("*/*/result.json"))
@@ -91,7 +92,8 @@ def test_the_table_pools_the_rollouts_and_states_the_update_work():
     metrics = [{"global_step": "74000", "episodes": "10", "success_rate": "1.0"},
                {"global_step": "80000", "episodes": "30", "success_rate": "0.1"},
                {"global_step": "100000", "episodes": "10", "success_rate": "0.6"}]
-    assert pooled_rollout(metrics, 75_000, 100_000) == (pytest.approx(0.225), 40)
+    record = RunRecord(ROOT, "r", 1, None, {}, metrics, {}, None)
+    assert record.pooled_rollout(75_000, 100_000) == (pytest.approx(0.225), 40)
     sac = {"algo": "sac", "offpolicy": {"batch_size": 64, "train_freq": 2, "gradient_steps": 1}}
     assert update_work(sac) == 32
     assert update_work({"algo": "ppo", "ppo": {"n_epochs": 30}}) == 30

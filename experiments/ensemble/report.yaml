@@ -26,7 +26,8 @@ report:
     - {name: noise_0.15, eval: "noise:levels/main", noise: 0.15, episodes: 100}
   sources:
     - {row: "final, alone", runs: ["docs/data/recipe/control_s*"],
-       files: {all: [eval_3x100.json], noise: [noise_3x100/robustness.json]}}
+       files: {all: [eval_3x100.json], noise: [eval_noise_0.05_3x100.json, eval_noise_0.1_3x100.json,
+                                                eval_noise_0.15_3x100.json]}}
     - {row: "final, alone", runs: [docs/data/ensemble], seed: 2027,
        files: {all: [final_s2027.json, final_s2027_sets23.json]}}
     - {row: "best.pt", runs: [docs/data/best_checkpoint], seed: 2025,

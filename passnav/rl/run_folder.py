@@ -215,23 +215,11 @@ class RunFolder:
         """A sweep condition's report as JSON: ``RUN/eval_NAME.json``."""
         return self.root / f"{EVAL_PREFIX}{name}.json"
 
-    def evaluation_files(self, name: str, levels: str, noise_sets: int | None = None
-                         ) -> list[Path]:
-        """Where the run may hold its evaluation ``NAME`` of ``levels``, in the order read:
-        ``eval_NAME.json`` (``passnav sweep``), then what runs made before 2026-12-17 by the
-        shell scripts the studies replaced hold: ``NAME.json``, ``snapshots/NAME_SET.json``
-        and, for a noise condition of ``noise_sets`` sets, ``noise_SETSx100/robustness.json``
-        (``passnav noise-test``); read so the committed tables regenerate."""
-        out = [self.eval_file(name), self.root / f"{name}.json",
-               self.root / "snapshots" / f"{name}_{Path(levels).name}.json"]
-        if noise_sets is not None:
-            out.append(self.root / f"noise_{noise_sets}x100" / LEGACY_ROBUSTNESS)
-        return out
-
-    def legacy_per_level(self, levels: str) -> Path:
-        """``SET_per_level.json`` (scripts/per_level_failures.py, before 2026-12-17): per
-        corridor figures an older evaluation lacks."""
-        return self.root / f"{Path(levels).name}_per_level.json"
+    def eval_files(self) -> dict[str, Path]:
+        """Every evaluation report of the run as JSON, in name order: ``{NAME:
+        RUN/eval_NAME.json}``."""
+        return {p.name[len(EVAL_PREFIX):-len(".json")]: p
+                for p in sorted(self.root.glob(f"{EVAL_PREFIX}*.json"))}
 
     def published_files(self) -> list[Path]:
         """The files a study publishes of this run: :data:`PUBLISHED` and its ``eval_*``
@@ -299,9 +287,6 @@ class RunFolder:
             raise CheckpointError(f"{path}: not a run state ({exc})") from None
 
 
-#: ``passnav noise-test``'s report in a run folder of before 2026-12-17: its results are
-#: per noise level (see :meth:`RunFolder.evaluation_files`).
-LEGACY_ROBUSTNESS = "robustness.json"
 #: SB3 runs before 2026-12-17: the update count and the best evaluation, in ``checkpoints/``.
 LEGACY_SB3_UPDATE = "last_update.txt"
 LEGACY_SB3_BEST = "best_eval.json"

@@ -14,10 +14,7 @@ reads every run folder of the study's ``publish`` directory and writes there::
                   for an evaluation study (rows of policy: or teacher:)
 
 Each figure is a deterministic evaluation, the mean over its sets. A run folder holds a test
-as ``eval_CONDITION.json`` (``passnav sweep``); runs made by the shell scripts the studies
-replaced hold it as ``CONDITION.json``, ``snapshots/CONDITION_SET.json`` or, for a
-noise condition, ``noise_SETSx100/robustness.json`` (``passnav noise-test``), and are read
-too, so the committed tables regenerate from the committed files.
+as ``eval_CONDITION.json``, read through its record (:class:`passnav.rl.run_record.RunRecord`).
 
 A table may also hold rows from outside the study (``sources:``: other studies' published
 runs, shipped policies, a teacher's evaluation), each from the evaluation files it names,
@@ -29,20 +26,17 @@ printed and drawn beside. A report of sources alone is a YAML of ``publish:`` an
 
 from __future__ import annotations
 
-import csv
 import itertools
-import json
 import math
-import re
 from pathlib import Path
 from typing import Any, Literal
 
-import numpy as np
 from pydantic import Field, model_validator
 
 from passnav.core.errors import PassnavError
 from passnav.core.models import StrictModel
-from passnav.rl.run_folder import FINAL, LEGACY_ROBUSTNESS, RunFolder, snapshot_update
+from passnav.rl.run_folder import FINAL, RunFolder, snapshot_update
+from passnav.rl.run_record import Figures, RunRecord, join, name_seed, read_results, same_levels
 
 
 class ReportTest(StrictModel):
@@ -82,10 +76,6 @@ class ReportReference(StrictModel):
     row: str = Field(description="The row's name, e.g. 'paper (Table 3)'.")
     values: dict[str, float] = Field(min_length=1, description="Per test name (or "
                                      "final_rollout_success): the figure.")
-
-
-#: The figures besides success a report can tabulate (``metrics:``).
-METRICS = ("collision", "timeout", "length", "reward")
 
 
 class ReportSpec(StrictModel):
@@ -147,28 +137,17 @@ class ReportSpec(StrictModel):
         return {c for src in self.sources for c in src.files}
 
 
-def _run_folders(data: Path, names: set[str] | None = None) -> list[tuple[Path, str, int]]:
-    """``(folder, row name, seed)`` of each run folder (``NAME_sSEED`` or ``sSEED``), in name
+def _run_folders(data: Path, names: set[str] | None = None) -> list[RunRecord]:
+    """The record of each run folder of ``data`` (``NAME_sSEED`` or ``sSEED``), in name
     order; ``names``: only these folders (a study's own runs in a shared directory)."""
-    out = []
-    for run in sorted(p for p in data.glob("*s[0-9]*") if p.is_dir()
-                      and (names is None or p.name in names)):
-        name, seed = _name_seed(run.name)
-        if seed is not None:
-            out.append((run, name, seed))
-    return out
+    runs = sorted(p for p in data.glob("*s[0-9]*") if p.is_dir()
+                  and (names is None or p.name in names))
+    return [RunRecord.read(run) for run in runs if name_seed(run.name)[1] is not None]
 
 
-def _name_seed(folder: str) -> tuple[str, int | None]:
-    """``(NAME, SEED)`` of a run folder named ``NAME_sSEED`` or ``sSEED``; else ``(folder,
-    None)``."""
-    m = re.fullmatch(r"(.*?)_?s(\d+)", folder)
-    return (m.group(1), int(m.group(2))) if m else (folder, None)
-
-
-def _source_folders(source: ReportSource) -> list[tuple[Path, str, int | None]]:
-    """``(folder, row name, seed)`` of a source's folders, pattern by pattern, each in name
-    order; the seed from ``NAME_sSEED`` or ``sSEED``, else the source's."""
+def _source_folders(source: ReportSource) -> list[RunRecord]:
+    """The records of a source's folders, pattern by pattern, each in name order: the row
+    named by ``source.row``, the seed from ``NAME_sSEED`` or ``sSEED``, else the source's."""
     out = []
     for pattern in source.runs:
         folders = (sorted(p for p in Path().glob(pattern) if p.is_dir())
@@ -176,143 +155,30 @@ def _source_folders(source: ReportSource) -> list[tuple[Path, str, int | None]]:
         for run in folders:
             if not run.is_dir():
                 raise PassnavError(f"report.sources {source.row}: {run}: no such directory")
-            name, seed = _name_seed(run.name)
-            out.append((run, source.row.format(name=name), source.seed if seed is None else seed))
+            name, seed = name_seed(run.name)
+            out.append(RunRecord.read(run, source.row.format(name=name),
+                                      source.seed if seed is None else seed))
     return out
 
 
-def _results(path: Path) -> list[dict]:
-    """The results of an evaluation file: ``passnav eval`` / ``robustness`` JSON as they are;
-    a sweep or compare ``result.json`` as one result per level set (mean and std only)."""
-    data = json.loads(path.read_text())
-    if "results" in data:
-        return data["results"]
-    keys = {"collision": "collision_rate", "timeout": "timeout_rate", "length": "length",
-            "reward": "reward"}  # a METRICS figure -> its result.json key
-    return [{"levels": key.split(":", 1)[-1], "sets": ev.get("sets", 1),
-             "success": {"mean": ev["success_rate"],
-                         "std": ev.get("success_std_over_sets", math.nan)},
-             **{m: {"mean": ev[k]} for m, k in keys.items() if k in ev}}
-            for key, ev in data.get("eval", {}).items()]
-
-
-def find_result(run: Path, evaluation: str, conditions: dict[str, dict]) -> dict | None:
-    """The evaluation ``CONDITION:LEVELS`` of a run folder (a result of its report JSON), or
-    None; see the module docstring for the files read."""
-    name, levels = evaluation.split(":", 1)
-    cond = conditions.get(name, {})
-    noise_sets = cond.get("sets", 1) if cond.get("noise") else None
-    for path in RunFolder(run).evaluation_files(name, levels, noise_sets):
-        if not path.is_file():
-            continue
-        for result in json.loads(path.read_text())["results"]:
-            if not same_levels(result.get("levels", ""), levels):
-                continue
-            if path.name == LEGACY_ROBUSTNESS and result.get("noise") != cond.get("noise"):
-                continue
-            return result
-    return None
-
-
-def same_levels(flown: str, named: str) -> bool:
-    """Whether a result's level set ``flown`` is the test's ``named`` one; a study's own set
-    ``{sweep}/levels/NAME`` is flown as ``SWEEP_OUT/levels/NAME``, a run's own
-    ``{run}/levels/NAME`` (e.g. a DAgger run's training corridors) as ``RUN/levels/NAME``."""
-    for placeholder in ("{sweep}", "{run}"):
-        if named.startswith(placeholder + "/"):
-            return flown.endswith(named.removeprefix(placeholder))
-    return flown == named
-
-
-def _value(result: dict, key: str) -> float | None:
-    v = result.get(key)
-    return v["mean"] if isinstance(v, dict) else v
-
-
-def _chunks(result: dict) -> list[dict] | None:
-    """A result's blocks of episodes in order: its sets (``passnav eval``), or the whole
-    result as one block (an ensemble's file: one success over N episodes); None when only
-    the mean is known (a result.json)."""
-    if "per_set" in result:
-        return [{"episodes": result["episodes_per_set"], **s} for s in result["per_set"]]
-    if isinstance(result.get("success"), (int, float)):
-        return [{"episodes": result["episodes"],
-                 **{k: result[k] for k in ("success", *METRICS) if k in result}}]
-    return None
-
-
-def _merge_per_level(parts: list[dict]) -> dict:
-    """Per-corridor figures of several evaluations of the same corridors, as one."""
-    out: dict[str, dict] = {}
-    for part in parts:
-        for name, lv in part.items():
-            o = out.setdefault(name, {"episodes": 0, "wins": 0.0, "failed_after_passages": {}})
-            o["episodes"] += lv["episodes"]
-            o["wins"] += lv["success"] * lv["episodes"]
-            for k, n in lv.get("failed_after_passages", {}).items():
-                o["failed_after_passages"][k] = o["failed_after_passages"].get(k, 0) + n
-    return {name: {"episodes": o["episodes"], "success": o["wins"] / o["episodes"],
-                   "failed_after_passages": o["failed_after_passages"]}
-            for name, o in sorted(out.items())}
-
-
-def select(run: Path, test: ReportTest, conditions: dict[str, dict],
-           files: dict[str, list[str]] | None = None) -> dict | None:
-    """A test's figures in a run folder, or None: ``success``, ``std`` (over sets; NaN where
-    the blocks differ in size), ``sets``, ``levels``, ``per_level`` (None when unknown) and
-    each of :data:`METRICS` found. The study's own files (:func:`find_result`), or the
-    source's ``files`` of the test's condition joined in order; then the first
-    ``test.episodes`` episodes."""
+def select(record: RunRecord, test: ReportTest,
+           files: dict[str, list[str]] | None = None) -> Figures | None:
+    """A test's figures in a run's record, or None: its evaluation ``CONDITION:LEVELS``, or
+    the source's ``files`` of the test's condition joined in order (at the test's
+    ``noise``); then the first ``test.episodes`` episodes (:func:`join`)."""
     name, levels = test.eval.split(":", 1)
     if files and name in files:
         found = []
         for f in files[name]:
-            path = run / f
+            path = record.root / f
             if not path.is_file():
                 return None
-            found += [r for r in _results(path) if same_levels(r.get("levels", ""), levels)
+            found += [r for r in read_results(path) if same_levels(r.get("levels", ""), levels)
                       and (r.get("noise") or 0.0) == (test.noise or 0.0)]
     else:
-        one = find_result(run, test.eval, conditions)
+        one = record.evaluation(name, levels)
         found = [] if one is None else [one]
-    if not found:
-        return None
-    if len(found) == 1 and test.episodes is None:  # a result as it is (the committed tables)
-        r = found[0]
-        std = r["success"]["std"] if isinstance(r["success"], dict) else 0.0  # one block
-        return {"success": _value(r, "success"), "std": std, "sets": r.get("sets", 1),
-                "levels": r["levels"],
-                "per_level": r.get("per_level") or _legacy_per_level(run, r["levels"]),
-                **{m: _value(r, m) for m in METRICS if _value(r, m) is not None}}
-    want = test.episodes or math.inf
-    blocks: list[dict] = []
-    whole: list[dict | None] = []  # the per-corridor figures of each result taken whole
-    episodes = 0
-    for r in found:
-        if episodes >= want:
-            break
-        chunks = _chunks(r)
-        if chunks is None:
-            return None  # a mean alone does not join nor split
-        take = []
-        for c in chunks:
-            if episodes >= want:
-                break
-            take.append(c)
-            episodes += c["episodes"]
-        blocks += take
-        whole.append(r.get("per_level") if len(take) == len(chunks) else None)
-    if test.episodes is not None and episodes != test.episodes:
-        return None  # fewer episodes than asked, or not on a block's end
-    same = len({c["episodes"] for c in blocks}) == 1  # alike sets: their std, as evaluate's
-    out = {"success": sum(c["success"] * c["episodes"] for c in blocks) / episodes,
-           "std": float(np.std([c["success"] for c in blocks])) if same else math.nan,
-           "sets": len(blocks), "levels": levels,
-           "per_level": _merge_per_level(whole) if whole and all(whole) else None}
-    for m in METRICS:
-        if all(m in c for c in blocks):
-            out[m] = sum(c[m] * c["episodes"] for c in blocks) / episodes
-    return out
+    return join(found, levels, test.episodes)
 
 
 def weak_corridors(per_level: dict, below: float = 0.8) -> dict:
@@ -333,15 +199,10 @@ def rows(spec: ReportSpec, data: Path | None, conditions: dict[str, dict],
     the sources' folders): success mean/std and sets per test, steps, the breakdowns, the
     training cost and the success over training."""
     snapshots = _snapshot_conditions(spec, conditions)
-    out = []
-    folders = [(run, name, seed, None) for run, name, seed in
-               (_run_folders(data, names) if data is not None else [])]
-    folders += [(run, name, seed, src) for src in spec.sources
-                for run, name, seed in _source_folders(src)]
-    for run, name, seed, src in folders:
-        row = _row(spec, run, name, seed, conditions, src, snapshots)
-        if row is not None:
-            out.append(row)
+    records = [(r, None) for r in (_run_folders(data, names) if data is not None else [])]
+    records += [(r, src) for src in spec.sources for r in _source_folders(src)]
+    out = [row for record, src in records
+           if (row := _row(spec, record, src, snapshots)) is not None]
     if spec.baseline is not None:
         base = {r["seed"]: r for r in out if r["name"] == spec.baseline}
         for r in out:
@@ -352,63 +213,56 @@ def rows(spec: ReportSpec, data: Path | None, conditions: dict[str, dict],
     return out
 
 
-def _row(spec: ReportSpec, run: Path, name: str, seed: int | None,
-         conditions: dict[str, dict], src: ReportSource | None,
-         snapshots: list[tuple[int, str]]) -> dict[str, Any] | None:
-    """One run folder's row, or None when it holds no test."""
+def _row(spec: ReportSpec, record: RunRecord, src: ReportSource | None,
+         snapshots: list[tuple[int, str, str]]) -> dict[str, Any] | None:
+    """One run's row, or None when it holds no test."""
     from passnav.evaluation.breakdown import (
         success_by_narrowest_passage,
         success_by_shade_pattern,
         success_by_walls,
     )
 
-    row: dict[str, Any] = {"name": name, "seed": seed}
+    row: dict[str, Any] = {"name": record.name, "seed": record.seed}
     if src is not None:
-        row["folder"] = run.as_posix()
-    folder = RunFolder(run)
-    steps_at: dict[int, int] = {}  # update -> env steps after it
-    metrics: list[dict[str, str]] = []
-    if folder.metrics.is_file():
-        with folder.metrics.open(newline="") as f:
-            metrics = list(csv.DictReader(f))
-        steps_at = {int(m["update"]): int(float(m["global_step"])) for m in metrics}
+        row["folder"] = record.root.as_posix()
+    metrics, steps_at = record.metrics, record.steps_at
+    if steps_at:
         row["steps"] = steps_at[max(steps_at)]
     found = False
     for test in spec.tests:
-        r = select(run, test, conditions, src.files if src is not None else None)
+        r = select(record, test, src.files if src is not None else None)
         if r is None:
             continue
         found = True
         key = test.name
-        row[f"{key}_success"], row[f"{key}_std"] = r["success"], r["std"]
-        row[f"{key}_sets"] = r["sets"]
+        row[f"{key}_success"], row[f"{key}_std"] = r.success, r.std
+        row[f"{key}_sets"] = r.sets
         for m in spec.metrics:
-            if m in r:
-                row[f"{key}_{m}"] = r[m]
-        per_level = r["per_level"]
-        if key in spec.weak_corridors and per_level:
-            row[f"{key}_corridors"] = weak_corridors(per_level)
-        if key == spec.breakdown and per_level:
+            if m in r.metrics:
+                row[f"{key}_{m}"] = r.metrics[m]
+        if key in spec.weak_corridors and r.per_level:
+            row[f"{key}_corridors"] = weak_corridors(r.per_level)
+        if key == spec.breakdown and r.per_level:
             for by, breakdown in (("walls", success_by_walls),
                                   ("shade_pattern", success_by_shade_pattern),
                                   ("narrowest_passage", success_by_narrowest_passage)):
-                row[f"{key}_success_by_{by}"] = breakdown(per_level, Path(r["levels"]))
+                row[f"{key}_success_by_{by}"] = breakdown(r.per_level, Path(r.levels))
     if not found and not (spec.training and spec.rollout_window is not None and metrics):
         return None  # (a run's rollouts alone make a row of a report with a rollout window)
-    cost = folder.read_train_time()
+    cost = record.train_time
     if cost:
         row["train_cpu_min"] = round((cost["train_cpu_s"] + cost["train_sys_s"]) / 60, 1)
         row["train_wall_min"] = round(cost["train_wall_s"] / 60, 1)
-    if spec.update_work and folder.config.is_file():
-        work = update_work(folder.recorded_config().data)
+    if spec.update_work and record.config is not None:
+        work = update_work(record.config.data)
         if work is not None:
             row["update_work"] = work
     if spec.training and metrics and spec.rollout_window is not None:
-        success, episodes = pooled_rollout(metrics, *spec.rollout_window)
+        success, episodes = record.pooled_rollout(*spec.rollout_window)
         row["window_rollout_success"], row["window_episodes"] = success, episodes
         for key, column in (("ep_length_mean", "window_ep_length"),
                             ("ep_reward_mean", "window_ep_reward")):
-            row[column] = pooled_rollout(metrics, *spec.rollout_window, key)[0]
+            row[column] = record.pooled_rollout(*spec.rollout_window, key)[0]
     elif spec.training and metrics:
         last = metrics[-1].get("success_rate") or "nan"
         row["final_rollout_success"] = float(last)
@@ -417,28 +271,14 @@ def _row(spec: ReportSpec, run: Path, name: str, seed: int | None,
         if minutes > 0:  # SB3's runs log no phases (their cost: train_cpu_min)
             row["train_min"] = round(minutes, 1)
     points = []
-    for update, evaluation in snapshots:
-        r = find_result(run, evaluation, conditions)
+    for update, name, levels in snapshots:
+        r = record.evaluation(name, levels)
         if r is not None and update in steps_at:
             points.append([steps_at[update], r["success"]["mean"]])
     if points and f"{spec.over_training}_success" in row:
         row[f"{spec.over_training}_over_training"] = sorted(points) + [
             [row.get("steps", 0), row[f"{spec.over_training}_success"]]]
     return row
-
-
-def pooled_rollout(metrics: list[dict[str, str]], start: int, end: int,
-                   key: str = "success_rate") -> tuple[float, int]:
-    """(mean, episodes) of ``key`` (success_rate, ep_length_mean, ep_reward_mean) over the
-    training rollouts of the metrics rows with ``start < global_step <= end``: each row's
-    value weighted by its episodes (NaN, 0: none)."""
-    n = total = 0.0
-    for m in metrics:
-        episodes = float(m.get("episodes") or 0)
-        if start < float(m["global_step"]) <= end and episodes > 0:
-            n += episodes
-            total += episodes * float(m[key])
-    return (total / n if n else math.nan), int(n)
 
 
 def update_work(config: dict[str, Any]) -> float | None:
@@ -453,17 +293,9 @@ def update_work(config: dict[str, Any]) -> float | None:
     return work(config) if work is not None else None
 
 
-def _legacy_per_level(run: Path, levels: str) -> dict | None:
-    """Per-corridor figures a run's evaluation lacks, from ``SET_per_level.json``
-    (scripts/per_level_failures.py: the same episodes), keyed by corridor; or None."""
-    path = RunFolder(run).legacy_per_level(levels)
-    if not path.is_file():
-        return None
-    return {lv["level"]: lv for lv in json.loads(path.read_text())["levels"]}
-
-
-def _snapshot_conditions(spec: ReportSpec, conditions: dict[str, dict]) -> list[tuple[int, str]]:
-    """``(update, CONDITION:LEVELS)`` of the conditions that evaluate a snapshot on the
+def _snapshot_conditions(spec: ReportSpec, conditions: dict[str, dict]
+                         ) -> list[tuple[int, str, str]]:
+    """``(update, CONDITION, LEVELS)`` of the conditions that evaluate a snapshot on the
     ``over_training`` test's levels."""
     if spec.over_training is None:
         return []
@@ -472,7 +304,7 @@ def _snapshot_conditions(spec: ReportSpec, conditions: dict[str, dict]) -> list[
     for name, cond in conditions.items():
         update = snapshot_update(cond.get("checkpoint", FINAL))
         if update is not None and levels in cond.get("levels", []):
-            out.append((update, f"{name}:{levels}"))
+            out.append((update, name, levels))
     return out
 
 
@@ -695,11 +527,9 @@ def curves(spec: ReportSpec, data: Path, table: list[dict]) -> bytes:
     labelled: set[str] = set()
     for i, r in enumerate(table):
         folder = f"{r['name']}_s{r['seed']}" if r["name"] else f"s{r['seed']}"
-        path = RunFolder(Path(r["folder"]) if "folder" in r else data / folder).metrics
-        if not path.is_file():
+        m = RunRecord.read(Path(r["folder"]) if "folder" in r else data / folder).metrics
+        if not m:
             continue
-        with path.open(newline="") as f:
-            m = list(csv.DictReader(f))
         steps = [float(x["global_step"]) for x in m]
         roll = [float(x["success_rate"] or "nan") for x in m]
         who = _who(r, _multi(table))
