@@ -8,7 +8,7 @@ import pytest
 from helpers import LEVELS, ROOT, passnav
 
 from passnav.core.errors import PassnavError
-from passnav.studies.compare import aggregate, plot_curves, write_table
+from passnav.studies.compare import aggregate, plot_curves, write_compare
 from passnav.studies.sweep import SweepConfig, expand, run_one, run_sweep
 from passnav.training.config import resolve_config
 
@@ -85,7 +85,7 @@ def test_a_failed_run_is_retried_once_and_does_not_stop_the_sweep(tmp_path):
     assert "missing" in by["bad"]["error"]
     table = aggregate(results)
     assert [t["row"] for t in table] == ["good"]
-    js, cs, md = write_table(table, tmp_path / "s" / "compare")
+    js, cs, md = write_compare(table, tmp_path / "s" / "compare")
     assert json.loads(js.read_text())[0]["seeds"] == 1 and "good" in md.read_text()
     assert plot_curves(results, tmp_path / "s" / "curves.png").stat().st_size > 1000
 

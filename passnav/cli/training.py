@@ -277,12 +277,12 @@ def compare_cmd(
     Writes OUT/compare.{csv,json,md} (length, reward, success, collision, final loss as
     mean ± std over seeds) and OUT/compare_curves.png (learning curves, like Fig. 7).
     """
-    from passnav.studies.compare import aggregate, plot_curves, write_table
+    from passnav.studies.compare import aggregate, plot_curves, write_compare
 
     cfg = _sweep_config(config, backend, address, workers)
     results, failed = _run_sweep_with_progress(cfg, out)
     table = aggregate(results)
-    _, csv_path, md = write_table(table, out / "compare")
+    _, csv_path, md = write_compare(table, out / "compare")
     plot_curves(results, out / "compare_curves.png")
     console.print(md.read_text())
     console.print(styled(("done", "green"), f": {csv_path}, {out}/compare_curves.png"))

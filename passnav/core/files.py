@@ -90,12 +90,18 @@ def table_csv(rows: list[dict[str, Any]]) -> bytes:
     return buf.getvalue().encode()
 
 
-def write_summary(folder: str | Path, rows: list[dict[str, Any]], payload: Any,
-                  figures: dict[str, bytes], stem: str = "summary") -> None:
-    """A report's files in ``folder``, each atomically: ``STEM.csv`` (:func:`table_csv` of
-    ``rows``), ``STEM.json`` (``payload``, indented) and each ``{file name: PNG bytes}``."""
-    folder = Path(folder)
-    atomic_write_bytes(folder / f"{stem}.csv", table_csv(rows))
-    atomic_write_bytes(folder / f"{stem}.json", json.dumps(payload, indent=1).encode())
-    for name, png in figures.items():
-        atomic_write_bytes(folder / name, png)
+def write_table(out: str | Path, payload: Any, rows: list[dict[str, Any]], markdown: str,
+                figures: dict[str, bytes] | None = None) -> list[Path]:
+    """A table's files, each atomically: ``OUT.json`` (``payload``, indented), ``OUT.csv``
+    (:func:`table_csv` of ``rows``: one dict per line), ``OUT.md`` (``markdown``, then a
+    newline) and each of ``figures`` (``{file name: PNG bytes}``) beside them. ``OUT`` as
+    :func:`report_path` reads it. The one writer of every table (``passnav report``,
+    ``compare``, ``sweep``); returns the paths, in that order."""
+    paths = [report_path(out, s) for s in (".json", ".csv", ".md")]
+    atomic_write_bytes(paths[0], json.dumps(payload, indent=1).encode())
+    atomic_write_bytes(paths[1], table_csv(rows))
+    atomic_write_bytes(paths[2], (markdown + "\n").encode())
+    for name, png in (figures or {}).items():
+        paths.append(paths[0].with_name(name))
+        atomic_write_bytes(paths[-1], png)
+    return paths

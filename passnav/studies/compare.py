@@ -11,16 +11,14 @@ paper's Fig. 7) from the runs' ``metrics.csv``.
 
 from __future__ import annotations
 
-import csv
 import io
-import json
 import math
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from passnav.core.files import atomic_write_bytes, report_path
+from passnav.core.files import atomic_write_bytes, write_table
 from passnav.rl.run_folder import RunFolder
 
 COLUMNS = ("length", "reward", "success_rate", "collision_rate", "final_loss", "rollout_success")
@@ -67,25 +65,17 @@ def aggregate(results: list[dict[str, Any]]) -> list[dict[str, Any]]:
     return table
 
 
-def write_table(table: list[dict[str, Any]], out: str | Path) -> tuple[Path, Path, Path]:
+def write_compare(table: list[dict[str, Any]], out: str | Path) -> list[Path]:
     """``out.json``, ``out.csv`` and a markdown ``out.md`` of :func:`aggregate`'s table."""
-    out = Path(out)
-    js, cs, md = (report_path(out, s) for s in (".json", ".csv", ".md"))
-    atomic_write_bytes(js, json.dumps(table, indent=1).encode())
-    buf = io.StringIO()
-    w = csv.writer(buf)
-    w.writerow(["row", "levels", "seeds", *(f"{c}_{s}" for c in COLUMNS for s in ("mean", "std"))])
-    for e in table:
-        w.writerow([e["row"], e["levels"], e["seeds"],
-                    *(e[c][s] for c in COLUMNS for s in ("mean", "std"))])
-    atomic_write_bytes(cs, buf.getvalue().encode())
+    csv_rows = [{"row": e["row"], "levels": e["levels"], "seeds": e["seeds"],
+                 **{f"{c}_{s}": e[c][s] for c in COLUMNS for s in ("mean", "std")}}
+                for e in table]
     lines = ["| row | levels | seeds | length | reward | success | collision | final loss "
              "| final rollout success |", "|---|---|---|---|---|---|---|---|---|"]
     for e in table:
         cells = [f"{e[c]['mean']:.3g} ± {e[c]['std']:.2g}" for c in COLUMNS]
         lines.append(f"| {e['row']} | {e['levels']} | {e['seeds']} | " + " | ".join(cells) + " |")
-    atomic_write_bytes(md, ("\n".join(lines) + "\n").encode())
-    return js, cs, md
+    return write_table(out, table, csv_rows, "\n".join(lines))
 
 
 def plot_curves(results: list[dict[str, Any]], out_png: str | Path) -> Path:

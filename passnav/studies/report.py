@@ -8,14 +8,11 @@ the same bytes.
 
 from __future__ import annotations
 
-import csv
-import io
-import json
 import math
 from pathlib import Path
 from typing import Any
 
-from passnav.core.files import atomic_write_bytes
+from passnav.core.files import write_table
 
 
 def seed_table(results: list[dict[str, Any]]) -> list[dict[str, Any]]:
@@ -47,20 +44,15 @@ def seed_table(results: list[dict[str, Any]]) -> list[dict[str, Any]]:
 
 def write_seed_table(table: list[dict[str, Any]], out: str | Path) -> list[Path]:
     """``OUT.json``, ``OUT.csv`` and a markdown ``OUT.md`` of :func:`seed_table`."""
-    out = Path(out)
-    paths = [out.with_suffix(s) for s in (".json", ".csv", ".md")]
-    atomic_write_bytes(paths[0], json.dumps(table, indent=1).encode())
-    buf = io.StringIO()
-    w = csv.writer(buf)
-    w.writerow(["row", "evaluation", "seeds", "sets", "success_per_seed", "success_mean",
-                "success_min", "collision_mean", "train_cpu_min_per_seed"])
-    for e in table:
-        w.writerow([e["row"], e["evaluation"], " ".join(map(str, e["seeds"])), e["sets"],
-                    " ".join(f"{v:.4f}" for v in e["success_per_seed"]),
-                    f"{e['success_mean']:.4f}", f"{e['success_min']:.4f}",
-                    f"{e['collision_mean']:.4f}",
-                    " ".join(f"{v:.1f}" for v in e["train_cpu_min_per_seed"])])
-    atomic_write_bytes(paths[1], buf.getvalue().encode())
+    csv_rows = [{"row": e["row"], "evaluation": e["evaluation"],
+                 "seeds": " ".join(map(str, e["seeds"])), "sets": e["sets"],
+                 "success_per_seed": " ".join(f"{v:.4f}" for v in e["success_per_seed"]),
+                 "success_mean": f"{e['success_mean']:.4f}",
+                 "success_min": f"{e['success_min']:.4f}",
+                 "collision_mean": f"{e['collision_mean']:.4f}",
+                 "train_cpu_min_per_seed": " ".join(f"{v:.1f}"
+                                                    for v in e["train_cpu_min_per_seed"])}
+                for e in table]
     lines = ["| row | evaluation | sets x 100 | success per seed | mean | **min** | collision "
              "| training CPU-min per seed |", "|---|---|---|---|---|---|---|---|"]
     for e in table:
@@ -70,5 +62,4 @@ def write_seed_table(table: list[dict[str, Any]], out: str | Path) -> list[Path]
         lines.append(f"| {e['row']} | {e['evaluation']} | {e['sets']} | {per} | "
                      f"{e['success_mean']:.3f} | **{e['success_min']:.3f}** | "
                      f"{e['collision_mean']:.3f} | {cpu} |")
-    atomic_write_bytes(paths[2], ("\n".join(lines) + "\n").encode())
-    return paths
+    return write_table(out, table, csv_rows, "\n".join(lines))

@@ -34,6 +34,7 @@ from typing import Any, Literal
 from pydantic import Field, model_validator
 
 from passnav.core.errors import PassnavError
+from passnav.core.files import write_table
 from passnav.core.models import StrictModel
 from passnav.rl.run_folder import FINAL, RunFolder, snapshot_update
 from passnav.rl.run_record import Figures, RunRecord, join, name_seed, read_results, same_levels
@@ -581,8 +582,6 @@ def write_report(spec: ReportSpec, data: Path, conditions: dict[str, dict],
     ``curves.png``) from the run folders ``names`` of ``data`` (None: every one) and the
     sources' (with ``compare``: passnav compare's table too); the Markdown and the paths.
     Raises PassnavError when no run folder holds a test."""
-    from passnav.core.files import atomic_write_bytes, write_summary
-
     table = rows(spec, data, conditions, names)
     if not table:
         where = ", ".join([str(data)] + [p for src in spec.sources for p in src.runs])
@@ -597,24 +596,22 @@ def write_report(spec: ReportSpec, data: Path, conditions: dict[str, dict],
     payload: dict[str, Any] = {"seeds": table, "tests": summary}
     if spec.references:
         payload["references"] = [ref.model_dump() for ref in spec.references]
-    write_summary(data, table, payload, figures, stem=stem)
     md = markdown(spec, table, summary)
-    atomic_write_bytes(data / f"{stem}.md", (md + "\n").encode())
-    written = [data / f"{stem}.{s}" for s in ("csv", "json", "md")] + [data / f for f in figures]
+    written = write_table(data / stem, payload, table, md, figures)
     if spec.compare:
-        written += write_compare(table, data)
+        written += _write_compare(table, data)
     return md, written
 
 
-def write_compare(table: list[dict], data: Path) -> list[Path]:
+def _write_compare(table: list[dict], data: Path) -> list[Path]:
     """``passnav compare``'s table (mean ± std over seeds per row and level set) and curves
     of the rows whose folder holds a ``result.json``, named by their report row."""
-    from passnav.studies.compare import aggregate, plot_curves, write_table
+    from passnav.studies.compare import aggregate, plot_curves, write_compare
 
     results = compare_results(table)
     if not results:
         raise PassnavError(f"{data}: report.compare: no row's folder holds a result.json")
-    paths = list(write_table(aggregate(results), data / "compare"))
+    paths = write_compare(aggregate(results), data / "compare")
     return paths + [plot_curves(results, data / "compare_curves.png")]
 
 
