@@ -15,7 +15,7 @@ from helpers import ROOT
 from typer.testing import CliRunner
 
 from passnav.cli import app
-from passnav.studies.sweep import load_report
+from passnav.studies.tables import load_report
 
 STUDY = ROOT / "experiments" / "ablation" / "report.yaml"
 DATA = ROOT / "docs" / "data" / "ablation"

@@ -11,7 +11,7 @@ import yaml
 from helpers import ROOT
 
 from passnav.rl.checkpoint import load_policy, policy_config
-from passnav.studies.sweep import load_sweep_config
+from passnav.studies.schema import load_sweep_config
 from passnav.training.config import TrainConfig
 
 RUN_CONFIGS = sorted(p for d in ("docs/data", "policies") for p in (ROOT / d).rglob("config.yaml"))

@@ -13,7 +13,7 @@ from typer.testing import CliRunner
 
 from passnav.cli import DEFAULT_POLICY, app
 from passnav.rl.checkpoint import policy_config
-from passnav.studies.sweep import load_report
+from passnav.studies.tables import load_report
 from passnav.training.config import TrainConfig, resolve_config
 from passnav.training.selection import pick_run
 

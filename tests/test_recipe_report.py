@@ -15,8 +15,8 @@ from helpers import ROOT, passnav
 from typer.testing import CliRunner
 
 from passnav.cli import app
-from passnav.studies.sweep import SweepConfig, load_sweep_config
-from passnav.studies.tables import ReportSpec, rows, verdict
+from passnav.studies.schema import ReportSpec, SweepConfig, load_sweep_config
+from passnav.studies.tables import rows, verdict
 
 RECIPE = ROOT / "experiments" / "recipe" / "study.yaml"
 PILOT_STUDY = ROOT / "experiments" / "dagger" / "confirm.yaml"

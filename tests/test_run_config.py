@@ -102,7 +102,7 @@ def test_the_configs_and_the_cli_import_without_pybullet_or_torch():
     run configs, the sweep config and the CLI load neither pybullet nor torch (a CLI error
     took ~5 s of torch import before)."""
     code = ("import sys; import passnav.envs.config, passnav.training.config, "
-            "passnav.studies.sweep, passnav.cli; "
+            "passnav.studies.schema, passnav.studies.sweep, passnav.cli; "
             "passnav.training.config.resolve_config('paper'); "
             "bad = [m for m in ('pybullet', 'torch') if m in sys.modules]; "
             "assert not bad, f'imported {bad}'; print('ok')")
@@ -158,7 +158,8 @@ def test_dagger_refuses_a_device_it_does_not_use():
 
 
 def test_a_sweep_moves_old_run_keys_of_its_rows(tmp_path):
-    from passnav.studies.sweep import SweepConfig, expand
+    from passnav.studies.grid import expand
+    from passnav.studies.schema import SweepConfig
 
     sweep = SweepConfig.model_validate({"base": {"ppo.torch_threads": 2}, "seeds": [4],
                                         "rows": [{"name": "a", "overrides":

@@ -12,7 +12,7 @@ from helpers import ROOT
 from typer.testing import CliRunner
 
 from passnav.cli import app
-from passnav.studies.sweep import load_sweep_config
+from passnav.studies.schema import load_sweep_config
 from passnav.studies.tables import rows, verdict
 
 STUDY = ROOT / "experiments" / "screen" / "study.yaml"

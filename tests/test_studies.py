@@ -8,7 +8,8 @@ from pathlib import Path
 import pytest
 import yaml
 
-from passnav.studies.sweep import expand, load_sweep_config
+from passnav.studies.grid import expand
+from passnav.studies.schema import load_sweep_config
 from passnav.training.config import resolve_config, resolve_resume_config
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -15,8 +15,8 @@ from typer.testing import CliRunner
 
 from passnav.cli import app
 from passnav.rl.run_record import RunRecord
-from passnav.studies.sweep import load_report
-from passnav.studies.tables import ReportSpec, ReportTest, rows, select
+from passnav.studies.schema import ReportSpec, ReportTest
+from passnav.studies.tables import load_report, rows, select
 
 REPORTS = {"ensemble": ("experiments/ensemble/report.yaml", "summary"),
            "comparison": ("experiments/dagger/compare.yaml", "comparison"),

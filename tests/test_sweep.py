@@ -9,7 +9,9 @@ from helpers import LEVELS, ROOT, passnav
 
 from passnav.core.errors import PassnavError
 from passnav.studies.compare import aggregate, plot_curves, write_compare
-from passnav.studies.sweep import SweepConfig, expand, run_one, run_sweep
+from passnav.studies.grid import expand
+from passnav.studies.schema import SweepConfig
+from passnav.studies.sweep import run_one, run_sweep
 from passnav.training.config import resolve_config
 
 LEVEL = str(LEVELS / "main" / "level_000")
@@ -247,7 +249,7 @@ def test_a_resumed_sweep_redoes_only_the_evaluations_it_had_not_finished(tmp_pat
     """A sweep killed between two evaluations of a run keeps the finished one: the rerun reads
     RUN/eval_NAME.json back (same settings, same level sets) and flies only what is missing;
     other settings, or a policy newer than the file, are flown again."""
-    import passnav.studies.sweep as sweep
+    import passnav.evaluation.conditions as conditions
 
     shipped = str(ROOT / "policies" / "paper_s2024" / "policy.pt")
     conds = [{"name": "calm", "levels": [LEVEL], "episodes": 2, "seed": 3},
@@ -265,8 +267,9 @@ def test_a_resumed_sweep_redoes_only_the_evaluations_it_had_not_finished(tmp_pat
     (run / "result.json").unlink()  # killed after both files were written
     (run / "eval_windy.json").unlink()  # ... or before the second one
     flown = []
-    real = sweep._evaluate
-    monkeypatch.setattr(sweep, "_evaluate", lambda *a, **k: flown.append(a[2]) or real(*a, **k))
+    real = conditions.evaluate_levels
+    monkeypatch.setattr(conditions, "evaluate_levels",
+                        lambda *a, **k: flown.append(a[2]) or real(*a, **k))
     again = run_one(study(conds))
     assert again["eval"] == first["eval"] and flown == [LEVEL]  # windy only
     (run / "result.json").unlink()

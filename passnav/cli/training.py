@@ -153,7 +153,7 @@ def train_cmd(
 
 def _sweep_config(config: Path, backend: Optional[str], address: Optional[str],
                   workers: Optional[int]):
-    from passnav.studies.sweep import load_sweep_config
+    from passnav.studies.schema import load_sweep_config
 
     cfg = load_sweep_config(config)
     update = {"backend": backend, "address": address, "workers": workers}
@@ -166,7 +166,8 @@ def _sweep_config(config: Path, backend: Optional[str], address: Optional[str],
 def _run_sweep_with_progress(cfg, out: Path):
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
-    from passnav.studies.sweep import expand, run_sweep
+    from passnav.studies.grid import expand
+    from passnav.studies.sweep import run_sweep
 
     total = len(expand(cfg, out))
     with Progress(TextColumn("[bold]sweep"), BarColumn(), MofNCompleteColumn(),
@@ -232,8 +233,7 @@ def report_cmd(
     import json
 
     if target.is_file():
-        from passnav.studies.sweep import load_report
-        from passnav.studies.tables import write_report
+        from passnav.studies.tables import load_report, write_report
 
         try:
             spec, publish, conditions, names = load_report(target)

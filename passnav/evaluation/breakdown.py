@@ -67,3 +67,15 @@ def success_by_narrowest_passage(per_level: Mapping[str, Mapping[str, Any]],
     got = _grouped(per_level, levels_dir, narrowest)
     order = [f"{lo:g}-{hi:g}" for lo, hi in PASSAGE_BINS] + ["other"]
     return {k: got[k] for k in order if k in got}
+
+
+def weak_corridors(per_level: dict, below: float = 0.8) -> dict:
+    """How many corridors the seed flies below ``below``, of how many flown, and the worst
+    three: name, success, and the wall most failures ended at (1-based)."""
+    weak = sorted((v["success"], k) for k, v in per_level.items() if v["success"] < below)
+    worst = []
+    for rate, name in weak[:3]:
+        fails = per_level[name]["failed_after_passages"]
+        wall = int(max(fails, key=fails.get)) + 1 if fails else None
+        worst.append({"level": name, "success": round(rate, 3), "fails_at_wall": wall})
+    return {"flown": len(per_level), "below": below, "weak": len(weak), "worst": worst}

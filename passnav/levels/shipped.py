@@ -210,3 +210,15 @@ def resolve_level_path(path: str | Path) -> Path:
 def install() -> None:
     """Make :func:`passnav.levels.model.discover_levels` resolve missing shipped sets."""
     model.missing_path_resolver = resolve_level_path
+
+
+def generate_sets(sets: dict[str, list[str]], out: Path) -> None:
+    """Generate each of ``sets`` (``{NAME: passnav generate options}``) into ``out/NAME``
+    unless it is there (a set is written whole or not at all, so a kill never leaves half of
+    one)."""
+    from passnav.levels.writers import generate_set
+
+    for name, args in sets.items():
+        if not (out / name).is_dir():
+            gen, count, with_map = generator_options(args)
+            generate_set(gen, out / name, count, with_map=with_map)

@@ -29,6 +29,10 @@ from __future__ import annotations
 
 import json
 import re
+import resource
+import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
@@ -253,6 +257,21 @@ class RunFolder:
                "sessions": old.get("sessions", 0) + 1, "finished": finished}
         if self.root.exists():
             atomic_write_bytes(self.train_time, json.dumps(new, indent=1).encode())
+
+    @contextmanager
+    def timing(self) -> Iterator[None]:
+        """Add this process's CPU seconds (user, system) and wall seconds spent in the block
+        to ``train_time.json`` (:meth:`add_train_time`; ``finished`` unless it raised): the
+        training cost of a run, summed over resumes."""
+        t0, r0 = time.monotonic(), resource.getrusage(resource.RUSAGE_SELF)
+        finished = False
+        try:
+            yield
+            finished = True
+        finally:
+            r1 = resource.getrusage(resource.RUSAGE_SELF)
+            self.add_train_time((r0.ru_utime, r1.ru_utime), (r0.ru_stime, r1.ru_stime),
+                                (t0, time.monotonic()), finished)
 
     def read_result(self) -> dict[str, Any] | None:
         """``result.json``, or None."""

@@ -26,116 +26,21 @@ printed and drawn beside. A report of sources alone is a YAML of ``publish:`` an
 
 from __future__ import annotations
 
-import itertools
 import math
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any
 
-from pydantic import Field, model_validator
+from pydantic import Field
 
 from passnav.core.errors import PassnavError
 from passnav.core.files import write_table
-from passnav.core.models import StrictModel
+from passnav.core.models import StrictModel, load_model
+from passnav.evaluation.breakdown import weak_corridors
 from passnav.rl.run_folder import FINAL, RunFolder, snapshot_update
 from passnav.rl.run_record import Figures, RunRecord, join, name_seed, read_results, same_levels
-
-
-class ReportTest(StrictModel):
-    """One column of the table: a study evaluation and its bar."""
-
-    name: str = Field(pattern=r"^[A-Za-z0-9_.-]+$", description="The column (and key) name.")
-    eval: str = Field(pattern=r"^[A-Za-z0-9_.-]+:.+$",
-                      description="CONDITION:LEVELS, an evaluation of the study's eval section.")
-    bar: float | None = Field(None, ge=0, le=1,
-                              description="The bar the minimum over seeds must meet (optional).")
-    label: str | None = Field(None, description="The figure's tick label (default: name).")
-    episodes: int | None = Field(
-        None, ge=1, description="Only the first N episodes of the evaluation (whole sets or "
-        "files; a row with fewer has no figure here). Default: all of them.")
-    noise: float | None = Field(None, ge=0, le=1, description="The result at this image "
-                                "noise, of a source's file that holds several (robustness).")
-
-
-class ReportSource(StrictModel):
-    """Rows from run folders outside the study's own: other studies' published runs, a
-    shipped policy's folder, a folder of evaluation files."""
-
-    row: str = Field("{name}", description="The row's name; {name} is the folder's name "
-                     "without its _sSEED.")
-    runs: list[str] = Field(min_length=1, description="Run folders: paths or glob patterns, "
-                            "relative to the working directory.")
-    files: dict[str, list[str]] = Field(
-        default_factory=dict, description="Per CONDITION of a test: the files of the folder "
-        "that hold it (passnav eval JSON, a robustness.json, a sweep's result.json), joined "
-        "in order. A condition not named is found as in the study's own folders.")
-    seed: int | None = Field(None, description="The seed of a folder whose name has none.")
-
-
-class ReportReference(StrictModel):
-    """A row of fixed figures (e.g. the paper's), printed and drawn beside the runs."""
-
-    row: str = Field(description="The row's name, e.g. 'paper (Table 3)'.")
-    values: dict[str, float] = Field(min_length=1, description="Per test name (or "
-                                     "final_rollout_success): the figure.")
-
-
-class ReportSpec(StrictModel):
-    """A study's table and figures (``report:`` in its YAML)."""
-
-    title: str = Field(description="Names the study in the figure's title.")
-    tests: list[ReportTest] = Field(min_length=1, description="The columns, in order.")
-    weak_corridors: list[str] = Field(
-        default_factory=list, description="Tests whose corridors below 0.8 success are listed.")
-    breakdown: str | None = Field(None, description="A test broken down by walls, shade "
-                                  "pattern and narrowest passage (its evaluation's corridors).")
-    over_training: str | None = Field(
-        None, description="A test drawn over training: the study's conditions on its levels "
-        "with a checkpoint update_NNNN (run.snapshots), and the final evaluation.")
-    eval_title: str = Field("periodic evaluation", description="The curves' middle panel.")
-    over_training_title: str = Field("during training", description="The curves' last panel.")
-    baseline: str | None = Field(None, description="A study row (e.g. control): every other "
-                                 "run gets TEST_vs_BASELINE, its success minus the baseline's "
-                                 "at the same seed.")
-    sources: list[ReportSource] = Field(
-        default_factory=list, description="Rows from outside the study's own run folders, "
-        "after them, in order.")
-    references: list[ReportReference] = Field(
-        default_factory=list, description="Rows of fixed figures (the paper's), last.")
-    training: bool = Field(False, description="Add each run's final rollout success and its "
-                           "logged training minutes (the sum of its metrics' phase columns).")
-    rollout_window: tuple[int, int] | None = Field(
-        None, description="With training: the rollout success and length pooled over the "
-        "metrics rows with START < global_step <= END (each row weighted by its episodes), "
-        "and that episode count, in place of the final rollout (the last row's few "
-        "episodes); a run folder with a metrics.csv and no test is a row too (a screen's).")
-    update_work: bool = Field(
-        False, description="A column of each run's update work from its config.yaml: samples "
-        "updated per env step (SAC/TD3/DDPG: batch_size x gradient_steps / train_freq; PPO: "
-        "n_epochs, each sample once per epoch).")
-    metrics: list[Literal["collision", "timeout", "length", "reward"]] = Field(
-        default_factory=list, description="A table per figure besides success.")
-    compare: bool = Field(False, description="Also write passnav compare's table "
-                          "(compare.{json,csv,md}, compare_curves.png) of the rows' result.json.")
-    file: str = Field("summary", pattern=r"^[A-Za-z0-9_.-]+$", description="The stem of the "
-                      "files written: FILE.{csv,json,md,png} (and FILE_curves.png; "
-                      "summary: curves.png).")
-
-    @model_validator(mode="after")
-    def _tests_named(self) -> ReportSpec:
-        names = [t.name for t in self.tests]
-        for key in (*self.weak_corridors, self.breakdown, self.over_training):
-            if key is not None and key not in names:
-                raise ValueError(f"{key!r} is not a test (tests: {', '.join(names)})")
-        for ref in self.references:
-            for key in ref.values:
-                if key not in (*names, *(k for k, _ in _extra_columns(self))):
-                    raise ValueError(f"references {ref.row}: {key!r} is not a test (tests: "
-                                     f"{', '.join(names)})")
-        return self
-
-    def source_conditions(self) -> set[str]:
-        """The conditions the sources name files for."""
-        return {c for src in self.sources for c in src.files}
+from passnav.studies.figures import curves, figure, row_label, several_rows
+from passnav.studies.grid import expand
+from passnav.studies.schema import ReportSource, ReportSpec, ReportTest, SweepConfig
 
 
 def _run_folders(data: Path, names: set[str] | None = None) -> list[RunRecord]:
@@ -180,18 +85,6 @@ def select(record: RunRecord, test: ReportTest,
         one = record.evaluation(name, levels)
         found = [] if one is None else [one]
     return join(found, levels, test.episodes)
-
-
-def weak_corridors(per_level: dict, below: float = 0.8) -> dict:
-    """How many corridors the seed flies below ``below``, of how many flown, and the worst
-    three: name, success, and the wall most failures ended at (1-based)."""
-    weak = sorted((v["success"], k) for k, v in per_level.items() if v["success"] < below)
-    worst = []
-    for rate, name in weak[:3]:
-        fails = per_level[name]["failed_after_passages"]
-        wall = int(max(fails, key=fails.get)) + 1 if fails else None
-        worst.append({"level": name, "success": round(rate, 3), "fails_at_wall": wall})
-    return {"flown": len(per_level), "below": below, "weak": len(weak), "worst": worst}
 
 
 def rows(spec: ReportSpec, data: Path | None, conditions: dict[str, dict],
@@ -330,30 +223,6 @@ def _verdict(spec: ReportSpec, table: list[dict]) -> dict[str, dict]:
     return out
 
 
-def _multi(table: list[dict]) -> bool:
-    return len({r.get("name", "") for r in table}) > 1
-
-
-def _who(r: dict, multi: bool) -> str:
-    if r["seed"] is None:
-        return r["name"]
-    return f"{r['name']} s{r['seed']}" if multi else f"seed {r['seed']}"
-
-
-def _extra_columns(spec: ReportSpec) -> list[tuple[str, str]]:
-    """``(key, header)`` of the columns after the tests."""
-    work = [("update_work", "samples updated / env step")] if spec.update_work else []
-    if not spec.training:
-        return work
-    if spec.rollout_window is None:
-        return [*work, ("final_rollout_success", "final rollout"), ("train_min", "train min")]
-    start, end = (f"{x / 1000:g}k" for x in spec.rollout_window)
-    return [*work, ("window_rollout_success", f"rollout success {start}–{end}"),
-            ("window_ep_length", f"rollout length {start}–{end}"),
-            ("window_ep_reward", f"rollout reward {start}–{end}"),
-            ("window_episodes", "its episodes"), ("train_cpu_min", "train CPU-min")]
-
-
 #: Decimals of the columns after the tests (default 3).
 DIGITS = {"train_min": 1, "train_cpu_min": 1, "update_work": 1, "window_episodes": 0,
           "window_ep_length": 1, "window_ep_reward": 1}
@@ -366,9 +235,9 @@ def _number(v: Any, digits: int = 3) -> str:
 def markdown(spec: ReportSpec, table: list[dict], summary: dict[str, dict]) -> str:
     """The table (seeds, mean, min, bar, met; a study of several rows: a line per run, with
     the difference to the baseline), then the weak corridors and the breakdowns."""
-    multi = _multi(table)
+    multi = several_rows(table)
     tests = [t.name for t in spec.tests if any(f"{t.name}_success" in r for r in table)]
-    extra = _extra_columns(spec)
+    extra = spec.extra_columns()
     heads = tests + [h for _, h in extra]
     lines = (["| row | seed | steps | " + " | ".join(heads) + " |", "|---" * (len(heads) + 3) + "|"]
              if multi else
@@ -408,7 +277,7 @@ def markdown(spec: ReportSpec, table: list[dict], summary: dict[str, dict]) -> s
         digits = 3 if m in ("collision", "timeout") else 1
         if cols:
             lines += ["", f"| {m} | " + " | ".join(cols) + " |", "|---" * (len(cols) + 1) + "|"]
-            lines += [f"| {_who(r, multi)} | " + " | ".join(
+            lines += [f"| {row_label(r, multi)} | " + " | ".join(
                 _number(r.get(f"{t}_{m}"), digits) for t in cols) + " |" for r in table]
     if spec.weak_corridors:
         lines += ["", "| seed | test | corridors below 0.8 | worst (success, wall most failures "
@@ -430,7 +299,7 @@ def markdown(spec: ReportSpec, table: list[dict], summary: dict[str, dict]) -> s
                   "|---" * (len(counts) + 3) + "|"]
         for r in walled:
             w, p = r[f"{b}_success_by_walls"], r[f"{b}_success_by_shade_pattern"]
-            lines.append(f"| {_who(r, multi)} | " + " | ".join(
+            lines.append(f"| {row_label(r, multi)} | " + " | ".join(
                 f"{w.get(str(c), math.nan):.2f}" for c in counts)
                 + f" | {p.get('same', math.nan):.2f} | {p.get('different', math.nan):.2f} |")
         bins = list(dict.fromkeys(k for r in walled for k in r[f"{b}_success_by_narrowest_passage"]))
@@ -438,7 +307,7 @@ def markdown(spec: ReportSpec, table: list[dict], summary: dict[str, dict]) -> s
                   "|---" * (len(bins) + 1) + "|"]
         for r in walled:
             n = r[f"{b}_success_by_narrowest_passage"]
-            lines.append(f"| {_who(r, multi)} | "
+            lines.append(f"| {row_label(r, multi)} | "
                          + " | ".join(f"{n.get(x, math.nan):.2f}" for x in bins) + " |")
     return "\n".join(lines)
 
@@ -454,126 +323,6 @@ def _verdict_lines(summary: dict[str, dict], tests: list[str]) -> list[str]:
                                                 if "bar" in summary[t] else "–" for t in tests)
                      + " |")
     return lines
-
-
-def _row_colour(k: int, rows: int) -> Any:
-    """The colour of row ``k`` of ``rows`` (a report of many rows: tab20's twenty)."""
-    import matplotlib.pyplot as plt
-
-    return plt.get_cmap("tab20")(k % 20) if rows > 10 else f"C{k}"
-
-
-def figure(spec: ReportSpec, table: list[dict], summary: dict[str, dict]) -> bytes:
-    """Every run's success per test (one dot per run) and each test's bar."""
-    import matplotlib.pyplot as plt
-
-    from passnav.core.figures import figure_png
-
-    multi = _multi(table)
-    tests = [t for t in spec.tests if any(f"{t.name}_success" in r for r in table)]
-    by_row = bool(spec.sources)  # many runs: a colour per row, its seeds side by side
-    names = list(dict.fromkeys(r["name"] for r in table))
-    fig, ax = plt.subplots(figsize=(11, 4.2) if by_row else (8, 3.6))
-    labelled: set[str] = set()
-    for j, t in enumerate(tests):
-        for i, r in enumerate(table):
-            if f"{t.name}_success" not in r:
-                continue
-            if by_row:
-                k = names.index(r["name"])
-                x = j + (k - (len(names) - 1) / 2) * 0.7 / max(len(names), 1)
-                label = None if r["name"] in labelled else r["name"]
-                labelled.add(r["name"])
-                ax.plot(x, r[f"{t.name}_success"], "o", ms=4, alpha=0.8, label=label,
-                        color=_row_colour(k, len(names)))
-            else:
-                ax.plot(j + (i - (len(table) - 1) / 2) * 0.12, r[f"{t.name}_success"], "o",
-                        color=f"C{i}", label=_who(r, multi) if j == 0 else None)
-        if t.bar is not None:
-            ax.hlines(t.bar, j - 0.35, j + 0.35, color="k", ls="--", lw=1,
-                      label="bar (min over seeds)" if j == 0 else None)
-        for m, ref in zip("D^vs", spec.references, strict=False):
-            if t.name in ref.values:
-                ax.plot(j + 0.42, ref.values[t.name], m, color="k", ms=5,
-                        label=ref.row if ref.row not in labelled else None)
-                labelled.add(ref.row)
-    ax.set_xticks(range(len(tests)))
-    ax.set_xticklabels([t.label or t.name for t in tests], fontsize=8)
-    ax.set_ylabel("deterministic success")
-    low = min((r[f"{t.name}_success"] for t in tests for r in table if f"{t.name}_success" in r),
-              default=1.0)
-    ax.set_ylim(min(0.5, low - 0.05), 1.01)
-    against = "against the issue's bars" if any(t.bar is not None for t in tests) else "per test"
-    ax.set_title(f"{spec.title}, every {'run' if multi else 'seed'} {against}")
-    if by_row:
-        ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.01, 0.5))
-    else:
-        ax.legend(fontsize=8, loc="lower left")
-    fig.tight_layout()
-    return figure_png(fig)
-
-
-def curves(spec: ReportSpec, data: Path, table: list[dict]) -> bytes:
-    """Per run: rollout success, the periodic evaluation, and the ``over_training`` test."""
-    import matplotlib.pyplot as plt
-
-    from passnav.core.figures import figure_png
-
-    over_training = spec.over_training is not None
-    panels = 2 + over_training + spec.training
-    fig, axes = plt.subplots(1, panels, figsize=(4 * panels, 3.4), sharex=not spec.training)
-    axes = list(axes)
-    by_minutes = axes.pop() if spec.training else None
-    names = list(dict.fromkeys(r["name"] for r in table))
-    labelled: set[str] = set()
-    for i, r in enumerate(table):
-        folder = f"{r['name']}_s{r['seed']}" if r["name"] else f"s{r['seed']}"
-        m = RunRecord.read(Path(r["folder"]) if "folder" in r else data / folder).metrics
-        if not m:
-            continue
-        steps = [float(x["global_step"]) for x in m]
-        roll = [float(x["success_rate"] or "nan") for x in m]
-        who = _who(r, _multi(table))
-        c = f"C{i}"
-        if spec.sources:  # many runs: a colour per row, one legend entry
-            k, who = names.index(r["name"]), (None if r["name"] in labelled else r["name"])
-            c = _row_colour(k, len(names))
-            labelled.add(r["name"])
-        axes[0].plot(steps, roll, color=c, lw=1, label=who)
-        if by_minutes is not None and "steps_per_s" in m[0]:
-            # the logged throughput's integral: sum(steps between rows / steps_per_s), so the
-            # periodic evaluations are left out
-            minutes = list(itertools.accumulate(
-                (b - a) / float(x["steps_per_s"]) / 60
-                for a, b, x in zip([0.0, *steps], steps, m, strict=False)))
-            by_minutes.plot(minutes, roll, color=c, lw=1)
-        key = "val_success_rate" if "val_success_rate" in m[0] else "eval_success_rate"
-        ev = [(float(x["global_step"]), float(x[key])) for x in m
-              if x.get(key) and x[key] != "nan"]
-        if ev:
-            axes[1].plot(*zip(*ev), "o-", color=c, lw=1, ms=3, label=who)
-        over = r.get(f"{spec.over_training}_over_training")
-        if over:
-            axes[2].plot(*zip(*over), "s-", color=c, lw=1, ms=4, label=who)
-    axes[0].set_title("rollout success (training levels)", fontsize=9)
-    if over_training:
-        axes[2].set_title(spec.over_training_title, fontsize=9)
-    axes[1].set_title(spec.eval_title, fontsize=9)
-    for ax in axes:
-        ax.set_xlabel("env steps")
-        ax.set_ylim(0, 1.02)
-        if ax.get_legend_handles_labels()[0] and not spec.sources:
-            ax.legend(fontsize=8)
-    if by_minutes is not None:
-        by_minutes.set_title("rollout success against training minutes", fontsize=9)
-        by_minutes.set_xlabel("minutes (logged throughput)")
-        by_minutes.set_ylim(0, 1.02)
-    if spec.sources:  # one legend of the rows, beside the panels
-        fig.legend(*axes[0].get_legend_handles_labels(), fontsize=7, loc="center right")
-        fig.tight_layout(rect=(0, 0, 0.8, 1))
-    else:
-        fig.tight_layout()
-    return figure_png(fig)
 
 
 def write_report(spec: ReportSpec, data: Path, conditions: dict[str, dict],
@@ -625,3 +374,28 @@ def compare_results(table: list[dict]) -> list[dict]:
         if result is not None:
             out.append({**result, "row": r["name"], "out": str(folder)})
     return out
+
+
+class ReportFile(StrictModel):
+    """A table of other studies' runs alone (no training, no evaluation of its own): the
+    directory its files go to and its ``report:`` (whose rows are ``sources``)."""
+
+    publish: str = Field(description="Where FILE.{csv,json,md,png} go.")
+    report: ReportSpec
+
+
+def load_report(path: str | Path) -> tuple[ReportSpec, Path, dict[str, dict], set[str]]:
+    """``(spec, publish directory, the study's conditions, its own run folders' names)`` of
+    a study YAML with ``report:``, or of a :class:`ReportFile` (no conditions, no runs of its
+    own). Raises PassnavError (one line) on a bad file or a YAML without ``report:``."""
+    from passnav.core.files import read_yaml
+
+    raw = read_yaml(path)  # read once: a ReportFile, else a study
+    if isinstance(raw, dict) and raw and set(raw) <= {"publish", "report"}:
+        rep = load_model(ReportFile, raw, str(path))
+        return rep.report, Path(rep.publish), {}, set()
+    cfg = load_model(SweepConfig, raw, str(path))
+    if cfg.report is None:
+        raise PassnavError(f"{path}: no report: section (a study's table spec)")
+    return (cfg.report, Path(cfg.publish), {c.name: c.model_dump() for c in cfg.eval.conditions},
+            {spec.name for spec in expand(cfg, "runs")})

@@ -1,0 +1,113 @@
+"""A named evaluation condition of a run (:class:`EvalCondition`: level sets under one set
+of conditions) flown by a policy and written into the run's folder as ``eval_NAME.json`` /
+``.csv`` (:func:`evaluate_condition`), and read back when a killed sweep already flew it
+(:func:`finished_condition`). A condition's rows (:func:`eval_row`) are keyed
+``NAME:LEVELS``: ``{"success_rate", "collision_rate", "reward", "length", "sets",
+"success_std_over_sets"}``, the means over its sets.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any, Literal
+
+from pydantic import Field
+
+from passnav.core.models import StrictModel
+from passnav.rl.run_folder import FINAL, RunFolder
+
+
+class EvalCondition(StrictModel):
+    """One named evaluation of every finished run: level sets under one set of conditions.
+    Its results are keyed ``NAME:LEVELS`` in ``result.json`` and written in full (with the
+    difficulty bins) to ``RUN/eval_NAME.json`` / ``.csv``."""
+
+    name: str = Field(pattern=r"^[A-Za-z0-9_.-]+$", description="Names the files and keys.")
+    levels: list[str] = Field(
+        min_length=1, description="Level dirs/sets; each is one evaluation. ``{run}`` stands "
+        "for the run's directory (``{sweep}`` for the sweep's, where ``level_sets`` go): "
+        "``{run}/levels/train`` is a DAgger run's training corridors "
+        "(the train-test gap).")
+    episodes: int = Field(100, ge=1, description="Episodes per evaluation set.")
+    sets: int = Field(1, ge=1, description="Evaluation sets of `episodes` each.")
+    seed: int = Field(0, ge=0, description="Seed of episode k is seed + k.")
+    noise: float = Field(0.0, ge=0, le=1, description="Image-noise strength.")
+    wind: float = Field(0.0, ge=0, description="Wind gust peak, m/s^2.")
+    tilt: float = Field(0.0, ge=0, description="Camera roll per lateral acceleration.")
+    max_steps: str | None = Field(None, description="Episode step limit: N, or auto (the "
+                                  "corridor's own); default: the policy's training env.")
+    drone: Literal["sphere", "quadrotor"] | None = Field(
+        None, description="The body flown (default: the one the policy trained on; the "
+        "teacher: the sphere).")
+    checkpoint: str = Field(FINAL, pattern=r"^[A-Za-z0-9_.-]+$", description="The "
+                            "checkpoint evaluated (in the run's checkpoints/, no suffix): "
+                            "final, best, or update_NNNN (a run.snapshots copy).")
+
+
+def evaluate_levels(policy: Any, overrides: dict, levels: str, out: Path, sets: int, episodes: int,
+              seed: int) -> dict[str, Any]:
+    """One evaluation (one worker) of ``policy`` on ``levels`` (placeholders filled); a
+    checkpoint flies the env it was trained in with ``overrides`` (``evaluate`` merges them),
+    the teacher the env of ``overrides``."""
+    from passnav.evaluation.evaluate import EvalRequest, evaluate
+
+    summary, _ = evaluate(EvalRequest(policy, placeholders(levels, out), sets=sets,
+                                      episodes=episodes, seed=seed, workers=1, env=overrides))
+    return summary
+
+
+def placeholders(levels: str, run: Path) -> str:
+    """``{run}``: the run's directory; ``{sweep}``: the sweep's (``OUT``, two levels up)."""
+    return levels.replace("{run}", str(run)).replace("{sweep}", str(run.parent.parent))
+
+
+def eval_row(summary: dict[str, Any], sets: int) -> dict[str, Any]:
+    return {"success_rate": summary["success"]["mean"],
+            "collision_rate": summary["collision"]["mean"],
+            "reward": summary["reward"]["mean"], "length": summary["length"]["mean"],
+            "sets": sets, "success_std_over_sets": summary["success"]["std"]}
+
+
+def evaluate_condition(cond: dict[str, Any], policy: Any, out: Path) -> dict[str, Any]:
+    """One :class:`EvalCondition` of a run's ``policy`` (a PolicySpec): its rows, keyed
+    ``NAME:LEVELS``; the full summaries (difficulty bins included) go to
+    ``RUN/eval_NAME.json`` / ``.csv``."""
+    from passnav.evaluation.evaluate import env_overrides, write_reports
+
+    meta = {"policy": policy.label(), **({"teacher": policy.teacher} if policy.teacher else {}),
+            **{k: cond[k] for k in ("sets", "episodes", "seed", "noise", "wind", "tilt",
+                                    "max_steps")},
+            **({"drone": cond["drone"]} if cond.get("drone") else {}),
+            "condition": cond["name"], "command": "passnav sweep (eval.conditions)"}
+    done = finished_condition(cond, out, meta, policy)
+    if done is not None:
+        return done
+    overrides = env_overrides(cond["noise"], cond["wind"], cond["tilt"], cond["max_steps"],
+                              "trained", cond.get("drone"))
+    rows, summaries = {}, []
+    for levels in cond["levels"]:  # keyed as written ({run} kept), so seeds share a key
+        summary = evaluate_levels(policy, overrides, levels, out, cond["sets"], cond["episodes"],
+                            cond["seed"])
+        summaries.append(summary)
+        rows[f"{cond['name']}:{levels}"] = eval_row(summary, cond["sets"])
+    write_reports(summaries, RunFolder(out).eval_report(cond["name"]), meta)
+    return rows
+
+
+def finished_condition(cond: dict[str, Any], out: Path, meta: dict[str, Any],
+                        policy: Any) -> dict[str, Any] | None:
+    """The rows of a condition a killed sweep already evaluated (the run's report of it with
+    the same settings and level sets, newer than the policy's checkpoint), else None: a
+    resumed sweep redoes only the evaluations it had not finished."""
+    path = RunFolder(out).eval_file(cond["name"])
+    if not path.is_file():
+        return None
+    if policy.checkpoint and path.stat().st_mtime < Path(policy.checkpoint).stat().st_mtime:
+        return None  # the policy changed after it was evaluated
+    data = json.loads(path.read_text())
+    levels = [placeholders(lv, out) for lv in cond["levels"]]
+    if data.get("meta") != meta or [r.get("levels") for r in data["results"]] != levels:
+        return None
+    return {f"{cond['name']}:{lv}": eval_row(summary, cond["sets"])
+            for lv, summary in zip(cond["levels"], data["results"], strict=True)}
