@@ -28,6 +28,8 @@ import time
 from pathlib import Path
 
 from passnav.rl.checkpoint import write_policy
+from passnav.rl.formats import PASSNAV_CHECKPOINT
+from passnav.rl.run_folder import RunFolder
 from passnav.training.config import resolve_resume_config
 from passnav.training.selection import TIE_BREAK_ROUNDS, pick_run
 
@@ -58,14 +60,15 @@ def main() -> None:
     seed, run = pick(runs) if len(runs) > 1 else (resolve_resume_config(runs[0]).run.seed,
                                                   runs[0])
     out = Path(str(out).format(seed=seed))
-    final = run / "checkpoints" / "final.pt"
+    folder = RunFolder(run)
+    final = folder.final_policy(PASSNAV_CHECKPOINT.suffix)
     out.mkdir(parents=True, exist_ok=True)
     write_policy(final, out / "policy.pt")
-    for name in ("config.yaml", "metrics.csv", "training_curves.png"):
-        shutil.copy2(run / name, out / name)
-    with (run / "metrics.csv").open() as fh:
+    for path in (folder.config, folder.metrics, folder.curves):
+        shutil.copy2(path, out / path.name)
+    with folder.metrics.open() as fh:
         rows = list(csv.DictReader(fh))
-    started = (run / "config.yaml").stat().st_mtime
+    started = folder.config.stat().st_mtime
     info = {
         "command": args.command,
         "machine": f"{platform.platform()}, {os.cpu_count()} cores, CPU only",
