@@ -1,7 +1,7 @@
 """The schemas of a study YAML (unknown keys fail, in one line): a sweep of runs
 (:class:`SweepConfig`: its base, grid, rows, seeds, evaluations, backend, publishing) and its
 table (:class:`ReportSpec`, the ``report:`` section), or a table of other studies' runs alone
-(:class:`passnav.studies.tables.ReportFile`); and the sweep's loader."""
+(:class:`ReportFile`); and the sweep's loader."""
 
 from __future__ import annotations
 
@@ -269,3 +269,11 @@ class SweepConfig(StrictModel):
 def load_sweep_config(path: str | Path) -> SweepConfig:
     """A SweepConfig from YAML (unknown keys and bad values fail with one line)."""
     return load_yaml_model(SweepConfig, path)
+
+
+class ReportFile(StrictModel):
+    """A table of other studies' runs alone (no training, no evaluation of its own): the
+    directory its files go to and its ``report:`` (whose rows are ``sources``)."""
+
+    publish: str = Field(description="Where FILE.{csv,json,md,png} go.")
+    report: ReportSpec

@@ -30,17 +30,15 @@ import math
 from pathlib import Path
 from typing import Any
 
-from pydantic import Field
-
 from passnav.core.errors import PassnavError
 from passnav.core.files import write_table
-from passnav.core.models import StrictModel, load_model
+from passnav.core.models import load_model
 from passnav.evaluation.breakdown import weak_corridors
 from passnav.rl.run_folder import FINAL, RunFolder, snapshot_update
 from passnav.rl.run_record import Figures, RunRecord, join, name_seed, read_results, same_levels
 from passnav.studies.figures import curves, figure, row_label, several_rows
 from passnav.studies.grid import expand
-from passnav.studies.schema import ReportSource, ReportSpec, ReportTest, SweepConfig
+from passnav.studies.schema import ReportFile, ReportSource, ReportSpec, ReportTest, SweepConfig
 
 
 def _run_folders(data: Path, names: set[str] | None = None) -> list[RunRecord]:
@@ -374,14 +372,6 @@ def compare_results(table: list[dict]) -> list[dict]:
         if result is not None:
             out.append({**result, "row": r["name"], "out": str(folder)})
     return out
-
-
-class ReportFile(StrictModel):
-    """A table of other studies' runs alone (no training, no evaluation of its own): the
-    directory its files go to and its ``report:`` (whose rows are ``sources``)."""
-
-    publish: str = Field(description="Where FILE.{csv,json,md,png} go.")
-    report: ReportSpec
 
 
 def load_report(path: str | Path) -> tuple[ReportSpec, Path, dict[str, dict], set[str]]:
