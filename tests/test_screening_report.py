@@ -12,7 +12,7 @@ from helpers import ROOT
 from typer.testing import CliRunner
 
 from passnav.cli import app
-from passnav.studies.sweep import load_sweep_config
+from passnav.studies.schema import load_sweep_config
 from passnav.studies.tables import rows, verdict
 
 STUDY = ROOT / "experiments" / "screen" / "study.yaml"
@@ -40,7 +40,7 @@ def test_summary_is_rebuilt_from_the_committed_runs(monkeypatch):
         if r is not control:
             assert math.isclose(r["heldout_vs_control"],
                                 r["heldout_success"] - control["heldout_success"])
-        assert "heldout_success_by_walls" in r  # the control's from heldout_per_level.json
+        assert "heldout_success_by_walls" in r  # the control's: scripts/per_level_failures.py's, converted
 
 
 def test_passnav_report_rewrites_the_committed_screening_byte_for_byte(tmp_path):

@@ -14,8 +14,9 @@ from helpers import ROOT, passnav
 from typer.testing import CliRunner
 
 from passnav.cli import app
-from passnav.studies.sweep import load_report
-from passnav.studies.tables import ReportSpec, ReportTest, rows, select
+from passnav.rl.run_record import RunRecord
+from passnav.studies.schema import ReportSpec, ReportTest
+from passnav.studies.tables import load_report, rows, select
 
 REPORTS = {"ensemble": ("experiments/ensemble/report.yaml", "summary"),
            "comparison": ("experiments/dagger/compare.yaml", "comparison"),
@@ -62,7 +63,7 @@ def test_a_test_joins_the_files_and_takes_the_first_episodes():
     assert single["main_300_std"] == pytest.approx(main["success"]["std"])
     # more episodes than a folder holds: no figure
     test = ReportTest(name="m", eval="all:levels/main", episodes=400)
-    assert select(ROOT / "docs/data/recipe/control_s2024", test, {},
+    assert select(RunRecord.read(ROOT / "docs/data/recipe/control_s2024"), test,
                   {"all": ["eval_3x100.json"]}) is None
 
 

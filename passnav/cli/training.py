@@ -157,7 +157,7 @@ def train_cmd(
 
 def _sweep_config(config: Path, backend: Optional[str], address: Optional[str],
                   workers: Optional[int]):
-    from passnav.studies.sweep import load_sweep_config
+    from passnav.studies.schema import load_sweep_config
 
     cfg = load_sweep_config(config)
     update = {"backend": backend, "address": address, "workers": workers}
@@ -170,7 +170,8 @@ def _sweep_config(config: Path, backend: Optional[str], address: Optional[str],
 def _run_sweep_with_progress(cfg, out: Path):
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
-    from passnav.studies.sweep import expand, run_sweep
+    from passnav.studies.grid import expand
+    from passnav.studies.sweep import run_sweep
 
     total = len(expand(cfg, out))
     with Progress(TextColumn("[bold]sweep"), BarColumn(), MofNCompleteColumn(),
@@ -236,8 +237,7 @@ def report_cmd(
     import json
 
     if target.is_file():
-        from passnav.studies.sweep import load_report
-        from passnav.studies.tables import write_report
+        from passnav.studies.tables import load_report, write_report
 
         try:
             spec, publish, conditions, names = load_report(target)
@@ -281,12 +281,12 @@ def compare_cmd(
     Writes OUT/compare.{csv,json,md} (length, reward, success, collision, final loss as
     mean ± std over seeds) and OUT/compare_curves.png (learning curves, like Fig. 7).
     """
-    from passnav.studies.compare import aggregate, plot_curves, write_table
+    from passnav.studies.compare import aggregate, plot_curves, write_compare
 
     cfg = _sweep_config(config, backend, address, workers)
     results, failed = _run_sweep_with_progress(cfg, out)
     table = aggregate(results)
-    _, csv_path, md = write_table(table, out / "compare")
+    _, csv_path, md = write_compare(table, out / "compare")
     plot_curves(results, out / "compare_curves.png")
     console.print(md.read_text())
     console.print(styled(("done", "green"), f": {csv_path}, {out}/compare_curves.png"))
