@@ -288,6 +288,7 @@ def demo(
     console.print(level_table(levels, f"default levels written to {out / 'levels'}"))
     ensure_levels(SHIPPED_SETS)
     dirs = discover_all([out / "levels", *SHIPPED_SETS])
+    from passnav.core.models import merge_nested
     from passnav.evaluation.evaluate import (
         EvalRequest,
         body_note,
@@ -298,7 +299,6 @@ def demo(
         fmt,
         speed_override,
     )
-    from passnav.core.models import merge_nested
 
     # the env flown: the shipped pilot's own (its body, its K) unless --drone/--speed say
     asked = merge_nested(drone_override(drone.value if drone else None), speed_override(speed))

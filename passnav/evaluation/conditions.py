@@ -4,6 +4,9 @@ of conditions) flown by a policy and written into the run's folder as ``eval_NAM
 (:func:`finished_condition`). A condition's rows (:func:`eval_row`) are keyed
 ``NAME:LEVELS``: ``{"success_rate", "collision_rate", "reward", "length", "sets",
 "success_std_over_sets"}``, the means over its sets.
+
+An :class:`EvalPlan` (a study's ``eval:``) is every evaluation of a run: plain level sets
+(keyed by the level set alone), then its conditions; :func:`evaluate_plan` flies them all.
 """
 
 from __future__ import annotations
@@ -12,8 +15,9 @@ import json
 from pathlib import Path
 from typing import Any, Literal
 
-from pydantic import Field
+from pydantic import Field, model_validator
 
+from passnav.core.errors import PassnavError
 from passnav.core.models import StrictModel
 from passnav.rl.run_folder import FINAL, RunFolder
 
@@ -46,6 +50,56 @@ class EvalCondition(StrictModel):
     checkpoint: str = Field(FINAL, pattern=r"^[A-Za-z0-9_.-]+$", description="The "
                             "checkpoint evaluated (in the run's checkpoints/, no suffix): "
                             "final, best, or update_NNNN (a run.snapshots copy).")
+
+
+class EvalPlan(StrictModel):
+    """Deterministic evaluation of every finished run: ``levels`` (keyed by the level set in
+    ``result.json``, as before conditions existed), then each of ``conditions``."""
+
+    levels: list[str] = Field(default_factory=lambda: ["levels/main"],
+                              description="Level dirs/sets; each is one evaluation.")
+    episodes: int = Field(100, ge=1, description="Episodes per evaluation set.")
+    sets: int = Field(1, ge=1, description="Evaluation sets of `episodes` each (the paper's "
+                      "3 x 100 is sets 3); the figures are means over sets, with their std.")
+    seed: int = Field(0, ge=0, description="Seed of episode k is seed + k.")
+    conditions: list[EvalCondition] = Field(
+        default_factory=list, description="Further named evaluations (noise, wind, tilt, "
+        "other sets, the run's own training corridors).")
+
+    @model_validator(mode="after")
+    def _names_unique(self) -> EvalPlan:
+        names = [c.name for c in self.conditions]
+        if len(set(names)) != len(names):
+            raise ValueError(f"eval.conditions: duplicate names in {names}")
+        return self
+
+
+def evaluate_plan(policy: Any, plan: dict[str, Any], out: Path) -> dict[str, Any]:
+    """Every evaluation of an :class:`EvalPlan` (``plan``: its ``model_dump``) of a run's
+    ``policy`` (a PolicySpec: its final checkpoint, an ensemble or the teacher; a condition
+    may name another checkpoint beside the final one), keyed as written, so seeds share a
+    key: ``{LEVELS or NAME:LEVELS: eval_row}``."""
+    from dataclasses import replace
+
+    evals = {}
+    sets = plan.get("sets", 1)
+    for levels in plan["levels"]:
+        summary = evaluate_levels(policy, {}, levels, out, sets, plan["episodes"], plan["seed"])
+        evals[levels] = eval_row(summary, sets)
+    for cond in plan.get("conditions", []):
+        checkpoint = cond.get("checkpoint", FINAL)
+        this = policy
+        if checkpoint != FINAL:
+            if policy.checkpoint is None:
+                raise PassnavError(f"eval.conditions {cond['name']}: checkpoint {checkpoint}: "
+                                   "the teacher has no checkpoints")
+            path = Path(policy.checkpoint).with_stem(checkpoint)
+            if not path.exists():
+                raise PassnavError(f"eval.conditions {cond['name']}: {path} does not exist (a "
+                                   "snapshot needs its update in run.snapshots)")
+            this = replace(policy, checkpoint=str(path))
+        evals.update(evaluate_condition(cond, this, out))
+    return evals
 
 
 def evaluate_levels(policy: Any, overrides: dict, levels: str, out: Path, sets: int, episodes: int,

@@ -32,8 +32,11 @@ from importlib import metadata, resources
 from pathlib import Path
 from typing import Any
 
+from pydantic import Field, model_validator
+
 from passnav.core.errors import PassnavError
 from passnav.core.files import read_yaml
+from passnav.core.models import StrictModel
 from passnav.levels import model
 
 SPEC_FILE = "level_sets.yaml"
@@ -205,6 +208,21 @@ def resolve_level_path(path: str | Path) -> Path:
         return path
     name = shipped_name(path)
     return ensure_shipped(name) if name is not None else path
+
+
+class LevelSetSpec(StrictModel):
+    """A level set a study generates for itself: ``passnav generate`` options, in the format
+    of ``levels.yaml`` (e.g. ``{args: [--shape, mixed, --count, "100", --seed, "9000"]}``)."""
+
+    args: list[str] = Field(min_length=1)
+
+    @model_validator(mode="after")
+    def _options_parse(self) -> LevelSetSpec:
+        try:
+            generator_options(self.args)
+        except (PassnavError, ValueError) as exc:
+            raise ValueError(str(exc).split("\n")[0]) from None
+        return self
 
 
 def install() -> None:

@@ -232,6 +232,22 @@ class RunFolder:
         return files + sorted(f for f in self.root.glob(f"{EVAL_PREFIX}*")
                               if f.suffix in (".json", ".csv", ".png"))
 
+    def publish(self, to: Path) -> None:
+        """Copy :meth:`published_files` (never the checkpoints) to ``TO/NAME/``, each
+        atomically: what a study commits of a run."""
+        dest = Path(to) / self.root.name
+        dest.mkdir(parents=True, exist_ok=True)
+        for f in self.published_files():
+            atomic_write_bytes(dest / f.name, f.read_bytes())
+
+    def copy_run(self, dest: Path) -> None:
+        """Copy the run (checkpoints included) into ``dest``, its evaluations
+        (:data:`EVALUATION_FILES`) left behind: a run to continue elsewhere."""
+        import shutil
+
+        shutil.copytree(self.root, dest, dirs_exist_ok=True,
+                        ignore=shutil.ignore_patterns(*EVALUATION_FILES))
+
     # -- the recorded config -----------------------------------------------------------
     def recorded_config(self) -> RecordedConfig:
         """``config.yaml`` as read (a missing file is a :class:`PassnavError`)."""

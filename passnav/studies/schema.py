@@ -10,9 +10,9 @@ from typing import Any, Literal
 
 from pydantic import Field, model_validator
 
-from passnav.core.errors import PassnavError
 from passnav.core.models import StrictModel, load_yaml_model
-from passnav.evaluation.conditions import EvalCondition
+from passnav.evaluation.conditions import EvalPlan
+from passnav.levels.shipped import LevelSetSpec
 
 
 class ReportTest(StrictModel):
@@ -126,45 +126,6 @@ class ReportSpec(StrictModel):
                 ("window_episodes", "its episodes"), ("train_cpu_min", "train CPU-min")]
 
 
-class SweepEval(StrictModel):
-    """Deterministic evaluation of every finished run: ``levels`` (keyed by the level set in
-    ``result.json``, as before conditions existed), then each of ``conditions``."""
-
-    levels: list[str] = Field(default_factory=lambda: ["levels/main"],
-                              description="Level dirs/sets; each is one evaluation.")
-    episodes: int = Field(100, ge=1, description="Episodes per evaluation set.")
-    sets: int = Field(1, ge=1, description="Evaluation sets of `episodes` each (the paper's "
-                      "3 x 100 is sets 3); the figures are means over sets, with their std.")
-    seed: int = Field(0, ge=0, description="Seed of episode k is seed + k.")
-    conditions: list[EvalCondition] = Field(
-        default_factory=list, description="Further named evaluations (noise, wind, tilt, "
-        "other sets, the run's own training corridors).")
-
-    @model_validator(mode="after")
-    def _names_unique(self) -> SweepEval:
-        names = [c.name for c in self.conditions]
-        if len(set(names)) != len(names):
-            raise ValueError(f"eval.conditions: duplicate names in {names}")
-        return self
-
-
-class LevelSetSpec(StrictModel):
-    """A level set a study generates for itself: ``passnav generate`` options, in the format
-    of ``levels.yaml`` (e.g. ``{args: [--shape, mixed, --count, "100", --seed, "9000"]}``)."""
-
-    args: list[str] = Field(min_length=1)
-
-    @model_validator(mode="after")
-    def _options_parse(self) -> LevelSetSpec:
-        from passnav.levels.shipped import generator_options
-
-        try:
-            generator_options(self.args)
-        except (PassnavError, ValueError) as exc:
-            raise ValueError(str(exc).split("\n")[0]) from None
-        return self
-
-
 class SweepRow(StrictModel):
     """One row of an explicit run list: a name, its dotted TrainConfig overrides, and
     optionally its own preset and run YAML (a study of arms, each one YAML)."""
@@ -216,7 +177,7 @@ class SweepConfig(StrictModel):
                                  description="Explicit runs (combined with the grid).")
     seeds: list[int] = Field(default_factory=lambda: [2024, 2025], min_length=1)
     steps: int | None = Field(None, ge=1, description="Env steps per run (run.total_timesteps).")
-    eval: SweepEval = Field(default_factory=SweepEval)
+    eval: EvalPlan = Field(default_factory=EvalPlan)
     backend: Literal["local", "ray"] = Field("local")
     workers: int | None = Field(None, ge=1, description="Runs at a time (default: CPU count).")
     address: str | None = Field(None, description="Ray cluster address (backend ray).")

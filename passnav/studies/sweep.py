@@ -13,10 +13,10 @@ the run directory and into ``OUT/sweep.json`` / ``OUT/sweep.csv``; ``OUT/seeds.{
   it continues to the new budget), others start fresh.
 * A run that raises is reported and retried once (resuming where it can); a run that fails
   twice is recorded with its error and never stops the others.
-* Backends: ``local`` (one process per run, ``workers`` at a time, default one per core) and
-  ``ray`` (``ray.remote`` tasks of one CPU each; ``address`` joins a running cluster, else a
-  local Ray instance is started). Every run uses one torch thread and one env, so its
-  numbers do not depend on the backend.
+* Backends (:func:`passnav.core.jobs.run_jobs`): ``local`` (one process per run, ``workers``
+  at a time, default one per core) and ``ray`` (``ray.remote`` tasks of one CPU each;
+  ``address`` joins a running cluster, else a local Ray instance is started). Every run uses
+  one torch thread and one env, so its numbers do not depend on the backend.
 """
 
 from __future__ import annotations
@@ -25,20 +25,16 @@ import csv
 import io
 import json
 import os
-import signal
-import threading
-import traceback
 from collections.abc import Callable
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
-from multiprocessing import get_context
 from pathlib import Path
 from typing import Any
 
 from passnav.core.errors import PassnavError
 from passnav.core.files import atomic_write_bytes
-from passnav.evaluation.conditions import eval_row, evaluate_condition, evaluate_levels
+from passnav.core.jobs import Failed, run_jobs
+from passnav.evaluation.conditions import evaluate_plan
 from passnav.levels.shipped import generate_sets
-from passnav.rl.run_folder import EVALUATION_FILES, FINAL, LAST, RunFolder
+from passnav.rl.run_folder import RunFolder
 from passnav.studies.grid import RunSpec, expand
 from passnav.studies.schema import SweepConfig
 
@@ -51,7 +47,7 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
     from passnav.training.config import resolve_config
     from passnav.training.curves import read_metrics
     from passnav.training.registry import RUNNERS
-    from passnav.training.train import train
+    from passnav.training.train import train_to_budget
 
     torch.set_num_threads(1)
     out = Path(spec.out)
@@ -66,27 +62,17 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
     done = folder.read_result()
     if done is not None and done.get("budget") == budget:
         return done
-    suffix = RUNNERS[cfg.algo].checkpoint.suffix
-    final = folder.final_policy(suffix)
-    trained = read_metrics(folder.metrics)[-1]["global_step"] if final.exists() else 0
-    if not final.exists() or trained < budget:
-        # a larger budget than the run had: it continues from its last checkpoint
-        resumable = folder.checkpoint(LAST, suffix).exists()
-        if out.exists() and not resumable:
-            import shutil
-
-            shutil.rmtree(out)  # started but never checkpointed: nothing to keep
-        with folder.timing():
-            train(cfg, out, resume=resumable, progress=False)
+    train_to_budget(cfg, out)
     rows = read_metrics(folder.metrics)
     last = rows[-1] if rows else {}
+    final = folder.final_policy(RUNNERS[cfg.algo].checkpoint.suffix)
     result = {
         "name": spec.name, "row": spec.row, "seed": spec.seed, "status": "ok",
         "algo": cfg.algo, "frame_stack": cfg.env.frame_stack,
         "obs_mode": cfg.env.obs_mode, "steps": int(last.get("global_step", 0)),
         "final_policy_loss": last.get("policy_loss"), "final_value_loss": last.get("value_loss"),
         "final_rollout_success": last.get("success_rate"),
-        "budget": budget, "eval": _evaluations(spec, out, PolicySpec(str(final))),
+        "budget": budget, "eval": evaluate_plan(PolicySpec(str(final)), spec.eval, out),
         "out": str(out),
         **folder.read_train_time(),
     }
@@ -119,114 +105,24 @@ def _evaluate_policy_row(spec: RunSpec, out: Path) -> dict[str, Any]:
                  "frame_stack": env.get("frame_stack"), "obs_mode": env.get("obs_mode", "gray")}
     out.mkdir(parents=True, exist_ok=True)
     result = {"name": spec.name, "row": spec.row, "seed": spec.seed, "status": "ok", **about,
-              "budget": None, "out": str(out), "eval": _evaluations(spec, out, policy)}
+              "budget": None, "out": str(out), "eval": evaluate_plan(policy, spec.eval, out)}
     folder.write_result(result)
     return result
-
-
-def _evaluations(spec: RunSpec, out: Path, policy: Any) -> dict[str, Any]:
-    """Every evaluation of a run's ``policy`` (a PolicySpec: its final checkpoint, an
-    ensemble or the teacher; ``eval.levels``, then each condition, which may name another
-    checkpoint beside the final one), keyed as written."""
-    from dataclasses import replace
-
-    evals = {}
-    sets = spec.eval.get("sets", 1)
-    for levels in spec.eval["levels"]:  # keyed as written, so seeds share a key
-        summary = evaluate_levels(policy, {}, levels, out, sets, spec.eval["episodes"],
-                            spec.eval["seed"])
-        evals[levels] = eval_row(summary, sets)
-    for cond in spec.eval.get("conditions", []):
-        checkpoint = cond.get("checkpoint", FINAL)
-        this = policy
-        if checkpoint != FINAL:
-            if policy.checkpoint is None:
-                raise PassnavError(f"eval.conditions {cond['name']}: checkpoint {checkpoint}: "
-                                   "the teacher has no checkpoints")
-            path = Path(policy.checkpoint).with_stem(checkpoint)
-            if not path.exists():
-                raise PassnavError(f"eval.conditions {cond['name']}: {path} does not exist (a "
-                                   "snapshot needs its update in run.snapshots)")
-            this = replace(policy, checkpoint=str(path))
-        evals.update(evaluate_condition(cond, this, out))
-    return evals
 
 
 def _continued_config(spec: RunSpec, out: Path):
     """A ``continues`` row's config: the source run's, copied into ``out`` on the first start
     (its evaluations and result left behind), with the sweep's step budget."""
-    import shutil
-
     from passnav.training.config import resolve_resume_config
 
     if not RunFolder(out).config.exists():
-        src = Path(spec.continues)
-        if not RunFolder(src).checkpoints.is_dir():
-            raise PassnavError(f"rows continues: {src} holds no run to continue (run its "
+        src = RunFolder(Path(spec.continues))
+        if not src.checkpoints.is_dir():
+            raise PassnavError(f"rows continues: {src.root} holds no run to continue (run its "
                                "study first)")
-        shutil.copytree(src, out, dirs_exist_ok=True,
-                        ignore=shutil.ignore_patterns(*EVALUATION_FILES))
+        src.copy_run(out)
     budget = {k: v for k, v in spec.overrides.items() if k == "run.total_timesteps"}
     return resolve_resume_config(out, overrides=budget)
-
-
-def _failed(spec: RunSpec, error: str, trace: str = "") -> dict[str, Any]:
-    """The result of a run that raised (or whose worker died)."""
-    return {"name": spec.name, "row": spec.row, "seed": spec.seed, "status": "failed",
-            "error": error, "traceback": trace[-4000:]}
-
-
-def _safe(spec: RunSpec) -> dict[str, Any]:
-    """run_one, turning an exception into a failed result (so a worker never dies)."""
-    try:
-        return run_one(spec)
-    except BaseException as exc:  # noqa: BLE001  (report every failure, then carry on)
-        return _failed(spec, f"{type(exc).__name__}: {exc}",
-                       "".join(traceback.format_exception(exc)))
-
-
-def _local(specs: list[RunSpec], workers: int, submit_done: Callable) -> None:
-    ctx = get_context("spawn")
-    pool = ProcessPoolExecutor(workers, mp_context=ctx)
-    try:
-        pending = {pool.submit(_safe, s): s for s in specs}
-        while pending:
-            done, _ = wait(pending, return_when=FIRST_COMPLETED)
-            for fut in done:
-                spec = pending.pop(fut)
-                try:
-                    result = fut.result()
-                except Exception as exc:  # the worker process itself died
-                    result = _failed(spec, f"worker died: {exc}")
-                if submit_done(spec, result):
-                    pending[pool.submit(_safe, spec)] = spec
-    except BaseException:
-        # interrupted (Ctrl-C, SIGTERM): stop the runs too, so none is left orphaned; each
-        # resumes from its last checkpoint on the next `passnav sweep`
-        for proc in list(getattr(pool, "_processes", {}).values()):
-            proc.terminate()
-        raise
-    finally:
-        pool.shutdown(wait=True, cancel_futures=True)
-
-
-def _ray(specs: list[RunSpec], workers: int, address: str | None, submit_done: Callable) -> None:
-    try:
-        import ray
-    except ImportError:
-        raise PassnavError("backend ray needs Ray: pip install 'passnav[ray]'") from None
-    if not ray.is_initialized():
-        ray.init(address=address, num_cpus=None if address else workers,
-                 include_dashboard=False, log_to_driver=False)
-    task = ray.remote(num_cpus=1, max_retries=0)(_safe)
-    pending = {task.remote(s): s for s in specs}
-    while pending:
-        done, _ = ray.wait(list(pending), num_returns=1)
-        for ref in done:
-            spec = pending.pop(ref)
-            retry = submit_done(spec, ray.get(ref))
-            if retry:
-                pending[task.remote(spec)] = spec
 
 
 CSV_COLUMNS = ("name", "row", "seed", "status", "algo", "frame_stack", "obs_mode", "steps",
@@ -249,7 +145,11 @@ def run_sweep(cfg: SweepConfig, out: str | Path,
     results: dict[str, dict[str, Any]] = {}
     attempts: dict[str, int] = {}
 
-    def done(spec: RunSpec, result: dict[str, Any]) -> bool:
+    def done(spec: RunSpec, result: dict[str, Any] | Failed) -> bool:
+        if isinstance(result, Failed):
+            result = {"name": spec.name, "row": spec.row, "seed": spec.seed,
+                      "status": "failed", "error": result.error,
+                      "traceback": result.traceback[-4000:]}
         attempts[spec.name] = attempts.get(spec.name, 0) + 1
         result["attempts"] = attempts[spec.name]
         if result["status"] != "ok" and attempts[spec.name] <= cfg.retries:
@@ -262,25 +162,10 @@ def run_sweep(cfg: SweepConfig, out: str | Path,
             on_result(result)
         return False
 
-    workers = cfg.workers or os.cpu_count() or 1
-    previous = None
-    if threading.current_thread() is threading.main_thread():
-        previous = signal.signal(signal.SIGTERM, _raise_interrupt)
-    try:
-        if cfg.backend == "local":
-            _local(specs, workers, done)
-        else:
-            _ray(specs, workers, cfg.address, done)
-    finally:
-        if previous is not None:
-            signal.signal(signal.SIGTERM, previous)
+    run_jobs(run_one, specs, done, cfg.workers or os.cpu_count() or 1, cfg.backend, cfg.address)
     ordered = [results[s.name] for s in specs]
     _write_summary(out, ordered)
     return ordered
-
-
-def _raise_interrupt(signum, frame):
-    raise KeyboardInterrupt(f"signal {signum}")
 
 
 def _write_summary(out: Path, results: list[dict[str, Any]]) -> None:
@@ -304,10 +189,7 @@ def publish_run(run: Path, sweep_out: Path | None, to: Path) -> None:
     """Copy a finished run's small files (:meth:`RunFolder.published_files`: never its
     checkpoints) to ``TO/RUN_NAME/`` and the sweep's summary files (``sweep_out``: None, not
     them) to ``TO/``: what a study commits."""
-    dest = to / run.name
-    dest.mkdir(parents=True, exist_ok=True)
-    for f in RunFolder(run).published_files():
-        atomic_write_bytes(dest / f.name, f.read_bytes())
+    RunFolder(run).publish(to)
     for name in ("sweep.json", "sweep.csv", "seeds.json", "seeds.csv", "seeds.md"):
         if sweep_out is not None and (sweep_out / name).exists():
             atomic_write_bytes(to / name, (sweep_out / name).read_bytes())

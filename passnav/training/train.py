@@ -72,6 +72,27 @@ def train(
                                    scheduler, state))
 
 
+def train_to_budget(cfg: TrainConfig, out_dir: str | Path) -> None:
+    """Train ``cfg`` into ``out_dir`` up to its ``run.total_timesteps``, without a progress
+    bar, its cost added to ``train_time.json``: nothing when the final policy has the steps
+    already, a resume from the last checkpoint where there is one (also when the budget
+    grew), else a fresh start (a folder that never checkpointed is removed first)."""
+    from passnav.training.curves import read_metrics
+
+    folder = RunFolder(out_dir)
+    suffix = RUNNERS[cfg.algo].checkpoint.suffix
+    if folder.final_policy(suffix).exists() \
+            and read_metrics(folder.metrics)[-1]["global_step"] >= cfg.run.total_timesteps:
+        return
+    resumable = folder.checkpoint(LAST, suffix).exists()
+    if folder.root.exists() and not resumable:
+        import shutil
+
+        shutil.rmtree(folder.root)  # started but never checkpointed: nothing to keep
+    with folder.timing():
+        train(cfg, folder.root, resume=resumable, progress=False)
+
+
 def apply_run_settings(run: RunSettings) -> None:
     """What every runner starts from: Python, numpy and torch seeded with ``run.seed`` and
     torch's thread count set (a resumed run then restores its checkpoint's RNG states)."""
