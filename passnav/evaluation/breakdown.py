@@ -3,11 +3,13 @@ and last walls share a shade band (as in every 5-wall corridor of the default ge
 
 Both read the per-corridor figures of an evaluation (``summary["per_level"]`` of
 :func:`passnav.evaluation.evaluate.evaluate`, ``{name: {"episodes": n, "success": rate}}``)
-and the corridors' ``level.yaml`` files, and weight each corridor by its episodes.
+and the corridors' ``level.yaml`` files, and weight each corridor by its episodes; the
+``*_markdown`` functions write their tables.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Mapping
 from functools import lru_cache
 from pathlib import Path
@@ -79,3 +81,47 @@ def weak_corridors(per_level: dict, below: float = 0.8) -> dict:
         wall = int(max(fails, key=fails.get)) + 1 if fails else None
         worst.append({"level": name, "success": round(rate, 3), "fails_at_wall": wall})
     return {"flown": len(per_level), "below": below, "weak": len(weak), "worst": worst}
+
+
+#: The breakdowns of :func:`breakdowns`, by name.
+BREAKDOWNS = {"walls": success_by_walls, "shade_pattern": success_by_shade_pattern,
+              "narrowest_passage": success_by_narrowest_passage}
+
+
+def breakdowns(per_level: Mapping[str, Mapping[str, Any]],
+               levels_dir: str | Path) -> dict[str, dict[str, float]]:
+    """Every one of :data:`BREAKDOWNS`: ``{"walls": ..., "shade_pattern": ...,
+    "narrowest_passage": ...}``."""
+    return {name: by(per_level, levels_dir) for name, by in BREAKDOWNS.items()}
+
+
+def weak_corridors_markdown(found: list[tuple[Any, str, dict]]) -> list[str]:
+    """The Markdown lines of a table of :func:`weak_corridors` results, one per
+    ``(seed, test, result)``."""
+    lines = ["| seed | test | corridors below 0.8 | worst (success, wall most failures end at) |",
+             "|---|---|---|---|"]
+    for seed, test, c in found:
+        worst = ", ".join(f"{w['level']} ({w['success']:.2f}, wall {w['fails_at_wall']})"
+                          for w in c["worst"])
+        lines.append(f"| {seed} | {test} | {c['weak']} of {c['flown']} | {worst or '–'} |")
+    return lines
+
+
+def breakdowns_markdown(test: str, found: list[tuple[str, dict[str, dict[str, float]]]]
+                        ) -> list[str]:
+    """The Markdown lines of two tables of :func:`breakdowns` of ``test``, a line per
+    ``(row label, breakdowns)``: by walls (and shade pattern), then by narrowest passage."""
+    counts = sorted({int(k) for _, b in found for k in b["walls"]})
+    lines = ["", f"| {test} by walls | " + " | ".join(map(str, counts))
+             + " | first & last wall same band | different |", "|---" * (len(counts) + 3) + "|"]
+    for label, b in found:
+        w, p = b["walls"], b["shade_pattern"]
+        lines.append(f"| {label} | " + " | ".join(f"{w.get(str(c), math.nan):.2f}" for c in counts)
+                     + f" | {p.get('same', math.nan):.2f} | {p.get('different', math.nan):.2f} |")
+    bins = list(dict.fromkeys(k for _, b in found for k in b["narrowest_passage"]))
+    lines += ["", f"| {test} by narrowest passage (m) | " + " | ".join(bins) + " |",
+              "|---" * (len(bins) + 1) + "|"]
+    for label, b in found:
+        n = b["narrowest_passage"]
+        lines.append(f"| {label} | " + " | ".join(f"{n.get(x, math.nan):.2f}" for x in bins) + " |")
+    return lines

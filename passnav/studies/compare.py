@@ -11,7 +11,6 @@ paper's Fig. 7) from the runs' ``metrics.csv``.
 
 from __future__ import annotations
 
-import io
 import math
 from pathlib import Path
 from typing import Any
@@ -79,34 +78,15 @@ def write_compare(table: list[dict[str, Any]], out: str | Path) -> list[Path]:
 
 
 def plot_curves(results: list[dict[str, Any]], out_png: str | Path) -> Path:
-    """Mean (over seeds) rollout success and episode reward vs steps, one line per row."""
-    from matplotlib.figure import Figure
-
+    """Mean (over seeds) rollout success and episode reward vs steps, one line per row
+    (:func:`passnav.core.figures.mean_curves_png`)."""
+    from passnav.core.figures import mean_curves_png
     from passnav.training.curves import read_metrics
 
-    fig = Figure(figsize=(11, 4), layout="constrained")
-    axes = fig.subplots(1, 2)
     rows: dict[str, list[list[dict[str, float]]]] = {}
     for r in results:
         metrics = RunFolder(Path(r.get("out", ""))).metrics
         if r["status"] == "ok" and metrics.exists():
             rows.setdefault(r["row"], []).append(read_metrics(metrics))
-    for row, runs in rows.items():
-        n = min(len(m) for m in runs)
-        if n == 0:
-            continue
-        steps = [runs[0][i]["global_step"] for i in range(n)]
-        for ax, key in zip(axes, ("success_rate", "ep_reward_mean"), strict=True):
-            vals = np.array([[m[i][key] for i in range(n)] for m in runs], float)
-            ax.plot(steps, np.nanmean(vals, axis=0) if np.isfinite(vals).any() else vals[0],
-                    label=f"{row} ({len(runs)} seeds)")
-    for ax, title in zip(axes, ("rollout success rate", "episode reward"), strict=True):
-        ax.set_title(title)
-        ax.set_xlabel("env steps")
-        ax.grid(alpha=0.3)
-    axes[0].legend(fontsize=8)
-    out_png = Path(out_png)
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=110)
-    atomic_write_bytes(out_png, buf.getvalue())
-    return out_png
+    atomic_write_bytes(Path(out_png), mean_curves_png(rows))
+    return Path(out_png)

@@ -33,7 +33,13 @@ from typing import Any
 from passnav.core.errors import PassnavError
 from passnav.core.files import write_table
 from passnav.core.models import load_model
-from passnav.evaluation.breakdown import weak_corridors
+from passnav.evaluation.breakdown import (
+    BREAKDOWNS,
+    breakdowns,
+    breakdowns_markdown,
+    weak_corridors,
+    weak_corridors_markdown,
+)
 from passnav.rl.run_folder import FINAL, RunFolder, snapshot_update
 from passnav.rl.run_record import Figures, RunRecord, join, name_seed, read_results, same_levels
 from passnav.studies.figures import curves, figure, row_label, several_rows
@@ -108,12 +114,6 @@ def rows(spec: ReportSpec, data: Path | None, conditions: dict[str, dict],
 def _row(spec: ReportSpec, record: RunRecord, src: ReportSource | None,
          snapshots: list[tuple[int, str, str]]) -> dict[str, Any] | None:
     """One run's row, or None when it holds no test."""
-    from passnav.evaluation.breakdown import (
-        success_by_narrowest_passage,
-        success_by_shade_pattern,
-        success_by_walls,
-    )
-
     row: dict[str, Any] = {"name": record.name, "seed": record.seed}
     if src is not None:
         row["folder"] = record.root.as_posix()
@@ -135,10 +135,8 @@ def _row(spec: ReportSpec, record: RunRecord, src: ReportSource | None,
         if key in spec.weak_corridors and r.per_level:
             row[f"{key}_corridors"] = weak_corridors(r.per_level)
         if key == spec.breakdown and r.per_level:
-            for by, breakdown in (("walls", success_by_walls),
-                                  ("shade_pattern", success_by_shade_pattern),
-                                  ("narrowest_passage", success_by_narrowest_passage)):
-                row[f"{key}_success_by_{by}"] = breakdown(r.per_level, Path(r.levels))
+            for by, rates in breakdowns(r.per_level, Path(r.levels)).items():
+                row[f"{key}_success_by_{by}"] = rates
     if not found and not (spec.training and spec.rollout_window is not None and metrics):
         return None  # (a run's rollouts alone make a row of a report with a rollout window)
     cost = record.train_time
@@ -278,35 +276,14 @@ def markdown(spec: ReportSpec, table: list[dict], summary: dict[str, dict]) -> s
             lines += [f"| {row_label(r, multi)} | " + " | ".join(
                 _number(r.get(f"{t}_{m}"), digits) for t in cols) + " |" for r in table]
     if spec.weak_corridors:
-        lines += ["", "| seed | test | corridors below 0.8 | worst (success, wall most failures "
-                  "end at) |", "|---|---|---|---|"]
-        for r in table:
-            for t in spec.weak_corridors:
-                c = r.get(f"{t}_corridors")
-                if c:
-                    worst = ", ".join(f"{w['level']} ({w['success']:.2f}, wall "
-                                      f"{w['fails_at_wall']})" for w in c["worst"])
-                    lines.append(f"| {r['seed']} | {t} | {c['weak']} of {c['flown']} | "
-                                 f"{worst or '–'} |")
+        lines += ["", *weak_corridors_markdown([(r["seed"], t, r[f"{t}_corridors"]) for r in table
+                                                for t in spec.weak_corridors
+                                                if r.get(f"{t}_corridors")])]
     b = spec.breakdown
-    walled = [r for r in table if f"{b}_success_by_walls" in r]
+    walled = [(row_label(r, multi), {by: r[f"{b}_success_by_{by}"] for by in BREAKDOWNS})
+              for r in table if f"{b}_success_by_walls" in r]
     if walled:
-        counts = sorted({int(k) for r in walled for k in r[f"{b}_success_by_walls"]})
-        lines += ["", f"| {b} by walls | " + " | ".join(map(str, counts))
-                  + " | first & last wall same band | different |",
-                  "|---" * (len(counts) + 3) + "|"]
-        for r in walled:
-            w, p = r[f"{b}_success_by_walls"], r[f"{b}_success_by_shade_pattern"]
-            lines.append(f"| {row_label(r, multi)} | " + " | ".join(
-                f"{w.get(str(c), math.nan):.2f}" for c in counts)
-                + f" | {p.get('same', math.nan):.2f} | {p.get('different', math.nan):.2f} |")
-        bins = list(dict.fromkeys(k for r in walled for k in r[f"{b}_success_by_narrowest_passage"]))
-        lines += ["", f"| {b} by narrowest passage (m) | " + " | ".join(bins) + " |",
-                  "|---" * (len(bins) + 1) + "|"]
-        for r in walled:
-            n = r[f"{b}_success_by_narrowest_passage"]
-            lines.append(f"| {row_label(r, multi)} | "
-                         + " | ".join(f"{n.get(x, math.nan):.2f}" for x in bins) + " |")
+        lines += breakdowns_markdown(b, walled)
     return "\n".join(lines)
 
 
