@@ -18,7 +18,8 @@ from passnav.cli import app
 from passnav.core.files import read_yaml
 from passnav.rl.run_record import RunRecord
 from passnav.studies.compare import aggregate
-from passnav.studies.tables import compare_results, load_report, rows, update_work
+from passnav.studies.tables import compare_results, load_report, rows
+from passnav.training.config import update_work
 
 DATA = ROOT / "docs" / "data" / "table2_100k"
 RESULTS = sorted((DATA / "per_run").glob("*/*/result.json"))

@@ -10,6 +10,7 @@ processes rebuild the policy themselves.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -44,6 +45,21 @@ class PolicySpec:
         if self.checkpoint:
             return " + ".join(self.checkpoints)
         return f"scripted:{self.scripted}"
+
+    def about(self) -> dict[str, Any]:
+        """How a study's result describes it: the teacher's settings, or the checkpoint's
+        ``algo``, ``frame_stack`` and ``obs_mode`` from its recorded config (an SB3 ``.zip``
+        records none) and its :meth:`label`."""
+        if self.scripted == "teacher":
+            return {"algo": "teacher", "teacher": self.teacher}
+        from passnav.rl.checkpoint import policy_config
+        from passnav.rl.formats import PASSNAV_CHECKPOINT
+
+        passnav_file = str(self.checkpoint).endswith(PASSNAV_CHECKPOINT.suffix)
+        conf = policy_config(self.checkpoint) if passnav_file else {}
+        env = conf.get("env", {})
+        return {"algo": conf.get("algo", "ppo" if conf else None), "policy": self.label(),
+                "frame_stack": env.get("frame_stack"), "obs_mode": env.get("obs_mode", "gray")}
 
 
 #: The forward pass's float types of :attr:`PolicySpec.precision`.

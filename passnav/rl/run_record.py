@@ -15,6 +15,7 @@ Layer: ``rl`` (it imports ``core`` and :mod:`passnav.rl.run_folder`).
 from __future__ import annotations
 
 import csv
+import itertools
 import json
 import math
 import re
@@ -185,6 +186,58 @@ class RunRecord:
                    folder.recorded_config() if folder.config.is_file() else None,
                    {n: read_results(p) for n, p in folder.eval_files().items()},
                    metrics, folder.read_train_time(), folder.read_result())
+
+    @classmethod
+    def read_all(cls, data: Path, names: set[str] | None = None) -> list[RunRecord]:
+        """The record of each run folder of ``data`` (``NAME_sSEED`` or ``sSEED``), in name
+        order; ``names``: only these folders (a study's own runs in a shared directory)."""
+        runs = sorted(p for p in Path(data).glob("*s[0-9]*") if p.is_dir()
+                      and (names is None or p.name in names))
+        return [cls.read(run) for run in runs if name_seed(run.name)[1] is not None]
+
+    def figures(self, name: str, levels: str, files: list[str] | None = None,
+                noise: float | None = None, episodes: int | None = None) -> Figures | None:
+        """Evaluation ``name`` on ``levels``, or the results on ``levels`` (at ``noise``) of
+        ``files`` of the folder joined in order (None when one is missing); then the first
+        ``episodes`` episodes (:func:`join`)."""
+        if files is None:
+            one = self.evaluation(name, levels)
+            return join([] if one is None else [one], levels, episodes)
+        found = []
+        for f in files:
+            if not (self.root / f).is_file():
+                return None
+            found += [r for r in read_results(self.root / f)
+                      if same_levels(r.get("levels", ""), levels)
+                      and (r.get("noise") or 0.0) == (noise or 0.0)]
+        return join(found, levels, episodes)
+
+    def cost_minutes(self) -> tuple[float, float] | None:
+        """``(CPU, wall)`` minutes of its training (``train_time.json``; CPU: user +
+        system), to 0.1; None without a record."""
+        t = self.train_time
+        if not t:
+            return None
+        return (round((t["train_cpu_s"] + t["train_sys_s"]) / 60, 1),
+                round(t["train_wall_s"] / 60, 1))
+
+    def phase_minutes(self) -> float:
+        """The minutes its metrics log for the training phases (rollout, optimize, collect,
+        fit: the periodic evaluations left out); 0 for a run that logs none (SB3's)."""
+        phases = [k for k in ("rollout_s", "optimize_s", "collect_s", "fit_s")
+                  if self.metrics and k in self.metrics[0]]
+        return sum(float(m[k] or 0) for m in self.metrics for k in phases) / 60
+
+    def throughput_minutes(self) -> list[float] | None:
+        """Per metrics row: the training minutes so far by its logged throughput (the sum of
+        the steps between rows / ``steps_per_s``, so the periodic evaluations are left out);
+        None for a run that logs no throughput."""
+        if not self.metrics or "steps_per_s" not in self.metrics[0]:
+            return None
+        steps = [float(m["global_step"]) for m in self.metrics]
+        return list(itertools.accumulate(
+            (b - a) / float(m["steps_per_s"]) / 60
+            for a, b, m in zip([0.0, *steps], steps, self.metrics, strict=False)))
 
     def evaluation(self, name: str, levels: str) -> dict | None:
         """The result of evaluation ``name`` on ``levels``, or None."""

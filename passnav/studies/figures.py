@@ -4,7 +4,6 @@
 
 from __future__ import annotations
 
-import itertools
 from pathlib import Path
 
 from passnav.core.figures import RunCurves, dots_png, group_colour, training_curves_png
@@ -45,7 +44,8 @@ def curves(spec: ReportSpec, data: Path, table: list[dict]) -> bytes:
     runs = []
     for i, r in enumerate(table):
         folder = f"{r['name']}_s{r['seed']}" if r["name"] else f"s{r['seed']}"
-        m = RunRecord.read(Path(r["folder"]) if "folder" in r else data / folder).metrics
+        record = RunRecord.read(Path(r["folder"]) if "folder" in r else data / folder)
+        m = record.metrics
         if not m:
             continue
         steps = [float(x["global_step"]) for x in m]
@@ -54,12 +54,7 @@ def curves(spec: ReportSpec, data: Path, table: list[dict]) -> bytes:
             k, who = names.index(r["name"]), (None if r["name"] in labelled else r["name"])
             colour = group_colour(k, len(names))
             labelled.add(r["name"])
-        minutes = None
-        if spec.training and "steps_per_s" in m[0]:
-            # the integral of the logged throughput (the periodic evaluations left out)
-            minutes = list(itertools.accumulate(
-                (b - a) / float(x["steps_per_s"]) / 60
-                for a, b, x in zip([0.0, *steps], steps, m, strict=False)))
+        minutes = record.throughput_minutes() if spec.training else None
         key = "val_success_rate" if "val_success_rate" in m[0] else "eval_success_rate"
         runs.append(RunCurves(
             who, colour, steps, [float(x["success_rate"] or "nan") for x in m], minutes,

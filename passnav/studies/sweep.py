@@ -83,28 +83,18 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
 def _evaluate_policy_row(spec: RunSpec, out: Path) -> dict[str, Any]:
     """A ``policy`` or ``teacher`` row: its evaluations, in ``out``; no training."""
     from passnav.evaluation.policies import PolicySpec
-    from passnav.rl.checkpoint import policy_config
-    from passnav.rl.formats import PASSNAV_CHECKPOINT
 
     folder = RunFolder(out)
     done = folder.read_result()
     if done is not None:
         return done
-    if spec.teacher is not None:
-        policy = PolicySpec(scripted="teacher", teacher=spec.teacher)
-        about: dict[str, Any] = {"algo": "teacher", "teacher": spec.teacher}
-    else:
-        for path in spec.policy:
-            if not Path(path).is_file():
-                raise PassnavError(f"rows policy: {path}: no such file")
-        policy = PolicySpec(spec.policy[0], members=spec.policy[1:])
-        passnav_file = spec.policy[0].endswith(PASSNAV_CHECKPOINT.suffix)
-        conf = policy_config(spec.policy[0]) if passnav_file else {}
-        env = conf.get("env", {})
-        about = {"algo": conf.get("algo", "ppo" if conf else None), "policy": policy.label(),
-                 "frame_stack": env.get("frame_stack"), "obs_mode": env.get("obs_mode", "gray")}
+    for path in spec.policy or ():
+        if not Path(path).is_file():
+            raise PassnavError(f"rows policy: {path}: no such file")
+    policy = (PolicySpec(scripted="teacher", teacher=spec.teacher) if spec.teacher is not None
+              else PolicySpec(spec.policy[0], members=spec.policy[1:]))
     out.mkdir(parents=True, exist_ok=True)
-    result = {"name": spec.name, "row": spec.row, "seed": spec.seed, "status": "ok", **about,
+    result = {"name": spec.name, "row": spec.row, "seed": spec.seed, "status": "ok", **policy.about(),
               "budget": None, "out": str(out), "eval": evaluate_plan(policy, spec.eval, out)}
     folder.write_result(result)
     return result

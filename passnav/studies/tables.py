@@ -41,18 +41,10 @@ from passnav.evaluation.breakdown import (
     weak_corridors_markdown,
 )
 from passnav.rl.run_folder import FINAL, RunFolder, snapshot_update
-from passnav.rl.run_record import Figures, RunRecord, join, name_seed, read_results, same_levels
+from passnav.rl.run_record import Figures, RunRecord, name_seed
 from passnav.studies.figures import curves, figure, row_label, several_rows
 from passnav.studies.grid import expand
 from passnav.studies.schema import ReportFile, ReportSource, ReportSpec, ReportTest, SweepConfig
-
-
-def _run_folders(data: Path, names: set[str] | None = None) -> list[RunRecord]:
-    """The record of each run folder of ``data`` (``NAME_sSEED`` or ``sSEED``), in name
-    order; ``names``: only these folders (a study's own runs in a shared directory)."""
-    runs = sorted(p for p in data.glob("*s[0-9]*") if p.is_dir()
-                  and (names is None or p.name in names))
-    return [RunRecord.read(run) for run in runs if name_seed(run.name)[1] is not None]
 
 
 def _source_folders(source: ReportSource) -> list[RunRecord]:
@@ -74,21 +66,9 @@ def _source_folders(source: ReportSource) -> list[RunRecord]:
 def select(record: RunRecord, test: ReportTest,
            files: dict[str, list[str]] | None = None) -> Figures | None:
     """A test's figures in a run's record, or None: its evaluation ``CONDITION:LEVELS``, or
-    the source's ``files`` of the test's condition joined in order (at the test's
-    ``noise``); then the first ``test.episodes`` episodes (:func:`join`)."""
+    the source's ``files`` of the test's condition (:meth:`RunRecord.figures`)."""
     name, levels = test.eval.split(":", 1)
-    if files and name in files:
-        found = []
-        for f in files[name]:
-            path = record.root / f
-            if not path.is_file():
-                return None
-            found += [r for r in read_results(path) if same_levels(r.get("levels", ""), levels)
-                      and (r.get("noise") or 0.0) == (test.noise or 0.0)]
-    else:
-        one = record.evaluation(name, levels)
-        found = [] if one is None else [one]
-    return join(found, levels, test.episodes)
+    return record.figures(name, levels, (files or {}).get(name), test.noise, test.episodes)
 
 
 def rows(spec: ReportSpec, data: Path | None, conditions: dict[str, dict],
@@ -97,7 +77,7 @@ def rows(spec: ReportSpec, data: Path | None, conditions: dict[str, dict],
     the sources' folders): success mean/std and sets per test, steps, the breakdowns, the
     training cost and the success over training."""
     snapshots = _snapshot_conditions(spec, conditions)
-    records = [(r, None) for r in (_run_folders(data, names) if data is not None else [])]
+    records = [(r, None) for r in (RunRecord.read_all(data, names) if data else [])]
     records += [(r, src) for src in spec.sources for r in _source_folders(src)]
     out = [row for record, src in records
            if (row := _row(spec, record, src, snapshots)) is not None]
@@ -139,11 +119,11 @@ def _row(spec: ReportSpec, record: RunRecord, src: ReportSource | None,
                 row[f"{key}_success_by_{by}"] = rates
     if not found and not (spec.training and spec.rollout_window is not None and metrics):
         return None  # (a run's rollouts alone make a row of a report with a rollout window)
-    cost = record.train_time
-    if cost:
-        row["train_cpu_min"] = round((cost["train_cpu_s"] + cost["train_sys_s"]) / 60, 1)
-        row["train_wall_min"] = round(cost["train_wall_s"] / 60, 1)
+    if record.cost_minutes() is not None:
+        row["train_cpu_min"], row["train_wall_min"] = record.cost_minutes()
     if spec.update_work and record.config is not None:
+        from passnav.training.config import update_work
+
         work = update_work(record.config.data)
         if work is not None:
             row["update_work"] = work
@@ -156,10 +136,8 @@ def _row(spec: ReportSpec, record: RunRecord, src: ReportSource | None,
     elif spec.training and metrics:
         last = metrics[-1].get("success_rate") or "nan"
         row["final_rollout_success"] = float(last)
-        phases = [k for k in ("rollout_s", "optimize_s", "collect_s", "fit_s") if k in metrics[0]]
-        minutes = sum(float(m[k] or 0) for m in metrics for k in phases) / 60
-        if minutes > 0:  # SB3's runs log no phases (their cost: train_cpu_min)
-            row["train_min"] = round(minutes, 1)
+        if record.phase_minutes() > 0:  # SB3's runs log no phases (their cost: train_cpu_min)
+            row["train_min"] = round(record.phase_minutes(), 1)
     points = []
     for update, name, levels in snapshots:
         r = record.evaluation(name, levels)
@@ -169,18 +147,6 @@ def _row(spec: ReportSpec, record: RunRecord, src: ReportSource | None,
         row[f"{spec.over_training}_over_training"] = sorted(points) + [
             [row.get("steps", 0), row[f"{spec.over_training}_success"]]]
     return row
-
-
-def update_work(config: dict[str, Any]) -> float | None:
-    """Samples updated per env step of a run's config.yaml (as :class:`ReportSpec`'s
-    ``update_work`` says), as its runner counts it (:attr:`Runner.update_work`); None for a
-    runner that does not (DAgger)."""
-    from passnav.training.config import TrainConfig
-    from passnav.training.registry import RUNNERS
-
-    runner = RUNNERS.get(config.get("algo", TrainConfig.model_fields["algo"].default))
-    work = runner.update_work if runner is not None else None
-    return work(config) if work is not None else None
 
 
 def _snapshot_conditions(spec: ReportSpec, conditions: dict[str, dict]

@@ -394,3 +394,12 @@ def _diff(a: dict, b: dict, prefix: str = "") -> list[str]:
         elif a.get(key) != b.get(key):
             keys.append(f"{prefix}{key}")
     return keys
+
+
+def update_work(config: dict[str, Any]) -> float | None:
+    """Samples updated per env step of a run's config.yaml (a study table's ``update_work``
+    column), as its runner counts it (:attr:`Runner.update_work`); None for a
+    runner that does not (DAgger)."""
+    runner = RUNNERS.get(config.get("algo", TrainConfig.model_fields["algo"].default))
+    work = runner.update_work if runner is not None else None
+    return work(config) if work is not None else None
