@@ -143,10 +143,12 @@ def test_a_registered_algorithm_trains_through_passnav_train(tmp_path, constant)
 
 
 def test_only_the_ppo_runner_and_its_config_read_the_ppo_section():
-    """Every runner reads its own section: none but PPO's runner and config reads ``ppo:``
+    """Every runner reads its own section: none but PPO's runner and config (and the dated
+    conversions of its old layout) reads ``ppo:``
     (DAgger's log-std, the off-policy rows and every check of n_steps are their own)."""
     read = re.compile(r"""(cfg|config|self)\.ppo\b|\[["']ppo["']\]|get\(["']ppo["']""")
-    ppo = {"passnav/rl/ppo.py", "passnav/rl/ppo_config.py", "passnav/training/ppo_runner.py"}
+    ppo = {"passnav/rl/ppo.py", "passnav/rl/ppo_config.py", "passnav/training/ppo_runner.py",
+           "passnav/rl/migrations.py"}  # (the dated conversions of what ppo: held before)
     found = [f"{path.relative_to(ROOT)}:{n}: {line.strip()}"
              for path in sorted((ROOT / "passnav").rglob("*.py"))
              if str(path.relative_to(ROOT)) not in ppo

@@ -31,7 +31,7 @@ CURRICULA = ("ladder", "plr", "random")
 #: the CLI module does not import torch to print its help).
 PRESETS = ("paper", "fast", "dagger_pilot", "dagger_quad", "ppo_plr", "offpolicy_shared_cnn",
            "finetune")
-#: Old preset names that still load (passnav.training.config.PRESET_ALIASES), with a notice.
+#: Old preset names that still load (passnav.rl.migrations.PRESET_ALIASES), with a notice.
 OLD_PRESETS = ("pilot", "pilot_ppo")
 Preset = Enum("Preset", {name: name for name in (*PRESETS, *OLD_PRESETS)}, type=str)
 

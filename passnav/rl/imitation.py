@@ -19,7 +19,7 @@ import numpy as np
 import torch
 from torch.distributions import Normal
 
-from passnav.core.errors import PassnavError, notice
+from passnav.core.errors import notice
 from passnav.core.files import atomic_write_bytes
 from passnav.rl.networks import ActorCritic
 from passnav.rl.run_folder import RunFolder
@@ -153,14 +153,9 @@ def reload_aggregate(dataset: AggregateDataset, folder: RunFolder, rounds: int,
     its last.pt) is removed, so the round is collected again, once."""
     first = 1
     if folder.legacy_dataset.exists():
-        dataset.load(folder.legacy_dataset)
-        first, extra = divmod(dataset.seen, steps_per_round)
-        if extra or first > rounds:
-            raise PassnavError(
-                f"{folder.legacy_dataset}: {dataset.seen} samples ever added, but last.pt "
-                f"counts {rounds} round(s) of {steps_per_round}: the run was killed between "
-                "writing the two; start it again")
-        first += 1
+        from passnav.rl.migrations import legacy_dataset
+
+        first = legacy_dataset(dataset, folder.legacy_dataset, rounds, steps_per_round)
     for stale in load_rounds(dataset, folder.rounds, rounds, first):
         notice(f"{stale}: samples of a round after the last checkpoint (a kill before "
                "last.pt was written); discarded, the round is collected again")

@@ -1,18 +1,15 @@
 """PPO's configuration: the hyperparameters of the ``ppo:`` section, :class:`PPOConfig` (what
 :class:`passnav.rl.ppo.PPO` reads), the PPO presets, the PPO runner's checks of a run config
-(:func:`check_ppo_run`) and the dated conversions of what ``ppo:`` held before
-(:func:`moved_to_run`, :func:`from_ppo`). No torch here: a config is read, validated and
+(:func:`check_ppo_run`); what ``ppo:`` held before is converted by
+:mod:`passnav.rl.migrations`. No torch here: a config is read, validated and
 reported in an error before any network exists (``passnav train`` answers a bad option at
 once, not after importing torch)."""
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
-
-from passnav.core.errors import ConfigError, notice
 
 
 class PPOHyperparameters(BaseModel):
@@ -140,60 +137,6 @@ def check_ppo_run(cfg: Any) -> None:
             f"ppo.n_steps ({cfg.ppo.n_steps}) must be divisible by n_envs ({cfg.n_envs})")
 
 
-# ------------------------------------------------------------------ dated conversions
-
 #: The keys of the ``run:`` section (``passnav.training.config.RunSettings``), which lived in
-#: ``ppo:`` before 2026-12-17 and still load from there, with a notice.
+#: ``ppo:`` before 2026-12-17 (:func:`passnav.rl.migrations.moved_to_run`).
 RUN_KEYS = ("seed", "total_timesteps", "torch_threads", "device")
-
-
-def moved_to_run(data: Any, source: str = "config") -> Any:
-    """``ppo.seed``, ``ppo.total_timesteps`` and ``ppo.torch_threads`` (configs written before
-    2026-12-17) move to ``run:``, with a notice; a key given in both places must agree."""
-    if not isinstance(data, dict) or not isinstance(data.get("ppo"), dict):
-        return data
-    moved = {k: data["ppo"][k] for k in RUN_KEYS if k in data["ppo"]}
-    if not moved:
-        return data
-    run = dict(data.get("run") or {})
-    for key, value in moved.items():
-        if key in run and run[key] != value:
-            raise ConfigError(f"{source}: ppo.{key} = {value!r} and run.{key} = "
-                              f"{run[key]!r}: give it once, in run:")
-    data = {**data, "ppo": {k: v for k, v in data["ppo"].items() if k not in RUN_KEYS},
-            "run": {**run, **moved}}
-    for key in moved:
-        canonical_key(f"ppo.{key}")  # its one-line notice
-    return data
-
-
-def canonical_key(dotted: str) -> str:
-    """Where a dotted override key lives now: ``ppo.seed`` is ``run.seed`` (with a notice)."""
-    section, _, leaf = dotted.partition(".")
-    if section == "ppo" and leaf in RUN_KEYS:
-        notice(f"ppo.{leaf} is now run.{leaf}")
-        return f"run.{leaf}"
-    return dotted
-
-
-def from_ppo(algo: str, section: str, **keys: str) -> Callable[[Any, str], Any]:
-    """A dated conversion for the runner ``algo``, which read ``ppo.KEY`` before 2026-12-24
-    and reads ``section.keys[KEY]`` now: a config of ``algo`` that gives the old key and not
-    the new one takes the old key's value (with a notice unless it is PPO's default, which
-    is the new key's default too), so it trains as it did."""
-
-    def migrate(data: Any, source: str = "config") -> Any:
-        if not isinstance(data, dict) or data.get("algo") != algo \
-                or not isinstance(data.get("ppo"), dict) \
-                or not isinstance(data.get(section) or {}, dict):
-            return data
-        own = dict(data.get(section) or {})
-        for old, new in keys.items():
-            value = data["ppo"].get(old, PPOHyperparameters.model_fields[old].default)
-            if new not in own and value != PPOHyperparameters.model_fields[old].default:
-                own[new] = value
-                notice(f"{source}: {algo} read ppo.{old} before 2026-12-24; it is "
-                       f"{section}.{new} now ({value!r})")
-        return {**data, section: own} if own != (data.get(section) or {}) else data
-
-    return migrate

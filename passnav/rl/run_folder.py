@@ -62,6 +62,9 @@ ROUNDS_DIR = "dataset"
 #: A DAgger run's single-file aggregate of before 2026-12-17 (rewritten whole every round; in
 #: ``checkpoints/``): still read on resume, never written.
 LEGACY_DATASET = "dataset.npz"
+#: SB3 runs before 2026-12-17: the update count and the best evaluation, in ``checkpoints/``.
+LEGACY_SB3_UPDATE = "last_update.txt"
+LEGACY_SB3_BEST = "best_eval.json"
 #: The checkpoints every runner writes (``checkpoints/{name}{suffix}``).
 LAST, BEST, FINAL = "last", "best", "final"
 #: A sweep condition's evaluation report stem: ``eval_NAME`` (``.json``, ``.csv``).
@@ -203,6 +206,14 @@ class RunFolder:
     def legacy_dataset(self) -> Path:
         return self.checkpoints / LEGACY_DATASET
 
+    @property
+    def legacy_sb3_update(self) -> Path:
+        return self.checkpoints / LEGACY_SB3_UPDATE
+
+    @property
+    def legacy_sb3_best(self) -> Path:
+        return self.checkpoints / LEGACY_SB3_BEST
+
     def checkpoint(self, name: str, suffix: str) -> Path:
         """``checkpoints/{name}{suffix}`` (``suffix``: the runner's checkpoint format)."""
         return self.checkpoints / f"{name}{suffix}"
@@ -305,14 +316,17 @@ class RunFolder:
 
     def read_run_state(self, suffix: str) -> RunState:
         """The resume record of a run whose checkpoints have ``suffix``: ``last.json``, or for
-        a run of an older format what :func:`legacy_run_state` finds.
+        a run of an older format what :func:`passnav.rl.migrations.legacy_run_state` finds.
 
         Raises:
             CheckpointError: an unreadable ``last.json``.
         """
         path = self.run_state
         if not path.exists():
-            return legacy_run_state(self, suffix)
+            from passnav.rl.migrations import legacy_run_state
+
+            return RunState(*legacy_run_state(self.checkpoint(LAST, suffix), self.legacy_sb3_update,
+                                              self.legacy_sb3_best, suffix))
         try:
             data = json.loads(path.read_text())
             if data.get("format") != RUN_STATE_FORMAT:
@@ -320,26 +334,3 @@ class RunFolder:
             return RunState(int(data["update"]), int(data["global_step"]), data["best_eval"])
         except (ValueError, KeyError, TypeError, AttributeError) as exc:
             raise CheckpointError(f"{path}: not a run state ({exc})") from None
-
-
-#: SB3 runs before 2026-12-17: the update count and the best evaluation, in ``checkpoints/``.
-LEGACY_SB3_UPDATE = "last_update.txt"
-LEGACY_SB3_BEST = "best_eval.json"
-
-
-def legacy_run_state(folder: RunFolder, suffix: str) -> RunState:
-    """The resume record of a run made before 2026-12-17 (no ``last.json``): a ``.pt`` run's
-    last checkpoint's counters and ``extra["best_eval"]``; an SB3 run's ``last_update.txt``
-    and ``best_eval.json`` (global step 0: the model's own count is used). Still read so
-    such runs resume; nothing writes these any more."""
-    ckpt = folder.checkpoints
-    if suffix == ".pt":
-        from passnav.rl.checkpoint import load_checkpoint
-
-        last = load_checkpoint(folder.checkpoint(LAST, suffix))
-        return RunState(int(last["update"]), int(last["global_step"]),
-                        last.get("extra", {}).get("best_eval"))
-    update, best = ckpt / LEGACY_SB3_UPDATE, ckpt / LEGACY_SB3_BEST
-    return RunState(int(update.read_text()) if update.exists() else 0, 0,
-                    json.loads(best.read_text()) if best.exists() else None)
-

@@ -26,13 +26,14 @@ from pydantic import (
     model_validator,
 )
 
-from passnav.core.errors import CheckpointError, ConfigError, PassnavError, notice
+from passnav.core.errors import CheckpointError, ConfigError, PassnavError
 from passnav.core.files import read_yaml
 from passnav.core.models import merge_nested
 from passnav.curriculum.config import CurriculumSettings
 from passnav.envs.config import EnvConfig
 from passnav.rl.baselines import SHARED_CNN_SETTINGS
-from passnav.rl.ppo_config import PRESETS, RUN_KEYS, canonical_key  # noqa: F401  (re-exported)
+from passnav.rl.migrations import canonical_key, recorded_env, renamed_preset  # noqa: F401  (canonical_key: re-exported)
+from passnav.rl.ppo_config import PRESETS, RUN_KEYS
 from passnav.rl.run_folder import RunFolder
 from passnav.training.dagger_config import whole_space
 from passnav.training.registry import RUNNERS, migrate_config, runner_sections
@@ -105,8 +106,6 @@ CURRICULUM_PRESET = "dagger_pilot"
 PPO_CURRICULUM_PRESET = "ppo_plr"
 #: The DAgger recipe's preset per body (``--drone``): a named body picks its own recipe.
 DAGGER_PRESETS = {"sphere": "dagger_pilot", "quadrotor": "dagger_quad"}
-#: Presets renamed for what they do (2026-12-17): the old names still load, with a notice.
-PRESET_ALIASES = {"pilot": "dagger_pilot", "pilot_ppo": "ppo_plr"}
 
 
 def default_preset(curriculum: str | None, algo: str | None, init: str | None = None,
@@ -326,9 +325,7 @@ def resolve_config(
         ConfigError: unknown preset, unreadable YAML, or invalid values; one line naming
             where the bad value came from, the field and the value.
     """
-    if preset in PRESET_ALIASES:
-        notice(f"preset {preset!r} is now {PRESET_ALIASES[preset]!r}")
-        preset = PRESET_ALIASES[preset]
+    preset = renamed_preset(preset)
     if preset not in TRAIN_PRESETS:
         raise ConfigError(f"unknown preset {preset!r} (choose from {', '.join(TRAIN_PRESETS)})")
     return _resolve([(f"preset {preset!r}", TRAIN_PRESETS[preset])], yaml_path, overrides)
@@ -347,11 +344,7 @@ def resolve_resume_config(
     path = RunFolder(out_dir).config
     if not path.exists():
         raise CheckpointError(f"{path}: nothing to resume (no run config in {out_dir})")
-    data = _read_yaml(path)
-    if isinstance(data.get("env"), dict):  # a run of before 2026-12-15 resumes in its flight
-        from passnav.sim.drone import recorded_flight
-
-        data["env"] = recorded_flight(data["env"])
+    data = recorded_env(_read_yaml(path))  # a run of before 2026-12-15 resumes in its flight
     return _resolve([(str(path), data)], yaml_path, overrides)
 
 

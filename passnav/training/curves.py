@@ -10,27 +10,15 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-
-#: Columns renamed on 2026-12-17 (a DAgger run's validation is ``eval_*``, as every runner's
-#: periodic evaluation): :func:`read_metrics` gives old files the new names too.
-LEGACY_COLUMNS = {"val_success_rate": "eval_success_rate",
-                  "val_collision_rate": "eval_collision_rate",
-                  "val_passages_mean": "eval_passages_mean"}
-
-
-def legacy_keys(row: dict | None) -> dict | None:
-    """``row`` with the :data:`LEGACY_COLUMNS` keys also under their new names."""
-    if row is None:
-        return None
-    return {**row, **{new: row[old] for old, new in LEGACY_COLUMNS.items()
-                      if old in row and new not in row}}
+from passnav.rl.migrations import renamed_columns  # noqa: E402
 
 
 def read_metrics(path: str | Path) -> list[dict[str, float]]:
-    """metrics.csv rows as floats (empty cells -> NaN); renamed columns under both names."""
+    """metrics.csv rows as floats (empty cells -> NaN); columns renamed since
+    (:func:`passnav.rl.migrations.renamed_columns`) under both names."""
     with Path(path).open(newline="") as f:
         return [
-            legacy_keys({
+            renamed_columns({
                 key: float(value) if value not in ("", None) else math.nan
                 for key, value in row.items()
             })

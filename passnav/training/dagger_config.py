@@ -129,16 +129,3 @@ def check_dagger_run(cfg: Any) -> None:
         notice(f"dagger.tilt_max {cfg.dagger.tilt_max:g} is the sphere's camera-tilt "
                "randomisation; on the quadrotor the body tilts the camera: set to 0")
         cfg.dagger = cfg.dagger.model_copy(update={"tilt_max": 0.0})
-
-
-def moved_generator(data: Any, source: str = "config") -> Any:
-    """``dagger.generator`` (configs written before 2026-12-15) is ``curriculum.random`` now,
-    with ``curriculum.kind: random``: DAgger draws its corridors from there."""
-    if not isinstance(data, dict) or not isinstance(data.get("dagger"), dict) \
-            or "generator" not in data["dagger"]:
-        return data
-    dagger = dict(data["dagger"])
-    generator = dagger.pop("generator")
-    curriculum = {**(data.get("curriculum") or {}), "kind": "random", "random": generator}
-    notice("dagger.generator is now curriculum.random (with curriculum.kind: random)")
-    return {**data, "dagger": dagger, "curriculum": curriculum}

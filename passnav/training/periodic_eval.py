@@ -55,9 +55,9 @@ class BestEvaluation:
     """
 
     def __init__(self, best: dict[str, float] | None = None):
-        from passnav.training.curves import legacy_keys  # DAgger's val_* names, before 12-17
+        from passnav.rl.migrations import renamed_columns  # DAgger's val_* names, before 12-17
 
-        self.best = legacy_keys(best)
+        self.best = renamed_columns(best)
 
     def offer(self, evaluation: dict[str, float], update: int) -> bool:
         """Whether ``evaluation`` (the :data:`EVAL_KEYS` at ``update``; empty or NaN when the

@@ -48,12 +48,12 @@ class MetricsCSV:
 
     def _truncate(self, last_update: int) -> None:
         """Keep complete rows with update <= last_update (a killed run may leave more); renamed
-        columns (``curves.LEGACY_COLUMNS``) move to their new names."""
-        from passnav.training.curves import legacy_keys
+        columns (``passnav.rl.migrations.RENAMED_COLUMNS``) move to their new names."""
+        from passnav.rl.migrations import renamed_columns
 
         with self.path.open(newline="") as f:
             rows = [
-                legacy_keys(row)
+                renamed_columns(row)
                 for row in csv.DictReader(f)
                 if None not in row.values()
                 and row["update"].isdigit()

@@ -10,8 +10,9 @@ from typing import TYPE_CHECKING
 from passnav.rl import baselines, ppo_config
 from passnav.rl.baselines import OFF_POLICY, OffPolicyConfig
 from passnav.rl.formats import SB3_CHECKPOINT
-from passnav.rl.ppo_config import PPOHyperparameters, from_ppo
-from passnav.training.dagger_config import DaggerConfig, check_dagger_run, moved_generator
+from passnav.rl.migrations import from_ppo, moved_generator, moved_to_run
+from passnav.rl.ppo_config import PPOHyperparameters
+from passnav.training.dagger_config import DaggerConfig, check_dagger_run
 from passnav.training.registry import RUNNERS, Runner, RunRequest, register_runner
 
 if TYPE_CHECKING:
@@ -40,7 +41,7 @@ register_runner("ppo", Runner(_ppo, "PPO from pixels and reward (ours, the paper
                               settings=PPOHyperparameters,
                               curricula=("none", "ladder", "plr", "random"),
                               check=ppo_config.check_ppo_run,
-                              migrations=(ppo_config.moved_to_run,),
+                              migrations=(moved_to_run,),
                               update_work=ppo_config.update_work))
 for _name, _what in zip(OFF_POLICY, ("SAC", "TD3", "DDPG")):
     register_runner(_name, Runner(_offpolicy, f"{_what} (Stable-Baselines3; Table 2's baseline)",

@@ -1,0 +1,196 @@
+"""Every dated conversion of what an older passnav wrote, in one place, oldest first. Each
+says its date, what it converts and who calls it; ``tests/test_migrations.py`` has a test
+of each. Nothing writes the old layouts any more: these only read them.
+
+========== ==================================================== ===========================
+date       converts                                             applied by
+========== ==================================================== ===========================
+2026-12-15 ``dagger.generator`` -> ``curriculum.random``          :func:`moved_generator` (the
+                                                                DAgger runner's migrations)
+2026-12-15 a resumed run's ``env`` without ``drone.response``     :func:`recorded_env`
+           flies the 240 Hz Euler flight                        (``resolve_resume_config``)
+2026-12-17 presets ``pilot``, ``pilot_ppo`` -> ``dagger_pilot``,   :func:`renamed_preset`
+           ``ppo_plr``                                          (``resolve_config``)
+2026-12-17 ``ppo.seed`` / ``total_timesteps`` / ``torch_threads``   :func:`moved_to_run` (a
+           / ``device`` -> ``run:``                              config),
+                                                                :func:`canonical_key` (a
+                                                                dotted override)
+2026-12-17 metrics columns ``val_*`` -> ``eval_*``                 :func:`renamed_columns`
+2026-12-17 a run without ``checkpoints/last.json``                :func:`legacy_run_state`
+                                                                (``RunFolder.read_run_state``)
+2026-12-17 a DAgger run's single-file aggregate ``dataset.npz``  :func:`legacy_dataset`
+                                                                (``reload_aggregate``)
+2026-12-24 DAgger's and SAC/TD3/DDPG's ``ppo.KEY`` -> their own   :func:`from_ppo` (their
+           section                                              runners' migrations)
+========== ==================================================== ===========================
+
+Not here: the flight itself of before 2026-12-15 (``passnav.sim.drone.LEGACY_FLIGHT``, data
+of the simulator, and :func:`passnav.sim.drone.recorded_flight`, which a checkpoint's config
+goes through too) and ``offpolicy.share_features_extractor`` (2026-12-17, a validator of
+:class:`passnav.rl.baselines.OffPolicySettings`, which knows the settings it implies).
+
+Layer: ``rl`` (imports ``core``, ``sim`` and, inside functions, the ``rl`` modules whose
+files it reads), so the run folder, the DAgger aggregate and the training config all use it.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from passnav.core.errors import ConfigError, PassnavError, notice
+
+# ---------------------------------------------------------------------- 2026-12-15
+
+
+def moved_generator(data: Any, source: str = "config") -> Any:
+    """``dagger.generator`` (configs written before 2026-12-15) is ``curriculum.random`` now,
+    with ``curriculum.kind: random``: DAgger draws its corridors from there."""
+    if not isinstance(data, dict) or not isinstance(data.get("dagger"), dict) \
+            or "generator" not in data["dagger"]:
+        return data
+    dagger = dict(data["dagger"])
+    generator = dagger.pop("generator")
+    curriculum = {**(data.get("curriculum") or {}), "kind": "random", "random": generator}
+    notice("dagger.generator is now curriculum.random (with curriculum.kind: random)")
+    return {**data, "dagger": dagger, "curriculum": curriculum}
+
+
+def recorded_env(data: dict) -> dict:
+    """A run's recorded config with its ``env`` in the flight it trained in
+    (:func:`passnav.sim.drone.recorded_flight`: a sphere's env of before 2026-12-15 flew the
+    240 Hz Euler flight), so it resumes in it."""
+    if not isinstance(data.get("env"), dict):
+        return data
+    from passnav.sim.drone import recorded_flight
+
+    return {**data, "env": recorded_flight(data["env"])}
+
+
+# ---------------------------------------------------------------------- 2026-12-17
+
+#: Presets renamed for what they do (2026-12-17): the old names still load, with a notice.
+PRESET_ALIASES = {"pilot": "dagger_pilot", "pilot_ppo": "ppo_plr"}
+
+
+def renamed_preset(name: str | None) -> str | None:
+    """A preset's name today (an old one with a notice)."""
+    if name in PRESET_ALIASES:
+        notice(f"preset {name!r} is now {PRESET_ALIASES[name]!r}")
+        return PRESET_ALIASES[name]
+    return name
+
+
+def moved_to_run(data: Any, source: str = "config") -> Any:
+    """``ppo.seed``, ``ppo.total_timesteps``, ``ppo.torch_threads`` and ``ppo.device``
+    (configs written before 2026-12-17) move to ``run:``, with a notice; a key given in both
+    places must agree."""
+    from passnav.rl.ppo_config import RUN_KEYS
+
+    if not isinstance(data, dict) or not isinstance(data.get("ppo"), dict):
+        return data
+    moved = {k: data["ppo"][k] for k in RUN_KEYS if k in data["ppo"]}
+    if not moved:
+        return data
+    run = dict(data.get("run") or {})
+    for key, value in moved.items():
+        if key in run and run[key] != value:
+            raise ConfigError(f"{source}: ppo.{key} = {value!r} and run.{key} = "
+                              f"{run[key]!r}: give it once, in run:")
+    data = {**data, "ppo": {k: v for k, v in data["ppo"].items() if k not in RUN_KEYS},
+            "run": {**run, **moved}}
+    for key in moved:
+        canonical_key(f"ppo.{key}")  # its one-line notice
+    return data
+
+
+def canonical_key(dotted: str) -> str:
+    """Where a dotted override key lives now: ``ppo.seed`` is ``run.seed`` (with a notice)."""
+    from passnav.rl.ppo_config import RUN_KEYS
+
+    section, _, leaf = dotted.partition(".")
+    if section == "ppo" and leaf in RUN_KEYS:
+        notice(f"ppo.{leaf} is now run.{leaf}")
+        return f"run.{leaf}"
+    return dotted
+
+
+#: Metrics columns renamed on 2026-12-17 (a DAgger run's validation is ``eval_*``, as every
+#: runner's periodic evaluation).
+RENAMED_COLUMNS = {"val_success_rate": "eval_success_rate",
+                   "val_collision_rate": "eval_collision_rate",
+                   "val_passages_mean": "eval_passages_mean"}
+
+
+def renamed_columns(row: dict | None) -> dict | None:
+    """A metrics row (or a best evaluation) with the :data:`RENAMED_COLUMNS` keys also under
+    their new names."""
+    if row is None:
+        return None
+    return {**row, **{new: row[old] for old, new in RENAMED_COLUMNS.items()
+                      if old in row and new not in row}}
+
+
+def legacy_run_state(last: Path, update_file: Path, best_file: Path, suffix: str
+                     ) -> tuple[int, int, Any]:
+    """``(update, global_step, best_eval)`` of a run made before 2026-12-17, without
+    ``last.json`` (the fields of :class:`passnav.rl.run_folder.RunState`, whose folder names
+    the files): a ``.pt`` run's ``last`` checkpoint's counters and ``extra["best_eval"]``; an
+    SB3 run's ``update_file`` (``last_update.txt``) and ``best_file`` (``best_eval.json``),
+    global step 0 (the model's own count is used)."""
+    import json
+
+    if suffix == ".pt":
+        from passnav.rl.checkpoint import load_checkpoint
+
+        ckpt = load_checkpoint(last)
+        return (int(ckpt["update"]), int(ckpt["global_step"]),
+                ckpt.get("extra", {}).get("best_eval"))
+    return (int(update_file.read_text()) if update_file.exists() else 0, 0,
+            json.loads(best_file.read_text()) if best_file.exists() else None)
+
+
+def legacy_dataset(dataset: Any, path: Path, rounds: int, steps_per_round: int) -> int:
+    """Load a DAgger run's single-file aggregate of before 2026-12-17 (``dataset.npz``, the
+    samples of its first rounds) into ``dataset`` (an AggregateDataset); the first round
+    whose samples are still to be replayed from the per-round files.
+
+    Raises:
+        PassnavError: the file's samples are not whole rounds up to ``rounds`` (a kill
+            between writing it and ``last.pt``).
+    """
+    dataset.load(path)
+    first, extra = divmod(dataset.seen, steps_per_round)
+    if extra or first > rounds:
+        raise PassnavError(
+            f"{path}: {dataset.seen} samples ever added, but last.pt counts {rounds} round(s) "
+            f"of {steps_per_round}: the run was killed between writing the two; start it again")
+    return first + 1
+
+
+# ---------------------------------------------------------------------- 2026-12-24
+
+
+def from_ppo(algo: str, section: str, **keys: str) -> Callable[[Any, str], Any]:
+    """A dated conversion for the runner ``algo``, which read ``ppo.KEY`` before 2026-12-24
+    and reads ``section.keys[KEY]`` now: a config of ``algo`` that gives the old key and not
+    the new one takes the old key's value (with a notice unless it is PPO's default, which
+    is the new key's default too), so it trains as it did."""
+    from passnav.rl.ppo_config import PPOHyperparameters
+
+    def migrate(data: Any, source: str = "config") -> Any:
+        if not isinstance(data, dict) or data.get("algo") != algo \
+                or not isinstance(data.get("ppo"), dict) \
+                or not isinstance(data.get(section) or {}, dict):
+            return data
+        own = dict(data.get(section) or {})
+        for old, new in keys.items():
+            value = data["ppo"].get(old, PPOHyperparameters.model_fields[old].default)
+            if new not in own and value != PPOHyperparameters.model_fields[old].default:
+                own[new] = value
+                notice(f"{source}: {algo} read ppo.{old} before 2026-12-24; it is "
+                       f"{section}.{new} now ({value!r})")
+        return {**data, section: own} if own != (data.get(section) or {}) else data
+
+    return migrate
