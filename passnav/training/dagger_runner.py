@@ -24,6 +24,28 @@ Every round's episodes are seeded from (run.seed, round), and each round starts 
 episodes, so a resumed run gives the same dataset and weights as an uninterrupted one. A
 round's samples are written before its last.pt; on resume the aggregate is the replay of the
 rounds last.pt counts, and a round written after it (a kill between the two) is discarded.
+
+The request's path, from ``passnav train --algo dagger`` to here and back (the files that
+hold the whole run config or the :class:`~passnav.training.registry.RunRequest`; ``^``: a
+climb back up a layer)::
+
+    cli/training.py        options -> dotted overrides
+    training/config.py     resolve_run: preset < YAML < overrides -> TrainConfig (each layer
+                           through rl/migrations.py and registry.migrate_config as raw dicts)
+    training/registry.py   the chosen runner's section validated by its settings model
+  ^ cli/training.py        the TrainConfig comes back; train(cfg, out)
+    training/train.py      the run folder prepared (run_dir.py writes config.yaml through
+                           rl/run_folder.py as a dict), RunRequest built
+    training/runners.py    RUNNERS["dagger"].train(request)
+    training/dagger_runner.py   train_dagger(request)
+    training/corridors.py  prepare_corridors(cfg, folder, teacher)
+    training/loop.py       TrainingLoop(request, ...): metrics, checkpoints, last.json
+    training/periodic_eval.py   evaluate_during_training(..., cfg, ...)
+  ^ cli/training.py        TrainResult
+
+Ten files, two climbs (four counting the raw dicts that go down to ``rl`` and back).
+Below ``training`` only parts of the config travel (an env dict, a generator config, a
+seed), never the request.
 """
 
 from __future__ import annotations
