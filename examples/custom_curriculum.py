@@ -51,7 +51,7 @@ def main() -> None:
     ap.add_argument("--resume", action="store_true")
     args = ap.parse_args()
     cfg = resolve_config("fast", "examples/configs/tuned.yaml",
-                         {"run.total_timesteps": args.steps, "n_envs": 2})
+                         {"run.total_timesteps": args.steps, "run.n_envs": 2})
     sched = WideningShapes()
     result = train(cfg, args.out, resume=args.resume, scheduler=sched)
     print(f"{result.global_step} steps; {sched.count} levels played, {sched.successes} passed; "

@@ -207,7 +207,7 @@ def test_the_dataset_cap_holds_and_keeps_the_newest():
 
 
 def test_init_loads_a_student_and_changes_only_what_it_says(mirrored, student, tmp_path):
-    ppo_overrides = {"levels": [str(mirrored)], "init": str(student.final_checkpoint),
+    ppo_overrides = {"levels": [str(mirrored)], "run.init": str(student.final_checkpoint),
                      "ppo.n_steps": 128, "ppo.batch_size": 64, "ppo.n_epochs": 2,
                      "run.total_timesteps": 128, "ppo.critic_warmup_updates": 1,
                      "ppo.log_std_init": -1.5, "run.torch_threads": 1,
@@ -239,13 +239,13 @@ def test_init_defaults_to_fine_tuning_and_loads_into_a_separate_critic(mirrored,
     in metrics.csv."""
     from passnav.training.config import resolve_run
 
-    cfg = resolve_run(None, None, {"init": "student.pt"})
+    cfg = resolve_run(None, None, {"run.init": "student.pt"})
     assert cfg.algo == "ppo" and cfg.curriculum.kind == "random"
     assert (cfg.ppo.log_std_init, cfg.ppo.critic_warmup_updates, cfg.ppo.anchor_coef) == \
         (-1.5, 2, 1.0)
-    assert resolve_run(None, None, {"init": "s.pt", "levels": ["x"]}).curriculum.kind == "none"
+    assert resolve_run(None, None, {"run.init": "s.pt", "levels": ["x"]}).curriculum.kind == "none"
     tuned = train(resolve_run(None, None, {
-        "init": str(student.final_checkpoint), "levels": [str(mirrored)],
+        "run.init": str(student.final_checkpoint), "levels": [str(mirrored)],
         "ppo.separate_critic": True, "ppo.n_steps": 128, "ppo.batch_size": 64,
         "ppo.n_epochs": 1, "run.total_timesteps": 384, "ppo.critic_warmup_updates": 1,
         "ppo.anchor_decay_updates": 4}), tmp_path / "tuned", progress=False)
@@ -258,8 +258,8 @@ def test_init_defaults_to_fine_tuning_and_loads_into_a_separate_critic(mirrored,
 
 
 def test_bad_dagger_settings_fail_in_one_line(tmp_path):
-    with pytest.raises(ConfigError, match="init: a DAgger run"):
-        resolve_config("paper", overrides={"algo": "dagger", "init": "x.pt"})
+    with pytest.raises(ConfigError, match="run.init: a DAgger run"):
+        resolve_config("paper", overrides={"algo": "dagger", "run.init": "x.pt"})
     with pytest.raises(ConfigError, match="curriculum.kind 'plr'"):
         resolve_config("paper", overrides={"algo": "dagger", "curriculum.kind": "plr"})
     with pytest.raises(ConfigError, match="dagger.teacher.closing_time"):

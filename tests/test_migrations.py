@@ -77,3 +77,47 @@ def test_2026_12_24_a_runner_takes_what_it_read_from_ppo():
     assert new["dagger"] == {"log_std": -1.0}
     sac = {"algo": "sac", "ppo": {"log_std_init": -1.0}}
     assert migrate(sac) == sac  # another runner's config is its own runner's business
+
+
+def test_2026_12_24_n_envs_and_init_move_to_run(capsys, monkeypatch):
+    import passnav.core.errors
+
+    monkeypatch.setattr(passnav.core.errors, "_SAID", set())  # notices are once per process
+    new = m.shared_to_run({"n_envs": 2, "init": None, "run": {"seed": 7}, "levels": ["x"]})
+    assert new == {"levels": ["x"], "run": {"seed": 7, "n_envs": 2, "init": None}}
+    assert m.shared_to_run(new) == new  # today's layout is left as it is
+    assert "n_envs is now run.n_envs" in capsys.readouterr().err
+    assert m.canonical_key("init") == "run.init" and m.canonical_key("n_envs") == "run.n_envs"
+    assert m.canonical_key("run.init") == "run.init"
+    with pytest.raises(ConfigError, match="n_envs = 2 and run.n_envs = 3: give it once"):
+        m.shared_to_run({"n_envs": 2, "run": {"n_envs": 3}})
+
+
+@pytest.mark.parametrize("run", ["dagger/finetune_s2024", "ablation/plr200_s2024",
+                                 "pilot/s2024", "table2_100k/per_run/offpolicy/SAC_s2024"])
+def test_2026_12_24_committed_configs_resolve_as_their_new_spelling(run, tmp_path):
+    """A committed config.yaml of the old spelling (n_envs, init top-level) and the same file
+    spelled today (moved by hand) resolve to the same settings, as a file, as a resumed run's
+    config and as dotted overrides."""
+    import yaml
+    from helpers import ROOT
+
+    from passnav.training.config import TrainConfig, resolve_config, resolve_resume_config
+
+    old = yaml.safe_load((ROOT / "docs/data" / run / "config.yaml").read_text())
+    moved = {k: old[k] for k in ("n_envs", "init") if k in old}
+    assert "n_envs" in moved
+    new = {**{k: v for k, v in old.items() if k not in moved},
+           "run": {**(old.get("run") or {}), **moved}}
+    today = TrainConfig.model_validate(new)
+    assert TrainConfig.model_validate(old) == today
+    assert today.run.n_envs == old["n_envs"] and today.run.init == old.get("init")
+    for name, data in (("old", old), ("new", new)):
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "config.yaml").write_text(yaml.safe_dump(data))
+    assert resolve_resume_config(tmp_path / "old") == resolve_resume_config(tmp_path / "new")
+    assert resolve_config("fast", tmp_path / "old/config.yaml") == resolve_config(
+        "fast", tmp_path / "new/config.yaml")
+    # the old dotted keys of a command line or a sweep's base land where the new ones do
+    assert resolve_config("fast", overrides={"n_envs": 4, "init": "s.pt"}) == resolve_config(
+        "fast", overrides={"run.n_envs": 4, "run.init": "s.pt"})

@@ -184,9 +184,10 @@ def test_a_config_holds_the_chosen_runner_s_section_and_checks_the_others():
     with pytest.raises(ConfigError, match=r"command line: nope = 1: Extra inputs"):
         resolve_config("paper", overrides={"nope": 1})
     # the PPO runner's own check; another runner's n_envs is not PPO's business
-    with pytest.raises(ConfigError, match=r"ppo\.n_steps \(2048\) must be divisible by n_envs"):
-        resolve_config("paper", overrides={"n_envs": 3})
-    assert resolve_config("dagger_pilot", overrides={"n_envs": 3}).n_envs == 3
+    with pytest.raises(ConfigError,
+                       match=r"ppo\.n_steps \(2048\) must be divisible by run\.n_envs"):
+        resolve_config("paper", overrides={"run.n_envs": 3})
+    assert resolve_config("dagger_pilot", overrides={"run.n_envs": 3}).run.n_envs == 3
 
 
 def test_what_dagger_and_sac_read_from_ppo_before_2026_12_24_moves_to_their_own(

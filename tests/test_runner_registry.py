@@ -35,7 +35,7 @@ class ConstantSettings(BaseModel):
 
 def _check(cfg) -> None:
     """The dummy runner's own check of a whole config."""
-    if cfg.constant.steps_per_update % cfg.n_envs:
+    if cfg.constant.steps_per_update % cfg.run.n_envs:
         raise ValueError("constant.steps_per_update must be divisible by n_envs")
 
 
@@ -105,7 +105,7 @@ def test_a_registered_runner_owns_its_section(constant):
     with pytest.raises(ConfigError, match=r"constant\.steps_per_updat = 1: Extra inputs"):
         resolve_config("paper", overrides={"algo": "constant", "constant.steps_per_updat": 1})
     with pytest.raises(ConfigError, match="constant.steps_per_update must be divisible"):
-        resolve_config("paper", overrides={"algo": "constant", "n_envs": 3})
+        resolve_config("paper", overrides={"algo": "constant", "run.n_envs": 3})
     # a PPO config keeps to its own section
     assert "constant" not in resolve_config("paper").model_dump()
 

@@ -23,7 +23,7 @@ UNUSED = {"ppo": ("offpolicy.", "dagger."), "dagger": ("offpolicy.", "ppo."),
 
 #: Keys whose value is a path the study moved: the fine-tuned student is the DAgger screen
 #: study's run (runs/dagger/runs/blend_s2024), the shell script's was runs/dagger/blend_s2024.
-MOVED = {"dagger/finetune_study.yaml": ("init",)}
+MOVED = {"dagger/finetune_study.yaml": ("run.init",)}
 
 
 def _flat(d: dict, prefix: str = "") -> dict:

@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import torch
+import yaml
 from rl_toy_env import make_toy_env
 
 from passnav.rl.checkpoint import (
@@ -121,6 +122,19 @@ def test_resume_with_a_new_budget_keeps_the_runs_own_settings(tmp_path):
     cfg = resolve_resume_config(run, overrides={"run.total_timesteps": 192})
     assert cfg.ppo.learning_rate == 1e-3 and cfg.run.total_timesteps == 192
     assert train(cfg, run, resume=True, make_env=make_toy_env, progress=False).global_step == 192
+    # a run of before 2026-12-24 (n_envs and init top-level in its config.yaml) resumes too,
+    # by its own config or by a requested one in today's layout
+    for old, requested in ((tmp_path / "old", None), (tmp_path / "old2", cfg)):
+        shutil.copytree(run, old)
+        data = yaml.safe_load((old / "config.yaml").read_text())
+        data.update({k: data["run"].pop(k) for k in ("n_envs", "init")})
+        (old / "config.yaml").write_text(yaml.safe_dump(data, sort_keys=False))
+        more = resolve_resume_config(old, overrides={"run.total_timesteps": 256})
+        assert more.model_dump() == {**cfg.model_dump(), "run": {**cfg.run.model_dump(),
+                                                                  "total_timesteps": 256}}
+        result = train(requested and more, old, resume=True, make_env=make_toy_env,
+                       progress=False)
+        assert result.global_step == (256 if requested else 192)
     with pytest.raises(CheckpointError, match="nothing to resume"):
         resolve_resume_config(tmp_path / "absent", overrides={"run.total_timesteps": 192})
 
@@ -195,7 +209,7 @@ def test_config_errors_name_source_field_and_value(tmp_path):
     with pytest.raises(ConfigError, match=r"batch_size \(4096\) must be <= n_steps"):
         resolve_config(overrides={"ppo.batch_size": 4096})
     with pytest.raises(ConfigError, match="n_envs"):
-        resolve_config(overrides={"n_envs": 3})
+        resolve_config(overrides={"run.n_envs": 3})
     with pytest.raises(ConfigError, match="unknown preset"):
         resolve_config(preset="nope")
     yaml_file.write_text("ppo: [1, 2\n")
@@ -205,19 +219,19 @@ def test_config_errors_name_source_field_and_value(tmp_path):
 
 def test_precedence_flags_over_yaml_over_preset(tmp_path):
     yaml_file = tmp_path / "run.yaml"
-    yaml_file.write_text("ppo:\n  n_epochs: 5\n  gamma: 0.9\nn_envs: 2\n")
+    yaml_file.write_text("ppo:\n  n_epochs: 5\n  gamma: 0.9\nrun:\n  n_envs: 2\n")
     cfg = resolve_config("fast", yaml_file, {"ppo.gamma": 0.95})
     assert cfg.ppo.learning_rate == 3e-4  # preset
-    assert cfg.ppo.n_epochs == 5 and cfg.n_envs == 2  # yaml
+    assert cfg.ppo.n_epochs == 5 and cfg.run.n_envs == 2  # yaml
     assert cfg.ppo.gamma == 0.95  # flag
 
 
 def test_two_envs_async(tmp_path):
-    cfg = tiny_config(**{"n_envs": 2, "run.total_timesteps": 128})
+    cfg = tiny_config(**{"run.n_envs": 2, "run.total_timesteps": 128})
     result = train(cfg, tmp_path / "run", make_env=make_toy_env, progress=False)
     assert result.global_step == 128
     saved = json.loads(json.dumps(load_checkpoint(result.final_checkpoint)["config"]))
-    assert saved["n_envs"] == 2
+    assert saved["run"]["n_envs"] == 2
     assert os.path.exists(tmp_path / "run" / "config.yaml")
 
 

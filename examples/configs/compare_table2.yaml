@@ -7,7 +7,7 @@
 preset: paper
 base:
   levels: [levels/main]
-  n_envs: 1
+  run.n_envs: 1
 rows:
   - {name: PPO-1, overrides: {env.frame_stack: 1}}
   - {name: PPO-2, overrides: {env.frame_stack: 2}}

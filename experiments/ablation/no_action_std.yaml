@@ -3,7 +3,7 @@
 # std (log std 0, std 1, the paper's).
 ppo:
   log_std_init: 0.0
-n_envs: 2
+run: {n_envs: 2}
 env:
   reward:
     scale: 0.1

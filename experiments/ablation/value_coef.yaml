@@ -5,7 +5,7 @@
 ppo:
   log_std_init: -1.0
   vf_coef: 100.0
-n_envs: 2
+run: {n_envs: 2}
 env:
   reward:
     scale: 0.1

@@ -5,7 +5,7 @@
 # differs between arms: fixed levels/main, the ladder, or PLR.
 ppo:
   log_std_init: -1.0
-n_envs: 2
+run: {n_envs: 2}
 env:
   reward:
     scale: 0.1

@@ -10,8 +10,7 @@ curriculum:  # the corridors: the generator's whole space (passnav/data/curricul
   random: {shape: mixed, walls: [3, 8], spacing: [3.0, 5.0], passage_size: [1.6, 2.4],
            first_shade: random, dark_band: [0.08, 0.36], light_band: [0.58, 0.9],
            corridor_shade: [0.4, 0.7]}
-n_envs: 1
-run: {total_timesteps: 80000, torch_threads: 1}
+run: {total_timesteps: 80000, torch_threads: 1, n_envs: 1}
 env: {obs_dtype: uint8}
 dagger:
   steps_per_round: 5000

@@ -6,6 +6,7 @@
 run:
   total_timesteps: 20000
   torch_threads: 1
+  n_envs: 1
 ppo:
   learning_rate: 0.0003
   n_epochs: 10
@@ -13,7 +14,6 @@ ppo:
   critic_warmup_updates: 2
   anchor_coef: 1.0
   anchor_decay_updates: 8
-n_envs: 1
 eval_every_updates: 0
 env:
   obs_dtype: uint8

@@ -13,7 +13,7 @@ base:  # the flight the committed runs had (passnav.sim.drone.LEGACY_FLIGHT); dr
   env.drone.response: euler
 rows:
   - {name: finetune, config: experiments/dagger/finetune.yaml,
-     overrides: {init: runs/dagger/runs/blend_s2024/checkpoints/final.pt}}
+     overrides: {run.init: runs/dagger/runs/blend_s2024/checkpoints/final.pt}}
 seeds: [2024]
 workers: 1
 eval:

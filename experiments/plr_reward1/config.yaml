@@ -4,9 +4,9 @@
 # 200k steps from scratch. NOT the paper's Table 1: see docs/results.md.
 run:
   total_timesteps: 200000
+  n_envs: 2
 ppo:
   log_std_init: -1.0
-n_envs: 2
 env:
   reward:
     scale: 1.0

@@ -5,7 +5,7 @@
 ppo:
   log_std_init: -1.0
   drac_coef: 0.1
-n_envs: 2
+run: {n_envs: 2}
 env:
   reward:
     scale: 1.0

@@ -4,7 +4,7 @@
 ppo:
   log_std_init: -1.0
   norm_return: true
-n_envs: 2
+run: {n_envs: 2}
 env:
   reward:
     scale: 1.0

@@ -5,7 +5,7 @@
 # The step limit follows each corridor's length. NOT the paper's Table 1.
 ppo:
   log_std_init: -1.0
-n_envs: 2
+run: {n_envs: 2}
 env:
   reward:
     scale: 1.0

@@ -10,7 +10,7 @@
 preset: paper
 base:
   levels: [levels/main]
-  n_envs: 1
+  run.n_envs: 1
   offpolicy.train_freq: 16
   offpolicy.encoder: actor
   offpolicy.augment: none

@@ -9,7 +9,7 @@
 preset: paper
 base:
   levels: [levels/main]
-  n_envs: 1
+  run.n_envs: 1
 rows:
   - {name: SAC, overrides: {algo: sac, offpolicy.augment: shift}}
 seeds: [2024, 2025]

@@ -11,7 +11,7 @@
 preset: paper
 base:
   levels: [levels/main]
-  n_envs: 1
+  run.n_envs: 1
   run.torch_threads: 1
 rows:
   - {name: SAC_ratio2_sb3heads, overrides: {algo: sac, offpolicy.augment: shift, offpolicy.train_freq: 2, offpolicy.heads: sb3}}

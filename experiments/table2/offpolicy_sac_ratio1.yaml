@@ -13,7 +13,7 @@
 preset: paper
 base:
   levels: [levels/main]
-  n_envs: 1
+  run.n_envs: 1
   run.torch_threads: 1
   run.snapshots: [15, 24]
 rows:

@@ -8,7 +8,7 @@
 preset: paper
 base:
   levels: [levels/main]
-  n_envs: 1
+  run.n_envs: 1
 rows:
   - {name: SAC_ratio2, overrides: {algo: sac, offpolicy.augment: shift, offpolicy.train_freq: 2}}
 seeds: [2024]

@@ -7,7 +7,7 @@
 preset: paper
 base:
   levels: [levels/main]
-  n_envs: 1
+  run.n_envs: 1
 rows:
   - {name: TD3, overrides: {algo: td3, offpolicy.augment: shift}}
   - {name: DDPG, overrides: {algo: ddpg, offpolicy.augment: shift}}

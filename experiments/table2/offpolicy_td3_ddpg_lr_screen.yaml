@@ -12,7 +12,7 @@
 preset: paper
 base:
   levels: [levels/main]
-  n_envs: 1
+  run.n_envs: 1
   run.torch_threads: 1
 rows:
   - {name: TD3_preact_lr1e3, overrides: {algo: td3, offpolicy.augment: shift, offpolicy.actor_preact_penalty: 0.1, offpolicy.learning_rate: 1.0e-3, offpolicy.heads: sb3}}

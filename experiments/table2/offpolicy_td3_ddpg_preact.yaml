@@ -10,7 +10,7 @@
 preset: paper
 base:
   levels: [levels/main]
-  n_envs: 1
+  run.n_envs: 1
 rows:
   - {name: TD3_preact, overrides: {algo: td3, offpolicy.augment: shift, offpolicy.actor_preact_penalty: 0.1}}
   - {name: DDPG_preact, overrides: {algo: ddpg, offpolicy.augment: shift, offpolicy.actor_preact_penalty: 0.1}}

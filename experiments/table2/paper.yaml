@@ -6,7 +6,7 @@
 preset: paper
 base:
   levels: [levels/main]
-  n_envs: 1
+  run.n_envs: 1
 rows:
   - {name: PPO-3, overrides: {env.frame_stack: 3}}
   - {name: PPO-1, overrides: {env.frame_stack: 1}}

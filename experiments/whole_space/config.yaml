@@ -6,7 +6,7 @@
 # NOT the paper's Table 1.
 ppo:
   log_std_init: -1.0
-n_envs: 2
+run: {n_envs: 2}
 env:
   max_steps: 300           # 8 walls 5 m apart take about 196 actions
   reward:

@@ -116,8 +116,8 @@ def train_cmd(
              "--resume)")
 
     overrides = {"run.total_timesteps": steps, "run.seed": seed, "env.frame_stack": stack,
-                 "n_envs": envs, "levels": [str(p) for p in levels] if levels else None,
-                 "algo": algo, "env.obs_mode": obs, "init": str(init) if init else None,
+                 "run.n_envs": envs, "levels": [str(p) for p in levels] if levels else None,
+                 "algo": algo, "env.obs_mode": obs, "run.init": str(init) if init else None,
                  "env.drone.model": drone, "env.drone.speed_scale": speed}
     overrides = {k: v for k, v in overrides.items() if v is not None}
     if curriculum is not None or curriculum_config is not None:
@@ -138,10 +138,10 @@ def train_cmd(
         cfg = resolve_resume_config(out, config, overrides) if config or overrides else None
     if cfg is not None:
         ensure_levels(cfg.levels)
-        if cfg.init is not None and not resume:
+        if cfg.run.init is not None and not resume:
             from passnav.rl.checkpoint import load_policy
 
-            load_policy(cfg.init)  # a missing or foreign file fails here, in one line
+            load_policy(cfg.run.init)  # a missing or foreign file fails here, in one line
     from passnav.rl.ppo import TrainingDiverged
     from passnav.training.train import train
 

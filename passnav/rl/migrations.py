@@ -22,6 +22,9 @@ date       converts                                             applied by
                                                                 (``reload_aggregate``)
 2026-12-24 DAgger's and SAC/TD3/DDPG's ``ppo.KEY`` -> their own   :func:`from_ppo` (their
            section                                              runners' migrations)
+2026-12-24 top-level ``n_envs`` / ``init`` -> ``run:``                :func:`shared_to_run` (a
+                                                                config, ``TrainConfig``),
+                                                                :func:`canonical_key`
 ========== ==================================================== ===========================
 
 Not here: the flight itself of before 2026-12-15 (``passnav.sim.drone.LEGACY_FLIGHT``, data
@@ -93,26 +96,31 @@ def moved_to_run(data: Any, source: str = "config") -> Any:
     moved = {k: data["ppo"][k] for k in RUN_KEYS if k in data["ppo"]}
     if not moved:
         return data
+    return _into_run({**data, "ppo": {k: v for k, v in data["ppo"].items()
+                                      if k not in RUN_KEYS}}, moved, "ppo.", source)
+
+
+def _into_run(data: dict, moved: dict, old: str, source: str) -> dict:
+    """``data`` with ``moved`` (spelled ``old + key`` before, and no longer in ``data``)
+    in ``run:``, with a notice each; a key given in both places must agree."""
     run = dict(data.get("run") or {})
     for key, value in moved.items():
         if key in run and run[key] != value:
-            raise ConfigError(f"{source}: ppo.{key} = {value!r} and run.{key} = "
+            raise ConfigError(f"{source}: {old}{key} = {value!r} and run.{key} = "
                               f"{run[key]!r}: give it once, in run:")
-    data = {**data, "ppo": {k: v for k, v in data["ppo"].items() if k not in RUN_KEYS},
-            "run": {**run, **moved}}
-    for key in moved:
-        canonical_key(f"ppo.{key}")  # its one-line notice
-    return data
+        canonical_key(f"{old}{key}")  # its one-line notice
+    return {**data, "run": {**run, **moved}}
 
 
 def canonical_key(dotted: str) -> str:
-    """Where a dotted override key lives now: ``ppo.seed`` is ``run.seed`` (with a notice)."""
+    """Where a dotted override key lives now: ``ppo.seed`` is ``run.seed`` (2026-12-17),
+    ``n_envs`` is ``run.n_envs`` (2026-12-24), with a notice."""
     from passnav.rl.ppo_config import RUN_KEYS
 
     section, _, leaf = dotted.partition(".")
-    if section == "ppo" and leaf in RUN_KEYS:
-        notice(f"ppo.{leaf} is now run.{leaf}")
-        return f"run.{leaf}"
+    if (section == "ppo" and leaf in RUN_KEYS) or dotted in SHARED_RUN_KEYS:
+        notice(f"{dotted} is now run.{leaf or section}")
+        return f"run.{leaf or section}"
     return dotted
 
 
@@ -194,3 +202,18 @@ def from_ppo(algo: str, section: str, **keys: str) -> Callable[[Any, str], Any]:
         return {**data, section: own} if own != (data.get(section) or {}) else data
 
     return migrate
+
+
+#: The keys every algorithm shares that were top-level before 2026-12-24 and live in
+#: ``run:`` now (issue 37: a run config is ``run:`` plus the chosen runner's section).
+SHARED_RUN_KEYS = ("n_envs", "init")
+
+
+def shared_to_run(data: Any, source: str = "config") -> Any:
+    """Top-level ``n_envs`` and ``init`` (configs, run YAMLs, sweeps' base and checkpoints
+    written before 2026-12-24) move to ``run:``, with a notice; a key given in both places
+    must agree."""
+    if not isinstance(data, dict) or not any(k in data for k in SHARED_RUN_KEYS):
+        return data
+    return _into_run({k: v for k, v in data.items() if k not in SHARED_RUN_KEYS},
+                     {k: data[k] for k in SHARED_RUN_KEYS if k in data}, "", source)

@@ -132,9 +132,9 @@ def update_work(config: dict) -> float | None:
 
 def check_ppo_run(cfg: Any) -> None:
     """The PPO runner's checks of a whole run config: a rollout split evenly over the envs."""
-    if cfg.ppo.n_steps % cfg.n_envs:
+    if cfg.ppo.n_steps % cfg.run.n_envs:
         raise ValueError(
-            f"ppo.n_steps ({cfg.ppo.n_steps}) must be divisible by n_envs ({cfg.n_envs})")
+            f"ppo.n_steps ({cfg.ppo.n_steps}) must be divisible by run.n_envs ({cfg.run.n_envs})")
 
 
 #: The keys of the ``run:`` section (``passnav.training.config.RunSettings``), which lived in

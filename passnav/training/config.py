@@ -1,6 +1,7 @@
 """The run config (:class:`TrainConfig`) and its resolution: preset < YAML < overrides.
 
-A run config is ``run:`` and the keys every algorithm shares, plus the section of the chosen
+A run config is ``run:`` (seed, steps, threads, envs, ``init``) and the keys every algorithm
+shares (levels, env, curriculum, evaluation), plus the section of the chosen
 runner (``ppo:``, ``offpolicy:``, ``dagger:`` or a user runner's), whose settings model,
 checks and dated conversions the runner declares in :mod:`passnav.training.registry`.
 
@@ -32,7 +33,12 @@ from passnav.core.models import merge_nested
 from passnav.curriculum.config import CurriculumSettings
 from passnav.envs.config import EnvConfig
 from passnav.rl.baselines import SHARED_CNN_SETTINGS
-from passnav.rl.migrations import canonical_key, recorded_env, renamed_preset  # noqa: F401  (canonical_key: re-exported)
+from passnav.rl.migrations import (  # noqa: F401  (canonical_key: re-exported)
+    canonical_key,
+    recorded_env,
+    renamed_preset,
+    shared_to_run,
+)
 from passnav.rl.ppo_config import PRESETS, RUN_KEYS
 from passnav.rl.run_folder import RunFolder
 from passnav.training.dagger_config import whole_space
@@ -91,11 +97,12 @@ TRAIN_PRESETS: dict[str, dict[str, Any]] = {
     "dagger_quad": {**_DAGGER_PILOT,  # the same recipe on the other body
                     "env": {**_DAGGER_PILOT["env"], "drone": {"model": "quadrotor"}},
                     "dagger": {**PILOT_DAGGER, "tilt_max": 0.0}},
-    "ppo_plr": {**_ppo_preset("fast", {"log_std_init": -1.0}, total_timesteps=200_000),
-                "n_envs": 2, "env": {"reward": {"scale": 1.0}}, "curriculum": {"kind": "plr"}},
+    "ppo_plr": {**_ppo_preset("fast", {"log_std_init": -1.0}, total_timesteps=200_000, n_envs=2),
+                "env": {"reward": {"scale": 1.0}}, "curriculum": {"kind": "plr"}},
     "offpolicy_shared_cnn": {**_ppo_preset("paper"), "offpolicy": dict(SHARED_CNN_SETTINGS)},
-    "finetune": {**_ppo_preset("fast", FINETUNE_PPO, total_timesteps=20_000, torch_threads=1),
-                 "n_envs": 1, "eval_every_updates": 0,
+    "finetune": {**_ppo_preset("fast", FINETUNE_PPO, total_timesteps=20_000, torch_threads=1,
+                               n_envs=1),
+                 "eval_every_updates": 0,
                  "env": {"obs_dtype": "uint8", "reward": {"scale": 1.0}},
                  "curriculum": {"kind": "random", "random": whole_space().model_dump(mode="json")}},
 }
@@ -135,18 +142,19 @@ def resolve_run(preset: str | None, yaml_path: str | Path | None,
     ``--init STUDENT`` alone is the ``finetune`` preset's PPO (small std, critic warm-up,
     anchor) on the whole space's random corridors.
     """
-    overrides = dict(overrides)
+    overrides = {canonical_key(k): v for k, v in overrides.items()}
     curriculum, algo = overrides.get("curriculum.kind"), overrides.get("algo")
-    if preset is None and (algo == "dagger" or overrides.get("init")) and curriculum is None \
+    if preset is None and (algo == "dagger" or overrides.get("run.init")) and curriculum is None \
             and "levels" in overrides:
         overrides["curriculum.kind"] = "none"
-    return resolve_config(preset or default_preset(curriculum, algo, overrides.get("init"),
+    return resolve_config(preset or default_preset(curriculum, algo, overrides.get("run.init"),
                                                    overrides.get("env.drone.model")),
                           yaml_path, overrides)
 
 
 class RunSettings(BaseModel):
-    """What every algorithm shares: the ``run:`` section of a run config."""
+    """What every algorithm shares: the ``run:`` section of a run config (``n_envs`` and
+    ``init`` were top-level keys before 2026-12-24: :func:`passnav.rl.migrations.shared_to_run`)."""
 
     model_config = ConfigDict(extra="forbid")
 
@@ -159,6 +167,11 @@ class RunSettings(BaseModel):
     torch_threads: int | None = Field(
         None, ge=1, description="torch.set_num_threads; None keeps torch's default.")
     device: str = Field("cpu", description="torch device of the networks (cpu, cuda, cuda:1).")
+    n_envs: int = Field(1, ge=1, description="Parallel envs (subprocesses when > 1).")
+    init: str | None = Field(
+        None, description="PPO fine-tuning: a checkpoint or policy file (e.g. a DAgger student) "
+        "whose CNN, actor and critic weights start the run; the PPO section's log_std_init "
+        "resets log_std, and it is the anchor of its anchor_coef. None: a fresh network.")
     snapshots: list[int] = Field(
         default_factory=list, description="Updates (PPO updates, off-policy rows, DAgger "
         "rounds) after which a copy of the checkpoint is kept as checkpoints/update_NNNN.pt "
@@ -181,11 +194,11 @@ class TrainConfig(BaseModel):
     model_config = ConfigDict(extra="allow")  # the runner's section; other keys fail
 
     run: RunSettings = Field(default_factory=RunSettings,
-                             description="Seed, step budget, threads and device: every algo's.")
+                             description="Seed, step budget, threads, device, envs and init: "
+                             "every algo's.")
     levels: list[str] = Field(
         default_factory=lambda: ["levels/main"], description="Level dirs to train on."
     )
-    n_envs: int = Field(1, ge=1, description="Parallel envs (subprocesses when > 1).")
     env: EnvConfig = Field(default_factory=EnvConfig,
                            description="The env of training and of its evaluations.")
     eval_every_updates: int = Field(
@@ -198,10 +211,6 @@ class TrainConfig(BaseModel):
         "ddpg), dagger (imitation of a privileged teacher, learns from no reward), or any "
         "runner registered in passnav.training.registry.RUNNERS; every algo takes its "
         "budget and seed from run:, its own settings from its section.")
-    init: str | None = Field(
-        None, description="PPO fine-tuning: a checkpoint or policy file (e.g. a DAgger student) "
-        "whose CNN, actor and critic weights start the run; the PPO section's log_std_init "
-        "resets log_std, and it is the anchor of its anchor_coef. None: a fresh network.")
     curriculum: CurriculumSettings = Field(
         default_factory=CurriculumSettings,
         description="Training levels from a scheduler (ladder | plr | random); `levels` is then "
@@ -211,9 +220,9 @@ class TrainConfig(BaseModel):
     @model_validator(mode="before")
     @classmethod
     def _sections(cls, data: Any) -> Any:
-        """Every runner's dated conversions, then the runners' sections
+        """Every dated conversion (:func:`migrated`), then the runners' sections
         (:func:`~passnav.training.registry.runner_sections`: the chosen one's is kept)."""
-        data = migrate_config(data)
+        data = migrated(data)
         if not isinstance(data, dict):
             return data
         return runner_sections(data, set(cls.model_fields), cls.model_fields["algo"].default)
@@ -256,6 +265,12 @@ class TrainConfig(BaseModel):
 
 
 # ------------------------------------------------------------------ resolution
+
+
+def migrated(data: Any, source: str = "config") -> Any:
+    """A raw config (or one layer of it) in today's layout: the shared keys' dated conversion
+    (:func:`~passnav.rl.migrations.shared_to_run`), then every runner's."""
+    return migrate_config(shared_to_run(data, source), source)
 
 
 def _read_yaml(path: Path) -> dict[str, Any]:
@@ -319,7 +334,7 @@ def resolve_config(
 ) -> TrainConfig:
     """Preset < YAML file < overrides (dotted keys such as ``"env.reward.scale"``).
 
-    The YAML mirrors TrainConfig: ``{ppo: {...}, levels: [...], n_envs: 4, env: {...}}``.
+    The YAML mirrors TrainConfig: ``{run: {n_envs: 4}, ppo: {...}, levels: [...], env: {...}}``.
 
     Raises:
         ConfigError: unknown preset, unreadable YAML, or invalid values; one line naming
@@ -355,7 +370,7 @@ def _resolve(layers: list[tuple[str, dict]], yaml_path, overrides) -> TrainConfi
         layers.append(("command line", _nest(overrides)))
     # each layer in today's layout first: e.g. a layer's old (PPO-section) seed wins over an
     # earlier layer's run.seed, as it did before it moved
-    layers = [(name, migrate_config(layer, name)) for name, layer in layers]
+    layers = [(name, migrated(layer, name)) for name, layer in layers]
     try:
         return TrainConfig.model_validate(_merged(layers))
     except ValidationError as exc:

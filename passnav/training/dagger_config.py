@@ -121,8 +121,8 @@ def check_dagger_run(cfg: Any) -> None:
     if cfg.run.device != "cpu":
         raise ValueError(f"run.device = {cfg.run.device!r}: dagger trains on the cpu (its "
                          "student is small; a GPU is not used)")
-    if cfg.init is not None:
-        raise ValueError("init: a DAgger run starts from a fresh network (init is for PPO "
+    if cfg.run.init is not None:
+        raise ValueError("run.init: a DAgger run starts from a fresh network (init is for PPO "
                          "fine-tuning)")
     if cfg.env.drone.model == "quadrotor" and cfg.dagger.tilt_max > 0:
         # the sphere's camera-tilt randomisation: the quadrotor's body tilts its camera

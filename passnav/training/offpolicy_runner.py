@@ -57,8 +57,8 @@ def _atomic_save(save, path: Path) -> Path:
 def _vec_env(cfg, make_env):
     from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
 
-    fns = [partial(make_env, rank, cfg.run.seed + rank) for rank in range(cfg.n_envs)]
-    if cfg.n_envs == 1:
+    fns = [partial(make_env, rank, cfg.run.seed + rank) for rank in range(cfg.run.n_envs)]
+    if cfg.run.n_envs == 1:
         return DummyVecEnv(fns)
     return SubprocVecEnv(fns, start_method="spawn")
 
@@ -223,7 +223,7 @@ def train_offpolicy(request: RunRequest) -> TrainResult:
 
         loop = TrainingLoop(request, save, columns=(*METRICS_COLUMNS, *OFFPOLICY_KEYS),
                             total=cfg.run.total_timesteps, suffix=SB3_CHECKPOINT.suffix,
-                            eval_env=partial(make_env, cfg.n_envs, eval_seed(cfg)),
+                            eval_env=partial(make_env, cfg.run.n_envs, eval_seed(cfg)),
                             label=cfg.algo, state=state)
         with loop:
             cb = _callback(loop, state.update if state is not None else 0)

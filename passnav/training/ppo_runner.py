@@ -107,7 +107,8 @@ def train_ppo(request: RunRequest) -> TrainResult:
     last_pt = folder.checkpoint(LAST, PASSNAV_CHECKPOINT.suffix)
     checkpoint = load_checkpoint(last_pt) if request.state is not None else None
     seed = cfg.run.seed
-    vec_env = make_vector_env([partial(make_env, rank, seed + rank) for rank in range(cfg.n_envs)])
+    vec_env = make_vector_env([partial(make_env, rank, seed + rank)
+                               for rank in range(cfg.run.n_envs)])
     feed, scheduler = None, request.scheduler
     if cfg.curriculum.kind != "none" or scheduler is not None:
         scheduler = scheduler or make_scheduler(cfg.curriculum, seed)
@@ -121,8 +122,8 @@ def train_ppo(request: RunRequest) -> TrainResult:
         )
     try:
         ppo = PPO(vec_env, PPOConfig.from_run(cfg), device=request.device)
-        if cfg.init is not None:
-            ppo.anchor = init_from_policy(ppo, cfg.init, fresh=checkpoint is None)
+        if cfg.run.init is not None:
+            ppo.anchor = init_from_policy(ppo, cfg.run.init, fresh=checkpoint is None)
         if checkpoint is not None:
             restore(ppo, checkpoint, last_pt)
         n_updates = ppo.n_updates(cfg.run.total_timesteps)
@@ -138,7 +139,7 @@ def train_ppo(request: RunRequest) -> TrainResult:
 
         loop = TrainingLoop(
             request, save, total=n_updates * cfg.ppo.n_steps,
-            eval_env=partial(make_env, cfg.n_envs, eval_seed(cfg)),
+            eval_env=partial(make_env, cfg.run.n_envs, eval_seed(cfg)),
             label=describe(feed.scheduler) if feed is not None else "",
             state=request.state and request.state.at(ppo.update, ppo.global_step, last_pt))
         with loop:
