@@ -8,7 +8,7 @@ import pytest
 from helpers import LEVELS, ROOT, passnav
 
 from passnav.core.errors import PassnavError
-from passnav.studies.compare import aggregate, plot_curves, write_compare
+from passnav.studies.compare import aggregate, write_comparison
 from passnav.studies.grid import expand
 from passnav.studies.schema import SweepConfig
 from passnav.studies.sweep import run_one, run_sweep
@@ -87,9 +87,9 @@ def test_a_failed_run_is_retried_once_and_does_not_stop_the_sweep(tmp_path):
     assert "missing" in by["bad"]["error"]
     table = aggregate(results)
     assert [t["row"] for t in table] == ["good"]
-    js, cs, md = write_compare(table, tmp_path / "s" / "compare")
-    assert json.loads(js.read_text())[0]["seeds"] == 1 and "good" in md.read_text()
-    assert plot_curves(results, tmp_path / "s" / "curves.png").stat().st_size > 1000
+    js, cs, md, png = write_comparison(results, tmp_path / "s")  # passnav compare's files
+    assert json.loads(js.read_text()) == table and "good" in md.read_text()
+    assert png.name == "compare_curves.png" and png.stat().st_size > 1000
 
 
 @pytest.mark.slow

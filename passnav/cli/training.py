@@ -253,7 +253,7 @@ def report_cmd(
         typer.echo(md)  # unwrapped: Markdown to paste
         console.print(f"wrote {', '.join(map(str, written))}", markup=False)
         return
-    from passnav.studies.report import seed_table, write_seed_table
+    from passnav.studies.compare import seed_table, write_seed_table
 
     path = target / "sweep.json"
     if not path.is_file():
@@ -281,15 +281,13 @@ def compare_cmd(
     Writes OUT/compare.{csv,json,md} (length, reward, success, collision, final loss as
     mean ± std over seeds) and OUT/compare_curves.png (learning curves, like Fig. 7).
     """
-    from passnav.studies.compare import aggregate, plot_curves, write_compare
+    from passnav.studies.compare import write_comparison
 
     cfg = _sweep_config(config, backend, address, workers)
     results, failed = _run_sweep_with_progress(cfg, out)
-    table = aggregate(results)
-    _, csv_path, md = write_compare(table, out / "compare")
-    plot_curves(results, out / "compare_curves.png")
+    _, csv_path, md, curves = write_comparison(results, out)
     console.print(md.read_text())
-    console.print(styled(("done", "green"), f": {csv_path}, {out}/compare_curves.png"))
+    console.print(styled(("done", "green"), f": {csv_path}, {curves}"))
     if failed:
         raise typer.Exit(1)
 

@@ -85,8 +85,7 @@ class ReportSpec(StrictModel):
         "episodes); a run folder with a metrics.csv and no test is a row too (a screen's).")
     update_work: bool = Field(
         False, description="A column of each run's update work from its config.yaml: samples "
-        "updated per env step (SAC/TD3/DDPG: batch_size x gradient_steps / train_freq; PPO: "
-        "n_epochs, each sample once per epoch).")
+        "updated per env step, as its runner counts it (Runner.update_work).")
     metrics: list[Literal["collision", "timeout", "length", "reward"]] = Field(
         default_factory=list, description="A table per figure besides success.")
     compare: bool = Field(False, description="Also write passnav compare's table "

@@ -6,7 +6,7 @@ and a step budget. Every (row, seed) is one run directory ``OUT/runs/NAME_sSEED`
 with :func:`passnav.training.train.train` and then evaluated deterministically with
 :func:`passnav.evaluation.evaluate.evaluate` on ``eval.levels``; its summary goes to ``result.json`` in
 the run directory and into ``OUT/sweep.json`` / ``OUT/sweep.csv``; ``OUT/seeds.{json,csv,md}``
-(:mod:`passnav.studies.report`) gives every evaluation per seed, with the mean and the minimum.
+(:func:`passnav.studies.compare.seed_table`) gives every evaluation per seed, with the mean and the minimum.
 
 * Each run is complete and resumable on its own: a run whose ``result.json`` has the
   requested budget is skipped, one with a checkpoint is resumed (also when the budget grew:
@@ -170,7 +170,7 @@ def _write_summary(out: Path, results: list[dict[str, Any]]) -> None:
         for levels, ev in r["eval"].items():
             w.writerow({**r, "levels": levels, **ev})
     atomic_write_bytes(out / "sweep.csv", buf.getvalue().encode())
-    from passnav.studies.report import seed_table, write_seed_table
+    from passnav.studies.compare import seed_table, write_seed_table
 
     write_seed_table(seed_table(results), out / "seeds")
 

@@ -128,11 +128,10 @@ def _row(spec: ReportSpec, record: RunRecord, src: ReportSource | None,
         if work is not None:
             row["update_work"] = work
     if spec.training and metrics and spec.rollout_window is not None:
-        success, episodes = record.pooled_rollout(*spec.rollout_window)
-        row["window_rollout_success"], row["window_episodes"] = success, episodes
-        for key, column in (("ep_length_mean", "window_ep_length"),
-                            ("ep_reward_mean", "window_ep_reward")):
-            row[column] = record.pooled_rollout(*spec.rollout_window, key)[0]
+        for key, column in (("success_rate", "window_rollout_success"),
+                            ("ep_length_mean", "window_ep_length"),
+                            ("ep_reward_mean", "window_ep_reward")):  # the same episodes
+            row[column], row["window_episodes"] = record.pooled_rollout(*spec.rollout_window, key)
     elif spec.training and metrics:
         last = metrics[-1].get("success_rate") or "nan"
         row["final_rollout_success"] = float(last)
@@ -296,13 +295,12 @@ def write_report(spec: ReportSpec, data: Path, conditions: dict[str, dict],
 def _write_compare(table: list[dict], data: Path) -> list[Path]:
     """``passnav compare``'s table (mean ± std over seeds per row and level set) and curves
     of the rows whose folder holds a ``result.json``, named by their report row."""
-    from passnav.studies.compare import aggregate, plot_curves, write_compare
+    from passnav.studies.compare import write_comparison
 
     results = compare_results(table)
     if not results:
         raise PassnavError(f"{data}: report.compare: no row's folder holds a result.json")
-    paths = write_compare(aggregate(results), data / "compare")
-    return paths + [plot_curves(results, data / "compare_curves.png")]
+    return write_comparison(results, data)
 
 
 def compare_results(table: list[dict]) -> list[dict]:
