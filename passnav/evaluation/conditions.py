@@ -19,7 +19,7 @@ from pydantic import Field, model_validator
 
 from passnav.core.errors import PassnavError
 from passnav.core.models import StrictModel
-from passnav.rl.run_folder import FINAL, RunFolder
+from passnav.rl.run_folder import FINAL, RunFolder, snapshot_update
 
 
 class EvalCondition(StrictModel):
@@ -169,3 +169,39 @@ def finished_condition(cond: dict[str, Any], out: Path, meta: dict[str, Any],
         return None
     return {f"{cond['name']}:{lv}": eval_row(summary, cond["sets"])
             for lv, summary in zip(cond["levels"], data["results"], strict=True)}
+
+
+def evaluate_policy_row(policy: tuple[str, ...] | None, teacher: dict[str, Any] | None,
+                        plan: dict[str, Any], out: Path, ident: dict[str, Any]) -> dict[str, Any]:
+    """A study row that evaluates, without training: the policy files ``policy`` (an
+    ensemble when several) or the scripted teacher with settings ``teacher``, on every
+    evaluation of ``plan`` (an :class:`EvalPlan` dump), into the folder ``out``. Returns (and
+    writes as the folder's result) ``ident`` (name, row, seed) with the evaluations; a
+    folder that holds a result already is not evaluated again."""
+    from passnav.evaluation.policies import PolicySpec
+
+    folder = RunFolder(out)
+    done = folder.read_result()
+    if done is not None:
+        return done
+    for path in policy or ():
+        if not Path(path).is_file():
+            raise PassnavError(f"rows policy: {path}: no such file")
+    spec = (PolicySpec(scripted="teacher", teacher=teacher) if teacher is not None
+            else PolicySpec(policy[0], members=policy[1:]))
+    out.mkdir(parents=True, exist_ok=True)
+    result = {**ident, "status": "ok", **spec.about(), "budget": None, "out": str(out),
+              "eval": evaluate_plan(spec, plan, out)}
+    folder.write_result(result)
+    return result
+
+
+def snapshot_conditions(conditions: dict[str, dict], levels: str) -> list[tuple[int, str, str]]:
+    """``(update, CONDITION, LEVELS)`` of the ``conditions`` (dumps by name) that evaluate a
+    snapshot checkpoint (``update_NNNN``) on ``levels``: a test's success over training."""
+    out = []
+    for name, cond in conditions.items():
+        update = snapshot_update(cond.get("checkpoint", FINAL))
+        if update is not None and levels in cond.get("levels", []):
+            out.append((update, name, levels))
+    return out

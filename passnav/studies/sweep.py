@@ -29,10 +29,9 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from passnav.core.errors import PassnavError
 from passnav.core.files import atomic_write_bytes
 from passnav.core.jobs import Failed, run_jobs
-from passnav.evaluation.conditions import evaluate_plan
+from passnav.evaluation.conditions import evaluate_plan, evaluate_policy_row
 from passnav.levels.shipped import generate_sets
 from passnav.rl.run_folder import RunFolder
 from passnav.studies.grid import RunSpec, expand
@@ -47,15 +46,17 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
     from passnav.training.config import resolve_config
     from passnav.training.curves import read_metrics
     from passnav.training.registry import RUNNERS
-    from passnav.training.train import train_to_budget
+    from passnav.training.train import continued_config, train_to_budget
 
     torch.set_num_threads(1)
     out = Path(spec.out)
     folder = RunFolder(out)
     if spec.policy is not None or spec.teacher is not None:
-        return _evaluate_policy_row(spec, out)
+        return evaluate_policy_row(spec.policy, spec.teacher, spec.eval, out,
+                                   {"name": spec.name, "row": spec.row, "seed": spec.seed})
     if spec.continues is not None:
-        cfg = _continued_config(spec, out)
+        budget = {k: v for k, v in spec.overrides.items() if k == "run.total_timesteps"}
+        cfg = continued_config(Path(spec.continues), out, budget)
     else:
         cfg = resolve_config(spec.preset, spec.config, spec.overrides)
     budget = cfg.run.total_timesteps
@@ -78,41 +79,6 @@ def run_one(spec: RunSpec) -> dict[str, Any]:
     }
     folder.write_result(result)
     return result
-
-
-def _evaluate_policy_row(spec: RunSpec, out: Path) -> dict[str, Any]:
-    """A ``policy`` or ``teacher`` row: its evaluations, in ``out``; no training."""
-    from passnav.evaluation.policies import PolicySpec
-
-    folder = RunFolder(out)
-    done = folder.read_result()
-    if done is not None:
-        return done
-    for path in spec.policy or ():
-        if not Path(path).is_file():
-            raise PassnavError(f"rows policy: {path}: no such file")
-    policy = (PolicySpec(scripted="teacher", teacher=spec.teacher) if spec.teacher is not None
-              else PolicySpec(spec.policy[0], members=spec.policy[1:]))
-    out.mkdir(parents=True, exist_ok=True)
-    result = {"name": spec.name, "row": spec.row, "seed": spec.seed, "status": "ok", **policy.about(),
-              "budget": None, "out": str(out), "eval": evaluate_plan(policy, spec.eval, out)}
-    folder.write_result(result)
-    return result
-
-
-def _continued_config(spec: RunSpec, out: Path):
-    """A ``continues`` row's config: the source run's, copied into ``out`` on the first start
-    (its evaluations and result left behind), with the sweep's step budget."""
-    from passnav.training.config import resolve_resume_config
-
-    if not RunFolder(out).config.exists():
-        src = RunFolder(Path(spec.continues))
-        if not src.checkpoints.is_dir():
-            raise PassnavError(f"rows continues: {src.root} holds no run to continue (run its "
-                               "study first)")
-        src.copy_run(out)
-    budget = {k: v for k, v in spec.overrides.items() if k == "run.total_timesteps"}
-    return resolve_resume_config(out, overrides=budget)
 
 
 CSV_COLUMNS = ("name", "row", "seed", "status", "algo", "frame_stack", "obs_mode", "steps",

@@ -40,7 +40,8 @@ from passnav.evaluation.breakdown import (
     weak_corridors,
     weak_corridors_markdown,
 )
-from passnav.rl.run_folder import FINAL, RunFolder, snapshot_update
+from passnav.evaluation.conditions import snapshot_conditions
+from passnav.rl.run_folder import RunFolder
 from passnav.rl.run_record import Figures, RunRecord, name_seed
 from passnav.studies.figures import curves, figure, row_label, several_rows
 from passnav.studies.grid import expand
@@ -76,7 +77,8 @@ def rows(spec: ReportSpec, data: Path | None, conditions: dict[str, dict],
     """One dict per run folder with a test (``names``: only these folders of ``data``; then
     the sources' folders): success mean/std and sets per test, steps, the breakdowns, the
     training cost and the success over training."""
-    snapshots = _snapshot_conditions(spec, conditions)
+    snapshots = [] if spec.over_training is None else snapshot_conditions(conditions, next(
+        t for t in spec.tests if t.name == spec.over_training).eval.split(":", 1)[1])
     records = [(r, None) for r in (RunRecord.read_all(data, names) if data else [])]
     records += [(r, src) for src in spec.sources for r in _source_folders(src)]
     out = [row for record, src in records
@@ -146,21 +148,6 @@ def _row(spec: ReportSpec, record: RunRecord, src: ReportSource | None,
         row[f"{spec.over_training}_over_training"] = sorted(points) + [
             [row.get("steps", 0), row[f"{spec.over_training}_success"]]]
     return row
-
-
-def _snapshot_conditions(spec: ReportSpec, conditions: dict[str, dict]
-                         ) -> list[tuple[int, str, str]]:
-    """``(update, CONDITION, LEVELS)`` of the conditions that evaluate a snapshot on the
-    ``over_training`` test's levels."""
-    if spec.over_training is None:
-        return []
-    levels = next(t for t in spec.tests if t.name == spec.over_training).eval.split(":", 1)[1]
-    out = []
-    for name, cond in conditions.items():
-        update = snapshot_update(cond.get("checkpoint", FINAL))
-        if update is not None and levels in cond.get("levels", []):
-            out.append((update, name, levels))
-    return out
 
 
 def verdict(spec: ReportSpec, table: list[dict]) -> dict[str, dict]:
@@ -287,20 +274,13 @@ def write_report(spec: ReportSpec, data: Path, conditions: dict[str, dict],
         payload["references"] = [ref.model_dump() for ref in spec.references]
     md = markdown(spec, table, summary)
     written = write_table(data / stem, payload, table, md, figures)
-    if spec.compare:
-        written += _write_compare(table, data)
+    if spec.compare:  # passnav compare's table and curves of the rows with a result.json
+        from passnav.studies.compare import write_comparison
+
+        if not (results := compare_results(table)):
+            raise PassnavError(f"{data}: report.compare: no row's folder holds a result.json")
+        written += write_comparison(results, data)
     return md, written
-
-
-def _write_compare(table: list[dict], data: Path) -> list[Path]:
-    """``passnav compare``'s table (mean ± std over seeds per row and level set) and curves
-    of the rows whose folder holds a ``result.json``, named by their report row."""
-    from passnav.studies.compare import write_comparison
-
-    results = compare_results(table)
-    if not results:
-        raise PassnavError(f"{data}: report.compare: no row's folder holds a result.json")
-    return write_comparison(results, data)
 
 
 def compare_results(table: list[dict]) -> list[dict]:

@@ -4,7 +4,9 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
+from passnav.core.errors import PassnavError
 from passnav.curriculum.schedulers import Scheduler
 from passnav.rl.checkpoint import CheckpointError, remove_stale_temp_files
 from passnav.rl.run_folder import LAST, RunFolder
@@ -91,6 +93,21 @@ def train_to_budget(cfg: TrainConfig, out_dir: str | Path) -> None:
         shutil.rmtree(folder.root)  # started but never checkpointed: nothing to keep
     with folder.timing():
         train(cfg, folder.root, resume=resumable, progress=False)
+
+
+def continued_config(source: Path, out: Path, overrides: dict[str, Any]) -> TrainConfig:
+    """The config of a run that continues ``source`` (a study's ``continues`` row): the
+    source run copied into ``out`` on the first start (its evaluations and result left
+    behind), with ``overrides`` (e.g. a larger step budget) on top."""
+    from passnav.training.config import resolve_resume_config
+
+    if not RunFolder(out).config.exists():
+        src = RunFolder(source)
+        if not src.checkpoints.is_dir():
+            raise PassnavError(f"rows continues: {src.root} holds no run to continue (run its "
+                               "study first)")
+        src.copy_run(out)
+    return resolve_resume_config(out, overrides=overrides)
 
 
 def apply_run_settings(run: RunSettings) -> None:
