@@ -163,3 +163,32 @@ def test_a_failure_is_the_dynamics_only_where_k_1_flies_it():
     assert cause(bad, ok) == "lag"
     assert cause({**bad, "saturated": True}, ok) == "saturation"
     assert cause({**bad, "saturated": True, "tilted": True}, ok) == "tilt limit"
+
+
+def test_the_shipped_k2_pilot_is_the_cli_recipe_of_the_picked_seed():
+    """policies/dagger_quad_k2_sNNNN: the seed the rule picks on the runs' own validation
+    corridors, trained as `passnav train --curriculum --drone quadrotor --speed 2` trains."""
+    from helpers import ROOT
+
+    from passnav.rl.checkpoint import policy_config
+    from passnav.training.config import TrainConfig, resolve_run
+    from passnav.training.selection import pick_run
+
+    seed, _, _ = pick_run(sorted((ROOT / "docs/data/speed_scale/pilot_k2").glob("s[0-9]*")))
+    folder = ROOT / f"policies/dagger_quad_k2_s{seed}"
+    saved = TrainConfig.model_validate(policy_config(folder / "policy.pt"))
+    cli = resolve_run(None, None, {"curriculum.kind": "random", "env.drone.model": "quadrotor",
+                                   "env.drone.speed_scale": 2.0, "run.seed": seed})
+    assert saved.env.drone.speed_scale == 2.0 and saved.env.drone.model == "quadrotor"
+    assert saved.model_dump(exclude={"offpolicy"}) == cli.model_dump(exclude={"offpolicy"})
+    assert (folder / "README.md").is_file()
+
+
+@pytest.mark.slow
+def test_the_shipped_k2_pilot_flies_main_at_k_2_as_its_card_says():
+    from helpers import ROOT, reproduce_first_set
+
+    folder = next((ROOT / "policies").glob("dagger_quad_k2_s*"))
+    got = reproduce_first_set(folder.relative_to(ROOT) / "policy.pt",
+                              folder.relative_to(ROOT) / "eval_3x100.json", "levels/main")
+    assert got["success"] >= 0.99
