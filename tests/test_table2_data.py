@@ -37,7 +37,9 @@ def test_each_run_is_a_full_budget_run_evaluated_3_x_100(path):
     assert result["status"] == "ok" and result["budget"] == 100_000
     # "steps" is the last metrics row's: PPO logs after each update (100,352 = 49 x 2048); the
     # SB3 runs train exactly 100k and log every 2,048 steps, so their last row is 98,304
-    assert result["steps"] >= 100_000 - config["ppo"]["n_steps"]
+    # (a metrics row: ppo.n_steps, or offpolicy.steps_per_row once runners own their settings)
+    row = (config.get("ppo") or {}).get("n_steps") or config["offpolicy"]["steps_per_row"]
+    assert result["steps"] >= 100_000 - row
     run = config.get("run") or config["ppo"]  # ppo: held the run keys before 2026-12-17
     assert run["total_timesteps"] == 100_000
     assert run["seed"] == result["seed"]
@@ -46,7 +48,7 @@ def test_each_run_is_a_full_budget_run_evaluated_3_x_100(path):
     # trained in today's flight (40 Hz, exact gain), not the 240 Hz one before it
     assert config["env"]["drone"]["physics_hz"] == 40
     assert config["env"]["drone"]["response"] == "exact"
-    assert set(result["eval"]) == SETS
+    assert {k for k in result["eval"] if ":" not in k} == SETS  # (CONDITION:LEVELS besides)
     for ev in result["eval"].values():
         assert ev["sets"] == 3 and 0.0 <= ev["success_rate"] <= 1.0
     rows = (path.parent / "metrics.csv").read_text().splitlines()

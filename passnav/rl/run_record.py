@@ -51,17 +51,18 @@ def same_levels(flown: str, named: str) -> bool:
 def read_results(path: Path) -> list[dict]:
     """The results of an evaluation file: an ``eval_NAME.json`` (or ``passnav noise-test``'s
     ``robustness.json``: a result per noise level) as they are; a sweep's ``result.json`` as
-    one result per level set (mean, and std over sets, only)."""
+    one result per level set of its ``eval.levels`` (mean, and std over sets, only)."""
     data = json.loads(path.read_text())
     if "results" in data:
         return data["results"]
     keys = {"collision": "collision_rate", "timeout": "timeout_rate", "length": "length",
             "reward": "reward"}  # a METRICS figure -> its result.json key
-    return [{"levels": key.split(":", 1)[-1], "sets": ev.get("sets", 1),
+    return [{"levels": key, "sets": ev.get("sets", 1),
              "success": {"mean": ev["success_rate"],
                          "std": ev.get("success_std_over_sets", math.nan)},
              **{m: {"mean": ev[k]} for m, k in keys.items() if k in ev}}
-            for key, ev in data.get("eval", {}).items()]
+            for key, ev in data.get("eval", {}).items()
+            if ":" not in key]  # CONDITION:LEVELS: a condition's, in its eval_CONDITION.json
 
 
 @dataclass(frozen=True)
