@@ -94,3 +94,13 @@ def mirrored_set(out: Path) -> Path:
                                         "walls": [wall.model_copy(update={"passage": passage})]})
         write_level(level, out / f"level_{i:03d}", with_map=False)
     return out
+
+
+def load_script(name: str):
+    """``scripts/NAME.py`` imported as a module (the scripts are not a package)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(name, ROOT / "scripts" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module

@@ -5,13 +5,12 @@ is the minimum over seeds."""
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import math
 import shutil
 
 import pytest
-from helpers import ROOT, passnav
+from helpers import ROOT, load_script, passnav
 from typer.testing import CliRunner
 
 from passnav.cli import app
@@ -106,11 +105,7 @@ def test_the_converter_turns_the_old_script_s_files_into_the_study_s(tmp_path):
 
 
 def _converter():
-    spec = importlib.util.spec_from_file_location(
-        "convert_run_folders", ROOT / "scripts" / "convert_run_folders.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_script("convert_run_folders")
 
 
 def test_no_committed_run_folder_holds_an_older_layout():

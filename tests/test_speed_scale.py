@@ -117,15 +117,9 @@ def test_speed_options_refuse_bad_values_in_one_line(tmp_path):
 
 
 def _flyability():
-    import importlib.util
+    from helpers import load_script
 
-    from helpers import ROOT
-
-    spec = importlib.util.spec_from_file_location(
-        "speed_flyability", ROOT / "scripts" / "speed_flyability.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    return load_script("speed_flyability")
 
 
 def test_the_flyability_probe_flies_the_same_episode_as_eval():
