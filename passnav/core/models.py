@@ -24,6 +24,12 @@ class StrictModel(BaseModel):
     model_config = ConfigDict(extra="forbid", validate_assignment=True)
 
 
+def unique_names(names: list[str], field: str) -> None:
+    """A validator's check that ``names`` (of the list ``field``) holds no name twice."""
+    if len(set(names)) != len(names):
+        raise ValueError(f"{field}: duplicate names in {names}")
+
+
 def _loc(loc: tuple[Any, ...]) -> str:
     return ".".join(str(part) for part in loc)
 

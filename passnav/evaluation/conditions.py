@@ -18,7 +18,7 @@ from typing import Any, Literal
 from pydantic import Field, model_validator
 
 from passnav.core.errors import PassnavError
-from passnav.core.models import StrictModel
+from passnav.core.models import StrictModel, unique_names
 from passnav.rl.run_folder import FINAL, RunFolder, snapshot_update
 
 
@@ -68,9 +68,7 @@ class EvalPlan(StrictModel):
 
     @model_validator(mode="after")
     def _names_unique(self) -> EvalPlan:
-        names = [c.name for c in self.conditions]
-        if len(set(names)) != len(names):
-            raise ValueError(f"eval.conditions: duplicate names in {names}")
+        unique_names([c.name for c in self.conditions], "eval.conditions")
         return self
 
 

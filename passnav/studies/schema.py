@@ -10,7 +10,7 @@ from typing import Any, Literal
 
 from pydantic import Field, model_validator
 
-from passnav.core.models import StrictModel, load_yaml_model
+from passnav.core.models import StrictModel, load_yaml_model, unique_names
 from passnav.evaluation.conditions import EvalPlan
 from passnav.levels.shipped import LevelSetSpec
 
@@ -200,9 +200,7 @@ class SweepConfig(StrictModel):
 
     @model_validator(mode="after")
     def _names_unique(self) -> SweepConfig:
-        names = [r.name for r in self.rows]
-        if len(set(names)) != len(names):
-            raise ValueError(f"rows: duplicate names in {names}")
+        unique_names([r.name for r in self.rows], "rows")
         for key, values in self.grid.items():
             if not values:
                 raise ValueError(f"grid.{key}: no values")
