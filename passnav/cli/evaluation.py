@@ -140,7 +140,7 @@ def eval_cmd(
                 "stochastic": stochastic, "noise": noise, "wind": wind, "tilt": tilt,
                 "flight": flight, "drone": env.get("drone"),
                 "drone_model": body["model"], "trained_drone_model": body["trained"],
-                **_speeds(body), "precision": precision,
+                **body["speeds"], "precision": precision,
                 "command": " ".join(sys.argv)}
         from passnav.core.files import report_path
         from passnav.evaluation.difficulty import plot_by_difficulty
@@ -150,12 +150,6 @@ def eval_cmd(
         png = plot_by_difficulty([(s["levels"], s["by_difficulty"]) for s in summaries],
                                  report_path(out, "_difficulty.png"))
         console.print(f"wrote {png}")
-
-
-def _speeds(body: dict) -> dict:
-    """A report's speed-scale keys (only where a K is not 1: older reports stay as they
-    were)."""
-    return {k: body[k] for k in ("speed_scale", "trained_speed_scale") if k in body}
 
 
 @app.command(short_help="Image-noise sweep (Table 4), action figures.")
@@ -205,7 +199,7 @@ def robustness(
                               summaries))
     meta = {"policy": str(policy), "levels": str(levels), "sets": sets, "episodes": episodes,
             "seed": seed, "wind": wind, "tilt": tilt, "drone_model": body["model"],
-            "trained_drone_model": body["trained"], **_speeds(body),
+            "trained_drone_model": body["trained"], **body["speeds"],
             "command": " ".join(sys.argv)}
     written = write_reports(summaries, out / "robustness", meta)
     for name, png in (("action_gaussians.png", action_gaussians_png(actions)),
@@ -288,20 +282,18 @@ def demo(
     console.print(level_table(levels, f"default levels written to {out / 'levels'}"))
     ensure_levels(SHIPPED_SETS)
     dirs = discover_all([out / "levels", *SHIPPED_SETS])
-    from passnav.core.models import merge_nested
     from passnav.evaluation.evaluate import (
         EvalRequest,
         body_note,
         check_policy_matches,
         drone_model,
-        drone_override,
+        env_overrides,
         evaluate,
         fmt,
-        speed_override,
     )
 
     # the env flown: the shipped pilot's own (its body, its K) unless --drone/--speed say
-    asked = merge_nested(drone_override(drone.value if drone else None), speed_override(speed))
+    asked = env_overrides(drone=drone.value if drone else None, speed=speed)
     env = check_policy_matches(str(DEFAULT_POLICY), asked) if DEFAULT_POLICY.is_file() else asked
     size = {}  # the levels are checked for the body flown (the quadrotor is wider)
     if drone_model(env) != "sphere":

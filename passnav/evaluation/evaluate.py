@@ -313,7 +313,8 @@ def recorded_env(checkpoint: str) -> tuple[dict, int]:
 def body_note(checkpoint: str | None, env: dict) -> dict[str, Any]:
     """Which body an evaluation flies (``model``), which one the policy trained on
     (``trained``; None for the teacher) and a note for the table: empty for a sphere pilot
-    on the sphere, else e.g. "quadrotor (trained on the sphere: zero-shot)"."""
+    on the sphere, else e.g. "quadrotor (trained on the sphere: zero-shot)", with the speed
+    scale where it is not 1 (``speeds``: the keys a report's meta records then)."""
     model, k = drone_model(env), speed_scale(env)
     recorded = None if checkpoint is None else recorded_env(checkpoint)[0]
     trained = None if recorded is None else drone_model(recorded)
@@ -326,10 +327,10 @@ def body_note(checkpoint: str | None, env: dict) -> dict[str, Any]:
         pace = f"speed x{k:g}" + (f" (trained at x{trained_k:g}: zero-shot)"
                                   if trained_k is not None and trained_k != k else "")
         note = f"{note} · {pace}" if note else pace
-    out = {"model": model, "trained": trained, "note": note}
-    if k != 1.0 or (trained_k or 1.0) != 1.0:  # recorded in a report's meta when not 1
-        out.update(speed_scale=k, trained_speed_scale=trained_k)
-    return out
+    # ``speeds``: a report's speed-scale keys, only where a K is not 1 (older reports stay)
+    speeds = ({"speed_scale": k, "trained_speed_scale": trained_k}
+              if k != 1.0 or (trained_k or 1.0) != 1.0 else {})
+    return {"model": model, "trained": trained, "note": note, "speeds": speeds}
 
 
 def check_policy_matches(checkpoint: str, env_kwargs: dict) -> dict:
