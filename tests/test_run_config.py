@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 import pytest
+import torch
 from typer.testing import CliRunner
 
 from passnav.cli import app
@@ -152,9 +153,13 @@ def test_a_run_key_given_twice_differently_fails_in_one_line(tmp_path):
         resolve_config("paper", both)
 
 
-def test_dagger_refuses_a_device_it_does_not_use():
-    with pytest.raises(ConfigError, match="run.device"):
-        resolve_config("dagger_pilot", overrides={"run.device": "cuda"})
+def test_dagger_refuses_a_device_it_cannot_use():
+    with pytest.raises(ConfigError, match=r"run.device = 'tpu0': not a torch device"):
+        resolve_config("dagger_pilot", overrides={"run.device": "tpu0"})
+    if not torch.cuda.is_available():
+        with pytest.raises(ConfigError, match="run.device = 'cuda': no CUDA device"):
+            resolve_config("dagger_pilot", overrides={"run.device": "cuda"})
+    assert resolve_config("dagger_pilot", overrides={"run.device": "cpu:0"}).run.device == "cpu:0"
 
 
 def test_a_sweep_moves_old_run_keys_of_its_rows(tmp_path):

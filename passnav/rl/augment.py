@@ -1,5 +1,7 @@
-"""Augmentation of stacked frames: photometric, for the DrAC regulariser (``ppo.drac_coef``),
-and a small random shift, for the off-policy baselines' replay (DrQ; ``offpolicy.augment``).
+"""Augmentation of stacked frames: photometric, for the DrAC regulariser (``ppo.drac_coef``)
+and the DAgger fit (``dagger.augment``); a small random shift, for the off-policy baselines'
+replay (DrQ; ``offpolicy.augment``); and the left-right mirror of a labelled sample, for the
+DAgger fit.
 
 Every sample of a batch gets one random transform, the same for all the frames of its stack
 (they were seen under the same light, from the same place).
@@ -13,6 +15,13 @@ The photometric ranges (documented choice, after DrAC's colour-jitter and cutout
 ``+U(-0.15, 0.15)``, contrast ``x U(0.7, 1.3)`` around the sample's mean gray, gamma
 ``U(0.7, 1.4)``, a cutout of ``U(0.1, 0.3)`` of the frame's height and width filled with a
 random gray, on [0, 1] images.
+
+:func:`mirror` flips a sample left-right and negates its lateral label: the corridor, its walls
+and passages, the wind and the camera-tilt disturbance are the same under the mirror, so the
+mirrored image with the mirrored action is (nearly) a sample of the same task. Not exactly: the
+light comes a little from one side (``passnav.sim.world.LIGHTING``, y 0.3 of a 0.2 diffuse
+term), so mirrored side walls are a few gray levels off their real shade, and the stripe
+textures run the other way.
 """
 
 from __future__ import annotations
@@ -89,3 +98,32 @@ def random_shift(obs: torch.Tensor, frame_width: int, pad: int,
     batch = torch.arange(b, device=obs.device).view(b, 1, 1)
     out = obs.permute(0, 2, 3, 1)[batch, rows.view(b, h, 1), cols.view(b, 1, w)]  # (B, H, W, C)
     return out.permute(0, 3, 1, 2).contiguous()
+
+
+def mirror(obs: torch.Tensor, labels: torch.Tensor, frame_width: int,
+           generator: torch.Generator, p: float = 0.5) -> tuple[torch.Tensor, torch.Tensor]:
+    """Mirror a random share ``p`` of a labelled batch left-right.
+
+    Each chosen observation has every frame of its stack flipped in place (the frames keep
+    their order along the width), and its label's lateral component (index 0) negated; the
+    vertical one is kept.
+
+    Args:
+        obs: (B, C, H, W) with W = frames * ``frame_width``, any dtype.
+        labels: (B, 2) actions (lateral, vertical) in [-1, 1].
+        frame_width: width of one frame, px.
+        generator: the torch generator (on the CPU) the choice is drawn from.
+        p: probability that a sample is mirrored.
+
+    Returns:
+        ``(obs, labels)``, new tensors of the input shapes and dtypes.
+    """
+    b, c, h, w = obs.shape
+    if w % frame_width:
+        raise ValueError(f"width {w} is not a whole number of {frame_width}-px frames")
+    chosen = (torch.rand(b, generator=generator) < p).to(obs.device)
+    frames = obs.reshape(b, c, h, w // frame_width, frame_width)
+    flipped = torch.where(chosen.view(b, 1, 1, 1, 1), frames.flip(-1), frames).reshape(b, c, h, w)
+    sign = torch.ones_like(labels)
+    sign[:, 0] = torch.where(chosen, -1.0, 1.0).to(labels.dtype)
+    return flipped, labels * sign

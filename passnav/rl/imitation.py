@@ -183,16 +183,43 @@ def actor_parameters(policy: ActorCritic, with_log_std: bool) -> list[torch.nn.P
     return params + [policy.log_std] if with_log_std else params
 
 
+AUGMENTS = ("flip", "photometric")
+"""The fit's augmentations (``dagger.augment``): ``flip``, the left-right mirror of half the
+samples with the lateral label negated (:func:`passnav.rl.augment.mirror`); ``photometric``,
+brightness, contrast, gamma and a cutout (:func:`passnav.rl.augment.photometric`)."""
+
+
+def augment_batch(x: torch.Tensor, y: torch.Tensor, augment: tuple[str, ...],
+                  frame_width: int, generator: torch.Generator
+                  ) -> tuple[torch.Tensor, torch.Tensor]:
+    """Apply ``augment`` (names of :data:`AUGMENTS`, in that order) to a minibatch x (B, C, H,
+    W) and its labels y (B, 2); ``flip`` draws from ``generator``, ``photometric`` from
+    torch's global RNG (both checkpointed with the run)."""
+    from passnav.rl.augment import mirror, photometric
+
+    unknown = [a for a in augment if a not in AUGMENTS]
+    if unknown:
+        raise ValueError(f"unknown augmentation {unknown[0]!r} ({' | '.join(AUGMENTS)})")
+    if "flip" in augment:
+        x, y = mirror(x, y, frame_width, generator)
+    if "photometric" in augment:
+        x = photometric(x, frame_width)
+    return x, y
+
+
 def fit_actor(policy: ActorCritic, optimizer: torch.optim.Optimizer, dataset: AggregateDataset,
               epochs: int, batch_size: int, generator: torch.Generator, kind: str = "mse",
-              max_updates: int | None = None, device: str | torch.device = "cpu"
-              ) -> dict[str, float]:
-    """Minibatch epochs over the dataset (shuffled with ``generator``); returns the mean
-    loss of the first and last epoch and the number of gradient steps."""
+              max_updates: int | None = None, device: str | torch.device = "cpu",
+              augment: tuple[str, ...] = ()) -> dict[str, float]:
+    """Minibatch epochs over the dataset (shuffled with ``generator``, a CPU generator); the
+    policy must already be on ``device``, where each minibatch is sent. ``augment``: see
+    :func:`augment_batch` (each minibatch augmented afresh). Returns the mean loss of the first
+    and last epoch and the number of gradient steps."""
     obs, labels = dataset.arrays()
     n = len(obs)
     per_epoch = math.ceil(n / batch_size)
     budget = epochs * per_epoch if max_updates is None else min(epochs * per_epoch, max_updates)
+    frame_width = getattr(policy, "width_per_frame", obs.shape[-1])
     policy.train()
     done, first, last = 0, math.nan, math.nan
     while done < budget:
@@ -204,13 +231,15 @@ def fit_actor(policy: ActorCritic, optimizer: torch.optim.Optimizer, dataset: Ag
             idx = np.sort(order[start:start + batch_size])
             x = torch.as_tensor(obs[idx], device=device)
             y = torch.as_tensor(labels[idx], device=device)
+            if augment:
+                x, y = augment_batch(x, y, tuple(augment), frame_width, generator)
             loss = actor_loss(policy, x, y, kind)
             optimizer.zero_grad(set_to_none=True)
             loss.backward()
             optimizer.step()
-            losses.append(loss.item())
+            losses.append(loss.detach())
             done += 1
-        epoch_loss = float(np.mean(losses))
+        epoch_loss = float(np.mean([v.item() for v in losses]))  # synced once an epoch
         first = epoch_loss if math.isnan(first) else first
         last = epoch_loss
     policy.eval()

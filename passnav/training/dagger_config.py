@@ -77,6 +77,12 @@ class DaggerConfig(StrictModel):
                             "the student after every round: the same stream's next indices, "
                             "or (curriculum.kind none) the last of the given levels, at most "
                             "a fifth, held back from training.")
+    augment: list[Literal["flip", "photometric"]] = Field(
+        default_factory=list, description="Augmentations of every fit minibatch (none by "
+        "default): flip mirrors half the samples left-right (each frame of the stack) and "
+        "negates their lateral label, a symmetry of the corridor; photometric draws "
+        "brightness, contrast, gamma and a cutout (passnav.rl.augment). Both are applied "
+        "afresh at every gradient step, on run.device.")
     mixture: Literal["uniform", "difficulty"] = Field(
         "uniform", description="How a round draws its training corridors: uniform, or "
         "weighted toward the long, narrow and close ones: weight 1 + z_walls + z_narrow + "
@@ -115,12 +121,25 @@ class DaggerConfig(StrictModel):
         return self
 
 
+def check_device(device: str) -> None:
+    """Refuse, in one line, a ``run.device`` torch cannot parse or does not have here."""
+    import torch
+
+    try:
+        kind = torch.device(device).type
+    except (RuntimeError, ValueError) as exc:
+        raise ValueError(f"run.device = {device!r}: not a torch device ({exc})") from None
+    if kind == "cuda" and not torch.cuda.is_available():
+        raise ValueError(f"run.device = {device!r}: no CUDA device is available here")
+    if kind not in ("cpu", "cuda"):
+        raise ValueError(f"run.device = {device!r}: dagger trains on cpu or cuda")
+
+
 def check_dagger_run(cfg: Any) -> None:
-    """The DAgger runner's checks of a whole run config: the CPU, a fresh network, and no
-    camera-tilt stand-in on a body whose camera tilts with it (set to 0, with a notice)."""
-    if cfg.run.device != "cpu":
-        raise ValueError(f"run.device = {cfg.run.device!r}: dagger trains on the cpu (its "
-                         "student is small; a GPU is not used)")
+    """The DAgger runner's checks of a whole run config: a device torch has here, a fresh
+    network, and no camera-tilt stand-in on a body whose camera tilts with it (set to 0, with
+    a notice)."""
+    check_device(cfg.run.device)
     if cfg.run.init is not None:
         raise ValueError("run.init: a DAgger run starts from a fresh network (init is for PPO "
                          "fine-tuning)")

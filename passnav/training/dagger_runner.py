@@ -109,7 +109,7 @@ def collect_round(env: PassageNavEnv, policy: ActorCritic, teacher: ScriptedTeac
     d = cfg.dagger
     rng = np.random.default_rng([cfg.run.seed, round_index, 0xDA66E4])
     beta = beta_at(cfg, round_index)
-    act = policy_actor(policy)
+    act = policy_actor(policy, next(policy.parameters()).device)
     steps = student_steps = 0
     finished = []
     obs_batch, label_batch = [], []
@@ -167,14 +167,15 @@ def train_dagger(request: RunRequest) -> TrainResult:
     env_cfg = cfg.env.model_dump(mode="json")
     first = train[:1] if pool is None and train else val_dirs[:1]  # any corridor: reset draws
     env = PassageNavEnv(level=[load_level(p) for p in first], config=env_cfg)
-    policy = actor_critic_for(env.observation_space.shape, d.log_std_init)
+    device = torch.device(cfg.run.device)
+    policy = actor_critic_for(env.observation_space.shape, d.log_std_init).to(device)
     optimizer = torch.optim.Adam(actor_parameters(policy, d.loss == "nll"), lr=d.learning_rate)
     dataset = AggregateDataset(env.observation_space.shape, d.max_dataset_mb)
     fit_gen = torch.Generator().manual_seed(cfg.run.seed)
     rounds = math.ceil(cfg.run.total_timesteps / d.steps_per_round)
     done, state = 0, None
     if request.state is not None:
-        checkpoint = load_checkpoint(last_pt)
+        checkpoint = load_checkpoint(last_pt)  # on the cpu (rng states); load_state_dict moves it
         policy.load_state_dict(checkpoint["model"])
         optimizer.load_state_dict(checkpoint["optimizer"])
         done = int(checkpoint["update"])
@@ -210,9 +211,10 @@ def train_dagger(request: RunRequest) -> TrainResult:
                 del obs, labels
                 t1 = time.perf_counter()
                 fit = fit_actor(policy, optimizer, dataset, d.epochs, d.batch_size, fit_gen,
-                                d.loss, d.max_updates_per_round)
+                                d.loss, d.max_updates_per_round, device, tuple(d.augment))
                 t2 = time.perf_counter()
-                val = loop.evaluate(policy_actor(policy)) if loop.eval_due(k, k == rounds) else {}
+                val = (loop.evaluate(policy_actor(policy, device))
+                       if loop.eval_due(k, k == rounds) else {})
                 sps = d.steps_per_round / max(t1 - t0, 1e-9)
                 loop.end_update({"update": k, "global_step": k * d.steps_per_round, **stats,
                                  "dataset_size": dataset.size, **fit, "steps_per_s": sps,
