@@ -22,6 +22,13 @@ class TeacherConfig(StrictModel):
         "once clear of the slab, sliding over blend_distance (blend); or from the moment the "
         "drone enters a wall's slab, toward the next passage as far as the current passage's "
         "opening allows with corner_margin to spare, then straight to it once clear (corner).")
+    angle_gain: float | None = Field(
+        None, gt=0, description="None: the offset law. A number c: far from the next wall the "
+        "closing time grows with the distance d to its entry face, max(closing_time, d / (c * "
+        "forward speed)), so the action is c * forward speed * tan(bearing) / speed limit: a "
+        "function of the bearing the camera sees, not of the metric offset it cannot (the "
+        "offset would need d); the offset then closes like d^c. Within c * speed * "
+        "closing_time of the wall, the offset law.")
     blend_distance: float = Field(
         1.0, gt=0, description="Metres over which the blended target slides to the next "
         "passage (lookahead blend).")

@@ -12,6 +12,12 @@ the drone is more than 0.3 m off-centre, a near bang-bang law; at 1.5 s (the def
 proportional over +-0.9 m, which a camera student imitates far better (docs/results.md,
 "A teacher for the camera pilot").
 
+With ``angle_gain`` c the closing time grows with the distance d to the next wall,
+``max(closing_time, d / (c * forward speed))``: far from the wall the action is ``c * speed *
+tan(bearing) / v_max``, a function of the passage's bearing alone (what the camera sees; the
+metric offset needs the distance, which a 50-px frame gives only through the hole's size,
+and passages differ 2.3x in size), and the offset closes like d^c on the way in.
+
 The target is the next unpassed passage's centre. ``lookahead`` says what happens once a wall
 is passed (the drone's centre beyond the wall's mid-plane):
 
@@ -95,7 +101,19 @@ class ScriptedTeacher:
         # at speed_scale K the limits are K times higher and the closing time 1/K as long:
         # the same action for the same offset, so the teacher's path is K's for every K
         v_max = np.array(d.speed_limits)
-        return np.clip(err / (v_max * (self.config.closing_time / d.speed_scale)), -1.0, 1.0)
+        return np.clip(err / (v_max * self.closing_time(u)), -1.0, 1.0)
+
+    def closing_time(self, u: PassageNavEnv) -> float:
+        """The closing time of this step, s: ``closing_time / K``, or with ``angle_gain`` c at
+        least the distance to the next wall's entry face over c times the forward speed."""
+        d = u.config.drone
+        base = self.config.closing_time / d.speed_scale
+        if self.config.angle_gain is None:
+            return base
+        walls = u.level.walls
+        w = walls[min(u.passages_passed, len(walls) - 1)]
+        ahead = w.x - w.thickness / 2 - u.drone_position[0]
+        return max(base, ahead / (self.config.angle_gain * d.cruise_speed))
 
 
 def scripted_action(env: PassageNavEnv) -> np.ndarray:
