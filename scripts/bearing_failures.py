@@ -47,7 +47,8 @@ def bin_label(low: float, high: float) -> str:
 def transitions(positions: np.ndarray, walls, passed: int) -> list[dict]:
     """The transitions of one episode: ``positions`` (T, 3) the drone's centre at reset and
     after every action, ``walls`` the corridor's walls, ``passed`` the passages it passed.
-    One dict per transition flown: wall index (1-based), bearings (deg), failed."""
+    One dict per transition flown: wall index (1-based), the passage's opening (m), the
+distance from the reference point to the wall's entry face (m), bearings (deg), failed."""
     out = []
     for i, w in enumerate(walls):
         if i > passed:
@@ -63,6 +64,8 @@ def transitions(positions: np.ndarray, walls, passed: int) -> list[dict]:
         dx = max(w.x - w.thickness / 2 - ref[0], 1e-6)  # to the entry face
         dy, dz = w.passage.y - ref[1], w.passage.z - ref[2]
         out.append({"wall": i + 1, "walls": len(walls),
+                    "opening_m": round(w.passage.opening(w.thickness), 3),
+                    "from_exit_m": round(float(dx), 3),
                     "bearing_deg": round(math.degrees(math.atan2(math.hypot(dy, dz), dx)), 2),
                     "lateral_deg": round(math.degrees(math.atan2(dy, dx)), 2),
                     "vertical_deg": round(math.degrees(math.atan2(dz, dx)), 2),

@@ -294,6 +294,25 @@ def test_teacher_settings_steer_as_documented():
     env.close()
 
 
+def test_the_angle_gain_steers_by_the_bearing_far_away_and_by_the_offset_near(mirrored):
+    env = PassageNavEnv(level=mirrored, config={"randomize_start": False})
+    env.reset(seed=1, options={"level": 0})
+    u = env.unwrapped
+    w = u.level.walls[0]
+    law = ScriptedTeacher({"angle_gain": 2.0})
+    entry = w.x - w.thickness / 2
+    for ahead in (4.0, 2.5):  # far: c * u * tan(bearing) / v_max, whatever the distance
+        u.world.reset_drone(np.array([entry - ahead, 0.0, w.passage.z]),
+                            np.array([0.4, 0.0, 0.0]))
+        tan = (w.passage.y - 0.0) / ahead
+        assert law(env)[0] == pytest.approx(np.clip(2.0 * 0.4 * tan / 0.6, -1, 1))
+    u.world.reset_drone(np.array([entry - 0.5, 0.0, w.passage.z]), np.array([0.4, 0.0, 0.0]))
+    assert law(env)[0] == pytest.approx(ScriptedTeacher()(env)[0])  # near: the offset law
+    # and it flies both mirrored corridors, as the offset law does
+    assert all(fly_scripted(env, SEED + k, lv, law).success for lv in (0, 1) for k in range(3))
+    env.close()
+
+
 def test_eval_wind_and_tilt_reach_the_env_and_bad_values_fail_in_one_line(tmp_path):
     from passnav.cli import DEFAULT_POLICY, disturbance_overrides
     from passnav.evaluation.evaluate import check_policy_matches
