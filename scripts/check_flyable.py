@@ -63,6 +63,8 @@ def main(argv: list[str] | None = None) -> int:
                     help="Teacher: target after a wall is passed.")
     ap.add_argument("--blend-distance", type=float, default=1.0,
                     help="Teacher: metres of the blend (--lookahead blend).")
+    ap.add_argument("--angle-gain", type=float, default=None,
+                    help="Teacher: steer by the bearing far from a wall (TeacherConfig.angle_gain).")
     ap.add_argument("--drone", choices=("sphere", "quadrotor"), default="sphere",
                     help="The body (quadrotor: camera tilt is its own, --tilt must be 0).")
     ap.add_argument("--wind", type=float, default=0.0, help="Wind gust peak, m/s^2.")
@@ -82,7 +84,8 @@ def main(argv: list[str] | None = None) -> int:
                 levels = [load_level(d) for d in discover_all(args.levels)]
             teacher = ScriptedTeacher(TeacherConfig(closing_time=args.closing_time,
                                                     lookahead=args.lookahead,
-                                                    blend_distance=args.blend_distance))
+                                                    blend_distance=args.blend_distance,
+                                                    angle_gain=args.angle_gain))
             env_config = {"max_steps": args.max_steps,
                           "disturbances": {"wind_accel": args.wind,
                                            "camera_tilt_gain": args.tilt}}

@@ -2,8 +2,9 @@
 # the student fitted its own 300 corridors (0.775) but flew fresh ones of the same stream at
 # 0.47, and failed 3-5x more often on fresh corridors at the same bearing: short of
 # invariance. One change each against blend.yaml (seed 2024, 100k env steps, the same
-# training corridors; compared with the committed blend run, docs/data/wide_space/
-# screen_blend_s2024):
+# training corridors), and blend itself, the control, under today's code (issue 26's run,
+# docs/data/wide_space/screen_blend_s2024, kept no checkpoint to fly the screening set with):
+#   blend:       blend.yaml as it is
 #   flip:        every fit minibatch mirrors half its samples left-right, lateral label negated
 #                (dagger.augment [flip]; a symmetry of the corridor, tests/test_dagger_augment.py)
 #   photometric: brightness, contrast, gamma and a cutout in every fit minibatch
@@ -17,6 +18,7 @@ config: experiments/wide/blend.yaml
 seeds: [2024]
 workers: 2
 rows:
+  - {name: blend, overrides: {}}   # the control: blend.yaml as it is, under today's code
   - {name: flip, overrides: {dagger.augment: [flip]}}
   - {name: photometric, overrides: {dagger.augment: [photometric]}}
 eval:
