@@ -1,24 +1,25 @@
 # The wide pilot's fourth screen (issue 38): the teacher's labels. scripts/student_errors.py on
-# screen2's flip student (docs/data/wide_space/screen2/flip_s2024/student_errors.json) found
+# screen2's flip student (docs/data/wide_space/diagnosis/student_errors_flip_s2024.json) found
 # it under-steering everywhere, most where its label is not in view: on approach its lateral
 # action is 0.54 of the teacher's on fresh corridors (0.63 on its own), near the wall 0.25,
 # in the metre after a slab (where the blend look-ahead slides its target by the distance
 # flown since the slab, which no frame shows) 0.31, and inside and just past a slab it steers
 # against its label (gain -0.75 to -1.05). A regression to a label the image does not fix
-# shrinks toward zero. One change each against screen2's flip_s2024 (seed 2024, 100k env
-# steps, the same training corridors), each teacher flown first on those 300 training
+# shrinks toward zero. One change against screen2's flip_s2024 (seed 2024, 100k env
+# steps, the same training corridors), the teacher flown first on those 300 training
 # corridors with wind 1.0 and tilt 0.1 (2 starts each: 600 of 600, scripts/check_flyable.py):
 #   flip_angle2:  far from a wall the teacher steers by the bearing alone (teacher.angle_gain
 #                 2: closing time max(1.5 s, d / (2 x 0.4 m/s)))
-#   flip_blend03: the blend slides over 0.3 m, not 1 m (the target is the next passage about
-#                 one action after the slab is clear)
+# A second row (flip_blend03: the blend over 0.3 m, not 1 m) was stopped before it trained:
+# flip_angle2's validation (0.83 / 0.91 / 0.91 at rounds 5 / 10 / 15) made it the base, and
+# the blend went on top of it (screen5.yaml).
 # Scored as screen3 (its screening set, generator seed 4700; validation and own corridors).
-#   passnav sweep --config experiments/wide/screen4.yaml --out runs/wide_screen4 --workers 2
+#   passnav sweep --config experiments/wide/screen4.yaml --out runs/wide_screen4 --workers 1
 #   passnav report experiments/wide/screen4.yaml  # docs/data/wide_space/screen4/summary.*
 preset: dagger_pilot
 config: experiments/wide/blend.yaml
 seeds: [2024]
-workers: 2
+workers: 1
 level_sets:
   screen_wide:
     args: [--shape, mixed, --count, "200", --seed, "4700", --walls, "1-15", --spacing, "3", "6",
@@ -27,7 +28,6 @@ level_sets:
            --corridor-shade, "0.4", "0.7", --no-map]
 rows:
   - {name: flip_angle2, overrides: {dagger.augment: [flip], dagger.teacher.angle_gain: 2.0}}
-  - {name: flip_blend03, overrides: {dagger.augment: [flip], dagger.teacher.blend_distance: 0.3}}
 eval:
   levels: []
   conditions:
