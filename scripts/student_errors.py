@@ -8,7 +8,7 @@ The student (``RUN/checkpoints/final.pt``, deterministic) flies ``--episodes`` e
 corridor's own step limit), and at every state its action is compared with the label its
 teacher (``RUN``'s ``dagger.teacher``) gives there. Each state falls in one phase:
 
-- ``approach``: more than 1.5 m before the next wall's entry face;
+- ``approach``: more than 1.5 m before the next wall's entry face (or past the last wall);
 - ``near``: within 1.5 m of it;
 - ``in next slab``: the drone's centre inside the next wall's slab;
 - ``passed slab``: within the wall just passed, until its rear (half its length) is clear;
@@ -53,7 +53,9 @@ def phase(u) -> str:
             return "passed slab"
         if p[0] < clear + BLEND_M:
             return "blend"
-    w = walls[min(j, len(walls) - 1)]
+    if j >= len(walls):
+        return "approach"  # past the last wall, on to the exit
+    w = walls[j]
     ahead = w.x - w.thickness / 2 - p[0]
     return "in next slab" if ahead < 0 else ("near" if ahead < NEAR_M else "approach")
 
