@@ -15,9 +15,9 @@ camera axis (+x, the flight direction) and the line to the next passage's centre
 ``atan(hypot(dy, dz) / dx)``; with the 90-degree camera a passage is in the frame up to about
 45 degrees (lateral or vertical). The lateral and vertical bearings are kept in the JSON too.
 
-Writes NAME.json (every transition, the table, the command), NAME.csv and NAME.md (the table:
-per set and bearing bin, transitions flown, failed, failure rate) and NAME.png (the rates, set
-beside set).
+Writes NAME.json (the table and the command), NAME.csv and NAME.md (the table: per set and
+bearing bin, transitions flown, failed, failure rate), NAME.png (the rates, set beside set)
+and NAME_transitions.csv (every transition: set, episode, level, wall, ..., failed).
 """
 
 from __future__ import annotations
@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from passnav.core.figures import figure_png
-from passnav.core.files import write_table
+from passnav.core.files import atomic_write_bytes, table_csv, write_table
 from passnav.evaluation.evaluate import check_policy_matches, env_overrides
 from passnav.evaluation.policies import PolicySpec, load_actor
 from passnav.levels.model import discover_levels
@@ -152,6 +152,15 @@ def markdown(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
+def write(out: Path, meta: dict, by_set: dict[str, list[dict]], title: str) -> None:
+    """NAME.{json,csv,md,png} (the table) and NAME_transitions.csv (every transition)."""
+    rows = table(by_set)
+    write_table(out, {**meta, "table": rows}, rows, markdown(rows),
+                {f"{out.name}.png": plot(rows, title)})
+    flat = [{"set": name, **t} for name, ts in by_set.items() for t in ts]
+    atomic_write_bytes(out.with_name(f"{out.name}_transitions.csv"), table_csv(flat))
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("policy", help="a checkpoint or policy file")
@@ -178,8 +187,7 @@ def main(argv: list[str] | None = None) -> int:
                 "stochastic": False, "command": "python scripts/bearing_failures.py "
                 + " ".join(sys.argv[1:] if argv is None else argv)}
         title = f"{Path(args.policy).parent.parent.name}: failures per transition, by bearing"
-        write_table(args.out, {**meta, "table": rows, "transitions": by_set}, rows,
-                    markdown(rows), {f"{args.out.name}.png": plot(rows, title)})
+        write(args.out, meta, by_set, title)
     return 0
 
 

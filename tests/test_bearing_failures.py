@@ -58,4 +58,9 @@ def test_the_table_bins_by_bearing_and_writes_its_files(tmp_path):
     md = bf.markdown(table)
     assert "| fresh | 0.000 (0/1) | – (0/0) | 0.500 (1/2) |" in md
     assert bf.plot(table, "t")[:4] == b"\x89PNG"
-    json.dumps(table)
+    bf.write(tmp_path / "t", {"policy": "p"}, rows, "t")
+    assert json.loads((tmp_path / "t.json").read_text())["table"] == table
+    lines = (tmp_path / "t_transitions.csv").read_text().splitlines()
+    assert lines[0] == "set,bearing_deg,failed" and len(lines) == 5
+    assert {p.name for p in tmp_path.iterdir()} == {"t.json", "t.csv", "t.md", "t.png",
+                                                    "t_transitions.csv"}
