@@ -219,7 +219,6 @@ def fit_actor(policy: ActorCritic, optimizer: torch.optim.Optimizer, dataset: Ag
     n = len(obs)
     per_epoch = math.ceil(n / batch_size)
     budget = epochs * per_epoch if max_updates is None else min(epochs * per_epoch, max_updates)
-    frame_width = getattr(policy, "width_per_frame", obs.shape[-1])
     policy.train()
     done, first, last = 0, math.nan, math.nan
     while done < budget:
@@ -232,7 +231,7 @@ def fit_actor(policy: ActorCritic, optimizer: torch.optim.Optimizer, dataset: Ag
             x = torch.as_tensor(obs[idx], device=device)
             y = torch.as_tensor(labels[idx], device=device)
             if augment:
-                x, y = augment_batch(x, y, tuple(augment), frame_width, generator)
+                x, y = augment_batch(x, y, augment, policy.width_per_frame, generator)
             loss = actor_loss(policy, x, y, kind)
             optimizer.zero_grad(set_to_none=True)
             loss.backward()
