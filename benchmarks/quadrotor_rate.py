@@ -22,8 +22,8 @@ import time
 
 import numpy as np
 
+from passnav.sim.bodies.quadrotor import QuadrotorConfig, QuadrotorDynamics
 from passnav.sim.drone import DroneConfig
-from passnav.sim.quadrotor import QuadrotorConfig, QuadrotorDynamics
 from passnav.sim.world import open_loop_flight
 
 REFERENCE_HZ = 4000

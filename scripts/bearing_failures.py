@@ -23,7 +23,6 @@ and NAME_transitions.csv (every transition: set, episode, level, wall, ..., fail
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import sys
 from pathlib import Path

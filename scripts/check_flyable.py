@@ -33,6 +33,7 @@ from passnav.core.models import load_yaml_model
 from passnav.levels.generator import GeneratorConfig, layout
 from passnav.levels.model import discover_all, load_level
 from passnav.levels.writers import write_level
+from passnav.sim.bodies import body_names
 from passnav.teachers import ScriptedTeacher, TeacherConfig, check_flyable
 
 
@@ -65,7 +66,7 @@ def main(argv: list[str] | None = None) -> int:
                     help="Teacher: metres of the blend (--lookahead blend).")
     ap.add_argument("--angle-gain", type=float, default=None,
                     help="Teacher: steer by the bearing far from a wall (TeacherConfig.angle_gain).")
-    ap.add_argument("--drone", choices=("sphere", "quadrotor"), default="sphere",
+    ap.add_argument("--drone", choices=body_names(), default="sphere",
                     help="The body (quadrotor: camera tilt is its own, --tilt must be 0).")
     ap.add_argument("--wind", type=float, default=0.0, help="Wind gust peak, m/s^2.")
     ap.add_argument("--tilt", type=float, default=0.0,

@@ -48,6 +48,7 @@ from passnav.core.files import atomic_write_bytes
 from passnav.evaluation.evaluate import check_policy_matches, env_overrides
 from passnav.evaluation.policies import PolicySpec, load_actor
 from passnav.levels.model import discover_levels, load_level
+from passnav.sim.bodies import body_names
 
 #: Seconds before the end whose tilt counts as "the last moments".
 TAIL_S = 2.0
@@ -151,7 +152,7 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("policy")
     ap.add_argument("levels")
-    ap.add_argument("--drone", choices=("sphere", "quadrotor"))
+    ap.add_argument("--drone", choices=body_names())
     ap.add_argument("--wind", type=float, default=0.0)
     ap.add_argument("--episodes", type=int, default=300)
     ap.add_argument("--out", type=Path)

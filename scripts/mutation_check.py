@@ -43,14 +43,14 @@ MUTATIONS = [
         "                pg_loss = (-mb_adv * ratio).mean()\n",
         ("tests/test_rl_ppo.py",)),
     Mutation(
-        "world: contacts once per action", "passnav/sim/world.py",
-        "            if contacts(bodyA=drone, **cid):\n"
+        "world: contacts once per action", "passnav/sim/bodies/sphere.py",
+        "            if contacts(bodyA=body, **cid):\n"
         "                collided = True\n"
         "                break\n"
-        "        pos, _ = pb.getBasePositionAndOrientation(self.drone, **self._cid)\n",
-        "        if contacts(bodyA=drone, **cid):\n"
+        "        pos, _ = pb.getBasePositionAndOrientation(body, **self.cid)\n",
+        "        if contacts(bodyA=body, **cid):\n"
         "            collided = True\n"
-        "        pos, _ = pb.getBasePositionAndOrientation(self.drone, **self._cid)\n",
+        "        pos, _ = pb.getBasePositionAndOrientation(body, **self.cid)\n",
         ("tests/test_env.py",)),
     Mutation(
         "policy ignores the pixels", "passnav/rl/networks.py",
@@ -78,6 +78,81 @@ MUTATIONS += [
     for fault, (old, new) in DAGGER_FAULTS.items()
     for test in ("test_the_student_flies_a_share_of_the_later_rounds",
                  "test_the_stored_labels_are_the_teachers_actions_on_the_stored_states")
+]
+
+#: The quadrotor's physics, each behaviour its test names (tests/test_quadrotor.py,
+#: tests/test_bodies.py, tests/test_speed_scale.py): simple_flight's cascade, the body's
+#: limits, its spins, drag and camera, its shape, the wind and the speed scale.
+QUAD, BODY = "passnav/sim/bodies/quadrotor.py", "tests/test_quadrotor.py::"
+MUTATIONS += [
+    Mutation("body: velocity stage not clipped", QUAD,
+             "                roll_goal = (1.0 if g > 1.0 else -1.0 if g < -1.0 else g) * tilt\n",
+             "                roll_goal = g * tilt\n",
+             (BODY + "test_the_tilt_cap_changes_a_flight_only_where_it_is_reached",)),
+    Mutation("body: angle stage unscaled (the 2026-12-24 gain)", QUAD,
+             "                pg = (1.0 if g > 1.0 else -1.0 if g < -1.0 else g) * rmax\n",
+             "                pg = min(max(g, -rmax), rmax)\n",
+             (BODY + "test_lateral_step_response_is_simple_flights",)),
+    Mutation("body: velocity error in the world frame", QUAD,
+             "                bz = r02 * ex + r12 * ey + r22 * ez\n",
+             "                bz = ez\n",
+             (BODY + "test_the_vertical_loop_reads_its_error_in_the_body_frame",)),
+    Mutation("body: the z integral does not leak", QUAD,
+             "                iz = iz * leak + dt * e_ned * kiz\n",
+             "                iz = iz + dt * e_ned * kiz\n",
+             (BODY + "test_hover_holds_level_and_sinks_at_the_integral_leaks_rate",)),
+    Mutation("body: no hover integral at reset", QUAD,
+             "        self.integral = self.hover_integral()\n",
+             "        self.integral = 0.0\n",
+             (BODY + "test_hover_holds_level_and_sinks_at_the_integral_leaks_rate",)),
+    Mutation("body: mirror asymmetric (roll mixed into one rotor twice)", QUAD,
+             "                u1 = throttle - o_r - o_p - o_y\n",
+             "                u1 = throttle - 2.0 * o_r - o_p - o_y\n",
+             (BODY + "test_left_right_and_up_down_are_symmetric",)),
+    Mutation("body: rotors never saturate", QUAD,
+             "                u0 = 0.0 if u0 < 0.0 else 1.0 if u0 > 1.0 else u0\n"
+             "                u1 = 0.0 if u1 < 0.0 else 1.0 if u1 > 1.0 else u1\n"
+             "                u2 = 0.0 if u2 < 0.0 else 1.0 if u2 > 1.0 else u2\n"
+             "                u3 = 0.0 if u3 < 0.0 else 1.0 if u3 > 1.0 else u3\n",
+             "                u0, u1, u2, u3 = (u * high for u in (u0, u1, u2, u3)) if high > 1.0 "
+             "else (u0, u1, u2, u3)\n",
+             (BODY + "test_rotor_saturation_limits_the_climb",)),
+    Mutation("body: the thrust does not tilt", QUAD,
+             "            ay = f * r12 + dy + wy\n", "            ay = dy + wy\n",
+             (BODY + "test_the_thrust_tilts_with_the_body",)),
+    Mutation("body: the 2026-12-24 spins", QUAD,
+             "                tz = qmax * (m0 + m3 - m1 - m2)\n",
+             "                tz = qmax * (m1 + m2 - m0 - m3)\n",
+             (BODY + "test_the_yaw_rate_loop_damps_a_spin_through_the_rotors_reaction",)),
+    Mutation("body: the 2026-12-24 drag areas", QUAD,
+             "            side = 4 * math.pi * d * cfg.propeller_height\n",
+             "            side = 4 * d * cfg.propeller_height\n",
+             (BODY + "test_a_gust_on_the_quadrotor_converts_to_airsims_push",
+              BODY + "test_a_gust_of_known_speed_drifts_as_the_drag_law_predicts")),
+    Mutation("body: the gust ignored by the quadrotor's drag", QUAD,
+             "                ax_, ay_, az_ = vx - ux, vy - uy, vz - uz\n"
+             "                bx = r00 * ax_",
+             "                ax_, ay_, az_ = vx, vy, vz\n"
+             "                bx = r00 * ax_",
+             (BODY + "test_a_gust_of_known_speed_drifts_as_the_drag_law_predicts",)),
+    Mutation("body: the camera does not roll with the body", QUAD,
+             "        up = [2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)]\n",
+             "        up = [0.0, 0.0, 1.0]\n",
+             (BODY + "test_the_camera_rolls_with_the_body",)),
+    Mutation("body: rotor tips do not collide", QUAD,
+             "        radii = [0.0] * 3 + [cfg.propeller_diameter / 2] * 4\n",
+             "        radii = [0.0] * 3 + [0.001] * 4\n",
+             (BODY + "test_a_passage_the_sphere_clears_but_the_arms_hit",)),
+    Mutation("body: the env drops the gust", "passnav/envs/passage_nav.py",
+             "        return (None, self._gust) if d.gust_speed > 0 else (self._gust, None)\n",
+             "        return (None, None) if d.gust_speed > 0 else (self._gust, None)\n",
+             ("tests/test_bodies.py::test_gusts_in_m_s_draw_as_the_push_does_and_cost_the_"
+              "quadrotor_more_when_stronger",)),
+    Mutation("body: an action lasts as long at any K", "passnav/sim/drone.py",
+             "        return max(1, round(self.action_period * self.sim_hz))\n",
+             "        return max(1, round(self.action_duration * self.sim_hz))\n",
+             ("tests/test_speed_scale.py::test_k_scales_the_speeds_and_the_action_period_"
+              "together",)),
 ]
 
 #: Seeds that stop reaching what they seed (tests/test_seeds_reach.py).

@@ -41,11 +41,12 @@ import numpy as np
 from passnav.core.files import atomic_write_bytes
 from passnav.evaluation.evaluate import env_overrides
 from passnav.levels.model import discover_levels
+from passnav.sim.bodies import body_names
 from passnav.teachers.scripted import ScriptedTeacher
 
 TEACHER = {"closing_time": 1.5, "lookahead": "blend", "blend_distance": 1.0}  # dagger_pilot's
 LEVEL_SETS = ("levels/main", "levels/heldout")
-BODIES = ("sphere", "quadrotor")
+BODIES = tuple(body_names())
 WINDS = (0.0, 1.0)
 TAIL_ACTIONS = 4  # the last actions a failure's cause is read from
 TILT_NEAR = 0.98  # a tilt at this share of the limit counts as at the limit
@@ -60,12 +61,12 @@ class Probe:
         self.u = env.unwrapped
         self.world = self.u.world
         self.tilted = self.saturated = False
-        quad = self.world.quad
+        quad = getattr(self.world.body, "dynamics", None)  # a body with rotors
         if quad is not None:
             self.limit = quad.cfg.max_tilt * TILT_NEAR
             fly, every = quad.fly, quad.cfg.contact_every
 
-            def stepwise(v_cmd, steps, wind=None, each=None):
+            def stepwise(v_cmd, steps, wind=None, each=None, air=None):
                 hit, k = [], 0
 
                 def check(pos, q) -> bool:
@@ -74,7 +75,7 @@ class Probe:
 
                 for k in range(1, steps + 1):  # one step at a time, the same contact checks
                     fly(v_cmd, 1, wind, check if each and (k % every == 0 or k == steps)
-                        else None)
+                        else None, air)
                     roll, pitch, _ = quad.attitude
                     self.tilted |= max(abs(roll), abs(pitch)) >= self.limit
                     self.saturated |= any(o <= 0.0 or o >= 1.0 for o in quad.outputs)
@@ -87,10 +88,10 @@ class Probe:
     def before(self, v_cmd: np.ndarray) -> None:
         """Called with the action's velocity command (3,) before it is flown."""
         self.tilted = self.saturated = False
-        if self.world.quad is None:  # the sphere: its first sub-step has the largest error
+        if not hasattr(self.world.body, "dynamics"):  # the sphere: its first sub-step errs most
             d = self.u.config.drone
             err = np.abs(v_cmd[1:] - self.world.velocity[1:]).max()
-            self.saturated = err * self.world._gain > d.max_accel
+            self.saturated = err * self.world.body.gain > d.max_accel
 
 
 def fly(body: str, k: float, wind: float, levels: str, episodes: int,

@@ -32,6 +32,7 @@ from passnav.core.errors import PassnavError
 from passnav.core.files import atomic_write_bytes
 from passnav.levels.generator import GeneratorConfig, layout
 from passnav.levels.writers import write_level
+from passnav.sim.bodies import body_names
 from passnav.sim.drone import DroneConfig
 from passnav.teachers import ScriptedTeacher, TeacherConfig, check_flyable
 
@@ -127,7 +128,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--corridors", type=int, default=20, help="corridors per cell")
     ap.add_argument("--walls", nargs=2, type=int, default=[1, 15], metavar=("LO", "HI"))
     ap.add_argument("--seed", type=int, default=50_000)
-    ap.add_argument("--drone", choices=("sphere", "quadrotor"), default="sphere",
+    ap.add_argument("--drone", choices=body_names(), default="sphere",
                     help="The body (quadrotor: camera tilt is its own, --tilt must be 0).")
     ap.add_argument("--wind", type=float, default=1.0)
     ap.add_argument("--tilt", type=float, default=None,

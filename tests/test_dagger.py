@@ -321,7 +321,9 @@ def test_eval_wind_and_tilt_reach_the_env_and_bad_values_fail_in_one_line(tmp_pa
     env = check_policy_matches(str(DEFAULT_POLICY), disturbance_overrides(1.0, 0.1))
     assert env["disturbances"]["wind_accel"] == 1.0
     assert env["disturbances"]["camera_tilt_gain"] == 0.1
+    # one wind model replaces the other the policy's env may have had
     assert disturbance_overrides(1.0, 0.1) == {"disturbances": {"wind_accel": 1.0,
+                                                                "gust_speed": 0.0,
                                                                 "camera_tilt_gain": 0.1}}
     r = passnav("eval", "--levels", LEVELS / "main", "--sets", "1", "--episodes", "1",
                 "--wind", "-1")

@@ -20,9 +20,9 @@ from passnav.core.errors import PassnavError
 from passnav.envs.passage_nav import PassageNavEnv
 from passnav.levels.model import Appearance, Corridor, Level, Passage, StartRegion, Wall
 from passnav.levels.writers import write_level
+from passnav.sim.bodies.quadrotor import GRAVITY, Airframe, QuadrotorConfig, QuadrotorDynamics
 from passnav.sim.camera import CameraConfig
 from passnav.sim.drone import DroneConfig, command_velocity, with_model
-from passnav.sim.quadrotor import GRAVITY, Airframe, QuadrotorConfig, QuadrotorDynamics
 from passnav.sim.world import World
 
 QUAD = {"drone": {"model": "quadrotor"}}
@@ -52,37 +52,62 @@ def test_airframe_is_airsims_generic_quad():
     assert fr.cross_section_radius == pytest.approx(0.2768, abs=1e-3)
 
 
-def test_hover_holds_its_position_for_30_s():
+#: simple_flight as read (docs/environment.md, ../DESIGN.md): forward 0.4 m/s, lateral step
+#: 0 -> 0.6 m/s held 1 s: vy at 0.5 s / 1.0 s, 90 % rise, peak lean / brake roll
+SIMPLE_FLIGHT_STEP = {"vy_05": 0.21, "vy_10": 0.40, "t90": 1.8, "lean": 3.1, "brake": 2.1}
+#: the velocity loop's lateral time constant, 1 / (g * 0.2 * pi / 5.5), s
+TAU = 1.0 / (GRAVITY * 0.2 * math.pi / 5.5)
+
+
+def test_hover_holds_level_and_sinks_at_the_integral_leaks_rate():
+    cfg = QuadrotorConfig()
     rows = flight((0.0, 0.0, 0.0), 30.0, velocity=(0.0, 0.0, 0.0))
-    drift = max(np.linalg.norm(np.subtract(r[1], (0.0, 0.0, 2.0))) for r in rows)
-    assert drift < 1e-3  # stated: 1 mm in 30 s, in calm air
     assert max(abs(a) for r in rows for a in r[3]) < 1e-4  # level all along
+    assert max(abs(c) for r in rows for c in r[1][:2]) < 1e-6  # no sideways drift
     assert all(o == pytest.approx(0.5868, abs=1e-3) for o in rows[-1][4])  # the hover throttle
+    # no hover feed-forward: the z integral holds the weight, and its leak (0.9999 per 3 ms)
+    # asks for a steady error e = I (1 - leak) / (dt ki): a sink of about 2.8 mm/s
+    dyn = QuadrotorDynamics(cfg)
+    leak = 1 - cfg.iterm_discount ** (dyn.dt / cfg.firmware_period)
+    sink = -dyn.hover_integral() * leak / (dyn.dt * cfg.vertical_i)
+    assert sink == pytest.approx(0.0028, abs=2e-4)
+    assert rows[-1][2][2] == pytest.approx(-sink, rel=0.01)
+    assert 2.0 - rows[-1][1][2] == pytest.approx(30 * sink, rel=0.03)
 
 
 def test_hover_recovers_from_a_push_and_settles_level():
-    rows = flight((0.0, 0.0, 0.0), 10.0, velocity=(0.3, -0.3, 0.2))
+    rows = flight((0.0, 0.0, 0.0), 12.0, velocity=(0.3, -0.3, 0.2))
     _, pos, vel, att, _ = rows[-1]
-    assert np.linalg.norm(vel) < 1e-3 and max(map(abs, att)) < 1e-3
-    assert abs(pos[2] - 2.0) < 0.1  # the vertical loop's integral brings the height back
+    assert np.linalg.norm(vel[:2]) < 1e-3 and max(map(abs, att)) < 1e-3
+    assert abs(vel[2]) < 0.004  # the steady sink only
+    assert abs(pos[2] - 2.0) < 0.1  # the push's climb is mostly flown back
 
 
-def test_lateral_step_response_time_overshoot_and_tilt():
+def test_lateral_step_response_is_simple_flights():
+    """The step of docs/environment.md, through the dynamics' public state: within stated
+    tolerances of simple_flight as read (vy +-0.02 m/s, rise +-0.15 s, angles +-0.3 deg)."""
     rows = flight((0.4, 0.6, 0.0), 4.0)
     t = np.array([r[0] for r in rows])
     vy = np.array([r[2][1] for r in rows])
     roll = np.array([r[3][0] for r in rows])
-    t90 = t[np.argmax(vy >= 0.9 * 0.6)]
-    assert 0.8 <= t90 <= 1.2  # stated: 90 % of a 0.6 m/s step in 1.0 s (AirSim's cascade)
-    overshoot = vy.max() / 0.6 - 1
-    assert 0.05 <= overshoot <= 0.18  # stated: 12 %
+    ref = SIMPLE_FLIGHT_STEP
+    assert vy[np.searchsorted(t, 0.5 - 1e-9)] == pytest.approx(ref["vy_05"], abs=0.02)
+    assert vy[np.searchsorted(t, 1.0 - 1e-9)] == pytest.approx(ref["vy_10"], abs=0.02)
+    assert t[np.argmax(vy >= 0.9 * 0.6)] == pytest.approx(ref["t90"], abs=0.15)
+    assert vy.max() <= 0.6 * 1.02  # no overshoot (simple_flight's loops are overdamped)
+    assert math.degrees(-roll.min()) == pytest.approx(ref["lean"], abs=0.3)
+    # a quadrotor accelerates by tilting: roll = -atan(a_y / g) (a negative roll pushes +y)
     accel = np.gradient(vy, t)
     i = int(np.argmax(accel))
-    # a quadrotor accelerates by tilting: roll = -atan(a_y / g) (a negative roll pushes +y)
     assert roll[i] == pytest.approx(-math.atan(accel[i] / GRAVITY), abs=math.radians(0.3))
-    assert math.degrees(-roll.min()) == pytest.approx(4.05, abs=0.3)
-    # and as the velocity overshoots, the body rolls the other way to brake
-    assert roll[vy.argmax():].max() > math.radians(0.3)
+    # held 1 s then released: it brakes by rolling the other way
+    dyn = QuadrotorDynamics(QuadrotorConfig())
+    dyn.reset((0.0, 0.0, 2.0), (0.4, 0.0, 0.0))
+    brake = []
+    for k in range(round(4.0 / dyn.dt)):
+        dyn.fly((0.4, 0.6 if k * dyn.dt < 1.0 - 1e-9 else 0.0, 0.0), 1)
+        brake.append(dyn.attitude[0] if k * dyn.dt >= 1.0 else 0.0)
+    assert math.degrees(max(brake)) == pytest.approx(ref["brake"], abs=0.3)
 
 
 def test_left_right_and_up_down_are_symmetric():
@@ -91,14 +116,29 @@ def test_left_right_and_up_down_are_symmetric():
         assert a[1][1] == pytest.approx(-b[1][1], abs=1e-9)  # y mirrored
         assert a[3][0] == pytest.approx(-b[3][0], abs=1e-9)  # roll mirrored
         assert a[1][2] == pytest.approx(b[1][2], abs=1e-9)  # same height
-    up, down = flight((0.4, 0.0, 0.6), 2.0), flight((0.4, 0.0, -0.6), 2.0)
+    up, down = flight((0.4, 0.0, 0.6), 3.0), flight((0.4, 0.0, -0.6), 3.0)
     rise, fall = up[-1][1][2] - 2.0, 2.0 - down[-1][1][2]
-    assert rise == pytest.approx(fall, rel=0.02)  # gravity is compensated, within 2 %
+    assert rise == pytest.approx(fall, rel=0.02)  # the integral holds the weight, within 2 %
     assert up[-1][2][2] == pytest.approx(0.6, abs=0.01)
     assert down[-1][2][2] == pytest.approx(-0.6, abs=0.01)
 
 
-def test_rotor_saturation_limits_the_acceleration():
+def test_the_tilt_cap_changes_a_flight_only_where_it_is_reached():
+    """simple_flight clips the velocity PID's output to +-1 before it scales it by the cap
+    pi / 5.5: below 5 m/s of error the roll goal grows with the error (0.114 rad per m/s),
+    beyond it the body rolls to the cap and no further, whatever the error."""
+    def peak_roll(error: float) -> float:
+        rows = flight((0.0, error, 0.0), 1.0, velocity=(0.0, 0.0, 0.0))
+        return -min(r[3][0] for r in rows)
+
+    small, double = peak_roll(1.0), peak_roll(2.0)
+    assert double == pytest.approx(2 * small, rel=0.02)  # proportional below the cap
+    cap = math.pi / 5.5
+    assert peak_roll(10.0) == pytest.approx(cap, abs=math.radians(0.5))
+    assert peak_roll(20.0) == pytest.approx(peak_roll(10.0), abs=1e-3)  # capped: the same
+
+
+def test_rotor_saturation_limits_the_climb():
     fr = Airframe.from_config(QuadrotorConfig())
     rows = flight((0.0, 0.0, 20.0), 1.0, velocity=(0.0, 0.0, 0.0))
     t = np.array([r[0] for r in rows])
@@ -106,22 +146,93 @@ def test_rotor_saturation_limits_the_acceleration():
     limit = 4 * fr.max_thrust / fr.mass - GRAVITY  # all four rotors at full thrust: 6.91
     assert az.max() == pytest.approx(limit, rel=0.01)
     assert all(o == 1.0 for o in rows[-1][4])
-    # sideways the tilt limit (pi / 5.5) caps it: about g tan(32.7 deg), height kept
-    rows = flight((0.0, 20.0, 0.0), 2.0, velocity=(0.0, 0.0, 0.0))
-    ay = np.gradient([r[2][1] for r in rows], [r[0] for r in rows])
-    assert ay.max() <= GRAVITY * math.tan(math.pi / 5.5) + 0.05
-    assert ay.max() > 5.5
-    assert -min(r[3][0] for r in rows) <= math.pi / 5.5 + math.radians(1.0)
-    assert abs(rows[-1][1][2] - 2.0) < 0.05
+    # then the top faces' drag (pi D^2 a rotor) brakes it: dv/dt = limit - c v^2 / m gives
+    # v(t) = v_t tanh(limit t / v_t), v_t = sqrt(limit m / c) (about 7.2 m/s)
+    vt = math.sqrt(limit * fr.mass / fr.drag[2])
+    assert rows[-1][2][2] == pytest.approx(vt * math.tanh(limit * 1.0 / vt), rel=0.02)
 
 
-def test_wind_is_a_force_the_controller_leans_into():
-    rows = flight((0.4, 0.0, 0.0), 10.0, wind=(0.0, 1.0, 0.0))
-    _, pos, vel, att, _ = rows[-1]
-    kv = QuadrotorConfig().velocity_gain
-    assert vel[1] == pytest.approx(1.0 / (kv * GRAVITY), rel=0.02)  # P-only drift, 0.51 m/s
-    assert att[0] == pytest.approx(math.atan(1.0 / GRAVITY), abs=math.radians(0.2))
-    assert pos[2] == pytest.approx(2.0, abs=1e-3)
+def test_the_thrust_tilts_with_the_body():
+    """Sideways at the tilt cap (drag off) the thrust's lateral and vertical parts follow the
+    attitude: a_y = -(T / m) sin(roll) and a_z = (T / m) cos(roll) cos(pitch) - g, T from the
+    motors (simple_flight has no tilt compensation: only its height loop adds thrust)."""
+    dyn = QuadrotorDynamics(QuadrotorConfig(drag_coefficient=0.0))
+    fr = dyn.frame
+    dyn.reset((0.0, 0.0, 2.0), (0.0, 0.0, 0.0))
+    checked = 0
+    for _ in range(round(0.8 / dyn.dt)):
+        v0, (roll, pitch, _) = list(dyn.velocity), dyn.attitude
+        dyn.fly((0.0, 20.0, 0.0), 1)
+        f = sum(dyn.motors) * fr.max_thrust / fr.mass
+        ay, az = ((dyn.velocity[i] - v0[i]) / dyn.dt for i in (1, 2))
+        if abs(roll) > math.radians(10):
+            assert ay == pytest.approx(-f * math.sin(roll), abs=0.02)
+            assert az == pytest.approx(f * math.cos(roll) * math.cos(pitch) - GRAVITY, abs=0.02)
+            checked += 1
+    assert checked > 20
+
+
+def test_the_yaw_rate_loop_damps_a_spin_through_the_rotors_reaction():
+    """Yaw is in rate mode at 0 rad/s: a spin of 0.5 rad/s dies out through the rotors'
+    reaction torques, whose signs are AirSim's spins (front-right and rear-left turning
+    counter-clockwise); with the spins swapped the loop would drive the spin up instead."""
+    dyn = QuadrotorDynamics(QuadrotorConfig())
+    dyn.reset((0.0, 0.0, 2.0), (0.0, 0.0, 0.0))
+    dyn.rates = [0.0, 0.0, 0.5]
+    dyn.fly((0.0, 0.0, 0.0), round(0.2 / dyn.dt))
+    assert 0.0 < dyn.rates[2] < 0.5  # slowing
+    assert dyn.motors[0] + dyn.motors[3] < dyn.motors[1] + dyn.motors[2]  # clockwise ones eased
+    dyn.fly((0.0, 0.0, 0.0), round(3.0 / dyn.dt))
+    assert abs(dyn.rates[2]) < 0.01
+
+
+def test_the_vertical_loop_reads_its_error_in_the_body_frame():
+    """simple_flight takes the velocity errors in the body frame: rolled 30 deg toward a
+    20 m/s lateral error, half of that error lies along the body's up axis, and the height
+    loop climbs; a 0.6 m/s step (3 deg) barely moves the height."""
+    hard = flight((0.0, 20.0, 0.0), 0.7, velocity=(0.0, 0.0, 0.0))
+    assert hard[-1][2][2] > 1.0 and hard[-1][1][2] > 2.3
+    soft = flight((0.4, 0.6, 0.0), 2.0)
+    assert abs(soft[-1][1][2] - 2.0) < 0.02
+
+
+def _drift(body: str, air_speed: float, seconds: float = 1.0) -> float:
+    """The lateral displacement (m) a gust of ``air_speed`` m/s along +y held ``seconds``
+    leaves on ``body`` flying straight at 0.4 m/s, against the same calm flight, 8 s on."""
+    drone = DroneConfig(model=body)
+    ys = []
+    for air in (np.zeros(3), np.array([0.0, air_speed, 0.0])):
+        world = World(drone, CameraConfig())
+        world.reset_drone(np.array([0.0, 0.0, 2.0]), np.array([0.4, 0.0, 0.0]))
+        cmd = command_velocity(np.zeros(2), drone)
+        for k in range(16):
+            world.fly(cmd, None, air if k * drone.action_period < seconds - 1e-9 else None)
+        ys.append(world.position[1])
+        world.close()
+    return ys[1] - ys[0]
+
+
+@pytest.mark.parametrize(("body", "speed", "tau"), [("quadrotor", 8.0, TAU),
+                                                    ("quadrotor", 12.0, TAU),
+                                                    ("sphere", 3.0, 0.15)])
+def test_a_gust_of_known_speed_drifts_as_the_drag_law_predicts(body, speed, tau):
+    """A gust of air speed U pushes the body with its drag's share a (Body.drag_accel); a
+    first-order velocity loop of time constant tau turns a 1 s push into a permanent drift
+    of a * tau * 1 s (the quadrotor: x/y velocity has no I term in simple_flight; the sphere:
+    its lag tau = response_time). Within 12 %: the drag falls as the body drifts with the
+    air, and the tilted quadrotor's top face meets the air too."""
+    drone = DroneConfig(model=body)
+    a = drone.body.drag_accel(drone.settings, (0.4, 0.0, 0.0), (0.0, speed, 0.0))[1]
+    assert a > 0
+    assert _drift(body, speed) == pytest.approx(a * tau * 1.0, rel=0.12)
+
+
+def test_a_gust_on_the_quadrotor_converts_to_airsims_push():
+    """AirSim's lateral drag on this airframe: 0.00715 U^2 m/s^2 (1 m/s^2 near 12 m/s)."""
+    drone = DroneConfig(model="quadrotor")
+    for u in (5.0, 8.0, 12.0):
+        a = drone.body.drag_accel(drone.settings, (0.0, 0.0, 0.0), (0.0, u, 0.0))[1]
+        assert a == pytest.approx(0.00715 * u * u, rel=0.01)
 
 
 def test_the_physics_rate_is_within_1_cm_of_a_fine_reference():
@@ -162,7 +273,7 @@ def test_the_camera_rolls_with_the_body():
     quad.reset_drone(pos, np.zeros(3))
     level_view, _ = quad.render()
     phi = 0.3
-    quad.quad.quaternion = [math.cos(phi / 2), math.sin(phi / 2), 0.0, 0.0]  # roll phi
+    quad.body.dynamics.quaternion = [math.cos(phi / 2), math.sin(phi / 2), 0.0, 0.0]  # roll phi
     rolled, _ = quad.render()
     assert np.mean(np.abs(rolled.astype(int) - level_view.astype(int))) > 5
     # the same view as a camera at the quadrotor's nose rolled by phi about its axis
@@ -222,7 +333,7 @@ def test_config_errors_name_the_field_and_value():
                        "is sphere"):
         PassageNavEnv(str(LEVELS / "main" / "level_000"),
                       config={"drone": {"quadrotor": {"mass": 1.2}}})
-    with pytest.raises(PassnavError, match=r"drone.model: .*got 'hexa'"):
+    with pytest.raises(PassnavError, match=r"drone: model: expected one of sphere, quadrotor, got 'hexa'"):
         PassageNavEnv(str(LEVELS / "main" / "level_000"), config={"drone": {"model": "hexa"}})
     with pytest.raises(PassnavError, match=r"camera_tilt_gain: 0.1 is the sphere's stand-in"):
         PassageNavEnv(str(LEVELS / "main" / "level_000"),

@@ -13,8 +13,9 @@ import pytest
 from passnav.envs.passage_nav import PassageNavEnv
 from passnav.levels.generator import GeneratorConfig, layout
 from passnav.levels.writers import write_level
+from passnav.sim.bodies.sphere import response_gain
 from passnav.sim.checks import solid_point
-from passnav.sim.drone import DroneConfig, command_velocity, response_gain
+from passnav.sim.drone import DroneConfig, command_velocity
 from passnav.sim.world import open_loop_flight
 
 #: The flight before 2026-12-15, the reference of the tolerance.
@@ -29,8 +30,10 @@ def test_default_is_40_hz_exact_gain():
     # the exact gain decays an unclipped error by exp(-dt / tau) a sub-step, at any rate
     for hz in (10, 40, 240):
         c = DroneConfig(physics_hz=hz)
-        assert 1 - response_gain(c) / hz == pytest.approx(np.exp(-1 / (hz * c.response_time)))
-    assert response_gain(DroneConfig(**LEGACY)) == pytest.approx(1 / 0.15)
+        gain = response_gain(c.settings, c.sim_hz)
+        assert 1 - gain / hz == pytest.approx(np.exp(-1 / (hz * c.response_time)))
+    legacy = DroneConfig(**LEGACY)
+    assert response_gain(legacy.settings, legacy.sim_hz) == pytest.approx(1 / 0.15)
 
 
 def _open_loop(drone: dict, seed: int) -> np.ndarray:

@@ -22,6 +22,8 @@ from rich.table import Table
 from rich.text import Text
 from typer.core import TyperCommand
 
+from passnav.sim.bodies import body_names
+
 app = typer.Typer(
     add_completion=False,
     rich_markup_mode=None,  # plain Click help: one line per option, wraps at the terminal
@@ -142,10 +144,14 @@ POLICY_HELP = (f"Checkpoint or policy file (default: the shipped {DEFAULT_POLICY
 #: The shipped level sets: the checkout's levels/NAME, else generated into the user cache on
 #: first use (passnav.levels.shipped).
 SHIPPED_SETS = ("levels/main", "levels/gen1", "levels/gen2")
-WIND_HELP = "Wind gusts: peak acceleration in m/s^2 (0: off; 1.0 in the pilot's tests)."
+WIND_HELP = ("Legacy wind: gusts as a peak push in m/s^2 on any body (0: off; 1.0 in the "
+             "older pilots' tests; on the quadrotor about 12 m/s of wind). See --gust.")
+GUST_HELP = ("Wind gusts: peak air speed in m/s, felt through the body's drag (0: calm; "
+             "5 moderate, 8 fresh, 12 strong breeze).")
 TILT_HELP = ("Camera roll per lateral acceleration, rad per m/s^2 (0: off; 0.1 is about a "
              "quadrotor's small-angle roll a/g). Sphere only.")
 SPEED_HELP = ("Speed scale K: speeds times K, each action 0.5/K s (the same path per "
               "action, K^2 the accelerations). Default: the policy's own (1).")
-DRONE_HELP = ("The body: sphere or quadrotor (a rigid body whose camera tilts with it). "
+DRONE_HELP = ("The body, one of the registered bodies (passnav.sim.bodies: "
+              f"{', '.join(body_names())}); the quadrotor's camera tilts with it. "
               "Default: the one the policy trained on.")

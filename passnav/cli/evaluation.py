@@ -13,6 +13,7 @@ from rich.markup import escape
 from passnav.cli.common import (
     DEFAULT_POLICY,
     DRONE_HELP,
+    GUST_HELP,
     POLICY_HELP,
     SHIPPED_SETS,
     SPEED_HELP,
@@ -28,7 +29,6 @@ from passnav.cli.common import (
     styled,
 )
 from passnav.cli.tables import (
-    Drone,
     Flight,
     Measure,
     Precision,
@@ -52,9 +52,11 @@ def eval_cmd(
     stochastic: bool = typer.Option(False, "--stochastic", help="Sample actions."),
     workers: int = typer.Option(os.cpu_count() or 1, min=1, help="Worker processes."),
     noise: float = typer.Option(0.0, help="Image-noise strength in [0, 1]."),
+    gust: float = typer.Option(0.0, metavar="M/S", help=GUST_HELP),
     wind: float = typer.Option(0.0, help=WIND_HELP),
     tilt: float = typer.Option(0.0, help=TILT_HELP),
-    drone: Optional[Drone] = typer.Option(None, help=DRONE_HELP, show_default=False),
+    drone: Optional[str] = typer.Option(None, metavar="BODY", help=DRONE_HELP,
+                                        show_default=False),
     speed: Optional[float] = typer.Option(None, "--speed", metavar="K", help=SPEED_HELP,
                                           show_default=False),
     max_steps: Optional[str] = typer.Option(
@@ -96,8 +98,7 @@ def eval_cmd(
 
     refuse_existing_reports(out, force)
     flight, precision = flight.value, precision.value
-    drone = drone.value if drone else None
-    overrides = env_overrides(noise, wind, tilt, max_steps, flight, drone, speed)
+    overrides = env_overrides(noise, wind, tilt, max_steps, flight, drone, speed, gust)
     if teacher:  # it reads the simulator's state: no frames, no sampling
         if policy != [DEFAULT_POLICY] or stochastic or video:
             fail("--teacher flies alone: give no --policy, --stochastic or --video")
@@ -122,7 +123,7 @@ def eval_cmd(
             summary, _ = evaluate(req, progress=lambda n, t=task: bar.advance(t, n))
             summaries.append(summary)
     console.print(eval_table(spec.label(), sets, episodes, stochastic, noise, wind, tilt,
-                             flight, precision, summaries, body["note"]))
+                             flight, precision, summaries, body["note"], gust))
     for measure in by or []:
         console.print(difficulty_table(measure.value, summaries))
     if video:
@@ -137,8 +138,8 @@ def eval_cmd(
                                              else {}),
                 **({"teacher": spec.teacher} if spec.teacher else {}), "sets": sets,
                 "episodes": episodes, "seed": seed,
-                "stochastic": stochastic, "noise": noise, "wind": wind, "tilt": tilt,
-                "flight": flight, "drone": env.get("drone"),
+                "stochastic": stochastic, "noise": noise, "wind": wind, "gust_speed": gust,
+                "tilt": tilt, "flight": flight, "drone": env.get("drone"),
                 "drone_model": body["model"], "trained_drone_model": body["trained"],
                 **body["speeds"], "precision": precision,
                 "command": " ".join(sys.argv)}
@@ -162,9 +163,11 @@ def robustness(
     episodes: int = typer.Option(100, min=1, help="Episodes per set (paper: 100)."),
     seed: int = typer.Option(0, help="Seed of episode k is seed + k."),
     workers: int = typer.Option(os.cpu_count() or 1, min=1, help="Worker processes."),
+    gust: float = typer.Option(0.0, metavar="M/S", help=GUST_HELP),
     wind: float = typer.Option(0.0, help=WIND_HELP),
     tilt: float = typer.Option(0.0, help=TILT_HELP),
-    drone: Optional[Drone] = typer.Option(None, help=DRONE_HELP, show_default=False),
+    drone: Optional[str] = typer.Option(None, metavar="BODY", help=DRONE_HELP,
+                                        show_default=False),
     speed: Optional[float] = typer.Option(None, "--speed", metavar="K", help=SPEED_HELP,
                                           show_default=False),
     out: Path = typer.Option(Path("runs/robustness"), help="Folder for tables and figures."),
@@ -186,7 +189,7 @@ def robustness(
     if bad:
         fail(f"--noise must be within [0, 1], got {bad[0]}")
     env = check_policy_matches(str(policy), env_overrides(
-        wind=wind, tilt=tilt, drone=drone.value if drone else None, speed=speed))
+        wind=wind, tilt=tilt, drone=drone, speed=speed, gust=gust))
     body = body_note(str(policy), env)
     ensure_levels([levels])
     with Progress(console=err_console, transient=True) as bar:
@@ -198,7 +201,8 @@ def robustness(
                               "level" + (f" · {body['note']}" if body["note"] else ""),
                               summaries))
     meta = {"policy": str(policy), "levels": str(levels), "sets": sets, "episodes": episodes,
-            "seed": seed, "wind": wind, "tilt": tilt, "drone_model": body["model"],
+            "seed": seed, "wind": wind, "gust_speed": gust, "tilt": tilt,
+            "drone_model": body["model"],
             "trained_drone_model": body["trained"], **body["speeds"],
             "command": " ".join(sys.argv)}
     written = write_reports(summaries, out / "robustness", meta)
@@ -265,9 +269,11 @@ def demo(
     out: Path = typer.Option(Path("runs/demo"), "--out", "-o", help="Where the demo writes."),
     force: bool = typer.Option(False, "--force", help="Replace a previous demo output."),
     episodes: int = typer.Option(20, min=1, help="Episodes flown per level set."),
-    drone: Optional[Drone] = typer.Option(None, help=DRONE_HELP, show_default=False),
+    drone: Optional[str] = typer.Option(None, metavar="BODY", help=DRONE_HELP,
+                                        show_default=False),
     speed: Optional[float] = typer.Option(None, "--speed", metavar="K", help=SPEED_HELP,
                                           show_default=False),
+    gust: float = typer.Option(0.0, metavar="M/S", help=GUST_HELP),
 ):
     """The main job on the shipped defaults: generate and validate the default levels, then fly
     the shipped policy on main, gen1 and gen2 and record a GIF of one episode."""
@@ -293,13 +299,14 @@ def demo(
     )
 
     # the env flown: the shipped pilot's own (its body, its K) unless --drone/--speed say
-    asked = env_overrides(drone=drone.value if drone else None, speed=speed)
+    asked = env_overrides(drone=drone, speed=speed, gust=gust)
     env = check_policy_matches(str(DEFAULT_POLICY), asked) if DEFAULT_POLICY.is_file() else asked
     size = {}  # the levels are checked for the body flown (the quadrotor is wider)
-    if drone_model(env) != "sphere":
-        from passnav.sim.drone import DroneConfig
+    from passnav.sim.drone import DroneConfig
 
-        size = {"drone_radius": DroneConfig(model=drone_model(env)).cross_section_radius}
+    flown = DroneConfig(model=drone_model(env))
+    if flown.body.checks_fit:
+        size = {"drone_radius": flown.cross_section_radius}
     bad = [r for r in (check_level(d, **size) for d in dirs) if not r.ok]
     for r in bad:
         err_console.print(f"{r.path}: {r.problems[0]}")

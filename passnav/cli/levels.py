@@ -10,10 +10,10 @@ from rich.table import Table
 from rich.text import Text
 
 from passnav.cli.common import app, console, ensure_levels, fail, level_table, levels_app
-from passnav.cli.tables import Drone
 from passnav.core.errors import PassnavError
 from passnav.core.files import read_yaml
 from passnav.core.models import load_model
+from passnav.sim.bodies import body_names
 
 
 @app.command(short_help="Generate a level set (YAML, URDF, meshes, map).")
@@ -51,7 +51,7 @@ def generate(
         None, metavar="LO HI", help="Gray range of the corridor shell, 0..1 (default 0.55 0.55)."),
     force: bool = typer.Option(False, "--force", help="Replace a non-empty output directory."),
     no_map: bool = typer.Option(False, "--no-map", help="Skip drawing map.png."),
-    drone: Optional[Drone] = typer.Option(
+    drone: Optional[str] = typer.Option(
         None, help="Also check that this body fits every passage (quadrotor: its arms and "
         "rotors, 0.277 m in the passage plane; the sphere's 0.25 m is always checked).",
         show_default=False),
@@ -93,13 +93,16 @@ def _drone_radius(drone) -> float | None:
         return None
     from passnav.sim.drone import DroneConfig
 
-    return DroneConfig(model=drone.value).cross_section_radius
+    try:
+        return DroneConfig(model=drone).cross_section_radius
+    except ValueError:
+        fail(f"--drone: expected one of {', '.join(body_names())}, got {drone!r}")
 
 
 @levels_app.command("validate", short_help="Check levels end to end.")
 def levels_validate(
     paths: list[Path] = typer.Argument(..., metavar="PATH...", help="Level directories or sets."),
-    drone: Optional[Drone] = typer.Option(
+    drone: Optional[str] = typer.Option(
         None, help="The body the probes have the size of: sphere (default) or quadrotor "
         "(its cross-section in the passage plane).", show_default=False),
 ):

@@ -8,7 +8,6 @@ from rich.markup import escape
 from rich.table import Table
 
 Flight = Enum("Flight", {name: name for name in ("trained", "current")}, type=str)
-Drone = Enum("Drone", {name: name for name in ("sphere", "quadrotor")}, type=str)
 Precision = Enum("Precision", {name: name for name in ("float32", "float64")}, type=str)
 Measure = Enum("Measure", {name: name for name in ("passage", "spacing", "walls", "offset")},
                type=str)
@@ -16,7 +15,7 @@ Measure = Enum("Measure", {name: name for name in ("passage", "spacing", "walls"
 
 def eval_table(policy: str, sets: int, episodes: int, stochastic: bool, noise: float,
                wind: float, tilt: float, flight: str, precision: str,
-               summaries: list[dict], body: str = "") -> Table:
+               summaries: list[dict], body: str = "", gust: float = 0.0) -> Table:
     """``passnav eval``'s table: a row per level set (mean ± std over sets); ``body`` names
     the drone when it is not the sphere or not the policy's own."""
     from passnav.evaluation.evaluate import fmt
@@ -27,6 +26,7 @@ def eval_table(policy: str, sets: int, episodes: int, stochastic: bool, noise: f
                         f"{'stochastic' if stochastic else 'deterministic'}"
                         + (f" · noise {noise:g}" if noise else "")
                         + (f" · wind {wind:g}" if wind else "")
+                        + (f" · gusts {gust:g} m/s" if gust else "")
                         + (f" · tilt {tilt:g}" if tilt else "")
                         + (" · current flight" if flight == "current" else "")
                         + (" · float64" if precision == "float64" else ""))

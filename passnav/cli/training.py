@@ -18,9 +18,9 @@ from passnav.cli.common import (
     fail,
     styled,
 )
-from passnav.cli.tables import Drone
 from passnav.core.errors import PassnavError
 from passnav.rl.run_folder import RunFolder
+from passnav.sim.bodies import body_names
 from passnav.training.registry import runner_names
 
 #: What ``passnav train --curriculum`` (no value) trains with: the pilot preset's random
@@ -87,13 +87,18 @@ def train_cmd(
     init: Optional[Path] = typer.Option(
         None, metavar="POLICY", help="Fine-tune with PPO from this policy file (a DAgger "
         "student)."),
-    drone: Optional[Drone] = typer.Option(
-        None, help="The body (env.drone.model): sphere (default) or quadrotor.",
+    drone: Optional[str] = typer.Option(
+        None, metavar="BODY", help="The body (env.drone.model): "
+        f"{', '.join(body_names())} (default {body_names()[0]}).",
         show_default=False),
     speed: Optional[float] = typer.Option(
         None, "--speed", metavar="K", min=0.125, max=8.0, show_default=False,
         help="Speed scale (env.drone.speed_scale, default 1): speeds times K, each action "
         "0.5/K s, the same path per action."),
+    gust: Optional[float] = typer.Option(
+        None, metavar="M/S", min=0.0, max=40.0, show_default=False,
+        help="Wind gusts while training (env.disturbances.gust_speed): peak air speed in "
+        "m/s, felt through the body's drag (default 0: calm)."),
 ) -> None:
     """Train a pilot: flags override the YAML, the YAML overrides the preset.
 
@@ -105,7 +110,7 @@ def train_cmd(
     --out; --resume continues a run, even a killed one. Presets, phases and every
     setting: docs/training.md.
     """
-    preset, obs, drone = (None if v is None else v.value for v in (preset, obs, drone))
+    preset, obs = (None if v is None else v.value for v in (preset, obs))
     # the config first, torch later: a bad option, YAML or --out is answered in a second
     from passnav.training.config import resolve_resume_config, resolve_run
 
@@ -118,7 +123,8 @@ def train_cmd(
     overrides = {"run.total_timesteps": steps, "run.seed": seed, "env.frame_stack": stack,
                  "run.n_envs": envs, "levels": [str(p) for p in levels] if levels else None,
                  "algo": algo, "env.obs_mode": obs, "run.init": str(init) if init else None,
-                 "env.drone.model": drone, "env.drone.speed_scale": speed}
+                 "env.drone.model": drone, "env.drone.speed_scale": speed,
+                 "env.disturbances.gust_speed": gust}
     overrides = {k: v for k, v in overrides.items() if v is not None}
     if curriculum is not None or curriculum_config is not None:
         from passnav.curriculum.config import load_curriculum_file

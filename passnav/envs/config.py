@@ -45,11 +45,11 @@ class EnvConfig(StrictModel):
 
     @model_validator(mode="after")
     def _tilt_is_the_spheres(self) -> EnvConfig:
-        if self.drone.model == "quadrotor" and self.disturbances.camera_tilt_gain > 0:
+        if not self.drone.body.tilt_stand_in and self.disturbances.camera_tilt_gain > 0:
             raise ValueError(
                 f"disturbances.camera_tilt_gain: {self.disturbances.camera_tilt_gain:g} is the "
-                "sphere's stand-in for a body's tilt; the quadrotor's camera is fixed to its "
-                "body, which tilts itself (set it to 0)")
+                f"sphere's stand-in for a body's tilt; the {self.drone.model}'s camera is fixed "
+                "to its body, which tilts itself (set it to 0)")
         return self
 
 

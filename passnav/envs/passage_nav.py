@@ -16,13 +16,18 @@
   maximum speeds; the forward speed is constant. Values outside [-1, 1] are clipped
   (documented); NaN or a wrong shape raises ``ValueError``.
 * Reward: :mod:`passnav.envs.reward`; each term is in ``info``.
-* Body: ``config.drone.model``, the sphere (default) or the quadrotor (a rigid body whose
-  camera rolls and pitches with it; :mod:`passnav.sim.quadrotor`).
+* Body: ``config.drone.model``, one of :func:`passnav.sim.bodies.body_names`: the sphere
+  (default) or the quadrotor (a rigid body whose camera rolls and pitches with it;
+  :mod:`passnav.sim.bodies.quadrotor`).
 * ``info`` after every step (and reset) holds the body's state as arrays, world frame (x
   forward, y left, z up): ``position`` (3,) m, ``velocity`` (3,) m/s, ``attitude`` (3,)
   roll, pitch, yaw in rad (the sphere's is zero, or its camera roll with
-  ``camera_tilt_gain``), and on the quadrotor ``rotor_commands`` (4,), the motor commands in
-  [0, 1] (front-left, front-right, rear-left, rear-right).
+  ``camera_tilt_gain``), and the body's own entries (:meth:`Body.info`; the quadrotor's
+  ``rotor_commands`` (4,), the motor commands in [0, 1]: front-left, front-right, rear-left,
+  rear-right).
+* Wind: ``disturbances.gust_speed`` (m/s, air speed felt through the body's drag) or the
+  legacy push ``disturbances.wind_accel`` (m/s^2), in gusts drawn from the env's
+  ``np_random`` (:class:`~passnav.sim.drone.DisturbanceConfig`).
 * End: a collision (checked at every physics sub-step: 40 Hz sphere, 100 Hz quadrotor) terminates with
   ``info["collision"]``; crossing the exit line after the last wall terminates with
   ``info["is_success"]``; the step limit (``max_steps``, by default from the corridor's
@@ -98,13 +103,15 @@ class PassageNavEnv(gym.Env):
         self.level_sampler: Callable[[np.random.Generator], Level] | None = None
         #: Level of the next reset without ``options["level"]``, set by a curriculum from the
         #: main process (``VectorEnv.set_attr("pending_level", [...])``): a dict with ``id``,
-        #: ``path`` (a level directory) and optional ``noise`` / ``wind`` / ``tilt`` (the
-        #: camera's ``camera_tilt_gain``; domain randomisation). It stays until replaced, so
+        #: ``path`` (a level directory) and optional ``noise`` / ``wind`` (the push, m/s^2) /
+        #: ``gust`` (air speed, m/s) / ``tilt`` (the camera's ``camera_tilt_gain``; domain
+        #: randomisation). It stays until replaced, so
         #: a late update replays the last level.
         self.pending_level: dict[str, Any] | None = None
         self.level_id = ""
         self._base_noise = self.config.noise.strength
         self._base_wind = self.config.disturbances.wind_accel
+        self._base_gust = self.config.disturbances.gust_speed
         self._base_tilt = self.config.disturbances.camera_tilt_gain
         self._overridden = False
         #: Fill of the stack at reset: float 0 (mid-gray), in uint8 round(127.5) = 128.
@@ -175,7 +182,7 @@ class PassageNavEnv(gym.Env):
     def _check_fits(self, level: Level) -> None:
         """A level too narrow for this body (the quadrotor's arms) is a one-line error."""
         drone = self.config.drone
-        if drone.model == "sphere":
+        if not drone.body.checks_fit:
             return  # the level's own validation is the sphere's
         problems = level.geometry_problems(drone.cross_section_radius)
         if problems:
@@ -188,11 +195,22 @@ class PassageNavEnv(gym.Env):
         if missing:
             raise ValueError(f"pending_level lacks {sorted(missing)}: {spec!r}")
         noise, wind, tilt = spec.get("noise"), spec.get("wind"), spec.get("tilt")
-        if tilt and self.world.quad is not None:
-            raise PassnavError(f"pending_level: tilt={tilt!r}: the quadrotor's camera is fixed "
-                               "to its body, which tilts itself (no camera_tilt_gain)")
+        gust = spec.get("gust")
+        if tilt and not self.config.drone.body.tilt_stand_in:
+            raise PassnavError(f"pending_level: tilt={tilt!r}: the {self.config.drone.model}'s "
+                               "camera is fixed to its body, which tilts itself (no "
+                               "camera_tilt_gain)")
         self.config.noise.strength = self._base_noise if noise is None else float(noise)
-        self.config.disturbances.wind_accel = self._base_wind if wind is None else float(wind)
+        # a level's wind replaces the env's, of either model (one model at a time)
+        push = self._base_wind if wind is None else float(wind)
+        air = self._base_gust if gust is None else float(gust)
+        if wind is not None and gust is None:
+            air = 0.0
+        if gust is not None and wind is None:
+            push = 0.0
+        d = self.config.disturbances
+        d.wind_accel = d.gust_speed = 0.0
+        d.wind_accel, d.gust_speed = push, air
         self.config.disturbances.camera_tilt_gain = (self._base_tilt if tilt is None
                                                      else float(tilt))
         self._overridden = True
@@ -210,6 +228,8 @@ class PassageNavEnv(gym.Env):
             self.level_id = self.level.name
             if self._overridden:  # back to the env's own noise, wind and tilt after a curriculum level
                 self.config.noise.strength = self._base_noise
+                self.config.disturbances.wind_accel = 0.0
+                self.config.disturbances.gust_speed = self._base_gust
                 self.config.disturbances.wind_accel = self._base_wind
                 self.config.disturbances.camera_tilt_gain = self._base_tilt
                 self._overridden = False
@@ -238,12 +258,13 @@ class PassageNavEnv(gym.Env):
 
     def _body_state(self) -> dict[str, np.ndarray]:
         """``info``'s body state: position, velocity, attitude (and the rotor commands)."""
-        w = self.world
-        state = {"position": w.position.copy(), "velocity": w.velocity.copy()}
-        if w.quad is None:
+        body = self.world.body
+        state = {"position": body.position.copy(), "velocity": body.velocity.copy()}
+        if body.tilt_stand_in:  # the camera's roll is the body's attitude here
             state["attitude"] = np.array([self._roll, 0.0, 0.0])
         else:
-            state.update(attitude=w.attitude, rotor_commands=w.rotor_commands)
+            state["attitude"] = body.attitude
+        state.update(body.info())
         return state
 
     def _passage_offset(self) -> np.ndarray:
@@ -260,20 +281,24 @@ class PassageNavEnv(gym.Env):
         p, k = self.config.disturbances.gust_probability, self.config.drone.speed_scale
         return p if k == 1.0 else 1.0 - (1.0 - p) ** (1.0 / k)
 
-    def _wind(self) -> np.ndarray | None:
+    def _wind(self) -> tuple[np.ndarray | None, np.ndarray | None]:
+        """(push, air) during the next action: the gust as the legacy acceleration (m/s^2)
+        or as the air's velocity (m/s), whichever wind the config has; both None in calm.
+        The same draws from ``np_random`` for either."""
         d = self.config.disturbances
-        if d.wind_accel <= 0:
-            return None
+        peak = d.gust_speed or d.wind_accel
+        if peak <= 0:
+            return None, None
         if self._gust_left <= 0:
             if self.np_random.random() < self._gust_chance:
                 ang = self.np_random.uniform(0, 2 * np.pi)
-                mag = self.np_random.uniform(0.3, 1.0) * d.wind_accel
+                mag = self.np_random.uniform(0.3, 1.0) * peak
                 self._gust = np.array([0.0, mag * np.cos(ang), mag * np.sin(ang)])
                 self._gust_left = d.gust_duration
             else:
                 self._gust[:] = 0
         self._gust_left -= self.config.drone.action_period
-        return self._gust
+        return (None, self._gust) if d.gust_speed > 0 else (self._gust, None)
 
     def step(self, action):
         a = np.asarray(action, dtype=np.float64).reshape(-1)
@@ -284,7 +309,8 @@ class PassageNavEnv(gym.Env):
         a = np.clip(a, -1.0, 1.0)
         cfg = self.config
         vy_before = self.world.velocity[1]
-        collided, _ = self.world.fly(command_velocity(a, cfg.drone), self._wind())
+        push, air = self._wind()
+        collided, _ = self.world.fly(command_velocity(a, cfg.drone), push, air)
         tilt = cfg.disturbances.camera_tilt_gain
         if tilt > 0:
             accel_y = (self.world.velocity[1] - vy_before) / cfg.drone.action_period
@@ -355,8 +381,9 @@ class PassageNavEnv(gym.Env):
 
         Returns (250, 500, 3) uint8: left 250x250 the last observation frame, right a chase
         camera 0.9 m behind and 0.4 m above the drone. With image noise on, the clean view is
-        added in the middle: (250, 750, 3), noisy | clean | chase. On the quadrotor the chase
-        view is captioned with the body's roll and pitch (degrees), which the camera shares.
+        added in the middle: (250, 750, 3), noisy | clean | chase. A body with a caption (the
+        quadrotor: its roll and pitch in degrees, which the camera shares) has it on the
+        chase view.
         """
         if self.render_mode != "rgb_array":
             return None
@@ -368,9 +395,9 @@ class PassageNavEnv(gym.Env):
             panels.append(self._panel(self._last_clean, size))
         pos = self.world.position
         chase = self.world.render_view(pos + [-0.9, 0, 0.4], pos + [2.0, 0, 0], size, size, 75)
-        if self.world.quad is not None:
-            chase = _caption(chase, "roll {:+5.1f} pitch {:+5.1f} deg".format(
-                *np.degrees(self.world.attitude[:2])))
+        caption = self.world.body.caption()
+        if caption:
+            chase = _caption(chase, caption)
         panels.append(chase)
         return np.concatenate(panels, axis=1)
 

@@ -13,9 +13,9 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any
 
-from pydantic import Field, model_validator
+from pydantic import Field, field_validator, model_validator
 
 from passnav.core.errors import PassnavError
 from passnav.core.models import StrictModel, unique_names
@@ -37,19 +37,37 @@ class EvalCondition(StrictModel):
     sets: int = Field(1, ge=1, description="Evaluation sets of `episodes` each.")
     seed: int = Field(0, ge=0, description="Seed of episode k is seed + k.")
     noise: float = Field(0.0, ge=0, le=1, description="Image-noise strength.")
-    wind: float = Field(0.0, ge=0, description="Wind gust peak, m/s^2.")
+    wind: float = Field(0.0, ge=0, description="Legacy wind: gusts' peak push, m/s^2.")
+    gust: float = Field(0.0, ge=0, le=40, description="Wind gusts' peak air speed, m/s, "
+                        "felt through the body's drag (disturbances.gust_speed).")
     tilt: float = Field(0.0, ge=0, description="Camera roll per lateral acceleration.")
     max_steps: str | None = Field(None, description="Episode step limit: N, or auto (the "
                                   "corridor's own); default: the policy's training env.")
-    drone: Literal["sphere", "quadrotor"] | None = Field(
-        None, description="The body flown (default: the one the policy trained on; the "
-        "teacher: the sphere).")
+    drone: str | None = Field(
+        None, description="The body flown, a registered body (passnav.sim.bodies; default: "
+        "the one the policy trained on; the teacher: the sphere).")
     speed: float | None = Field(
         None, gt=0, le=8, description="The speed scale K flown (drone.speed_scale; default: "
         "the policy's own, the teacher: 1).")
     checkpoint: str = Field(FINAL, pattern=r"^[A-Za-z0-9_.-]+$", description="The "
                             "checkpoint evaluated (in the run's checkpoints/, no suffix): "
                             "final, best, or update_NNNN (a run.snapshots copy).")
+
+    @field_validator("drone")
+    @classmethod
+    def _a_body(cls, value: str | None) -> str | None:
+        from passnav.sim.bodies import body_class
+
+        if value is not None:
+            body_class(value)  # the registered bodies, or a clear error
+        return value
+
+    @model_validator(mode="after")
+    def _one_wind(self) -> EvalCondition:
+        if self.wind and self.gust:
+            raise ValueError(f"gust: {self.gust:g} m/s and wind {self.wind:g} m/s^2 are two "
+                             "wind models; give one")
+        return self
 
 
 class EvalPlan(StrictModel):
@@ -135,12 +153,14 @@ def evaluate_condition(cond: dict[str, Any], policy: Any, out: Path) -> dict[str
                                     "max_steps")},
             **({"drone": cond["drone"]} if cond.get("drone") else {}),
             **({"speed": cond["speed"]} if cond.get("speed") else {}),
+            **({"gust_speed": cond["gust"]} if cond.get("gust") else {}),
             "condition": cond["name"], "command": "passnav sweep (eval.conditions)"}
     done = finished_condition(cond, out, meta, policy)
     if done is not None:
         return done
     overrides = env_overrides(cond["noise"], cond["wind"], cond["tilt"], cond["max_steps"],
-                              "trained", cond.get("drone"), cond.get("speed"))
+                              "trained", cond.get("drone"), cond.get("speed"),
+                              cond.get("gust", 0.0))
     rows, summaries = {}, []
     for levels in cond["levels"]:  # keyed as written ({run} kept), so seeds share a key
         summary = evaluate_levels(policy, overrides, levels, out, cond["sets"], cond["episodes"],

@@ -34,7 +34,7 @@ from passnav.evaluation.policies import (
 )
 from passnav.levels.model import discover_levels
 from passnav.rl.episodes import Episode, episode_stats, evaluate_policy
-from passnav.sim.drone import SPHERE_FIELDS, recorded_flight, with_model
+from passnav.sim.drone import DroneConfig, body_settings_keys, recorded_flight, with_model
 
 #: Fewer episodes than this per worker process run in the calling process instead.
 MIN_EPISODES_PER_WORKER = 25
@@ -211,60 +211,70 @@ def write_reports(summaries: list[dict[str, Any]], out: str | Path, meta: dict) 
 FLIGHTS = ("trained", "current")
 
 
-def disturbance_overrides(wind: float, tilt: float) -> dict:
-    """Env overrides for wind gusts (peak acceleration, m/s^2) and camera tilt (rad per
-    m/s^2); empty when both are 0. A negative value is a :class:`PassnavError`."""
-    for name, value in (("--wind", wind), ("--tilt", tilt)):
+def disturbance_overrides(wind: float, tilt: float, gust: float = 0.0) -> dict:
+    """Env overrides for wind gusts (``gust``: peak air speed, m/s; ``wind``: the legacy
+    push, peak acceleration, m/s^2) and camera tilt (rad per m/s^2); empty when all are 0.
+    A negative value, or both winds, is a :class:`PassnavError`."""
+    for name, value in (("--wind", wind), ("--tilt", tilt), ("--gust", gust)):
         if value < 0:
             raise PassnavError(f"{name} must be >= 0, got {value}")
-    gusts = {"wind_accel": wind} if wind else {}
+    if wind and gust:
+        raise PassnavError(f"--gust {gust:g} and --wind {wind:g}: two wind models (air speed "
+                           "in m/s, the legacy push in m/s^2); give one")
+    # one wind model replaces the other the policy's env may have had
+    gusts = ({"wind_accel": wind, "gust_speed": 0.0} if wind else
+             {"gust_speed": gust, "wind_accel": 0.0} if gust else {})
     roll = {"camera_tilt_gain": tilt} if tilt else {}
-    return {"disturbances": {**gusts, **roll}} if wind or tilt else {}
-
-
-#: The bodies a policy can be flown on (``--drone``).
-DRONES = ("sphere", "quadrotor")
+    return {"disturbances": {**gusts, **roll}} if wind or tilt or gust else {}
 
 
 def drone_override(drone: str | None) -> dict:
-    """The env override of ``--drone`` (None: the body the policy trained on)."""
+    """The env override of ``--drone`` (None: the body the policy trained on); the choices
+    are the registered bodies (:func:`passnav.sim.bodies.body_names`)."""
+    from passnav.sim.bodies import body_class
+
     if drone is None:
         return {}
-    if drone not in DRONES:
-        raise PassnavError(f"--drone: expected sphere or quadrotor, got {drone!r}")
+    try:
+        body_class(drone)
+    except ValueError as err:
+        raise PassnavError(f"--drone: {err}") from None
     return {"drone": {"model": drone}}
 
 
 def env_overrides(noise: float = 0.0, wind: float = 0.0, tilt: float = 0.0,
                   max_steps: str | None = None, flight: str = "trained",
-                  drone: str | None = None, speed: float | None = None) -> dict:
+                  drone: str | None = None, speed: float | None = None,
+                  gust: float = 0.0) -> dict:
     """The env overrides of an evaluation's options (``passnav eval``), on top of the env the
-    policy trained in: image-noise strength in [0, 1], wind and tilt, an episode step limit
+    policy trained in: image-noise strength in [0, 1], wind (``gust`` m/s, or the legacy
+    push ``wind`` m/s^2) and tilt, an episode step limit
     (``N``, ``"auto"`` from each corridor's length, None: the training env's), the flight
     (:data:`FLIGHTS`: ``current`` is today's 40 Hz exact-gain physics of the sphere), the
     body (``drone``: None flies the policy's own) and the speed scale K (``speed``: None
     flies the policy's own). Bad values are a one-line :class:`PassnavError` naming the
     option."""
-    from passnav.sim.drone import DroneConfig
+    from passnav.sim.bodies import body_class
+    from passnav.sim.bodies.sphere import SphereSettings
 
     if not 0.0 <= noise <= 1.0:
         raise PassnavError(f"--noise must be within [0, 1], got {noise}")
     out: dict = {"noise": {"strength": noise}} if noise else {}
-    out.update(disturbance_overrides(wind, tilt))
+    out.update(disturbance_overrides(wind, tilt, gust))
     if max_steps is not None:
         if max_steps != "auto" and not (str(max_steps).isdigit() and int(max_steps) > 0):
             raise PassnavError(f"--max-steps: expected a positive number or auto, got {max_steps!r}")
         out["max_steps"] = None if max_steps == "auto" else int(max_steps)
     if flight not in FLIGHTS:
         raise PassnavError(f"--flight: expected trained or current, got {flight!r}")
-    if flight == "current":
-        now = DroneConfig()
+    if flight == "current":  # the sphere's flight today (a body without them drops them)
+        now = SphereSettings()
         out["drone"] = {"physics_hz": now.physics_hz, "response": now.response}
     if drone is not None:
-        if drone == "quadrotor" and tilt:
-            raise PassnavError("--tilt: the quadrotor's camera is fixed to its body, which "
-                               "tilts itself; --tilt is the sphere's stand-in for that")
         out = merge_nested(out, drone_override(drone))
+        if tilt and not body_class(drone).tilt_stand_in:
+            raise PassnavError(f"--tilt: the {drone}'s camera is fixed to its body, which "
+                               "tilts itself; --tilt is the sphere's stand-in for that")
     return merge_nested(out, speed_override(speed))
 
 
@@ -283,20 +293,26 @@ def speed_scale(env: dict) -> float:
 
 
 def drone_model(env: dict) -> str:
-    """The body an env config (a dict) flies: ``drone.model``, the sphere if absent."""
+    """The body an env config (a dict) flies: ``drone.model``, the sphere if absent (a
+    sphere's config never records its model)."""
     return str((env.get("drone") or {}).get("model", "sphere"))
 
 
 def fly_on(trained: dict, env_kwargs: dict) -> tuple[dict, dict]:
     """(trained, env_kwargs) made to agree on the body: when ``env_kwargs`` names another
     ``drone.model`` than the recorded env ``trained``, the recorded drone keeps only its
-    speeds and action period (:func:`passnav.sim.drone.with_model`); the sphere's own
-    settings (``--flight current``) are dropped for a quadrotor."""
+    speeds and action period (:func:`passnav.sim.drone.with_model`); another body's own
+    settings in ``env_kwargs`` (the sphere's of ``--flight current``) are dropped."""
+    from passnav.sim.bodies import body_class
+
     model = str((env_kwargs.get("drone") or {}).get("model", drone_model(trained)))
     if model != drone_model(trained):
         trained = with_model(trained, model)
-    if model == "quadrotor" and "drone" in env_kwargs:
-        drone = {k: v for k, v in env_kwargs["drone"].items() if k not in SPHERE_FIELDS}
+    if "drone" in env_kwargs:
+        body = body_class(model)
+        own = {body.settings_key} if body.settings_key else set(body.settings.model_fields)
+        other = body_settings_keys() - own
+        drone = {k: v for k, v in env_kwargs["drone"].items() if k not in other}
         env_kwargs = {**env_kwargs, "drone": drone}
     return trained, env_kwargs
 
@@ -321,8 +337,8 @@ def body_note(checkpoint: str | None, env: dict) -> dict[str, Any]:
     trained_k = None if recorded is None else speed_scale(recorded)
     if trained is not None and trained != model:
         note = f"{model} (trained on the {trained}: zero-shot)"
-    else:
-        note = "" if model == "sphere" else model
+    else:  # the body is named unless it is the default one
+        note = "" if model == DroneConfig().model else model
     if k != 1.0 or (trained_k is not None and trained_k != k):
         pace = f"speed x{k:g}" + (f" (trained at x{trained_k:g}: zero-shot)"
                                   if trained_k is not None and trained_k != k else "")

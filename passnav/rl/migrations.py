@@ -25,11 +25,18 @@ date       converts                                             applied by
 2026-12-24 top-level ``n_envs`` / ``init`` -> ``run:``                :func:`shared_to_run` (a
                                                                 config, ``TrainConfig``),
                                                                 :func:`canonical_key`
+2026-12-25 a quadrotor's recorded env without                   :func:`recorded_env`
+           ``drone.quadrotor.controller`` flies the 2026-12-24  (resume) and
+           body (``controller: passnav-2026-12-24``: unscaled   ``check_policy_matches``
+           gains, hover feed-forward)                           (eval), through
+                                                                ``recorded_flight``
 ========== ==================================================== ===========================
 
-Not here: the flight itself of before 2026-12-15 (``passnav.sim.drone.LEGACY_FLIGHT``, data
-of the simulator, and :func:`passnav.sim.drone.recorded_flight`, which a checkpoint's config
-goes through too) and ``offpolicy.share_features_extractor`` (2026-12-17, a validator of
+Not here: the flights themselves (the sphere's of before 2026-12-15,
+``passnav.sim.bodies.sphere.LEGACY_FLIGHT``, and the quadrotor's of before 2026-12-25,
+``passnav.sim.bodies.quadrotor.LEGACY_CONTROLLER``: data of the simulator, each body's
+``recorded`` classmethod, which :func:`passnav.sim.drone.recorded_flight` applies and a
+checkpoint's config goes through too) and ``offpolicy.share_features_extractor`` (2026-12-17, a validator of
 :class:`passnav.rl.baselines.OffPolicySettings`, which knows the settings it implies).
 
 Layer: ``rl`` (imports ``core``, ``sim`` and, inside functions, the ``rl`` modules whose
@@ -63,7 +70,8 @@ def moved_generator(data: Any, source: str = "config") -> Any:
 def recorded_env(data: dict) -> dict:
     """A run's recorded config with its ``env`` in the flight it trained in
     (:func:`passnav.sim.drone.recorded_flight`: a sphere's env of before 2026-12-15 flew the
-    240 Hz Euler flight), so it resumes in it."""
+    240 Hz Euler flight; 2026-12-25: a quadrotor's without ``quadrotor.controller`` flew the
+    2026-12-24 body), so it resumes in it."""
     if not isinstance(data.get("env"), dict):
         return data
     from passnav.sim.drone import recorded_flight

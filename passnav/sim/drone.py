@@ -1,140 +1,153 @@
-"""The drone's settings, and the sphere: a 0.5 m, 0.5 kg rigid sphere whose velocity follows
-commands with inertia.
+"""The drone's settings: the body (``model``, one of :mod:`passnav.sim.bodies`), its speeds
+and action period, and the body's own settings.
 
-``DroneConfig.model`` picks the body: ``sphere`` (below, the flight of every run made before
-2026-12-20) or ``quadrotor`` (:mod:`passnav.sim.quadrotor`: a rigid body with four rotors and
-a cascaded controller). Both take the same action: a velocity command at constant forward
-speed.
-
-A velocity controller computes, at every physics sub-step (40 Hz by default, 20 a 0.5 s
-action), the acceleration of a first-order response toward the commanded velocity,
-``a = (v_cmd - v) * k`` with the exact discrete gain ``k = (1 - exp(-dt / response_time)) /
-dt`` (:func:`response_gain`; -> ``1 / response_time`` as ``dt`` -> 0), clipped to
-``max_accel`` per axis, and applies it as an external force ``m * (a + g)`` (the ``+ g`` is
-the hover thrust that cancels gravity). PyBullet integrates the motion, so the response is
-not a teleport: the drone keeps moving toward a wall for a while after the command changes.
-A disturbance (wind) acceleration is added after the clip, scaled by ``k * response_time``, so
-the steady drift under a constant gust (``gust * response_time``) is exact at any rate too.
-
-Until 2026-12-15 the physics ran at 240 Hz with the Euler gain ``k = 1 / response_time``
-(``physics_hz=240, response="euler"``, :data:`LEGACY_FLIGHT`, still gives exactly that flight,
-byte for byte); the 40 Hz exact-gain
-flight stays within 1 cm of it after every action (``benchmarks/substeps.py``,
-``tests/test_substeps.py``) at 1/6 of the sub-steps.
+``DroneConfig.model`` picks the body from the registry (:func:`passnav.sim.bodies.body_names`:
+``sphere``, the flight of every run made before 2026-12-20, and ``quadrotor``, AirSim's
+generic quad under simple_flight). All take the same action: a velocity command at constant
+forward speed. A body's own settings sit under its key (``drone.quadrotor.*``) or, for the
+sphere, flat in ``drone:`` (``radius``, ``mass``, ``response_time``, ...), as they always
+did; giving one body's settings to another is an error naming the setting.
 """
 
 from __future__ import annotations
 
-import math
-from typing import Any, Literal
+from typing import Any
 
 import numpy as np
-from pydantic import Field, PrivateAttr, model_serializer, model_validator
+from pydantic import Field, ValidationError, model_serializer, model_validator
 
-from passnav.core.models import StrictModel
-from passnav.levels.model import DRONE_RADIUS
-from passnav.sim.quadrotor import Airframe, QuadrotorConfig
+from passnav.core.models import StrictModel, format_validation_error
+from passnav.sim.bodies import BODIES, Body, body_class
+from passnav.sim.bodies.sphere import GRAVITY, LEGACY_FLIGHT  # noqa: F401 (re-exported)
 
-GRAVITY = 9.81
-#: The flight of every run and checkpoint made before 2026-12-15 (their configs have no
-#: ``drone.response``): 240 Hz, Euler gain. Such checkpoints are evaluated in it.
-LEGACY_FLIGHT = {"physics_hz": 240, "response": "euler"}
+#: The drone's own fields, shared by every body (the rest of ``drone:`` is the body's).
+SHARED_FIELDS = ("model", "forward_speed", "max_lateral_speed", "max_vertical_speed",
+                 "action_duration", "speed_scale")
 
 
-DroneModel = Literal["sphere", "quadrotor"]
-#: The fields only the sphere has; the quadrotor's own settings are ``DroneConfig.quadrotor``.
-SPHERE_FIELDS = ("radius", "mass", "response_time", "max_accel", "physics_hz", "response")
+def _owner(key: str) -> type[Body] | None:
+    """The body whose own settings ``key`` (of ``drone:``) is, if any."""
+    for body in BODIES.values():
+        if key == body.settings_key or (body.settings_key is None
+                                        and key in body.settings.model_fields):
+            return body
+    return None
+
+
+def body_settings_keys() -> set[str]:
+    """Every key of ``drone:`` that is some body's own (flat settings and settings keys)."""
+    return {k for b in BODIES.values()
+            for k in ((b.settings_key,) if b.settings_key else tuple(b.settings.model_fields))}
 
 
 def recorded_flight(env: dict) -> dict:
     """A recorded env config (a run's config.yaml or a checkpoint's) with the flight it was
-    flown in: a sphere's config that predates the ``response`` field (2026-12-15) flew
-    :data:`LEGACY_FLIGHT`; a config without ``drone.model`` flew the sphere (a sphere's
-    config never records its model: its files stay as they were); a newer one is returned
-    as it is."""
+    flown in: its body's dated migrations (:meth:`Body.recorded`: a sphere's config that
+    predates ``response`` flew :data:`LEGACY_FLIGHT`, a quadrotor's that predates
+    ``quadrotor.controller`` the 2026-12-24 body). A config without ``drone.model`` flew the
+    sphere (a sphere's config never records its model)."""
     drone = dict(env.get("drone") or {})
-    if drone.get("model", "sphere") != "sphere" or "response" in drone:
-        return env
-    return {**env, "drone": {**LEGACY_FLIGHT, **drone}}
+    new = body_class(drone.get("model", "sphere")).recorded(drone)
+    return env if new == drone else {**env, "drone": new}
 
 
-def with_model(env: dict, model: DroneModel) -> dict:
+def with_model(env: dict, model: str) -> dict:
     """The env config ``env`` (a dict) flown on ``model`` instead: the speeds and the action
-    period stay, the other body's own settings are dropped (``eval --drone``)."""
-    drone = {k: v for k, v in dict(env.get("drone") or {}).items()
-             if k not in (*SPHERE_FIELDS, "model", "quadrotor")}
-    if model == "quadrotor":
-        drone["model"] = "quadrotor"
+    period stay, every body's own settings are dropped (``eval --drone``)."""
+    own = body_settings_keys() | {"model"}
+    drone = {k: v for k, v in dict(env.get("drone") or {}).items() if k not in own}
+    if body_class(model).records_model:
+        drone["model"] = model
     return {**env, "drone": drone}
 
 
 class DroneConfig(StrictModel):
-    """The body, speeds and response of the drone (defaults: the AirSim project the paper
-    used). ``model`` picks the body; ``radius`` ... ``response`` are the sphere's own
-    settings and ``quadrotor`` the quadrotor's: giving one to the other body is an error."""
+    """The body, speeds and action period of the drone (defaults: the AirSim project the
+    paper used). ``model`` picks the body; the body's own settings are ``settings`` (given
+    flat for the sphere, under ``quadrotor:`` for the quadrotor)."""
 
-    model: DroneModel = Field(
-        "sphere", description="The body: sphere (a 0.5 m sphere whose velocity follows the "
-        "command through a first-order lag) or quadrotor (AirSim's 1 kg QuadX as a 6-DoF "
-        "rigid body under a cascaded velocity controller, passnav.sim.quadrotor).")
-    radius: float = Field(DRONE_RADIUS, gt=0, description="Collision sphere radius, m.")
-    mass: float = Field(0.5, gt=0, description="Mass, kg.")
+    model: str = Field(
+        "sphere", description="The body, one of passnav.sim.bodies: sphere (a 0.5 m sphere "
+        "whose velocity follows the command through a first-order lag) or quadrotor (AirSim's "
+        "1 kg QuadX as a 6-DoF rigid body under simple_flight, passnav.sim.bodies.quadrotor).")
     forward_speed: float = Field(0.4, gt=0, description="Constant forward (x) speed, m/s.")
     max_lateral_speed: float = Field(0.6, gt=0, description="|v_y| at action +-1, m/s.")
     max_vertical_speed: float = Field(0.6, gt=0, description="|v_z| at action +-1, m/s.")
-    response_time: float = Field(0.15, gt=0, description="First-order velocity lag, s.")
-    max_accel: float = Field(4.0, gt=0, description="Per-axis acceleration limit, m/s^2.")
-    physics_hz: int = Field(
-        40, ge=10, le=2000,
-        description="Physics sub-steps per second; contacts are checked at every one.")
-    response: Literal["exact", "euler"] = Field(
-        "exact", description="Controller gain: exact discrete first-order lag, or Euler "
-        "1/response_time (the 240 Hz flight before 2026-12-15).")
     action_duration: float = Field(0.5, gt=0, description="Seconds each action is held.")
     speed_scale: float = Field(
         1.0, gt=0, le=8, description="K: the speeds (forward, lateral and vertical) times K, "
         "each action held action_duration / K s, and the physics rate times K. Each action "
         "covers the same path and an episode the same steps and frames per metre; only the "
         "dynamics change (the accelerations needed grow as K^2). Recorded when not 1.")
-    quadrotor: QuadrotorConfig = Field(
-        default_factory=QuadrotorConfig,
-        description="The quadrotor's airframe, rotors and controller (model quadrotor only).")
+    settings: Any = Field(None, exclude=True, repr=False,
+                          description="The body's own settings (its settings model), built "
+                          "from the body's keys of drone: by validation.")
 
-    #: the quadrotor's derived constants, built once by validation (None: the sphere)
-    _airframe: Airframe | None = PrivateAttr(None)
-
-    @model_validator(mode="after")
-    def _one_body(self) -> DroneConfig:
-        given = self.model_fields_set
-        if self.model == "quadrotor":
-            wrong = [k for k in SPHERE_FIELDS if k in given]
-            if wrong:
-                raise ValueError(f"{wrong[0]}: {getattr(self, wrong[0])!r} is a sphere setting; "
-                                 "the quadrotor has none (its own are drone.quadrotor.*)")
-        elif "quadrotor" in given:
-            raise ValueError("quadrotor: settings of the quadrotor, but model is sphere "
-                             "(set drone.model: quadrotor)")
-        if self.model == "quadrotor":
-            # a mass the rotors cannot lift fails here; the teacher reads the sizes every step
-            self._airframe = Airframe.from_config(self.quadrotor)
-        return self
+    @model_validator(mode="before")
+    @classmethod
+    def _body_settings(cls, data: Any) -> Any:
+        """Split ``drone:`` into the shared fields and the body's own settings."""
+        if not isinstance(data, dict):
+            return data
+        data = dict(data)
+        if isinstance(data.get("settings"), StrictModel):  # a copy of a validated config
+            return data
+        try:
+            body = body_class(data.get("model", "sphere"))
+        except ValueError as err:
+            raise ValueError(f"model: {err}") from None
+        if body.settings_key is None:
+            own = {k: data.pop(k) for k in list(data) if k in body.settings.model_fields}
+        else:
+            own = data.pop(body.settings_key, None) or {}
+        for key in list(data):
+            other = None if key in cls.model_fields else _owner(key)
+            if other is not None:
+                if other.settings_key is None:
+                    raise ValueError(f"{key}: {data[key]!r} is a {other.name} setting; the "
+                                     f"{body.name} has none (its own are drone."
+                                     f"{body.settings_key}.*)")
+                raise ValueError(f"{key}: settings of the {other.name}, but model is "
+                                 f"{body.name} (set drone.model: {other.name})")
+        try:
+            settings = body.settings.model_validate(own)
+        except ValidationError as err:  # one line, each field named as drone: spells it
+            prefix = f"{body.settings_key}." if body.settings_key else ""
+            parts = format_validation_error(err, "").removeprefix(": ").split("; ")
+            raise ValueError("; ".join(prefix + part for part in parts)) from None
+        body.check(settings)
+        data["settings"] = settings
+        return data
 
     @model_serializer(mode="wrap")
     def _dump(self, handler) -> dict[str, Any]:
-        """A sphere dumps as it always did (no ``model``, no ``quadrotor``: recorded configs
-        stay byte for byte); a quadrotor dumps its model, the shared fields and its own."""
+        """The shared fields and the body's own as ``drone:`` records them
+        (:meth:`Body.dump`: a sphere dumps as it always did, flat and without ``model``);
+        ``speed_scale`` only when it is not 1 (configs recorded before K existed stay)."""
         data = handler(self)
         if self.speed_scale == 1.0:
-            data.pop("speed_scale", None)  # configs recorded before K existed stay as they were
-        if self.model == "sphere":
-            data.pop("model", None)
-            data.pop("quadrotor", None)
-        else:
-            for key in SPHERE_FIELDS:
-                data.pop(key, None)
-        return data
+            data.pop("speed_scale", None)
+        return self.body.dump(self.settings, data)
 
-    # -- the flight at speed_scale K: what the env, the world and the teacher read ----------
+    def __getattr__(self, name: str) -> Any:
+        """The body's own settings read through the config, as ``drone:`` spells them:
+        ``drone.radius`` (the sphere's, flat) or ``drone.quadrotor`` (the quadrotor's
+        section); any other body's are an AttributeError."""
+        settings = self.__dict__.get("settings") if not name.startswith("_") else None
+        if settings is not None:
+            body = body_class(self.__dict__["model"])
+            if name == body.settings_key:
+                return settings
+            if body.settings_key is None and name in type(settings).model_fields:
+                return getattr(settings, name)
+        return super().__getattr__(name)
+
+    # -- the body and the flight at speed_scale K: what the env, the world and the teacher read
+    @property
+    def body(self) -> type[Body]:
+        """The body's class (:mod:`passnav.sim.bodies`)."""
+        return body_class(self.model)
+
     @property
     def cruise_speed(self) -> float:
         """The forward (x) speed flown, m/s: ``forward_speed * K``."""
@@ -153,10 +166,9 @@ class DroneConfig(StrictModel):
 
     @property
     def sim_hz(self) -> int:
-        """Physics steps per second flown: the body's ``physics_hz`` times K, so that every
+        """Physics steps per second flown: the body's physics rate times K, so that every
         action has the same sub-steps, and contact checks per metre, at any K."""
-        hz = self.quadrotor.physics_hz if self.model == "quadrotor" else self.physics_hz
-        return round(hz * self.speed_scale)
+        return round(self.body.physics_hz(self.settings) * self.speed_scale)
 
     @property
     def substeps(self) -> int:
@@ -166,25 +178,36 @@ class DroneConfig(StrictModel):
     @property
     def half_extent(self) -> tuple[float, float, float]:
         """The body's half size along x, y and z, m (the sphere: its radius each way)."""
-        if self.model == "quadrotor":
-            return self._airframe.half_extent
-        return (self.radius,) * 3
+        return self.body.half_extent(self.settings)
 
     @property
     def cross_section_radius(self) -> float:
         """Radius (m) that a passage must clear in the y-z plane (the sphere: its radius;
         the quadrotor: its arms and rotor discs at any roll, 0.277 m)."""
-        if self.model == "quadrotor":
-            return self._airframe.cross_section_radius
-        return self.radius
+        return self.body.cross_section_radius(self.settings)
 
 
 class DisturbanceConfig(StrictModel):
-    """Optional aerodynamic disturbances, all off by default (the paper's named limitation)."""
+    """Optional aerodynamic disturbances, all off by default (the paper's named limitation).
+
+    Wind comes in gusts: at each action a new gust starts with ``gust_probability`` (scaled
+    to the action's length at speed scale K) and lasts ``gust_duration``; its direction is
+    uniform in the y-z plane and its strength uniform in [0.3, 1] of the peak. The peak is
+    ``gust_speed``, an air speed in m/s that each body feels through its own drag on the
+    airspeed (:meth:`passnav.sim.bodies.Body.drag_accel`), or, the legacy push,
+    ``wind_accel``, an acceleration of the body in m/s^2 whatever its shape (every wind
+    figure before 2026-12-25). On the quadrotor, 1 m/s^2 is the push of about 12 m/s of
+    wind (docs/environment.md).
+    """
 
     wind_accel: float = Field(
-        0.0, ge=0, description="Peak gust acceleration in the y-z plane, m/s^2 (0: no wind)."
-    )
+        0.0, ge=0, description="Legacy push: peak gust acceleration in the y-z plane, m/s^2, "
+        "on any body (0: none). Kept so that every figure made with it reproduces; "
+        "gust_speed is the wind in m/s.")
+    gust_speed: float = Field(
+        0.0, ge=0, le=40, description="Peak gust air speed in the y-z plane, m/s (0: calm): "
+        "the air moves, and the body feels it through its drag. Beaufort: 3.4-5.4 gentle, "
+        "5.5-7.9 moderate, 10.8-13.8 strong breeze.")
     gust_probability: float = Field(
         0.2, ge=0, le=1, description="Chance that a new gust starts at each 0.5 s action (at "
         "speed_scale K, at each action of 0.5 / K s with 1 - (1 - p)^(1/K): as often per second)."
@@ -195,17 +218,12 @@ class DisturbanceConfig(StrictModel):
     )
     max_tilt: float = Field(0.35, ge=0, description="Largest camera roll, rad.")
 
-
-def response_gain(cfg: DroneConfig) -> float:
-    """The controller gain k (1/s) of ``a = (v_cmd - v) * k`` at the physics step ``dt``.
-
-    ``response="exact"``: ``(1 - exp(-dt / tau)) / dt``; with it an unclipped velocity error decays by exactly
-    ``exp(-dt / tau)`` a sub-step, as the continuous first-order lag does, whatever the rate.
-    """
-    if cfg.response == "euler":
-        return 1.0 / cfg.response_time
-    dt = 1.0 / cfg.sim_hz
-    return (1.0 - math.exp(-dt / cfg.response_time)) / dt
+    @model_validator(mode="after")
+    def _one_wind(self) -> DisturbanceConfig:
+        if self.wind_accel > 0 and self.gust_speed > 0:
+            raise ValueError(f"gust_speed: {self.gust_speed:g} m/s and wind_accel "
+                             f"{self.wind_accel:g} m/s^2 are two wind models; give one")
+        return self
 
 
 def command_velocity(action: np.ndarray, cfg: DroneConfig) -> np.ndarray:

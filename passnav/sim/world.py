@@ -12,17 +12,13 @@ The drone's own body is transparent too, except in :meth:`World.render_view` (ch
 cameras): the nose camera sits in front of it looking forward, so it never sees it, and
 TinyRenderer would still rasterise it (about 4 % of a frame).
 
-The sphere is a PyBullet body that PyBullet integrates under the controller's force. The
-quadrotor (``drone.model: quadrotor``) is integrated by :class:`QuadrotorDynamics`; its
-PyBullet body (the airframe's shape: the body box, two crossed arms and four rotor discs) is
-moved to the integrated pose every ``contact_every`` physics steps and at the end of each
-action, and asked for contacts there, and its
-camera is fixed to the body: it rolls, pitches and yaws with it.
+The drone is a body of :mod:`passnav.sim.bodies` (``drone.model``): the body builds its
+PyBullet shape, flies each action and says where its camera is; the world holds the client,
+the levels and the renderer.
 """
 
 from __future__ import annotations
 
-import math
 import tempfile
 from collections import OrderedDict
 from pathlib import Path
@@ -32,9 +28,9 @@ import pybullet as pb
 
 from passnav.core.errors import PassnavError
 from passnav.levels.model import Level
+from passnav.sim.bodies import Body
 from passnav.sim.camera import CameraConfig
-from passnav.sim.drone import GRAVITY, DroneConfig, command_velocity, response_gain
-from passnav.sim.quadrotor import QuadrotorConfig, QuadrotorDynamics
+from passnav.sim.drone import GRAVITY, DroneConfig, command_velocity
 
 PARK_DEPTH = -1000.0  # z of parked levels, far outside the camera's far plane
 #: TinyRenderer never returns from getCameraImage when the eye lies exactly in the plane of a
@@ -76,7 +72,6 @@ class World:
 
     def __init__(self, drone: DroneConfig, camera: CameraConfig, max_cached_levels: int = 1):
         self.drone_cfg = drone
-        self._gain = response_gain(drone)  # the controller gain, fixed with the config
         self.camera = camera
         self.max_cached = max_cached_levels
         self.client = pb.connect(pb.DIRECT)
@@ -91,64 +86,33 @@ class World:
         self.active_key: str | None = None
         self._faces = np.zeros(0)  # x of the active level's wall faces
         self.active_body: int | None = None
-        #: the quadrotor's dynamics (None: the sphere)
-        self.quad = (QuadrotorDynamics(drone.quadrotor.model_copy(
-            update={"physics_hz": drone.sim_hz})) if drone.model == "quadrotor" else None)
-        if self.quad is None:
-            shape = pb.createCollisionShape(pb.GEOM_SPHERE, radius=drone.radius, **self._cid)
-            visual = pb.createVisualShape(pb.GEOM_SPHERE, radius=drone.radius,
-                                          rgbaColor=[0.9, 0.3, 0.1, 1], **self._cid)
-            mass = drone.mass
-        else:
-            shape, visual = self._airframe_shapes(drone.quadrotor)
-            mass = drone.quadrotor.mass
+        #: the drone's body (:mod:`passnav.sim.bodies`): its flight, state and camera
+        self.body: Body = drone.body(drone, self.client)
+        shape, visual, mass = self.body.shapes()
         self.drone = pb.createMultiBody(mass, shape, visual, basePosition=[0, 0, 2],
                                         **self._cid)
+        self.body.body_id = self.drone
         pb.changeDynamics(self.drone, -1, linearDamping=0.0, angularDamping=0.0, **self._cid)
         pb.setCollisionFilterGroupMask(self.drone, -1, DRONE_GROUP, LEVEL_GROUP, **self._cid)
         self._shapes[self.drone] = self._visual_shapes(self.drone)
         self._show(self.drone, False)
         self._proj = pb.computeProjectionMatrixFOV(camera.fov, camera.width / camera.height,
                                                    camera.near, camera.far)
-        self.position = np.zeros(3)
-        self.velocity = np.zeros(3)
 
-    def _airframe_shapes(self, cfg: QuadrotorConfig) -> tuple[int, int]:
-        """The quadrotor's collision and visual shapes (body frame): the body box, two arms
-        along the diagonals (2 cm square) and a rotor disc (a cylinder of the propeller's
-        diameter and swept height) at each arm's end, ``rotor_z`` above the centre."""
-        lev = cfg.arm_length * math.sqrt(0.5)
-        bx, by, bz = cfg.body_box
-        half_turn = [(0.0, 0.0, math.sin(a / 2), math.cos(a / 2)) for a in (math.pi / 4,
-                                                                         -math.pi / 4)]
-        types = [pb.GEOM_BOX, pb.GEOM_BOX, pb.GEOM_BOX] + [pb.GEOM_CYLINDER] * 4
-        halves = [[bx / 2, by / 2, bz / 2]] + [[cfg.arm_length, 0.01, 0.01]] * 2 + [[0, 0, 0]] * 4
-        radii = [0.0] * 3 + [cfg.propeller_diameter / 2] * 4
-        lengths = [0.0] * 3 + [cfg.propeller_height] * 4
-        where = ([[0.0, 0.0, 0.0]] * 3
-                 + [[sx * lev, sy * lev, cfg.rotor_z] for sx, sy in ((1, 1), (1, -1), (-1, 1),
-                                                                     (-1, -1))])
-        turns = [[0.0, 0.0, 0.0, 1.0], *half_turn] + [[0.0, 0.0, 0.0, 1.0]] * 4
-        shape = pb.createCollisionShapeArray(types, radii=radii, halfExtents=halves,
-                                             lengths=lengths, collisionFramePositions=where,
-                                             collisionFrameOrientations=turns, **self._cid)
-        colours = [[0.2, 0.2, 0.25, 1]] * 3 + [[0.9, 0.3, 0.1, 1]] * 4
-        visual = pb.createVisualShapeArray(types, radii=radii, halfExtents=halves,
-                                           lengths=lengths, rgbaColors=colours,
-                                           visualFramePositions=where,
-                                           visualFrameOrientations=turns, **self._cid)
-        return shape, visual
+    @property
+    def position(self) -> np.ndarray:
+        """The body's position (3,), m, world frame."""
+        return self.body.position
+
+    @property
+    def velocity(self) -> np.ndarray:
+        """The body's velocity (3,), m/s, world frame."""
+        return self.body.velocity
 
     @property
     def attitude(self) -> np.ndarray:
         """(roll, pitch, yaw) of the body, rad (3,); the sphere's is zero."""
-        return np.zeros(3) if self.quad is None else np.array(self.quad.attitude)
-
-    @property
-    def rotor_commands(self) -> np.ndarray | None:
-        """The quadrotor's last motor commands (4,) in [0, 1] (front-left, front-right,
-        rear-left, rear-right); None for the sphere."""
-        return None if self.quad is None else np.array(self.quad.outputs)
+        return self.body.attitude
 
     # -- levels ----------------------------------------------------------------------------
     @staticmethod
@@ -244,96 +208,39 @@ class World:
 
     # -- drone -----------------------------------------------------------------------------
     def reset_drone(self, position: np.ndarray, velocity: np.ndarray) -> None:
-        self.position = np.asarray(position, dtype=float).copy()
-        self.velocity = np.asarray(velocity, dtype=float).copy()
-        if self.quad is not None:
-            self.quad.reset(self.position, self.velocity)
-        pb.resetBasePositionAndOrientation(self.drone, self.position.tolist(), [0, 0, 0, 1],
-                                           **self._cid)
-        pb.resetBaseVelocity(self.drone, self.velocity.tolist(), [0, 0, 0], **self._cid)
+        self.body.reset(position, velocity)
 
-    def fly(self, v_cmd: np.ndarray, extra_accel: np.ndarray | None = None) -> tuple[bool, int]:
-        """Hold velocity command ``v_cmd`` (3,) for one action; check contacts every sub-step.
+    def fly(self, v_cmd: np.ndarray, extra_accel: np.ndarray | None = None,
+            air: np.ndarray | None = None) -> tuple[bool, int]:
+        """Hold velocity command ``v_cmd`` (3,) for one action; the body checks contacts
+        with the active level as its model says (the sphere every sub-step).
 
-        ``extra_accel`` (3,) is a disturbance (wind) acceleration during the action.
+        ``extra_accel`` (3,) m/s^2 is the legacy wind push during the action; ``air`` (3,)
+        m/s the air's velocity (a gust), felt through the body's drag.
         Returns ``(collided, substeps_run)``; flight stops at the first contact.
         """
-        if self.quad is not None:
-            return self._fly_quadrotor(v_cmd, extra_accel)
-        cfg = self.drone_cfg
-        dt = 1.0 / cfg.sim_hz
-        m, amax, gain = cfg.mass, cfg.max_accel, self._gain
-        # Plain floats: this loop runs every sub-step, numpy would triple its cost.
-        vx, vy, vz = (float(c) for c in self.velocity)
-        cx, cy, cz = (float(c) for c in v_cmd)
-        # The disturbance enters scaled by gain * tau (1 for the Euler gain): so the drone's
-        # steady drift under a constant gust, gust * tau, is exact at every rate, as the
-        # exact gain makes the response to a command exact.
-        w = gain * cfg.response_time
-        wx, wy, wz = ((0.0, 0.0, 0.0) if extra_accel is None
-                      else (w * float(c) for c in extra_accel))
-        apply, step, contacts = pb.applyExternalForce, pb.stepSimulation, pb.getContactPoints
-        drone, frame, origin, cid = self.drone, pb.LINK_FRAME, (0.0, 0.0, 0.0), self._cid
-        collided = False
-        k = 0
-        for k in range(1, cfg.substeps + 1):  # noqa: B007 (k is returned)
-            ax = min(max((cx - vx) * gain, -amax), amax) + wx
-            ay = min(max((cy - vy) * gain, -amax), amax) + wy
-            az = min(max((cz - vz) * gain, -amax), amax) + wz
-            apply(drone, -1, (m * ax, m * ay, m * (az + GRAVITY)), origin, frame, **cid)
-            step(**cid)
-            vx, vy, vz = vx + ax * dt, vy + ay * dt, vz + az * dt
-            if contacts(bodyA=drone, **cid):
-                collided = True
-                break
-        pos, _ = pb.getBasePositionAndOrientation(self.drone, **self._cid)
-        lin, _ = pb.getBaseVelocity(self.drone, **self._cid)
-        self.position = np.array(pos)
-        self.velocity = np.array(lin)
-        return collided, k
-
-    def _fly_quadrotor(self, v_cmd: np.ndarray,
-                       extra_accel: np.ndarray | None) -> tuple[bool, int]:
-        """:meth:`fly` for the quadrotor: the dynamics integrate, and after every physics
-        step the airframe's shape is moved to the new pose and asked for contacts with the
-        active level. The wind acceleration acts as the force ``mass * wind``."""
-        quad, drone, level, cid = self.quad, self.drone, self.active_body, self._cid
-        reset, closest = pb.resetBasePositionAndOrientation, pb.getClosestPoints
-        hit = []
-
-        def contact(pos, q) -> bool:
-            reset(drone, pos, (q[1], q[2], q[3], q[0]), **cid)
-            if closest(drone, level, 0.0, **cid):
-                hit.append(True)
-                return True
-            return False
-
-        steps = quad.fly(v_cmd, self.drone_cfg.substeps, extra_accel,
-                         None if level is None else contact)
-        self.position = np.array(quad.position)
-        self.velocity = np.array(quad.velocity)
-        return bool(hit), steps
+        return self.body.fly(v_cmd, self.drone_cfg.substeps, self.active_body, extra_accel, air)
 
     # -- camera ----------------------------------------------------------------------------
     def render(self, roll: float = 0.0, depth: bool = False,
                position: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray | None]:
         """Render the nose camera. Returns rgb (H, W, 3) uint8 and, if asked, depth (H, W) m.
 
-        The sphere's camera looks along +x, rolled by ``roll``; the quadrotor's is fixed to
-        the body at the front of its body box (``roll`` must be 0: the body's own attitude
-        turns it)."""
+        The body says where the camera is (:meth:`Body.camera`): the sphere's looks along +x,
+        rolled by ``roll``; the quadrotor's is fixed to the body at the front of its body
+        box (``roll`` must be 0: the body's own attitude turns it). ``position`` renders
+        from the body as if it stood there."""
         cam = self.camera
-        pos = self.position if position is None else position
-        if self.quad is None:
-            eye = [pos[0] + self.drone_cfg.radius * 1.05, pos[1], pos[2]]
-            forward = (1.0, 0.0, 0.0)
-            up = [0.0, -math.sin(roll), math.cos(roll)]
-        else:
-            w, x, y, z = self.quad.quaternion
-            forward = (1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y))
-            up = [2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)]
-            nose = self.drone_cfg.quadrotor.body_box[0] / 2 + 0.01
-            eye = [pos[i] + nose * forward[i] for i in range(3)]
+        if position is None:
+            eye, forward, up = self.body.camera(roll)
+        else:  # the body's camera as if the body stood at ``position``
+            saved = self.body.position
+            self.body.position = np.asarray(position, dtype=float)
+            try:
+                eye, forward, up = self.body.camera(roll)
+            finally:
+                self.body.position = saved
+        eye = list(eye)
         if self._faces.size and np.min(np.abs(self._faces - eye[0])) < FACE_EPS:
             eye[0] -= FACE_NUDGE  # see FACE_EPS
         target = [eye[i] + forward[i] for i in range(3)]
@@ -384,13 +291,15 @@ class World:
 
 
 def open_loop_flight(drone: DroneConfig, seed: int, actions: int,
-                     extra_accel: np.ndarray | None = None) -> np.ndarray:
+                     extra_accel: np.ndarray | None = None,
+                     air: np.ndarray | None = None) -> np.ndarray:
     """Positions (actions + 1, 3) of the drone flying seeded random actions in an empty world.
 
     Each action is uniform in [-1, 1]^2 and held for 1-4 actions (drawn from
     ``default_rng(seed)``), so the flight has both full-swing steps, the hardest case for the
     response lag, and settled stretches; ``extra_accel`` (3,) m/s^2, e.g. a gust, acts on
-    every sub-step. Compares physics settings (``benchmarks/substeps.py``, the tests).
+    every sub-step, and ``air`` (3,) m/s is a steady wind. Compares physics settings
+    (``benchmarks/substeps.py``, the tests).
     """
     world = World(drone, CameraConfig())
     rng = np.random.default_rng(seed)
@@ -400,7 +309,7 @@ def open_loop_flight(drone: DroneConfig, seed: int, actions: int,
         if hold == 0:
             action, hold = rng.uniform(-1, 1, 2), int(rng.integers(1, 5))
         hold -= 1
-        world.fly(command_velocity(action, drone), extra_accel)
+        world.fly(command_velocity(action, drone), extra_accel, air)
         out.append(world.position)
     world.close()
     return np.array(out)

@@ -41,6 +41,7 @@ from passnav.rl.migrations import (  # noqa: F401  (canonical_key: re-exported)
 )
 from passnav.rl.ppo_config import PRESETS, RUN_KEYS
 from passnav.rl.run_folder import RunFolder
+from passnav.sim.bodies import BODIES
 from passnav.training.dagger_config import whole_space
 from passnav.training.registry import RUNNERS, migrate_config, runner_sections
 
@@ -55,7 +56,7 @@ from passnav.training.registry import RUNNERS, migrate_config, runner_sections
 #:   teacher, not from reward (docs/results.md, "A camera pilot taught by a privileged
 #:   teacher"; experiments/dagger/blend.yaml is the same recipe as a file).
 #: * ``dagger_quad``: ``dagger_pilot`` on the quadrotor (``env.drone.model: quadrotor``,
-#:   AirSim's generic quad, :mod:`passnav.sim.quadrotor`), with no camera-tilt stand-in
+#:   AirSim's generic quad, :mod:`passnav.sim.bodies.quadrotor`), with no camera-tilt stand-in
 #:   (``dagger.tilt_max`` 0: its camera tilts with the body); experiments/quadrotor/pilot.yaml.
 #: * ``ppo_plr`` (was ``pilot_ppo``): the earlier recipe, PPO from pixels and reward alone: PLR over generated
 #:   5-wall corridors, the ``fast`` PPO settings, initial action std e^-1, reward x 1 and 200k
@@ -111,8 +112,10 @@ TRAIN_PRESETS: dict[str, dict[str, Any]] = {
 #: schedulers drive PPO.
 CURRICULUM_PRESET = "dagger_pilot"
 PPO_CURRICULUM_PRESET = "ppo_plr"
-#: The DAgger recipe's preset per body (``--drone``): a named body picks its own recipe.
-DAGGER_PRESETS = {"sphere": "dagger_pilot", "quadrotor": "dagger_quad"}
+#: The DAgger recipe's preset per body (``--drone``): a named body picks its own recipe
+#: (``Body.dagger_preset``; a body without one gets the sphere's).
+DAGGER_PRESETS = {name: body.dagger_preset for name, body in BODIES.items()
+                  if body.dagger_preset}
 
 
 def default_preset(curriculum: str | None, algo: str | None, init: str | None = None,

@@ -143,8 +143,9 @@ def check_dagger_run(cfg: Any) -> None:
     if cfg.run.init is not None:
         raise ValueError("run.init: a DAgger run starts from a fresh network (init is for PPO "
                          "fine-tuning)")
-    if cfg.env.drone.model == "quadrotor" and cfg.dagger.tilt_max > 0:
+    if not cfg.env.drone.body.tilt_stand_in and cfg.dagger.tilt_max > 0:
         # the sphere's camera-tilt randomisation: the quadrotor's body tilts its camera
         notice(f"dagger.tilt_max {cfg.dagger.tilt_max:g} is the sphere's camera-tilt "
-               "randomisation; on the quadrotor the body tilts the camera: set to 0")
+               f"randomisation; on the {cfg.env.drone.model} the body tilts the camera: set "
+               "to 0")
         cfg.dagger = cfg.dagger.model_copy(update={"tilt_max": 0.0})
