@@ -3,7 +3,8 @@
 The reference is the same model at 4 kHz. Each candidate rate flies the same seeded random
 action sequences open-loop in an empty world (:func:`passnav.sim.world.open_loop_flight`:
 uniform commands in [-1, 1]^2 held 1-4 actions, full swings included), calm and under a
-constant 1 m/s^2 gust. Per rate, in one run: the largest distance (m) from the reference
+constant 1 m/s^2 push (the legacy wind) and in a steady 12 m/s wind (air speed, through the
+drag). Per rate, in one run: the largest distance (m) from the reference
 after any action, the largest attitude difference (deg), and the cost of an action (median
 of repeats, the rates interleaved). The chosen rate is the lowest within the tolerance.
 
@@ -27,16 +28,17 @@ from passnav.sim.drone import DroneConfig
 from passnav.sim.world import open_loop_flight
 
 REFERENCE_HZ = 4000
-GUST = np.array([0.0, 1.0, 0.0])
+GUST = np.array([0.0, 1.0, 0.0])  # the legacy push, m/s^2
+AIR = np.array([0.0, 12.0, 0.0])  # a 12 m/s wind, about the same push on this airframe
 
 
 def drone(hz: int) -> DroneConfig:
     return DroneConfig(model="quadrotor", quadrotor=QuadrotorConfig(physics_hz=hz))
 
 
-def paths(hz: int, sequences: int, actions: int, wind) -> np.ndarray:
+def paths(hz: int, sequences: int, actions: int, wind, air=None) -> np.ndarray:
     """Positions (sequences, actions + 1, 3) after every action."""
-    return np.stack([open_loop_flight(drone(hz), 1000 + s, actions, wind)
+    return np.stack([open_loop_flight(drone(hz), 1000 + s, actions, wind, air)
                      for s in range(sequences)])
 
 
@@ -64,11 +66,12 @@ def main() -> None:
     ap.add_argument("--json", default=None)
     args = ap.parse_args()
     rows = []
-    for wind, name in ((None, "calm"), (GUST, "gust 1 m/s^2")):
-        ref = paths(REFERENCE_HZ, args.sequences, args.actions, wind)
+    for wind, air, name in ((None, None, "calm"), (GUST, None, "push 1 m/s^2"),
+                            (None, AIR, "wind 12 m/s")):
+        ref = paths(REFERENCE_HZ, args.sequences, args.actions, wind, air)
         for hz in args.rates:
-            dev = float(np.max(np.linalg.norm(paths(hz, args.sequences, args.actions, wind) - ref,
-                                              axis=-1)))
+            dev = float(np.max(np.linalg.norm(
+                paths(hz, args.sequences, args.actions, wind, air) - ref, axis=-1)))
             rows.append({"rate_hz": hz, "condition": name, "max_deviation_m": round(dev, 5)})
     costs = {hz: round(action_cost_ms(hz), 4) for hz in args.rates}
     ok = [hz for hz in sorted(args.rates)
@@ -76,6 +79,8 @@ def main() -> None:
     result = {"reference_hz": REFERENCE_HZ, "tolerance_m": args.tolerance,
               "sequences": args.sequences, "actions": args.actions, "rows": rows,
               "action_cost_ms": costs, "chosen_hz": ok[0] if ok else None,
+              "controller": QuadrotorConfig().controller,
+              "command": "python benchmarks/quadrotor_rate.py --json docs/data/quadrotor/rate.json",
               "machine": f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores",
               "date": time.strftime("%Y-%m-%d")}
     print(f"{'rate':>6} {'condition':>14} {'max dev m':>10} {'ms/action':>10}")

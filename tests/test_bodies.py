@@ -128,11 +128,13 @@ def test_eval_gust_runs_on_the_quadrotor_and_its_json_records_speed_and_body(tmp
                                  "--episodes", "2", "--workers", "1", "--out",
                                  str(tmp_path / "g")])
     assert r.exit_code == 0, r.output
-    assert "gusts 8 m/s" in " ".join(r.output.split())
+    said = " ".join(r.output.split())
+    assert "gusts 8 m/s" in said and "quadrotor (the 2026-12-24 body)" in said
     meta = json.loads((tmp_path / "g.json").read_text())["meta"]
     assert meta["gust_speed"] == 8.0 and meta["drone_model"] == "quadrotor"
     # the pilot trained on the 2026-12-24 body flies it (its dated migration)
     assert meta["drone"]["quadrotor"]["controller"] == "passnav-2026-12-24"
+    assert meta["body"] == "quadrotor (the 2026-12-24 body)"
 
 
 def test_gust_options_refuse_bad_input_in_one_line():

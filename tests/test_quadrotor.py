@@ -150,6 +150,21 @@ def test_rotor_saturation_limits_the_climb():
     # v(t) = v_t tanh(limit t / v_t), v_t = sqrt(limit m / c) (about 7.2 m/s)
     vt = math.sqrt(limit * fr.mass / fr.drag[2])
     assert rows[-1][2][2] == pytest.approx(vt * math.tanh(limit * 1.0 / vt), rel=0.02)
+    # climbing flat out and rolling hard at once, the mixer saturates: it scales all four
+    # rotors down so that none exceeds full thrust, keeping the roll differential
+    dyn = QuadrotorDynamics(QuadrotorConfig(drag_coefficient=0.0))
+    dyn.reset((0.0, 0.0, 2.0), (0.0, 0.0, 0.0))
+    peak, scaled = 0.0, 0
+    for _ in range(round(1.0 / dyn.dt)):
+        v0 = list(dyn.velocity)
+        dyn.fly((0.0, 20.0, 20.0), 1)
+        peak = max(peak, max(dyn.outputs))
+        scaled += max(dyn.outputs) == 1.0 and min(dyn.outputs) < 1.0
+        a = [(dyn.velocity[i] - v0[i]) / dyn.dt for i in range(3)]
+        # drag off: |a + g| is the thrust per kg, at most all four rotors at full
+        assert math.hypot(a[0], a[1], a[2] + GRAVITY) <= 4 * fr.max_thrust / fr.mass + 1e-6
+    assert peak == 1.0 and scaled > 20
+    assert -dyn.attitude[0] > math.radians(20)  # it rolled all the same
 
 
 def test_the_thrust_tilts_with_the_body():

@@ -5,8 +5,7 @@
 # speed (disturbances.gust_speed; 0 m/s is the calm K = 1 cell). Its gains were not tuned:
 # the teacher is the one every quadrotor pilot so far learned from.
 #   passnav sweep --config experiments/quadrotor/teacher_gusts.yaml --out runs/quad_teacher_gusts
-#   passnav report experiments/quadrotor/teacher_gusts.yaml
-#   python benchmarks/gust_curve.py   # the figure: success against gust speed
+#   passnav report experiments/quadrotor/teacher_gusts.yaml   # the table and the figure
 rows:
   - {name: teacher, teacher: {closing_time: 1.5, lookahead: blend, blend_distance: 1.0}}
 seeds: [0]  # unused: the teacher has no seed; episode k is seeded k
@@ -23,13 +22,13 @@ eval:
     - {name: gust12, drone: quadrotor, gust: 12.0, sets: 3, episodes: 100, levels: [levels/heldout]}
 publish: docs/data/quadrotor/teacher_gusts
 report:
-  title: The teacher on the faithful quadrotor (simple_flight, gusts in m/s), levels/heldout, 3 x 100 a cell
-  tests:
-    - {name: calm_k1, eval: 'calm_k1:levels/heldout'}
-    - {name: calm_k2, eval: 'calm_k2:levels/heldout'}
-    - {name: calm_k4, eval: 'calm_k4:levels/heldout'}
-    - {name: gust3, eval: 'gust3:levels/heldout'}
-    - {name: gust5, eval: 'gust5:levels/heldout'}
-    - {name: gust8, eval: 'gust8:levels/heldout'}
-    - {name: gust10, eval: 'gust10:levels/heldout'}
-    - {name: gust12, eval: 'gust12:levels/heldout'}
+  title: The teacher on the faithful quadrotor, levels/heldout, 3 x 100 a cell
+  tests:  # in order of gust speed (the figure's x), then the faster calm flights
+    - {name: calm_k1, eval: 'calm_k1:levels/heldout', label: '0 m/s'}
+    - {name: gust3, eval: 'gust3:levels/heldout', label: '3 m/s'}
+    - {name: gust5, eval: 'gust5:levels/heldout', label: '5 m/s'}
+    - {name: gust8, eval: 'gust8:levels/heldout', label: '8 m/s'}
+    - {name: gust10, eval: 'gust10:levels/heldout', label: '10 m/s'}
+    - {name: gust12, eval: 'gust12:levels/heldout', label: '12 m/s'}
+    - {name: calm_k2, eval: 'calm_k2:levels/heldout', label: 'calm, K=2'}
+    - {name: calm_k4, eval: 'calm_k4:levels/heldout', label: 'calm, K=4'}

@@ -140,7 +140,8 @@ def eval_cmd(
                 "episodes": episodes, "seed": seed,
                 "stochastic": stochastic, "noise": noise, "wind": wind, "gust_speed": gust,
                 "tilt": tilt, "flight": flight, "drone": env.get("drone"),
-                "drone_model": body["model"], "trained_drone_model": body["trained"],
+                "drone_model": body["model"], "body": body["label"],
+                "trained_drone_model": body["trained"],
                 **body["speeds"], "precision": precision,
                 "command": " ".join(sys.argv)}
         from passnav.core.files import report_path
@@ -202,7 +203,7 @@ def robustness(
                               summaries))
     meta = {"policy": str(policy), "levels": str(levels), "sets": sets, "episodes": episodes,
             "seed": seed, "wind": wind, "gust_speed": gust, "tilt": tilt,
-            "drone_model": body["model"],
+            "drone_model": body["model"], "body": body["label"],
             "trained_drone_model": body["trained"], **body["speeds"],
             "command": " ".join(sys.argv)}
     written = write_reports(summaries, out / "robustness", meta)

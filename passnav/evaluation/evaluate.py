@@ -332,13 +332,18 @@ def body_note(checkpoint: str | None, env: dict) -> dict[str, Any]:
     on the sphere, else e.g. "quadrotor (trained on the sphere: zero-shot)", with the speed
     scale where it is not 1 (``speeds``: the keys a report's meta records then)."""
     model, k = drone_model(env), speed_scale(env)
+    try:  # the body as flown (a quadrotor says which model of it)
+        flown = DroneConfig.model_validate(env.get("drone") or {})
+        name = flown.body.label(flown.settings)
+    except ValueError:
+        name = model
     recorded = None if checkpoint is None else recorded_env(checkpoint)[0]
     trained = None if recorded is None else drone_model(recorded)
     trained_k = None if recorded is None else speed_scale(recorded)
     if trained is not None and trained != model:
-        note = f"{model} (trained on the {trained}: zero-shot)"
+        note = f"{name} (trained on the {trained}: zero-shot)"
     else:  # the body is named unless it is the default one
-        note = "" if model == DroneConfig().model else model
+        note = "" if name == DroneConfig().model else name
     if k != 1.0 or (trained_k is not None and trained_k != k):
         pace = f"speed x{k:g}" + (f" (trained at x{trained_k:g}: zero-shot)"
                                   if trained_k is not None and trained_k != k else "")
@@ -346,7 +351,7 @@ def body_note(checkpoint: str | None, env: dict) -> dict[str, Any]:
     # ``speeds``: a report's speed-scale keys, only where a K is not 1 (older reports stay)
     speeds = ({"speed_scale": k, "trained_speed_scale": trained_k}
               if k != 1.0 or (trained_k or 1.0) != 1.0 else {})
-    return {"model": model, "trained": trained, "note": note, "speeds": speeds}
+    return {"model": model, "trained": trained, "note": note, "speeds": speeds, "label": name}
 
 
 def check_policy_matches(checkpoint: str, env_kwargs: dict) -> dict:

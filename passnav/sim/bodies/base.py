@@ -110,6 +110,12 @@ class Body(ABC):
         return drone
 
     @classmethod
+    def label(cls, settings: StrictModel) -> str:
+        """The body's name as ``passnav eval`` prints it (a body with older models names
+        the one flown)."""
+        return cls.name
+
+    @classmethod
     def dump(cls, settings: StrictModel, shared: dict[str, Any]) -> dict[str, Any]:
         """The ``drone:`` dict recorded: the ``shared`` fields (with ``model`` where
         ``records_model``) and ``settings`` under ``settings_key`` (flat after them if

@@ -508,6 +508,12 @@ class Quadrotor(Body):
         return {**drone, cls.settings_key: {**own, "controller": LEGACY_CONTROLLER}}
 
     @classmethod
+    def label(cls, settings: QuadrotorConfig) -> str:
+        """``quadrotor`` (simple_flight), or ``quadrotor (2026-12-24 body)``."""
+        return cls.name if settings.controller == "simple_flight" else \
+            f"{cls.name} (the 2026-12-24 body)"
+
+    @classmethod
     def drag_accel(cls, settings: QuadrotorConfig, velocity, air) -> np.ndarray:
         """The air's share of the drag (3,) m/s^2 on the level airframe flying at
         ``velocity``: the drag on the airspeed less the drag in still air (AirSim's law for
