@@ -335,6 +335,43 @@ def test_the_run_seed_orders_the_dagger_minibatches(dagger_fits):
     assert len(a) == 40 and a == b and a != c
 
 
+def test_the_run_seed_reaches_the_lazy_corridors_check_flights(tmp_path, monkeypatch):
+    """``dagger.lazy_corridors``: the teacher's check flight of corridor i (on its first draw)
+    is seeded run.seed + i. The corridors are drawn at generator seed + run.seed, so run seed
+    6 with generator seed 0 lays out seed 5's corridors (generator seed 1): the same
+    corridors, flown at other seeds."""
+    import passnav.training.corridors as corridors
+    from passnav.rl.run_folder import RunFolder
+
+    flights, fly = [], corridors.fly_scripted
+
+    def recorded(*args, **kwargs):
+        flights.append(fly(*args, **kwargs))
+        return flights[-1]
+
+    monkeypatch.setattr(corridors, "fly_scripted", recorded)
+
+    def check(name, seed, generator_seed):
+        flights.clear()
+        cfg = resolve_config("dagger_pilot", overrides={
+            "run.seed": seed, "curriculum.random.seed": generator_seed,
+            "dagger.lazy_corridors": True, "dagger.train_levels": 2, "dagger.val_levels": 1})
+        folder = RunFolder(tmp_path / name)
+        folder.levels.mkdir(parents=True)
+        pool, _, _ = corridors.prepare_corridors(cfg, folder, ScriptedTeacher(cfg.dagger.teacher))
+        try:
+            for i in range(pool.n):  # each corridor drawn once (a one-hot weight)
+                pool.draw(np.random.default_rng(0), np.eye(pool.n)[i])
+        finally:
+            pool.close()
+        return ([walls(level) for level in pool.layouts()],
+                [(f.steps, round(f.reward, 9)) for f in flights])
+
+    a, b, c = check("a", 5, 1), check("b", 5, 1), check("c", 6, 0)
+    assert a[0] == b[0] == c[0] and len(a[1]) == 2
+    assert a[1] == b[1] and all(x != y for x, y in zip(a[1], c[1], strict=True))
+
+
 # -- off-policy: replay augmentation, exploration noise ---------------------------------------
 def _record_td3(seed, out) -> dict:
     """A tiny TD3 run of ``seed`` (32 steps, an update at 16 and 32, shift augmentation,
