@@ -6,8 +6,9 @@ For each mutation: copy passnav/, tests/, levels/, examples/ and pyproject.toml 
 dir, apply the bug by an exact string replacement (the script fails loudly if the target
 text is gone, i.e. the code moved and this script needs updating), run the named tests there
 with this python (``-m pytest -x -q``, cwd and PYTHONPATH = the copy, so the copy's passnav is
-imported, which the run prints), and print one line per mutation: ``caught`` (the tests
-failed) or ``SURVIVED``. Exits 1 if any mutation survived.
+imported, which the run prints, with the failure's first ``E`` line), and print one line
+per mutation: ``caught`` (the tests failed) or ``SURVIVED``. Exits 1 if any mutation
+survived.
 """
 
 from __future__ import annotations
@@ -99,6 +100,149 @@ MUTATIONS += [
              (SEEDS + "test_the_stochastic_evaluation_seed_changes_and_reproduces_its_actions",)),
 ]
 
+#: One mutation per row of the seed map (docs/training.md, "Seed map"), each making that
+#: random choice ignore its seed, and the test that must see it (tests/test_seed_map.py, or
+#: tests/test_seeds_reach.py above). ``seeds:`` runs them with the four above.
+MAP = "tests/test_seed_map.py::"
+SEED_MAP = [
+    # (name, file, old, new, test)
+    ("evaluation levels unseeded", "passnav/levels/generator.py",
+     "if training else [cfg.seed, index]", "if training else [0, index]",
+     MAP + "test_passnav_generate_draws_its_levels_from_the_seed"),
+    ("training stream unseeded", "passnav/levels/generator.py",
+     "entropy = [cfg.seed, index, TRAINING_STREAM]", "entropy = [0, index, TRAINING_STREAM]",
+     MAP + "test_the_run_seed_reaches_each_curriculums_levels[random]"),
+    ("random curriculum at its own seed", "passnav/curriculum/schedulers.py",
+     'return UniformScheduler(cfg.model_copy(update={"seed": cfg.seed + seed}))',
+     "return UniformScheduler(cfg)",
+     MAP + "test_the_run_seed_reaches_each_curriculums_levels[random]"),
+    ("ladder at its own seed", "passnav/curriculum/schedulers.py",
+     'return LadderScheduler(cfg.model_copy(update={"seed": cfg.seed + seed}))',
+     "return LadderScheduler(cfg)",
+     MAP + "test_the_run_seed_reaches_each_curriculums_levels[ladder]"),
+    ("ladder stages at their own seed", "passnav/curriculum/schedulers.py",
+     'return st.generator.model_copy(update={"seed": self.config.seed})',
+     "return st.generator",
+     MAP + "test_the_run_seed_reaches_each_curriculums_levels[ladder]"),
+    ("plr at its own seed", "passnav/curriculum/schedulers.py",
+     'return PLRScheduler(cfg.model_copy(update={"seed": cfg.seed + seed}))',
+     "return PLRScheduler(cfg)",
+     MAP + "test_the_run_seed_reaches_each_curriculums_levels[plr]"),
+    ("plr levels at the generator's own seed", "passnav/curriculum/schedulers.py",
+     'self.gen = config.generator.model_copy(update={"seed": config.seed})',
+     "self.gen = config.generator",
+     MAP + "test_the_run_seed_reaches_each_curriculums_levels[plr]"),
+    ("plr replay generator fixed", "passnav/curriculum/schedulers.py",
+     "self.rng = np.random.default_rng(config.seed)", "self.rng = np.random.default_rng(0)",
+     MAP + "test_the_run_seed_reaches_plrs_replay_draws"),
+    ("curricula at run seed 0", "passnav/training/ppo_runner.py",
+     "make_scheduler(cfg.curriculum, seed)", "make_scheduler(cfg.curriculum, 0)",
+     MAP + "test_the_run_seed_reaches_each_curriculums_levels[random]"),
+    ("dagger rounds at run seed 0", "passnav/training/dagger_runner.py",
+     "default_rng([cfg.run.seed, round_index, 0xDA66E4])", "default_rng([0, round_index, 0xDA66E4])",
+     SEEDS + "test_the_dagger_seed_changes_and_reproduces_its_collection"),
+    ("dagger corridor draw fixed", "passnav/training/dagger_runner.py",
+     "path = train_dirs[int(rng.integers(len(train_dirs))",
+     "path = train_dirs[int(np.random.default_rng(round_index).integers(len(train_dirs))",
+     MAP + "test_the_run_seed_reaches_each_dagger_round_draw[corridor]"),
+    ("dagger beta draw fixed", "passnav/training/dagger_runner.py",
+     "            if rng.random() < beta:\n",
+     "            if np.random.default_rng([round_index, steps]).random() < beta:\n",
+     MAP + "test_the_run_seed_reaches_each_dagger_round_draw[beta]"),
+    ("dagger noise draw fixed", "passnav/training/dagger_runner.py",
+     '"noise": float(rng.uniform(0, d.noise_max))',
+     '"noise": float(np.random.default_rng(round_index).uniform(0, d.noise_max))',
+     MAP + "test_the_run_seed_reaches_each_dagger_round_draw[noise]"),
+    ("dagger wind draw fixed", "passnav/training/dagger_runner.py",
+     '"wind": float(rng.uniform(d.wind_min, d.wind_max))',
+     '"wind": float(np.random.default_rng(round_index).uniform(d.wind_min, d.wind_max))',
+     MAP + "test_the_run_seed_reaches_each_dagger_round_draw[wind]"),
+    ("dagger tilt draw fixed", "passnav/training/dagger_runner.py",
+     '"tilt": float(rng.uniform(0, d.tilt_max))',
+     '"tilt": float(np.random.default_rng(round_index).uniform(0, d.tilt_max))',
+     MAP + "test_the_run_seed_reaches_each_dagger_round_draw[tilt]"),
+    ("dagger episode seed fixed", "passnav/training/dagger_runner.py",
+     "obs, _ = env.reset(seed=int(rng.integers(2**31)))", "obs, _ = env.reset(seed=round_index)",
+     MAP + "test_the_run_seed_reaches_each_dagger_round_draw[start]"),
+    ("lazy check flights unseeded", "passnav/training/corridors.py",
+     "fly_scripted(self._env, self.seed + i, level, self.teacher)",
+     "fly_scripted(self._env, i, level, self.teacher)",
+     MAP + "test_the_run_seed_reaches_the_lazy_corridors_check_flights"),
+    ("dagger init fixed", "passnav/training/dagger_runner.py",
+     "    policy = actor_critic_for(env.observation_space.shape, d.log_std_init)",
+     "    torch.manual_seed(0)\n"
+     "    policy = actor_critic_for(env.observation_space.shape, d.log_std_init)",
+     MAP + "test_the_run_seed_draws_the_dagger_students_initial_weights"),
+    ("dagger fit generator fixed", "passnav/training/dagger_runner.py",
+     "fit_gen = torch.Generator().manual_seed(cfg.run.seed)",
+     "fit_gen = torch.Generator().manual_seed(0)",
+     MAP + "test_the_run_seed_orders_the_dagger_minibatches"),
+    ("global RNGs at seed 0", "passnav/training/train.py",
+     "    seed_everything(run.seed)\n", "    seed_everything(0)\n",
+     MAP + "test_the_run_seed_draws_the_ppo_networks_initial_weights"),
+    ("ppo init fixed", "passnav/rl/ppo.py",
+     "            policy = actor_critic_for(self.obs_shape, config.log_std_init,",
+     "            torch.manual_seed(0)\n"
+     "            policy = actor_critic_for(self.obs_shape, config.log_std_init,",
+     MAP + "test_the_run_seed_draws_the_ppo_networks_initial_weights"),
+    ("ppo minibatch order fixed", "passnav/rl/ppo.py",
+     "order = torch.randperm(size, device=self.device)",
+     "order = torch.randperm(size, generator=torch.Generator().manual_seed(epoch))",
+     MAP + "test_the_run_seed_orders_the_ppo_minibatches"),
+    ("ppo action sampling fixed", "passnav/rl/networks.py",
+     "        action = torch.normal(mean, std)\n",
+     "        action = torch.normal(mean, std, generator=torch.Generator().manual_seed(0))\n",
+     MAP + "test_the_run_seed_draws_the_ppo_exploration"),
+    ("ppo training envs unseeded", "passnav/rl/ppo.py",
+     "self.env.reset(seed=self.config.seed + self.update * self.n_envs)",
+     "self.env.reset(seed=self.update * self.n_envs)",
+     MAP + "test_the_run_seed_seeds_the_ppo_training_episodes"),
+    ("start position unseeded", "passnav/envs/passage_nav.py",
+     "            y = float(self.np_random.uniform(*start.y))\n"
+     "            z = float(self.np_random.uniform(*start.z))\n",
+     "            y = float(np.random.default_rng(0).uniform(*start.y))\n"
+     "            z = float(np.random.default_rng(1).uniform(*start.z))\n",
+     MAP + "test_the_reset_seed_draws_the_start_position"),
+    ("level choice unseeded", "passnav/envs/passage_nav.py",
+     "return self.levels[int(self.np_random.integers(len(self.levels)))]",
+     "return self.levels[int(np.random.default_rng(0).integers(len(self.levels)))]",
+     MAP + "test_the_reset_seed_draws_the_level_of_a_level_set"),
+    ("image noise unseeded", "passnav/envs/passage_nav.py",
+     "img = apply_noise(img.transpose(1, 2, 0), cfg.noise, self.np_random)",
+     "img = apply_noise(img.transpose(1, 2, 0), cfg.noise, np.random.default_rng(self._steps))",
+     MAP + "test_the_reset_seed_draws_the_image_noise"),
+    ("gusts unseeded", "passnav/envs/passage_nav.py",
+     "            if self.np_random.random() < self._gust_chance:\n"
+     "                ang = self.np_random.uniform(0, 2 * np.pi)\n"
+     "                mag = self.np_random.uniform(0.3, 1.0) * d.wind_accel\n",
+     "            rng = np.random.default_rng(self._steps)\n"
+     "            if rng.random() < self._gust_chance:\n"
+     "                ang = rng.uniform(0, 2 * np.pi)\n"
+     "                mag = rng.uniform(0.3, 1.0) * d.wind_accel\n",
+     MAP + "test_the_reset_seed_draws_the_gusts"),
+    ("replay augmentation unseeded", "passnav/rl/baselines.py",
+     "augment_seed=seed + AUGMENT_SEED_OFFSET)", "augment_seed=AUGMENT_SEED_OFFSET)",
+     MAP + "test_the_run_seed_seeds_the_replay_augmentation"),
+    ("td3 exploration noise fixed", "passnav/rl/sb3_offpolicy.py",
+     "return np.random.normal(0.0, std, self.n_actions)",
+     "return np.random.default_rng(self.step).normal(0.0, std, self.n_actions)",
+     MAP + "test_the_run_seed_draws_the_td3_exploration_noise"),
+    ("evaluation episodes at k", "passnav/rl/episodes.py",
+     "obs, info = env.reset(seed=seed + k)", "obs, info = env.reset(seed=k)",
+     SEEDS + "test_the_evaluation_seed_changes_and_reproduces_its_episodes"),
+    ("periodic evaluation at a fixed seed", "passnav/training/periodic_eval.py",
+     "return cfg.run.seed + EVAL_SEED_OFFSET", "return EVAL_SEED_OFFSET",
+     SEEDS + "test_the_run_seed_reaches_the_evaluation_seed"),
+    ("random policy generator fixed", "passnav/evaluation/policies.py",
+     "        return np.random.default_rng(seed)\n", "        return np.random.default_rng(0)\n",
+     MAP + "test_the_evaluation_seed_draws_the_random_policys_actions"),
+    ("sweep runs at its first seed", "passnav/studies/grid.py",
+     'overrides["run.seed"] = seed', 'overrides["run.seed"] = cfg.seeds[0]',
+     MAP + "test_a_sweeps_seeds_are_its_runs_seeds"),
+]
+MUTATIONS += [Mutation(f"seeds: {name}", file, old, new, (test,))
+              for name, file, old, new, test in SEED_MAP]
+
 
 def _copy_repo(dst: Path) -> None:
     for name in COPY:
@@ -137,6 +281,10 @@ def run(m: Mutation) -> bool:
                             *m.tests], cwd=copy, env=env, capture_output=True, text=True)
         tail = [ln for ln in r.stdout.splitlines() if ln.strip()][-1:]
         print(f"  [{m.name}] pytest rc {r.returncode}: {tail[0] if tail else ''}", flush=True)
+        # the first error line: an assertion, not a mutation that broke the code's syntax
+        why = next((ln for ln in r.stdout.splitlines() if ln.startswith("E ")), None)
+        if why:
+            print(f"  [{m.name}] {why[:150]}", flush=True)
         return r.returncode != 0
 
 
