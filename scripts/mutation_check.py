@@ -2,13 +2,15 @@
 
     .venv/bin/python scripts/mutation_check.py [NAME ...]   # NAME: a name or its start (dagger:)
 
-For each mutation: copy passnav/, tests/, levels/, examples/ and pyproject.toml to a temp
-dir, apply the bug by an exact string replacement (the script fails loudly if the target
-text is gone, i.e. the code moved and this script needs updating), run the named tests there
-with this python (``-m pytest -x -q``, cwd and PYTHONPATH = the copy, so the copy's passnav is
-imported, which the run prints, with the failure's first ``E`` line), and print one line
-per mutation: ``caught`` (the tests failed) or ``SURVIVED``. Exits 1 if any mutation
-survived.
+For each mutation: copy passnav/, tests/, levels/, examples/, policies/ (the shipped pilots
+some tests fly) and pyproject.toml to a temp dir, apply the bug by an exact string
+replacement (the script fails loudly if the target text is gone, i.e. the code moved and this
+script needs updating), run the named tests there with this python (``-m pytest -x -q``, cwd
+and PYTHONPATH = the copy, so the copy's passnav is imported, which the run prints, with the
+failure's first ``E`` line), and print one line per mutation: ``caught`` (a test failed on
+an assertion), ``BROKE`` (the tests failed on another error, e.g. a file missing from the
+copy or a mutation that no longer runs: that proves nothing about the tests) or
+``SURVIVED``. Exits 1 unless every mutation was caught.
 """
 
 from __future__ import annotations
@@ -22,7 +24,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-COPY = ("passnav", "tests", "levels", "examples", "pyproject.toml")
+COPY = ("passnav", "tests", "levels", "examples", "policies", "pyproject.toml")
 IGNORE = shutil.ignore_patterns(".git", ".venv", "runs", "__pycache__", "*.egg-info", ".ruff_cache")
 
 
@@ -143,7 +145,7 @@ SEED_MAP = [
      SEEDS + "test_the_dagger_seed_changes_and_reproduces_its_collection"),
     ("dagger corridor draw fixed", "passnav/training/dagger_runner.py",
      "path = train_dirs[int(rng.integers(len(train_dirs))",
-     "path = train_dirs[int(np.random.default_rng(round_index).integers(len(train_dirs))",
+     "path = train_dirs[int(np.random.default_rng(len(finished)).integers(len(train_dirs))",
      MAP + "test_the_run_seed_reaches_each_dagger_round_draw[corridor]"),
     ("dagger beta draw fixed", "passnav/training/dagger_runner.py",
      "            if rng.random() < beta:\n",
@@ -151,18 +153,19 @@ SEED_MAP = [
      MAP + "test_the_run_seed_reaches_each_dagger_round_draw[beta]"),
     ("dagger noise draw fixed", "passnav/training/dagger_runner.py",
      '"noise": float(rng.uniform(0, d.noise_max))',
-     '"noise": float(np.random.default_rng(round_index).uniform(0, d.noise_max))',
+     '"noise": float(np.random.default_rng(len(finished)).uniform(0, d.noise_max))',
      MAP + "test_the_run_seed_reaches_each_dagger_round_draw[noise]"),
     ("dagger wind draw fixed", "passnav/training/dagger_runner.py",
      '"wind": float(rng.uniform(d.wind_min, d.wind_max))',
-     '"wind": float(np.random.default_rng(round_index).uniform(d.wind_min, d.wind_max))',
+     '"wind": float(np.random.default_rng(len(finished)).uniform(d.wind_min, d.wind_max))',
      MAP + "test_the_run_seed_reaches_each_dagger_round_draw[wind]"),
     ("dagger tilt draw fixed", "passnav/training/dagger_runner.py",
      '"tilt": float(rng.uniform(0, d.tilt_max))',
-     '"tilt": float(np.random.default_rng(round_index).uniform(0, d.tilt_max))',
+     '"tilt": float(np.random.default_rng(len(finished)).uniform(0, d.tilt_max))',
      MAP + "test_the_run_seed_reaches_each_dagger_round_draw[tilt]"),
     ("dagger episode seed fixed", "passnav/training/dagger_runner.py",
-     "obs, _ = env.reset(seed=int(rng.integers(2**31)))", "obs, _ = env.reset(seed=round_index)",
+     "obs, _ = env.reset(seed=int(rng.integers(2**31)))",
+     "obs, _ = env.reset(seed=len(finished))",
      MAP + "test_the_run_seed_reaches_each_dagger_round_draw[start]"),
     ("lazy check flights unseeded", "passnav/training/corridors.py",
      "fly_scripted(self._env, self.seed + i, level, self.teacher)",
@@ -263,8 +266,9 @@ def _apply(copy: Path, m: Mutation) -> None:
     path.write_text(text.replace(m.old, m.new))
 
 
-def run(m: Mutation) -> bool:
-    """True when the mutation was caught (the tests failed)."""
+def run(m: Mutation) -> str:
+    """``caught`` when a test failed on an assertion, ``BROKE`` when the tests failed on
+    another error, ``SURVIVED`` when they passed."""
     with tempfile.TemporaryDirectory(prefix="passnav-mut-") as tmp:
         copy = Path(tmp)
         _copy_repo(copy)
@@ -281,26 +285,27 @@ def run(m: Mutation) -> bool:
                             *m.tests], cwd=copy, env=env, capture_output=True, text=True)
         tail = [ln for ln in r.stdout.splitlines() if ln.strip()][-1:]
         print(f"  [{m.name}] pytest rc {r.returncode}: {tail[0] if tail else ''}", flush=True)
-        # the first error line: an assertion, not a mutation that broke the code's syntax
-        why = next((ln for ln in r.stdout.splitlines() if ln.startswith("E ")), None)
-        if why:
-            print(f"  [{m.name}] {why[:150]}", flush=True)
-        return r.returncode != 0
+        if r.returncode == 0:
+            return "SURVIVED"
+        # the first error line: an assertion, not a mutation that broke the run
+        why = next((ln for ln in r.stdout.splitlines() if ln.startswith("E ")), "")
+        print(f"  [{m.name}] {why[:150]}", flush=True)
+        return "caught" if "assert" in why.lower() or "DID NOT RAISE" in why else "BROKE"
 
 
 def main(argv: list[str]) -> int:
     """Run the mutations named in ``argv`` (a name, or the start of names: ``dagger:``),
     all without one."""
     chosen = [m for m in MUTATIONS if not argv or any(m.name.startswith(a) for a in argv)]
-    survived = 0
+    missed = 0
     lines = []
     for m in chosen:
-        caught = run(m)
-        survived += not caught
-        lines.append(f"{'caught' if caught else 'SURVIVED'}  {m.name}  ({' '.join(m.tests)})")
+        status = run(m)
+        missed += status != "caught"
+        lines.append(f"{status}  {m.name}  ({' '.join(m.tests)})")
         print(lines[-1], flush=True)
     print("\n".join(["", "summary:", *lines]))
-    return 1 if survived else 0
+    return 1 if missed else 0
 
 
 if __name__ == "__main__":

@@ -159,9 +159,11 @@ def test_the_dagger_seed_reaches_its_corridors_and_check_flights_in_a_real_run(t
 
 def test_the_stochastic_evaluation_seed_changes_and_reproduces_its_actions(tmp_path):
     """``passnav eval --stochastic --seed S``: seed 5 twice flies the same episodes, seed 6
-    others. The action noise itself follows the seed: at the first step of an episode (the
-    same observation with and without sampling) the sampled action minus the deterministic
-    one repeats for seed 5 and differs for seed 6 (with a fixed generator it would not)."""
+    others. The action noise itself follows the seed: on one level from a fixed start, every
+    episode's first observation (and mean action) is the same, so its first sampled action
+    differs from another episode's by its generator alone. Episode k's is seeded S + k: the
+    three episodes sample three actions, seed 5 twice the same, and seed 6's first two are
+    seed 5's last two (a generator seeded with a constant gives one action everywhere)."""
     from typer.testing import CliRunner
 
     from passnav.cli import app
@@ -180,13 +182,13 @@ def test_the_stochastic_evaluation_seed_changes_and_reproduces_its_actions(tmp_p
 
     def first_actions(seed, stochastic):
         spec = PolicySpec(checkpoint=str(ROOT / "policies" / "dagger_s2025" / "policy.pt"))
-        _, eps = evaluate(EvalRequest(spec, LEVEL, sets=1, episodes=2, seed=seed,
-                                      stochastic=stochastic, workers=1,
-                                      env={"max_steps": 2}, record_actions=True))
+        _, eps = evaluate(EvalRequest(spec, f"{LEVEL}/level_000", sets=1, episodes=3,
+                                      seed=seed, stochastic=stochastic, workers=1,
+                                      env={"max_steps": 1, "randomize_start": False},
+                                      record_actions=True))
         return np.array([e.actions[0] for e in eps])
 
-    def noise(seed):
-        return first_actions(seed, True) - first_actions(seed, False)
-
-    assert np.array_equal(noise(5), noise(5))
-    assert np.all(noise(5) != 0) and not np.allclose(noise(5), noise(6))
+    assert len(np.unique(first_actions(5, False), axis=0)) == 1  # one observation
+    a, b, c = first_actions(5, True), first_actions(5, True), first_actions(6, True)
+    assert np.array_equal(a, b) and len(np.unique(a, axis=0)) == 3
+    assert np.array_equal(a[1:], c[:2]) and not np.array_equal(a, c)
