@@ -275,6 +275,11 @@ SEED_MAP = [
      "self.env.reset(seed=self.config.seed + self.update * self.n_envs)",
      "self.env.reset(seed=self.update * self.n_envs)",
      MAP + "test_the_run_seed_seeds_the_ppo_training_episodes"),
+    ("dagger gust draw fixed", "passnav/training/dagger_runner.py",
+     'env.pending_level["gust"] = float(rng.uniform(d.gust_min, d.gust_max))',
+     'env.pending_level["gust"] = float(np.random.default_rng(0).uniform(d.gust_min, '
+     'd.gust_max))',
+     MAP + "test_the_run_seed_draws_each_dagger_episodes_gust_peak"),
     ("start position unseeded", "passnav/envs/passage_nav.py",
      "            y = float(self.np_random.uniform(*start.y))\n"
      "            z = float(self.np_random.uniform(*start.z))\n",

@@ -293,6 +293,32 @@ def test_the_run_seed_reaches_each_dagger_round_draw(dagger_rounds, draw):
     assert follows_seed(a, b, c)
 
 
+def test_the_run_seed_draws_each_dagger_episodes_gust_peak(tmp_path):
+    """``dagger.gust_max`` (air speed, m/s): each episode's gust peak is drawn from the run
+    seed, and the env flies it (``disturbances.gust_speed``); the push is off."""
+    mirrored = mirrored_set(tmp_path / "m")
+    dirs = sorted(p for p in mirrored.iterdir() if p.is_dir())
+    peaks = []
+    for seed in SEEDS:
+        cfg = resolve_config("paper", overrides={
+            "algo": "dagger", "levels": [str(mirrored)], "run.seed": seed,
+            "dagger.steps_per_round": 60, "dagger.batch_size": 16, "dagger.gust_max": 8.0,
+            "dagger.gust_min": 2.0})
+        env = _RecordingEnv(level=mirrored, config=cfg.env.model_dump(mode="json"))
+        torch.manual_seed(0)
+        policy = actor_critic_for(env.observation_space.shape, 0.0)
+        dagger_runner.collect_round(env, policy, ScriptedTeacher(), dirs, cfg, 1)
+        assert env.config.disturbances.gust_speed == env.episodes[-1]["gust"]
+        assert env.config.disturbances.wind_accel == 0.0
+        env.close()
+        peaks.append([e["gust"] for e in env.episodes])
+    assert all(2.0 <= g <= 8.0 for g in peaks[0]) and len(set(peaks[0])) > 1
+    assert follows_seed(*peaks)
+    with pytest.raises(ValueError, match="two wind models"):
+        resolve_config("paper", overrides={"algo": "dagger", "dagger.gust_max": 5.0,
+                                           "dagger.wind_max": 1.0})
+
+
 # -- DAgger: network init and minibatch order in a real run -----------------------------------
 def _record_dagger_fit(seed, levels, out) -> dict:
     """A tiny DAgger run (40 steps, one gradient step) of ``seed`` on ``levels``: the

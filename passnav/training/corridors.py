@@ -155,10 +155,14 @@ def corridors(cfg: TrainConfig, root: Path, train: bool = True
 
 
 def check_env(cfg: TrainConfig) -> dict:
-    """The env of the teacher check: the run's, with its largest wind and tilt."""
+    """The env of the teacher check: the run's, with its largest wind (push or gust) and
+    tilt."""
     env_cfg = cfg.env.model_dump(mode="json")
     dist = env_cfg["disturbances"]
     dist["wind_accel"] = max(cfg.dagger.wind_max, dist["wind_accel"])
+    if cfg.dagger.gust_max > 0:
+        dist["gust_speed"] = max(cfg.dagger.gust_max, dist["gust_speed"])
+        dist["wind_accel"] = 0.0
     dist["camera_tilt_gain"] = max(cfg.dagger.tilt_max, dist["camera_tilt_gain"])
     return env_cfg
 

@@ -95,13 +95,19 @@ class DaggerConfig(StrictModel):
     teacher: TeacherConfig = Field(default_factory=TeacherConfig,
                                    description="The scripted teacher's settings.")
     check_teacher: bool = Field(True, description="Fly the teacher once on every training "
-                                "corridor first (with wind_max) and drop those it fails.")
+                                "corridor first (with wind_max or gust_max) and drop those it "
+                                "fails.")
     noise_max: float = Field(0.0, ge=0, le=1, description="Image-noise strength drawn per "
                              "episode from U(0, noise_max) (0: the env's own).")
     wind_max: float = Field(0.0, ge=0, description="Wind gust peak drawn per episode from "
                             "U(wind_min, wind_max), m/s^2 (0: the env's own).")
     wind_min: float = Field(0.0, ge=0, description="The lower end of that draw, m/s^2 (at most "
                             "wind_max; wind_max for every episode at the same peak).")
+    gust_max: float = Field(0.0, ge=0, le=40, description="Gusts as air speed: the peak drawn "
+                            "per episode from U(gust_min, gust_max), m/s (0: the env's own; "
+                            "disturbances.gust_speed). One wind model: not with wind_max.")
+    gust_min: float = Field(0.0, ge=0, description="The lower end of that draw, m/s (at most "
+                            "gust_max).")
     log_std_init: float = Field(
         0.0, ge=-5, le=2, description="Initial log-std of the student's action Normal (0: "
         "sigma 1); loss mse leaves it there (the pilot flies the mean), nll fits it. A config "
@@ -115,6 +121,11 @@ class DaggerConfig(StrictModel):
     def _batch(self) -> DaggerConfig:
         if self.wind_min > self.wind_max:
             raise ValueError(f"wind_min ({self.wind_min}) must be <= wind_max ({self.wind_max})")
+        if self.gust_min > self.gust_max:
+            raise ValueError(f"gust_min ({self.gust_min}) must be <= gust_max ({self.gust_max})")
+        if self.gust_max > 0 and self.wind_max > 0:
+            raise ValueError(f"gust_max: {self.gust_max:g} m/s and wind_max {self.wind_max:g} "
+                             "m/s^2 are two wind models; give one")
         if self.batch_size > self.steps_per_round:
             raise ValueError(f"batch_size ({self.batch_size}) must be <= steps_per_round "
                              f"({self.steps_per_round})")

@@ -124,6 +124,8 @@ def collect_round(env: PassageNavEnv, policy: ActorCritic, teacher: ScriptedTeac
             "noise": float(rng.uniform(0, d.noise_max)) if d.noise_max > 0 else None,
             "wind": float(rng.uniform(d.wind_min, d.wind_max)) if d.wind_max > 0 else None,
             "tilt": float(rng.uniform(0, d.tilt_max)) if d.tilt_max > 0 else None}
+        if d.gust_max > 0:  # drawn last: a run without gusts draws as it always did
+            env.pending_level["gust"] = float(rng.uniform(d.gust_min, d.gust_max))
         obs, _ = env.reset(seed=int(rng.integers(2**31)))
         while steps < d.steps_per_round:
             label = teacher(env)
