@@ -15,7 +15,7 @@ log=$(mktemp -t passnav-wheel-test.XXXXXX)
 tmp=$(mktemp -d -t passnav-wheel-tmp.XXXXXX)  # its own pytest basetemp: no clash with the suite's
 trap 'rm -rf "$log" "$tmp"' EXIT
 BESIDE_TESTS=(tests/test_wheel.py tests/test_committed_results.py tests/test_train_smoke.py
-              tests/test_default_policy.py tests/test_dagger.py)
+              tests/test_default_policy.py tests/test_dagger.py tests/test_sweep.py)
 start=$SECONDS
 ( "$PY" -m pytest -p no:cacheprovider --basetemp "$tmp" "${BESIDE_TESTS[@]}" > "$log" 2>&1
   code=$?; echo "side run: $((SECONDS - start)) s" >> "$log"; exit $code ) &
