@@ -147,7 +147,7 @@ SHIPPED_SETS = ("levels/main", "levels/gen1", "levels/gen2")
 WIND_HELP = ("Legacy wind: gusts as a peak push in m/s^2 on any body (0: off; 1.0 in the "
              "older pilots' tests; on the quadrotor about 12 m/s of wind). See --gust.")
 GUST_HELP = ("Wind gusts: peak air speed in m/s, felt through the body's drag (0: calm; "
-             "5 moderate, 8 fresh, 12 strong breeze).")
+             "5 gentle, 8 fresh, 12 strong breeze).")
 TILT_HELP = ("Camera roll per lateral acceleration, rad per m/s^2 (0: off; 0.1 is about a "
              "quadrotor's small-angle roll a/g). Sphere only.")
 SPEED_HELP = ("Speed scale K: speeds times K, each action 0.5/K s (the same path per "
