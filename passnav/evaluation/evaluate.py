@@ -309,9 +309,7 @@ def fly_on(trained: dict, env_kwargs: dict) -> tuple[dict, dict]:
     if model != drone_model(trained):
         trained = with_model(trained, model)
     if "drone" in env_kwargs:
-        body = body_class(model)
-        own = {body.settings_key} if body.settings_key else set(body.settings.model_fields)
-        other = body_settings_keys() - own
+        other = body_settings_keys() - body_class(model).own_keys()
         drone = {k: v for k, v in env_kwargs["drone"].items() if k not in other}
         env_kwargs = {**env_kwargs, "drone": drone}
     return trained, env_kwargs

@@ -27,17 +27,12 @@ SHARED_FIELDS = ("model", "forward_speed", "max_lateral_speed", "max_vertical_sp
 
 def _owner(key: str) -> type[Body] | None:
     """The body whose own settings ``key`` (of ``drone:``) is, if any."""
-    for body in BODIES.values():
-        if key == body.settings_key or (body.settings_key is None
-                                        and key in body.settings.model_fields):
-            return body
-    return None
+    return next((body for body in BODIES.values() if key in body.own_keys()), None)
 
 
 def body_settings_keys() -> set[str]:
     """Every key of ``drone:`` that is some body's own (flat settings and settings keys)."""
-    return {k for b in BODIES.values()
-            for k in ((b.settings_key,) if b.settings_key else tuple(b.settings.model_fields))}
+    return {k for body in BODIES.values() for k in body.own_keys()}
 
 
 def recorded_flight(env: dict) -> dict:

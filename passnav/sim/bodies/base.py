@@ -103,6 +103,12 @@ class Body(ABC):
         """Radius (m) that a passage must clear in the y-z plane, at any attitude."""
 
     @classmethod
+    def own_keys(cls) -> set[str]:
+        """The keys of ``drone:`` that are this body's own settings: its ``settings_key``, or
+        its settings' fields where they sit flat."""
+        return {cls.settings_key} if cls.settings_key else set(cls.settings.model_fields)
+
+    @classmethod
     def recorded(cls, drone: dict) -> dict:
         """A recorded ``drone:`` dict (a run's or a checkpoint's) as the flight it was flown
         in: a body whose model changed since fills in the setting that gives its old flight
@@ -140,10 +146,16 @@ class Body(ABC):
     def shapes(self) -> tuple[int, int, float]:
         """(collision shape, visual shape, mass kg) of the PyBullet body."""
 
-    @abstractmethod
     def reset(self, position: np.ndarray, velocity: np.ndarray) -> None:
         """Put the body at ``position`` (3,) with ``velocity`` (3,), level and at rest
-        otherwise."""
+        otherwise (its PyBullet body too); a body with state of its own extends it."""
+        import pybullet as pb  # here: importing it prints a banner
+
+        self.position = np.asarray(position, dtype=float).copy()
+        self.velocity = np.asarray(velocity, dtype=float).copy()
+        pb.resetBasePositionAndOrientation(self.body_id, self.position.tolist(), [0, 0, 0, 1],
+                                           **self.cid)
+        pb.resetBaseVelocity(self.body_id, self.velocity.tolist(), [0, 0, 0], **self.cid)
 
     @abstractmethod
     def fly(self, v_cmd: np.ndarray, substeps: int, level: int | None,

@@ -272,9 +272,9 @@ class QuadrotorDynamics:
         if not self.simple_flight:
             return 0.0
         cfg = self.cfg
-        out = 1.0 - 2.0 * self.frame.hover_throttle  # the PID output that gives hover
         if cfg.vertical_i == 0:
             return 0.0
+        out = 1.0 - 2.0 * self.frame.hover_throttle  # the PID output that gives hover
         # I (1 - leak) = dt ki e and out = kp e + I
         return out / (1.0 + cfg.vertical_p * (1.0 - self._leak) / (self.dt * cfg.vertical_i))
 
@@ -411,9 +411,9 @@ class QuadrotorDynamics:
                 tz = qmax * (m0 + m3 - m1 - m2)
             else:
                 tz = qmax * (m1 + m2 - m0 - m3)
-            # -- drag ------------------------------------------------------------------------
-            if sf:  # per body face on the airspeed, with AirSim's dead band
-                ax_, ay_, az_ = vx - ux, vy - uy, vz - uz
+            # -- drag, on the airspeed ----------------------------------------------------------
+            ax_, ay_, az_ = vx - ux, vy - uy, vz - uz
+            if sf:  # per body face, with AirSim's dead band
                 bx = r00 * ax_ + r10 * ay_ + r20 * az_
                 by = r01 * ax_ + r11 * ay_ + r21 * az_
                 bz = r02 * ax_ + r12 * ay_ + r22 * az_
@@ -423,8 +423,7 @@ class QuadrotorDynamics:
                 dx = (r00 * fx + r01 * fy + r02 * fz) / m
                 dy = (r10 * fx + r11 * fy + r12 * fz) / m
                 dz = (r20 * fx + r21 * fy + r22 * fz) / m
-            else:  # per world axis on the airspeed
-                ax_, ay_, az_ = vx - ux, vy - uy, vz - uz
+            else:  # per world axis
                 dx = -dxk * abs(ax_) * ax_ / m
                 dy = -dyk * abs(ay_) * ay_ / m
                 dz = -dzk * abs(az_) * az_ / m
@@ -562,13 +561,8 @@ class Quadrotor(Body):
         return shape, visual, cfg.mass
 
     def reset(self, position, velocity) -> None:
-        import pybullet as pb  # here: importing it prints a banner
-        self.position = np.asarray(position, dtype=float).copy()
-        self.velocity = np.asarray(velocity, dtype=float).copy()
+        super().reset(position, velocity)
         self.dynamics.reset(self.position, self.velocity)
-        pb.resetBasePositionAndOrientation(self.body_id, self.position.tolist(), [0, 0, 0, 1],
-                                           **self.cid)
-        pb.resetBaseVelocity(self.body_id, self.velocity.tolist(), [0, 0, 0], **self.cid)
 
     def fly(self, v_cmd, substeps: int, level: int | None, push=None,
             air=None) -> tuple[bool, int]:

@@ -141,14 +141,6 @@ class Sphere(Body):
                                       rgbaColor=[0.9, 0.3, 0.1, 1], **self.cid)
         return shape, visual, s.mass
 
-    def reset(self, position, velocity) -> None:
-        import pybullet as pb  # here: importing it prints a banner
-        self.position = np.asarray(position, dtype=float).copy()
-        self.velocity = np.asarray(velocity, dtype=float).copy()
-        pb.resetBasePositionAndOrientation(self.body_id, self.position.tolist(), [0, 0, 0, 1],
-                                           **self.cid)
-        pb.resetBaseVelocity(self.body_id, self.velocity.tolist(), [0, 0, 0], **self.cid)
-
     def fly(self, v_cmd, substeps: int, level: int | None, push=None,
             air=None) -> tuple[bool, int]:
         """PyBullet steps the sphere under the controller's force; contacts are checked at
