@@ -2,10 +2,11 @@
 bearing the pilot had to steer for, how far off the passage centre it hit, and how tilted.
 
     .venv/bin/python scripts/flight_failures.py POLICY LEVELS [--drone quadrotor]
-        [--wind 1.0] [--episodes 300] [--out F.json]
+        [--wind 1.0 | --gust 8] [--teacher] [--episodes 300] [--out F.json]
 
 Flies the same deterministic episodes as ``passnav eval`` (episode k reset with seed k, the
-policy's training env with ``--drone`` / ``--wind`` on top) and records every step's body
+policy's training env with ``--drone`` / ``--wind`` / ``--gust`` on top; ``--teacher``: the
+policy's own privileged teacher, its recorded ``dagger.teacher``, in that env) and records every step's body
 state from ``info`` (position (3,), velocity (3,), attitude (roll, pitch, yaw) (3,)). For a
 failed episode (a collision, or the step limit) it writes:
 
@@ -58,14 +59,26 @@ CLIP_MARGIN_M = 0.1
 BEARING_AT_M = 2.0
 
 
-def fly(policy: str, levels: str, episodes: int, drone: str | None, wind: float) -> dict:
-    """Fly ``episodes`` deterministic episodes; returns ``{"failures": [...], "summary": {}}``."""
+def fly(policy: str, levels: str, episodes: int, drone: str | None, wind: float,
+        gust: float = 0.0, teacher: bool = False, max_steps: str | None = None) -> dict:
+    """Fly ``episodes`` deterministic episodes of ``policy`` (or, ``teacher``, of its recorded
+    teacher); returns ``{"failures": [...], "summary": {}}``."""
     from passnav.envs.passage_nav import PassageNavEnv
 
-    env_kwargs = check_policy_matches(policy, env_overrides(wind=wind, drone=drone))
+    env_kwargs = check_policy_matches(policy, env_overrides(wind=wind, drone=drone, gust=gust,
+                                                                 max_steps=max_steps))
     discover_levels(levels)
     env = PassageNavEnv(level=[levels], **env_kwargs)
-    act = load_actor(PolicySpec(checkpoint=policy))
+    if teacher:
+        from passnav.evaluation.policies import teacher_actor
+        from passnav.rl.checkpoint import policy_config
+
+        recorded = policy_config(policy).get("dagger") or {}
+        if "teacher" not in recorded:
+            raise SystemExit(f"{policy}: no dagger.teacher recorded (not a DAgger pilot)")
+        act = teacher_actor(PolicySpec(scripted="teacher", teacher=recorded["teacher"]), env)
+    else:
+        act = load_actor(PolicySpec(checkpoint=policy))
     dt = env.config.drone.action_period
     reach = env.config.drone.half_extent[0]  # the body's half length along x, m
     tail = max(1, round(TAIL_S / dt))
@@ -153,11 +166,16 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("policy")
     ap.add_argument("levels")
     ap.add_argument("--drone", choices=body_names())
-    ap.add_argument("--wind", type=float, default=0.0)
+    ap.add_argument("--wind", type=float, default=0.0, help="legacy push, m/s^2")
+    ap.add_argument("--gust", type=float, default=0.0, help="gusts' peak air speed, m/s")
+    ap.add_argument("--teacher", action="store_true",
+                    help="fly the policy's recorded teacher instead (the same episodes)")
+    ap.add_argument("--max-steps", help="N or auto, as passnav eval's")
     ap.add_argument("--episodes", type=int, default=300)
     ap.add_argument("--out", type=Path)
     args = ap.parse_args(argv)
-    got = fly(args.policy, args.levels, args.episodes, args.drone, args.wind)
+    got = fly(args.policy, args.levels, args.episodes, args.drone, args.wind, args.gust,
+              args.teacher, args.max_steps)
     for f in got["failures"]:
         print(f"ep {f['episode']:3d} {f['level']}: {f['where']}, wall {f['wall']}/{f['walls']} "
               f"{f['shape']} "
@@ -169,7 +187,9 @@ def main(argv: list[str] | None = None) -> int:
     print(json.dumps(got["summary"]))
     if args.out is not None:
         meta = {"policy": args.policy, "levels": args.levels, "drone": args.drone,
-                "wind": args.wind, "episodes": args.episodes, "seed": 0, "stochastic": False,
+                "wind": args.wind, "gust_speed": args.gust, "teacher": args.teacher,
+                "max_steps": args.max_steps,
+                "episodes": args.episodes, "seed": 0, "stochastic": False,
                 "command": "python scripts/flight_failures.py "
                 + " ".join(sys.argv[1:] if argv is None else argv)}
         atomic_write_bytes(args.out, json.dumps({**meta, **got}, indent=1).encode())
