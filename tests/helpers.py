@@ -42,6 +42,22 @@ def passnav(*args, cwd=ROOT) -> subprocess.CompletedProcess:
 #: five shipped pilots: success and collision rates moved by at most 0.03 (8 sets, all of the
 #: two PPO pilots that fly near the walls); where a set's outcomes agreed, its mean reward
 #: moved by at most 0.051 and its mean length by 0.01 step.
+#: What the quadrotor pilots of the 2026-12-24 body (policies/dagger_quad1224_*) trained with
+#: beside today's dagger_quad preset: the legacy push, no gusts, the body before simple_flight
+#: as AirSim runs it (their recorded configs name no controller: rl.migrations).
+QUAD_1224_RECIPE = {"dagger.wind_max": 1.0, "dagger.gust_max": 0.0,
+                    "env.drone.quadrotor.controller": "passnav-2026-12-24"}
+
+
+def recorded_run_config(policy):
+    """A policy file's recorded training config as it trained (its dated migrations)."""
+    from passnav.rl.checkpoint import policy_config
+    from passnav.rl.migrations import recorded_env
+    from passnav.training.config import TrainConfig
+
+    return TrainConfig.model_validate(recorded_env(policy_config(policy)))
+
+
 CROSS_MACHINE_RATE = 0.03
 CROSS_MACHINE_REWARD = 0.1  # where success and collision agree
 CROSS_MACHINE_LENGTH = 0.1  # where success and collision agree

@@ -89,7 +89,8 @@ def test_a_registered_body_is_a_choice_everywhere_and_its_settings_are_its_own(p
     with pytest.raises(ValueError, match="radius: 0.3 is a sphere setting; the point has none"):
         DroneConfig(model="point", radius=0.3)
     with pytest.raises(ValueError, match="point: settings of the point, but model is sphere"):
-        DroneConfig(point={"radius": 0.1})
+        DroneConfig(model="sphere", point={"radius": 0.1})
+    assert DroneConfig(point={"radius": 0.1}).model == "point"  # the body whose settings it gives
 
 
 def test_a_third_body_flies_through_passnav_eval(point_body, tmp_path, monkeypatch):
@@ -98,7 +99,8 @@ def test_a_third_body_flies_through_passnav_eval(point_body, tmp_path, monkeypat
                                  "--sets", "1", "--episodes", "2", "--workers", "1",
                                  "--out", str(tmp_path / "e")])
     assert r.exit_code == 0, r.output
-    assert "point (trained on the sphere: zero-shot)" in " ".join(r.output.split())
+    # no --policy and no shipped pilot of its own: the default body's pilot, zero-shot
+    assert "point (trained on the quadrotor: zero-shot)" in " ".join(r.output.split())
     report = json.loads((tmp_path / "e.json").read_text())
     assert report["meta"]["drone_model"] == "point"
     assert report["meta"]["drone"] == {"forward_speed": 0.4, "max_lateral_speed": 0.6,
@@ -122,7 +124,7 @@ def test_the_env_flies_the_body_it_is_given(point_body):
 def test_eval_gust_runs_on_the_quadrotor_and_its_json_records_speed_and_body(tmp_path,
                                                                             monkeypatch):
     monkeypatch.chdir(ROOT)
-    pilot = ROOT / "policies" / "dagger_quad_s2024" / "policy.pt"
+    pilot = ROOT / "policies" / "dagger_quad1224_s2024" / "policy.pt"
     r = CliRunner().invoke(app, ["eval", "--drone", "quadrotor", "--gust", "8", "--policy",
                                  str(pilot), "--levels", "levels/main", "--sets", "1",
                                  "--episodes", "2", "--workers", "1", "--out",

@@ -68,7 +68,8 @@ def test_curriculum_alone_is_the_pilot_recipe_and_no_flag_is_the_paper(monkeypat
     for args in (["--curriculum"], []):
         result = runner.invoke(app, ["train", *args, "--out", str(tmp_path / "r")])
         assert result.exit_code == 0, result.output
-    assert seen[0] == resolve_config("dagger_pilot")  # the shipped pilot's recipe, whole
+    assert seen[0] == resolve_config("dagger_quad")  # the shipped pilot's recipe, whole
+    assert seen[0].env.drone.model == "quadrotor"  # on the default body
     assert seen[0].algo == "dagger" and seen[0].curriculum.kind == "random"
     assert seen[0].run.total_timesteps == 80_000
     assert seen[1] == resolve_config("paper")  # Table 1 stays the plain default

@@ -77,14 +77,15 @@ def test_eval_step_limit_option(tmp_path, monkeypatch):
 
 
 def test_eval_flight_option(tmp_path, monkeypatch):
-    """The shipped pilot (trained in the 240 Hz Euler flight) flies it by default; --flight
-    current flies today's 40 Hz exact-gain physics instead, recorded in the report."""
+    """The sphere's shipped pilot (trained in the 240 Hz Euler flight) flies it by default;
+    --flight current flies today's 40 Hz exact-gain physics instead, recorded in the report."""
     one_line_error(passnav("eval", "--flight", "fast", "--sets", "1", "--episodes", "1"),
                    "--flight", "fast")
     drones = {}
     monkeypatch.chdir(ROOT)
     for flight in ("trained", "current"):  # in this process (the error above: a user's)
-        r = CliRunner().invoke(app, ["eval", "--flight", flight, "--levels", "levels/main",
+        r = CliRunner().invoke(app, ["eval", "--flight", flight, "--drone", "sphere",
+                                     "--levels", "levels/main",
                                      "--sets", "1", "--episodes", "1", "--workers", "1",
                                      "--out", str(tmp_path / flight)])
         assert r.exit_code == 0, r.output

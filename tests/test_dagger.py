@@ -272,7 +272,7 @@ def test_bad_dagger_settings_fail_in_one_line(tmp_path):
 def test_teacher_settings_steer_as_documented():
     cfg = TeacherConfig()
     assert cfg.closing_time == 1.5 and cfg.lookahead == "next"
-    env = PassageNavEnv(level=LEVELS / "main")
+    env = PassageNavEnv(level=LEVELS / "main", drone={"model": "sphere"})
     env.reset(seed=1)
     soft, hard = ScriptedTeacher(), ScriptedTeacher({"closing_time": 0.5})
     err = env.unwrapped.level.walls[0].passage.y - env.unwrapped.drone_position[1]
@@ -314,11 +314,12 @@ def test_the_angle_gain_steers_by_the_bearing_far_away_and_by_the_offset_near(mi
 
 
 def test_eval_wind_and_tilt_reach_the_env_and_bad_values_fail_in_one_line(tmp_path):
-    from passnav.cli import DEFAULT_POLICY, disturbance_overrides
+    from passnav.cli import disturbance_overrides
+    from passnav.cli.common import body_pilot
     from passnav.evaluation.evaluate import check_policy_matches
 
     assert disturbance_overrides(0.0, 0.0) == {}
-    env = check_policy_matches(str(DEFAULT_POLICY), disturbance_overrides(1.0, 0.1))
+    env = check_policy_matches(str(body_pilot("sphere")), disturbance_overrides(1.0, 0.1))
     assert env["disturbances"]["wind_accel"] == 1.0
     assert env["disturbances"]["camera_tilt_gain"] == 0.1
     # one wind model replaces the other the policy's env may have had
@@ -330,7 +331,8 @@ def test_eval_wind_and_tilt_reach_the_env_and_bad_values_fail_in_one_line(tmp_pa
     assert r.returncode == 2 and "Traceback" not in r.stderr
     assert r.stderr.strip().splitlines()[-1] == "error: --wind must be >= 0, got -1.0"
     r = passnav("eval", "--levels", LEVELS / "main", "--sets", "1", "--episodes", "1",
-                "--workers", "1", "--wind", "1.0", "--tilt", "0.1", "--out", tmp_path / "ev")
+                "--workers", "1", "--wind", "1.0", "--tilt", "0.1", "--drone", "sphere",
+                "--out", tmp_path / "ev")
     assert r.returncode == 0, r.stderr[-800:]
     meta = __import__("json").loads((tmp_path / "ev.json").read_text())["meta"]
     assert meta["wind"] == 1.0 and meta["tilt"] == 0.1

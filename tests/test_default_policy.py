@@ -1,6 +1,7 @@
 """The default policy of demo, eval, robustness / noise-test and export is the shipped pilot of
-the `pilot` recipe (the DAgger preset `passnav train --curriculum` runs), and it flies
-levels/main."""
+the default body (the quadrotor): the `dagger_quad` recipe (what `passnav train --curriculum`
+runs) of the seed the seed rule picks, trained on today's default body; it flies
+levels/main. The sphere flies its own shipped pilot, the `dagger_pilot` recipe's."""
 
 from __future__ import annotations
 
@@ -8,18 +9,43 @@ import pytest
 from helpers import ROOT, reproduce_first_set
 
 from passnav.cli import DEFAULT_POLICY, PAPER_POLICY
+from passnav.cli.common import body_pilot, shipped_policy
+from passnav.envs.config import EnvConfig
 from passnav.rl.checkpoint import policy_config
-from passnav.training.config import TrainConfig, resolve_config
+from passnav.training.config import TrainConfig, resolve_config, resolve_run
+from passnav.training.selection import pick_run
 
 #: A floor for the default pilot on levels/main on a small budget, against regressions: the
-#: DAgger pilot flies every one of main's 1,000 committed episodes (10 x 100), so the first
-#: 100 must reach the issue's 0.99 (docs/results.md, "A camera pilot taught by a privileged
-#: teacher").
+#: default pilot flies every one of main's 300 committed episodes (3 x 100), so the first
+#: 100 must reach the issue's 0.99 (docs/results.md, "The quadrotor pilot on the faithful
+#: body").
 MAIN_BAR = 0.99
+#: The sphere's shipped pilot (the default until 2026-12-25).
+SPHERE_POLICY = shipped_policy("dagger_s2025")
 
 
-def test_the_default_policy_is_a_pilot_of_the_shipped_recipe():
-    raw = policy_config(DEFAULT_POLICY)
+def test_the_default_policy_is_the_default_bodys_recipe_of_the_picked_seed():
+    seed, _, _ = pick_run(sorted((ROOT / "docs/data/quadrotor_faithful/confirm").glob("s[0-9]*")))
+    assert DEFAULT_POLICY.parent.name == f"dagger_quad_s{seed}"
+    saved = TrainConfig.model_validate(policy_config(DEFAULT_POLICY))
+    want = resolve_run(None, None, {"curriculum.kind": "random", "run.seed": seed})
+    assert saved.model_dump(exclude={"offpolicy"}) == want.model_dump(exclude={"offpolicy"})
+    # trained on today's default body, as it is
+    assert saved.env.drone.model == "quadrotor"
+    assert policy_config(DEFAULT_POLICY)["env"]["drone"] == EnvConfig().drone.model_dump()
+    # the checkout's policies/ folder holds the same file as the package data
+    assert (ROOT / "policies" / DEFAULT_POLICY.parent.name / "policy.pt").resolve() \
+        == DEFAULT_POLICY.resolve()
+
+
+def test_each_body_flies_its_own_shipped_pilot():
+    assert body_pilot(None) == body_pilot("quadrotor") == DEFAULT_POLICY
+    assert body_pilot("sphere") == SPHERE_POLICY
+    assert policy_config(SPHERE_POLICY)["env"]["drone"].get("model", "sphere") == "sphere"
+
+
+def test_the_sphere_policy_is_a_pilot_of_the_sphere_recipe():
+    raw = policy_config(SPHERE_POLICY)
     # trained before 2026-12-15, in the 240 Hz flight (no drone.response): evaluated in it
     assert raw["env"]["drone"]["physics_hz"] == 240 and "response" not in raw["env"]["drone"]
     saved = TrainConfig.model_validate(raw)
@@ -27,10 +53,9 @@ def test_the_default_policy_is_a_pilot_of_the_shipped_recipe():
                                               "env.drone.physics_hz": 240})
     # the off-policy baselines' settings (unused by DAgger) have changed since it was trained
     assert saved.model_dump(exclude={"offpolicy"}) == want.model_dump(exclude={"offpolicy"})
-    assert DEFAULT_POLICY.parent.name.endswith(f"_s{saved.run.seed}")
-    # the checkout's policies/ folder holds the same file as the package data
-    assert (ROOT / "policies" / DEFAULT_POLICY.parent.name / "policy.pt").resolve() \
-        == DEFAULT_POLICY.resolve()
+    assert SPHERE_POLICY.parent.name.endswith(f"_s{saved.run.seed}")
+    assert (ROOT / "policies" / SPHERE_POLICY.parent.name / "policy.pt").resolve() \
+        == SPHERE_POLICY.resolve()
 
 
 def test_the_paper_preset_pilot_is_still_shipped_and_is_table_1():
@@ -44,9 +69,11 @@ def test_the_default_policy_flies_main_on_a_small_budget():
     the cross-machine claim (helpers.CROSS_MACHINE_RATE: it was made on another CPU), and at
     least MAIN_BAR."""
     got = reproduce_first_set(DEFAULT_POLICY, ROOT / "policies" / DEFAULT_POLICY.parent.name
-                              / "eval_10x100.json",
-                              "levels/main")
+                              / "eval_3x100.json", "levels/main")
     assert got["success"] >= MAIN_BAR
+    sphere = reproduce_first_set(SPHERE_POLICY, ROOT / "policies" / SPHERE_POLICY.parent.name
+                                 / "eval_10x100.json", "levels/main")
+    assert sphere["success"] >= MAIN_BAR
 
 
 @pytest.mark.slow

@@ -12,7 +12,7 @@ from passnav.training.corridors import split_validation
 
 def test_bare_curriculum_preset_pilot_and_algo_dagger_are_one_run():
     bare = resolve_run(None, None, {"curriculum.kind": "random"})  # --curriculum (alone)
-    pilot = resolve_run("dagger_pilot", None, {})
+    pilot = resolve_run("dagger_quad", None, {})  # the default body's recipe
     dagger = resolve_run(None, None, {"algo": "dagger"})
     assert bare.model_dump() == pilot.model_dump() == dagger.model_dump()
     assert pilot.algo == "dagger" and pilot.curriculum.kind == "random"
@@ -21,15 +21,16 @@ def test_bare_curriculum_preset_pilot_and_algo_dagger_are_one_run():
 
 def test_a_named_body_picks_its_own_dagger_recipe():
     """--curriculum --drone quadrotor is the dagger_quad preset (no camera-tilt stand-in on a
-    body whose camera tilts with it), --drone sphere the sphere's dagger_pilot."""
+    body whose camera tilts with it; gusts of air in m/s for the legacy push), --drone sphere
+    the sphere's dagger_pilot."""
     quad = resolve_run(None, None, {"curriculum.kind": "random", "env.drone.model": "quadrotor"})
     assert quad.model_dump() == resolve_config("dagger_quad").model_dump()
     assert quad.env.drone.model == "quadrotor" and quad.dagger.tilt_max == 0.0
     sphere = resolve_run(None, None, {"algo": "dagger", "env.drone.model": "sphere"})
     assert sphere.model_dump() == resolve_config("dagger_pilot").model_dump()
-    # the two recipes differ in the body and the tilt stand-in only
+    # the two recipes differ in the body, the tilt stand-in and the wind only
     a, b = quad.model_dump(), sphere.model_dump()
-    assert a["dagger"] == {**b["dagger"], "tilt_max": 0.0}
+    assert a["dagger"] == {**b["dagger"], "tilt_max": 0.0, "wind_max": 0.0, "gust_max": 8.0}
     assert {k: v for k, v in a.items() if k not in ("env", "dagger")} \
         == {k: v for k, v in b.items() if k not in ("env", "dagger")}
     # PPO presets keep the body they are given
@@ -39,7 +40,7 @@ def test_a_named_body_picks_its_own_dagger_recipe():
 
 def test_algo_dagger_on_given_levels_is_the_pilot_recipe_there():
     cfg = resolve_run(None, None, {"algo": "dagger", "levels": ["levels/gen1"]})
-    pilot = resolve_config("dagger_pilot")
+    pilot = resolve_config("dagger_quad")  # the default body's recipe
     assert cfg.curriculum.kind == "none" and cfg.levels == ["levels/gen1"]
     assert cfg.dagger == pilot.dagger and cfg.env == pilot.env
     assert cfg.settings == pilot.settings and "ppo" not in cfg.model_dump()  # its own only

@@ -46,7 +46,10 @@ def test_spaces_and_observation_format(main_env):
     # the body's state is in info (for a user's controller, plot or reward), never in obs
     assert set(info) >= {"passages_passed", "distance_to_passage", "position", "velocity",
                          "attitude"}
-    assert "rotor_commands" not in info  # the sphere has no rotors
+    assert "rotor_commands" in info  # the default body, the quadrotor, reports its rotors
+    sphere = PassageNavEnv(level=LEVELS / "main", drone={"model": "sphere"})
+    assert "rotor_commands" not in sphere.reset(seed=1)[1]  # the sphere has none
+    sphere.close()
 
 
 @pytest.mark.parametrize("stack", [1, 2, 5])
@@ -79,7 +82,7 @@ def test_a_blind_teacher_flight_is_the_rendered_flight():
 
     teacher = ScriptedTeacher({"closing_time": 1.5, "lookahead": "blend"})
     cfg = {"disturbances": {"wind_accel": 1.0, "camera_tilt_gain": 0.1},
-           "noise": {"strength": 0.15}}
+           "noise": {"strength": 0.15}, "drone": {"model": "sphere"}}
     flights, frames = {}, {}
     for blind in (True, False):
         env = PassageNavEnv(level=LEVELS / "gen2", config=cfg)
@@ -141,7 +144,7 @@ def test_a_contact_shorter_than_one_action_is_a_collision(tmp_path):
     lvl = write_level(layout(GeneratorConfig(walls=1, wall_thickness=0.05, lateral_offset=(0.8, 0.8),
                                              vertical_offset=(0, 0))), tmp_path / "graze",
                       with_map=False)
-    env = PassageNavEnv(level=lvl, randomize_start=False)
+    env = PassageNavEnv(level=lvl, randomize_start=False, drone={"model": "sphere"})
     env.reset(seed=0)
     for t in range(60):  # straight for 13 actions, then full speed into the passage
         _, _, term, trunc, info = env.step(np.array([0.0 if t < 13 else 1.0, 0.0]))
@@ -156,7 +159,7 @@ def test_flight_stops_at_the_first_contact_substep():
     """World.fly checks contacts after every physics step and stops there, mid-action."""
     from passnav.sim.checks import solid_point
 
-    env = PassageNavEnv(level=LEVELS / "main", randomize_start=False)
+    env = PassageNavEnv(level=LEVELS / "main", randomize_start=False, drone={"model": "sphere"})
     env.reset(seed=0)
     world, cfg = env.world, env.config.drone
     w = env.level.walls[0]
@@ -174,7 +177,8 @@ def test_flight_stops_at_the_first_contact_substep():
 def test_passage_is_visible_where_the_level_puts_it():
     """Project the first passage into the image: its interior must contrast with the ring of
     wall around it (the next wall, of the other shade band, shows through)."""
-    env = PassageNavEnv(level=LEVELS / "main", frame_stack=1, randomize_start=False)
+    env = PassageNavEnv(level=LEVELS / "main", frame_stack=1, randomize_start=False,
+                        drone={"model": "sphere"})  # the sphere's camera: no tilt
     for i in range(6):
         obs, _ = env.reset(seed=0, options={"level": i})
         lvl, pos = env.level, env.drone_position
@@ -248,7 +252,8 @@ def test_bad_input():
 
 
 def test_dynamics_have_inertia():
-    env = PassageNavEnv(level=EXAMPLES / "hand_written", randomize_start=False)
+    env = PassageNavEnv(level=EXAMPLES / "hand_written", randomize_start=False,
+                        drone={"model": "sphere"})  # the quadrotor's: tests/test_quadrotor.py
     env.reset(seed=0)
     env.step(np.array([1.0, 0.0]))
     vy = env.world.velocity[1]
@@ -261,8 +266,11 @@ def test_dynamics_have_inertia():
 
 
 def test_wind_and_camera_tilt_disturb():
+    sphere = {"model": "sphere"}  # the tilt stand-in is the sphere's
+
     def final_y(**kw):
-        env = PassageNavEnv(level=EXAMPLES / "hand_written", randomize_start=False, **kw)
+        env = PassageNavEnv(level=EXAMPLES / "hand_written", randomize_start=False,
+                            drone=sphere, **kw)
         obs, _ = env.reset(seed=4)
         for _ in range(8):
             obs, *_ = env.step(np.zeros(2))
@@ -274,7 +282,7 @@ def test_wind_and_camera_tilt_disturb():
     windy, _ = final_y(disturbances={"wind_accel": 2.0, "gust_probability": 1.0})
     assert abs(calm) < 1e-6 and abs(windy) > 0.01
     env = PassageNavEnv(level=EXAMPLES / "hand_written", randomize_start=False,
-                        disturbances={"camera_tilt_gain": 0.2})
+                        disturbances={"camera_tilt_gain": 0.2}, drone=sphere)
     env.reset(seed=0)
     env.step(np.array([1.0, 0.0]))
     assert env._roll != 0.0
@@ -354,7 +362,7 @@ level = layout(GeneratorConfig(walls=1, shape="sphere", first_wall=3.5125,
                                passage_size=(1.8147, 1.8147), lateral_offset=(0.3, 0.3),
                                vertical_offset=(-0.57, -0.57), seed=1), name="face")
 write_level(level, sys.argv[1], with_map=False)
-env = PassageNavEnv(level=sys.argv[1])
+env = PassageNavEnv(level=sys.argv[1], drone={"model": "sphere"})
 env.reset(seed=0)
 w, p = env.level.walls[0], env.level.walls[0].passage
 x = w.x + w.thickness / 2 - env.world.drone_cfg.radius * 1.05   # the eye on the back face

@@ -25,10 +25,24 @@ def test_2026_12_15_a_sphere_env_without_response_resumes_in_the_old_flight():
     from passnav.sim.drone import LEGACY_FLIGHT
 
     old = m.recorded_env({"env": {"drone": {"max_speed": 2.0}}})
-    assert old["env"]["drone"] == {**LEGACY_FLIGHT, "max_speed": 2.0}
-    today = {"env": {"drone": {"response": "exact"}}}
+    assert old["env"]["drone"] == {**LEGACY_FLIGHT, "max_speed": 2.0, "model": "sphere"}
+    today = {"env": {"drone": {"model": "sphere", "response": "exact"}}}
     assert m.recorded_env(today) == today
     assert m.recorded_env({"algo": "ppo"}) == {"algo": "ppo"}
+
+
+def test_2026_12_25_a_recorded_env_without_a_model_flew_the_sphere():
+    """The quadrotor is the default body since 2026-12-25; every config recorded before
+    named no model when it flew the sphere (and some recorded no drone: at all)."""
+    from passnav.sim.drone import DroneConfig, recorded_flight
+
+    for env in ({}, {"drone": {}}, {"drone": {"forward_speed": 0.4}}):
+        flown = recorded_flight({**env, "frame_stack": 3})["drone"]
+        assert flown["model"] == "sphere"
+        assert DroneConfig.model_validate(flown).model == "sphere"
+    assert DroneConfig.model_validate({"forward_speed": 0.4}).model == "quadrotor"  # not recorded
+    quad = {"drone": {"model": "quadrotor", "quadrotor": {"controller": "simple_flight"}}}
+    assert recorded_flight(quad) == quad
 
 
 def test_2026_12_17_renamed_presets_load_under_their_new_names():

@@ -16,6 +16,7 @@ from test_cli_train_eval import one_line_error
 from typer.testing import CliRunner
 
 from passnav.cli import app
+from passnav.cli.common import shipped_policy
 from passnav.core.errors import PassnavError
 from passnav.envs.passage_nav import PassageNavEnv
 from passnav.levels.model import Appearance, Corridor, Level, Passage, StartRegion, Wall
@@ -26,6 +27,7 @@ from passnav.sim.drone import DroneConfig, command_velocity, with_model
 from passnav.sim.world import World
 
 QUAD = {"drone": {"model": "quadrotor"}}
+SPHERE = {"drone": {"model": "sphere"}}
 
 
 def flight(v_cmd, seconds: float, *, velocity=(0.4, 0.0, 0.0), wind=None, cfg=None):
@@ -281,7 +283,7 @@ def test_a_hard_command_then_release_rolls_one_way_then_the_other_and_settles():
 def test_the_camera_rolls_with_the_body():
     level = PassageNavEnv(str(LEVELS / "main" / "level_000")).levels[0]
     quad = World(DroneConfig(model="quadrotor"), CameraConfig())
-    sphere = World(DroneConfig(), CameraConfig())
+    sphere = World(DroneConfig(model="sphere"), CameraConfig())
     for w in (quad, sphere):
         w.use_level(level)
     pos = np.array([0.5, 0.2, 1.8])
@@ -314,7 +316,7 @@ def test_a_passage_the_sphere_clears_but_the_arms_hit(tmp_path):
     # the env refuses this level for the quadrotor (too narrow, next test): fly the worlds
     level = _narrow_level(tmp_path, 0.04)  # sphere edge at 0.29 < 0.3; rotor rim at 0.315
     outcomes = {}
-    for drone in (DroneConfig(), DroneConfig(model="quadrotor")):
+    for drone in (DroneConfig(model="sphere"), DroneConfig(model="quadrotor")):
         world = World(drone, CameraConfig())
         world.use_level(level)
         world.reset_drone(np.array([0.0, 0.04, 2.0]), np.array([0.4, 0.0, 0.0]))
@@ -335,9 +337,11 @@ def test_a_level_too_narrow_for_the_quadrotor_is_a_clear_error(tmp_path):
                                   passage=Passage(shape="cube", y=0.0, z=2.0, size=0.62),
                                   mesh="meshes/wall_00.obj")])
     level = write_level(env_level, tmp_path / "tight", with_map=False)
-    PassageNavEnv(level).close()  # the sphere fits (0.6 m needed)
+    PassageNavEnv(level, config=SPHERE).close()  # the sphere fits (0.6 m needed)
     with pytest.raises(PassnavError, match=r"walls.0.passage.size: .* too narrow .*quadrotor"):
         PassageNavEnv(level, config=QUAD)
+    with pytest.raises(PassnavError, match=r"walls.0.passage.size: .* too narrow .*quadrotor"):
+        PassageNavEnv(level)  # the default body
 
 
 def test_config_errors_name_the_field_and_value():
@@ -347,7 +351,7 @@ def test_config_errors_name_the_field_and_value():
     with pytest.raises(PassnavError, match=r"quadrotor: settings of the quadrotor, but model "
                        "is sphere"):
         PassageNavEnv(str(LEVELS / "main" / "level_000"),
-                      config={"drone": {"quadrotor": {"mass": 1.2}}})
+                      config={"drone": {"model": "sphere", "quadrotor": {"mass": 1.2}}})
     with pytest.raises(PassnavError, match=r"drone: model: expected one of sphere, quadrotor, got 'hexa'"):
         PassageNavEnv(str(LEVELS / "main" / "level_000"), config={"drone": {"model": "hexa"}})
     with pytest.raises(PassnavError, match=r"camera_tilt_gain: 0.1 is the sphere's stand-in"):
@@ -359,8 +363,12 @@ def test_config_errors_name_the_field_and_value():
 
 
 def test_a_sphere_config_dumps_as_before_and_a_quadrotor_round_trips():
-    sphere = DroneConfig().model_dump()
-    assert "model" not in sphere and "quadrotor" not in sphere  # recorded configs unchanged
+    sphere = DroneConfig(model="sphere").model_dump()
+    assert list(sphere)[:2] == ["model", "radius"] and "quadrotor" not in sphere
+    # as every sphere config recorded before 2026-12-25, without model: still the sphere
+    old = {k: v for k, v in sphere.items() if k != "model"}
+    assert DroneConfig.model_validate(old) == DroneConfig(model="sphere")
+    assert DroneConfig().model == "quadrotor"  # the default body names none
     quad = DroneConfig(model="quadrotor").model_dump()
     assert "radius" not in quad and quad["quadrotor"]["mass"] == 1.0
     assert DroneConfig.model_validate(quad) == DroneConfig(model="quadrotor")
@@ -385,7 +393,7 @@ def test_the_chase_view_captions_the_bodys_roll_and_pitch():
     """A video of the quadrotor says how tilted the body (and so the camera) is: the chase
     panel's top band is dark with light text on the quadrotor, and is not on the sphere."""
     frames = {}
-    for name, cfg in (("quad", QUAD), ("sphere", {})):
+    for name, cfg in (("quad", QUAD), ("sphere", SPHERE)):
         env = PassageNavEnv(str(LEVELS / "main"), config=cfg, render_mode="rgb_array")
         env.reset(seed=3)
         for a in (1.0, 1.0, -1.0):  # a lateral reversal: the quadrotor rolls
@@ -418,6 +426,7 @@ def test_the_same_seed_flies_the_same_quadrotor_episode():
 def test_eval_flies_a_sphere_pilot_on_the_quadrotor_and_says_so(tmp_path, monkeypatch):
     monkeypatch.chdir(ROOT)
     r = CliRunner().invoke(app, ["eval", "--drone", "quadrotor", "--levels", "levels/main",
+                                 "--policy", str(shipped_policy("dagger_s2025")),
                                  "--sets", "1", "--episodes", "2", "--workers", "1",
                                  "--out", str(tmp_path / "e")])
     assert r.exit_code == 0, r.output

@@ -1,24 +1,25 @@
-"""The quadrotor pilot (issue 35): its studies' committed tables follow byte for byte from
-their committed run folders (the recipe's seeds, the screen, the cross table), the shipped
-quadrotor pilot is the dagger_quad recipe of the seed the seed rule picks, and it flies
-levels/main on the quadrotor as its card says."""
+"""The quadrotor pilot of the 2026-12-24 body (issue 35): its studies' committed tables follow
+byte for byte from their committed run folders (the recipe's seeds, the screen, the cross
+table), the shipped pilot (policies/dagger_quad1224_sNNNN, named dagger_quad_sNNNN until
+2026-12-25) is the dagger_quad recipe of its day of the seed the seed rule picks, and it
+flies levels/main on that body as its card says. The default pilot on today's body:
+tests/test_default_policy.py."""
 
 from __future__ import annotations
 
 import shutil
 
 import pytest
-from helpers import ROOT, reproduce_first_set
+from helpers import QUAD_1224_RECIPE, ROOT, recorded_run_config, reproduce_first_set
 from typer.testing import CliRunner
 
 from passnav.cli import DEFAULT_POLICY, app
-from passnav.rl.checkpoint import policy_config
 from passnav.studies.tables import load_report
-from passnav.training.config import TrainConfig, resolve_config
+from passnav.training.config import resolve_config
 from passnav.training.selection import pick_run
 
 STUDIES = ["pilot", "screen", "screen2", "screen3", "teacher", "sphere_pilot"]
-QUAD_PILOT = "policies/dagger_quad_s{seed}"
+QUAD_PILOT = "policies/dagger_quad1224_s{seed}"
 
 
 @pytest.fixture(autouse=True)
@@ -52,15 +53,16 @@ def shipped_quad_pilot():
     return ROOT / QUAD_PILOT.format(seed=seed)
 
 
-def test_the_shipped_quadrotor_pilot_is_the_recipe_of_the_picked_seed():
+def test_the_shipped_quadrotor_pilot_is_the_recipe_of_its_day_of_the_picked_seed():
     folder = shipped_quad_pilot()
-    saved = TrainConfig.model_validate(policy_config(folder / "policy.pt"))
-    want = resolve_config("dagger_quad", overrides={"run.seed": saved.run.seed})
+    saved = recorded_run_config(folder / "policy.pt")
+    want = resolve_config("dagger_quad", overrides={"run.seed": saved.run.seed,
+                                                    **QUAD_1224_RECIPE})
     assert saved.env.drone.model == "quadrotor"
     assert saved.model_dump(exclude={"offpolicy"}) == want.model_dump(exclude={"offpolicy"})
     assert folder.name.endswith(f"_s{saved.run.seed}")
     assert (folder / "README.md").is_file()
-    assert DEFAULT_POLICY.parent.name.startswith("dagger_s")  # the sphere stays the default
+    assert DEFAULT_POLICY.parent.name != folder.name  # today's body has its own pilot
 
 
 @pytest.mark.slow

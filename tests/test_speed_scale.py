@@ -94,7 +94,8 @@ def test_gusts_come_as_often_per_second_at_any_k():
 
 
 def test_an_episode_at_k_2_has_the_k_1_step_limit_and_flies_twice_as_fast():
-    envs = {k: PassageNavEnv(str(LEVELS / "main"), config={"drone": {"speed_scale": k}})
+    envs = {k: PassageNavEnv(str(LEVELS / "main"),
+                             config={"drone": {"model": "sphere", "speed_scale": k}})
             for k in (1.0, 2.0)}
     for env in envs.values():
         env.reset(seed=5)
@@ -159,30 +160,31 @@ def test_a_failure_is_the_dynamics_only_where_k_1_flies_it():
     assert cause({**bad, "saturated": True, "tilted": True}, ok) == "tilt limit"
 
 
-def test_the_shipped_k2_pilot_is_the_cli_recipe_of_the_picked_seed():
-    """policies/dagger_quad_k2_sNNNN: the seed the rule picks on the runs' own validation
-    corridors, trained as `passnav train --curriculum --drone quadrotor --speed 2` trains."""
-    from helpers import ROOT
+def test_the_2026_12_24_k2_pilot_is_the_cli_recipe_of_its_day_and_the_picked_seed():
+    """policies/dagger_quad1224_k2_sNNNN: the seed the rule picks on the runs' own validation
+    corridors, trained as `passnav train --curriculum --drone quadrotor --speed 2` trained on
+    2026-12-24 (today's preset with that day's wind and body)."""
+    from helpers import QUAD_1224_RECIPE, ROOT, recorded_run_config
 
-    from passnav.rl.checkpoint import policy_config
-    from passnav.training.config import TrainConfig, resolve_run
+    from passnav.training.config import resolve_run
     from passnav.training.selection import pick_run
 
     seed, _, _ = pick_run(sorted((ROOT / "docs/data/speed_scale/pilot_k2").glob("s[0-9]*")))
-    folder = ROOT / f"policies/dagger_quad_k2_s{seed}"
-    saved = TrainConfig.model_validate(policy_config(folder / "policy.pt"))
+    folder = ROOT / f"policies/dagger_quad1224_k2_s{seed}"
+    saved = recorded_run_config(folder / "policy.pt")
     cli = resolve_run(None, None, {"curriculum.kind": "random", "env.drone.model": "quadrotor",
-                                   "env.drone.speed_scale": 2.0, "run.seed": seed})
+                                   "env.drone.speed_scale": 2.0, "run.seed": seed,
+                                   **QUAD_1224_RECIPE})
     assert saved.env.drone.speed_scale == 2.0 and saved.env.drone.model == "quadrotor"
     assert saved.model_dump(exclude={"offpolicy"}) == cli.model_dump(exclude={"offpolicy"})
     assert (folder / "README.md").is_file()
 
 
 @pytest.mark.slow
-def test_the_shipped_k2_pilot_flies_main_at_k_2_as_its_card_says():
+def test_the_2026_12_24_k2_pilot_flies_main_at_k_2_as_its_card_says():
     from helpers import ROOT, reproduce_first_set
 
-    folder = next((ROOT / "policies").glob("dagger_quad_k2_s*"))
+    folder = next((ROOT / "policies").glob("dagger_quad1224_k2_s*"))
     got = reproduce_first_set(folder.relative_to(ROOT) / "policy.pt",
                               folder.relative_to(ROOT) / "eval_3x100.json", "levels/main")
     assert got["success"] >= 0.99

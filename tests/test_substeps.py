@@ -25,7 +25,7 @@ TOLERANCE_M = 0.01
 
 
 def test_default_is_40_hz_exact_gain():
-    cfg = DroneConfig()
+    cfg = DroneConfig(model="sphere")
     assert (cfg.physics_hz, cfg.substeps, cfg.response) == (40, 20, "exact")
     # the exact gain decays an unclipped error by exp(-dt / tau) a sub-step, at any rate
     for hz in (10, 40, 240):
@@ -38,7 +38,8 @@ def test_default_is_40_hz_exact_gain():
 
 def _open_loop(drone: dict, seed: int) -> np.ndarray:
     """100 random actions (full-swing steps held 1-4 actions), with a gust on every sub-step."""
-    return open_loop_flight(DroneConfig(**drone), seed, 100, np.array([0.0, 0.3, -0.2]))
+    return open_loop_flight(DroneConfig(model="sphere", **drone), seed, 100,
+                            np.array([0.0, 0.3, -0.2]))
 
 
 @pytest.mark.parametrize("seed", [0, 7])
@@ -67,7 +68,7 @@ def test_no_wall_is_jumped(tmp_path, thickness, shape):
     triangle mesh touches nothing), the default 0.3 m and a 1 m slab thicker than the drone
     are hit at every sub-step phase, at the drone's top speed and with a gust."""
     level = _thin_level(tmp_path, thickness, shape)
-    env = PassageNavEnv(level=level, randomize_start=False)
+    env = PassageNavEnv(level=level, randomize_start=False, drone={"model": "sphere"})
     env.reset(seed=0)
     world, cfg = env.world, env.config.drone
     wall = level.walls[0]

@@ -109,7 +109,9 @@ def test_demo_from_the_wheel(installed):
     print(r.stdout[-2000:], r.stderr[-1000:])
     assert (out / "demo.gif").stat().st_size > 0
     assert (out / "levels" / "level_000" / "map.png").is_file()
-    assert "all 63 levels valid" in r.stdout and "shipped policy dagger_s2025: 1 set of 5" in r.stdout
+    assert "all 63 levels valid" in r.stdout
+    assert "shipped policy dagger_quad_s2024: 1 set of 5" in r.stdout
+    assert "body: quadrotor" in r.stdout  # the default body, said
     sets = sorted(p.name.split("-")[0] for p in (installed["cache"] / "levels").iterdir())
     assert sets == ["gen1", "gen2", "main"], sets  # generated once, no temp dirs left behind
     assert not (work / "levels").exists()  # the cache, not the working directory

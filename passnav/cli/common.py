@@ -22,7 +22,8 @@ from rich.table import Table
 from rich.text import Text
 from typer.core import TyperCommand
 
-from passnav.sim.bodies import body_names
+from passnav.sim.bodies import body_class, body_names
+from passnav.sim.bodies.base import DEFAULT_BODY
 
 app = typer.Typer(
     add_completion=False,
@@ -124,11 +125,13 @@ def level_table(levels, title: str) -> Table:
     return table
 
 
-#: The default pilot of demo, eval, robustness / noise-test and export: the `pilot` preset's
-#: (DAgger) pilot of the seed with the median result of its 3 (docs/results.md, "A camera
-#: pilot taught by a privileged teacher"). The paper preset's pilot ships beside it; the
-#: earlier PPO pilot (plr_reward1_s2024) stays in the package too.
-DEFAULT_POLICY_NAME = "dagger_s2025"
+#: The default pilot of demo, eval, robustness / noise-test and export: the default body's
+#: (the quadrotor's) shipped pilot, the `dagger_quad` preset's seed picked by the seed rule
+#: (docs/results.md, "The quadrotor pilot on the faithful body"). Each body flies its own
+#: shipped pilot (:attr:`passnav.sim.bodies.Body.shipped_pilot`: the sphere's is the
+#: `dagger_pilot` preset's dagger_s2025) unless --policy says otherwise. The paper preset's
+#: pilot ships beside them; the earlier PPO pilot (plr_reward1_s2024) stays in the package.
+DEFAULT_POLICY_NAME = body_class(DEFAULT_BODY).shipped_pilot
 PAPER_POLICY_NAME = "paper_s2024"
 
 
@@ -137,10 +140,24 @@ def shipped_policy(name: str = DEFAULT_POLICY_NAME) -> Path:
     return Path(str(resources.files("passnav") / "data" / "policies" / name / "policy.pt"))
 
 
+def body_pilot(drone: str | None) -> Path:
+    """The shipped pilot of the body ``drone`` (None: the default body; a body that ships
+    none: the default body's), for a command given no --policy."""
+    if drone is None:
+        return DEFAULT_POLICY
+    try:
+        name = body_class(drone).shipped_pilot
+    except ValueError as err:
+        fail(f"--drone: {err}")
+    return shipped_policy(name) if name else DEFAULT_POLICY
+
+
 DEFAULT_POLICY = shipped_policy()
 PAPER_POLICY = shipped_policy(PAPER_POLICY_NAME)
-POLICY_HELP = (f"Checkpoint or policy file (default: the shipped {DEFAULT_POLICY_NAME} pilot, "
-               f"the pilot preset's; the paper preset's: policies/{PAPER_POLICY_NAME}).")
+POLICY_HELP = ("Checkpoint or policy file (default: the body's shipped pilot, "
+               f"{DEFAULT_POLICY_NAME} on the default {DEFAULT_BODY}, "
+               f"{body_class('sphere').shipped_pilot} with --drone sphere; the paper "
+               f"preset's: policies/{PAPER_POLICY_NAME}).")
 #: The shipped level sets: the checkout's levels/NAME, else generated into the user cache on
 #: first use (passnav.levels.shipped).
 SHIPPED_SETS = ("levels/main", "levels/gen1", "levels/gen2")
@@ -154,4 +171,5 @@ SPEED_HELP = ("Speed scale K: speeds times K, each action 0.5/K s (the same path
               "action, K^2 the accelerations). Default: the policy's own (1).")
 DRONE_HELP = ("The body, one of the registered bodies (passnav.sim.bodies: "
               f"{', '.join(body_names())}); the quadrotor's camera tilts with it. "
-              "Default: the one the policy trained on.")
+              "Default: the policy's own body; without --policy, the "
+              f"{DEFAULT_BODY}. Each body flies its own shipped pilot.")

@@ -20,6 +20,7 @@ from passnav.cli.common import (
     TILT_HELP,
     WIND_HELP,
     app,
+    body_pilot,
     console,
     ensure_levels,
     err_console,
@@ -43,7 +44,7 @@ from passnav.cli.tables import (
 def eval_cmd(
     levels: list[Path] = typer.Option([Path(p) for p in SHIPPED_SETS], metavar="PATH",
                                       help="Level dir or set (repeatable)."),
-    policy: list[Path] = typer.Option([DEFAULT_POLICY], metavar="PATH", show_default=False,
+    policy: list[Path] = typer.Option([], metavar="PATH", show_default=False,
                                       help=POLICY_HELP + " Repeat it for an ensemble: the "
                                       "mean of the pilots' actions."),
     sets: int = typer.Option(10, min=1, help="Sets of episodes (paper: 25)."),
@@ -100,7 +101,7 @@ def eval_cmd(
     flight, precision = flight.value, precision.value
     overrides = env_overrides(noise, wind, tilt, max_steps, flight, drone, speed, gust)
     if teacher:  # it reads the simulator's state: no frames, no sampling
-        if policy != [DEFAULT_POLICY] or stochastic or video:
+        if policy or stochastic or video:
             fail("--teacher flies alone: give no --policy, --stochastic or --video")
         from passnav.training.config import resolve_config
 
@@ -108,6 +109,7 @@ def eval_cmd(
             "dagger_pilot").dagger.teacher.model_dump())
         env = overrides  # the default env: the teacher trained on nothing
     else:
+        policy = policy or [body_pilot(drone)]
         spec = PolicySpec(checkpoint=str(policy[0]), precision=precision,
                           members=tuple(map(str, policy[1:])))
         env = check_policy_matches(spec.checkpoint, overrides)
@@ -159,7 +161,7 @@ def robustness(
     noise: list[float] = typer.Option([0.05, 0.10, 0.15], metavar="S",
                                       help="Noise strength in [0, 1] (repeatable)."),
     levels: Path = typer.Option(Path("levels/main"), help="Level dir or set."),
-    policy: Path = typer.Option(DEFAULT_POLICY, help=POLICY_HELP, show_default=False),
+    policy: Optional[Path] = typer.Option(None, help=POLICY_HELP, show_default=False),
     sets: int = typer.Option(10, min=1, help="Sets of episodes (paper: 10)."),
     episodes: int = typer.Option(100, min=1, help="Episodes per set (paper: 100)."),
     seed: int = typer.Option(0, help="Seed of episode k is seed + k."),
@@ -189,6 +191,7 @@ def robustness(
     bad = [s for s in noise if not 0.0 <= s <= 1.0]
     if bad:
         fail(f"--noise must be within [0, 1], got {bad[0]}")
+    policy = policy or body_pilot(drone)
     env = check_policy_matches(str(policy), env_overrides(
         wind=wind, tilt=tilt, drone=drone, speed=speed, gust=gust))
     body = body_note(str(policy), env)
@@ -299,9 +302,11 @@ def demo(
         fmt,
     )
 
-    # the env flown: the shipped pilot's own (its body, its K) unless --drone/--speed say
+    # the pilot: the body's own shipped one; the env flown: that pilot's (its body, its K)
+    # unless --speed says
+    pilot = body_pilot(drone)
     asked = env_overrides(drone=drone, speed=speed, gust=gust)
-    env = check_policy_matches(str(DEFAULT_POLICY), asked) if DEFAULT_POLICY.is_file() else asked
+    env = check_policy_matches(str(pilot), asked) if pilot.is_file() else asked
     size = {}  # the levels are checked for the body flown (the quadrotor is wider)
     from passnav.sim.drone import DroneConfig
 
@@ -315,17 +320,18 @@ def demo(
         fail(f"{len(bad)} of {len(dirs)} levels failed validation", code=1)
     console.print(styled((f"all {len(dirs)} levels valid", "green"), " (generated + shipped "
                   f"main/gen1/gen2); map: {levels[0].root / 'map.png'}"))
-    if not DEFAULT_POLICY.is_file():
-        console.print(f"no shipped policy at {DEFAULT_POLICY}; train one with `passnav train`")
+    if not pilot.is_file():
+        console.print(f"no shipped policy at {pilot}; train one with `passnav train`")
         return
     from passnav.evaluation.policies import PolicySpec
     from passnav.evaluation.video import record_video
 
-    spec = PolicySpec(checkpoint=str(DEFAULT_POLICY))
-    body = body_note(str(DEFAULT_POLICY), env)
+    spec = PolicySpec(checkpoint=str(pilot))
+    body = body_note(str(pilot), env)
+    console.print(f"body: {body['label']} · pilot: the shipped {pilot.parent.name}")
     from rich.table import Table
 
-    table = Table(title=f"shipped policy {DEFAULT_POLICY.parent.name}: 1 set of {episodes} "
+    table = Table(title=f"shipped policy {pilot.parent.name}: 1 set of {episodes} "
                   "episodes" + (f" · {body['note']}" if body["note"] else ""))
     for col in ("levels", "avg length", "success", "collision"):
         table.add_column(col)

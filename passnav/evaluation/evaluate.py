@@ -35,6 +35,7 @@ from passnav.evaluation.policies import (
 from passnav.levels.model import discover_levels
 from passnav.rl.episodes import Episode, episode_stats, evaluate_policy
 from passnav.sim.drone import DroneConfig, body_settings_keys, recorded_flight, with_model
+from passnav.sim.drone import drone_model as model_of
 
 #: Fewer episodes than this per worker process run in the calling process instead.
 MIN_EPISODES_PER_WORKER = 25
@@ -293,9 +294,10 @@ def speed_scale(env: dict) -> float:
 
 
 def drone_model(env: dict) -> str:
-    """The body an env config (a dict) flies: ``drone.model``, the sphere if absent (a
-    sphere's config never records its model)."""
-    return str((env.get("drone") or {}).get("model", "sphere"))
+    """The body an env config (a dict) flies: ``drone.model``; if absent, the body whose own
+    settings ``drone:`` gives (a sphere's config recorded before 2026-12-25 never named its
+    model), else the default body (:func:`passnav.sim.drone.drone_model`)."""
+    return str(model_of(dict(env.get("drone") or {})))
 
 
 def fly_on(trained: dict, env_kwargs: dict) -> tuple[dict, dict]:

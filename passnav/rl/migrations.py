@@ -30,6 +30,11 @@ date       converts                                             applied by
            body (``controller: passnav-2026-12-24``: unscaled   ``check_policy_matches``
            gains, hover feed-forward)                           (eval), through
                                                                 ``recorded_flight``
+2026-12-25 a recorded env without ``drone.model`` (or without     ``recorded_flight``, as
+           ``drone:``) flew the sphere (the quadrotor is the     above; ``DroneConfig``
+           default body since); a ``drone:`` that gives the     (:func:`passnav.sim.drone.
+           sphere's flat settings without ``model`` is the      drone_model`)
+           sphere
 ========== ==================================================== ===========================
 
 Not here: the flights themselves (the sphere's of before 2026-12-15,

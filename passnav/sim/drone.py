@@ -2,11 +2,14 @@
 and action period, and the body's own settings.
 
 ``DroneConfig.model`` picks the body from the registry (:func:`passnav.sim.bodies.body_names`:
-``sphere``, the flight of every run made before 2026-12-20, and ``quadrotor``, AirSim's
-generic quad under simple_flight). All take the same action: a velocity command at constant
-forward speed. A body's own settings sit under its key (``drone.quadrotor.*``) or, for the
-sphere, flat in ``drone:`` (``radius``, ``mass``, ``response_time``, ...), as they always
-did; giving one body's settings to another is an error naming the setting.
+``quadrotor``, AirSim's generic quad under simple_flight, the default since 2026-12-25, and
+``sphere``, the flight of every run made before 2026-12-20 and the default until 2026-12-25).
+A ``drone:`` without ``model`` is the quadrotor, unless it gives the sphere's flat settings
+(every sphere config recorded before 2026-12-25: :func:`drone_model`). All take the same
+action: a velocity command at constant forward speed. A body's own settings sit under its
+key (``drone.quadrotor.*``) or, for the sphere, flat in ``drone:`` (``radius``, ``mass``,
+``response_time``, ...), as they always did; giving one body's settings to another is an
+error naming the setting.
 """
 
 from __future__ import annotations
@@ -18,6 +21,7 @@ from pydantic import Field, ValidationError, model_serializer, model_validator
 
 from passnav.core.models import StrictModel, format_validation_error
 from passnav.sim.bodies import BODIES, Body, body_class
+from passnav.sim.bodies.base import DEFAULT_BODY
 from passnav.sim.bodies.sphere import GRAVITY, LEGACY_FLIGHT  # noqa: F401 (re-exported)
 
 #: The drone's own fields, shared by every body (the rest of ``drone:`` is the body's).
@@ -35,14 +39,27 @@ def body_settings_keys() -> set[str]:
     return {k for body in BODIES.values() for k in body.own_keys()}
 
 
+def drone_model(drone: dict) -> str:
+    """The body a ``drone:`` dict flies: its ``model``; without one, the body whose own
+    settings it gives (the sphere's flat ``radius``, ``response_time``, ...: a sphere's
+    config recorded before 2026-12-25, which never named its model), else
+    :data:`DEFAULT_BODY`."""
+    if "model" in drone:
+        return drone["model"]
+    return next((body.name for body in BODIES.values() if drone.keys() & body.own_keys()),
+                DEFAULT_BODY)
+
+
 def recorded_flight(env: dict) -> dict:
     """A recorded env config (a run's config.yaml or a checkpoint's) with the flight it was
-    flown in: its body's dated migrations (:meth:`Body.recorded`: a sphere's config that
-    predates ``response`` flew :data:`LEGACY_FLIGHT`, a quadrotor's that predates
-    ``quadrotor.controller`` the 2026-12-24 body). A config without ``drone.model`` flew the
-    sphere (a sphere's config never records its model)."""
+    flown in, its ``drone.model`` named: its body's dated migrations (:meth:`Body.recorded`:
+    a sphere's config that predates ``response`` flew :data:`LEGACY_FLIGHT`, a quadrotor's
+    that predates ``quadrotor.controller`` the 2026-12-24 body). A recorded config without
+    ``drone.model`` (or without ``drone:``) flew the sphere: every config recorded since the
+    quadrotor became the default (2026-12-25) names its body."""
     drone = dict(env.get("drone") or {})
-    new = body_class(drone.get("model", "sphere")).recorded(drone)
+    model = drone.get("model", "sphere")
+    new = {**body_class(model).recorded(drone), "model": model}
     return env if new == drone else {**env, "drone": new}
 
 
@@ -51,9 +68,8 @@ def with_model(env: dict, model: str) -> dict:
     period stay, every body's own settings are dropped (``eval --drone``)."""
     own = body_settings_keys() | {"model"}
     drone = {k: v for k, v in dict(env.get("drone") or {}).items() if k not in own}
-    if body_class(model).records_model:
-        drone["model"] = model
-    return {**env, "drone": drone}
+    body_class(model)  # a clear error for an unknown body
+    return {**env, "drone": {**drone, "model": model}}
 
 
 class DroneConfig(StrictModel):
@@ -62,9 +78,11 @@ class DroneConfig(StrictModel):
     flat for the sphere, under ``quadrotor:`` for the quadrotor)."""
 
     model: str = Field(
-        "sphere", description="The body, one of passnav.sim.bodies: sphere (a 0.5 m sphere "
-        "whose velocity follows the command through a first-order lag) or quadrotor (AirSim's "
-        "1 kg QuadX as a 6-DoF rigid body under simple_flight, passnav.sim.bodies.quadrotor).")
+        DEFAULT_BODY, description="The body, one of passnav.sim.bodies: quadrotor (AirSim's "
+        "1 kg QuadX as a 6-DoF rigid body under simple_flight, passnav.sim.bodies.quadrotor; "
+        "the default) or sphere (a 0.5 m sphere whose velocity follows the command through a "
+        "first-order lag; the default before 2026-12-25, and the body of a drone: that gives "
+        "its settings without a model).")
     forward_speed: float = Field(0.4, gt=0, description="Constant forward (x) speed, m/s.")
     max_lateral_speed: float = Field(0.6, gt=0, description="|v_y| at action +-1, m/s.")
     max_vertical_speed: float = Field(0.6, gt=0, description="|v_z| at action +-1, m/s.")
@@ -88,7 +106,8 @@ class DroneConfig(StrictModel):
         if isinstance(data.get("settings"), StrictModel):  # a copy of a validated config
             return data
         try:
-            body = body_class(data.get("model", "sphere"))
+            body = body_class(drone_model(data))
+            data["model"] = body.name
         except ValueError as err:
             raise ValueError(f"model: {err}") from None
         if body.settings_key is None:
@@ -117,7 +136,7 @@ class DroneConfig(StrictModel):
     @model_serializer(mode="wrap")
     def _dump(self, handler) -> dict[str, Any]:
         """The shared fields and the body's own as ``drone:`` records them
-        (:meth:`Body.dump`: a sphere dumps as it always did, flat and without ``model``);
+        (:meth:`Body.dump`: a sphere flat, as it always did, with ``model`` since 2026-12-25);
         ``speed_scale`` only when it is not 1 (configs recorded before K existed stay)."""
         data = handler(self)
         if self.speed_scale == 1.0:

@@ -42,22 +42,26 @@ from passnav.rl.migrations import (  # noqa: F401  (canonical_key: re-exported)
 from passnav.rl.ppo_config import PRESETS, RUN_KEYS
 from passnav.rl.run_folder import RunFolder
 from passnav.sim.bodies import BODIES
+from passnav.sim.bodies.base import DEFAULT_BODY
 from passnav.training.dagger_config import whole_space
 from passnav.training.registry import RUNNERS, migrate_config, runner_sections
 
 #: Whole-run presets, the base layer of :func:`resolve_config`: the PPO presets of
-#: :data:`passnav.rl.ppo_config.PRESETS` (``paper`` is Table 1 exactly), ``dagger_pilot`` and ``ppo_plr``.
+#: :data:`passnav.rl.ppo_config.PRESETS` (``paper`` is Table 1 exactly), the DAgger recipes and
+#: ``ppo_plr``. Every preset but ``dagger_quad`` pins the sphere (:data:`SPHERE`): their
+#: figures were made on it; ``--drone quadrotor`` trains any of them on the quadrotor.
 #:
-#: * ``dagger_pilot`` (was ``pilot``): the shipped default pilot's recipe, what ``passnav
-#:   train --curriculum`` runs: DAgger from the privileged scripted teacher (soft gain,
-#:   closing time 1.5 s, blended look-ahead), 16 rounds of
-#:   5,000 env steps (80k), on 300 corridors of the generator's whole space from the training
-#:   seed stream, with image noise, wind and camera tilt drawn per episode. It learns from the
-#:   teacher, not from reward (docs/results.md, "A camera pilot taught by a privileged
-#:   teacher"; experiments/dagger/blend.yaml is the same recipe as a file).
-#: * ``dagger_quad``: ``dagger_pilot`` on the quadrotor (``env.drone.model: quadrotor``,
-#:   AirSim's generic quad, :mod:`passnav.sim.bodies.quadrotor`), with no camera-tilt stand-in
-#:   (``dagger.tilt_max`` 0: its camera tilts with the body); experiments/quadrotor/pilot.yaml.
+#: * ``dagger_quad``: the shipped default pilot's recipe, what ``passnav train --curriculum``
+#:   runs (since 2026-12-25): DAgger from the privileged scripted teacher (soft gain, closing
+#:   time 1.5 s, blended look-ahead), 16 rounds of 5,000 env steps (80k), on 300 corridors
+#:   of the generator's whole space from the training seed stream, with image noise and gusts
+#:   of wind up to 8 m/s drawn per episode, on the quadrotor (``env.drone.model: quadrotor``,
+#:   AirSim's generic quad under simple_flight, :mod:`passnav.sim.bodies.quadrotor`; no
+#:   camera-tilt stand-in: its camera tilts with the body). It learns from the teacher, not
+#:   from reward (docs/results.md; experiments/quadrotor_faithful/confirm.yaml).
+#: * ``dagger_pilot`` (was ``pilot``): the same recipe on the sphere (the default pilot's
+#:   until 2026-12-25; the legacy push ``wind_max`` 1.0 and the camera-tilt stand-in in
+#:   place of gusts; experiments/dagger/blend.yaml is the same recipe as a file).
 #: * ``ppo_plr`` (was ``pilot_ppo``): the earlier recipe, PPO from pixels and reward alone: PLR over generated
 #:   5-wall corridors, the ``fast`` PPO settings, initial action std e^-1, reward x 1 and 200k
 #:   steps on 2 envs (docs/results.md, "A pilot for any corridor";
@@ -86,34 +90,42 @@ def _ppo_preset(name: str, ppo: Mapping[str, Any] | None = None, **run: Any) -> 
     return {"ppo": hyper, "run": {**{k: merged[k] for k in RUN_KEYS if k in merged}, **run}}
 
 
+#: The sphere's env, pinned in the presets whose figures were made on it (the default body is
+#: the quadrotor since 2026-12-25: :data:`passnav.sim.bodies.base.DEFAULT_BODY`).
+SPHERE = {"drone": {"model": "sphere"}}
 _DAGGER_PILOT: dict[str, Any] = {
     "algo": "dagger", **_ppo_preset("paper", total_timesteps=80_000, torch_threads=1),
-    "env": {"obs_dtype": "uint8"},
+    "env": {"obs_dtype": "uint8", **SPHERE},
     "curriculum": {"kind": "random", "random": whole_space().model_dump(mode="json")},
     "dagger": PILOT_DAGGER}
 TRAIN_PRESETS: dict[str, dict[str, Any]] = {
-    "paper": _ppo_preset("paper"),
-    "fast": _ppo_preset("fast"),
+    "paper": {**_ppo_preset("paper"), "env": SPHERE},
+    "fast": {**_ppo_preset("fast"), "env": SPHERE},
     "dagger_pilot": _DAGGER_PILOT,
-    "dagger_quad": {**_DAGGER_PILOT,  # the same recipe on the other body
+    # the same recipe on the faithful quadrotor, with its camera (no tilt stand-in) and the
+    # wind as air speed: gusts up to 8 m/s drawn per episode (issue 45's confirmation,
+    # experiments/quadrotor_faithful/confirm.yaml; the shipped default pilot's recipe)
+    "dagger_quad": {**_DAGGER_PILOT,
                     "env": {**_DAGGER_PILOT["env"], "drone": {"model": "quadrotor"}},
-                    "dagger": {**PILOT_DAGGER, "tilt_max": 0.0}},
+                    "dagger": {**PILOT_DAGGER, "tilt_max": 0.0, "wind_max": 0.0,
+                               "gust_max": 8.0}},
     "ppo_plr": {**_ppo_preset("fast", {"log_std_init": -1.0}, total_timesteps=200_000, n_envs=2),
-                "env": {"reward": {"scale": 1.0}}, "curriculum": {"kind": "plr"}},
-    "offpolicy_shared_cnn": {**_ppo_preset("paper"), "offpolicy": dict(SHARED_CNN_SETTINGS)},
+                "env": {"reward": {"scale": 1.0}, **SPHERE}, "curriculum": {"kind": "plr"}},
+    "offpolicy_shared_cnn": {**_ppo_preset("paper"), "offpolicy": dict(SHARED_CNN_SETTINGS),
+                             "env": SPHERE},
     "finetune": {**_ppo_preset("fast", FINETUNE_PPO, total_timesteps=20_000, torch_threads=1,
                                n_envs=1),
                  "eval_every_updates": 0,
-                 "env": {"obs_dtype": "uint8", "reward": {"scale": 1.0}},
+                 "env": {"obs_dtype": "uint8", "reward": {"scale": 1.0}, **SPHERE},
                  "curriculum": {"kind": "random", "random": whole_space().model_dump(mode="json")}},
 }
 #: The preset of ``passnav train --curriculum`` alone or ``--curriculum random`` (when no
-#: --preset is given); PPO_CURRICULUM_PRESET is that of ``--curriculum plr|ladder``, whose
-#: schedulers drive PPO.
-CURRICULUM_PRESET = "dagger_pilot"
+#: --preset is given): the default body's DAgger recipe; PPO_CURRICULUM_PRESET is that of
+#: ``--curriculum plr|ladder``, whose schedulers drive PPO.
+CURRICULUM_PRESET = BODIES[DEFAULT_BODY].dagger_preset
 PPO_CURRICULUM_PRESET = "ppo_plr"
 #: The DAgger recipe's preset per body (``--drone``): a named body picks its own recipe
-#: (``Body.dagger_preset``; a body without one gets the sphere's).
+#: (``Body.dagger_preset``; a body without one gets the default body's).
 DAGGER_PRESETS = {name: body.dagger_preset for name, body in BODIES.items()
                   if body.dagger_preset}
 

@@ -3,32 +3,41 @@ run:
   total_timesteps: 80000
   torch_threads: 1
   device: cpu
+  n_envs: 1
+  init: null
   snapshots: []
-ppo:
-  learning_rate: 7.0e-05
-  n_steps: 2048
-  batch_size: 128
-  n_epochs: 30
-  gamma: 0.99
-  gae_lambda: 0.7
-  max_grad_norm: 0.5
-  clip_start: 0.3
-  clip_end: 0.05
-  ent_coef: 0.0
-  vf_coef: 1.0
-  norm_adv: true
-  adam_eps: 1.0e-05
+dagger:
+  steps_per_round: 5000
+  beta_start: 1.0
+  beta_decay: 0.5
+  epochs: 4
+  max_updates_per_round: 400
+  batch_size: 256
+  learning_rate: 0.0003
+  loss: mse
+  max_dataset_mb: 2048.0
+  train_levels: 300
+  val_every: 1
+  val_levels: 20
+  augment: []
+  mixture: uniform
+  lazy_corridors: false
+  teacher:
+    closing_time: 1.5
+    lookahead: blend
+    angle_gain: null
+    blend_distance: 1.0
+    corner_margin: 0.1
+  check_teacher: true
+  noise_max: 0.2
+  wind_max: 0.0
+  wind_min: 0.0
+  gust_max: 8.0
+  gust_min: 0.0
   log_std_init: 0.0
-  rollout_engine: torch
-  separate_critic: false
-  drac_coef: 0.0
-  norm_return: false
-  critic_warmup_updates: 0
-  anchor_coef: 0.0
-  anchor_decay_updates: 20
+  tilt_max: 0.0
 levels:
 - levels/main
-n_envs: 1
 env:
   frame_stack: 3
   obs_mode: gray
@@ -59,6 +68,7 @@ env:
       motor_time_constant: 0.005
       propeller_height: 0.01
       drag_coefficient: 0.325
+      controller: simple_flight
       velocity_gain: 0.2
       max_tilt: 0.5711986642890533
       angle_gain: 2.5
@@ -66,6 +76,10 @@ env:
       rate_gain: 0.25
       vertical_p: 2.0
       vertical_i: 2.0
+      iterm_discount: 0.9999
+      firmware_period: 0.003
+      min_throttle: 0.3
+      drag_dead_band: 0.1
       physics_hz: 200
       contact_every: 2
   camera:
@@ -92,6 +106,7 @@ env:
     blob_probability: 0.2
   disturbances:
     wind_accel: 0.0
+    gust_speed: 0.0
     gust_probability: 0.2
     gust_duration: 1.0
     camera_tilt_gain: 0.0
@@ -100,51 +115,6 @@ eval_every_updates: 5
 eval_episodes: 10
 checkpoint_every_updates: 1
 algo: dagger
-offpolicy:
-  learning_rate: 0.0003
-  buffer_size: 100000
-  learning_starts: 1000
-  batch_size: 64
-  tau: 0.005
-  gamma: 0.99
-  train_freq: 4
-  gradient_steps: 1
-  encoder: critic
-  ent_coef: auto_0.1
-  n_step: 1
-  action_noise: 0.3
-  action_noise_final: 0.05
-  action_noise_decay_steps: 50000
-  augment: shift
-  shift_pad: 2
-  heads: paper
-  actor_preact_penalty: 0.0
-  checkpoint_every: 10000
-init: null
-dagger:
-  steps_per_round: 5000
-  beta_start: 1.0
-  beta_decay: 0.5
-  epochs: 4
-  max_updates_per_round: 400
-  batch_size: 256
-  learning_rate: 0.0003
-  loss: mse
-  max_dataset_mb: 2048.0
-  train_levels: 300
-  val_every: 1
-  val_levels: 20
-  mixture: uniform
-  lazy_corridors: false
-  teacher:
-    closing_time: 1.5
-    lookahead: blend
-    blend_distance: 1.0
-    corner_margin: 0.1
-  check_teacher: true
-  noise_max: 0.2
-  wind_max: 1.0
-  tilt_max: 0.0
 curriculum:
   kind: random
   ladder: null

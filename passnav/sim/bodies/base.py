@@ -23,8 +23,12 @@ import numpy as np
 
 from passnav.core.models import StrictModel
 
-#: The bodies by name, listed by ``rank`` then registration (the sphere first: the default).
+#: The bodies by name, listed by ``rank`` then registration (the sphere first: the oldest).
 BODIES: dict[str, type[Body]] = {}
+#: The body of a ``drone:`` that names none (since 2026-12-25; the sphere before, and a
+#: ``drone:`` that gives the sphere's flat settings without ``model`` is still the sphere:
+#: :func:`passnav.sim.drone.drone_model`).
+DEFAULT_BODY = "quadrotor"
 
 
 def register_body(cls: type[Body]) -> type[Body]:
@@ -74,9 +78,9 @@ class Body(ABC):
     #: the training preset of the DAgger recipe on this body (``passnav train --curriculum
     #: --drone NAME``); None: the sphere's
     dagger_preset: ClassVar[str | None] = None
-    #: whether ``drone:`` records ``model`` (the sphere's configs never did: they stay as
-    #: they were)
-    records_model: ClassVar[bool] = True
+    #: the shipped pilot that flies this body when no ``--policy`` is given (a folder of
+    #: ``passnav/data/policies/``); None: the default body's
+    shipped_pilot: ClassVar[str | None] = None
     #: whether the env asks a level whether this body fits (the levels' own validation is the
     #: sphere's: a level that loads fits it)
     checks_fit: ClassVar[bool] = True
@@ -123,13 +127,11 @@ class Body(ABC):
 
     @classmethod
     def dump(cls, settings: StrictModel, shared: dict[str, Any]) -> dict[str, Any]:
-        """The ``drone:`` dict recorded: the ``shared`` fields (with ``model`` where
-        ``records_model``) and ``settings`` under ``settings_key`` (flat after them if
-        None)."""
-        out = dict(shared) if cls.records_model else {k: v for k, v in shared.items()
-                                                      if k != "model"}
+        """The ``drone:`` dict recorded: the ``shared`` fields (``model`` among them) and
+        ``settings`` under ``settings_key`` (flat after them if None)."""
         own = settings.model_dump()
-        return {**out, **own} if cls.settings_key is None else {**out, cls.settings_key: own}
+        return {**shared, **own} if cls.settings_key is None else {**shared,
+                                                                   cls.settings_key: own}
 
     # -- in a world ------------------------------------------------------------------------
     def __init__(self, drone: Any, client: int):

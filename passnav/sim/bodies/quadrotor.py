@@ -477,6 +477,7 @@ class Quadrotor(Body):
     name = "quadrotor"
     rank = 1
     dagger_preset = "dagger_quad"
+    shipped_pilot = "dagger_quad_s2024"
     settings = QuadrotorConfig
     settings_key = "quadrotor"
     tilt_stand_in = False

@@ -89,16 +89,17 @@ class Sphere(Body):
     settings_key = None
     tilt_stand_in = True
     checks_fit = False
-    records_model = False
-    #: the order of ``drone:`` as sphere configs have always recorded it
-    LAYOUT = ("radius", "mass", "forward_speed", "max_lateral_speed", "max_vertical_speed",
+    shipped_pilot = "dagger_s2025"
+    #: the order of ``drone:`` as sphere configs have always recorded it (``model`` first,
+    #: since 2026-12-25: a sphere's config without it is read as the sphere's all the same)
+    LAYOUT = ("model", "radius", "mass", "forward_speed", "max_lateral_speed", "max_vertical_speed",
               "response_time", "max_accel", "physics_hz", "response", "action_duration",
               "speed_scale")
 
     @classmethod
     def dump(cls, settings: SphereSettings, shared: dict) -> dict:
-        """Flat, without ``model``, in :data:`LAYOUT`'s order: recorded configs stay byte
-        for byte."""
+        """Flat, in :data:`LAYOUT`'s order: the settings as sphere configs always recorded
+        them, with ``model: sphere`` first (the default body is the quadrotor now)."""
         data = super().dump(settings, shared)
         return {k: data[k] for k in sorted(data, key=lambda k: (
             cls.LAYOUT.index(k) if k in cls.LAYOUT else len(cls.LAYOUT)))}
