@@ -127,3 +127,23 @@ def test_a_float64_evaluation_does_not_depend_on_the_cpu_kernels():
 
     assert run() == run(ATEN_CPU_CAPABILITY="default", ONEDNN_MAX_CPU_ISA="SSE41",
                         NPY_DISABLE_CPU_FEATURES="AVX2 FMA3 F16C AVX")
+
+
+@pytest.mark.parametrize("drone, pilot, trained", [(None, "dagger_quad_s2024", "quadrotor"),
+                                                    ("sphere", "dagger_s2025", "sphere")])
+def test_eval_without_policy_flies_the_bodys_own_pilot(drone, pilot, trained, tmp_path,
+                                                       monkeypatch):
+    import json
+
+    from typer.testing import CliRunner
+
+    from passnav.cli import app
+
+    monkeypatch.chdir(ROOT)
+    args = ["eval", "--levels", "levels/main", "--sets", "1", "--episodes", "1", "--workers",
+            "1", "--out", str(tmp_path / "e"), *(["--drone", drone] if drone else [])]
+    r = CliRunner().invoke(app, args)
+    assert r.exit_code == 0, r.output
+    meta = json.loads((tmp_path / "e.json").read_text())["meta"]
+    assert f"/{pilot}/" in meta["policy"]
+    assert meta["drone_model"] == meta["trained_drone_model"] == trained  # its own, no zero-shot

@@ -280,7 +280,8 @@ def demo(
     gust: float = typer.Option(0.0, metavar="M/S", help=GUST_HELP),
 ):
     """The main job on the shipped defaults: generate and validate the default levels, then fly
-    the shipped policy on main, gen1 and gen2 and record a GIF of one episode."""
+    the default body (the quadrotor; --drone sphere: the sphere) with its shipped pilot on
+    main, gen1 and gen2 and record a GIF of one episode."""
     from passnav.levels.generator import GeneratorConfig
     from passnav.levels.model import discover_all
     from passnav.levels.writers import generate_set

@@ -21,6 +21,7 @@ from passnav.cli.common import (
 from passnav.core.errors import PassnavError
 from passnav.rl.run_folder import RunFolder
 from passnav.sim.bodies import body_names
+from passnav.sim.bodies.base import DEFAULT_BODY
 from passnav.training.registry import runner_names
 
 #: What ``passnav train --curriculum`` (no value) trains with: the pilot preset's random
@@ -57,9 +58,9 @@ def train_cmd(
         None, "--config", "-c", metavar="YAML", help="Run YAML; it overrides the preset."),
     preset: Optional[Preset] = typer.Option(
         None, metavar="NAME",
-        help=f"Base settings: {', '.join(PRESETS)} (docs/training.md). Default: paper; "
-        "dagger_pilot with --curriculum alone (dagger_quad with --drone quadrotor); ppo_plr "
-        "with --curriculum plr|ladder; finetune with --init."),
+        help=f"Base settings: {', '.join(PRESETS)} (docs/training.md). Default: paper "
+        "(on the sphere); dagger_quad with --curriculum alone (dagger_pilot with --drone "
+        "sphere); ppo_plr with --curriculum plr|ladder; finetune with --init."),
     stack: Optional[int] = typer.Option(None, metavar="N", help="Frames in the stack, 1-5."),
     steps: Optional[int] = typer.Option(None, metavar="N", help="Total env steps."),
     seed: Optional[int] = typer.Option(None, metavar="N", help="Seed (paper: 2024)."),
@@ -89,7 +90,8 @@ def train_cmd(
         "student)."),
     drone: Optional[str] = typer.Option(
         None, metavar="BODY", help="The body (env.drone.model): "
-        f"{', '.join(body_names())} (default {body_names()[0]}).",
+        f"{', '.join(body_names())} (default: the preset's; {DEFAULT_BODY} with "
+        "--curriculum, the sphere for the paper's and the PPO presets).",
         show_default=False),
     speed: Optional[float] = typer.Option(
         None, "--speed", metavar="K", min=0.125, max=8.0, show_default=False,
