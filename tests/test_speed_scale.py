@@ -188,3 +188,32 @@ def test_the_2026_12_24_k2_pilot_flies_main_at_k_2_as_its_card_says():
     got = reproduce_first_set(folder.relative_to(ROOT) / "policy.pt",
                               folder.relative_to(ROOT) / "eval_3x100.json", "levels/main")
     assert got["success"] >= 0.99
+
+
+def test_the_shipped_k2_pilot_is_the_default_recipe_at_k_2():
+    """policies/dagger_quad_k2_s2024 (the faithful body's K = 2 option, one seed): trained as
+    `passnav train --curriculum --speed 2 --seed 2024` trains, on today's default body."""
+    from helpers import ROOT, recorded_run_config
+
+    from passnav.envs.config import EnvConfig
+    from passnav.rl.checkpoint import policy_config
+    from passnav.training.config import resolve_run
+
+    folder = ROOT / "policies/dagger_quad_k2_s2024"
+    saved = recorded_run_config(folder / "policy.pt")
+    cli = resolve_run(None, None, {"curriculum.kind": "random", "env.drone.speed_scale": 2.0,
+                                   "run.seed": 2024})
+    assert saved.model_dump(exclude={"offpolicy"}) == cli.model_dump(exclude={"offpolicy"})
+    drone = policy_config(folder / "policy.pt")["env"]["drone"]
+    assert drone == {**EnvConfig().drone.model_dump(), "speed_scale": 2.0}
+    assert (folder / "README.md").is_file()
+
+
+@pytest.mark.slow
+def test_the_shipped_k2_pilot_flies_main_at_k_2_as_its_card_says():
+    from helpers import ROOT, reproduce_first_set
+
+    folder = ROOT / "policies/dagger_quad_k2_s2024"
+    got = reproduce_first_set(folder.relative_to(ROOT) / "policy.pt",
+                              folder.relative_to(ROOT) / "eval_3x100.json", "levels/main")
+    assert got["success"] >= 0.99
