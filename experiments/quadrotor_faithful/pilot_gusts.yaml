@@ -19,7 +19,7 @@ eval:
     - {name: gust12, drone: quadrotor, gust: 12.0, sets: 3, episodes: 100, max_steps: auto, levels: [levels/heldout]}
 publish: docs/data/quadrotor_faithful/pilot_gusts
 report:
-  title: the default pilot and its teacher in gusts, levels/heldout, 3 x 100 a cell
+  title: pilot and teacher in gusts, levels/heldout, 3 x 100
   tests:
     - {name: gust0, eval: 'gust0:levels/heldout', label: '0 m/s'}
     - {name: gust3, eval: 'gust3:levels/heldout', label: '3 m/s'}
