@@ -135,3 +135,16 @@ def test_2026_12_24_committed_configs_resolve_as_their_new_spelling(run, tmp_pat
     # the old dotted keys of a command line or a sweep's base land where the new ones do
     assert resolve_config("fast", overrides={"n_envs": 4, "init": "s.pt"}) == resolve_config(
         "fast", overrides={"run.n_envs": 4, "run.init": "s.pt"})
+
+
+def test_2026_12_25_a_pilot_recorded_without_a_drone_is_reported_as_the_spheres():
+    """policies/paper_s2024 recorded no drone: at all; eval must say it trained on the
+    sphere (recorded_env reads every checkpoint through recorded_flight)."""
+    from helpers import ROOT
+
+    from passnav.evaluation.evaluate import body_note, check_policy_matches
+
+    paper = str(ROOT / "policies/paper_s2024/policy.pt")
+    note = body_note(paper, check_policy_matches(paper, {}))
+    assert (note["model"], note["trained"]) == ("sphere", "sphere")
+    assert "zero-shot" not in note["note"]

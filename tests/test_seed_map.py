@@ -256,24 +256,32 @@ class _RecordingEnv(PassageNavEnv):
         return super().step(action)
 
 
+def _one_round(mirrored, seed: int, **dagger):
+    """One DAgger round (collect_round) on ``mirrored`` at run seed ``seed`` with the
+    ``dagger.*`` settings given, the same student every time: (the recording env, closed; the
+    round's labels)."""
+    dirs = sorted(p for p in mirrored.iterdir() if p.is_dir())
+    cfg = resolve_config("paper", overrides={
+        "algo": "dagger", "levels": [str(mirrored)], "run.seed": seed,
+        **{f"dagger.{k}": v for k, v in dagger.items()}})
+    env = _RecordingEnv(level=mirrored, config=cfg.env.model_dump(mode="json"))
+    torch.manual_seed(0)  # the same student for every seed: only the run seed differs
+    policy = actor_critic_for(env.observation_space.shape, 0.0)
+    _, _, labels = dagger_runner.collect_round(env, policy, ScriptedTeacher(), dirs, cfg, 1)
+    env.close()
+    return env, labels
+
+
 @pytest.fixture(scope="module")
 def dagger_rounds(tmp_path_factory):
     """One DAgger round (collect_round, 150 steps, beta 0.5, noise, wind and tilt drawn per
     episode) at run seeds 5, 5 and 6, the same student each time: per seed the episodes'
     draws and, per step, whether the teacher flew it."""
     mirrored = mirrored_set(tmp_path_factory.mktemp("m") / "m")
-    dirs = sorted(p for p in mirrored.iterdir() if p.is_dir())
     runs = []
     for seed in SEEDS:
-        cfg = resolve_config("paper", overrides={
-            "algo": "dagger", "levels": [str(mirrored)], "run.seed": seed,
-            "dagger.steps_per_round": 150, "dagger.batch_size": 32, "dagger.beta_start": 0.5,
-            "dagger.noise_max": 0.2, "dagger.wind_max": 1.0, "dagger.tilt_max": 0.1})
-        env = _RecordingEnv(level=mirrored, config=cfg.env.model_dump(mode="json"))
-        torch.manual_seed(0)  # the same student for every seed: only the run seed differs
-        policy = actor_critic_for(env.observation_space.shape, 0.0)
-        _, _, labels = dagger_runner.collect_round(env, policy, ScriptedTeacher(), dirs, cfg, 1)
-        env.close()
+        env, labels = _one_round(mirrored, seed, steps_per_round=150, batch_size=32,
+                                 beta_start=0.5, noise_max=0.2, wind_max=1.0, tilt_max=0.1)
         eps = env.episodes
         runs.append({"corridor": [e["id"] for e in eps], "noise": [e["noise"] for e in eps],
                      "wind": [e["wind"] for e in eps], "tilt": [e["tilt"] for e in eps],
@@ -297,20 +305,12 @@ def test_the_run_seed_draws_each_dagger_episodes_gust_peak(tmp_path):
     """``dagger.gust_max`` (air speed, m/s): each episode's gust peak is drawn from the run
     seed, and the env flies it (``disturbances.gust_speed``); the push is off."""
     mirrored = mirrored_set(tmp_path / "m")
-    dirs = sorted(p for p in mirrored.iterdir() if p.is_dir())
     peaks = []
     for seed in SEEDS:
-        cfg = resolve_config("paper", overrides={
-            "algo": "dagger", "levels": [str(mirrored)], "run.seed": seed,
-            "dagger.steps_per_round": 60, "dagger.batch_size": 16, "dagger.gust_max": 8.0,
-            "dagger.gust_min": 2.0})
-        env = _RecordingEnv(level=mirrored, config=cfg.env.model_dump(mode="json"))
-        torch.manual_seed(0)
-        policy = actor_critic_for(env.observation_space.shape, 0.0)
-        dagger_runner.collect_round(env, policy, ScriptedTeacher(), dirs, cfg, 1)
+        env, _ = _one_round(mirrored, seed, steps_per_round=60, batch_size=16, gust_max=8.0,
+                            gust_min=2.0)
         assert env.config.disturbances.gust_speed == env.episodes[-1]["gust"]
         assert env.config.disturbances.wind_accel == 0.0
-        env.close()
         peaks.append([e["gust"] for e in env.episodes])
     assert all(2.0 <= g <= 8.0 for g in peaks[0]) and len(set(peaks[0])) > 1
     assert follows_seed(*peaks)

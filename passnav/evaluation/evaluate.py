@@ -297,7 +297,7 @@ def drone_model(env: dict) -> str:
     """The body an env config (a dict) flies: ``drone.model``; if absent, the body whose own
     settings ``drone:`` gives (a sphere's config recorded before 2026-12-25 never named its
     model), else the default body (:func:`passnav.sim.drone.drone_model`)."""
-    return str(model_of(dict(env.get("drone") or {})))
+    return str(model_of(env.get("drone") or {}))
 
 
 def fly_on(trained: dict, env_kwargs: dict) -> tuple[dict, dict]:
@@ -318,18 +318,21 @@ def fly_on(trained: dict, env_kwargs: dict) -> tuple[dict, dict]:
 
 
 def recorded_env(checkpoint: str) -> tuple[dict, int]:
-    """The env config a checkpoint (``.pt`` or an SB3 ``.zip``) recorded, as a dict, and the
-    frame stack its network was built for."""
+    """The env config a checkpoint (``.pt`` or an SB3 ``.zip``) recorded, as a dict in the
+    flight it was trained in (:func:`passnav.sim.drone.recorded_flight`: its body named, its
+    dated migrations applied; a sphere pilot of before 2026-12-15 flew the 240 Hz Euler
+    flight), and the frame stack its network was built for."""
     from passnav.rl.formats import checkpoint_format
 
     config, stack = checkpoint_format(checkpoint).recorded(str(checkpoint))
-    return dict(config.get("env", {})), stack
+    return recorded_flight(dict(config.get("env", {}))), stack
 
 
 def body_note(checkpoint: str | None, env: dict) -> dict[str, Any]:
     """Which body an evaluation flies (``model``), which one the policy trained on
-    (``trained``; None for the teacher) and a note for the table: empty for a sphere pilot
-    on the sphere, else e.g. "quadrotor (trained on the sphere: zero-shot)", with the speed
+    (``trained``; None for the teacher) and a note for the table: empty for a pilot on its
+    own body when that is the default one, else e.g. "quadrotor (trained on the sphere:
+    zero-shot)" or "sphere", with the speed
     scale where it is not 1 (``speeds``: the keys a report's meta records then)."""
     model, k = drone_model(env), speed_scale(env)
     try:  # the body as flown (a quadrotor says which model of it)
@@ -361,7 +364,6 @@ def check_policy_matches(checkpoint: str, env_kwargs: dict) -> dict:
     ``response`` field flies :data:`passnav.sim.drone.LEGACY_FLIGHT` (240 Hz, Euler gain),
     the flight it was trained in."""
     trained, stack = recorded_env(checkpoint)
-    trained = recorded_flight(trained)  # trained before 2026-12-15: the 240 Hz Euler flight
     trained, env_kwargs = fly_on(trained, env_kwargs)  # --drone: another body
     merged = merge_nested(trained, env_kwargs)  # e.g. noise.strength keeps the other noise fields
     want = merged.get("frame_stack", 3)
