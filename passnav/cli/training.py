@@ -101,6 +101,11 @@ def train_cmd(
         None, metavar="M/S", min=0.0, max=40.0, show_default=False,
         help="Wind gusts while training (env.disturbances.gust_speed): peak air speed in "
         "m/s, felt through the body's drag (default 0: calm)."),
+    precision: Optional[str] = typer.Option(
+        None, metavar="fp32|bf16", show_default=False,
+        help="Arithmetic of the updates (run.precision; default: the preset's): bf16 runs "
+        "the forward and loss under bfloat16 autocast, fast on CPUs with AVX512-BF16 or "
+        "AMX. Rollouts and evaluation stay fp32."),
 ) -> None:
     """Train a pilot: flags override the YAML, the YAML overrides the preset.
 
@@ -126,7 +131,7 @@ def train_cmd(
                  "run.n_envs": envs, "levels": [str(p) for p in levels] if levels else None,
                  "algo": algo, "env.obs_mode": obs, "run.init": str(init) if init else None,
                  "env.drone.model": drone, "env.drone.speed_scale": speed,
-                 "env.disturbances.gust_speed": gust}
+                 "env.disturbances.gust_speed": gust, "run.precision": precision}
     overrides = {k: v for k, v in overrides.items() if v is not None}
     if curriculum is not None or curriculum_config is not None:
         from passnav.curriculum.config import load_curriculum_file

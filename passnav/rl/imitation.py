@@ -22,6 +22,7 @@ from torch.distributions import Normal
 from passnav.core.errors import notice
 from passnav.core.files import atomic_write_bytes
 from passnav.rl.networks import ActorCritic
+from passnav.rl.precision import autocast
 from passnav.rl.run_folder import RunFolder
 
 LABEL_DIM = 2
@@ -210,11 +211,12 @@ def augment_batch(x: torch.Tensor, y: torch.Tensor, augment: tuple[str, ...],
 def fit_actor(policy: ActorCritic, optimizer: torch.optim.Optimizer, dataset: AggregateDataset,
               epochs: int, batch_size: int, generator: torch.Generator, kind: str = "mse",
               max_updates: int | None = None, device: str | torch.device = "cpu",
-              augment: tuple[str, ...] = ()) -> dict[str, float]:
+              augment: tuple[str, ...] = (), precision: str = "fp32") -> dict[str, float]:
     """Minibatch epochs over the dataset (shuffled with ``generator``, a CPU generator); the
     policy must already be on ``device``, where each minibatch is sent. ``augment``: see
-    :func:`augment_batch` (each minibatch augmented afresh). Returns the mean loss of the first
-    and last epoch and the number of gradient steps."""
+    :func:`augment_batch` (each minibatch augmented afresh). ``precision``: the forward and
+    loss in ``fp32`` or under bfloat16 autocast (``bf16``, :mod:`passnav.rl.precision`).
+    Returns the mean loss of the first and last epoch and the number of gradient steps."""
     obs, labels = dataset.arrays()
     n = len(obs)
     per_epoch = math.ceil(n / batch_size)
@@ -232,7 +234,8 @@ def fit_actor(policy: ActorCritic, optimizer: torch.optim.Optimizer, dataset: Ag
             y = torch.as_tensor(labels[idx], device=device)
             if augment:
                 x, y = augment_batch(x, y, augment, policy.width_per_frame, generator)
-            loss = actor_loss(policy, x, y, kind)
+            with autocast(precision, device):
+                loss = actor_loss(policy, x, y, kind)
             optimizer.zero_grad(set_to_none=True)
             loss.backward()
             optimizer.step()

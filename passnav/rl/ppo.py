@@ -33,6 +33,7 @@ from passnav.rl.augment import photometric
 from passnav.rl.episodes import Episode, episode_stats, final_flag
 from passnav.rl.networks import ActorCritic, actor_critic_for
 from passnav.rl.ppo_config import PAPER_PRESET, PRESETS, PPOConfig, PPOHyperparameters  # noqa: F401
+from passnav.rl.precision import autocast, check_precision
 from passnav.rl.seeding import seed_everything  # noqa: F401  (its old home; re-exported)
 
 # Keys of the dict passed to callbacks after each update (and written to metrics.csv).
@@ -203,6 +204,7 @@ class PPO:
         if config.torch_threads is not None:
             torch.set_num_threads(config.torch_threads)
         self.env, self.config, self.device = vec_env, config, torch.device(device)
+        check_precision(config.precision, self.device)
         self.steps_per_env = config.n_steps // self.n_envs
         self.obs_shape = tuple(vec_env.single_observation_space.shape)
         #: dtype of the observation tensors and the rollout's obs buffer: the env's.
@@ -371,9 +373,11 @@ class PPO:
                     sums["value_loss"] += self._critic_step(b_obs[idx], b_returns[idx], epoch)
                     n_minibatches += 1
                     continue
-                _, log_prob, entropy, value = self.policy.get_action_and_value(
-                    b_obs[idx], b_actions[idx]
-                )
+                with autocast(cfg.precision, self.device):
+                    _, log_prob, entropy, value = self.policy.get_action_and_value(
+                        b_obs[idx], b_actions[idx]
+                    )
+                log_prob, entropy, value = log_prob.float(), entropy.float(), value.float()
                 log_ratio = log_prob - b_log_probs[idx]
                 ratio = log_ratio.exp()
                 mb_adv = b_adv[idx]
@@ -387,11 +391,13 @@ class PPO:
                 entropy_mean = entropy.mean()
                 loss = pg_loss - cfg.ent_coef * entropy_mean + cfg.vf_coef * v_loss  # eq. 17
                 if cfg.drac_coef > 0:  # not the paper: DrAC's regulariser
-                    drac = self._drac_loss(b_obs[idx])
+                    with autocast(cfg.precision, self.device):
+                        drac = self._drac_loss(b_obs[idx]).float()
                     loss = loss + cfg.drac_coef * drac
                     sums["drac_loss"] = sums.get("drac_loss", 0.0) + drac.item()
                 if anchor_weight > 0:  # fine-tuning: stay near the initial policy's mean
-                    anchor = self._anchor_loss(b_obs[idx])
+                    with autocast(cfg.precision, self.device):
+                        anchor = self._anchor_loss(b_obs[idx]).float()
                     loss = loss + anchor_weight * anchor
                     sums["anchor_loss"] = sums.get("anchor_loss", 0.0) + anchor.item()
                 self._check_finite("loss", loss, epoch)

@@ -105,12 +105,16 @@ class PPOConfig(PPOHyperparameters):
     torch_threads: int | None = Field(
         None, ge=1, description="torch.set_num_threads; None keeps torch's default."
     )
+    precision: Literal["fp32", "bf16"] = Field(
+        "fp32", description="The update's arithmetic (run.precision, passnav.rl.precision): "
+        "the minibatch forward and loss in fp32 or under bfloat16 autocast; the rollout's "
+        "forward is fp32 either way.")
 
     @classmethod
     def from_run(cls, cfg: Any) -> PPOConfig:
         """What :class:`passnav.rl.ppo.PPO` reads of a run config: its ``ppo:`` section with
         ``run:``'s seed, budget and threads."""
-        run = cfg.run.model_dump(include={"seed", "total_timesteps", "torch_threads"})
+        run = cfg.run.model_dump(include=set(RUN_FIELDS) - {"device"})
         return cls(**cfg.ppo.model_dump(), **run)
 
 
@@ -140,3 +144,6 @@ def check_ppo_run(cfg: Any) -> None:
 #: The keys of the ``run:`` section (``passnav.training.config.RunSettings``), which lived in
 #: ``ppo:`` before 2026-12-17 (:func:`passnav.rl.migrations.moved_to_run`).
 RUN_KEYS = ("seed", "total_timesteps", "torch_threads", "device")
+#: What a PPO preset (a :class:`PPOConfig` dump) holds of ``run:``: the keys above and
+#: ``precision`` (added 2026-12-25, never in ``ppo:``).
+RUN_FIELDS = (*RUN_KEYS, "precision")

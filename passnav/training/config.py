@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 from pydantic import (
     BaseModel,
@@ -39,7 +39,7 @@ from passnav.rl.migrations import (  # noqa: F401  (canonical_key: re-exported)
     renamed_preset,
     shared_to_run,
 )
-from passnav.rl.ppo_config import PRESETS, RUN_KEYS
+from passnav.rl.ppo_config import PRESETS, RUN_FIELDS
 from passnav.rl.run_folder import RunFolder
 from passnav.sim.bodies import BODIES
 from passnav.sim.bodies.base import DEFAULT_BODY
@@ -86,8 +86,8 @@ FINETUNE_PPO: dict[str, Any] = {
 def _ppo_preset(name: str, ppo: Mapping[str, Any] | None = None, **run: Any) -> dict[str, Any]:
     """A run preset's ``ppo:`` and ``run:`` sections from :data:`passnav.rl.ppo_config.PRESETS`."""
     merged = {**PRESETS[name], **(ppo or {})}
-    hyper = {k: v for k, v in merged.items() if k not in RUN_KEYS}
-    return {"ppo": hyper, "run": {**{k: merged[k] for k in RUN_KEYS if k in merged}, **run}}
+    hyper = {k: v for k, v in merged.items() if k not in RUN_FIELDS}
+    return {"ppo": hyper, "run": {**{k: merged[k] for k in RUN_FIELDS if k in merged}, **run}}
 
 
 #: The sphere's env, pinned in the presets whose figures were made on it (the default body is
@@ -182,6 +182,11 @@ class RunSettings(BaseModel):
     torch_threads: int | None = Field(
         None, ge=1, description="torch.set_num_threads; None keeps torch's default.")
     device: str = Field("cpu", description="torch device of the networks (cpu, cuda, cuda:1).")
+    precision: Literal["fp32", "bf16"] = Field(
+        "fp32", description="Arithmetic of the training updates: fp32, or bf16 (the forward "
+        "and loss under bfloat16 autocast; fast on CPUs with AVX512-BF16 or AMX, emulated and "
+        "slow elsewhere, with a notice). Rollouts and evaluation are fp32 either way. A config "
+        "recorded without it trained in fp32 (passnav.rl.precision).")
     n_envs: int = Field(1, ge=1, description="Parallel envs (subprocesses when > 1).")
     init: str | None = Field(
         None, description="PPO fine-tuning: a checkpoint or policy file (e.g. a DAgger student) "

@@ -74,6 +74,7 @@ from passnav.rl.imitation import (
     save_round,
 )
 from passnav.rl.networks import ActorCritic, actor_critic_for, policy_actor
+from passnav.rl.precision import check_precision
 from passnav.rl.run_folder import LAST
 from passnav.teachers.scripted import ScriptedTeacher
 from passnav.training.config import TrainConfig
@@ -170,6 +171,7 @@ def train_dagger(request: RunRequest) -> TrainResult:
     first = train[:1] if pool is None and train else val_dirs[:1]  # any corridor: reset draws
     env = PassageNavEnv(level=[load_level(p) for p in first], config=env_cfg)
     device = torch.device(cfg.run.device)
+    check_precision(cfg.run.precision, device)
     policy = actor_critic_for(env.observation_space.shape, d.log_std_init).to(device)
     optimizer = torch.optim.Adam(actor_parameters(policy, d.loss == "nll"), lr=d.learning_rate)
     dataset = AggregateDataset(env.observation_space.shape, d.max_dataset_mb)
@@ -213,7 +215,8 @@ def train_dagger(request: RunRequest) -> TrainResult:
                 del obs, labels
                 t1 = time.perf_counter()
                 fit = fit_actor(policy, optimizer, dataset, d.epochs, d.batch_size, fit_gen,
-                                d.loss, d.max_updates_per_round, device, tuple(d.augment))
+                                d.loss, d.max_updates_per_round, device, tuple(d.augment),
+                                cfg.run.precision)
                 t2 = time.perf_counter()
                 val = (loop.evaluate(policy_actor(policy, device))
                        if loop.eval_due(k, k == rounds) else {})

@@ -37,6 +37,13 @@ def _dagger(request: RunRequest) -> TrainResult:
     return train_dagger(request)
 
 
+def _check_fp32(cfg) -> None:
+    """The Stable-Baselines3 runners train as SB3 does, in float32."""
+    if cfg.run.precision != "fp32":
+        raise ValueError(f"run.precision {cfg.run.precision!r}: the Stable-Baselines3 runners "
+                         "(sac, td3, ddpg) train in fp32 only")
+
+
 register_runner("ppo", Runner(_ppo, "PPO from pixels and reward (ours, the paper's)",
                               settings=PPOHyperparameters,
                               curricula=("none", "ladder", "plr", "random"),
@@ -47,7 +54,7 @@ for _name, _what in zip(OFF_POLICY, ("SAC", "TD3", "DDPG")):
     register_runner(_name, Runner(_offpolicy, f"{_what} (Stable-Baselines3; Table 2's baseline)",
                                   settings=OffPolicyConfig, section="offpolicy",
                                   checkpoint=SB3_CHECKPOINT, obs_dtype="uint8",
-                                  update_work=baselines.update_work,
+                                  check=_check_fp32, update_work=baselines.update_work,
                                   migrations=(from_ppo(_name, "offpolicy",
                                                        n_steps="steps_per_row"),)))
 register_runner("dagger", Runner(_dagger, "DAgger from the privileged scripted teacher (the "
