@@ -18,9 +18,12 @@ from passnav.evaluation.policies import PolicySpec, load_actor
 
 PILOT = str(ROOT / "policies" / "plr_reward1_s2024" / "policy.pt")
 OTHER = str(ROOT / "policies" / "fast_tuned_s2024" / "policy.pt")  # also 3 stacked frames
+#: How a report run from the checkout names them (relative: no path of this machine)
+SHOWN = ["policies/plr_reward1_s2024/policy.pt", "policies/fast_tuned_s2024/policy.pt"]
 
 
-def test_one_pilot_and_copies_of_it_fly_as_the_pilot_alone():
+def test_one_pilot_and_copies_of_it_fly_as_the_pilot_alone(monkeypatch):
+    monkeypatch.chdir(ROOT)
     levels = str(ROOT / "levels" / "main")
     env = {"max_steps": None}
     alone, _ = evaluate(EvalRequest(PolicySpec(checkpoint=PILOT), levels, sets=1, episodes=2,
@@ -29,7 +32,7 @@ def test_one_pilot_and_copies_of_it_fly_as_the_pilot_alone():
                                      sets=1, episodes=2, seed=7, workers=1, env=env))
     assert copies["per_set"][0] == pytest.approx(alone["per_set"][0])
     assert copies["per_level"] == alone["per_level"]
-    assert copies["policy"] == f"{PILOT} + {PILOT}"
+    assert copies["policy"] == f"{SHOWN[0]} + {SHOWN[0]}"
 
 
 def test_the_mean_action_is_the_mean_of_the_pilots():
@@ -49,7 +52,7 @@ def test_passnav_eval_takes_an_ensemble_and_writes_its_pilots(tmp_path):
                 "--out", out)
     assert r.returncode == 0, r.stderr
     data = json.loads((tmp_path / "e.json").read_text())
-    assert data["meta"]["policies"] == [PILOT, OTHER]
+    assert data["meta"]["policies"] == SHOWN
     assert data["results"][0]["episodes_per_set"] == 2
     r = CliRunner().invoke(app, ["eval", "--policy", PILOT, "--policy", OTHER, "--stochastic",
                                  "--levels", str(ROOT / "levels" / "gen2")])

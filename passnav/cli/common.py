@@ -57,6 +57,14 @@ def fail(message: str, code: int = 2) -> None:
     raise typer.Exit(code)
 
 
+def command_line() -> str:
+    """The command as a report records it: ``passnav ARGS``, an absolute path among the
+    arguments as :func:`passnav.core.files.shown_path` names it (no path of this machine)."""
+    from passnav.core.files import shown_path
+
+    return " ".join(["passnav", *map(shown_path, sys.argv[1:])])
+
+
 def refuse_existing_reports(out: Optional[Path], force: bool) -> None:
     """Before any work: stop if ``--out OUT`` would replace OUT.json, OUT.csv or
     OUT_difficulty.png (no --force)."""

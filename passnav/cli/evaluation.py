@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import os
-import sys
 from pathlib import Path
 from typing import Optional
 
@@ -21,6 +20,7 @@ from passnav.cli.common import (
     WIND_HELP,
     app,
     body_pilot,
+    command_line,
     console,
     ensure_levels,
     err_console,
@@ -136,8 +136,10 @@ def eval_cmd(
             rec = record_video(spec, str(lv), env, path, seed=seed)
             console.print(f"wrote {rec['video']} ({rec['frames']} frames, {rec['episodes']})")
     if out:
-        meta = {"policy": spec.label(), **({"policies": list(spec.checkpoints)} if spec.members
-                                             else {}),
+        from passnav.core.files import report_path, shown_path
+
+        meta = {"policy": spec.label(), **({"policies": list(map(shown_path, spec.checkpoints))}
+                                             if spec.members else {}),
                 **({"teacher": spec.teacher} if spec.teacher else {}), "sets": sets,
                 "episodes": episodes, "seed": seed,
                 "stochastic": stochastic, "noise": noise, "wind": wind, "gust_speed": gust,
@@ -145,8 +147,7 @@ def eval_cmd(
                 "drone_model": body["model"], "body": body["label"],
                 "trained_drone_model": body["trained"],
                 **body["speeds"], "precision": precision,
-                "command": " ".join(sys.argv)}
-        from passnav.core.files import report_path
+                "command": command_line()}
         from passnav.evaluation.difficulty import plot_by_difficulty
 
         for p in write_reports(summaries, out, meta):
@@ -182,7 +183,7 @@ def robustness(
     """
     from rich.progress import Progress
 
-    from passnav.core.files import atomic_write_bytes
+    from passnav.core.files import atomic_write_bytes, shown_path
     from passnav.evaluation.evaluate import body_note, check_policy_matches, env_overrides, write_reports
     from passnav.evaluation.plots import action_gaussians_png, action_histograms_png, noise_summary_png
     from passnav.evaluation.policies import PolicySpec
@@ -204,11 +205,11 @@ def robustness(
     console.print(noise_table(f"{policy} on {levels} · {sets}×{episodes} episodes per noise "
                               "level" + (f" · {body['note']}" if body["note"] else ""),
                               summaries))
-    meta = {"policy": str(policy), "levels": str(levels), "sets": sets, "episodes": episodes,
+    meta = {"policy": shown_path(policy), "levels": str(levels), "sets": sets, "episodes": episodes,
             "seed": seed, "wind": wind, "gust_speed": gust, "tilt": tilt,
             "drone_model": body["model"], "body": body["label"],
             "trained_drone_model": body["trained"], **body["speeds"],
-            "command": " ".join(sys.argv)}
+            "command": command_line()}
     written = write_reports(summaries, out / "robustness", meta)
     for name, png in (("action_gaussians.png", action_gaussians_png(actions)),
                       ("action_histograms.png", action_histograms_png(actions)),
@@ -254,7 +255,7 @@ def bench(
     console.print(bench_table(rows, device, calls))
     console.print("paper (GTX 960M, 3-stack): 20.55 ms, 16.58 decisions/s, 12.95 MB VRAM")
     if out:
-        console.print("wrote " + ", ".join(write_bench(rows, out, " ".join(sys.argv))))
+        console.print("wrote " + ", ".join(write_bench(rows, out, command_line())))
 
 
 @app.command(short_help="Export the actor as ONNX.")

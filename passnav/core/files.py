@@ -42,6 +42,23 @@ def report_path(out: str | Path, suffix: str) -> Path:
     return out.with_name(out.name + suffix)
 
 
+def shown_path(path: str | Path) -> str:
+    """How a report written to a file names ``path``: a file of the installed package as
+    ``passnav/...`` (a shipped pilot: ``passnav/data/policies/NAME/policy.pt``, wherever the
+    package is), an absolute path under the current directory relative to it
+    (``runs/x/checkpoints/final.pt``), anything else as given. A committed report then holds
+    no path of the machine that made it."""
+    if not os.path.isabs(path):
+        return str(path)
+    absolute = Path(os.path.abspath(path))
+    for base, prefix in ((Path(__file__).resolve().parents[1], "passnav"), (Path.cwd(), "")):
+        try:
+            return (Path(prefix) / absolute.relative_to(base)).as_posix()
+        except ValueError:
+            continue
+    return str(path)
+
+
 def dump_yaml(data: Any) -> str:
     """Deterministic YAML text: keys in model order, block style."""
     return yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=100)

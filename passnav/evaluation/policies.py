@@ -41,9 +41,13 @@ class PolicySpec:
         return (self.checkpoint, *self.members) if self.checkpoint else ()
 
     def label(self) -> str:
-        """How tables name it: the file, or the files of an ensemble joined by " + "."""
+        """How tables and reports name it: the file, or the files of an ensemble joined by
+        " + ", each as :func:`passnav.core.files.shown_path` names it (relative to the current
+        directory, a shipped pilot as ``passnav/data/policies/NAME/policy.pt``)."""
+        from passnav.core.files import shown_path
+
         if self.checkpoint:
-            return " + ".join(self.checkpoints)
+            return " + ".join(map(shown_path, self.checkpoints))
         return f"scripted:{self.scripted}"
 
     def about(self) -> dict[str, Any]:
