@@ -60,7 +60,9 @@ BARS = {"quad_over_sphere": 0.5, "quad_over_pyflyt": 2.0}
 
 def make(name: str):
     if name == "sphere":
-        return gym.make("passnav/PassageNav-v0", level="levels/main", frame_stack=3)
+        # pinned: the default body is the quadrotor since 2026-12-25
+        return gym.make("passnav/PassageNav-v0", level="levels/main", frame_stack=3,
+                        config={"drone": {"model": "sphere"}})
     if name == "quad":
         return gym.make("passnav/PassageNav-v0", level="levels/main", frame_stack=3,
                         config={"drone": {"model": "quadrotor"}})

@@ -254,39 +254,46 @@ def main() -> None:
     ppo = ppo_parts(args.calls, args.repeats, args.ppo_rollout)
     # per run: the shipped recipe (16 rounds x 5000 steps, 5184 fit steps, 16 validation
     # passes of 20 corridors) and Table 1 (49 updates x 30 epochs x 16 minibatches)
-    fit_steps, rounds, ppo_updates = 5184, 16, 49
-    c = rnd["collect"]
-    per_step = {k: v["s"] / args.steps for k, v in c.items()}
-    step_inner = per_step.get("env.step", 0.0)
-    parts = {
-        "dagger_run_s": {
-            "collection: body flight": per_step["body flight (controller, integrator, contacts)"],
-            "collection: camera": per_step["camera (World.render)"],
-            "collection: rest of env.step": step_inner
-            - per_step["body flight (controller, integrator, contacts)"]
-            - per_step["camera (World.render)"],
-            "collection: env.reset": per_step.get("env.reset", 0.0),
-            "collection: teacher label": per_step["teacher label"],
-            "collection: student forward": per_step.get("student forward (batch 1)", 0.0),
-            "collection: loop and data": per_step["collect_round"] - step_inner
-            - per_step.get("env.reset", 0.0) - per_step["teacher label"]
-            - per_step.get("student forward (batch 1)", 0.0),
-        },
+    fit_steps, rounds, ppo_updates, n_mb = 5184, 16, 49, 30 * 16 * 49
+    c = {k: v["s"] / args.steps * 80_000 for k, v in rnd["collect"].items()}
+    body, cam = c["body flight (controller, integrator, contacts)"], c["camera (World.render)"]
+    reset, teach = c.get("env.reset", 0.0), c["teacher label"]
+    student = c.get("student forward (batch 1)", 0.0)
+    same = {  # (part, seconds a run), whatever the precision
+        "collection: body flight (controller, integrator, contacts)": body,
+        "collection: camera (TinyRenderer)": cam,
+        "collection: rest of env.step (reward, frame stack)": c["env.step"] - body - cam,
+        "collection: env.reset (corridor load)": reset,
+        "collection: teacher label": teach,
+        "collection: student forward (batch 1, fp32)": student,
+        "collection: loop, aggregate": c["collect_round"] - c["env.step"] - reset - teach
+        - student,
+        "validation: 20 corridors every round": rnd["validation"]["s"] * rounds,
     }
-    parts["dagger_run_s"] = {k: v * 80_000 for k, v in parts["dagger_run_s"].items()}
-    for p, ms in fit.items():
-        for part, v in ms.items():
-            parts["dagger_run_s"][f"fit {p}: {part}"] = v * fit_steps / 1e3
-    parts["dagger_run_s"]["validation (20 corridors a round)"] = rnd["validation"]["s"] * rounds
-    n_mb = 30 * 16 * ppo_updates
-    parts["ppo_run_s"] = {
-        "rollout: env.step": ppo["rollout"]["env.step"]["s"] / args.ppo_rollout * 2048
-        * ppo_updates,
-        "rollout: policy forward": ppo["rollout"]["policy forward (batch 1)"]["s"]
-        / args.ppo_rollout * 2048 * ppo_updates}
-    for p, ms in ppo["minibatch_ms"].items():
-        for part, v in ms.items():
-            parts["ppo_run_s"][f"update {p}: {part}"] = v * n_mb / 1e3
+    rows = [("dagger", part, v, v) for part, v in same.items()]
+    rows += [("dagger", f"fit: {part}", fit["fp32"][part] * fit_steps / 1e3,
+              fit["bf16"][part] * fit_steps / 1e3) for part in fit["fp32"]]
+    r = ppo["rollout"]
+    scale = 2048 / args.ppo_rollout * ppo_updates
+    rows += [("ppo", "rollout: env.step", r["env.step"]["s"] * scale,
+              r["env.step"]["s"] * scale),
+             ("ppo", "rollout: policy forward (batch 1, fp32)",
+              r["policy forward (batch 1)"]["s"] * scale,
+              r["policy forward (batch 1)"]["s"] * scale)]
+    mb = ppo["minibatch_ms"]
+    rows += [("ppo", f"update: {part}", mb["fp32"][part] * n_mb / 1e3,
+              mb["bf16"][part] * n_mb / 1e3) for part in mb["fp32"]]
+    totals = {(a, p): sum(row[2 if p == "fp32" else 3] for row in rows if row[0] == a)
+              for a in ("dagger", "ppo") for p in ("fp32", "bf16")}
+    table = ["algo,part,fp32_s_per_run,fp32_share,bf16_s_per_run,bf16_share"]
+    for a, part, f, b in rows:
+        table.append(f"{a},{part},{f:.1f},{f / totals[(a, 'fp32')]:.3f},{b:.1f},"
+                     f"{b / totals[(a, 'bf16')]:.3f}")
+    for a in ("dagger", "ppo"):
+        table.append(f"{a},total,{totals[(a, 'fp32')]:.1f},1.000,{totals[(a, 'bf16')]:.1f},"
+                     "1.000")
+    parts = {"rows": [dict(zip(("algo", "part", "fp32_s", "bf16_s"), row)) for row in rows],
+             "totals_s": {f"{a}_{p}": v for (a, p), v in totals.items()}}
     out = {"dagger_round": rnd, "dagger_fit_ms": fit, "ppo": ppo, "per_run_s": parts,
            "per_run_note": "DAgger: 80k collected steps, 5184 fit minibatches of 256, 16 "
            "validation passes (the shipped dagger_quad recipe); PPO: 49 updates of 2048 steps "
@@ -299,10 +306,8 @@ def main() -> None:
            "command": "python benchmarks/learning_profile.py " + " ".join(sys.argv[1:])}
     Path(args.json).parent.mkdir(parents=True, exist_ok=True)
     Path(args.json).write_text(json.dumps(out, indent=1) + "\n")
-    for table, rows in parts.items():
-        print(table)
-        for k, v in rows.items():
-            print(f"  {k:55s} {v:8.1f}")
+    Path(args.json).with_suffix(".csv").write_text("\n".join(table) + "\n")
+    print("\n".join(table))
 
 
 if __name__ == "__main__":

@@ -6,7 +6,10 @@ Reports
      forward + backward + Adam steps of the same network on random minibatches;
   2. raw env steps/s with random actions (the simulator alone);
   3. wall-clock per 10k env steps, ours vs SB3 PPO configured identically (the same
-     network through a custom features extractor, the same hyperparameters).
+     network through a custom features extractor, the same hyperparameters), and the update
+     alone (SB3's ``train()``, timed around each call, against our ``optimize``);
+  4. ours once per ``--precision`` (``run.precision``: fp32, bf16), the raw passes and SB3
+     in fp32 (as users run them).
 
     python benchmarks/train_throughput.py --env toy --steps 4096
     python benchmarks/train_throughput.py --env passnav --epochs 10   # quicker
@@ -106,7 +109,9 @@ def run_ours(env: gym.Env, config: PPOConfig) -> tuple[float, list[dict]]:
     return elapsed, record.logs
 
 
-def run_sb3(env: gym.Env, config: PPOConfig) -> tuple[float, int] | None:
+def run_sb3(env: gym.Env, config: PPOConfig) -> tuple[float, int, float] | None:
+    """SB3's wall-clock for the run, its parameter count, and its mean seconds a ``train()``
+    (the update: n_epochs over the rollout)."""
     try:
         from stable_baselines3 import PPO as SB3PPO
 
@@ -141,11 +146,19 @@ def run_sb3(env: gym.Env, config: PPOConfig) -> tuple[float, int] | None:
         ),
     )
     n_params = sum(p.numel() for n, p in model.policy.named_parameters() if n != "log_std")
+    train, updates = model.train, []
+
+    def timed_train() -> None:
+        t = time.perf_counter()
+        train()
+        updates.append(time.perf_counter() - t)
+
+    model.train = timed_train
     start_time = time.perf_counter()
     model.learn(total_timesteps=config.total_timesteps)
     elapsed = time.perf_counter() - start_time
     env.close()
-    return elapsed, n_params
+    return elapsed, n_params, float(np.mean(updates))
 
 
 def main() -> None:
@@ -157,6 +170,8 @@ def main() -> None:
     parser.add_argument("--batch", type=int, default=128)
     parser.add_argument("--threads", type=int, default=torch.get_num_threads())
     parser.add_argument("--skip-sb3", action="store_true")
+    parser.add_argument("--precision", nargs="+", default=["fp32", "bf16"],
+                        choices=("fp32", "bf16"), help="our runs' run.precision, in turn")
     parser.add_argument("--json", help="also write the figures to this JSON file")
     args = parser.parse_args()
 
@@ -184,34 +199,40 @@ def main() -> None:
     )
 
     print(f"load average before: {os.getloadavg()[0]:.2f} (timings are noisy on a busy machine)")
-    env, env_sps = warmed_env(make_env, config.seed)
-    ours_s, logs = run_ours(env, config)
-    rollout_s = float(np.mean([row["rollout_s"] for row in logs]))
-    optimize_s = float(np.mean([row["optimize_s"] for row in logs]))
     raw_s = raw_update_seconds(stack, minibatch_steps, args.batch, config.learning_rate)
-    steps = logs[-1]["global_step"]
-
-    print(f"\nenv alone, random actions   {env_sps:10.0f} steps/s")
-    print(f"collection (env + policy)   {args.n_steps / rollout_s:10.0f} steps/s")
-    print(f"optimisation, ours          {optimize_s:10.2f} s/update")
-    print(f"  raw fwd+bwd+Adam          {raw_s:10.2f} s   ratio ours/raw {optimize_s / raw_s:.2f}")
-    print(f"ours  per 10k steps         {ours_s / steps * 1e4:10.1f} s  ({steps} steps run)")
+    print(f"raw fwd+bwd+Adam (fp32)     {raw_s:10.2f} s an update")
     result = {"command": "python benchmarks/train_throughput.py " + " ".join(sys.argv[1:]),
               "date": time.strftime("%Y-%m-%d"), "machine": f"{platform.platform()}, "
-              f"{os.cpu_count()} cores", "env": env_name, "steps": steps,
-              "env_steps_per_s": env_sps, "collection_steps_per_s": args.n_steps / rollout_s,
-              "update_s_ours": optimize_s, "update_s_raw": raw_s,
-              "ratio_ours_over_raw": optimize_s / raw_s,
-              "ours_s_per_10k": ours_s / steps * 1e4}
+              f"{os.cpu_count()} cores, torch {torch.__version__}", "env": env_name,
+              "load_before": os.getloadavg()[0], "update_s_raw": raw_s, "ours": {}}
+    for precision in args.precision:
+        env, env_sps = warmed_env(make_env, config.seed)
+        ours_s, logs = run_ours(env, config.model_copy(update={"precision": precision}))
+        rollout_s = float(np.mean([row["rollout_s"] for row in logs]))
+        optimize_s = float(np.mean([row["optimize_s"] for row in logs]))
+        steps = logs[-1]["global_step"]
+        print(f"\n[{precision}] env alone, random actions {env_sps:8.0f} steps/s")
+        print(f"[{precision}] collection (env + policy) {args.n_steps / rollout_s:8.0f} steps/s")
+        print(f"[{precision}] optimisation, ours        {optimize_s:8.2f} s/update   ours/raw "
+              f"{optimize_s / raw_s:.2f}")
+        print(f"[{precision}] ours per 10k steps        {ours_s / steps * 1e4:8.1f} s  ({steps} "
+              "steps run)")
+        result["ours"][precision] = {
+            "steps": steps, "env_steps_per_s": env_sps,
+            "collection_steps_per_s": args.n_steps / rollout_s, "update_s_ours": optimize_s,
+            "ratio_ours_over_raw": optimize_s / raw_s, "ours_s_per_10k": ours_s / steps * 1e4}
     if not args.skip_sb3:
         sb3 = run_sb3(warmed_env(make_env, config.seed)[0], config)
         if sb3 is not None:
-            sb3_s, sb3_params = sb3
-            print(
-                f"SB3   per 10k steps         {sb3_s / steps * 1e4:10.1f} s  "
-                f"ratio ours/SB3 {ours_s / sb3_s:.2f}  (SB3 params without log_std {sb3_params:,})"
-            )
-            result.update(sb3_s_per_10k=sb3_s / steps * 1e4, ratio_ours_over_sb3=ours_s / sb3_s)
+            sb3_s, sb3_params, sb3_update = sb3
+            print(f"\nSB3 per 10k steps {sb3_s / steps * 1e4:.1f} s, update {sb3_update:.2f} s "
+                  f"(params without log_std {sb3_params:,})")
+            result.update(sb3_s_per_10k=sb3_s / steps * 1e4, update_s_sb3=sb3_update)
+            for precision, ours in result["ours"].items():
+                ours["ratio_update_ours_over_sb3"] = ours["update_s_ours"] / sb3_update
+                ours["ratio_ours_over_sb3"] = ours["ours_s_per_10k"] / result["sb3_s_per_10k"]
+                print(f"[{precision}] update ours/SB3 {ours['ratio_update_ours_over_sb3']:.2f}, "
+                      f"per 10k steps ours/SB3 {ours['ratio_ours_over_sb3']:.2f}")
     if args.json:
         Path(args.json).parent.mkdir(parents=True, exist_ok=True)
         Path(args.json).write_text(json.dumps(result, indent=2) + "\n")
