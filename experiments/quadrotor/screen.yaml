@@ -1,6 +1,6 @@
 # The quadrotor pilot's screen (issue 35): the dagger_quad recipe (experiments/quadrotor/
 # pilot.yaml) meets every bar on 2 seeds but wind 1.0 on levels/heldout (0.857 / 0.870 against
-# 0.95). Its diagnosis (docs/results.md): in wind it flies 0.937 of its own training
+# 0.95). Its diagnosis (docs/history.md): in wind it flies 0.937 of its own training
 # corridors and 0.857 of fresh ones; every failure is lateral (the passage's rim ahead, or
 # the exit edge of the wall just flown through, with the body's 0.28 m reach), its centring
 # at a passage in wind barely better than the zero-shot sphere pilot's (median lateral offset

@@ -1,6 +1,6 @@
 # The wide pilot's confirmation (issue 26): 3 seeds of the screen's best arm, each evaluated on
 # every test of the issue's goal table. Not run: no arm of the screen came near the bar
-# (validation 0.32-0.50 at the last round against 0.97; docs/results.md, "The wide space"), so
+# (validation 0.32-0.50 at the last round against 0.97; docs/history.md, "The wide space"), so
 # its minimum over seeds could not meet it. Resumable: finished runs are skipped.
 #   passnav sweep --config experiments/wide/study.yaml --out runs/wide_study --workers 1
 # Each run: RUN/eval_NAME.{json,csv} (difficulty bins included), RUN/train_time.json (the
