@@ -74,7 +74,7 @@ def measure_in(tree: Path, levels: str, steps: int, seed: int) -> dict:
                         "--repeats", "1", "--seed", str(seed), "--json", str(out)],
                        check=True, env=env, stdout=subprocess.DEVNULL, cwd=tree)
         data = json.loads(out.read_text())
-    if not data.get("passnav", "").startswith(str(tree.resolve())):
+    if data.get("passnav") != "passnav":  # relative to its cwd, the tree
         raise SystemExit(f"{tree}: its run imported passnav from {data.get('passnav')}")
     return data["runs"][0]
 
@@ -108,7 +108,7 @@ def main() -> None:
             base_runs.append(measure_in(args.baseline_tree.resolve(), levels, args.steps, seed))
         base_med = {k: statistics.median(r[k] for r in base_runs) for k in base_runs[0]}
         ratios = [a["steps_per_s"] / b["steps_per_s"] for a, b in zip(runs, base_runs)]
-        baseline = {"tree": str(args.baseline_tree), "commit": git_commit(args.baseline_tree),
+        baseline = {"tree": "a checkout of the commit below (--baseline-tree)", "commit": git_commit(args.baseline_tree),
                     "median": base_med, "runs": base_runs, "ratios": ratios,
                     "median_ratio": statistics.median(ratios)}
     med = {k: statistics.median(r[k] for r in runs) for k in runs[0]}
@@ -137,7 +137,9 @@ def main() -> None:
             json.dump({"median": med, "runs": runs, "machine": machine,
                        "date": time.strftime("%Y-%m-%d"),
                        "commit": git_commit(Path(__file__).resolve().parents[1]),
-                       "passnav": str(Path(passnav.__file__).resolve().parent),
+                       # relative to the working directory (a baseline run's is its tree):
+                       # "passnav" when the checkout's own package was imported
+                       "passnav": os.path.relpath(Path(passnav.__file__).resolve().parent),
                        "baseline": baseline,
                        "command": "python benchmarks/env_throughput.py " + " ".join(sys.argv[1:]),
                        "levels": args.levels, "steps": args.steps}, fh, indent=2)
