@@ -108,7 +108,8 @@ def main() -> None:
             base_runs.append(measure_in(args.baseline_tree.resolve(), levels, args.steps, seed))
         base_med = {k: statistics.median(r[k] for r in base_runs) for k in base_runs[0]}
         ratios = [a["steps_per_s"] / b["steps_per_s"] for a, b in zip(runs, base_runs)]
-        baseline = {"tree": "a checkout of the commit below (--baseline-tree)", "commit": git_commit(args.baseline_tree),
+        baseline = {"tree": "a checkout of the commit below (--baseline-tree)",
+                    "commit": git_commit(args.baseline_tree),
                     "median": base_med, "runs": base_runs, "ratios": ratios,
                     "median_ratio": statistics.median(ratios)}
     med = {k: statistics.median(r[k] for r in runs) for k in runs[0]}
