@@ -137,7 +137,7 @@ def main() -> None:
                   "getEulerFromQuaternion (right-handed about x, + raises the left side), so a +y "
                   "step rolls negative; vy world-frame",
         "sample_s": SAMPLE_S,
-        "command": "/work/pyflyt-venv/bin/python benchmarks/pyflyt_step_response.py",
+        "command": "python benchmarks/pyflyt_step_response.py (in a venv with PyFlyt)",
         "machine": machine(),
         "python": platform.python_version(),
         "date": datetime.date.today().isoformat(),
