@@ -2,8 +2,9 @@
 :func:`passnav.rl.formats.checkpoint_format`: ours or an SB3 ``.zip``) or a scripted
 baseline.
 
-:func:`load_actor` turns a :class:`PolicySpec` into ``act(obs, generator) -> action`` for
-:func:`passnav.rl.episodes.evaluate_policy`; a spec is small and picklable, so worker
+:func:`load_actor` turns a :class:`PolicySpec` into ``act(obs, generator) -> action``, an
+:class:`~passnav.envs.rollout.Actor` for :func:`passnav.rl.episodes.evaluate_policy` (the
+rollout layer); a spec is small and picklable, so worker
 processes rebuild the policy themselves.
 """
 
@@ -107,12 +108,13 @@ def teacher_actor(spec: PolicySpec, env):
     """``act(obs, generator) -> action (2,)`` of the scripted teacher on ``env`` (it reads
     the drone's and the corridor's state, never the frames), for ``env`` alone; the env is
     made blind (no camera rendering: the teacher's flight is the same, ~15x cheaper)."""
+    from passnav.envs.rollout import privileged
     from passnav.teachers.config import TeacherConfig
     from passnav.teachers.scripted import ScriptedTeacher
 
     teacher = ScriptedTeacher(TeacherConfig(**(spec.teacher or {})))
     env.blind = True
-    return lambda obs, gen: teacher(env)
+    return privileged(teacher, env)
 
 
 def ensemble_actor(actors: list):

@@ -1,47 +1,30 @@
-"""Episodes: the one episode runner, the episode record, and the statistics built from it.
+"""Episodes: the evaluation runner, and the statistics built from episode records.
 
 :func:`evaluate_policy` is used by the training callbacks (PPO and the off-policy baselines)
 and by ``passnav eval`` alike (as Stable-Baselines3 has one ``evaluate_policy``), so the
 figure that picks ``best.pt`` during training is the figure ``passnav eval`` prints for the
 same policy, levels, env and seed: episode ``k`` is reset with seed ``seed + k``, and that
-seed alone picks its level and start.
+seed alone picks its level and start. It flies through the rollout layer,
+:func:`passnav.envs.rollout.fly_episodes`, whose :class:`~passnav.envs.rollout.Episode` and
+:class:`~passnav.envs.rollout.Actor` this module re-exports.
 
 :func:`episode_stats` is the one place where episode records become rates and means; the
 PPO rollout logs, the evaluation columns of ``metrics.csv`` and the per-set figures of
 ``passnav eval`` all come from it.
-
-This module knows the Gymnasium API and the info keys ``is_success`` (SB3's convention),
-``collision``, ``passages_passed`` and ``level``; it imports no simulator.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterable, Sequence
-from dataclasses import dataclass, field
 from typing import Any
 
 import gymnasium as gym
 import numpy as np
 
-#: ``act(obs, generator) -> action``. ``generator`` is None for deterministic (mean) actions,
-#: else a per-episode random generator (torch.Generator or numpy Generator) to sample with.
-Actor = Callable[[np.ndarray, Any], np.ndarray]
+from passnav.envs.rollout import Actor, Episode, fly_episodes, seeded
 
-
-@dataclass
-class Episode:
-    """One finished episode."""
-
-    index: int
-    level: str
-    reward: float
-    length: int
-    success: bool
-    collision: bool
-    timeout: bool  # truncated by the time limit
-    passages: int = 0
-    actions: list[list[float]] = field(default_factory=list)
+__all__ = ["Actor", "Episode", "episode_stats", "evaluate_policy", "final_flag"]
 
 
 def final_flag(final_info: dict, key: str, env_index: int) -> bool:
@@ -92,23 +75,5 @@ def evaluate_policy(act: Actor, env: gym.Env, indices: int | Sequence[int], seed
     Returns:
         One :class:`Episode` per index, in order.
     """
-    ks = range(indices) if isinstance(indices, int) else indices
-    low, high = env.action_space.low, env.action_space.high
-    out = []
-    for k in ks:
-        obs, info = env.reset(seed=seed + k)
-        gen = generator(seed + k) if generator is not None else None
-        total, steps, actions = 0.0, 0, []
-        while True:
-            a = np.clip(np.asarray(act(obs, gen), dtype=np.float64), low, high)
-            if record_actions:
-                actions.append([round(float(a[0]), 5), round(float(a[1]), 5)])
-            obs, r, term, trunc, info = env.step(a)
-            total += float(r)
-            steps += 1
-            if term or trunc:
-                break
-        out.append(Episode(int(k), str(info.get("level", "")), total, steps,
-                           bool(info.get("is_success", False)), bool(info.get("collision", False)),
-                           bool(trunc and not term), int(info.get("passages_passed", 0)), actions))
-    return out
+    return fly_episodes(act, env, seeded(indices, seed), generator=generator,
+                        record_actions=record_actions)
