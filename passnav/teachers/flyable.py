@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from passnav.envs.passage_nav import PassageNavEnv
+from passnav.envs.rollout import Episode, Start, fly_episodes, privileged
 from passnav.levels.model import Level
 from passnav.teachers.scripted import scripted_action
 
@@ -34,26 +35,28 @@ class FlightResult:
     steps: int
     reward: float
 
+    @classmethod
+    def of(cls, episode: Episode, level: Level) -> FlightResult:
+        """The flight of ``episode``, flown on ``level``."""
+        return cls(level.name, len(level.walls), episode.success, episode.collision,
+                   episode.passages, episode.length, episode.reward)
+
 
 def fly_scripted(env: PassageNavEnv, seed: int = 0, level: Level | int | None = None,
                  policy: Teacher = scripted_action, blind: bool = True) -> FlightResult:
     """One episode of ``policy`` (default the full-gain scripted pilot) from
-    ``env.reset(seed=seed)``. ``blind`` (a privileged teacher never reads the image) skips the
-    camera, about halving a flight's cost; the flight is the same as a rendered one."""
+    ``env.reset(seed=seed)`` (on ``level`` when given), flown by
+    :func:`passnav.envs.rollout.fly_episodes`. ``blind`` (a privileged teacher never reads the
+    image) skips the camera, about halving a flight's cost; the flight is the same as a
+    rendered one."""
     u = env.unwrapped
     was, u.blind = u.blind, blind
     try:
-        env.reset(seed=seed, options=None if level is None else {"level": level})
-        steps, total = 0, 0.0
-        while True:
-            _, r, term, trunc, info = env.step(policy(env))
-            steps, total = steps + 1, total + float(r)
-            if term or trunc:
-                break
+        start = Start(0, seed, None if level is None else {"level": level})
+        [episode] = fly_episodes(privileged(policy, env), env, [start])
     finally:
         u.blind = was
-    return FlightResult(u.level.name, len(u.level.walls), bool(info["is_success"]),
-                        bool(info["collision"]), int(info["passages_passed"]), steps, total)
+    return FlightResult.of(episode, u.level)
 
 
 def check_flyable(levels: Sequence[Level], starts: int = 3, seed: int = 0,
