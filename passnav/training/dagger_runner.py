@@ -50,6 +50,7 @@ seed), never the request.
 
 from __future__ import annotations
 
+import itertools
 import math
 import time
 from pathlib import Path
@@ -58,6 +59,7 @@ import numpy as np
 import torch
 
 from passnav.envs.passage_nav import PassageNavEnv
+from passnav.envs.rollout import BetaMixture, Start, fly_episodes, privileged
 from passnav.levels.model import load_level
 from passnav.rl.checkpoint import (
     load_checkpoint,
@@ -106,47 +108,44 @@ def collect_round(env: PassageNavEnv, policy: ActorCritic, teacher: ScriptedTeac
     """One round of collection (steps_per_round steps): its stats, the observations
     (steps, C, H, W) and the teacher's labels (steps, 2) of every state, whoever flew it.
     ``train_dirs``: the corridors, or a :class:`CorridorPool` that prepares them when drawn;
-    ``weights``: their draw probabilities (:func:`corridor_weights`; None: uniform)."""
+    ``weights``: their draw probabilities (:func:`corridor_weights`; None: uniform).
+    Flown by :func:`passnav.envs.rollout.fly_episodes` with a
+    :class:`~passnav.envs.rollout.BetaMixture` of the teacher and the (deterministic)
+    student; the episode under way when the steps run out is cut, and not counted in the
+    stats."""
     d = cfg.dagger
     rng = np.random.default_rng([cfg.run.seed, round_index, 0xDA66E4])
     beta = beta_at(cfg, round_index)
-    act = policy_actor(policy, next(policy.parameters()).device)
-    steps = student_steps = 0
-    finished = []
-    obs_batch, label_batch = [], []
-    while steps < d.steps_per_round:
-        if isinstance(train_dirs, CorridorPool):
-            path = train_dirs.draw(rng, weights)
-        else:
-            path = train_dirs[int(rng.integers(len(train_dirs)) if weights is None
-                                  else rng.choice(len(train_dirs), p=weights))]
-        env.pending_level = {
-            "id": path.name, "path": str(path),
-            "noise": float(rng.uniform(0, d.noise_max)) if d.noise_max > 0 else None,
-            "wind": float(rng.uniform(d.wind_min, d.wind_max)) if d.wind_max > 0 else None,
-            "tilt": float(rng.uniform(0, d.tilt_max)) if d.tilt_max > 0 else None}
-        if d.gust_max > 0:  # drawn last: a run without gusts draws as it always did
-            env.pending_level["gust"] = float(rng.uniform(d.gust_min, d.gust_max))
-        obs, _ = env.reset(seed=int(rng.integers(2**31)))
-        while steps < d.steps_per_round:
-            label = teacher(env)
-            if rng.random() < beta:
-                action = label
+    mix = BetaMixture(privileged(teacher, env),
+                      policy_actor(policy, next(policy.parameters()).device), beta, rng)
+
+    def starts():
+        """Each episode's corridor, noise, wind, tilt and gust, then its reset seed, drawn
+        from ``rng`` when the episode begins (then its steps draw beta's)."""
+        for k in itertools.count():
+            if isinstance(train_dirs, CorridorPool):
+                path = train_dirs.draw(rng, weights)
             else:
-                action, student_steps = act(obs, None), student_steps + 1
-            obs_batch.append(obs)
-            label_batch.append(label)
-            obs, _, term, trunc, info = env.step(action)
-            steps += 1
-            if term or trunc:
-                finished.append((bool(info["is_success"]), bool(info["collision"])))
-                break
+                path = train_dirs[int(rng.integers(len(train_dirs)) if weights is None
+                                      else rng.choice(len(train_dirs), p=weights))]
+            env.pending_level = {
+                "id": path.name, "path": str(path),
+                "noise": float(rng.uniform(0, d.noise_max)) if d.noise_max > 0 else None,
+                "wind": float(rng.uniform(d.wind_min, d.wind_max)) if d.wind_max > 0 else None,
+                "tilt": float(rng.uniform(0, d.tilt_max)) if d.tilt_max > 0 else None}
+            if d.gust_max > 0:  # drawn last: a run without gusts draws as it always did
+                env.pending_level["gust"] = float(rng.uniform(d.gust_min, d.gust_max))
+            yield Start(k, seed=int(rng.integers(2**31)))
+
+    flown = fly_episodes(mix, env, starts(), step_budget=d.steps_per_round,
+                         record_observations=True)
+    finished = [e for e in flown if e.finished]
     n = len(finished)
     stats = {"beta": beta, "episodes": n,
-             "success_rate": sum(s for s, _ in finished) / n if n else math.nan,
-             "collision_rate": sum(c for _, c in finished) / n if n else math.nan,
-             "student_share": student_steps / steps}
-    return stats, np.stack(obs_batch), np.stack(label_batch)
+             "success_rate": sum(e.success for e in finished) / n if n else math.nan,
+             "collision_rate": sum(e.collision for e in finished) / n if n else math.nan,
+             "student_share": mix.student_steps / sum(e.length for e in flown)}
+    return stats, np.concatenate([e.observations for e in flown]), np.stack(mix.labels)
 
 
 class _ValEnv(PassageNavEnv):
