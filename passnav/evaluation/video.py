@@ -6,10 +6,9 @@ import io
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from passnav.core.errors import PassnavError
 from passnav.core.files import atomic_write_bytes
+from passnav.envs.rollout import FrameRecorder, fly_episodes, seeded
 from passnav.evaluation.policies import PolicySpec, load_actor
 
 
@@ -17,8 +16,10 @@ def record_video(spec: PolicySpec, levels: str, env_kwargs: dict, out: str | Pat
                  episodes: int = 1, seed: int = 0, fps: int = 8) -> dict[str, Any]:
     """Fly ``episodes`` deterministic episodes and write an animated GIF of ``env.render()``.
 
-    Each frame is the camera view as the agent sees it (noise included), enlarged, beside a
-    chase view. Returns a summary of the recorded episodes.
+    Each frame (H, W, 3) is the camera view as the agent sees it (noise included), enlarged,
+    beside a chase view: one at each reset and one after each action. Returns ``video`` (the
+    path), ``frames`` (their count, the episodes' steps plus one each) and ``episodes``: per
+    episode its ``level``, ``success``, ``collision`` and ``steps`` (the actions flown).
     """
     from PIL import Image
 
@@ -29,20 +30,14 @@ def record_video(spec: PolicySpec, levels: str, env_kwargs: dict, out: str | Pat
         raise PassnavError(f"--video {out}: only .gif is supported")
     act = load_actor(spec)
     env = PassageNavEnv(level=levels, render_mode="rgb_array", **env_kwargs)
-    frames, results = [], []
+    recorder = FrameRecorder()
     try:
-        for k in range(episodes):
-            obs, info = env.reset(seed=seed + k)
-            frames.append(env.render())
-            while True:
-                obs, r, term, trunc, info = env.step(np.clip(act(obs, None), -1, 1))
-                frames.append(env.render())
-                if term or trunc:
-                    break
-            results.append({"level": info["level"], "success": info["is_success"],
-                            "collision": info["collision"], "steps": len(frames)})
+        flown = fly_episodes(act, env, seeded(episodes, seed), hooks=[recorder])
     finally:
         env.close()
+    frames = recorder.frames
+    results = [{"level": e.level, "success": e.success, "collision": e.collision,
+                "steps": e.length} for e in flown]
     images = [Image.fromarray(f).quantize(colors=128) for f in frames]
 
     buf = io.BytesIO()
