@@ -34,6 +34,41 @@ def test_onnx_actor_gives_the_same_actions():
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("obs_dtype", ["float32", "uint8"])
+def test_an_onnx_session_flies_the_episodes_the_torch_policy_flies(obs_dtype):
+    """onnx_actor is a rollout actor: fly_episodes flies it as it flies the policy, and on
+    the states the policy flew it chooses the policy's actions. (The two flights part after
+    some steps: float rounding moves a pixel, and the dynamics carry it on.)"""
+    pytest.importorskip("onnxruntime")
+    import tempfile
+
+    from passnav.envs.passage_nav import PassageNavEnv
+    from passnav.envs.rollout import fly_episodes, seeded
+    from passnav.evaluation.export import export_onnx, onnx_actor, onnx_session
+    from passnav.rl.networks import policy_actor
+
+    torch.manual_seed(1)
+    policy = ActorCritic(3)
+    with torch.no_grad():  # actions that steer (the init keeps them near 0)
+        policy.actor_mean[-1].weight.mul_(20)
+    env = PassageNavEnv(level=str(EXAMPLES / "hand_written"), obs_dtype=obs_dtype)
+    try:
+        ours = fly_episodes(policy_actor(policy), env, seeded(2), record_actions=True,
+                            record_observations=True)
+        with tempfile.TemporaryDirectory() as tmp:
+            act = onnx_actor(onnx_session(export_onnx(policy, f"{tmp}/actor.onnx")))
+            theirs = fly_episodes(act, env, seeded(2), record_actions=True)
+            on_ours = np.array([act(o, None) for e in ours for o in e.observations])
+    finally:
+        env.close()
+    flown = np.concatenate([e.actions for e in ours])
+    assert np.abs(flown).max() > 0.05
+    np.testing.assert_allclose(np.clip(on_ours, -1, 1), flown, atol=1e-4)
+    assert [e.index for e in theirs] == [0, 1] and all(e.finished for e in theirs)
+    np.testing.assert_allclose(theirs[0].actions[0], ours[0].actions[0], atol=1e-4)
+
+
+@pytest.mark.slow
 def test_bench_reports_the_paper_parameter_counts():
     from passnav.evaluation.bench import PAPER, bench_stack
 

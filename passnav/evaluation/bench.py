@@ -1,13 +1,15 @@
 """Computational cost per stack size, like the paper's cost table.
 
 For each stack size: median inference time at batch 1 (torch, and ONNX Runtime when
-installed), decisions per second including rendering (env step + policy, the paper's FPS),
+installed), decisions per second including rendering (env step + policy, the paper's FPS; the
+policy flown by the rollout layer, episode after episode, resets included),
 parameter count (without the log-std vector), and memory (parameters plus the activations of
 one forward pass; on a GPU also torch's peak allocated memory).
 """
 
 from __future__ import annotations
 
+import itertools
 import statistics
 import time
 from typing import Any
@@ -15,7 +17,8 @@ from typing import Any
 import numpy as np
 import torch
 
-from passnav.rl.networks import ActorCritic, count_parameters
+from passnav.envs.rollout import RolloutHook, Start, fly_episodes
+from passnav.rl.networks import ActorCritic, count_parameters, policy_actor
 
 
 def activation_bytes(policy: ActorCritic, obs: torch.Tensor) -> int:
@@ -45,6 +48,16 @@ def time_calls(fn, calls: int, warmup: int = 50) -> float:
         fn()
         times.append(time.perf_counter() - t)
     return statistics.median(times) * 1e3
+
+
+class _Clock(RolloutHook):
+    """The time at the end of the rollout's first reset (``perf_counter``, s)."""
+
+    t0: float | None = None
+
+    def on_reset(self, env, obs, info) -> None:
+        if self.t0 is None:
+            self.t0 = time.perf_counter()
 
 
 def bench_stack(stack: int, calls: int = 1000, decisions: int = 300, device: str = "cpu",
@@ -93,15 +106,11 @@ def bench_stack(stack: int, calls: int = 1000, decisions: int = 300, device: str
     from passnav.envs.passage_nav import PassageNavEnv
 
     env = PassageNavEnv(level=levels, frame_stack=stack)
-    o, _ = env.reset(seed=seed)
-    t = time.perf_counter()
-    for _ in range(decisions):
-        with torch.no_grad():
-            a = policy.act(torch.as_tensor(o, device=device)[None], deterministic=True)
-        o, _, term, trunc, _ = env.step(a[0].clamp(-1, 1).cpu().numpy())
-        if term or trunc:
-            o, _ = env.reset()
-    row["decisions_per_s"] = decisions / (time.perf_counter() - t)
+    starts = itertools.chain([Start(0, seed)], (Start(k) for k in itertools.count(1)))
+    clock = _Clock()  # from the end of the first reset, as the paper's FPS
+    fly_episodes(policy_actor(policy, device), env, starts, step_budget=decisions,
+                 hooks=[clock])
+    row["decisions_per_s"] = decisions / (time.perf_counter() - clock.t0)
     env.close()
     return row
 

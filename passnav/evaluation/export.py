@@ -13,7 +13,9 @@ import numpy as np
 import torch
 from torch import nn
 
+from passnav.core.errors import PassnavError
 from passnav.core.files import atomic_write_bytes
+from passnav.envs.rollout import Actor
 from passnav.rl.checkpoint import load_policy
 from passnav.rl.networks import ActorCritic
 from passnav.rl.onnx_rollout import require_export_extra, single_thread_session
@@ -55,3 +57,20 @@ def onnx_session(path: str | Path):
 def onnx_act(session, obs: np.ndarray) -> np.ndarray:
     """Actions (B, 2) for observations (B, 1, H, W*stack) float32."""
     return session.run(["action"], {"obs": obs.astype(np.float32)})[0]
+
+
+def onnx_actor(session) -> Actor:
+    """The exported actor of ``session`` as a rollout :class:`~passnav.envs.rollout.Actor`
+    (:func:`passnav.envs.rollout.fly_episodes` flies it as it flies the torch policy):
+    ``act(obs (1, H, W*stack), None) -> mean action (2,)`` float32. A uint8 observation is
+    mapped to ``obs / 127.5 - 1`` first, as the CNN maps it. It has no stochastic policy."""
+    def act(obs: np.ndarray, generator) -> np.ndarray:
+        if generator is not None:
+            raise PassnavError("an exported actor flies its mean action; it does not sample "
+                               "(drop --stochastic)")
+        x = np.asarray(obs)
+        if x.dtype == np.uint8:
+            x = x.astype(np.float32) / np.float32(127.5) - np.float32(1.0)
+        return onnx_act(session, x[None])[0]
+
+    return act
