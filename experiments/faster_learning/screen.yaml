@@ -6,7 +6,8 @@
 #                weights are those of every round validated); the full 80k budget
 #   bf16_40k:    the same, 40k env steps (8 rounds)
 #   bf16_40k_u200: the same, at most 200 gradient steps a round instead of 400
-#   bf16_56k_u300: 56k env steps (11 rounds), at most 300 gradient steps a round
+# (a fourth row, 56k steps and 300 gradient steps a round, was stopped unfinished: at about
+# 9 CPU-minutes it could not meet the 5-minute bar whatever it flew)
 # Decided on the screening set (200 corridors of the whole space, generator seed 4800, never
 # levels/heldout) calm and in gusts of 5 and 8 m/s, and on the runs' own validation corridors.
 # The rows ran two at a time on the 2-core machine: their CPU-minutes are beside another job.
@@ -20,7 +21,6 @@ rows:
   - {name: bf16}
   - {name: bf16_40k, overrides: {run.total_timesteps: 40000}}
   - {name: bf16_40k_u200, overrides: {run.total_timesteps: 40000, dagger.max_updates_per_round: 200}}
-  - {name: bf16_56k_u300, overrides: {run.total_timesteps: 56000, dagger.max_updates_per_round: 300}}
 seeds: [2024]
 level_sets:  # levels/heldout's options (the whole space) at another evaluation seed
   screening:
