@@ -19,7 +19,7 @@ from passnav.cli import app
 from passnav.cli.common import shipped_policy
 from passnav.core.errors import PassnavError
 from passnav.envs.passage_nav import PassageNavEnv
-from passnav.levels.model import Appearance, Corridor, Level, Passage, StartRegion, Wall
+from passnav.levels.model import Appearance, Corridor, Level, Passage, StartRegion, Wall, load_level
 from passnav.levels.writers import write_level
 from passnav.sim.bodies.quadrotor import GRAVITY, Airframe, QuadrotorConfig, QuadrotorDynamics
 from passnav.sim.camera import CameraConfig
@@ -447,3 +447,52 @@ def test_drone_options_refuse_bad_input_in_one_line(tmp_path):
     assert passnav("levels", "validate", narrow.root).returncode == 0  # the sphere fits
     one_line_error(passnav("generate", "--drone", "quadrotor", "--passage-size", "0.62", "0.64",
                            "--out", tmp_path / "g"), "passage.size", "too narrow")
+
+
+def test_the_clearance_test_is_the_corridor_less_the_walls_slabs():
+    from passnav.sim.world import clearance
+
+    level = load_level(LEVELS / "main" / "level_000")
+    r = 0.4
+    clear = clearance(level, r)
+    c, w = level.corridor, level.walls[0]
+    mid_z = c.height / 2
+    between = (w.x + w.thickness / 2 + level.walls[1].x - level.walls[1].thickness / 2) / 2
+    assert clear(between, 0.0, mid_z)
+    assert not clear(w.x, 0.0, mid_z)  # in a wall's slab, its passage or not
+    assert not clear(w.x - w.thickness / 2 - r + 0.01, 0.0, mid_z)  # within reach of a face
+    assert clear(w.x - w.thickness / 2 - r - 0.01, 0.0, mid_z) or \
+        w.x - w.thickness / 2 - r - 0.01 <= -1.0 + r
+    assert not clear(between, 0.0, r - 0.01) and not clear(between, 0.0, c.height - r + 0.01)
+    assert not clear(between, c.width / 2 - r + 0.01, mid_z)
+    assert not clear(between, -c.width / 2 + r - 0.01, mid_z)
+    assert not clear(-1.0 + r - 0.01, 0.0, mid_z)  # the back wall
+
+
+@pytest.mark.parametrize("gust", [0.0, 8.0])
+def test_the_quadrotor_skips_contact_queries_only_where_none_can_hit(gust):
+    """The same flights, collisions and frames with the clearance test as with a contact
+    query at every check: random actions into the walls and the shell."""
+    config = {"obs_dtype": "uint8", "disturbances": {"gust_speed": gust}}
+    a, b = (PassageNavEnv(level=str(LEVELS / "main"), config=config) for _ in range(2))
+    rng = np.random.default_rng(3)
+    collisions = 0
+    for _ in range(6):
+        seed = int(rng.integers(10**6))
+        oa, _ = a.reset(seed=seed)
+        ob, _ = b.reset(seed=seed)
+        b.world.body.clear = None  # query at every check
+        assert a.world.body.clear is not None
+        done = False
+        while not done:
+            act = rng.uniform(-1, 1, 2)
+            oa, ra, ta, ua, ia = a.step(act)
+            ob, rb, tb, ub, ib = b.step(act)
+            assert np.array_equal(oa, ob) and ra == rb and (ta, ua) == (tb, ub)
+            assert np.array_equal(ia["position"], ib["position"])
+            assert ia["collision"] == ib["collision"]
+            done = ta or ua
+        collisions += ia["collision"]
+    a.close()
+    b.close()
+    assert collisions >= 4  # the flights did end against a surface

@@ -39,6 +39,30 @@ PARK_DEPTH = -1000.0  # z of parked levels, far outside the camera's far plane
 FACE_EPS = 1e-6
 FACE_NUDGE = 1e-4
 LEVEL_GROUP, DRONE_GROUP = 1, 2  # collision filter groups
+#: What :func:`clearance` adds to a body's bounding radius, m: more than PyBullet's collision
+#: margins (0.04 m at most), so a position it calls clear has no contact to report.
+CLEARANCE_MARGIN = 0.1
+
+
+def clearance(level: Level, radius: float):
+    """``clear(x, y, z) -> bool`` for ``level``: True where a ball of ``radius`` about the
+    point is inside the corridor shell (floor z = 0, ceiling z = height, sides y = +-width / 2,
+    the back wall's face x = -1, writers.urdf_text) and outside every wall's slab
+    ``x +- thickness / 2`` (a wall's mesh, its passage included, lies within its slab)."""
+    c = level.corridor
+    back, top, side = -1.0 + radius, c.height - radius, c.width / 2 - radius
+    slabs = [(w.x - w.thickness / 2 - radius, w.x + w.thickness / 2 + radius)
+             for w in level.walls]
+
+    def clear(x: float, y: float, z: float) -> bool:
+        if x <= back or z <= radius or z >= top or y >= side or y <= -side:
+            return False
+        for lo, hi in slabs:
+            if lo < x < hi:
+                return False
+        return True
+
+    return clear
 #: TinyRenderer lighting: mostly ambient, a little diffuse from behind-above the camera, no
 #: specular, so a surface's gray level stays close to its shade and walls of the two shade
 #: bands, the corridor shell and what shows through a passage stay distinguishable.
@@ -144,6 +168,8 @@ class World:
             self._show(previous, False)
         self.active_key, self.active_body = key, body
         self._faces = np.array([w.x + s * w.thickness / 2 for w in level.walls for s in (-1, 1)])
+        self.body.clear = clearance(level, float(np.linalg.norm(
+            self.body.half_extent(self.drone_cfg.settings))) + CLEARANCE_MARGIN)
 
     def _load(self, level: Level) -> int:
         try:

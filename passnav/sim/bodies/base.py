@@ -143,6 +143,10 @@ class Body(ABC):
         self.velocity = np.zeros(3)
         #: the PyBullet body, set by the world after :meth:`shapes`
         self.body_id = -1
+        #: ``clear(x, y, z) -> bool``: True where the body, centred there, cannot touch the
+        #: active level (its bounding sphere and a margin away from every surface), so that a
+        #: contact query there can be skipped; set by the world per level (None: always ask)
+        self.clear = None
 
     @abstractmethod
     def shapes(self) -> tuple[int, int, float]:

@@ -568,14 +568,19 @@ class Quadrotor(Body):
     def fly(self, v_cmd, substeps: int, level: int | None, push=None,
             air=None) -> tuple[bool, int]:
         """The dynamics integrate; every ``contact_every`` physics steps and at the last the
-        airframe's shape is moved to the pose and asked for contacts with ``level``."""
+        airframe's shape is moved to the pose and asked for contacts with ``level``, unless
+        :attr:`clear` says no surface is within reach there (the same contacts, fewer
+        queries: most of a flight is between walls)."""
         import pybullet as pb  # here: importing it prints a banner
         body, cid = self.body_id, self.cid
         reset, closest = pb.resetBasePositionAndOrientation, pb.getClosestPoints
+        clear = self.clear
         hit = []
 
         def contact(pos, q) -> bool:
             reset(body, pos, (q[1], q[2], q[3], q[0]), **cid)
+            if clear is not None and clear(*pos):  # nothing within reach: no query needed
+                return False
             if closest(body, level, 0.0, **cid):
                 hit.append(True)
                 return True
