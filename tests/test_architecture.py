@@ -1,10 +1,11 @@
 """The package's layers, read from its imports (ast): one direction, no cycles.
 
-    cli -> studies -> training | evaluation -> curriculum -> rl | teachers -> envs -> sim
-        -> levels -> core
+    cli -> studies | analysis -> training | evaluation -> curriculum -> rl | teachers -> envs
+        -> sim -> levels -> core
 
 A module may import its own subpackage and any layer below its own; ``training`` and
-``evaluation`` are peers and never import each other, and so are ``rl`` and ``teachers``.
+``evaluation`` are peers and never import each other, and so are ``rl`` and ``teachers``,
+and ``studies`` and ``analysis``.
 Imports inside functions count too.
 """
 
@@ -29,6 +30,7 @@ RANK = {
     "training": 6,
     "evaluation": 6,
     "studies": 7,
+    "analysis": 7,
     "cli": 8,
     "__main__": 9,
 }

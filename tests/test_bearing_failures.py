@@ -1,4 +1,5 @@
-"""scripts/bearing_failures.py: transitions, their bearings and outcomes, and its files."""
+"""passnav.analysis.bearings (``passnav analyze bearings``): transitions, their bearings and
+outcomes, and its files."""
 
 from __future__ import annotations
 
@@ -6,11 +7,9 @@ import json
 import math
 
 import numpy as np
-from helpers import load_script
 
+from passnav.analysis import bearings as bf
 from passnav.levels.generator import GeneratorConfig, layout
-
-bf = load_script("bearing_failures")
 
 
 def _corridor():

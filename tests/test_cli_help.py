@@ -15,7 +15,9 @@ from helpers import ROOT
 
 COMMANDS = [[], ["generate"], ["levels"], ["levels", "validate"], ["levels", "build"],
             ["levels", "show"], ["train"], ["sweep"], ["compare"], ["plot"], ["eval"],
-            ["robustness"], ["noise-test"], ["bench"], ["export"], ["demo"]]
+            ["robustness"], ["noise-test"], ["bench"], ["export"], ["demo"], ["analyze"],
+            ["analyze", "failures"], ["analyze", "bearings"], ["analyze", "student"],
+            ["analyze", "speed"]]
 
 
 def help_text(args: list[str]) -> str:

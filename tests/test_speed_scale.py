@@ -11,6 +11,7 @@ import pytest
 from helpers import LEVELS, passnav
 from test_cli_train_eval import one_line_error
 
+from passnav.analysis import speed as flyability
 from passnav.envs.passage_nav import PassageNavEnv
 from passnav.evaluation.evaluate import env_overrides
 from passnav.sim.camera import CameraConfig
@@ -117,16 +118,11 @@ def test_speed_options_refuse_bad_values_in_one_line(tmp_path):
                    "--speed", "9")
 
 
-def _flyability():
-    from helpers import load_script
-
-    return load_script("speed_flyability")
-
-
 def test_the_flyability_probe_flies_the_same_episode_as_eval():
-    """scripts/speed_flyability.py watches every physics step of the quadrotor: its wrapped
-    flight must be the one ``passnav eval`` flies, contact checks included."""
-    mod = _flyability()
+    """``passnav analyze speed`` (passnav.analysis.speed) watches every physics step of the
+    quadrotor: its wrapped flight must be the one ``passnav eval`` flies, contact checks
+    included."""
+    mod = flyability
     tracks = []
     for probed in (False, True):
         env = PassageNavEnv(str(LEVELS / "main"), config={
@@ -151,7 +147,7 @@ def test_the_flyability_probe_flies_the_same_episode_as_eval():
 
 
 def test_a_failure_is_the_dynamics_only_where_k_1_flies_it():
-    cause = _flyability().cause
+    cause = flyability.cause
     ok, bad = {"success": True}, {"success": False, "tilted": False, "saturated": False}
     assert cause(ok, ok) is None
     assert cause(bad, bad) == "geometry"

@@ -1,13 +1,13 @@
-"""scripts/student_errors.py: the flight phases and the per-phase gain."""
+"""passnav.analysis.student (``passnav analyze student``): the flight phases and the
+per-phase gain."""
 
 from __future__ import annotations
 
 import numpy as np
-from helpers import load_script, mirrored_set
+from helpers import mirrored_set
 
+from passnav.analysis import student as se
 from passnav.envs.passage_nav import PassageNavEnv
-
-se = load_script("student_errors")
 
 
 def test_the_gain_is_the_slope_of_the_students_lateral_action_on_the_label():

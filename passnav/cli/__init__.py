@@ -2,7 +2,8 @@
 
 * :mod:`passnav.cli.levels`: generate, levels validate|build|show;
 * :mod:`passnav.cli.training`: train, sweep, report, compare, plot;
-* :mod:`passnav.cli.evaluation`: eval, robustness / noise-test, bench, export, demo.
+* :mod:`passnav.cli.evaluation`: eval, robustness / noise-test, bench, export, demo;
+* :mod:`passnav.cli.analyze`: analyze failures|bearings|student|speed.
 
 Each command parses its options, calls a library function and renders the result with rich.
 A :class:`~passnav.core.errors.PassnavError` (bad input) and a usage error (an unknown option,
@@ -20,7 +21,7 @@ try:  # typer >= 0.2x carries its own click
 except ImportError:  # pragma: no cover - an older typer on the public click
     from click.exceptions import NoArgsIsHelpError, UsageError
 
-from passnav.cli import evaluation, levels, training  # noqa: F401  (they register the commands)
+from passnav.cli import analyze, evaluation, levels, training  # noqa: F401  (they register the commands)
 from passnav.cli.common import DEFAULT_POLICY, PAPER_POLICY, app, print_error
 from passnav.cli.training import RECOMMENDED_CURRICULUM
 from passnav.core.errors import PassnavError

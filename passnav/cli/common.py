@@ -35,6 +35,9 @@ app = typer.Typer(
 levels_app = typer.Typer(no_args_is_help=True, rich_markup_mode=None,
                          help="Inspect and validate level directories.")
 app.add_typer(levels_app, name="levels")
+analyze_app = typer.Typer(no_args_is_help=True, rich_markup_mode=None,
+                          help="Analyses of how a pilot or its teacher flies and fails.")
+app.add_typer(analyze_app, name="analyze")
 # Tables stay readable when output goes to a file or pipe (rich would assume 80 columns).
 _WIDTH = None if sys.stdout.isatty() else int(os.environ.get("COLUMNS", 120))
 # markup=False: user text (paths, error hints like passnav[export]) prints as it is.

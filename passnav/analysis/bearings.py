@@ -1,9 +1,6 @@
 """A pilot's failure rate per passage transition, by the bearing to the passage it must steer
 for: fresh corridors against its own training corridors (issue 38's measure of the
-train/fresh gap).
-
-    .venv/bin/python scripts/bearing_failures.py POLICY --set fresh=levels/heldout_wide \\
-        --set own=RUN/levels/train [--episodes-per-corridor 1] [--out DIR/NAME]
+train/fresh gap; ``passnav analyze bearings``).
 
 Each set's corridors are flown in order, corridor k (sorted by name) in episode k with reset
 seed k, deterministic, calm, with the corridor's own step limit (``--max-steps auto``), in the
@@ -15,22 +12,24 @@ camera axis (+x, the flight direction) and the line to the next passage's centre
 ``atan(hypot(dy, dz) / dx)``; with the 90-degree camera a passage is in the frame up to about
 45 degrees (lateral or vertical). The lateral and vertical bearings are kept in the JSON too.
 
-Writes NAME.json (the table and the command), NAME.csv and NAME.md (the table: per set and
-bearing bin, transitions flown, failed, failure rate), NAME.png (the rates, set beside set)
-and NAME_transitions.csv (every transition: set, episode, level, wall, ..., failed).
+:func:`write` writes NAME.json (the table and the command), NAME.csv and NAME.md (the table:
+per set and bearing bin, transitions flown, failed, failure rate), NAME.png (the rates, set
+beside set) and NAME_transitions.csv (every transition: set, episode, level, wall, ...,
+failed).
 """
 
 from __future__ import annotations
 
-import argparse
 import math
-import sys
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 
+from passnav.analysis.track import InfoTrack
 from passnav.core.figures import figure_png
 from passnav.core.files import atomic_write_bytes, table_csv, write_table
+from passnav.envs.rollout import Start, fly_episodes
 from passnav.evaluation.evaluate import check_policy_matches, env_overrides
 from passnav.evaluation.policies import PolicySpec, load_actor
 from passnav.levels.model import discover_levels
@@ -47,7 +46,7 @@ def transitions(positions: np.ndarray, walls, passed: int) -> list[dict]:
     """The transitions of one episode: ``positions`` (T, 3) the drone's centre at reset and
     after every action, ``walls`` the corridor's walls, ``passed`` the passages it passed.
     One dict per transition flown: wall index (1-based), the passage's opening (m), the
-distance from the reference point to the wall's entry face (m), bearings (deg), failed."""
+    distance from the reference point to the wall's entry face (m), bearings (deg), failed."""
     out = []
     for i, w in enumerate(walls):
         if i > passed:
@@ -72,28 +71,28 @@ distance from the reference point to the wall's entry face (m), bearings (deg), 
     return out
 
 
-def fly_set(policy: str, levels: str, per_corridor: int) -> list[dict]:
-    """Every transition flown on the corridors of ``levels`` (see the module docstring)."""
+def fly_set(policy: str, levels: str, per_corridor: int = 1,
+            progress: Callable[[int], None] | None = None) -> list[dict]:
+    """Every transition flown on the corridors of ``levels`` (see the module docstring),
+    ``per_corridor`` episodes a corridor; ``progress(1)`` after each episode."""
     from passnav.envs.passage_nav import PassageNavEnv
 
     env_kwargs = check_policy_matches(policy, env_overrides(max_steps="auto"))
     dirs = discover_levels(levels)
     env = PassageNavEnv(level=[str(d) for d in dirs], **env_kwargs)
-    act = load_actor(PolicySpec(checkpoint=policy))
     rows = []
     try:
+        act = load_actor(PolicySpec(checkpoint=policy))
         for k in range(len(dirs) * per_corridor):
-            obs, info = env.reset(seed=k, options={"level": k % len(dirs)})
+            track = InfoTrack()
+            start = Start(k, seed=k, options={"level": k % len(dirs)})
+            (episode,) = fly_episodes(act, env, [start], hooks=[track])
             walls = env.level.walls
-            track = [info["position"]]
-            while True:
-                obs, _, term, trunc, info = env.step(act(obs, None))
-                track.append(info["position"])
-                if term or trunc:
-                    break
-            passed = len(walls) if info["is_success"] else int(info["passages_passed"])
-            for t in transitions(np.asarray(track, float), walls, passed):
-                rows.append({"episode": k, "level": info["level"], **t})
+            passed = len(walls) if episode.success else episode.passages
+            for t in transitions(np.asarray(track.array("position"), float), walls, passed):
+                rows.append({"episode": k, "level": episode.level, **t})
+            if progress is not None:
+                progress(1)
     finally:
         env.close()
     return rows
@@ -151,44 +150,13 @@ def markdown(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
-def write(out: Path, meta: dict, by_set: dict[str, list[dict]], title: str) -> None:
-    """NAME.{json,csv,md,png} (the table) and NAME_transitions.csv (every transition)."""
+def write(out: Path, meta: dict, by_set: dict[str, list[dict]], title: str) -> list[Path]:
+    """NAME.{json,csv,md,png} (the table) and NAME_transitions.csv (every transition); the
+    paths written, in that order."""
     rows = table(by_set)
-    write_table(out, {**meta, "table": rows}, rows, markdown(rows),
-                {f"{out.name}.png": plot(rows, title)})
+    paths = write_table(out, {**meta, "table": rows}, rows, markdown(rows),
+                        {f"{out.name}.png": plot(rows, title)})
     flat = [{"set": name, **t} for name, ts in by_set.items() for t in ts]
-    atomic_write_bytes(out.with_name(f"{out.name}_transitions.csv"), table_csv(flat))
-
-
-def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("policy", help="a checkpoint or policy file")
-    ap.add_argument("--set", action="append", required=True, metavar="NAME=LEVELS",
-                    help="a named level set (give two or more: fresh=..., own=...)")
-    ap.add_argument("--episodes-per-corridor", type=int, default=1)
-    ap.add_argument("--out", type=Path, help="DIR/NAME: writes NAME.{json,csv,png}")
-    args = ap.parse_args(argv)
-    sets = {}
-    for item in args.set:
-        name, sep, levels = item.partition("=")
-        if not sep or not name or not levels:
-            ap.error(f"--set {item!r}: expected NAME=LEVELS")
-        sets[name] = levels
-    by_set = {name: fly_set(args.policy, levels, args.episodes_per_corridor)
-              for name, levels in sets.items()}
-    rows = table(by_set)
-    for r in rows:
-        print(f"{r['set']:>8} {r['bearing_deg']:>6} deg: {r['failed']:4d} / {r['flown']:5d}"
-              f" failed ({r['failure_rate']})")
-    if args.out is not None:
-        meta = {"policy": args.policy, "sets": sets,
-                "episodes_per_corridor": args.episodes_per_corridor, "max_steps": "auto",
-                "stochastic": False, "command": "python scripts/bearing_failures.py "
-                + " ".join(sys.argv[1:] if argv is None else argv)}
-        title = f"{Path(args.policy).parent.parent.name}: failures per transition, by bearing"
-        write(args.out, meta, by_set, title)
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())
+    paths.append(out.with_name(f"{out.name}_transitions.csv"))
+    atomic_write_bytes(paths[-1], table_csv(flat))
+    return paths

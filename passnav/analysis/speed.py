@@ -1,16 +1,14 @@
-"""The teacher's flyability at speed scale K, and why it fails where it does (issue 39).
+"""The teacher's flyability at speed scale K, and why it fails where it does (issue 39;
+``passnav analyze speed``).
 
-    .venv/bin/python scripts/speed_flyability.py [--k 1 --k 2 --k 4] [--episodes 300]
-        [--out docs/data/speed_scale/flyability_causes]
-
-Flies the dagger_pilot preset's scripted teacher (the one every DAgger pilot learns from; its
-closing time is 1.5 s / K, so it gives the same action for the same offset at every K) on
-the sphere and the quadrotor, on ``levels/main`` and ``levels/heldout``, calm and with wind
-gusts of 1.0 m/s^2: the episodes of ``passnav eval --teacher`` (episode k reset with seed k,
-three sets of 100). K multiplies the speeds and divides the action period, so every K flies
-the same path per action: a failure at K > 1 of an episode the teacher flies at K = 1 is the
-dynamics'. Each such failure is put down to the first of these that held in its last four
-actions (the same path at every K, 0.8 m of corridor):
+It flies the dagger_pilot preset's scripted teacher (the one every DAgger pilot learns from;
+its closing time is 1.5 s / K, so it gives the same action for the same offset at every K)
+on the sphere and the quadrotor, on ``levels/main`` and ``levels/heldout``, calm and with
+wind gusts of 1.0 m/s^2: the episodes of ``passnav eval --teacher`` (episode k reset with
+seed k, three sets of 100). K multiplies the speeds and divides the action period, so every
+K flies the same path per action: a failure at K > 1 of an episode the teacher flies at
+K = 1 is the dynamics'. Each such failure is put down to the first of these that held in its
+last four actions (the same path at every K, 0.8 m of corridor):
 
 - ``tilt limit``: the quadrotor's roll or pitch within 2 % of its limit (simple_flight's
   pi / 5.5) at a physics step;
@@ -20,29 +18,29 @@ actions (the same path at every K, 0.8 m of corridor):
   path (the velocity error at the action's end is reported);
 
 and a failure of an episode that fails at K = 1 too is ``geometry`` (the corridor or the
-teacher's law, not the speed). Writes ``causes.csv`` / ``causes.json`` (per body, K, wind and
-level set: success per set, mean and std, the failures by cause, the median velocity error
-and largest tilt) and ``flyability.png`` (success against K) into ``--out``.
+teacher's law, not the speed). :func:`write` writes ``causes.csv`` / ``causes.json`` (per
+body, K, wind and level set: success per set, mean and std, the failures by cause, the
+median velocity error and largest tilt) and ``flyability.png`` (success against K).
 """
 
 from __future__ import annotations
 
-import argparse
 import csv
 import io
 import json
 import math
-import sys
 from collections import Counter
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import numpy as np
 
 from passnav.core.files import atomic_write_bytes
+from passnav.envs.rollout import RolloutHook, fly_episodes, seeded
 from passnav.evaluation.evaluate import env_overrides
+from passnav.evaluation.policies import PolicySpec, teacher_actor
 from passnav.levels.model import discover_levels
 from passnav.sim.bodies import body_names
-from passnav.teachers.scripted import ScriptedTeacher
 
 TEACHER = {"closing_time": 1.5, "lookahead": "blend", "blend_distance": 1.0}  # dagger_pilot's
 LEVEL_SETS = ("levels/main", "levels/heldout")
@@ -94,34 +92,56 @@ class Probe:
             self.saturated = err * self.world.body.gain > d.max_accel
 
 
-def fly(body: str, k: float, wind: float, levels: str, episodes: int,
-        teacher_cfg: dict) -> list[dict]:
-    """Per episode: success, and for the last actions the limits reached and the velocity
-    error |v_cmd - v| (lateral, vertical) at each action's end, m/s."""
+class LimitWatch(RolloutHook):
+    """A rollout's :class:`Probe`: per episode, the limits reached in the last
+    :data:`TAIL_ACTIONS` actions, the largest tilt and each action's velocity error
+    |v_cmd - v| (lateral, vertical) at its end, m/s."""
+
+    def __init__(self, env) -> None:
+        self.probe = Probe(env)
+        self.v_cmd = np.zeros(3)
+
+    def on_reset(self, env, obs, info) -> None:
+        self.tail, self.tilt, self.errors = [], 0.0, []
+
+    def on_action(self, env, obs, action) -> None:
+        from passnav.sim.drone import command_velocity
+
+        self.v_cmd = command_velocity(action, env.config.drone)
+        self.probe.before(self.v_cmd)
+
+    def on_step(self, env, obs, reward, info) -> None:
+        self.tilt = max(self.tilt, float(np.abs(info["attitude"][:2]).max()))
+        self.errors.append(float(np.abs(self.v_cmd[1:] - info["velocity"][1:]).max()))
+        self.tail = [*self.tail[-(TAIL_ACTIONS - 1):], (self.probe.tilted, self.probe.saturated)]
+
+    def reading(self, success: bool) -> dict:
+        """The episode just flown: success, the limits of its last actions, its largest
+        tilt (deg) and the largest velocity error of its last actions."""
+        return {"success": success, "tilted": any(t for t, _ in self.tail),
+                "saturated": any(s for _, s in self.tail),
+                "max_tilt_deg": math.degrees(self.tilt),
+                "tail_error": max(self.errors[-TAIL_ACTIONS:])}
+
+
+def fly(body: str, k: float, wind: float, levels: str, episodes: int, teacher_cfg: dict,
+        progress: Callable[[int], None] | None = None) -> list[dict]:
+    """Per episode of the teacher on ``body`` at K = ``k``: success, and for the last actions
+    the limits reached and the velocity error (:class:`LimitWatch`); ``progress(1)`` after
+    each episode."""
     from passnav.envs.passage_nav import PassageNavEnv
-    from passnav.sim.drone import command_velocity
 
     discover_levels(levels)
     env = PassageNavEnv(level=[levels], **env_overrides(wind=wind, drone=body, speed=k))
-    teacher, probe = ScriptedTeacher(teacher_cfg), Probe(env)
     out = []
     try:
-        for ep in range(episodes):
-            env.reset(seed=ep)
-            tail, tilt, errs = [], 0.0, []
-            while True:
-                a = teacher(env)
-                v_cmd = command_velocity(np.clip(a, -1, 1), env.config.drone)
-                probe.before(v_cmd)
-                _, _, term, trunc, info = env.step(a)
-                tilt = max(tilt, float(np.abs(info["attitude"][:2]).max()))
-                errs.append(float(np.abs(v_cmd[1:] - info["velocity"][1:]).max()))
-                tail = [*tail[-(TAIL_ACTIONS - 1):], (probe.tilted, probe.saturated)]
-                if term or trunc:
-                    break
-            out.append({"success": bool(info["is_success"]), "tilted": any(t for t, _ in tail),
-                        "saturated": any(s for _, s in tail), "max_tilt_deg": math.degrees(tilt),
-                        "tail_error": max(errs[-TAIL_ACTIONS:])})
+        act = teacher_actor(PolicySpec(scripted="teacher", teacher=teacher_cfg), env)
+        watch = LimitWatch(env)
+        for start in seeded(episodes):
+            (episode,) = fly_episodes(act, env, [start], hooks=[watch])
+            out.append(watch.reading(episode.success))
+            if progress is not None:
+                progress(1)
     finally:
         env.close()
     return out
@@ -135,13 +155,17 @@ def cause(ep: dict, at_k1: dict) -> str | None:
     return "tilt limit" if ep["tilted"] else "saturation" if ep["saturated"] else "lag"
 
 
-def table(ks: list[float], episodes: int, sets: int, teacher_cfg: dict,
-          bodies=BODIES) -> list[dict]:
+def table(ks: Sequence[float], episodes: int, sets: int, teacher_cfg: dict,
+          bodies: Sequence[str] = BODIES, progress: Callable[[int], None] | None = None,
+          row_done: Callable[[dict], None] | None = None) -> list[dict]:
+    """One row per body, wind, level set and K (in that order); each cell's episodes are
+    flown at K = 1 too (for the ``geometry`` cause). ``progress(1)`` after each episode,
+    ``row_done(row)`` after each row."""
     rows = []
     for body in bodies:
         for wind in WINDS:
             for levels in LEVEL_SETS:
-                flights = {k: fly(body, k, wind, levels, episodes, teacher_cfg)
+                flights = {k: fly(body, k, wind, levels, episodes, teacher_cfg, progress)
                            for k in sorted({1.0, *ks})}
                 for k in ks:
                     eps = flights[k]
@@ -159,11 +183,18 @@ def table(ks: list[float], episodes: int, sets: int, teacher_cfg: dict,
                             [e["max_tilt_deg"] for e in eps])), 1),
                         "failed_tail_error_median": round(float(np.median(
                             [e["tail_error"] for e in failed])), 3) if failed else None})
-                    print(json.dumps(rows[-1]), flush=True)
+                    if row_done is not None:
+                        row_done(rows[-1])
     return rows
 
 
-def figure(rows: list[dict], ks: list[float]) -> bytes:
+def episodes_flown(ks: Sequence[float], episodes: int, bodies: Sequence[str] = BODIES) -> int:
+    """How many episodes :func:`table` flies (its progress total)."""
+    return len(bodies) * len(WINDS) * len(LEVEL_SETS) * len({1.0, *ks}) * episodes
+
+
+def figure(rows: list[dict], ks: Sequence[float]) -> bytes:
+    """Success against K, per level set (a panel), body (a colour) and wind (a line style)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -175,7 +206,8 @@ def figure(rows: list[dict], ks: list[float]) -> bytes:
             if not any(r["body"] == body for r in rows):
                 continue
             for wind, style in zip(WINDS, ("-", "--"), strict=True):
-                pts = [r for r in rows if (r["body"], r["wind"], r["levels"]) == (body, wind, levels)]
+                pts = [r for r in rows
+                       if (r["body"], r["wind"], r["levels"]) == (body, wind, levels)]
                 ax.errorbar([r["k"] for r in pts], [r["success_mean"] for r in pts],
                             yerr=[r["success_std"] for r in pts], color=colour, ls=style,
                             marker="o", capsize=3,
@@ -195,32 +227,18 @@ def figure(rows: list[dict], ks: list[float]) -> bytes:
     return buf.getvalue()
 
 
-def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--k", type=float, action="append", help="speed scales (default 1 2 4)")
-    ap.add_argument("--body", choices=BODIES, action="append", help="default: both")
-    ap.add_argument("--episodes", type=int, default=300)
-    ap.add_argument("--sets", type=int, default=3)
-    ap.add_argument("--closing-time", type=float, default=TEACHER["closing_time"],
-                    help="the teacher's closing time at K = 1, s (flown as this / K)")
-    ap.add_argument("--out", type=Path, default=Path("docs/data/speed_scale/flyability_causes"))
-    args = ap.parse_args(argv)
-    ks = sorted(args.k or [1.0, 2.0, 4.0])
-    teacher_cfg = {**TEACHER, "closing_time": args.closing_time}
-    rows = table(ks, args.episodes, args.sets, teacher_cfg, tuple(args.body or BODIES))
+def write(out: Path, rows: list[dict], ks: Sequence[float], teacher_cfg: dict,
+          command: str) -> list[Path]:
+    """``out/causes.csv``, ``out/causes.json`` (the rows, the command, the teacher) and
+    ``out/flyability.png``; the paths written."""
     buf = io.StringIO()
     writer = csv.DictWriter(buf, fieldnames=list(rows[0]))
     writer.writeheader()
     writer.writerows(rows)
-    command = "python scripts/speed_flyability.py " + " ".join(sys.argv[1:] if argv is None else argv)
-    atomic_write_bytes(args.out / "causes.csv", buf.getvalue().encode())
-    atomic_write_bytes(args.out / "causes.json", json.dumps(
+    paths = [out / "causes.csv", out / "causes.json", out / "flyability.png"]
+    atomic_write_bytes(paths[0], buf.getvalue().encode())
+    atomic_write_bytes(paths[1], json.dumps(
         {"command": command, "teacher": teacher_cfg, "tail_actions": TAIL_ACTIONS,
          "rows": rows}, indent=1).encode())
-    atomic_write_bytes(args.out / "flyability.png", figure(rows, ks))
-    print(f"wrote {args.out}/causes.csv, causes.json, flyability.png")
-    return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())
+    atomic_write_bytes(paths[2], figure(rows, ks))
+    return paths

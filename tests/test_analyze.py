@@ -1,0 +1,111 @@
+"""``passnav analyze failures | bearings | student | speed`` through the CLI: each flies a few
+episodes (a shipped pilot or the teacher, on one- or two-wall corridors) and writes its files;
+bad input is one line and exit 2."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import sys
+from unittest import mock
+
+import pytest
+from helpers import EXAMPLES, LEVELS, ROOT, mirrored_set
+from typer.testing import CliRunner
+
+from passnav.cli import app, main
+
+SPHERE_PILOT = ROOT / "passnav/data/policies/dagger_s2025/policy.pt"  # a DAgger pilot
+PPO_PILOT = ROOT / "passnav/data/policies/paper_s2024/policy.pt"
+
+
+def invoke(*args):
+    """The output of ``passnav analyze ARGS`` run in-process (sys.argv as the shell sets it:
+    a report records its command from it)."""
+    argv = ["analyze", *map(str, args)]
+    with mock.patch.object(sys, "argv", ["passnav", *argv]):
+        r = CliRunner().invoke(app, argv, env={"COLUMNS": "200"})
+    assert r.exit_code == 0, (r.output, r.exception)
+    return r.output
+
+
+def one_line_error(monkeypatch, capsys, args, *needles):
+    """``passnav analyze ARGS`` as the entry point runs it: exit 2, one line naming needles."""
+    monkeypatch.setattr(sys, "argv", ["passnav", "analyze", *map(str, args)])
+    with pytest.raises(SystemExit) as exc:
+        main()
+    err = capsys.readouterr().err
+    lines = [ln for ln in err.strip().splitlines() if "pybullet build time" not in ln]
+    assert exc.value.code == 2, err
+    assert len(lines) == 1 and "Traceback" not in err, err
+    for n in needles:
+        assert n in lines[0], (n, lines[0])
+
+
+def test_failures_writes_each_failure_and_the_summary(tmp_path):
+    out = tmp_path / "f.json"
+    text = invoke("failures", SPHERE_PILOT, LEVELS / "main", "--episodes", 2, "--max-steps", 30,
+                  "--out", out)
+    data = json.loads(out.read_text())
+    assert data["command"].startswith("passnav analyze failures ")
+    assert data["episodes"] == 2 and data["max_steps"] == "30" and not data["teacher"]
+    s = data["summary"]
+    assert s["episodes"] == 2 and s["failed"] == len(data["failures"]) == 2  # 30 steps: too few
+    f = data["failures"][0]
+    assert f["episode"] == 0 and not f["collision"] and f["where"] == "before the wall"
+    assert {"wall", "bearing_deg", "off_centre_m", "margin_m", "tail_max_tilt_deg"} <= set(f)
+    assert "ep   0 level_" in text and f"wrote {out}" in text
+    teacher = invoke("failures", SPHERE_PILOT, LEVELS / "main", "--episodes", 1, "--teacher")
+    assert '"failed": 0' in teacher  # the teacher flies main
+
+
+def test_bearings_writes_the_table_and_every_transition(tmp_path):
+    out = tmp_path / "b" / "t"
+    invoke("bearings", SPHERE_PILOT, "--set", f"one={EXAMPLES / 'one_wall'}",
+           "--set", f"two={mirrored_set(tmp_path / 'mirrored')}", "--out", out)
+    data = json.loads((tmp_path / "b" / "t.json").read_text())
+    assert list(data["sets"]) == ["one", "two"] and data["max_steps"] == "auto"
+    flown = {s: sum(r["flown"] for r in data["table"] if r["set"] == s) for s in data["sets"]}
+    assert flown == {"one": 1, "two": 2}  # one wall a corridor, one episode a corridor
+    assert {p.name for p in out.parent.iterdir()} == {"t.json", "t.csv", "t.md", "t.png",
+                                                       "t_transitions.csv"}
+
+
+def test_student_compares_the_student_with_its_teacher_on_own_and_fresh(tmp_path):
+    run = tmp_path / "run"
+    (run / "checkpoints").mkdir(parents=True)
+    shutil.copy(SPHERE_PILOT, run / "checkpoints" / "final.pt")
+    mirrored_set(run / "levels" / "train")
+    out = tmp_path / "s.json"
+    text = invoke("student", run, EXAMPLES / "one_wall", "--episodes", 2, "--out", out)
+    data = json.loads(out.read_text())
+    assert data["episodes"] == 2 and set(data) >= {"own", "fresh", "command"}
+    for phases in (data["own"], data["fresh"]):
+        assert set(phases) <= {"approach", "near", "in next slab", "passed slab", "blend"}
+        assert abs(sum(p["share"] for p in phases.values()) - 1) < 0.01
+    assert "approach" in text and "gain" in text
+
+
+def test_speed_writes_the_causes_and_the_figure(tmp_path, monkeypatch):
+    monkeypatch.chdir(ROOT)  # its level sets: levels/main and levels/heldout
+    invoke("speed", "--body", "sphere", "--k", 2, "--episodes", 1, "--sets", 1,
+           "--out", tmp_path)
+    rows = json.loads((tmp_path / "causes.json").read_text())["rows"]
+    assert [(r["body"], r["k"], r["wind"], r["levels"]) for r in rows] == [
+        ("sphere", 2.0, w, lv) for w in (0.0, 1.0) for lv in ("levels/main", "levels/heldout")]
+    assert (tmp_path / "causes.csv").read_text().startswith("body,k,wind,levels,episodes,")
+    assert (tmp_path / "flyability.png").read_bytes()[:4] == b"\x89PNG"
+
+
+@pytest.mark.parametrize("args, needles", [
+    (["failures", PPO_PILOT, LEVELS / "main", "--teacher"], ["paper_s2024", "dagger.teacher"]),
+    (["failures", SPHERE_PILOT, "levels/nowhere"], ["levels/nowhere"]),
+    (["failures", SPHERE_PILOT, LEVELS / "main", "--drone", "kite"], ["--drone", "kite"]),
+    (["bearings", SPHERE_PILOT, "--set", "levels/main"], ["--set", "NAME=LEVELS"]),
+    (["student", EXAMPLES, LEVELS / "main"], ["no checkpoints/final.pt"]),
+    (["speed", "--k", 9], ["--k", "9"]),
+    (["speed", "--body", "kite"], ["--body", "kite"]),
+    (["speed", "--episodes", 2, "--sets", 3], ["--sets 3"]),
+])
+def test_bad_input_is_one_line(monkeypatch, capsys, args, needles):
+    one_line_error(monkeypatch, capsys, args, *needles)
