@@ -105,3 +105,26 @@ def test_build_hand_written_level(tmp_path):
     r = passnav("levels", "build", d)
     assert r.returncode == 0, r.stderr
     assert tree(d) == tree(EXAMPLES / "hand_written")
+
+
+def test_levels_check_flies_the_teacher_and_fails_on_a_failed_flight(tmp_path):
+    """`passnav levels check --teacher`: every level flown from --starts random starts, each
+    flight in the JSON; exit 1 and a FAILED line per flight it fails (a step limit too
+    short to reach the wall here)."""
+    import json
+
+    out = tmp_path / "flights.json"
+    r = in_process("levels", "check", "--teacher", EXAMPLES / "mixed", "--starts", 2,
+                   "--closing-time", 1.5, "--lookahead", "blend", "--out", out)
+    assert "4/4 scripted flights succeeded on 2 levels" in r.output
+    data = json.loads(out.read_text())
+    assert data["source"] == [str(EXAMPLES / "mixed")] and data["drone"] == "sphere"
+    assert data["teacher"]["lookahead"] == "blend" and len(data["flights"]) == 4
+    cfg = tmp_path / "gen.yaml"
+    cfg.write_text("walls: 2\n")
+    r = CliRunner().invoke(app, ["levels", "check", "--teacher", "--generator", str(cfg),
+                                 "--count", "2", "--starts", "1", "--max-steps", "3"])
+    assert r.exit_code == 1, r.output
+    assert r.output.count("FAILED level_") == 2 and "time limit after 3 steps" in r.output
+    r = passnav("levels", "check", LEVELS / "main")
+    assert r.returncode == 2 and "--teacher" in r.stderr and "Traceback" not in r.stderr

@@ -1,4 +1,4 @@
-"""``passnav generate`` and ``passnav levels validate|build|show``."""
+"""``passnav generate`` and ``passnav levels validate|check|build|show``."""
 
 from __future__ import annotations
 
@@ -9,7 +9,15 @@ import typer
 from rich.table import Table
 from rich.text import Text
 
-from passnav.cli.common import app, console, ensure_levels, fail, level_table, levels_app
+from passnav.cli.common import (
+    app,
+    console,
+    ensure_levels,
+    err_console,
+    fail,
+    level_table,
+    levels_app,
+)
 from passnav.core.errors import PassnavError
 from passnav.core.files import read_yaml
 from passnav.core.models import load_model
@@ -124,6 +132,118 @@ def levels_validate(
     console.print(table)
     if bad:
         fail(f"{bad} of {len(dirs)} level(s) failed validation", code=1)
+
+
+@levels_app.command("check", short_help="Fly the privileged teacher on levels.")
+def levels_check(
+    paths: Optional[list[str]] = typer.Argument(None, metavar="PATH...",
+                                                help="Level directories or sets.",
+                                                show_default=False),
+    teacher: bool = typer.Option(False, "--teacher", help="Fly the privileged scripted "
+                                 "teacher (the one check today; required)."),
+    generator: Optional[Path] = typer.Option(None, metavar="YAML", help="A GeneratorConfig "
+                                             "YAML to sample levels from, instead of PATHs."),
+    count: int = typer.Option(100, metavar="N", help="Levels to sample (--generator)."),
+    seed: int = typer.Option(0, help="Generator seed (--generator)."),
+    training: bool = typer.Option(False, "--training", help="Sample the training seed "
+                                  "stream (what a training run sees)."),
+    starts: int = typer.Option(3, min=1, metavar="N", help="Random starts per level."),
+    max_steps: Optional[int] = typer.Option(None, "--max-steps", min=1, metavar="N",
+                                            help="Episode step limit (default: each "
+                                            "corridor's own, from its length).",
+                                            show_default=False),
+    closing_time: float = typer.Option(0.5, "--closing-time", metavar="S", help="Teacher: "
+                                       "seconds to close the offset (0.5: full gain)."),
+    lookahead: str = typer.Option("next", metavar="next|blend|corner",
+                                  help="Teacher: its target after a wall is passed."),
+    blend_distance: float = typer.Option(1.0, "--blend-distance", metavar="M",
+                                         help="Teacher: metres of the blend (--lookahead "
+                                         "blend)."),
+    angle_gain: Optional[float] = typer.Option(None, "--angle-gain", metavar="C",
+                                               help="Teacher: steer by the bearing far "
+                                               "from a wall (TeacherConfig.angle_gain).",
+                                               show_default=False),
+    drone: str = typer.Option("sphere", metavar="BODY", help="The body, one of "
+                              f"{', '.join(body_names())} (quadrotor: its camera tilt is its "
+                              "own, --tilt must be 0)."),
+    wind: float = typer.Option(0.0, help="Wind gust peak, m/s^2."),
+    tilt: float = typer.Option(0.0, help="Camera roll per lateral acceleration, rad per "
+                               "m/s^2."),
+    out: Optional[Path] = typer.Option(None, metavar="F.json", help="Write every flight "
+                                       "as JSON."),
+):
+    """Fly a privileged teacher on levels, so "infeasible" is never mistaken for
+    "unlearnable", and a teacher setting is checked before a student learns from it.
+
+    Each level is flown --starts times from random starts. Prints each failed flight and a
+    summary; exit 1 when any flight failed. The teacher's defaults are the historical
+    full-gain feasibility pilot; --closing-time, --lookahead, --blend-distance and
+    --angle-gain choose another (passnav.teachers.TeacherConfig).
+
+    Examples: passnav levels check --teacher levels/heldout;
+    passnav levels check --teacher --generator experiments/whole_space/generator.yaml
+    --count 200 --training --seed 2024
+    """
+    import json
+    import tempfile
+    import time
+    from dataclasses import asdict
+
+    from rich.progress import Progress
+
+    from passnav.core.files import atomic_write_bytes
+    from passnav.core.models import load_model, load_yaml_model
+    from passnav.levels.generator import GeneratorConfig
+    from passnav.levels.model import discover_all, load_level
+    from passnav.levels.writers import write_sampled
+    from passnav.teachers import ScriptedTeacher, TeacherConfig, check_flyable
+
+    if not teacher:
+        fail("levels check: name the check: --teacher (fly the privileged teacher on each "
+             "level)")
+    if bool(paths) == bool(generator):
+        fail("levels check: give level directories or --generator" + (", not both" if paths
+                                                                       else ""))
+    if drone not in body_names():
+        fail(f"--drone: expected one of {', '.join(body_names())}, got {drone!r}")
+    config = load_model(TeacherConfig, {"closing_time": closing_time, "lookahead": lookahead,
+                                        "blend_distance": blend_distance,
+                                        "angle_gain": angle_gain}, "teacher options")
+    env_config = {"max_steps": max_steps,
+                  "disturbances": {"wind_accel": wind, "camera_tilt_gain": tilt}}
+    if drone != "sphere":
+        env_config["drone"] = {"model": drone}
+    t0 = time.perf_counter()
+    with tempfile.TemporaryDirectory() as tmp:
+        if generator:
+            cfg = load_yaml_model(GeneratorConfig, generator).model_copy(update={"seed": seed})
+            with console.status(f"sampling {count} level(s) from {generator}"):
+                levels = write_sampled(cfg, Path(tmp), count, training)
+        else:
+            ensure_levels(paths)
+            levels = [load_level(d) for d in discover_all(paths)]
+        with Progress(console=err_console, transient=True) as bar:
+            task = bar.add_task("the teacher", total=len(levels) * starts)
+            flights = check_flyable(levels, starts, env_config=env_config,
+                                    teacher=ScriptedTeacher(config),
+                                    progress=lambda n: bar.advance(task, n))
+    failed = [f for f in flights if not f.success]
+    for f in failed:
+        console.print(f"FAILED {f.level}: {f.walls} walls, passed {f.passages}, "
+                      f"{'collision' if f.collision else 'time limit'} after {f.steps} steps")
+    walls = sorted({f.walls for f in flights})
+    console.print(f"{len(flights) - len(failed)}/{len(flights)} scripted flights succeeded on "
+                  f"{len(levels)} levels ({walls[0]}-{walls[-1]} walls) in "
+                  f"{time.perf_counter() - t0:.0f} s")
+    if out:
+        data = {"source": str(generator) if generator else paths, "seed": seed,
+                "training_stream": training, "starts": starts, "teacher": config.model_dump(),
+                "drone": drone, "wind": wind, "tilt": tilt, "levels": len(levels),
+                "succeeded": len(flights) - len(failed), "flights": [asdict(f) for f in flights]}
+        atomic_write_bytes(out, json.dumps(data, indent=1).encode())
+        console.print(f"wrote {out}")
+    if failed:
+        raise typer.Exit(1)
 
 
 @levels_app.command("build", short_help="Build meshes and URDF of a level.yaml.")

@@ -232,6 +232,22 @@ def generate_set(cfg: GeneratorConfig, out: str | Path, count: int, *, force: bo
     return levels
 
 
+def write_sampled(cfg: GeneratorConfig, out: str | Path, count: int,
+                  training: bool = False) -> list[Level]:
+    """``count`` levels drawn from ``cfg`` as a curriculum draws them (``training``: the
+    training seed stream) into ``out/level_0000 ..`` (no maps), each loaded back from its
+    files: what ``passnav levels check --generator`` flies."""
+    if count < 1:
+        raise PassnavError(f"--count must be at least 1, got {count}")
+    levels = []
+    for i in range(count):
+        level = layout(cfg, i, name=f"level_{i:04d}", training=training)
+        write_level(level, Path(out) / level.name, with_map=False,
+                    sphere_subdivisions=cfg.sphere_subdivisions)
+        levels.append(load_level(Path(out) / level.name))
+    return levels
+
+
 def build_level_files(path: str | Path, with_map: bool = True) -> Level:
     """Write the URDF, meshes and map of a hand-written ``level.yaml`` into its directory.
 

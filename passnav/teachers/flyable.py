@@ -4,7 +4,7 @@ A teacher reads the drone's TRUE position (never part of the observation). Flyin
 separates "infeasible" (the dynamics cannot make the shift between walls) from "unlearnable"
 (a camera-only policy does not find it). Check a generator config with :func:`check_flyable`
 before training on it, every corridor of an evaluation set, and every teacher setting before
-a student learns from it (``scripts/check_flyable.py``).
+a student learns from it (``passnav levels check --teacher``).
 """
 
 from __future__ import annotations
@@ -61,16 +61,19 @@ def fly_scripted(env: PassageNavEnv, seed: int = 0, level: Level | int | None = 
 
 def check_flyable(levels: Sequence[Level], starts: int = 3, seed: int = 0,
                   env_config: dict | None = None,
-                  teacher: Teacher = scripted_action) -> list[FlightResult]:
+                  teacher: Teacher = scripted_action,
+                  progress: Callable[[int], None] | None = None) -> list[FlightResult]:
     """Fly ``teacher`` ``starts`` times on each level (random starts, seeds
     ``seed + i * starts + k``) in an env of ``env_config`` (wind and tilt included);
-    returns every flight, level by level."""
+    returns every flight, level by level. ``progress(1)`` after each flight."""
     env = PassageNavEnv(level=list(levels), config=env_config)
     try:
         out = []
         for i, level in enumerate(levels):
             for k in range(starts):
                 out.append(fly_scripted(env, seed + i * starts + k, level, teacher))
+                if progress is not None:
+                    progress(1)
         return out
     finally:
         env.close()

@@ -75,7 +75,7 @@ class CorridorPool:
             if self._ready(i):
                 return self.paths[i]
         raise RuntimeError(f"the teacher failed {MAX_REDRAWS} draws in a row: check its "
-                           "settings (scripts/check_flyable.py)")
+                           "settings (passnav levels check --teacher)")
 
     def _ready(self, i: int) -> bool:
         path = self.paths[i]
