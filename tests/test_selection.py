@@ -2,14 +2,15 @@
 
 from __future__ import annotations
 
+import json
 import shutil
-import subprocess
-import sys
 
 import pytest
 import torch
 from helpers import ROOT
+from typer.testing import CliRunner
 
+from passnav.cli import app
 from passnav.training.selection import pick_run, pick_seed, validation_scores
 
 PILOT = ROOT / "docs" / "data" / "pilot"
@@ -43,15 +44,15 @@ def test_the_committed_pilot_runs_pick_seed_2026():
     assert (seed, folder) == (2026, PILOT / "s2026")
     assert scores[2026] == (1.0, 1.0) and scores[2024] == (1.0, 0.975)
     assert scores[2025] == (0.95, pytest.approx(0.9625))
-    r = subprocess.run([sys.executable, ROOT / "scripts" / "ship_policy.py", "--pick-only",
-                        *(PILOT / f"s{s}" for s in (2025, 2024, 2026))],
-                       capture_output=True, text=True, check=True)
-    assert "2026  1.000            1.000  <- picked" in r.stdout
+    r = CliRunner().invoke(app, ["ship", "--pick-only",
+                                 *(str(PILOT / f"s{s}") for s in (2025, 2024, 2026))])
+    assert r.exit_code == 0, r.output
+    assert "2026  1.000            1.000  <- picked" in r.output
 
 
-def test_ship_policy_ships_the_run_the_rule_picks(tmp_path):
-    """Given the three seeds' runs, scripts/ship_policy.py ships the picked one, named by its
-    seed (the runs here: the committed config.yaml and metrics.csv, made-up weights)."""
+def test_ship_ships_the_run_the_rule_picks(tmp_path):
+    """Given the three seeds' runs, `passnav ship` ships the picked one, named by its seed
+    (the runs here: the committed config.yaml and metrics.csv, made-up weights)."""
     from passnav.rl.checkpoint import load_policy, training_checkpoint, write_checkpoint
     from passnav.rl.networks import actor_critic_for
 
@@ -67,10 +68,14 @@ def test_ship_policy_ships_the_run_the_rule_picks(tmp_path):
                                              80_000, 16, {"run": {"seed": seed}}),
                          run / "checkpoints" / "final.pt")
         runs.append(run)
-    subprocess.run([sys.executable, ROOT / "scripts" / "ship_policy.py", *runs,
-                    tmp_path / "policies" / "dagger_s{seed}", "--command", "made up"],
-                   capture_output=True, text=True, check=True)
+    r = CliRunner().invoke(app, ["ship", *map(str, runs),
+                                 str(tmp_path / "policies" / "dagger_s{seed}"),
+                                 "--command", "made up"])
+    assert r.exit_code == 0, r.output
     shipped = tmp_path / "policies" / "dagger_s2026"
+    info = json.loads((shipped / "run.json").read_text())
+    assert info["command"] == "made up" and info["updates"] == len(
+        (runs[2] / "metrics.csv").read_text().splitlines()) - 1
     assert (shipped / "metrics.csv").read_bytes() == (runs[2] / "metrics.csv").read_bytes()
     assert load_policy(shipped / "policy.pt") is not None
     assert sorted(p.name for p in (tmp_path / "policies").iterdir()) == ["dagger_s2026"]

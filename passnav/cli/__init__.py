@@ -1,7 +1,7 @@
 """The ``passnav`` command line: thin Typer commands over the library, one module per group.
 
-* :mod:`passnav.cli.levels`: generate, levels validate|build|show;
-* :mod:`passnav.cli.training`: train, sweep, report, compare, plot;
+* :mod:`passnav.cli.levels`: generate, levels validate|check|build|show;
+* :mod:`passnav.cli.training`: train, sweep, report, compare, plot, ship;
 * :mod:`passnav.cli.evaluation`: eval, robustness / noise-test, bench, export, demo;
 * :mod:`passnav.cli.analyze`: analyze failures|bearings|student|speed.
 

@@ -314,3 +314,59 @@ def plot(run_dir: Path = typer.Argument(..., help="A run directory with metrics.
     if not folder.metrics.is_file():
         fail(f"{folder.metrics}: file not found (not a run directory)")
     console.print(f"wrote {plot_training_curves(folder.metrics, folder.curves)}")
+
+
+@app.command(short_help="Ship the run the seed rule picks as a policy folder.")
+def ship(
+    paths: list[Path] = typer.Argument(..., metavar="RUN... OUT",
+                                       help="The run folder(s) of one recipe, then the "
+                                       "policy folder to write ({seed} in it: the seed)."),
+    command: Optional[str] = typer.Option(None, "--command", metavar="CMD",
+                                          help="The exact command that made the run(s).",
+                                          show_default=False),
+    pick_only: bool = typer.Option(False, "--pick-only", help="Every path is a run: print "
+                                   "the seed rule's figures and its pick, ship nothing."),
+) -> None:
+    """Package a finished run as a shipped policy: policy.pt (weights, config, meta; no
+    optimiser), config.yaml, metrics.csv, training_curves.png and run.json (command,
+    machine, wall-clock).
+
+    Given several runs of one recipe (one seed each), it ships the one the seed rule picks
+    (passnav.training.selection.pick_run: the best last validation on the runs' own
+    validation corridors, never an evaluation set). --pick-only reads only config.yaml and
+    metrics.csv, so it runs on published run folders without weights.
+
+    Example: passnav ship runs/pilot/s2024 runs/pilot/s2025 runs/pilot/s2026
+    policies/dagger_s{seed} --command "passnav sweep --config experiments/dagger/confirm.yaml
+    --out runs/pilot"
+    """
+    import json
+
+    from passnav.training.config import resolve_resume_config
+    from passnav.training.selection import TIE_BREAK_ROUNDS, pick_run, ship_run
+
+    def pick(runs: list[Path]) -> tuple[int, Path]:
+        try:
+            seed, run, scores = pick_run(runs)
+        except ValueError as exc:  # two runs of one seed, a run without a validated round
+            fail(str(exc))
+        console.print(f"seed  last validation  mean of the last {TIE_BREAK_ROUNDS}")
+        for s, (last, tail) in scores.items():
+            console.print(f"{s:<6}{last:<17.3f}{tail:.3f}" + ("  <- picked" if s == seed
+                                                             else ""))
+        return seed, run
+
+    if pick_only:
+        pick(paths)
+        return
+    if len(paths) < 2 or not command:
+        fail("ship: give RUN [RUN ...] OUT and --command (or --pick-only RUN ...)")
+    *runs, out = paths
+    seed, run = pick(runs) if len(runs) > 1 else (resolve_resume_config(runs[0]).run.seed,
+                                                  runs[0])
+    try:
+        out = Path(str(out).format(seed=seed))
+    except (KeyError, IndexError, ValueError):
+        fail(f"ship: OUT {str(out)!r}: the one field it may hold is {{seed}}")
+    info = ship_run(run, out, command)
+    console.print(json.dumps(info, indent=2), soft_wrap=True, highlight=False)
