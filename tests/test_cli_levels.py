@@ -113,12 +113,14 @@ def test_levels_check_flies_the_teacher_and_fails_on_a_failed_flight(tmp_path):
     short to reach the wall here)."""
     import json
 
+    from passnav.core.files import shown_path
+
     out = tmp_path / "flights.json"
     r = in_process("levels", "check", "--teacher", EXAMPLES / "mixed", "--starts", 2,
                    "--closing-time", 1.5, "--lookahead", "blend", "--out", out)
     assert "4/4 scripted flights succeeded on 2 levels" in r.output
     data = json.loads(out.read_text())
-    assert data["source"] == [str(EXAMPLES / "mixed")] and data["drone"] == "sphere"
+    assert data["source"] == [shown_path(EXAMPLES / "mixed")] and data["drone"] == "sphere"
     assert data["teacher"]["lookahead"] == "blend" and len(data["flights"]) == 4
     cfg = tmp_path / "gen.yaml"
     cfg.write_text("walls: 2\n")

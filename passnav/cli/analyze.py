@@ -89,7 +89,7 @@ def failures(
             soft_wrap=True)
     console.print(json.dumps(got["summary"]), soft_wrap=True, highlight=False)
     if out is not None:
-        meta = {"policy": shown_path(policy), "levels": levels, "drone": drone,
+        meta = {"policy": shown_path(policy), "levels": shown_path(levels), "drone": drone,
                 "wind": wind, "gust_speed": gust, "teacher": teacher, "max_steps": max_steps,
                 "episodes": episodes, "seed": 0, "stochastic": False,
                 "command": command_line()}
@@ -149,7 +149,8 @@ def bearings(
                       "–" if r["failure_rate"] is None else f"{r['failure_rate']:.4f}")
     console.print(table)
     if out is not None:
-        meta = {"policy": shown_path(policy), "sets": named,
+        meta = {"policy": shown_path(policy),
+                "sets": {name: shown_path(levels) for name, levels in named.items()},
                 "episodes_per_corridor": per_corridor, "max_steps": "auto",
                 "stochastic": False, "command": command_line()}
         title = f"{Path(policy).parent.parent.name}: failures per transition, by bearing"
@@ -179,6 +180,7 @@ def student(
     Example: passnav analyze student runs/wide/runs/s2024 levels/heldout_wide
     """
     from passnav.analysis.student import fly, run_checkpoint, summary
+    from passnav.core.files import shown_path
     from passnav.levels.model import discover_levels
 
     ensure_levels([fresh])
@@ -200,7 +202,7 @@ def student(
                           f"{r['lateral_label_rms']:.3f}", f"{r['gain']:.2f}")
     console.print(table)
     if out is not None:
-        meta = {"run": str(run), "fresh": fresh, "episodes": episodes,
+        meta = {"run": shown_path(run), "fresh": shown_path(fresh), "episodes": episodes,
                 "command": command_line()}
         write_json(out, {**meta, **result})
 

@@ -191,7 +191,7 @@ def levels_check(
 
     from rich.progress import Progress
 
-    from passnav.core.files import atomic_write_bytes
+    from passnav.core.files import atomic_write_bytes, shown_path
     from passnav.core.models import load_model, load_yaml_model
     from passnav.levels.generator import GeneratorConfig
     from passnav.levels.model import discover_all, load_level
@@ -236,10 +236,11 @@ def levels_check(
                   f"{len(levels)} levels ({walls[0]}-{walls[-1]} walls) in "
                   f"{time.perf_counter() - t0:.0f} s")
     if out:
-        data = {"source": str(generator) if generator else paths, "seed": seed,
-                "training_stream": training, "starts": starts, "teacher": config.model_dump(),
-                "drone": drone, "wind": wind, "tilt": tilt, "levels": len(levels),
-                "succeeded": len(flights) - len(failed), "flights": [asdict(f) for f in flights]}
+        source = shown_path(generator) if generator else list(map(shown_path, paths))
+        data = {"source": source, "seed": seed, "training_stream": training, "starts": starts,
+                "teacher": config.model_dump(), "drone": drone, "wind": wind, "tilt": tilt,
+                "levels": len(levels), "succeeded": len(flights) - len(failed),
+                "flights": [asdict(f) for f in flights]}
         atomic_write_bytes(out, json.dumps(data, indent=1).encode())
         console.print(f"wrote {out}")
     if failed:
