@@ -7,7 +7,7 @@
 # body (3 x 100 a set):
 #   main, gen1, gen2 and levels/heldout, calm; levels/heldout and main with wind gusts of
 #   1.0 m/s^2; main at 15 % image noise; and, for the cross table, on the sphere.
-# The shipped seed is picked on the runs' own validation corridors (scripts/ship_policy.py),
+# The shipped seed is picked on the runs' own validation corridors (passnav ship),
 # never on levels/heldout.
 #   passnav sweep --config experiments/quadrotor/pilot.yaml --out runs/quad_pilot --workers 2
 #   passnav report experiments/quadrotor/pilot.yaml  # docs/data/quadrotor/pilot/summary.*

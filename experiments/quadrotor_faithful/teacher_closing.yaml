@@ -1,6 +1,6 @@
 # The teacher's ceiling in gusts (issue 45, diagnosis): where the default pilot fails in gusts
 # up to 8 m/s on levels/heldout, half of its failures are its teacher's too (the drone blown
-# up or sideways faster than the teacher's law corrects; runs of scripts/flight_failures.py in
+# up or sideways faster than the teacher's law corrects; runs of passnav analyze failures in
 # docs/data/quadrotor_faithful/diagnosis/). Does a teacher that closes faster fly more of them?
 # The dagger_quad teacher (closing time 1.5 s, the blended look-ahead at 1 m) against closing
 # times of 1.0 and 0.75 s, flown blind on the screening set of screen.yaml (200 corridors of

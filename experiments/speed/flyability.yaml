@@ -3,7 +3,7 @@
 # (its response time 0.15 s and max_accel 4 m/s^2 kept) and the quadrotor (AirSim's generic
 # quad), on main and levels/heldout, calm and with wind gusts of 1.0 m/s^2, 3 x 100 a set.
 # K multiplies the speeds and divides the action period: the same path per action, so what
-# changes is the dynamics. Why the teacher fails where it does: scripts/speed_flyability.py.
+# changes is the dynamics. Why the teacher fails where it does: passnav analyze speed.
 #   passnav sweep --config experiments/speed/flyability.yaml --out runs/flyability --workers 1
 #   passnav report experiments/speed/flyability.yaml  # docs/data/speed_scale/flyability/summary.*
 rows:

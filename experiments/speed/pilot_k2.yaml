@@ -6,7 +6,7 @@
 # wind 1.0. Three seeds; each final pilot, evaluated deterministically (3 x 100 a set):
 #   main, gen1, gen2 and levels/heldout at K = 2, calm; levels/heldout and main with wind
 #   gusts of 1.0 m/s^2 at K = 2; and zero-shot at K = 1 (main, levels/heldout).
-# The shipped seed is picked on the runs' own validation corridors (scripts/ship_policy.py),
+# The shipped seed is picked on the runs' own validation corridors (passnav ship),
 # never on levels/heldout.
 #   passnav sweep --config experiments/speed/pilot_k2.yaml --out runs/pilot_k2 --workers 1
 #   passnav report experiments/speed/pilot_k2.yaml  # docs/data/speed_scale/pilot_k2/summary.*

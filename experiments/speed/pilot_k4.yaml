@@ -2,7 +2,7 @@
 # dagger_quad recipe at env.drone.speed_scale 4 (1.6 m/s forward, each action 0.125 s) with
 # the teacher's closing time set to 4.0 (flown as 4.0 / K = 1.0 s, the quadrotor's velocity
 # rise time: the path-invariant 1.5 / K = 0.375 s outruns its velocity loop and flies 0.10 of
-# levels/heldout; with 1.0 s it flies 0.99, scripts/speed_flyability.py --closing-time 4.0).
+# levels/heldout; with 1.0 s it flies 0.99, passnav analyze speed --closing-time 4.0).
 # One seed, evaluated deterministically, 3 x 100 a set, on main, gen1, gen2 and
 # levels/heldout at K = 4, calm.
 #   passnav sweep --config experiments/speed/pilot_k4.yaml --out runs/pilot_k4 --workers 1

@@ -1,4 +1,4 @@
-# The wide pilot's fourth screen (issue 38): the teacher's labels. scripts/student_errors.py on
+# The wide pilot's fourth screen (issue 38): the teacher's labels. passnav analyze student on
 # screen2's flip student (docs/data/wide_space/diagnosis/student_errors_flip_s2024.json) found
 # it under-steering everywhere, most where its label is not in view: on approach its lateral
 # action is 0.54 of the teacher's on fresh corridors (0.63 on its own), near the wall 0.25,
@@ -7,7 +7,7 @@
 # against its label (gain -0.75 to -1.05). A regression to a label the image does not fix
 # shrinks toward zero. One change against screen2's flip_s2024 (seed 2024, 100k env
 # steps, the same training corridors), the teacher flown first on those 300 training
-# corridors with wind 1.0 and tilt 0.1 (2 starts each: 600 of 600, scripts/check_flyable.py):
+# corridors with wind 1.0 and tilt 0.1 (2 starts each: 600 of 600, passnav levels check --teacher):
 #   flip_angle2:  far from a wall the teacher steers by the bearing alone (teacher.angle_gain
 #                 2: closing time max(1.5 s, d / (2 x 0.4 m/s)))
 # A second row (flip_blend03: the blend over 0.3 m, not 1 m) was stopped before it trained:

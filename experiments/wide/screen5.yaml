@@ -5,7 +5,7 @@
 # still the metric one, and after a slab the blend slides over the metre flown since it. One
 # change each against screen4's flip_angle2_s2024 (seed 2024, 100k env steps, the same
 # training corridors), each teacher flown first on those 300 training corridors with wind 1.0
-# and tilt 0.1 (2 starts each: 600 of 600, scripts/check_flyable.py):
+# and tilt 0.1 (2 starts each: 600 of 600, passnav levels check --teacher):
 #   flip_angle2_ct1:     closing time 1.0 s, not 1.5 (the bearing law holds to 0.8 m)
 #   flip_angle2_blend03: the blend slides over 0.3 m, not 1 m
 # Scored as screen3 (its screening set, generator seed 4700; validation and own corridors).
