@@ -1,6 +1,6 @@
-"""``passnav analyze failures | bearings | student | speed`` through the CLI: each flies a few
-episodes (a shipped pilot or the teacher, on one- or two-wall corridors) and writes its files;
-bad input is one line and exit 2."""
+"""``passnav analyze failures | bearings | student | speed | envelope`` through the CLI: each
+flies a few episodes (a shipped pilot or the teacher, on short corridors) and writes its
+files; bad input is one line and exit 2."""
 
 from __future__ import annotations
 
@@ -97,6 +97,18 @@ def test_speed_writes_the_causes_and_the_figure(tmp_path, monkeypatch):
     assert (tmp_path / "flyability.png").read_bytes()[:4] == b"\x89PNG"
 
 
+def test_envelope_writes_every_cell_and_the_grid(tmp_path):
+    out, png = tmp_path / "e.json", tmp_path / "e.png"
+    text = invoke("envelope", "--size", 1.6, "--spacing", 4, "--corridors", 2, "--walls", 1, 2,
+                  "--out", out, "--figure", png)
+    data = json.loads(out.read_text())
+    assert data["drone"] == "sphere" and data["tilt"] == 0.1 and data["walls"] == [1, 2]
+    [cell] = data["cells"]  # one cell: a 1 x 1 grid draws no contour
+    assert (cell["size"], cell["spacing"], cell["corridors"]) == (1.6, 4.0, 2)
+    assert 0 <= cell["calm"] <= 1 and 0 <= cell["disturbed"] <= 1
+    assert "size 1.6 spacing 4.0: calm" in text and png.read_bytes()[:4] == b"\x89PNG"
+
+
 @pytest.mark.parametrize("args, needles", [
     (["failures", PPO_PILOT, LEVELS / "main", "--teacher"], ["paper_s2024", "dagger.teacher"]),
     (["failures", SPHERE_PILOT, "levels/nowhere"], ["levels/nowhere"]),
@@ -106,6 +118,9 @@ def test_speed_writes_the_causes_and_the_figure(tmp_path, monkeypatch):
     (["speed", "--k", 9], ["--k", "9"]),
     (["speed", "--body", "kite"], ["--body", "kite"]),
     (["speed", "--episodes", 2, "--sets", 3], ["--sets 3"]),
+    (["envelope", "--size", 0.5], ["--size 0.5", "minimum"]),
+    (["envelope", "--walls", 3, 2], ["--walls 3 2"]),
+    (["envelope", "--lookahead", "far"], ["lookahead", "far"]),
 ])
 def test_bad_input_is_one_line(monkeypatch, capsys, args, needles):
     one_line_error(monkeypatch, capsys, args, *needles)

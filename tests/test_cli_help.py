@@ -17,7 +17,7 @@ COMMANDS = [[], ["generate"], ["levels"], ["levels", "validate"], ["levels", "bu
             ["levels", "show"], ["train"], ["sweep"], ["compare"], ["plot"], ["eval"],
             ["robustness"], ["noise-test"], ["bench"], ["export"], ["demo"], ["analyze"],
             ["analyze", "failures"], ["analyze", "bearings"], ["analyze", "student"],
-            ["analyze", "speed"], ["levels", "check"], ["ship"]]
+            ["analyze", "speed"], ["analyze", "envelope"], ["levels", "check"], ["ship"]]
 
 
 def help_text(args: list[str]) -> str:

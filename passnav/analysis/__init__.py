@@ -12,6 +12,8 @@ Each module flies its episodes through the rollout layer
   by flight phase (``passnav analyze student``);
 * :mod:`passnav.analysis.speed`: the teacher's flyability at speed scale K and the cause of
   each failure (``passnav analyze speed``);
+* :mod:`passnav.analysis.envelope`: where the teacher flies every corridor, over a grid of
+  passage opening x wall spacing (``passnav analyze envelope``);
 * :mod:`passnav.analysis.track`: :class:`~passnav.analysis.track.InfoTrack`, the hook that
   keeps every episode's step infos (body state) for the analyses above.
 

@@ -3,7 +3,7 @@
 * :mod:`passnav.cli.levels`: generate, levels validate|check|build|show;
 * :mod:`passnav.cli.training`: train, sweep, report, compare, plot, ship;
 * :mod:`passnav.cli.evaluation`: eval, robustness / noise-test, bench, export, demo;
-* :mod:`passnav.cli.analyze`: analyze failures|bearings|student|speed.
+* :mod:`passnav.cli.analyze`: analyze failures|bearings|student|speed|envelope.
 
 Each command parses its options, calls a library function and renders the result with rich.
 A :class:`~passnav.core.errors.PassnavError` (bad input) and a usage error (an unknown option,

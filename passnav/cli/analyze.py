@@ -1,6 +1,7 @@
-"""``passnav analyze failures | bearings | student | speed``: the analyses of
+"""``passnav analyze failures | bearings | student | speed | envelope``: the analyses of
 :mod:`passnav.analysis`, each flying its episodes through the rollout layer and writing the
-files it always wrote (a JSON; the bearings' and the speed's tables, CSVs and figures)."""
+files it always wrote (a JSON; the bearings', the speed's and the envelope's tables, CSVs
+and figures)."""
 
 from __future__ import annotations
 
@@ -18,6 +19,7 @@ from passnav.cli.common import (
     GUST_HELP,
     WIND_HELP,
     analyze_app,
+    check_body,
     command_line,
     console,
     ensure_levels,
@@ -240,8 +242,7 @@ def speed(
         if not 0 < k <= 8:
             fail(f"--k: expected a speed scale K in (0, 8], got {k:g}")
     for body in bodies or []:
-        if body not in body_names():
-            fail(f"--body: expected one of {', '.join(body_names())}, got {body!r}")
+        check_body(body, "--body")
     if sets > episodes:
         fail(f"--sets {sets}: more sets than --episodes {episodes}")
     bodies = tuple(dict.fromkeys(bodies or sf.BODIES))
@@ -260,3 +261,83 @@ def speed(
     console.print(table)
     for p in sf.write(out, rows, ks, teacher_cfg, command_line()):
         console.print(f"wrote {p}")
+
+
+@analyze_app.command("envelope", short_help="Where the teacher flies: opening x spacing.")
+def envelope(
+    sizes: Optional[list[float]] = typer.Option(None, "--size", metavar="M",
+                                                show_default=False, help="Passage openings, "
+                                                "m (repeatable; default 0.6 to 2.4)."),
+    spacings: Optional[list[float]] = typer.Option(None, "--spacing", metavar="M",
+                                                   show_default=False, help="Wall spacings, "
+                                                   "m (repeatable; default 1.3 to 6)."),
+    corridors: int = typer.Option(20, min=1, metavar="N", help="Corridors a cell."),
+    walls: tuple[int, int] = typer.Option((1, 15), metavar="LO HI",
+                                          help="Walls drawn per corridor."),
+    seed: int = typer.Option(50_000, help="Seed of cell k's corridors: seed + k."),
+    drone: str = typer.Option("sphere", metavar="BODY", help="The body, one of "
+                              f"{', '.join(body_names())}."),
+    wind: float = typer.Option(1.0, help="Wind gust peak when disturbed, m/s^2."),
+    tilt: Optional[float] = typer.Option(None, show_default=False, help="Camera tilt gain "
+                                         "when disturbed (default 0.1; the quadrotor: 0)."),
+    closing_time: float = typer.Option(1.5, "--closing-time", metavar="S",
+                                       help="Teacher: seconds to close the offset."),
+    lookahead: str = typer.Option("blend", metavar="next|blend|corner",
+                                  help="Teacher: its target after a wall is passed."),
+    blend_distance: float = typer.Option(1.0, "--blend-distance", metavar="M",
+                                         help="Teacher: metres of the blend."),
+    out: Optional[Path] = typer.Option(None, metavar="F.json", help="Write every cell as "
+                                       "JSON."),
+    figure: Optional[Path] = typer.Option(None, metavar="F.png", help="Draw the grid, calm "
+                                          "beside disturbed."),
+) -> None:
+    """The scripted teacher's envelope: where it flies every corridor, over a grid of
+    passage opening x wall spacing.
+
+    Each cell flies --corridors corridors (cube and sphere in turn, --walls walls, passages
+    anywhere, no bound on the shift between them, from passnav generate's stream) once
+    calm and once with --wind and --tilt. Where the teacher flies >= 0.99 of both is what
+    a camera pilot can be asked to learn (docs/levels.md).
+
+    Example: passnav analyze envelope --out docs/data/envelope/envelope.json --figure
+    docs/data/envelope/envelope.png
+    """
+    import tempfile
+    import time
+
+    from passnav.analysis import envelope as te
+    from passnav.core.files import atomic_write_bytes
+    from passnav.core.models import load_model
+    from passnav.teachers import ScriptedTeacher, TeacherConfig
+
+    sizes, spacings = list(sizes or te.SIZES), list(spacings or te.SPACINGS)
+    if min(sizes) < te.MIN_OPENING:
+        fail(f"--size {min(sizes):g}: below the validation minimum {te.MIN_OPENING} m")
+    if min(spacings) <= 0:
+        fail(f"--spacing {min(spacings):g}: expected a spacing above 0 m")
+    if not 1 <= walls[0] <= walls[1]:
+        fail(f"--walls {walls[0]} {walls[1]}: expected 1 <= LO <= HI")
+    check_body(drone)
+    tilt = (0.1 if drone == "sphere" else 0.0) if tilt is None else tilt
+    config = load_model(TeacherConfig, {"closing_time": closing_time, "lookahead": lookahead,
+                                        "blend_distance": blend_distance}, "teacher options")
+    t0 = time.perf_counter()
+    with tempfile.TemporaryDirectory(prefix="passnav-envelope-") as tmp, \
+            progress_bar("the teacher's envelope", len(sizes) * len(spacings)) as advance:
+        def done(row: dict) -> None:
+            advance(1)
+            console.print(f"size {row['size']:.1f} spacing {row['spacing']:.1f}: calm "
+                          f"{row['calm']:.3f} disturbed {row['disturbed']:.3f} "
+                          f"({row['corridors']} corridors)")
+
+        cells = te.sweep(sizes, spacings, corridors, walls, seed, ScriptedTeacher(config),
+                         wind, tilt, Path(tmp), drone, cell_done=done)
+    report = {"command": command_line(), "date": time.strftime("%Y-%m-%d"),
+              "seconds": time.perf_counter() - t0, "teacher": config.model_dump(),
+              "drone": drone, "wind": wind, "tilt": tilt, "walls": list(walls),
+              "cells": cells}
+    if out:
+        write_json(out, report)
+    if figure:
+        atomic_write_bytes(figure, te.plot(cells, sizes, spacings))
+        console.print(f"wrote {figure}")

@@ -60,6 +60,12 @@ def fail(message: str, code: int = 2) -> None:
     raise typer.Exit(code)
 
 
+def check_body(name: str, option: str = "--drone") -> None:
+    """Stop with one line unless ``name`` is a registered body."""
+    if name not in body_names():
+        fail(f"{option}: expected one of {', '.join(body_names())}, got {name!r}")
+
+
 def command_line() -> str:
     """The command as a report records it: ``passnav ARGS``, an absolute path among the
     arguments as :func:`passnav.core.files.shown_path` names it (no path of this machine)."""

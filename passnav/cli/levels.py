@@ -11,6 +11,7 @@ from rich.text import Text
 
 from passnav.cli.common import (
     app,
+    check_body,
     console,
     ensure_levels,
     err_console,
@@ -204,8 +205,7 @@ def levels_check(
     if bool(paths) == bool(generator):
         fail("levels check: give level directories or --generator" + (", not both" if paths
                                                                        else ""))
-    if drone not in body_names():
-        fail(f"--drone: expected one of {', '.join(body_names())}, got {drone!r}")
+    check_body(drone)
     config = load_model(TeacherConfig, {"closing_time": closing_time, "lookahead": lookahead,
                                         "blend_distance": blend_distance,
                                         "angle_gain": angle_gain}, "teacher options")
