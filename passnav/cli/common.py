@@ -35,6 +35,9 @@ app = typer.Typer(
 levels_app = typer.Typer(no_args_is_help=True, rich_markup_mode=None,
                          help="Inspect and validate level directories.")
 app.add_typer(levels_app, name="levels")
+analyze_app = typer.Typer(no_args_is_help=True, rich_markup_mode=None,
+                          help="Analyses of how a pilot or its teacher flies and fails.")
+app.add_typer(analyze_app, name="analyze")
 # Tables stay readable when output goes to a file or pipe (rich would assume 80 columns).
 _WIDTH = None if sys.stdout.isatty() else int(os.environ.get("COLUMNS", 120))
 # markup=False: user text (paths, error hints like passnav[export]) prints as it is.
@@ -55,6 +58,12 @@ def print_error(message: object) -> None:
 def fail(message: str, code: int = 2) -> None:
     print_error(message)
     raise typer.Exit(code)
+
+
+def check_body(name: str, option: str = "--drone") -> None:
+    """Stop with one line unless ``name`` is a registered body."""
+    if name not in body_names():
+        fail(f"{option}: expected one of {', '.join(body_names())}, got {name!r}")
 
 
 def command_line() -> str:
