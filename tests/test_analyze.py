@@ -95,6 +95,10 @@ def test_speed_writes_the_causes_and_the_figure(tmp_path, monkeypatch):
         ("sphere", 2.0, w, lv) for w in (0.0, 1.0) for lv in ("levels/main", "levels/heldout")]
     assert (tmp_path / "causes.csv").read_text().startswith("body,k,wind,levels,episodes,")
     assert (tmp_path / "flyability.png").read_bytes()[:4] == b"\x89PNG"
+    # a second run does not replace them silently
+    r = CliRunner().invoke(app, ["analyze", "speed", "--body", "sphere", "--k", "2",
+                                 "--episodes", "1", "--sets", "1", "--out", str(tmp_path)])
+    assert r.exit_code != 0 and "--force" in r.output
 
 
 def test_envelope_writes_every_cell_and_the_grid(tmp_path):

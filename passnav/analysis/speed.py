@@ -227,6 +227,11 @@ def figure(rows: list[dict], ks: Sequence[float]) -> bytes:
     return buf.getvalue()
 
 
+def output_paths(out: Path) -> list[Path]:
+    """What :func:`write` writes in ``out``: causes.csv, causes.json, flyability.png."""
+    return [out / "causes.csv", out / "causes.json", out / "flyability.png"]
+
+
 def write(out: Path, rows: list[dict], ks: Sequence[float], teacher_cfg: dict,
           command: str) -> list[Path]:
     """``out/causes.csv``, ``out/causes.json`` (the rows, the command, the teacher) and
@@ -235,7 +240,7 @@ def write(out: Path, rows: list[dict], ks: Sequence[float], teacher_cfg: dict,
     writer = csv.DictWriter(buf, fieldnames=list(rows[0]))
     writer.writeheader()
     writer.writerows(rows)
-    paths = [out / "causes.csv", out / "causes.json", out / "flyability.png"]
+    paths = output_paths(out)
     atomic_write_bytes(paths[0], buf.getvalue().encode())
     atomic_write_bytes(paths[1], json.dumps(
         {"command": command, "teacher": teacher_cfg, "tail_actions": TAIL_ACTIONS,

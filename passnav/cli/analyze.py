@@ -222,8 +222,9 @@ def speed(
     closing_time: float = typer.Option(1.5, "--closing-time", metavar="S",
                                        help="The teacher's closing time at K = 1, s "
                                        "(flown as this / K)."),
-    out: Path = typer.Option(Path("docs/data/speed_scale/flyability_causes"), metavar="DIR",
+    out: Path = typer.Option(Path("runs/analyze_speed"), metavar="DIR",
                              help="Where causes.csv, causes.json, flyability.png go."),
+    force: bool = typer.Option(False, "--force", help="Replace causes.* already in --out."),
 ) -> None:
     """The teacher's flyability at speed scale K, and why it fails where it does.
 
@@ -237,6 +238,9 @@ def speed(
     """
     from passnav.analysis import speed as sf
 
+    taken = [p for p in sf.output_paths(out) if p.exists()]
+    if taken and not force:
+        fail(f"--out {out}: {taken[0]} exists; pass --force to replace it")
     ks = sorted(set(ks or [1.0, 2.0, 4.0]))
     for k in ks:
         if not 0 < k <= 8:
