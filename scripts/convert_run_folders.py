@@ -29,8 +29,8 @@ import sys
 from pathlib import Path
 
 from passnav.core.files import atomic_write_bytes, read_yaml
-from passnav.rl.run_folder import RunFolder
-from passnav.rl.run_record import same_levels
+from passnav.storage.run_folder import RunFolder
+from passnav.storage.run_record import same_levels
 from passnav.studies.tables import load_report
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -1,12 +1,12 @@
 """The package's layers, read from its imports (ast): one direction, no cycles.
 
     cli -> studies | analysis -> training | evaluation -> curriculum -> rl | teachers -> envs
-        -> sim -> levels -> core
+        -> sim -> levels -> storage -> core
 
 A module may import its own subpackage and any layer below its own; ``training`` and
 ``evaluation`` are peers and never import each other, and so are ``rl`` and ``teachers``,
-and ``studies`` and ``analysis``.
-Imports inside functions count too.
+and ``studies`` and ``analysis``. ``storage`` (the run folder and the run record) imports only
+``core``. Imports inside functions count too.
 """
 
 from __future__ import annotations
@@ -21,18 +21,19 @@ PACKAGE = Path(__file__).resolve().parent.parent / "passnav"
 #: layer -> rank; a module may import layers of lower rank (and its own layer).
 RANK = {
     "core": 0,
-    "levels": 1,
-    "sim": 2,
-    "envs": 3,
-    "teachers": 4,
-    "rl": 4,
-    "curriculum": 5,
-    "training": 6,
-    "evaluation": 6,
-    "studies": 7,
-    "analysis": 7,
-    "cli": 8,
-    "__main__": 9,
+    "storage": 1,
+    "levels": 2,
+    "sim": 3,
+    "envs": 4,
+    "teachers": 5,
+    "rl": 5,
+    "curriculum": 6,
+    "training": 7,
+    "evaluation": 7,
+    "studies": 8,
+    "analysis": 8,
+    "cli": 9,
+    "__main__": 10,
 }
 
 
@@ -82,6 +83,20 @@ def test_imports_run_one_way():
             if RANK[dst] >= RANK[src]:
                 wrong.append(f"{module} imports {target} ({src} may not import {dst})")
     assert not wrong, "imports against the layer direction:\n" + "\n".join(sorted(wrong))
+
+
+def test_the_storage_layer_imports_only_core():
+    """The run folder and the run record (``passnav.storage``) read and write files with the
+    standard library, numpy and ``core``: no torch, no other passnav layer."""
+    wrong = {m: sorted(t for t in imported if _layer(t) not in ("core", "storage"))
+             for m, imported in _graph().items() if _layer(m) == "storage"}
+    assert any(m.endswith("run_folder") for m in wrong), "passnav.storage has no run folder"
+    assert not any(wrong.values()), f"storage imports beyond core: {wrong}"
+    for path in (PACKAGE / "storage").rglob("*.py"):
+        tree = ast.parse(path.read_text(), str(path))
+        heavy = {a.name for n in ast.walk(tree) if isinstance(n, ast.Import) for a in n.names}
+        heavy |= {n.module for n in ast.walk(tree) if isinstance(n, ast.ImportFrom) and n.module}
+        assert not {h for h in heavy if h.split(".")[0] in ("torch", "stable_baselines3")}, path
 
 
 def test_no_import_cycles():

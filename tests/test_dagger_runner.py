@@ -18,7 +18,7 @@ from typer.testing import CliRunner
 import passnav.training.dagger_runner as runner
 from passnav.cli import app
 from passnav.rl.imitation import round_files
-from passnav.rl.run_folder import ROUNDS_DIR
+from passnav.storage.run_folder import ROUNDS_DIR
 from passnav.training.curves import read_metrics
 
 pytestmark = pytest.mark.slow  # one run of ~11 s for the file

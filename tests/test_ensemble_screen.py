@@ -73,7 +73,7 @@ def test_the_committed_summary_holds_the_screen_s_pilots():
 
 
 def test_merged_per_level_weights_by_episodes():
-    from passnav.rl.run_record import merge_per_level
+    from passnav.storage.run_record import merge_per_level
 
     a = {"x": {"episodes": 1, "success": 1.0, "failed_after_passages": {}}}
     b = {"x": {"episodes": 3, "success": 0.0, "failed_after_passages": {"2": 3}},

@@ -10,7 +10,7 @@ import pytest
 from passnav.core.errors import ConfigError, PassnavError
 from passnav.rl import migrations as m
 from passnav.rl.imitation import AggregateDataset
-from passnav.rl.run_folder import RunFolder, RunState
+from passnav.storage.run_folder import RunFolder, RunState
 
 
 def test_2026_12_15_dagger_generator_moves_to_curriculum_random():
@@ -71,7 +71,8 @@ def test_2026_12_17_an_sb3_run_without_last_json_resumes_from_its_old_files(tmp_
     folder.checkpoints.mkdir()
     folder.legacy_sb3_update.write_text("12")
     folder.legacy_sb3_best.write_text(json.dumps({"success_rate": 0.9}))
-    assert folder.read_run_state(".zip") == RunState(12, 0, {"success_rate": 0.9})
+    assert folder.read_run_state(".zip", m.legacy_run_state) == RunState(
+        12, 0, {"success_rate": 0.9})
 
 
 def test_2026_12_17_a_dagger_single_file_aggregate_is_replayed(tmp_path):

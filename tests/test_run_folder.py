@@ -1,4 +1,4 @@
-"""The run folder (passnav/rl/run_folder.py) owns the names of a run directory's files: the
+"""The run folder (passnav/storage/run_folder.py) owns the names of a run directory's files: the
 resume record round-trips, older run folders still resume, the recorded config is typed, and
 no other module of passnav spells a run-folder file name in its code."""
 
@@ -11,8 +11,9 @@ from pathlib import Path
 import pytest
 
 from passnav.core.errors import CheckpointError
-from passnav.rl import run_folder as rf
-from passnav.rl.run_folder import RecordedConfig, RunFolder, RunState
+from passnav.rl.migrations import legacy_run_state
+from passnav.storage import run_folder as rf
+from passnav.storage.run_folder import RecordedConfig, RunFolder, RunState
 
 PACKAGE = Path(__file__).resolve().parent.parent / "passnav"
 #: A string constant naming a file or folder inside a run folder.
@@ -23,7 +24,7 @@ RUN_FILE_NAMES = {rf.CONFIG, rf.METRICS, rf.CURVES, rf.TRAIN_TIME, rf.RESULT, rf
                   "final.zip", "last.zip", "best.zip", rf.LAST, rf.BEST, rf.FINAL,
                   rf.EVAL_PREFIX}
 #: The module that owns them.
-OWNERS = {"passnav/rl/run_folder.py"}
+OWNERS = {"passnav/storage/run_folder.py"}
 
 
 def _code_strings(path: Path) -> list[tuple[int, str]]:
@@ -51,7 +52,7 @@ def test_no_module_but_the_run_folder_spells_a_run_file_name():
             if words & RUN_FILE_NAMES or (text.startswith(rf.EVAL_PREFIX)
                                           and text.endswith((".json", ".csv", "*"))):
                 found.append(f"{rel}:{lineno}: {text!r}")
-    assert not found, "run-folder file names outside passnav/rl/run_folder.py:\n" + "\n".join(
+    assert not found, "run-folder file names outside passnav/storage/run_folder.py:\n" + "\n".join(
         found)
 
 
@@ -74,10 +75,13 @@ def test_an_sb3_run_of_before_2026_12_17_resumes_from_its_own_files(tmp_path):
     """No last.json: last_update.txt and best_eval.json (the dated legacy reader)."""
     folder = RunFolder(tmp_path)
     folder.checkpoints.mkdir()
-    assert folder.read_run_state(".zip") == RunState(0, 0, None)
+    with pytest.raises(CheckpointError, match="no run state"):
+        folder.read_run_state(".zip")  # no dated reader given: the run folder reads no torch
+    assert folder.read_run_state(".zip", legacy_run_state) == RunState(0, 0, None)
     (folder.checkpoints / "last_update.txt").write_text("7")
     (folder.checkpoints / "best_eval.json").write_text('{"eval_success_rate": 0.25}')
-    assert folder.read_run_state(".zip") == RunState(7, 0, {"eval_success_rate": 0.25})
+    assert folder.read_run_state(".zip", legacy_run_state) == RunState(
+        7, 0, {"eval_success_rate": 0.25})
 
 
 def test_a_ppo_run_of_before_2026_12_17_resumes_from_its_checkpoint(tmp_path, monkeypatch):
@@ -92,7 +96,7 @@ def test_a_ppo_run_of_before_2026_12_17_resumes_from_its_checkpoint(tmp_path, mo
         return {"update": 4, "global_step": 8192, "extra": {"best_eval": {"update": 4}}}
 
     monkeypatch.setattr(checkpoint, "load_checkpoint", fake_load)
-    assert folder.read_run_state(".pt") == RunState(4, 8192, {"update": 4})
+    assert folder.read_run_state(".pt", legacy_run_state) == RunState(4, 8192, {"update": 4})
     assert seen == [tmp_path / "checkpoints" / "last.pt"]
 
 
@@ -126,3 +130,10 @@ def test_published_files_and_snapshots(tmp_path):
     assert rf.snapshot_name(12) == "update_0012" and rf.snapshot_update("update_0012") == 12
     assert rf.snapshot_update(rf.FINAL) is None
     assert folder.eval_files() == {"noise": tmp_path / "eval_noise.json"}
+
+
+def test_the_old_import_path_still_names_the_run_folder():
+    """``passnav.rl.run_folder`` (documented before 2026-12-25) re-exports the storage layer's."""
+    from passnav.rl import run_folder as old
+
+    assert old.RunFolder is RunFolder and old.RunState is RunState and old.LAST == rf.LAST

@@ -369,7 +369,7 @@ def test_the_run_seed_reaches_the_lazy_corridors_check_flights(tmp_path, monkeyp
     6 with generator seed 0 lays out seed 5's corridors (generator seed 1): the same
     corridors, flown at other seeds."""
     import passnav.training.corridors as corridors
-    from passnav.rl.run_folder import RunFolder
+    from passnav.storage.run_folder import RunFolder
 
     flights, fly = [], corridors.fly_scripted
 

@@ -14,7 +14,7 @@ from helpers import ROOT, passnav
 from typer.testing import CliRunner
 
 from passnav.cli import app
-from passnav.rl.run_record import RunRecord
+from passnav.storage.run_record import RunRecord
 from passnav.studies.schema import ReportSpec, ReportTest
 from passnav.studies.tables import load_report, rows, select
 

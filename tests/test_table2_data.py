@@ -16,7 +16,7 @@ from typer.testing import CliRunner
 
 from passnav.cli import app
 from passnav.core.files import read_yaml
-from passnav.rl.run_record import RunRecord
+from passnav.storage.run_record import RunRecord
 from passnav.studies.compare import aggregate
 from passnav.studies.tables import compare_results, load_report, rows
 from passnav.training.config import update_work

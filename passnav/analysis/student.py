@@ -33,6 +33,7 @@ from passnav.core.errors import PassnavError
 from passnav.envs.rollout import Actor, Start, fly_episodes, privileged
 from passnav.evaluation.policies import PolicySpec, load_actor
 from passnav.levels.model import discover_levels
+from passnav.storage.run_folder import RunFolder
 
 PHASES = ("approach", "near", "in next slab", "passed slab", "blend")
 NEAR_M = 1.5
@@ -81,9 +82,9 @@ def run_checkpoint(run: Path) -> tuple[Path, Any]:
     from passnav.rl.checkpoint import policy_config
     from passnav.training.config import TrainConfig
 
-    checkpoint = Path(run) / "checkpoints" / "final.pt"
+    checkpoint = RunFolder(run).final_policy(".pt")
     if not checkpoint.is_file():
-        raise PassnavError(f"{run}: not a finished run folder (no checkpoints/final.pt)")
+        raise PassnavError(f"{run}: not a finished run folder (no {checkpoint.relative_to(run)})")
     cfg = TrainConfig.model_validate(policy_config(checkpoint))
     if getattr(cfg, "dagger", None) is None:
         raise PassnavError(f"{checkpoint}: algo {cfg.algo!r}, not a DAgger run (it records "

@@ -19,9 +19,9 @@ from passnav.cli.common import (
     styled,
 )
 from passnav.core.errors import PassnavError
-from passnav.rl.run_folder import RunFolder
 from passnav.sim.bodies import body_names
 from passnav.sim.bodies.base import DEFAULT_BODY
+from passnav.storage.run_folder import RunFolder
 from passnav.training.registry import runner_names
 
 #: What ``passnav train --curriculum`` (no value) trains with: the pilot preset's random

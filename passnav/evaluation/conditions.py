@@ -19,7 +19,7 @@ from pydantic import Field, field_validator, model_validator
 
 from passnav.core.errors import PassnavError
 from passnav.core.models import StrictModel, unique_names
-from passnav.rl.run_folder import FINAL, RunFolder, snapshot_update
+from passnav.storage.run_folder import FINAL, RunFolder, snapshot_update
 
 
 class EvalCondition(StrictModel):

@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from passnav.core.errors import PassnavError
-from passnav.rl.run_folder import CHECKPOINTS, CONFIG, RecordedConfig, RunFolder
+from passnav.storage.run_folder import CHECKPOINTS, CONFIG, RecordedConfig, RunFolder
 
 
 @dataclass(frozen=True)
@@ -52,7 +52,7 @@ def _passnav_recorded(path: str) -> tuple[dict, int]:
 
 def sb3_run_config(checkpoint: str | Path) -> RecordedConfig:
     """The recorded config of the run an SB3 ``.zip`` checkpoint belongs to (its run folder's,
-    :meth:`passnav.rl.run_folder.RunFolder.of_checkpoint`)."""
+    :meth:`passnav.storage.run_folder.RunFolder.of_checkpoint`)."""
     folder = RunFolder.of_checkpoint(checkpoint)
     if not Path(checkpoint).exists():
         raise PassnavError(f"{checkpoint}: no such checkpoint")

@@ -23,7 +23,7 @@ from passnav.core.errors import notice
 from passnav.core.files import atomic_write_bytes
 from passnav.rl.networks import ActorCritic
 from passnav.rl.precision import autocast
-from passnav.rl.run_folder import RunFolder
+from passnav.storage.run_folder import RunFolder
 
 LABEL_DIM = 2
 

@@ -17,7 +17,8 @@ date       converts                                             applied by
                                                                 dotted override)
 2026-12-17 metrics columns ``val_*`` -> ``eval_*``                 :func:`renamed_columns`
 2026-12-17 a run without ``checkpoints/last.json``                :func:`legacy_run_state`
-                                                                (``RunFolder.read_run_state``)
+                                                                (``train``, through
+                                                                ``RunFolder.read_run_state``)
 2026-12-17 a DAgger run's single-file aggregate ``dataset.npz``  :func:`legacy_dataset`
                                                                 (``reload_aggregate``)
 2026-12-24 DAgger's and SAC/TD3/DDPG's ``ppo.KEY`` -> their own   :func:`from_ppo` (their
@@ -156,7 +157,7 @@ def renamed_columns(row: dict | None) -> dict | None:
 def legacy_run_state(last: Path, update_file: Path, best_file: Path, suffix: str
                      ) -> tuple[int, int, Any]:
     """``(update, global_step, best_eval)`` of a run made before 2026-12-17, without
-    ``last.json`` (the fields of :class:`passnav.rl.run_folder.RunState`, whose folder names
+    ``last.json`` (the fields of :class:`passnav.storage.run_folder.RunState`, whose folder names
     the files): a ``.pt`` run's ``last`` checkpoint's counters and ``extra["best_eval"]``; an
     SB3 run's ``update_file`` (``last_update.txt``) and ``best_file`` (``best_eval.json``),
     global step 0 (the model's own count is used)."""

@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 
 from passnav.core.files import atomic_write_bytes, write_table
-from passnav.rl.run_folder import RunFolder
+from passnav.storage.run_folder import RunFolder
 
 COLUMNS = ("length", "reward", "success_rate", "collision_rate", "final_loss", "rollout_success")
 

@@ -7,7 +7,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from passnav.core.figures import RunCurves, dots_png, group_colour, training_curves_png
-from passnav.rl.run_record import RunRecord
+from passnav.storage.run_record import RunRecord
 from passnav.studies.schema import ReportSpec
 
 

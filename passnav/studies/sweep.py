@@ -33,7 +33,7 @@ from passnav.core.files import atomic_write_bytes
 from passnav.core.jobs import Failed, run_jobs
 from passnav.evaluation.conditions import evaluate_plan, evaluate_policy_row
 from passnav.levels.shipped import generate_sets
-from passnav.rl.run_folder import RunFolder
+from passnav.storage.run_folder import RunFolder
 from passnav.studies.grid import RunSpec, expand
 from passnav.studies.schema import SweepConfig
 

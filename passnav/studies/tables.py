@@ -14,7 +14,7 @@ reads every run folder of the study's ``publish`` directory and writes there::
                   for an evaluation study (rows of policy: or teacher:)
 
 Each figure is a deterministic evaluation, the mean over its sets. A run folder holds a test
-as ``eval_CONDITION.json``, read through its record (:class:`passnav.rl.run_record.RunRecord`).
+as ``eval_CONDITION.json``, read through its record (:class:`passnav.storage.run_record.RunRecord`).
 
 A table may also hold rows from outside the study (``sources:``: other studies' published
 runs, shipped policies, a teacher's evaluation), each from the evaluation files it names,
@@ -41,8 +41,8 @@ from passnav.evaluation.breakdown import (
     weak_corridors_markdown,
 )
 from passnav.evaluation.conditions import snapshot_conditions
-from passnav.rl.run_folder import RunFolder
-from passnav.rl.run_record import Figures, RunRecord, name_seed
+from passnav.storage.run_folder import RunFolder
+from passnav.storage.run_record import Figures, RunRecord, name_seed
 from passnav.studies.figures import curves, figure, row_label, several_rows
 from passnav.studies.grid import expand
 from passnav.studies.schema import ReportFile, ReportSource, ReportSpec, ReportTest, SweepConfig

@@ -40,9 +40,9 @@ from passnav.rl.migrations import (  # noqa: F401  (canonical_key: re-exported)
     shared_to_run,
 )
 from passnav.rl.ppo_config import PRESETS, RUN_FIELDS
-from passnav.rl.run_folder import RunFolder
 from passnav.sim.bodies import BODIES
 from passnav.sim.bodies.base import DEFAULT_BODY
+from passnav.storage.run_folder import RunFolder
 from passnav.training.dagger_config import whole_space
 from passnav.training.registry import RUNNERS, migrate_config, runner_sections
 

@@ -30,7 +30,7 @@ from passnav.envs.passage_nav import PassageNavEnv
 from passnav.levels.generator import GeneratorConfig, layout
 from passnav.levels.model import LEVEL_FILE, Level, discover_all, load_level
 from passnav.levels.writers import write_level
-from passnav.rl.run_folder import RunFolder
+from passnav.storage.run_folder import RunFolder
 from passnav.teachers.flyable import fly_scripted
 from passnav.teachers.scripted import ScriptedTeacher
 from passnav.training.config import TrainConfig

@@ -35,7 +35,7 @@ climb back up a layer)::
     training/registry.py   the chosen runner's section validated by its settings model
   ^ cli/training.py        the TrainConfig comes back; train(cfg, out)
     training/train.py      the run folder prepared (run_dir.py writes config.yaml through
-                           rl/run_folder.py as a dict), RunRequest built
+                           storage/run_folder.py as a dict), RunRequest built
     training/runners.py    RUNNERS["dagger"].train(request)
     training/dagger_runner.py   train_dagger(request)
     training/corridors.py  prepare_corridors(cfg, folder, teacher)
@@ -77,7 +77,7 @@ from passnav.rl.imitation import (
 )
 from passnav.rl.networks import ActorCritic, actor_critic_for, policy_actor
 from passnav.rl.precision import check_precision
-from passnav.rl.run_folder import LAST
+from passnav.storage.run_folder import LAST
 from passnav.teachers.scripted import ScriptedTeacher
 from passnav.training.config import TrainConfig
 from passnav.training.corridors import CorridorPool, prepare_corridors

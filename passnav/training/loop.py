@@ -20,7 +20,7 @@ The loop owns the rules, so they are the same for every algorithm:
 - **best**: ``checkpoints/best.*`` whenever an evaluation beats the best so far
   (:class:`~passnav.training.periodic_eval.BestEvaluation`: success, then mean reward);
 - **last**: ``checkpoints/last.*`` whenever the runner says it is due, then
-  ``checkpoints/last.json``, the run state (:class:`~passnav.rl.run_folder.RunState`) that
+  ``checkpoints/last.json``, the run state (:class:`~passnav.storage.run_folder.RunState`) that
   resume reads;
 - **final**: ``checkpoints/final.*`` and ``training_curves.png`` at the end;
 - **snapshots**: ``checkpoints/update_NNNN.*`` after each update of ``run.snapshots``;
@@ -39,7 +39,7 @@ from pathlib import Path
 from typing import Any
 
 from passnav.rl.formats import PASSNAV_CHECKPOINT
-from passnav.rl.run_folder import BEST, FINAL, LAST, RunFolder, RunState, snapshot_name
+from passnav.storage.run_folder import BEST, FINAL, LAST, RunFolder, RunState, snapshot_name
 from passnav.training.curves import plot_training_curves
 from passnav.training.periodic_eval import BestEvaluation, evaluate_during_training
 from passnav.training.run_dir import (

@@ -1,6 +1,6 @@
 """Runs of the off-policy baselines (``passnav train --algo sac|td3|ddpg``).
 
-The run directory mirrors a PPO run (see :mod:`passnav.rl.run_folder`): ``config.yaml``,
+The run directory mirrors a PPO run (see :mod:`passnav.storage.run_folder`): ``config.yaml``,
 ``metrics.csv`` (one row per ``offpolicy.steps_per_row`` env steps, the same columns;
 ``policy_loss`` is SB3's actor loss and ``value_loss`` its critic loss, ``entropy`` SAC's
 policy entropy on replay states (:func:`policy_entropy`; empty for TD3/DDPG, whose actors
@@ -25,7 +25,7 @@ import numpy as np
 
 from passnav.rl.episodes import Episode, episode_stats
 from passnav.rl.formats import SB3_CHECKPOINT
-from passnav.rl.run_folder import LAST
+from passnav.storage.run_folder import LAST
 from passnav.training.env_factory import default_env_factory
 from passnav.training.loop import TrainingLoop
 from passnav.training.periodic_eval import eval_seed

@@ -35,7 +35,7 @@ from passnav.rl.formats import PASSNAV_CHECKPOINT
 from passnav.rl.networks import policy_actor
 from passnav.rl.ppo import PPO, Callback, make_vector_env
 from passnav.rl.ppo_config import PPOConfig
-from passnav.rl.run_folder import LAST
+from passnav.storage.run_folder import LAST
 from passnav.training.env_factory import default_env_factory
 from passnav.training.loop import TrainingLoop
 from passnav.training.periodic_eval import eval_seed

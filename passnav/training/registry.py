@@ -33,7 +33,7 @@ from typing import TYPE_CHECKING, Any
 from pydantic import BaseModel, ValidationError
 
 from passnav.rl.formats import PASSNAV_CHECKPOINT, CheckpointFormat, register_format
-from passnav.rl.run_folder import LAST, RunFolder
+from passnav.storage.run_folder import LAST, RunFolder
 
 if TYPE_CHECKING:  # nothing of passnav.training: its config imports this module
     from passnav.curriculum.schedulers import Scheduler
@@ -48,7 +48,7 @@ class RunRequest:
     """What a runner gets: the resolved config (its ``config.yaml`` is written) and the run.
 
     ``resume``: continue from the runner's own last checkpoint in ``out_dir/checkpoints``;
-    ``state``: then where it stands (a :class:`passnav.rl.run_folder.RunState`: update,
+    ``state``: then where it stands (a :class:`passnav.storage.run_folder.RunState`: update,
     global step, best evaluation), None for a new run.
     ``make_env``: ``make_env(rank, seed) -> Env`` or None (the runner's default);
     ``scheduler``: a user curriculum scheduler (PPO). ``device``: torch device.
@@ -61,11 +61,11 @@ class RunRequest:
     progress: bool = True
     device: str = "cpu"
     scheduler: Scheduler | None = None
-    state: Any = None  # passnav.rl.run_folder.RunState when resuming
+    state: Any = None  # passnav.storage.run_folder.RunState when resuming
 
     @property
     def folder(self) -> RunFolder:
-        """The run directory's files (:mod:`passnav.rl.run_folder`)."""
+        """The run directory's files (:mod:`passnav.storage.run_folder`)."""
         return RunFolder(self.out_dir)
 
 

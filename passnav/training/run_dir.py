@@ -1,5 +1,5 @@
 """The run directory's training side: metrics.csv, config.yaml, the progress bar, TensorBoard,
-the result. The folder's layout and file names are :mod:`passnav.rl.run_folder`'s.
+the result. The folder's layout and file names are :mod:`passnav.storage.run_folder`'s.
 """
 
 from __future__ import annotations
@@ -15,7 +15,7 @@ from typing import Any
 from passnav.core.errors import PassnavError
 from passnav.curriculum.vec_feed import CURRICULUM_KEYS
 from passnav.rl.ppo import LOG_KEYS
-from passnav.rl.run_folder import RunFolder
+from passnav.storage.run_folder import RunFolder
 from passnav.training.config import TrainConfig
 from passnav.training.periodic_eval import EVAL_KEYS
 

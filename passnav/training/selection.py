@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import Any
 
 from passnav.core.errors import PassnavError
-from passnav.rl.run_folder import RunFolder
+from passnav.storage.run_folder import RunFolder
 from passnav.training.curves import read_metrics
 
 #: Validated rounds averaged for the first tie-break.

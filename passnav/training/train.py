@@ -9,7 +9,8 @@ from typing import Any
 from passnav.core.errors import PassnavError
 from passnav.curriculum.schedulers import Scheduler
 from passnav.rl.checkpoint import CheckpointError, remove_stale_temp_files
-from passnav.rl.run_folder import LAST, RunFolder
+from passnav.rl.migrations import legacy_run_state
+from passnav.storage.run_folder import LAST, RunFolder
 from passnav.training.config import RunSettings, TrainConfig, resume_config
 from passnav.training.env_factory import EnvFactory
 from passnav.training.registry import RUNNERS, RunRequest
@@ -25,7 +26,7 @@ def train(
     device: str | None = None,
     scheduler: Scheduler | None = None,
 ) -> TrainResult:
-    """Train ``cfg.algo`` into ``out_dir``; see :mod:`passnav.rl.run_folder` for its layout.
+    """Train ``cfg.algo`` into ``out_dir``; see :mod:`passnav.storage.run_folder` for its layout.
 
     Args:
         cfg: the resolved config. With ``resume`` it may be None (use the run's own
@@ -59,7 +60,7 @@ def train(
                 f"{last}: nothing to resume (the run stopped before its first checkpoint; "
                 "delete the directory and start again)")
         remove_stale_temp_files(folder.checkpoints)
-        state = folder.read_run_state(runner.checkpoint.suffix)
+        state = folder.read_run_state(runner.checkpoint.suffix, legacy_run_state)
     elif cfg is None:
         raise ValueError("train() needs a TrainConfig unless resuming")
     else:

@@ -9,7 +9,7 @@ level set: ``passnav eval``'s summary (``levels``, ``sets``, ``success`` ``{"mea
 layout read; run folders of the layouts before it were converted once by
 ``scripts/convert_run_folders.py``.
 
-Layer: ``rl`` (it imports ``core`` and :mod:`passnav.rl.run_folder`).
+Layer: ``storage`` (it imports ``core`` and :mod:`passnav.storage.run_folder`).
 """
 
 from __future__ import annotations
@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from passnav.rl.run_folder import RecordedConfig, RunFolder
+from passnav.storage.run_folder import RecordedConfig, RunFolder
 
 #: The figures of a result besides success (each ``{"mean": x}`` or a number).
 METRICS = ("collision", "timeout", "length", "reward")
