@@ -45,7 +45,9 @@ climb back up a layer)::
 
 Ten files, two climbs (four counting the raw dicts that go down to ``rl`` and back).
 Below ``training`` only parts of the config travel (an env dict, a generator config, a
-seed), never the request.
+seed), never the request. ``tests/test_request_path.py`` measures the call tree at run time
+(every passnav module entered below :func:`train_dagger`, and how often) and holds the
+numbers as a ceiling.
 """
 
 from __future__ import annotations
