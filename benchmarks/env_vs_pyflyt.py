@@ -6,7 +6,8 @@ median and the best of each, and the ratios quad/sphere and quad/pyflyt (of the 
 the bests, and the median of each round's own ratio):
 
 * ``sphere``: passnav/PassageNav-v0 (gym.make, default wrappers, 3-stack 50x50 gray,
-  levels/main), the default body;
+  levels/main) with ``config={"drone": {"model": "sphere"}}`` (the default body until
+  2026-12-25);
 * ``quad``: the same with ``config={"drone": {"model": "quadrotor"}}``;
 * ``pyflyt``: PyFlyt 0.29.0's PyFlyt/QuadX-Gates-v3 with a 50x50 camera.
 

@@ -123,7 +123,8 @@ class Parts:
 def rollouts(engines: list[str], steps: int, repeats: int) -> dict:
     """PPO rollouts of ``steps`` steps (paper settings, one env) per engine, alternated with
     the env alone; per engine the median ms per step of each part and collection / env."""
-    env, _ = warmed_env(default_env_factory(TrainConfig()), 0)  # paper setting, levels/main
+    env, _ = warmed_env(default_env_factory(TrainConfig.model_validate(  # paper setting
+        {"env": {"drone": {"model": "sphere"}}})), 0)  # levels/main, the sphere
     parts = Parts()
     parts.wrap(env, "step", "env_step")
     parts.wrap(env, "reset", "env_reset")

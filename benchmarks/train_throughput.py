@@ -45,7 +45,9 @@ def env_factory(name: str):
             from passnav.training.config import TrainConfig
             from passnav.training.env_factory import default_env_factory
 
-            return default_env_factory(TrainConfig()), "passnav"
+            # Table 1 flies the sphere (the default body is the quadrotor since 2026-12-25)
+            return default_env_factory(TrainConfig.model_validate(
+                {"env": {"drone": {"model": "sphere"}}})), "passnav"
         except Exception as exc:  # the env may not exist yet or lack its levels
             print(f"passnav env not available ({type(exc).__name__}: {exc}); using --env toy")
     sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
