@@ -42,10 +42,14 @@ def passnav(*args, cwd=ROOT) -> subprocess.CompletedProcess:
 #: five shipped pilots: success and collision rates moved by at most 0.03 (8 sets, all of the
 #: two PPO pilots that fly near the walls); where a set's outcomes agreed, its mean reward
 #: moved by at most 0.051 and its mean length by 0.01 step.
+#: What the dagger_quad pilots shipped before 2026-12-25's faster recipe (issue 47) trained
+#: with beside today's preset: the fit in fp32, a validation every round (the preset's are bf16
+#: and every 4th round).
+QUAD_FP32_RECIPE = {"run.precision": "fp32", "dagger.val_every": 1}
 #: What the quadrotor pilots of the 2026-12-24 body (policies/dagger_quad1224_*) trained with
 #: beside today's dagger_quad preset: the legacy push, no gusts, the body before simple_flight
 #: as AirSim runs it (their recorded configs name no controller: rl.migrations).
-QUAD_1224_RECIPE = {"dagger.wind_max": 1.0, "dagger.gust_max": 0.0,
+QUAD_1224_RECIPE = {**QUAD_FP32_RECIPE, "dagger.wind_max": 1.0, "dagger.gust_max": 0.0,
                     "env.drone.quadrotor.controller": "passnav-2026-12-24"}
 
 

@@ -6,7 +6,7 @@ levels/main. The sphere flies its own shipped pilot, the `dagger_pilot` recipe's
 from __future__ import annotations
 
 import pytest
-from helpers import ROOT, reproduce_first_set
+from helpers import QUAD_FP32_RECIPE, ROOT, reproduce_first_set
 
 from passnav.cli import DEFAULT_POLICY, PAPER_POLICY
 from passnav.cli.common import body_pilot, shipped_policy
@@ -28,7 +28,9 @@ def test_the_default_policy_is_the_default_bodys_recipe_of_the_picked_seed():
     seed, _, _ = pick_run(sorted((ROOT / "docs/data/quadrotor_faithful/confirm").glob("s[0-9]*")))
     assert DEFAULT_POLICY.parent.name == f"dagger_quad_s{seed}"
     saved = TrainConfig.model_validate(policy_config(DEFAULT_POLICY))
-    want = resolve_run(None, None, {"curriculum.kind": "random", "run.seed": seed})
+    # the recipe of its day: today's with the fit in fp32 and a validation every round
+    want = resolve_run(None, None, {"curriculum.kind": "random", "run.seed": seed,
+                                    **QUAD_FP32_RECIPE})
     assert saved.model_dump(exclude={"offpolicy"}) == want.model_dump(exclude={"offpolicy"})
     # trained on today's default body, as it is
     assert saved.env.drone.model == "quadrotor"

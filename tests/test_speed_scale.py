@@ -188,8 +188,9 @@ def test_the_2026_12_24_k2_pilot_flies_main_at_k_2_as_its_card_says():
 
 def test_the_shipped_k2_pilot_is_the_default_recipe_at_k_2():
     """policies/dagger_quad_k2_s2024 (the faithful body's K = 2 option, one seed): trained as
-    `passnav train --curriculum --speed 2 --seed 2024` trains, on today's default body."""
-    from helpers import ROOT, recorded_run_config
+    `passnav train --curriculum --speed 2 --seed 2024` trained on 2026-12-25 (today's recipe
+    with the fit in fp32 and a validation every round), on today's default body."""
+    from helpers import QUAD_FP32_RECIPE, ROOT, recorded_run_config
 
     from passnav.envs.config import EnvConfig
     from passnav.rl.checkpoint import policy_config
@@ -198,7 +199,7 @@ def test_the_shipped_k2_pilot_is_the_default_recipe_at_k_2():
     folder = ROOT / "policies/dagger_quad_k2_s2024"
     saved = recorded_run_config(folder / "policy.pt")
     cli = resolve_run(None, None, {"curriculum.kind": "random", "env.drone.speed_scale": 2.0,
-                                   "run.seed": 2024})
+                                   "run.seed": 2024, **QUAD_FP32_RECIPE})
     assert saved.model_dump(exclude={"offpolicy"}) == cli.model_dump(exclude={"offpolicy"})
     drone = policy_config(folder / "policy.pt")["env"]["drone"]
     assert drone == {**EnvConfig().drone.model_dump(), "speed_scale": 2.0}

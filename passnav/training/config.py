@@ -58,7 +58,9 @@ from passnav.training.registry import RUNNERS, migrate_config, runner_sections
 #:   of wind up to 8 m/s drawn per episode, on the quadrotor (``env.drone.model: quadrotor``,
 #:   AirSim's generic quad under simple_flight, :mod:`passnav.sim.bodies.quadrotor`; no
 #:   camera-tilt stand-in: its camera tilts with the body). It learns from the teacher, not
-#:   from reward (docs/results.md; experiments/quadrotor_faithful/confirm.yaml).
+#:   from reward (docs/results.md; experiments/quadrotor_faithful/confirm.yaml). Since
+#:   2026-12-25 its fit runs in bf16 (``run.precision``) and it validates every 4th round:
+#:   the same bars at 3 seeds (experiments/faster_learning/confirm.yaml).
 #: * ``dagger_pilot`` (was ``pilot``): the same recipe on the sphere (the default pilot's
 #:   until 2026-12-25; the legacy push ``wind_max`` 1.0 and the camera-tilt stand-in in
 #:   place of gusts; experiments/dagger/blend.yaml is the same recipe as a file).
@@ -105,10 +107,14 @@ TRAIN_PRESETS: dict[str, dict[str, Any]] = {
     # the same recipe on the faithful quadrotor, with its camera (no tilt stand-in) and the
     # wind as air speed: gusts up to 8 m/s drawn per episode (issue 45's confirmation,
     # experiments/quadrotor_faithful/confirm.yaml; the shipped default pilot's recipe)
+    # since 2026-12-25 (issue 47) its fit runs in bf16 and it validates every 4th round and the
+    # last: the same bars at 3 seeds, 0.8x the CPU time (experiments/faster_learning/
+    # confirm.yaml); the shipped dagger_quad_s2024 trained in fp32, validating every round
     "dagger_quad": {**_DAGGER_PILOT,
+                    "run": {**_DAGGER_PILOT["run"], "precision": "bf16"},
                     "env": {**_DAGGER_PILOT["env"], "drone": {"model": "quadrotor"}},
                     "dagger": {**PILOT_DAGGER, "tilt_max": 0.0, "wind_max": 0.0,
-                               "gust_max": 8.0}},
+                               "gust_max": 8.0, "val_every": 4}},
     "ppo_plr": {**_ppo_preset("fast", {"log_std_init": -1.0}, total_timesteps=200_000, n_envs=2),
                 "env": {"reward": {"scale": 1.0}, **SPHERE}, "curriculum": {"kind": "plr"}},
     "offpolicy_shared_cnn": {**_ppo_preset("paper"), "offpolicy": dict(SHARED_CNN_SETTINGS),
