@@ -177,7 +177,7 @@ def main() -> None:
             "numpy": importlib.metadata.version("numpy"),
             "python": platform.python_version(),
         },
-        "command": "/work/pyflyt-venv/bin/python benchmarks/env_vs_pyflyt.py "
+        "command": "python benchmarks/env_vs_pyflyt.py (in the PyFlyt venv) "
                    f"--rounds {a.rounds} --steps {a.steps}",
         "date": datetime.date.today().isoformat(),
     }
