@@ -59,10 +59,10 @@ class Probe:
         self.u = env.unwrapped
         self.world = self.u.world
         self.tilted = self.saturated = False
-        quad = getattr(self.world.body, "dynamics", None)  # a body with rotors
-        if quad is not None:
-            self.limit = quad.cfg.max_tilt * TILT_NEAR
-            fly, every = quad.fly, quad.cfg.contact_every
+        rotors = getattr(self.world.body, "dynamics", None)  # a body with rotors
+        if rotors is not None:
+            self.limit = rotors.cfg.max_tilt * TILT_NEAR
+            fly, every = rotors.fly, rotors.cfg.contact_every
 
             def stepwise(v_cmd, steps, wind=None, each=None, air=None):
                 hit, k = [], 0
@@ -74,14 +74,14 @@ class Probe:
                 for k in range(1, steps + 1):  # one step at a time, the same contact checks
                     fly(v_cmd, 1, wind, check if each and (k % every == 0 or k == steps)
                         else None, air)
-                    roll, pitch, _ = quad.attitude
+                    roll, pitch, _ = rotors.attitude
                     self.tilted |= max(abs(roll), abs(pitch)) >= self.limit
-                    self.saturated |= any(o <= 0.0 or o >= 1.0 for o in quad.outputs)
+                    self.saturated |= any(o <= 0.0 or o >= 1.0 for o in rotors.outputs)
                     if hit and hit[-1]:
                         break
                 return k
 
-            quad.fly = stepwise
+            rotors.fly = stepwise
 
     def before(self, v_cmd: np.ndarray) -> None:
         """Called with the action's velocity command (3,) before it is flown."""

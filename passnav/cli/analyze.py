@@ -322,7 +322,10 @@ def envelope(
     if not 1 <= walls[0] <= walls[1]:
         fail(f"--walls {walls[0]} {walls[1]}: expected 1 <= LO <= HI")
     check_body(drone)
-    tilt = (0.1 if drone == "sphere" else 0.0) if tilt is None else tilt
+    if tilt is None:  # the camera-tilt stand-in of a body that has one (the sphere)
+        from passnav.sim.bodies import body_class
+
+        tilt = 0.1 if body_class(drone).tilt_stand_in else 0.0
     config = load_model(TeacherConfig, {"closing_time": closing_time, "lookahead": lookahead,
                                         "blend_distance": blend_distance}, "teacher options")
     t0 = time.perf_counter()

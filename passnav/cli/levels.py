@@ -209,10 +209,8 @@ def levels_check(
     config = load_model(TeacherConfig, {"closing_time": closing_time, "lookahead": lookahead,
                                         "blend_distance": blend_distance,
                                         "angle_gain": angle_gain}, "teacher options")
-    env_config = {"max_steps": max_steps,
+    env_config = {"max_steps": max_steps, "drone": {"model": drone},
                   "disturbances": {"wind_accel": wind, "camera_tilt_gain": tilt}}
-    if drone != "sphere":
-        env_config["drone"] = {"model": drone}
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp:
         if generator:
