@@ -28,11 +28,14 @@ def test_a_named_body_picks_its_own_dagger_recipe():
     assert quad.env.drone.model == "quadrotor" and quad.dagger.tilt_max == 0.0
     sphere = resolve_run(None, None, {"algo": "dagger", "env.drone.model": "sphere"})
     assert sphere.model_dump() == resolve_config("dagger_pilot").model_dump()
-    # the two recipes differ in the body, the tilt stand-in and the wind only
+    # the two recipes differ in the body, the tilt stand-in and the wind, and (since
+    # 2026-12-25) the quadrotor's fit in bf16 with a validation every 4th round
     a, b = quad.model_dump(), sphere.model_dump()
-    assert a["dagger"] == {**b["dagger"], "tilt_max": 0.0, "wind_max": 0.0, "gust_max": 8.0}
-    assert {k: v for k, v in a.items() if k not in ("env", "dagger")} \
-        == {k: v for k, v in b.items() if k not in ("env", "dagger")}
+    assert a["dagger"] == {**b["dagger"], "tilt_max": 0.0, "wind_max": 0.0, "gust_max": 8.0,
+                           "val_every": 4}
+    assert a["run"] == {**b["run"], "precision": "bf16"}
+    assert {k: v for k, v in a.items() if k not in ("env", "dagger", "run")} \
+        == {k: v for k, v in b.items() if k not in ("env", "dagger", "run")}
     # PPO presets keep the body they are given
     ppo = resolve_run(None, None, {"curriculum.kind": "plr", "env.drone.model": "quadrotor"})
     assert ppo.algo == "ppo" and ppo.env.drone.model == "quadrotor"
