@@ -150,35 +150,44 @@ def dagger_round(steps: int, train_levels: int, val_levels: int, beta: float) ->
             "obs": obs, "labels": labels}
 
 
+def per_precision(step, calls: int, repeats: int) -> dict[str, dict[str, float]]:
+    """Median ms per part of ``step(clock, autocast)`` (one minibatch, its parts timed by
+    ``clock.span``), per precision, alternated each repeat; the first call of each is a
+    warm-up."""
+    out: dict[str, dict[str, list[float]]] = {p: defaultdict(list) for p in PRECISIONS}
+    for _ in range(repeats):
+        for name, dtype in PRECISIONS.items():
+            for c in range(calls + 1):
+                if c <= 1:  # a fresh clock after the warm-up call
+                    clock = Clock()
+                step(clock, torch.autocast("cpu", dtype=dtype or torch.float32,
+                                           enabled=dtype is not None))
+            for part, sec in clock.s.items():
+                out[name][part].append(sec / calls * 1e3)
+    return {p: {part: statistics.median(v) for part, v in parts.items()}
+            for p, parts in out.items()}
+
+
 def fit_parts(obs: np.ndarray, labels: np.ndarray, batch: int, calls: int, repeats: int
               ) -> dict[str, dict[str, float]]:
     """Median ms per fit minibatch part, per precision (alternated each repeat)."""
     policy = actor_critic_for(obs.shape[1:], 0.0)
     opt = torch.optim.Adam(actor_parameters(policy, False), lr=3e-4)
     rng = np.random.default_rng(0)
-    out: dict[str, dict[str, list[float]]] = {p: defaultdict(list) for p in PRECISIONS}
-    for _ in range(repeats):
-        for name, dtype in PRECISIONS.items():
-            clock = Clock()
-            for c in range(calls + 1):
-                with clock.span("gather"):
-                    idx = np.sort(rng.choice(len(obs), batch, replace=False))
-                    x, y = torch.as_tensor(obs[idx]), torch.as_tensor(labels[idx])
-                with clock.span("forward + loss"):
-                    with torch.autocast("cpu", dtype=dtype or torch.float32,
-                                        enabled=dtype is not None):
-                        loss = actor_loss(policy, x, y)
-                with clock.span("backward"):
-                    opt.zero_grad(set_to_none=True)
-                    loss.backward()
-                with clock.span("Adam"):
-                    opt.step()
-                if c == 0:  # warm-up call
-                    clock = Clock()
-            for part, s in clock.s.items():
-                out[name][part].append(s / calls * 1e3)
-    return {p: {part: statistics.median(v) for part, v in parts.items()}
-            for p, parts in out.items()}
+
+    def step(clock: Clock, cast) -> None:
+        with clock.span("gather"):
+            idx = np.sort(rng.choice(len(obs), batch, replace=False))
+            x, y = torch.as_tensor(obs[idx]), torch.as_tensor(labels[idx])
+        with clock.span("forward + loss"), cast:
+            loss = actor_loss(policy, x, y)
+        with clock.span("backward"):
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+        with clock.span("Adam"):
+            opt.step()
+
+    return per_precision(step, calls, repeats)
 
 
 def ppo_parts(calls: int, repeats: int, rollout_steps: int) -> dict:
@@ -207,32 +216,23 @@ def ppo_parts(calls: int, repeats: int, rollout_steps: int) -> dict:
     policy, opt = ppo.policy, ppo.optimizer
     batch = ppo.config.batch_size
     rng = np.random.default_rng(1)
-    out: dict[str, dict[str, list[float]]] = {p: defaultdict(list) for p in PRECISIONS}
-    for _ in range(repeats):
-        for name, dtype in PRECISIONS.items():
-            clock = Clock()
-            for c in range(calls + 1):
-                idx = torch.as_tensor(rng.choice(len(b_obs), batch, replace=False))
-                with clock.span("forward + loss"):
-                    with torch.autocast("cpu", dtype=dtype or torch.float32,
-                                        enabled=dtype is not None):
-                        _, logp, ent, value = policy.get_action_and_value(b_obs[idx], b_act[idx])
-                        loss = (-(logp - logp.detach()).exp().mean() + (value ** 2).mean()
-                                - 0.0 * ent.mean())
-                with clock.span("backward"):
-                    opt.zero_grad(set_to_none=True)
-                    loss.backward()
-                with clock.span("gradient clip"):
-                    torch.nn.utils.clip_grad_norm_(policy.parameters(), 0.5)
-                with clock.span("Adam (fused)"):
-                    opt.step()
-                if c == 0:
-                    clock = Clock()
-            for part, s in clock.s.items():
-                out[name][part].append(s / calls * 1e3)
+
+    def step(clock: Clock, cast) -> None:
+        idx = torch.as_tensor(rng.choice(len(b_obs), batch, replace=False))
+        with clock.span("forward + loss"), cast:
+            _, logp, ent, value = policy.get_action_and_value(b_obs[idx], b_act[idx])
+            loss = (-(logp - logp.detach()).exp().mean() + (value ** 2).mean()
+                    - 0.0 * ent.mean())
+        with clock.span("backward"):
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+        with clock.span("gradient clip"):
+            torch.nn.utils.clip_grad_norm_(policy.parameters(), 0.5)
+        with clock.span("Adam (fused)"):
+            opt.step()
+
     return {"rollout_steps": rollout_steps, "rollout": rollout,
-            "minibatch_ms": {p: {part: statistics.median(v) for part, v in parts.items()}
-                             for p, parts in out.items()}}
+            "minibatch_ms": per_precision(step, calls, repeats)}
 
 
 def main() -> None:
