@@ -46,13 +46,12 @@ from passnav.envs.passage_nav import PassageNavEnv  # noqa: E402
 from passnav.levels.model import load_level  # noqa: E402
 from passnav.rl.imitation import actor_loss, actor_parameters  # noqa: E402
 from passnav.rl.networks import actor_critic_for  # noqa: E402
+from passnav.rl.precision import PRECISIONS, autocast  # noqa: E402
 from passnav.sim.world import World  # noqa: E402
 from passnav.teachers.scripted import ScriptedTeacher  # noqa: E402
 from passnav.training import dagger_runner  # noqa: E402
 from passnav.training.config import resolve_run  # noqa: E402
 from passnav.training.corridors import corridors  # noqa: E402
-
-PRECISIONS = {"fp32": None, "bf16": torch.bfloat16}
 
 
 class Clock:
@@ -156,12 +155,11 @@ def per_precision(step, calls: int, repeats: int) -> dict[str, dict[str, float]]
     warm-up."""
     out: dict[str, dict[str, list[float]]] = {p: defaultdict(list) for p in PRECISIONS}
     for _ in range(repeats):
-        for name, dtype in PRECISIONS.items():
+        for name in PRECISIONS:
             for c in range(calls + 1):
                 if c <= 1:  # a fresh clock after the warm-up call
                     clock = Clock()
-                step(clock, torch.autocast("cpu", dtype=dtype or torch.float32,
-                                           enabled=dtype is not None))
+                step(clock, autocast(name))  # what run.precision runs
             for part, sec in clock.s.items():
                 out[name][part].append(sec / calls * 1e3)
     return {p: {part: statistics.median(v) for part, v in parts.items()}
