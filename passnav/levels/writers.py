@@ -113,6 +113,10 @@ def _box(name: str, size: tuple[float, float, float], xyz: tuple[float, float, f
     )
 
 
+#: x of the corridor shell's back wall face (the shell runs from here to the corridor length).
+SHELL_BACK_X = -1.0
+
+
 def urdf_text(level: Level) -> str:
     """URDF: base link = corridor shell (boxes), one fixed link per wall with CONCAVE collision.
 
@@ -121,7 +125,7 @@ def urdf_text(level: Level) -> str:
     """
     c = level.corridor
     t = 0.1
-    x0, x1 = -1.0, c.length
+    x0, x1 = SHELL_BACK_X, c.length
     lx, cx = x1 - x0, (x0 + x1) / 2
     shell = c.shade
     parts = [

@@ -28,6 +28,7 @@ import pybullet as pb
 
 from passnav.core.errors import PassnavError
 from passnav.levels.model import Level
+from passnav.levels.writers import SHELL_BACK_X
 from passnav.sim.bodies import Body
 from passnav.sim.camera import CameraConfig
 from passnav.sim.drone import GRAVITY, DroneConfig, command_velocity
@@ -47,10 +48,10 @@ CLEARANCE_MARGIN = 0.1
 def clearance(level: Level, radius: float):
     """``clear(x, y, z) -> bool`` for ``level``: True where a ball of ``radius`` about the
     point is inside the corridor shell (floor z = 0, ceiling z = height, sides y = +-width / 2,
-    the back wall's face x = -1, writers.urdf_text) and outside every wall's slab
+    the back wall's face x = SHELL_BACK_X, writers.urdf_text) and outside every wall's slab
     ``x +- thickness / 2`` (a wall's mesh, its passage included, lies within its slab)."""
     c = level.corridor
-    back, top, side = -1.0 + radius, c.height - radius, c.width / 2 - radius
+    back, top, side = SHELL_BACK_X + radius, c.height - radius, c.width / 2 - radius
     slabs = [(w.x - w.thickness / 2 - radius, w.x + w.thickness / 2 + radius)
              for w in level.walls]
 
