@@ -167,7 +167,10 @@ def levels_check(
     drone: str = typer.Option("sphere", metavar="BODY", help="The body, one of "
                               f"{', '.join(body_names())} (quadrotor: its camera tilt is its "
                               "own, --tilt must be 0)."),
-    wind: float = typer.Option(0.0, help="Wind gust peak, m/s^2."),
+    wind: float = typer.Option(0.0, help="The legacy push: wind gusts' peak acceleration, "
+                               "m/s^2."),
+    gust: float = typer.Option(0.0, metavar="M/S", help="Wind gusts' peak air speed, m/s, "
+                               "felt through the body's drag (disturbances.gust_speed)."),
     tilt: float = typer.Option(0.0, help="Camera roll per lateral acceleration, rad per "
                                "m/s^2."),
     out: Optional[Path] = typer.Option(None, metavar="F.json", help="Write every flight "
@@ -183,7 +186,8 @@ def levels_check(
 
     Examples: passnav levels check --teacher levels/heldout;
     passnav levels check --teacher --generator experiments/whole_space/generator.yaml
-    --count 200 --training --seed 2024
+    --count 200 --training --seed 2024;
+    passnav levels check --teacher --drone quadrotor --gust 5 levels/heldout
     """
     import json
     import tempfile
@@ -194,6 +198,7 @@ def levels_check(
 
     from passnav.core.files import atomic_write_bytes, shown_path
     from passnav.core.models import load_model, load_yaml_model
+    from passnav.evaluation.evaluate import disturbance_overrides
     from passnav.levels.generator import GeneratorConfig
     from passnav.levels.model import discover_all, load_level
     from passnav.levels.writers import write_sampled
@@ -210,7 +215,7 @@ def levels_check(
                                         "blend_distance": blend_distance,
                                         "angle_gain": angle_gain}, "teacher options")
     env_config = {"max_steps": max_steps, "drone": {"model": drone},
-                  "disturbances": {"wind_accel": wind, "camera_tilt_gain": tilt}}
+                  **disturbance_overrides(wind, tilt, gust)}
     t0 = time.perf_counter()
     with tempfile.TemporaryDirectory() as tmp:
         if generator:
@@ -236,7 +241,8 @@ def levels_check(
     if out:
         source = shown_path(generator) if generator else list(map(shown_path, paths))
         data = {"source": source, "seed": seed, "training_stream": training, "starts": starts,
-                "teacher": config.model_dump(), "drone": drone, "wind": wind, "tilt": tilt,
+                "teacher": config.model_dump(), "drone": drone, "wind": wind, "gust": gust,
+                "tilt": tilt,
                 "levels": len(levels), "succeeded": len(flights) - len(failed),
                 "flights": [asdict(f) for f in flights]}
         atomic_write_bytes(out, json.dumps(data, indent=1).encode())
