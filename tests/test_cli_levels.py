@@ -130,3 +130,21 @@ def test_levels_check_flies_the_teacher_and_fails_on_a_failed_flight(tmp_path):
     assert r.output.count("FAILED level_") == 2 and "time limit after 3 steps" in r.output
     r = passnav("levels", "check", LEVELS / "main")
     assert r.returncode == 2 and "--teacher" in r.stderr and "Traceback" not in r.stderr
+
+
+def test_levels_check_flies_gusts_as_air_speed_on_the_quadrotor(tmp_path):
+    """--gust M/S sets disturbances.gust_speed (recorded in the JSON); with the legacy push
+    (--wind) too it is a one-line error, exit 2."""
+    import json
+
+    out = tmp_path / "flights.json"
+    r = in_process("levels", "check", "--teacher", EXAMPLES / "mixed", "--starts", 1,
+                   "--closing-time", 1.5, "--lookahead", "blend", "--drone", "quadrotor",
+                   "--gust", 5, "--out", out)
+    assert "2/2 scripted flights succeeded on 2 levels" in r.output, r.output
+    data = json.loads(out.read_text())
+    assert data["gust"] == 5.0 and data["wind"] == 0.0 and data["drone"] == "quadrotor"
+    r = passnav("levels", "check", "--teacher", EXAMPLES / "mixed", "--gust", "5",
+                "--wind", "1")
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    assert "two wind models" in r.stderr.strip().splitlines()[-1]

@@ -352,6 +352,32 @@ def test_the_difficulty_mixture_draws_the_hard_corridors_four_times_as_often():
     assert w == pytest.approx(np.array([1.0, 2.5, 4.0]) / 7.5)
 
 
+def test_the_bearing_mixture_weighs_each_large_turn_three_times_a_corridor():
+    """dagger.mixture bearing: 1 + 3k, k the passage-to-passage bearings >= 25 degrees; the
+    bearing is atan(shift / distance from the exit face to the next passage's centre)."""
+    from passnav.levels.generator import GeneratorConfig, layout
+    from passnav.training.corridors import corridor_weights
+
+    straight = layout(GeneratorConfig(walls=3, lateral_offset=(0.0, 0.0),
+                                      vertical_offset=(0.0, 0.0), seed=7), 0, name="straight")
+    assert straight.bearings() == [0.0, 0.0]
+    # three walls 4 m apart, 0.3 m thick: 3.85 m from an exit face to the next centre
+    turning = layout(GeneratorConfig(walls=3, lateral_offset=(-1.5, 1.5),
+                                     max_lateral_shift=None, max_vertical_shift=None, seed=9),
+                     0, name="turning")
+    ys = [w.passage.y for w in turning.walls]
+    zs = [w.passage.z for w in turning.walls]
+    expect = [math.degrees(math.atan2(math.hypot(ys[i + 1] - ys[i], zs[i + 1] - zs[i]), 3.85))
+              for i in range(2)]
+    assert turning.bearings() == pytest.approx(expect)
+    k = sum(b >= 25.0 for b in expect)
+    assert k == 2  # seed 9's two turns: 28.7 and 38.2 degrees
+    single = layout(GeneratorConfig(walls=1, seed=7), 0, name="single")
+    assert single.bearings() == []
+    w = corridor_weights([straight, turning, single], "bearing")
+    assert w == pytest.approx(np.array([1.0, 1.0 + 3 * k, 1.0]) / (3.0 + 3 * k))
+
+
 def test_lazy_corridors_are_prepared_when_drawn_and_resume_the_same(tmp_path):
     """dagger.lazy_corridors: only drawn corridors are written and checked (recorded in
     teacher_check.json), and a run resumed after round 1 ends with the same weights and the

@@ -15,8 +15,18 @@ level_sets:
            --passage-size, "1.05", "2.4", --max-lateral-shift, none, --max-vertical-shift, none,
            --first-shade, random, --dark-band, "0.08", "0.36", --light-band, "0.58", "0.9",
            --corridor-shade, "0.4", "0.7", --no-map]
+# Arms (issue 49's list; one change each against base):
+#   bearing  dagger.mixture bearing: a round draws a corridor with k passage-to-passage
+#            bearings of 25 degrees or more 1 + 3k times as often (Level.bearings), which
+#            lifts the share of such transitions in the training corridors' draws from 0.15
+#            to 0.23 (base_s2024's 300 training corridors, passage-centre geometry)
+#   data3    three times the data: 300k env steps over 900 training corridors (60 rounds),
+#            validated every 15 rounds (the sphere's 0.945 against 0.89 at one seed, issue 38)
 rows:
   - {name: base, overrides: {}}
+  - {name: bearing, overrides: {dagger.mixture: bearing}}
+  - {name: data3, overrides: {run.total_timesteps: 300000, dagger.train_levels: 900,
+                              dagger.val_every: 15}}
 eval:
   levels: []
   conditions:

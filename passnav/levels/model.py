@@ -223,6 +223,20 @@ class Level(StrictModel):
                 "walls": float(len(self.walls)),
                 "offset": max(shifts, default=0.0)}
 
+    def bearings(self) -> list[float]:
+        """The passage-to-passage bearings, degrees, one per wall after the first: the angle
+        between the flight axis (+x) and the line from the centre of wall i's exit face (its
+        passage centre, at ``x + thickness / 2``) to wall i + 1's passage centre,
+        ``atan(hypot(dy, dz) / dx)``. What a pilot centred in one passage must turn through
+        for the next (``passnav analyze bearings`` reads the same angle from the drone's
+        actual position); a one-wall corridor has none."""
+        out = []
+        for a, b in zip(self.walls, self.walls[1:]):
+            dx = b.x - (a.x + a.thickness / 2)
+            d = math.hypot(b.passage.y - a.passage.y, b.passage.z - a.passage.z)
+            out.append(math.degrees(math.atan2(d, dx)))
+        return out
+
     def to_yaml(self) -> str:
         return dump_yaml(self.model_dump(mode="json"))
 

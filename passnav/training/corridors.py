@@ -193,12 +193,28 @@ def check_teacher(cfg: TrainConfig, teacher: ScriptedTeacher, train_dirs: list[P
     return kept
 
 
+#: ``dagger.mixture: bearing``: a passage-to-passage bearing (:meth:`Level.bearings`) at or
+#: above this many degrees is a large one, and each large one adds BEARING_WEIGHT to its
+#: corridor's draw weight (1 without any). 25 degrees is where the wide pilot's failures per
+#: transition start to climb (issue 38's per-bearing table, docs/data/wide_space/bearing/).
+LARGE_BEARING_DEG = 25.0
+BEARING_WEIGHT = 3.0
+
+
 def corridor_weights(levels: list[Level], mixture: str) -> np.ndarray | None:
     """The draw probabilities of ``dagger.mixture`` over the training corridors (None:
-    uniform): ``1 + z_walls + z_narrow + z_close``, normalised, each z the corridor's place
-    between the easiest and the hardest training corridor on that measure."""
+    uniform). ``difficulty``: ``1 + z_walls + z_narrow + z_close``, normalised, each z the
+    corridor's place between the easiest and the hardest training corridor on that measure.
+    ``bearing``: ``1 + BEARING_WEIGHT * k``, normalised, k the corridor's passage-to-passage
+    bearings of at least LARGE_BEARING_DEG (a corridor with two is drawn 7 times as often as
+    one with none)."""
     if mixture == "uniform":
         return None
+    if mixture == "bearing":
+        k = np.array([sum(b >= LARGE_BEARING_DEG for b in level.bearings()) for level in levels],
+                     float)
+        w = 1.0 + BEARING_WEIGHT * k
+        return w / w.sum()
     m = [level.difficulty() for level in levels]
 
     def z(values: list[float], harder_is_larger: bool) -> np.ndarray:

@@ -83,11 +83,14 @@ class DaggerConfig(StrictModel):
         "negates their lateral label, a symmetry of the corridor; photometric draws "
         "brightness, contrast, gamma and a cutout (passnav.rl.augment). Both are applied "
         "afresh at every gradient step, on run.device.")
-    mixture: Literal["uniform", "difficulty"] = Field(
-        "uniform", description="How a round draws its training corridors: uniform, or "
-        "weighted toward the long, narrow and close ones: weight 1 + z_walls + z_narrow + "
-        "z_close, each z in [0, 1] from the corridor's rank between the training corridors' "
-        "easiest and hardest (so the hardest corridor is drawn 4x as often as the easiest).")
+    mixture: Literal["uniform", "difficulty", "bearing"] = Field(
+        "uniform", description="How a round draws its training corridors: uniform; "
+        "difficulty, weighted toward the long, narrow and close ones: weight 1 + z_walls + "
+        "z_narrow + z_close, each z in [0, 1] from the corridor's rank between the training "
+        "corridors' easiest and hardest (so the hardest corridor is drawn 4x as often as the "
+        "easiest); or bearing, toward the corridors with large turns: weight 1 + 3k, k its "
+        "passage-to-passage bearings of 25 degrees or more (Level.bearings; "
+        "passnav.training.corridors.corridor_weights).")
     lazy_corridors: bool = Field(
         False, description="Write and check a training corridor when a round first draws it "
         "(passnav.training.corridors), not all train_levels before round 1: a run pays only "
