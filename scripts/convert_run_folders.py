@@ -8,7 +8,8 @@ CONDITION of a study in one of these places, all read here and nowhere else::
     RUN/CONDITION.json (.csv)                 passnav eval --out RUN/CONDITION
     RUN/snapshots/CONDITION_SET.json (.csv)   one per level set SET of the condition
     RUN/noise_SETSx100/robustness.json        passnav noise-test: a result per noise level
-    RUN/SET_per_level.json                    scripts/per_level_failures.py: the per-corridor
+    RUN/SET_per_level.json                    scripts/per_level_failures.py (since retired for
+                                              passnav analyze corridors): the per-corridor
                                               figures an evaluation of SET lacks
 
 For every study YAML with a ``report:`` (its conditions, its run folders in its publish

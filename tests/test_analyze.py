@@ -1,4 +1,4 @@
-"""``passnav analyze failures | bearings | student | speed | envelope`` through the CLI: each
+"""``passnav analyze failures | corridors | bearings | student | speed | envelope`` through the CLI: each
 flies a few episodes (a shipped pilot or the teacher, on short corridors) and writes its
 files; bad input is one line and exit 2."""
 
@@ -55,6 +55,9 @@ def test_failures_writes_each_failure_and_the_summary(tmp_path):
     assert f["episode"] == 0 and not f["collision"] and f["where"] == "before the wall"
     assert {"wall", "bearing_deg", "off_centre_m", "margin_m", "tail_max_tilt_deg"} <= set(f)
     assert "ep   0 level_" in text and f"wrote {out}" in text
+    csv_rows = (tmp_path / "f.csv").read_text().splitlines()
+    assert len(csv_rows) == 3 and "bearing_deg_lateral" in csv_rows[0]
+    assert "tilt_deg_roll" in csv_rows[0] and (tmp_path / "f.png").read_bytes()[:4] == b"\x89PNG"
     teacher = invoke("failures", SPHERE_PILOT, LEVELS / "main", "--episodes", 1, "--teacher")
     assert '"failed": 0' in teacher  # the teacher flies main
 
@@ -84,6 +87,30 @@ def test_student_compares_the_student_with_its_teacher_on_own_and_fresh(tmp_path
         assert set(phases) <= {"approach", "near", "in next slab", "passed slab", "blend"}
         assert abs(sum(p["share"] for p in phases.values()) - 1) < 0.01
     assert "approach" in text and "gain" in text
+    header, *rows = (tmp_path / "s.csv").read_text().splitlines()
+    assert header.startswith("set,phase,states,") and len(rows) == sum(map(len, (
+        data["own"], data["fresh"])))
+    assert (tmp_path / "s.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_corridors_counts_each_corridor_and_the_wall_it_fails_at(tmp_path):
+    """Per corridor: its episodes and success as passnav eval counts them, and the wall each
+    failure ended at (10 steps, 2 m, end every episode of levels/main before its first wall,
+    3.6 m ahead)."""
+    out = tmp_path / "c.json"
+    text = invoke("corridors", SPHERE_PILOT, LEVELS / "main", "--episodes", 3, "--max-steps",
+                  10, "--out", out)
+    data = json.loads(out.read_text())
+    rows = data["levels"]
+    assert sum(r["episodes"] for r in rows) == 3 and all(r["success"] == 0 for r in rows)
+    assert all(r["failed_at_wall"] == {"1": r["episodes"]} for r in rows)
+    assert all(len(r["bearing_deg"]) == r["walls"] - 1 for r in rows)
+    assert data["meta"]["command"].startswith("passnav analyze corridors ")
+    assert (tmp_path / "c.csv").read_text().startswith("level,walls,episodes,success,")
+    assert (tmp_path / "c.png").read_bytes()[:4] == b"\x89PNG" and "failed at wall" in text
+    invoke("corridors", SPHERE_PILOT, EXAMPLES / "one_wall", "--episodes", 1, "--out", out)
+    [row] = json.loads(out.read_text())["levels"]
+    assert row["success"] == 1.0 and row["failed_at_wall"] == {} and row["bearing_deg"] == []
 
 
 def test_speed_writes_the_causes_and_the_figure(tmp_path, monkeypatch):

@@ -187,3 +187,56 @@ def fly_failures(policy: str, levels: str, episodes: int = 300, drone: str | Non
     finally:
         env.close()
     return summarise(readings)
+
+
+def rows(got: dict[str, Any]) -> list[dict[str, Any]]:
+    """One flat row per failure, for the CSV: a pair field split into its two components
+    (``_roll`` / ``_pitch`` for the tilts, ``_lateral`` / ``_vertical`` for the others)."""
+    out = []
+    for f in got["failures"]:
+        row: dict[str, Any] = {}
+        for k, v in f.items():
+            if isinstance(v, list) and len(v) == 2:
+                a, b = ("roll", "pitch") if "tilt" in k else ("lateral", "vertical")
+                row[f"{k}_{a}"], row[f"{k}_{b}"] = v
+            else:
+                row[k] = v
+        out.append(row)
+    return out
+
+
+def plot(got: dict[str, Any], title: str) -> bytes:
+    """Two panels: the failures per wall (1-based), stacked by where they ended; and each
+    failure's bearing (lateral, vertical, deg) to the passage 2 m before its wall, marked by
+    where. PNG bytes."""
+    import matplotlib.pyplot as plt
+
+    from passnav.core.figures import figure_png
+
+    failures = got["failures"]
+    kinds = sorted({f["where"] for f in failures})
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(9.6, 3.8))
+    walls = range(1, max((f["wall"] for f in failures), default=1) + 1)
+    bottom = np.zeros(len(walls))
+    for kind in kinds:
+        n = np.array([sum(f["wall"] == w and f["where"] == kind for f in failures)
+                      for w in walls], float)
+        ax1.bar(list(walls), n, bottom=bottom, label=kind)
+        ax2.scatter([f["bearing_deg"][0] for f in failures if f["where"] == kind],
+                    [f["bearing_deg"][1] for f in failures if f["where"] == kind], s=14,
+                    label=kind)
+        bottom += n
+    ax1.set_xlabel("wall (1-based)")
+    ax1.set_ylabel("failed episodes")
+    s = got["summary"]
+    ax1.set_title(f"{s['failed']} of {s['episodes']} episodes failed", fontsize=9)
+    ax2.set_xlabel("lateral bearing, deg")
+    ax2.set_ylabel("vertical bearing, deg")
+    ax2.set_title(f"bearing to the passage {BEARING_AT_M:g} m before the wall", fontsize=9)
+    ax2.axhline(0, color="0.8", lw=0.8)
+    ax2.axvline(0, color="0.8", lw=0.8)
+    if kinds:
+        ax1.legend(fontsize=8)
+    fig.suptitle(title, fontsize=9)
+    fig.tight_layout()
+    return figure_png(fig, dpi=110)

@@ -137,3 +137,34 @@ def summary(rows: list[Row]) -> dict[str, dict]:
                      "gain": round(gain, 3)}
     return out
 
+
+
+def table(result: dict[str, dict[str, dict]]) -> list[dict[str, Any]]:
+    """``{set: summary(...)}`` as one row per set and phase, for the CSV."""
+    return [{"set": name, "phase": ph, **r} for name, phases in result.items()
+            for ph, r in phases.items()]
+
+
+def plot(result: dict[str, dict[str, dict]], title: str) -> bytes:
+    """Two panels, a bar per set in each phase: the mean squared error and the gain (the
+    student's lateral action's slope on its teacher's label; 1 dashed). PNG bytes."""
+    import matplotlib.pyplot as plt
+
+    from passnav.core.figures import figure_png
+
+    sets = list(result)
+    fig, axes = plt.subplots(1, 2, figsize=(9.6, 3.6))
+    width = 0.8 / max(len(sets), 1)
+    for ax, key, label in ((axes[0], "mse", "mean squared error"),
+                           (axes[1], "gain", "gain (lateral)")):
+        for j, name in enumerate(sets):
+            xs = [i + (j - (len(sets) - 1) / 2) * width for i in range(len(PHASES))]
+            ax.bar(xs, [result[name].get(ph, {}).get(key, np.nan) for ph in PHASES], width,
+                   label=name)
+        ax.set_xticks(range(len(PHASES)), PHASES, fontsize=8)
+        ax.set_ylabel(label)
+    axes[1].axhline(1.0, color="0.5", ls="--", lw=0.8)
+    axes[0].legend(fontsize=8)
+    fig.suptitle(title, fontsize=9)
+    fig.tight_layout()
+    return figure_png(fig, dpi=110)

@@ -1,7 +1,6 @@
-"""``passnav analyze failures | bearings | student | speed | envelope``: the analyses of
-:mod:`passnav.analysis`, each flying its episodes through the rollout layer and writing the
-files it always wrote (a JSON; the bearings', the speed's and the envelope's tables, CSVs
-and figures)."""
+"""``passnav analyze failures | corridors | bearings | student | speed | envelope``: the
+analyses of :mod:`passnav.analysis`, each flying its episodes through the rollout layer and
+writing a JSON, a CSV and a figure."""
 
 from __future__ import annotations
 
@@ -63,7 +62,8 @@ def failures(
                                             "N, or auto (as passnav eval's)."),
     episodes: int = typer.Option(300, min=1, metavar="N", help="Episodes (episode k: seed k)."),
     out: Optional[Path] = typer.Option(None, metavar="F.json",
-                                       help="Write the failures and the summary as JSON."),
+                                       help="Write the failures and the summary as JSON, a "
+                                       "row per failure as F.csv and F.png beside it."),
 ) -> None:
     """Where and how a pilot fails on a body: per failed episode the wall, its passage, the
     bearing it had to steer for, how far off the centre it hit, and how tilted.
@@ -74,13 +74,13 @@ def failures(
 
     Example: passnav analyze failures POLICY levels/heldout --gust 8 --max-steps auto
     """
-    from passnav.analysis.failures import fly_failures
-    from passnav.core.files import shown_path
+    from passnav.analysis import failures as fa
+    from passnav.core.files import atomic_write_bytes, shown_path, table_csv
 
     ensure_levels([levels])
     with progress_bar(f"{'teacher' if teacher else 'pilot'} on {levels}", episodes) as advance:
-        got = fly_failures(str(policy), levels, episodes, drone, wind, gust, teacher,
-                           max_steps, progress=advance)
+        got = fa.fly_failures(str(policy), levels, episodes, drone, wind, gust, teacher,
+                              max_steps, progress=advance)
     for f in got["failures"]:
         console.print(
             f"ep {f['episode']:3d} {f['level']}: {f['where']}, wall {f['wall']}/{f['walls']} "
@@ -96,6 +96,59 @@ def failures(
                 "episodes": episodes, "seed": 0, "stochastic": False,
                 "command": command_line()}
         write_json(out, {**meta, **got})
+        who = "its teacher" if teacher else shown_path(policy)
+        for path, data in ((out.with_suffix(".csv"), table_csv(fa.rows(got))),
+                           (out.with_suffix(".png"), fa.plot(got, f"{who} on {levels}"))):
+            atomic_write_bytes(path, data)
+            console.print(f"wrote {path}")
+
+
+@analyze_app.command("corridors", short_help="Success per corridor, and the wall it fails at.")
+def corridors(
+    policy: Path = typer.Argument(..., metavar="POLICY", help="A checkpoint or policy file."),
+    levels: str = typer.Argument(..., metavar="LEVELS", help="A level set."),
+    drone: Optional[str] = typer.Option(None, metavar="BODY", help=BODY_HELP,
+                                        show_default=False),
+    wind: float = typer.Option(0.0, help=WIND_HELP),
+    gust: float = typer.Option(0.0, metavar="M/S", help=GUST_HELP),
+    max_steps: Optional[str] = typer.Option(None, "--max-steps", metavar="N|auto",
+                                            help="Episode step limit: N, or auto (as "
+                                            "passnav eval's)."),
+    episodes: int = typer.Option(200, min=1, metavar="N", help="Episodes (episode k: seed k)."),
+    workers: int = typer.Option(1, min=1, metavar="N", help="Processes flying them."),
+    out: Optional[Path] = typer.Option(None, metavar="F.json", help="Write the corridors as "
+                                       "JSON, F.csv and F.png beside it."),
+) -> None:
+    """Where a pilot fails, corridor by corridor: success on each corridor, the wall each
+    failed episode ended at, and each wall's shift and bearing from the previous passage.
+
+    It flies the episodes of passnav eval (deterministic, episode k reset with seed k).
+    See passnav.analysis.corridors.
+
+    Example: passnav analyze corridors POLICY levels/heldout_wide --max-steps auto
+    --out runs/corridors.json
+    """
+    from passnav.analysis import corridors as co
+    from passnav.core.files import shown_path
+
+    ensure_levels([levels])
+    with progress_bar(f"pilot on {levels}", episodes) as advance:
+        rows = co.per_corridor(str(policy), levels, episodes, workers, drone, wind, gust,
+                               max_steps, progress=advance)
+    table = Table(title=f"{shown_path(policy)} on {levels}: {episodes} episodes")
+    for col in ("corridor", "walls", "episodes", "success", "failed at wall"):
+        table.add_column(col, justify="left" if col == "corridor" else "right")
+    for r in rows:
+        table.add_row(r["level"], str(r["walls"]), str(r["episodes"]), f"{r['success']:.2f}",
+                      " ".join(f"{k}:{n}" for k, n in r["failed_at_wall"].items()) or "-")
+    console.print(table)
+    if out is not None:
+        meta = {"policy": shown_path(policy), "levels": shown_path(levels), "drone": drone,
+                "wind": wind, "gust_speed": gust, "max_steps": max_steps,
+                "episodes": episodes, "seed": 0, "stochastic": False,
+                "command": command_line()}
+        for p in co.write(out, meta, rows, f"{shown_path(policy)} on {levels}"):
+            console.print(f"wrote {p}")
 
 
 def named_sets(items: list[str]) -> dict[str, str]:
@@ -169,7 +222,7 @@ def student(
     episodes: int = typer.Option(120, min=1, metavar="N",
                                  help="Episodes on each of the two sets."),
     out: Optional[Path] = typer.Option(None, metavar="F.json", help="Write both summaries "
-                                       "as JSON."),
+                                       "as JSON, the table as F.csv and F.png beside it."),
 ) -> None:
     """Where a DAgger student's action departs from its teacher's label: the error by flight
     phase (approach, near, in next slab, passed slab, blend), on the run's own training
@@ -181,18 +234,18 @@ def student(
 
     Example: passnav analyze student runs/wide/runs/s2024 levels/heldout_wide
     """
-    from passnav.analysis.student import fly, run_checkpoint, summary
-    from passnav.core.files import shown_path
+    from passnav.analysis import student as st
+    from passnav.core.files import atomic_write_bytes, shown_path, table_csv
     from passnav.levels.model import discover_levels
 
     ensure_levels([fresh])
-    run_checkpoint(run)  # before any flight: a folder that is no DAgger run, no corridors
+    st.run_checkpoint(run)  # before any flight: a folder that is no DAgger run, no corridors
     discover_levels(run / "levels" / "train")
     discover_levels(fresh)
     result = {}
     for name, levels in (("own", run / "levels" / "train"), ("fresh", fresh)):
         with progress_bar(f"{name}: {levels}", episodes) as advance:
-            result[name] = summary(fly(run, levels, episodes, progress=advance))
+            result[name] = st.summary(st.fly(run, levels, episodes, progress=advance))
     table = Table(title=f"{run}: the student against its teacher, {episodes} episodes a set")
     for col in ("set", "phase", "states", "mse", "of the error", "lateral error",
                 "lateral label", "gain"):
@@ -207,6 +260,11 @@ def student(
         meta = {"run": shown_path(run), "fresh": shown_path(fresh), "episodes": episodes,
                 "command": command_line()}
         write_json(out, {**meta, **result})
+        title = f"{shown_path(run)}: the student against its teacher"
+        for path, data in ((out.with_suffix(".csv"), table_csv(st.table(result))),
+                           (out.with_suffix(".png"), st.plot(result, title))):
+            atomic_write_bytes(path, data)
+            console.print(f"wrote {path}")
 
 
 @analyze_app.command("speed", short_help="The teacher's flyability at speed scale K.")
