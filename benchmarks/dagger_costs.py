@@ -8,7 +8,7 @@ round. This measures, alternated and repeated (the machine is noisy, so read the
      on CPUs with AMX or AVX512-BF16; it changes the arithmetic);
   2. the dataset write at the end of a round: the whole aggregate as one ``.npz`` (the old
      format, rewritten every round) against that round's samples alone
-     (``passnav.rl.imitation.save_round``, the current format).
+     (``passnav.algorithms.dagger.checkpoint.save_round``, the current format).
 
     python benchmarks/dagger_costs.py --json docs/data/speed/dagger_costs.json
 """
@@ -30,7 +30,8 @@ import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from passnav.rl.imitation import AggregateDataset, actor_loss, save_round  # noqa: E402
+from passnav.algorithms.dagger.checkpoint import save_round  # noqa: E402
+from passnav.algorithms.dagger.learner import AggregateDataset, actor_loss  # noqa: E402
 from passnav.rl.networks import actor_critic_for  # noqa: E402
 
 OBS = (1, 50, 150)  # 3 stacked 50x50 frames side by side, uint8 (the pilot's observation)

@@ -42,16 +42,16 @@ import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from passnav.algorithms.dagger import collect as dagger_runner  # noqa: E402
+from passnav.algorithms.dagger.corridors import corridors  # noqa: E402
+from passnav.algorithms.dagger.learner import actor_loss, actor_parameters  # noqa: E402
 from passnav.envs.passage_nav import PassageNavEnv  # noqa: E402
 from passnav.levels.model import load_level  # noqa: E402
-from passnav.rl.imitation import actor_loss, actor_parameters  # noqa: E402
 from passnav.rl.networks import actor_critic_for  # noqa: E402
 from passnav.rl.precision import PRECISIONS, autocast  # noqa: E402
 from passnav.sim.world import World  # noqa: E402
 from passnav.teachers.scripted import ScriptedTeacher  # noqa: E402
-from passnav.training import dagger_runner  # noqa: E402
 from passnav.training.config import resolve_run  # noqa: E402
-from passnav.training.corridors import corridors  # noqa: E402
 
 
 class Clock:

@@ -26,7 +26,7 @@ import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from passnav.rl.imitation import actor_loss, actor_parameters  # noqa: E402
+from passnav.algorithms.dagger.learner import actor_loss, actor_parameters  # noqa: E402
 from passnav.rl.networks import actor_critic_for  # noqa: E402
 
 OBS = (1, 50, 150)

@@ -7,3 +7,5 @@ __version__ = "0.1.0"
 
 _register()
 _install_shipped_levels()  # levels/main etc. outside a checkout: generated into the user cache
+
+import passnav.algorithms  # noqa: E402, F401  (registers the algorithms: passnav.training.registry)

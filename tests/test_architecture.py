@@ -1,11 +1,12 @@
 """The package's layers, read from its imports (ast): one direction, no cycles.
 
-    cli -> studies | analysis -> training | evaluation -> curriculum -> rl | teachers -> envs
-        -> sim -> levels -> storage -> core
+    cli -> studies | analysis -> algorithms -> training | evaluation -> curriculum
+        -> rl | teachers -> envs -> sim -> levels -> storage -> core
 
 A module may import its own subpackage and any layer below its own; ``training`` and
 ``evaluation`` are peers and never import each other, and so are ``rl`` and ``teachers``,
-and ``studies`` and ``analysis``. ``storage`` (the run folder and the run record) imports only
+and ``studies`` and ``analysis``. ``algorithms`` (one subpackage per algorithm, each
+registered from the root package's import) sits on the training loop and below the studies. ``storage`` (the run folder and the run record) imports only
 ``core``. Imports inside functions count too.
 """
 
@@ -30,10 +31,11 @@ RANK = {
     "curriculum": 6,
     "training": 7,
     "evaluation": 7,
-    "studies": 8,
-    "analysis": 8,
-    "cli": 9,
-    "__main__": 10,
+    "algorithms": 8,
+    "studies": 9,
+    "analysis": 9,
+    "cli": 10,
+    "__main__": 11,
 }
 
 

@@ -11,11 +11,12 @@ import pytest
 import torch
 from helpers import LEVELS, mirrored_set, passnav
 
+from passnav.algorithms.dagger.checkpoint import load_rounds, save_round
+from passnav.algorithms.dagger.learner import AggregateDataset
 from passnav.envs.passage_nav import PassageNavEnv
 from passnav.evaluation.evaluate import EvalRequest, evaluate
 from passnav.evaluation.policies import PolicySpec
 from passnav.rl.checkpoint import load_checkpoint, load_policy
-from passnav.rl.imitation import AggregateDataset, load_rounds, save_round
 from passnav.teachers import ScriptedTeacher, TeacherConfig, fly_scripted
 from passnav.training.config import ConfigError, resolve_config
 from passnav.training.curves import read_metrics
@@ -104,7 +105,7 @@ def test_a_kill_between_a_rounds_samples_and_its_checkpoint_collects_it_once(
         mirrored, whole, tmp_path, monkeypatch):
     """Round 2's samples are on disk, its last.pt is not: resume discards them, collects
     round 2 again, and ends where an uninterrupted run ends."""
-    import passnav.training.dagger_runner as runner
+    import passnav.algorithms.dagger.checkpoint as runner
 
     every2 = EVERY2
     real = runner.write_checkpoint
@@ -155,8 +156,8 @@ def test_rounds_replay_into_the_same_fifo_after_it_wraps(tmp_path):
 def test_collection_is_dagger_not_behaviour_cloning(mirrored):
     """The student flies a 1 - beta share of the steps, and every stored label is what the
     teacher said at that state, never the action the drone executed."""
+    from passnav.algorithms.dagger.collect import beta_at, collect_round
     from passnav.rl.networks import actor_critic_for
-    from passnav.training.dagger_runner import beta_at, collect_round
 
     cfg = dagger_config(mirrored, 2400, **{"dagger.beta_start": 0.5, "dagger.beta_decay": 0.5,
                                            "dagger.steps_per_round": 400})
@@ -339,8 +340,8 @@ def test_eval_wind_and_tilt_reach_the_env_and_bad_values_fail_in_one_line(tmp_pa
 
 
 def test_the_difficulty_mixture_draws_the_hard_corridors_four_times_as_often():
+    from passnav.algorithms.dagger.corridors import corridor_weights
     from passnav.levels.generator import GeneratorConfig, layout
-    from passnav.training.corridors import corridor_weights
 
     easy = GeneratorConfig(walls=2, spacing=(6.0, 6.0), passage_size=(2.4, 2.4), seed=5)
     mid = GeneratorConfig(walls=5, spacing=(4.5, 4.5), passage_size=(1.7, 1.7), seed=5)
@@ -355,8 +356,8 @@ def test_the_difficulty_mixture_draws_the_hard_corridors_four_times_as_often():
 def test_the_bearing_mixture_weighs_each_large_turn_three_times_a_corridor():
     """dagger.mixture bearing: 1 + 3k, k the passage-to-passage bearings >= 25 degrees; the
     bearing is atan(shift / distance from the exit face to the next passage's centre)."""
+    from passnav.algorithms.dagger.corridors import corridor_weights
     from passnav.levels.generator import GeneratorConfig, layout
-    from passnav.training.corridors import corridor_weights
 
     straight = layout(GeneratorConfig(walls=3, lateral_offset=(0.0, 0.0),
                                       vertical_offset=(0.0, 0.0), seed=7), 0, name="straight")

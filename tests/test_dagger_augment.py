@@ -8,11 +8,11 @@ import torch
 from helpers import mirrored_set
 from test_dagger import dagger_config
 
+from passnav.algorithms.dagger.learner import AggregateDataset, augment_batch, fit_actor
 from passnav.envs.passage_nav import PassageNavEnv
 from passnav.levels.model import load_level
 from passnav.rl.augment import mirror
 from passnav.rl.checkpoint import load_checkpoint
-from passnav.rl.imitation import AggregateDataset, augment_batch, fit_actor
 from passnav.rl.networks import ActorCritic
 from passnav.training.config import ConfigError
 from passnav.training.train import train

@@ -15,9 +15,9 @@ import pytest
 import yaml
 from typer.testing import CliRunner
 
-import passnav.training.dagger_runner as runner
+import passnav.algorithms.dagger.collect as collect
+from passnav.algorithms.dagger.checkpoint import round_files
 from passnav.cli import app
-from passnav.rl.imitation import round_files
 from passnav.storage.run_folder import ROUNDS_DIR
 from passnav.training.curves import read_metrics
 
@@ -44,7 +44,7 @@ def dagger_run(tmp_path, monkeypatch, seed=5):
     and its :class:`_Recorder`."""
     rec = _Recorder()
 
-    class RecordingEnv(runner.PassageNavEnv):
+    class RecordingEnv(collect.PassageNavEnv):
         def reset(self, **kwargs):
             obs, info = super().reset(**kwargs)
             self.last_obs = obs
@@ -56,7 +56,7 @@ def dagger_run(tmp_path, monkeypatch, seed=5):
             self.last_obs = obs
             return (obs, *rest)
 
-    class RecordingTeacher(runner.ScriptedTeacher):
+    class RecordingTeacher(collect.ScriptedTeacher):
         def __call__(self, env):
             label = super().__call__(env)
             if isinstance(env, RecordingEnv):  # a collection step (not a check flight)
@@ -64,8 +64,8 @@ def dagger_run(tmp_path, monkeypatch, seed=5):
                 rec.said_on.append(env.last_obs.copy())
             return label
 
-    monkeypatch.setattr(runner, "PassageNavEnv", RecordingEnv)
-    monkeypatch.setattr(runner, "ScriptedTeacher", RecordingTeacher)
+    monkeypatch.setattr(collect, "PassageNavEnv", RecordingEnv)
+    monkeypatch.setattr(collect, "ScriptedTeacher", RecordingTeacher)
     config = tmp_path / "dagger.yaml"
     config.write_text(yaml.safe_dump(SETTINGS))
     out = tmp_path / f"run{seed}"
@@ -100,7 +100,7 @@ def _student_steps(flown, labels):
 def test_the_student_flies_a_share_of_the_later_rounds(run):
     """metrics.csv's student share is 0 in round 1 (beta 1) and about 1 - beta after it, and
     it is the share of the round's steps where the drone flew another action than the
-    stored label. Checked to fail under behaviour cloning (``dagger_runner.beta_at``
+    stored label. Checked to fail under behaviour cloning (``collect.beta_at``
     monkeypatched to 1, or the teacher flying every step: every share 0) and with the
     student's own actions as labels (``label_batch.append(action)`` in ``collect_round``: no
     step differs from its label); ``scripts/mutation_check.py dagger:`` applies both faults

@@ -6,8 +6,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from passnav.algorithms.dagger.corridors import split_validation
 from passnav.training.config import resolve_config, resolve_run
-from passnav.training.corridors import split_validation
 
 
 def test_bare_curriculum_preset_pilot_and_algo_dagger_are_one_run():

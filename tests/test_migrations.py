@@ -7,18 +7,19 @@ import json
 import numpy as np
 import pytest
 
+from passnav.algorithms.dagger import migrations as dm
+from passnav.algorithms.dagger.learner import AggregateDataset
 from passnav.core.errors import ConfigError, PassnavError
 from passnav.rl import migrations as m
-from passnav.rl.imitation import AggregateDataset
 from passnav.storage.run_folder import RunFolder, RunState
 
 
 def test_2026_12_15_dagger_generator_moves_to_curriculum_random():
     old = {"algo": "dagger", "dagger": {"rounds": 3, "generator": {"shape": "mixed"}}}
-    new = m.moved_generator(old)
+    new = dm.moved_generator(old)
     assert new["dagger"] == {"rounds": 3}
     assert new["curriculum"] == {"kind": "random", "random": {"shape": "mixed"}}
-    assert m.moved_generator(new) == new  # today's layout is left as it is
+    assert dm.moved_generator(new) == new  # today's layout is left as it is
 
 
 def test_2026_12_15_a_sphere_env_without_response_resumes_in_the_old_flight():
@@ -80,10 +81,10 @@ def test_2026_12_17_a_dagger_single_file_aggregate_is_replayed(tmp_path):
     old.add(np.zeros((8, 1, 2, 2), np.uint8), np.zeros((8, 2), np.float32))
     path = old.save(tmp_path / "dataset.npz")  # two rounds of 4 samples
     new = AggregateDataset((1, 2, 2), 0.1)
-    assert m.legacy_dataset(new, path, rounds=3, steps_per_round=4) == 3
+    assert dm.legacy_dataset(new, path, rounds=3, steps_per_round=4) == 3
     assert new.seen == 8
     with pytest.raises(PassnavError, match="killed between"):
-        m.legacy_dataset(AggregateDataset((1, 2, 2), 0.1), path, rounds=1, steps_per_round=4)
+        dm.legacy_dataset(AggregateDataset((1, 2, 2), 0.1), path, rounds=1, steps_per_round=4)
 
 
 def test_2026_12_24_a_runner_takes_what_it_read_from_ppo():

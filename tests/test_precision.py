@@ -9,8 +9,8 @@ import pytest
 import torch
 from rl_toy_env import make_toy_env
 
+from passnav.algorithms.dagger.learner import AggregateDataset, actor_parameters, fit_actor
 from passnav.core import errors
-from passnav.rl.imitation import AggregateDataset, actor_parameters, fit_actor
 from passnav.rl.networks import actor_critic_for
 from passnav.rl.ppo import PPO, PPOConfig, make_vector_env, seed_everything
 from passnav.rl.precision import autocast, check_precision, cpu_has_bf16

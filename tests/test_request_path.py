@@ -40,9 +40,9 @@ import sys
 from collections import defaultdict
 from dataclasses import dataclass, field
 
+import passnav.training.dagger_runner as runner
 import pytest
 
-import passnav.training.dagger_runner as runner
 from passnav.training.config import TrainConfig, resolve_run
 from passnav.training.registry import RunRequest
 from passnav.training.train import train

@@ -13,13 +13,13 @@ from helpers import LEVELS, ROOT
 from pydantic import BaseModel, ConfigDict, Field
 from typer.testing import CliRunner
 
+from passnav.algorithms import BUILTIN_ALGOS
 from passnav.cli import app
 from passnav.core.files import read_yaml
 from passnav.evaluation.evaluate import EvalRequest, evaluate
 from passnav.evaluation.policies import PolicySpec
 from passnav.training.config import ConfigError, resolve_config
 from passnav.training.registry import RUNNERS, Runner, RunRequest, register_runner
-from passnav.training.runners import BUILTIN_ALGOS
 
 LEVEL = str(LEVELS / "main" / "level_000")
 

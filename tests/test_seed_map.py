@@ -19,8 +19,9 @@ import pytest
 import torch
 from helpers import LEVELS, mirrored_set
 
+import passnav.algorithms.dagger.collect as dagger_collect
+import passnav.algorithms.dagger.learner as dagger_learner
 import passnav.rl.ppo as ppo_module
-import passnav.training.dagger_runner as dagger_runner
 from passnav.envs.passage_nav import PassageNavEnv
 from passnav.envs.registration import ENV_ID
 from passnav.levels.model import discover_all, load_level
@@ -267,7 +268,7 @@ def _one_round(mirrored, seed: int, **dagger):
     env = _RecordingEnv(level=mirrored, config=cfg.env.model_dump(mode="json"))
     torch.manual_seed(0)  # the same student for every seed: only the run seed differs
     policy = actor_critic_for(env.observation_space.shape, 0.0)
-    _, _, labels = dagger_runner.collect_round(env, policy, ScriptedTeacher(), dirs, cfg, 1)
+    _, _, labels = dagger_collect.collect_round(env, policy, ScriptedTeacher(), dirs, cfg, 1)
     env.close()
     return env, labels
 
@@ -324,7 +325,7 @@ def _record_dagger_fit(seed, levels, out) -> dict:
     """A tiny DAgger run (40 steps, one gradient step) of ``seed`` on ``levels``: the
     student's weights and the first minibatch order when the first fit starts."""
     seen = {}
-    fit = dagger_runner.fit_actor
+    fit = dagger_learner.fit_actor
 
     def fit_(policy, optimizer, dataset, epochs, batch_size, generator, *args, **kwargs):
         if not seen:
@@ -335,7 +336,7 @@ def _record_dagger_fit(seed, levels, out) -> dict:
         return fit(policy, optimizer, dataset, epochs, batch_size, generator, *args, **kwargs)
 
     with pytest.MonkeyPatch.context() as mp:
-        mp.setattr(dagger_runner, "fit_actor", fit_)
+        mp.setattr(dagger_learner, "fit_actor", fit_)
         train(resolve_config("paper", overrides={
             "algo": "dagger", "levels": [str(levels)], "run.seed": seed,
             "run.total_timesteps": 40, "run.torch_threads": 1, "dagger.steps_per_round": 40,
@@ -368,7 +369,7 @@ def test_the_run_seed_reaches_the_lazy_corridors_check_flights(tmp_path, monkeyp
     is seeded run.seed + i. The corridors are drawn at generator seed + run.seed, so run seed
     6 with generator seed 0 lays out seed 5's corridors (generator seed 1): the same
     corridors, flown at other seeds."""
-    import passnav.training.corridors as corridors
+    import passnav.algorithms.dagger.corridors as corridors
     from passnav.storage.run_folder import RunFolder
 
     flights, fly = [], corridors.fly_scripted

@@ -13,6 +13,7 @@ import pytest
 import torch
 from helpers import LEVELS, ROOT, mirrored_set
 
+from passnav.algorithms.dagger.collect import collect_round
 from passnav.envs.passage_nav import PassageNavEnv
 from passnav.evaluation.evaluate import EvalRequest, evaluate
 from passnav.evaluation.policies import PolicySpec
@@ -21,7 +22,6 @@ from passnav.rl.checkpoint import load_checkpoint
 from passnav.rl.networks import actor_critic_for
 from passnav.teachers import ScriptedTeacher
 from passnav.training.config import resolve_config
-from passnav.training.dagger_runner import collect_round
 from passnav.training.periodic_eval import eval_seed
 from passnav.training.train import train
 
@@ -123,7 +123,7 @@ def test_the_dagger_seed_reaches_its_corridors_and_check_flights_in_a_real_run(t
     other corridors; seed 6 with its generator seed one lower (the corridors are drawn at
     generator seed + run seed: the same as seed 5's) flies other check flights and another
     round on them, so the seed reaches the flights itself, not only through the corridors."""
-    import passnav.training.corridors as corridors
+    import passnav.algorithms.dagger.corridors as corridors
 
     flights = []
 

@@ -84,8 +84,8 @@ def test_ship_ships_the_run_the_rule_picks(tmp_path):
 def test_a_legacy_dagger_metrics_file_reads_and_resumes_under_the_new_names(tmp_path):
     """DAgger's validation columns were val_* before 2026-12-17: read_metrics gives them as
     eval_* too, and a resumed run's metrics.csv keeps their values under the new names."""
+    from passnav.algorithms.dagger.runner import DAGGER_COLUMNS
     from passnav.training.curves import read_metrics
-    from passnav.training.dagger_runner import DAGGER_COLUMNS
     from passnav.training.run_dir import MetricsCSV
 
     path = _metrics(tmp_path / "metrics.csv", [0.5, 0.75, 1.0])

@@ -28,10 +28,11 @@ from passnav.training.registry import runner_names
 #: corridors of the whole space, flown by the DAgger student under the teacher.
 RECOMMENDED_CURRICULUM = "random"
 CURRICULA = ("ladder", "plr", "random")
-#: ``--preset`` choices: passnav.training.config.TRAIN_PRESETS's names (a test keeps them equal;
-#: the CLI module does not import torch to print its help).
-PRESETS = ("paper", "fast", "dagger_pilot", "dagger_quad", "ppo_plr", "offpolicy_shared_cnn",
-           "finetune")
+#: ``--preset`` choices: passnav.training.config.TRAIN_PRESETS's names in its order, the
+#: config's own then the registered runners' (a test keeps them equal; the CLI module does not
+#: import torch to print its help).
+PRESETS = ("paper", "fast", "ppo_plr", "offpolicy_shared_cnn", "finetune", "dagger_pilot",
+           "dagger_quad")
 #: Old preset names that still load (passnav.rl.migrations.PRESET_ALIASES), with a notice.
 OLD_PRESETS = ("pilot", "pilot_ppo")
 Preset = Enum("Preset", {name: name for name in (*PRESETS, *OLD_PRESETS)}, type=str)

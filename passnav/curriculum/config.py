@@ -24,6 +24,29 @@ def default_ladder_path() -> Path:
     return Path(str(resources.files("passnav") / "data" / "curriculum" / "ladder.yaml"))
 
 
+def whole_space_path() -> Path:
+    """The shipped generator config of the whole space (package data)."""
+    return Path(str(resources.files("passnav") / "data" / "curriculum" / "whole_space.yaml"))
+
+
+def whole_space() -> GeneratorConfig:
+    """The generator's whole space: 3-8 walls 3-5 m apart, 1.6-2.4 m cube and sphere
+    passages, random shade order (``passnav/data/curriculum/whole_space.yaml``)."""
+    return load_yaml_model(GeneratorConfig, whole_space_path())
+
+
+def wide_space_path() -> Path:
+    """The shipped generator config of the wide space (package data)."""
+    return Path(str(resources.files("passnav") / "data" / "curriculum" / "wide_space.yaml"))
+
+
+def wide_space() -> GeneratorConfig:
+    """The wide space: the corridors the scripted teacher flies >= 0.99 of the time, calm and
+    disturbed (``passnav/data/curriculum/wide_space.yaml``; docs/levels.md, "The wide
+    space")."""
+    return load_yaml_model(GeneratorConfig, wide_space_path())
+
+
 class Stage(StrictModel):
     """One rung of the ladder: generator overrides plus domain randomisation."""
 

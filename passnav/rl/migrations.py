@@ -1,12 +1,16 @@
-"""Every dated conversion of what an older passnav wrote, in one place, oldest first. Each
-says its date, what it converts and who calls it; ``tests/test_migrations.py`` has a test
-of each. Nothing writes the old layouts any more: these only read them.
+"""Every dated conversion of what an older passnav wrote, listed in one place, oldest first
+(an algorithm's own live in its subpackage, :mod:`passnav.algorithms.dagger.migrations`; the
+table names them too). Each says its date, what it converts and who calls it;
+``tests/test_migrations.py`` has a test of each. Nothing writes the old layouts any more:
+these only read them.
 
 ========== ==================================================== ===========================
 date       converts                                             applied by
 ========== ==================================================== ===========================
-2026-12-15 ``dagger.generator`` -> ``curriculum.random``          :func:`moved_generator` (the
-                                                                DAgger runner's migrations)
+2026-12-15 ``dagger.generator`` -> ``curriculum.random``          ``moved_generator`` (the
+                                                                DAgger runner's migrations,
+                                                                :mod:`passnav.algorithms.
+                                                                dagger.migrations`)
 2026-12-15 a resumed run's ``env`` without ``drone.response``     :func:`recorded_env`
            flies the 240 Hz Euler flight                        (``resolve_resume_config``)
 2026-12-17 presets ``pilot``, ``pilot_ppo`` -> ``dagger_pilot``,   :func:`renamed_preset`
@@ -19,8 +23,10 @@ date       converts                                             applied by
 2026-12-17 a run without ``checkpoints/last.json``                :func:`legacy_run_state`
                                                                 (``train``, through
                                                                 ``RunFolder.read_run_state``)
-2026-12-17 a DAgger run's single-file aggregate ``dataset.npz``  :func:`legacy_dataset`
-                                                                (``reload_aggregate``)
+2026-12-17 a DAgger run's single-file aggregate ``dataset.npz``  ``legacy_dataset``
+                                                                (``reload_aggregate``; in
+                                                                :mod:`passnav.algorithms.
+                                                                dagger.migrations`)
 2026-12-24 DAgger's and SAC/TD3/DDPG's ``ppo.KEY`` -> their own   :func:`from_ppo` (their
            section                                              runners' migrations)
 2026-12-24 top-level ``n_envs`` / ``init`` -> ``run:``                :func:`shared_to_run` (a
@@ -55,22 +61,9 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from passnav.core.errors import ConfigError, PassnavError, notice
+from passnav.core.errors import ConfigError, notice
 
 # ---------------------------------------------------------------------- 2026-12-15
-
-
-def moved_generator(data: Any, source: str = "config") -> Any:
-    """``dagger.generator`` (configs written before 2026-12-15) is ``curriculum.random`` now,
-    with ``curriculum.kind: random``: DAgger draws its corridors from there."""
-    if not isinstance(data, dict) or not isinstance(data.get("dagger"), dict) \
-            or "generator" not in data["dagger"]:
-        return data
-    dagger = dict(data["dagger"])
-    generator = dagger.pop("generator")
-    curriculum = {**(data.get("curriculum") or {}), "kind": "random", "random": generator}
-    notice("dagger.generator is now curriculum.random (with curriculum.kind: random)")
-    return {**data, "dagger": dagger, "curriculum": curriculum}
 
 
 def recorded_env(data: dict) -> dict:
@@ -171,24 +164,6 @@ def legacy_run_state(last: Path, update_file: Path, best_file: Path, suffix: str
                 ckpt.get("extra", {}).get("best_eval"))
     return (int(update_file.read_text()) if update_file.exists() else 0, 0,
             json.loads(best_file.read_text()) if best_file.exists() else None)
-
-
-def legacy_dataset(dataset: Any, path: Path, rounds: int, steps_per_round: int) -> int:
-    """Load a DAgger run's single-file aggregate of before 2026-12-17 (``dataset.npz``, the
-    samples of its first rounds) into ``dataset`` (an AggregateDataset); the first round
-    whose samples are still to be replayed from the per-round files.
-
-    Raises:
-        PassnavError: the file's samples are not whole rounds up to ``rounds`` (a kill
-            between writing it and ``last.pt``).
-    """
-    dataset.load(path)
-    first, extra = divmod(dataset.seen, steps_per_round)
-    if extra or first > rounds:
-        raise PassnavError(
-            f"{path}: {dataset.seen} samples ever added, but last.pt counts {rounds} round(s) "
-            f"of {steps_per_round}: the run was killed between writing the two; start it again")
-    return first + 1
 
 
 # ---------------------------------------------------------------------- 2026-12-24

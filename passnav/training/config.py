@@ -30,7 +30,7 @@ from pydantic import (
 from passnav.core.errors import CheckpointError, ConfigError, PassnavError
 from passnav.core.files import read_yaml
 from passnav.core.models import merge_nested
-from passnav.curriculum.config import CurriculumSettings
+from passnav.curriculum.config import CurriculumSettings, whole_space
 from passnav.envs.config import EnvConfig
 from passnav.rl.baselines import SHARED_CNN_SETTINGS
 from passnav.rl.migrations import (  # noqa: F401  (canonical_key: re-exported)
@@ -43,39 +43,8 @@ from passnav.rl.ppo_config import PRESETS, RUN_FIELDS
 from passnav.sim.bodies import BODIES
 from passnav.sim.bodies.base import DEFAULT_BODY
 from passnav.storage.run_folder import RunFolder
-from passnav.training.dagger_config import whole_space
-from passnav.training.registry import RUNNERS, migrate_config, runner_sections
+from passnav.training.registry import RUNNERS, TRAIN_PRESETS, migrate_config, runner_sections
 
-#: Whole-run presets, the base layer of :func:`resolve_config`: the PPO presets of
-#: :data:`passnav.rl.ppo_config.PRESETS` (``paper`` is Table 1 exactly), the DAgger recipes and
-#: ``ppo_plr``. Every preset but ``dagger_quad`` pins the sphere (:data:`SPHERE`): their
-#: figures were made on it; ``--drone quadrotor`` trains any of them on the quadrotor.
-#:
-#: * ``dagger_quad``: the shipped default pilot's recipe, what ``passnav train --curriculum``
-#:   runs (since 2026-12-25): DAgger from the privileged scripted teacher (soft gain, closing
-#:   time 1.5 s, blended look-ahead), 16 rounds of 5,000 env steps (80k), on 300 corridors
-#:   of the generator's whole space from the training seed stream, with image noise and gusts
-#:   of wind up to 8 m/s drawn per episode, on the quadrotor (``env.drone.model: quadrotor``,
-#:   AirSim's generic quad under simple_flight, :mod:`passnav.sim.bodies.quadrotor`; no
-#:   camera-tilt stand-in: its camera tilts with the body). It learns from the teacher, not
-#:   from reward (docs/results.md; experiments/quadrotor_faithful/confirm.yaml). Since
-#:   2026-12-25 its fit runs in bf16 (``run.precision``) and it validates every 4th round:
-#:   the same bars at 3 seeds (experiments/faster_learning/confirm.yaml).
-#: * ``dagger_pilot`` (was ``pilot``): the same recipe on the sphere (the default pilot's
-#:   until 2026-12-25; the legacy push ``wind_max`` 1.0 and the camera-tilt stand-in in
-#:   place of gusts; experiments/dagger/blend.yaml is the same recipe as a file).
-#: * ``ppo_plr`` (was ``pilot_ppo``): the earlier recipe, PPO from pixels and reward alone: PLR over generated
-#:   5-wall corridors, the ``fast`` PPO settings, initial action std e^-1, reward x 1 and 200k
-#:   steps on 2 envs (docs/results.md, "A pilot for any corridor";
-#:   experiments/plr_reward1/config.yaml). ``passnav train --curriculum plr|ladder`` uses it.
-#: * ``offpolicy_shared_cnn``: the paper preset with the off-policy settings of the first
-#:   Table 2 rows (one CNN trained by the actor's loss, a gradient step of 64 per 16 env steps,
-#:   SAC's temperature from 1.0, TD3/DDPG noise 0.1), which did not learn; kept so that those
-#:   rows reproduce (``--algo sac --preset offpolicy_shared_cnn``).
-PILOT_DAGGER: dict[str, Any] = {
-    "steps_per_round": 5000, "epochs": 4, "max_updates_per_round": 400,
-    "teacher": {"closing_time": 1.5, "lookahead": "blend", "blend_distance": 1.0},
-    "noise_max": 0.2, "wind_max": 1.0, "tilt_max": 0.1}
 #: What ``--init`` changes in PPO by default (the ``finetune`` preset, after
 #: experiments/dagger/finetune.yaml): a small action std around the student's mean, two
 #: updates of critic warm-up (a DAgger student's critic never learned), and an anchor to the
@@ -85,7 +54,7 @@ FINETUNE_PPO: dict[str, Any] = {
     "anchor_decay_updates": 8}
 
 
-def _ppo_preset(name: str, ppo: Mapping[str, Any] | None = None, **run: Any) -> dict[str, Any]:
+def ppo_preset(name: str, ppo: Mapping[str, Any] | None = None, **run: Any) -> dict[str, Any]:
     """A run preset's ``ppo:`` and ``run:`` sections from :data:`passnav.rl.ppo_config.PRESETS`."""
     merged = {**PRESETS[name], **(ppo or {})}
     hyper = {k: v for k, v in merged.items() if k not in RUN_FIELDS}
@@ -95,36 +64,38 @@ def _ppo_preset(name: str, ppo: Mapping[str, Any] | None = None, **run: Any) -> 
 #: The sphere's env, pinned in the presets whose figures were made on it (the default body is
 #: the quadrotor since 2026-12-25: :data:`passnav.sim.bodies.base.DEFAULT_BODY`).
 SPHERE = {"drone": {"model": "sphere"}}
-_DAGGER_PILOT: dict[str, Any] = {
-    "algo": "dagger", **_ppo_preset("paper", total_timesteps=80_000, torch_threads=1),
-    "env": {"obs_dtype": "uint8", **SPHERE},
-    "curriculum": {"kind": "random", "random": whole_space().model_dump(mode="json")},
-    "dagger": PILOT_DAGGER}
-TRAIN_PRESETS: dict[str, dict[str, Any]] = {
-    "paper": {**_ppo_preset("paper"), "env": SPHERE},
-    "fast": {**_ppo_preset("fast"), "env": SPHERE},
-    "dagger_pilot": _DAGGER_PILOT,
-    # the same recipe on the faithful quadrotor, with its camera (no tilt stand-in) and the
-    # wind as air speed: gusts up to 8 m/s drawn per episode (issue 45's confirmation,
-    # experiments/quadrotor_faithful/confirm.yaml; the shipped default pilot's recipe)
-    # since 2026-12-25 (issue 47) its fit runs in bf16 and it validates every 4th round and the
-    # last: the same bars at 3 seeds, 0.8x the CPU time (experiments/faster_learning/
-    # confirm.yaml); the shipped dagger_quad_s2024 trained in fp32, validating every round
-    "dagger_quad": {**_DAGGER_PILOT,
-                    "run": {**_DAGGER_PILOT["run"], "precision": "bf16"},
-                    "env": {**_DAGGER_PILOT["env"], "drone": {"model": "quadrotor"}},
-                    "dagger": {**PILOT_DAGGER, "tilt_max": 0.0, "wind_max": 0.0,
-                               "gust_max": 8.0, "val_every": 4}},
-    "ppo_plr": {**_ppo_preset("fast", {"log_std_init": -1.0}, total_timesteps=200_000, n_envs=2),
+#: Whole-run presets, the base layer of :func:`resolve_config`: every registered runner's
+#: (:attr:`passnav.training.registry.Runner.presets`, e.g. the DAgger recipes ``dagger_pilot``
+#: and ``dagger_quad`` of :mod:`passnav.algorithms.dagger.presets`) beside those defined here
+#: (:data:`OWN_PRESETS`), one dict: :data:`passnav.training.registry.TRAIN_PRESETS`.
+#: Every preset but ``dagger_quad`` pins the sphere (:data:`SPHERE`): their figures were made
+#: on it; ``--drone quadrotor`` trains any of them on the quadrotor. Here:
+#:
+#: * ``paper`` and ``fast``: the PPO presets of :data:`passnav.rl.ppo_config.PRESETS`
+#:   (``paper`` is Table 1 exactly);
+#: * ``ppo_plr`` (was ``pilot_ppo``): the earlier recipe, PPO from pixels and reward alone: PLR over generated
+#:   5-wall corridors, the ``fast`` PPO settings, initial action std e^-1, reward x 1 and 200k
+#:   steps on 2 envs (docs/results.md, "A pilot for any corridor";
+#:   experiments/plr_reward1/config.yaml). ``passnav train --curriculum plr|ladder`` uses it.
+#: * ``offpolicy_shared_cnn``: the paper preset with the off-policy settings of the first
+#:   Table 2 rows (one CNN trained by the actor's loss, a gradient step of 64 per 16 env steps,
+#:   SAC's temperature from 1.0, TD3/DDPG noise 0.1), which did not learn; kept so that those
+#:   rows reproduce (``--algo sac --preset offpolicy_shared_cnn``).
+#: * ``finetune``: PPO from a student (``--init``).
+OWN_PRESETS: dict[str, dict[str, Any]] = {
+    "paper": {**ppo_preset("paper"), "env": SPHERE},
+    "fast": {**ppo_preset("fast"), "env": SPHERE},
+    "ppo_plr": {**ppo_preset("fast", {"log_std_init": -1.0}, total_timesteps=200_000, n_envs=2),
                 "env": {"reward": {"scale": 1.0}, **SPHERE}, "curriculum": {"kind": "plr"}},
-    "offpolicy_shared_cnn": {**_ppo_preset("paper"), "offpolicy": dict(SHARED_CNN_SETTINGS),
+    "offpolicy_shared_cnn": {**ppo_preset("paper"), "offpolicy": dict(SHARED_CNN_SETTINGS),
                              "env": SPHERE},
-    "finetune": {**_ppo_preset("fast", FINETUNE_PPO, total_timesteps=20_000, torch_threads=1,
+    "finetune": {**ppo_preset("fast", FINETUNE_PPO, total_timesteps=20_000, torch_threads=1,
                                n_envs=1),
                  "eval_every_updates": 0,
                  "env": {"obs_dtype": "uint8", "reward": {"scale": 1.0}, **SPHERE},
                  "curriculum": {"kind": "random", "random": whole_space().model_dump(mode="json")}},
 }
+TRAIN_PRESETS.update(OWN_PRESETS)
 #: The preset of ``passnav train --curriculum`` alone or ``--curriculum random`` (when no
 #: --preset is given): the default body's DAgger recipe; PPO_CURRICULUM_PRESET is that of
 #: ``--curriculum plr|ladder``, whose schedulers drive PPO.

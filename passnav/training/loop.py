@@ -12,6 +12,10 @@ updates and hands each one to a :class:`TrainingLoop`::
             loop.end_update(row, evaluation, last_due=...)         # row: update, global_step
     return loop.finish()
 
+or, for a runner whose every update ends with a ``last`` checkpoint (DAgger's rounds), in
+two calls: ``TrainingLoop(...)`` and :meth:`TrainingLoop.run`, which drives those same steps
+around ``one_update(update) -> (row, progress fields)``.
+
 The loop owns the rules, so they are the same for every algorithm:
 
 - **evaluation**: every ``eval_every_updates`` updates and after the last one,
@@ -29,12 +33,14 @@ The loop owns the rules, so they are the same for every algorithm:
 
 The algorithm writes its own weights: ``save(name, path)`` writes ``path``
 (``checkpoints/{name}{suffix}``) atomically, whatever its format (a passnav ``.pt``, an SB3
-``.zip`` and replay buffer).
+``.zip`` and replay buffer); :attr:`TrainingLoop.update` is then the update that checkpoint
+counts.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+import math
+from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -73,6 +79,11 @@ class TrainingLoop:
             0: only after the last).
         label: the progress bar's last column at the start.
         state: where the restored checkpoint stands (:meth:`RunState.at`); None: a new run.
+        closing: what else the loop closes when it closes (objects with ``close()``, e.g. the
+            runner's collection envs).
+
+    Attributes:
+        update: the update of the checkpoint being written (what ``save`` records).
     """
 
     def __init__(self, request: Any, save: Saver, *, total: int,
@@ -80,10 +91,11 @@ class TrainingLoop:
                  suffix: str = PASSNAV_CHECKPOINT.suffix,
                  eval_env: Callable[[], Any] | None = None, eval_episodes: int | None = None,
                  eval_every: int | None = None, label: str = "",
-                 state: RunState | None = None) -> None:
+                 state: RunState | None = None, closing: Iterable[Any] = ()) -> None:
         self.cfg, self.out_dir, self.save = request.cfg, Path(request.out_dir), save
         self.folder, self.suffix = RunFolder(self.out_dir), suffix
         self.state = state or RunState()
+        self.update, self._closing = self.state.update, tuple(closing)
         self.best = BestEvaluation(self.state.best_eval)
         self._eval_env_fn, self._eval_env = eval_env, None
         self.eval_episodes = eval_episodes
@@ -112,6 +124,8 @@ class TrainingLoop:
         if self._eval_env is not None:
             self._eval_env.close()
             self._eval_env = None
+        for resource in self._closing:
+            resource.close()
 
     # -- evaluation --------------------------------------------------------------------
     def eval_due(self, update: int, last: bool = False) -> bool:
@@ -135,11 +149,11 @@ class TrainingLoop:
         evaluation = dict(evaluation or {})
         self.log({**row, **evaluation})
         if self.best.offer(evaluation, update):
-            self.save(BEST, self.path(BEST))
+            self._save(BEST, self.path(BEST), update)
         if last_due:
             self.save_last(update, step)
         if update in self.cfg.run.snapshots:
-            self.save("snapshot", self.path(snapshot_name(update)))
+            self._save("snapshot", self.path(snapshot_name(update)), update)
 
     def log(self, row: Mapping[str, Any]) -> None:
         """One metrics.csv row (and its TensorBoard scalars at ``row["global_step"]``)."""
@@ -152,7 +166,7 @@ class TrainingLoop:
     def save_last(self, update: int, global_step: int) -> Path:
         """Write ``last`` and then the run state ``last.json`` that points at it."""
         path = self.path(LAST)
-        self.save(LAST, path)
+        self._save(LAST, path, update)
         self.state = RunState(update, global_step, self.best.best)
         self.folder.write_run_state(self.state, self.cfg.algo, path)
         return path
@@ -163,6 +177,10 @@ class TrainingLoop:
         shown = {k: fmt(v) if isinstance(v, float) else v for k, v in fields.items()}
         self._bar.update(self._task, completed=completed, **shown)
 
+    def _save(self, name: str, path: Path, update: int) -> None:
+        self.update = update
+        self.save(name, path)
+
     def path(self, name: str) -> Path:
         return self.folder.checkpoint(name, self.suffix)
 
@@ -172,8 +190,27 @@ class TrainingLoop:
         if (self.state.update, self.state.global_step) != (update, global_step):
             self.save_last(update, global_step)
         final = self.path(FINAL)
-        self.save(FINAL, final)
+        self._save(FINAL, final, update)
         self.close()
         plot_training_curves(self.folder.metrics, self.folder.curves)
         return TrainResult(self.out_dir, global_step, update, final, self.best.best)
 
+    # -- the whole run -------------------------------------------------------------------
+    def run(self, updates: Iterable[int],
+            one_update: Callable[[int], tuple[Mapping[str, Any], Mapping[str, Any]]],
+            act: Any, final: tuple[int, int]) -> TrainResult:
+        """Drive ``updates`` and finish: for each update ``k``, ``one_update(k)`` does the
+        algorithm's work and returns its metrics row (``update``, ``global_step``, ...) and
+        its progress-bar fields (``sps``, ``reward``, ``cur``); then ``act`` is evaluated if
+        it is due (every ``eval_every`` updates and the last, ``final[0]``), the row and the
+        evaluation are logged, ``best`` and ``last`` written (:meth:`end_update` with
+        ``last_due``), and the bar moves. At the end :meth:`finish` at ``final`` (update,
+        global step)."""
+        with self:
+            for k in updates:
+                row, fields = one_update(k)
+                evaluation = self.evaluate(act) if self.eval_due(k, k == final[0]) else {}
+                self.end_update(row, evaluation, last_due=True)
+                self.show(int(row["global_step"]),
+                          success=evaluation.get("eval_success_rate", math.nan), **fields)
+            return self.finish(*final)

@@ -91,6 +91,8 @@ class Runner:
             runner's are applied to every config, so each one decides when it applies.
         update_work: ``update_work(config.yaml as a dict)``: samples updated per env step, for
             the reports (None: not counted).
+        presets: whole-run presets it brings (name -> a raw run config), added to
+            :data:`TRAIN_PRESETS` (``passnav train --preset NAME``).
     """
 
     train: Callable[[RunRequest], Any]  # -> passnav.training.run_dir.TrainResult
@@ -103,6 +105,7 @@ class Runner:
     check: Callable[[Any], None] | None = None
     migrations: tuple[Migration, ...] = ()
     update_work: Callable[[dict], float | None] | None = None
+    presets: Mapping[str, dict] = dataclasses.field(default_factory=dict)
 
     @property
     def last_checkpoint(self) -> str:
@@ -111,14 +114,19 @@ class Runner:
 
 
 RUNNERS: dict[str, Runner] = {}
+#: Every whole-run preset (name -> raw run config): the registered runners' own
+#: (:attr:`Runner.presets`) and those of :mod:`passnav.training.config`.
+TRAIN_PRESETS: dict[str, dict[str, Any]] = {}
 
 
 def register_runner(name: str, runner: Runner) -> None:
-    """Add (or replace) the runner of ``algo: name``."""
+    """Add (or replace) the runner of ``algo: name``, with its checkpoint format and presets:
+    the one call that makes an algorithm known to ``passnav train``, sweeps and ``eval``."""
     if not name.isidentifier():
         raise ValueError(f"runner name {name!r}: expected an identifier")
     register_format(runner.checkpoint)
     RUNNERS[name] = dataclasses.replace(runner, section=runner.section or name)
+    TRAIN_PRESETS.update(runner.presets)
 
 
 def runner_names() -> tuple[str, ...]:

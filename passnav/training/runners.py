@@ -1,7 +1,9 @@
-"""The built-in runners (PPO, SAC / TD3 / DDPG, DAgger), registered in
+"""The built-in runners of PPO and SAC / TD3 / DDPG, registered in
 :data:`passnav.training.registry.RUNNERS`: each with its settings model, its checks and dated
 conversions of a run config and its checkpoint format. Each imports its training module only
-when it runs, so importing this one stays cheap (no torch, no simulator)."""
+when it runs, so importing this one stays cheap (no torch, no simulator). DAgger registers
+itself from its own subpackage, :mod:`passnav.algorithms.dagger` (``import passnav`` imports
+it after this module)."""
 
 from __future__ import annotations
 
@@ -10,10 +12,9 @@ from typing import TYPE_CHECKING
 from passnav.rl import baselines, ppo_config
 from passnav.rl.baselines import OFF_POLICY, OffPolicyConfig
 from passnav.rl.formats import SB3_CHECKPOINT
-from passnav.rl.migrations import from_ppo, moved_generator, moved_to_run
+from passnav.rl.migrations import from_ppo, moved_to_run
 from passnav.rl.ppo_config import PPOHyperparameters
-from passnav.training.dagger_config import DaggerConfig, check_dagger_run
-from passnav.training.registry import RUNNERS, Runner, RunRequest, register_runner
+from passnav.training.registry import Runner, RunRequest, register_runner
 
 if TYPE_CHECKING:
     from passnav.training.run_dir import TrainResult
@@ -29,12 +30,6 @@ def _offpolicy(request: RunRequest) -> TrainResult:
     from passnav.training.offpolicy_runner import train_offpolicy
 
     return train_offpolicy(request)
-
-
-def _dagger(request: RunRequest) -> TrainResult:
-    from passnav.training.dagger_runner import train_dagger  # imports the simulator
-
-    return train_dagger(request)
 
 
 def _check_fp32(cfg) -> None:
@@ -57,12 +52,3 @@ for _name, _what in zip(OFF_POLICY, ("SAC", "TD3", "DDPG")):
                                   check=_check_fp32, update_work=baselines.update_work,
                                   migrations=(from_ppo(_name, "offpolicy",
                                                        n_steps="steps_per_row"),)))
-register_runner("dagger", Runner(_dagger, "DAgger from the privileged scripted teacher (the "
-                                 "pilot recipe)", settings=DaggerConfig,
-                                 curricula=("none", "random"), obs_dtype="uint8",
-                                 check=check_dagger_run,
-                                 migrations=(moved_generator,
-                                             from_ppo("dagger", "dagger",
-                                                      log_std_init="log_std_init"))))
-#: The runners this module registers (in this order).
-BUILTIN_ALGOS = tuple(RUNNERS)

@@ -1,41 +1,17 @@
-"""``TrainConfig.dagger``: the settings of ``passnav train --algo dagger``, the DAgger runner's
-checks of a run config and its dated conversions (imports no simulator)."""
+"""``TrainConfig.dagger``: the settings of ``passnav train --algo dagger`` and the DAgger
+runner's checks of a run config (imports no simulator, no torch: the registration reads it).
+The generator spaces its presets draw from live in :mod:`passnav.curriculum.config`
+(:func:`~passnav.curriculum.config.whole_space`, :func:`~passnav.curriculum.config.wide_space`)."""
 
 from __future__ import annotations
 
-from importlib import resources
-from pathlib import Path
 from typing import Any, Literal
 
 from pydantic import Field, model_validator
 
 from passnav.core.errors import notice
-from passnav.core.models import StrictModel, load_yaml_model
-from passnav.levels.generator import GeneratorConfig
+from passnav.core.models import StrictModel
 from passnav.teachers.config import TeacherConfig
-
-
-def whole_space_path() -> Path:
-    """The shipped generator config of the whole space (package data)."""
-    return Path(str(resources.files("passnav") / "data" / "curriculum" / "whole_space.yaml"))
-
-
-def whole_space() -> GeneratorConfig:
-    """The generator's whole space: 3-8 walls 3-5 m apart, 1.6-2.4 m cube and sphere
-    passages, random shade order (``passnav/data/curriculum/whole_space.yaml``)."""
-    return load_yaml_model(GeneratorConfig, whole_space_path())
-
-
-def wide_space_path() -> Path:
-    """The shipped generator config of the wide space (package data)."""
-    return Path(str(resources.files("passnav") / "data" / "curriculum" / "wide_space.yaml"))
-
-
-def wide_space() -> GeneratorConfig:
-    """The wide space: the corridors the scripted teacher flies >= 0.99 of the time, calm and
-    disturbed (``passnav/data/curriculum/wide_space.yaml``; docs/levels.md, "The wide
-    space")."""
-    return load_yaml_model(GeneratorConfig, wide_space_path())
 
 
 class DaggerConfig(StrictModel):
@@ -90,10 +66,10 @@ class DaggerConfig(StrictModel):
         "corridors' easiest and hardest (so the hardest corridor is drawn 4x as often as the "
         "easiest); or bearing, toward the corridors with large turns: weight 1 + 3k, k its "
         "passage-to-passage bearings of 25 degrees or more (Level.bearings; "
-        "passnav.training.corridors.corridor_weights).")
+        "passnav.algorithms.dagger.corridors.corridor_weights).")
     lazy_corridors: bool = Field(
         False, description="Write and check a training corridor when a round first draws it "
-        "(passnav.training.corridors), not all train_levels before round 1: a run pays only "
+        "(passnav.algorithms.dagger.corridors), not all train_levels before round 1: a run pays only "
         "for the corridors it flies (curriculum.kind random).")
     teacher: TeacherConfig = Field(default_factory=TeacherConfig,
                                    description="The scripted teacher's settings.")

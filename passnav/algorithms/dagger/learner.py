@@ -1,28 +1,33 @@
-"""Imitation pieces of DAgger: the aggregate dataset and the supervised fit of the actor.
+"""DAgger's learner: the student, its aggregate dataset and the supervised fit of its actor.
 
-:class:`AggregateDataset` holds uint8 observations and float32 teacher labels in
-preallocated arrays under a memory cap; once full, each new sample replaces the oldest
-(FIFO), so the states of the latest students are always kept. :func:`fit_actor` runs
-minibatch epochs of MSE (or Gaussian NLL) of the actor's mean to the labels. Both are
-deterministic given their torch generator. A run keeps its aggregate on disk as one ``.npz``
-per round (:func:`save_round`, :func:`load_rounds`): each sample is written once, and the
-aggregate of round k is the replay of rounds 1..k through the same FIFO.
+:class:`Student` is what a run trains: the camera actor-critic, its optimizer, the aggregate
+and the fit's generator; :meth:`Student.learn` is one round's fit (the round's samples into
+the aggregate and onto disk, then the fit). :class:`AggregateDataset` holds uint8
+observations and float32 teacher labels in preallocated arrays under a memory cap; once
+full, each new sample replaces the oldest (FIFO), so the states of the latest students are
+always kept. :func:`fit_actor` runs minibatch epochs of MSE (or Gaussian NLL) of the actor's
+mean to the labels. Both are deterministic given their torch generator. A run keeps its
+aggregate on disk as one ``.npz`` per round (:mod:`passnav.algorithms.dagger.checkpoint`):
+each sample is written once, and the aggregate of round k is the replay of rounds 1..k
+through the same FIFO.
 """
 
 from __future__ import annotations
 
 import io
 import math
+import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import torch
 from torch.distributions import Normal
 
-from passnav.core.errors import notice
+from passnav.algorithms.dagger.checkpoint import save_round
 from passnav.core.files import atomic_write_bytes
-from passnav.rl.networks import ActorCritic
-from passnav.rl.precision import autocast
+from passnav.rl.networks import ActorCritic, actor_critic_for, policy_actor
+from passnav.rl.precision import autocast, check_precision
 from passnav.storage.run_folder import RunFolder
 
 LABEL_DIM = 2
@@ -108,61 +113,6 @@ class AggregateDataset:
         self.size, self.head, self.seen = size, head, seen
 
 
-ROUND_FILE = "round_{:04d}.npz"
-
-
-def save_round(folder: str | Path, round_number: int, obs: np.ndarray,
-               labels: np.ndarray) -> Path:
-    """Write one round's samples, obs (B, C, H, W) uint8 and labels (B, 2), as
-    ``folder/round_NNNN.npz`` (1-based), atomically."""
-    buf = io.BytesIO()
-    np.savez(buf, obs=obs, labels=np.asarray(labels, np.float32))
-    path = Path(folder) / ROUND_FILE.format(round_number)
-    atomic_write_bytes(path, buf.getbuffer())
-    return path
-
-
-def round_files(folder: str | Path) -> dict[int, Path]:
-    """{round number: file} of the round files in ``folder`` (none if it does not exist)."""
-    folder = Path(folder)
-    if not folder.is_dir():
-        return {}
-    return {int(p.stem.split("_")[1]): p for p in folder.glob("round_*.npz")}
-
-
-def load_rounds(dataset: AggregateDataset, folder: str | Path, rounds: int,
-                first: int = 1) -> list[Path]:
-    """Replay rounds ``first``..``rounds`` of ``folder`` into ``dataset`` (in order, so the
-    FIFO holds what it held after round ``rounds``); returns the files of later rounds (a run
-    killed after writing a round's samples but before its checkpoint), for the caller to
-    discard."""
-    files = round_files(folder)
-    missing = [k for k in range(first, rounds + 1) if k not in files]
-    if missing:
-        raise FileNotFoundError(f"{folder}: the samples of round(s) {missing} are missing")
-    for k in range(first, rounds + 1):
-        with np.load(files[k]) as data:
-            dataset.add(data["obs"], data["labels"])
-    return [p for k, p in sorted(files.items()) if k > rounds]
-
-
-def reload_aggregate(dataset: AggregateDataset, folder: RunFolder, rounds: int,
-                     steps_per_round: int) -> None:
-    """The aggregate after ``rounds`` rounds of the run ``folder``: a legacy ``dataset.npz``
-    (:data:`passnav.rl.run_folder.LEGACY_DATASET`) if the run has one, then the replay of the
-    later rounds' files (``checkpoints/dataset/``). A round file past ``rounds`` (a kill before
-    its last.pt) is removed, so the round is collected again, once."""
-    first = 1
-    if folder.legacy_dataset.exists():
-        from passnav.rl.migrations import legacy_dataset
-
-        first = legacy_dataset(dataset, folder.legacy_dataset, rounds, steps_per_round)
-    for stale in load_rounds(dataset, folder.rounds, rounds, first):
-        notice(f"{stale}: samples of a round after the last checkpoint (a kill before "
-               "last.pt was written); discarded, the round is collected again")
-        stale.unlink()
-
-
 def actor_loss(policy: ActorCritic, obs: torch.Tensor, labels: torch.Tensor,
                kind: str = "mse") -> torch.Tensor:
     """Supervised loss of the actor on obs (B, C, H, W) and labels (B, 2): ``mse`` (mean
@@ -246,3 +196,46 @@ def fit_actor(policy: ActorCritic, optimizer: torch.optim.Optimizer, dataset: Ag
         last = epoch_loss
     policy.eval()
     return {"loss_first_epoch": first, "loss": last, "gradient_steps": done}
+
+
+class Student:
+    """The camera actor a DAgger run teaches, and everything its fit carries from round to
+    round: the :class:`~passnav.rl.networks.ActorCritic` (on ``run.device``), the Adam
+    optimizer of the parameters the fit moves, the aggregate and the fit's generator (seeded
+    ``run.seed``). Its checkpoint is :mod:`passnav.algorithms.dagger.checkpoint`'s.
+
+    Args:
+        cfg: the run config (its ``dagger:`` section and ``run:``).
+        obs_shape: the env's observation shape (C, H, W).
+        folder: the run directory (each round's samples go to its ``checkpoints/dataset/``).
+
+    Attributes:
+        act: the deterministic actor of the policy, ``act(obs, generator) -> action``
+            (:func:`passnav.rl.networks.policy_actor`), for collection and validation.
+    """
+
+    def __init__(self, cfg: Any, obs_shape: tuple[int, ...], folder: RunFolder) -> None:
+        d = cfg.dagger
+        self.cfg, self.folder = cfg, folder
+        self.device = torch.device(cfg.run.device)
+        check_precision(cfg.run.precision, self.device)
+        self.policy = actor_critic_for(obs_shape, d.log_std_init).to(self.device)
+        self.optimizer = torch.optim.Adam(actor_parameters(self.policy, d.loss == "nll"),
+                                          lr=d.learning_rate)
+        self.dataset = AggregateDataset(obs_shape, d.max_dataset_mb)
+        self.fit_gen = torch.Generator().manual_seed(cfg.run.seed)
+        self.act = policy_actor(self.policy, self.device)
+
+    def learn(self, round_number: int, obs: np.ndarray, labels: np.ndarray) -> dict[str, Any]:
+        """Round ``round_number`` (1-based)'s fit: its samples join the aggregate and are
+        written (``round_NNNN.npz``, before the round's last.pt), then the actor is fitted on
+        the aggregate. The metrics columns of the fit: ``dataset_size``, the losses,
+        ``gradient_steps`` and ``fit_s``; the samples' bookkeeping counts as collection."""
+        d = self.cfg.dagger
+        self.dataset.add(obs, labels)
+        save_round(self.folder.rounds, round_number, obs, labels)
+        t0 = time.perf_counter()
+        fit = fit_actor(self.policy, self.optimizer, self.dataset, d.epochs, d.batch_size,
+                        self.fit_gen, d.loss, d.max_updates_per_round, self.device,
+                        tuple(d.augment), self.cfg.run.precision)
+        return {"dataset_size": self.dataset.size, **fit, "fit_s": time.perf_counter() - t0}

@@ -14,7 +14,8 @@ function of (seed, index) and each check flight is seeded by the corridor's inde
 resumed run prepares the same corridors with the same verdicts. With 1,000 corridors and
 about 500 episodes a run draws roughly 400 of them, and pays for those only.
 
-``RUN/teacher_check.json`` records every corridor flown so far (rewritten after each round).
+``RUN/teacher_check.json`` records every corridor flown so far (rewritten after each new
+verdict, and when the pool closes).
 """
 
 from __future__ import annotations
@@ -89,6 +90,7 @@ class CorridorPool:
             if self._env is None:
                 self._env = PassageNavEnv(level=[level], config=self.check_env)
             self.verdict[i] = fly_scripted(self._env, self.seed + i, level, self.teacher).success
+            self.save()
         return self.verdict[i]
 
     def save(self) -> None:
@@ -104,6 +106,8 @@ class CorridorPool:
             indent=1).encode())
 
     def close(self) -> None:
+        """Write ``teacher_check.json`` and close the check env (idempotent)."""
+        self.save()
         if self._env is not None:
             self._env.close()
             self._env = None

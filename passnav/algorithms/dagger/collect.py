@@ -1,0 +1,135 @@
+"""DAgger's collection: a round of env steps flown by a beta-mixture of the teacher and the
+student, every state labelled by the teacher.
+
+:class:`Collector` owns what collection needs across rounds: the scripted teacher, the run's
+corridors (:func:`passnav.algorithms.dagger.corridors.prepare_corridors`), the collection env
+and the validation env it builds for the loop. :meth:`Collector.round` is one round
+(:func:`collect_round`), flown by :func:`passnav.envs.rollout.fly_episodes`.
+
+Every round's episodes are seeded from (run.seed, round), and each round starts fresh
+episodes, so a resumed run collects the same samples as an uninterrupted one.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from passnav.algorithms.dagger.corridors import CorridorPool, prepare_corridors
+from passnav.envs.passage_nav import PassageNavEnv
+from passnav.envs.rollout import Actor, BetaMixture, Start, fly_episodes, privileged
+from passnav.levels.model import load_level
+from passnav.rl.networks import ActorCritic, policy_actor
+from passnav.storage.run_folder import RunFolder
+from passnav.teachers.scripted import ScriptedTeacher
+
+
+def beta_at(cfg: Any, round_index: int) -> float:
+    """The teacher's share of round ``round_index`` (0-based)."""
+    return cfg.dagger.beta_start * cfg.dagger.beta_decay ** round_index
+
+
+def collect_round(env: PassageNavEnv, policy: ActorCritic | Actor, teacher: ScriptedTeacher,
+                  train_dirs: list[Path] | CorridorPool, cfg: Any, round_index: int,
+                  weights: np.ndarray | None = None
+                  ) -> tuple[dict[str, float], np.ndarray, np.ndarray]:
+    """One round of collection (steps_per_round steps): its stats, the observations
+    (steps, C, H, W) and the teacher's labels (steps, 2) of every state, whoever flew it.
+    ``policy``: the student (an ActorCritic, or its deterministic actor already made);
+    ``train_dirs``: the corridors, or a :class:`CorridorPool` that prepares them when drawn;
+    ``weights``: their draw probabilities (:func:`corridor_weights`; None: uniform).
+    Flown by :func:`passnav.envs.rollout.fly_episodes` with a
+    :class:`~passnav.envs.rollout.BetaMixture` of the teacher and the (deterministic)
+    student; the episode under way when the steps run out is cut, and not counted in the
+    stats."""
+    d = cfg.dagger
+    rng = np.random.default_rng([cfg.run.seed, round_index, 0xDA66E4])
+    beta = beta_at(cfg, round_index)
+    student = (policy_actor(policy, next(policy.parameters()).device)
+               if isinstance(policy, ActorCritic) else policy)
+    mix = BetaMixture(privileged(teacher, env), student, beta, rng)
+
+    def starts():
+        """Each episode's corridor, noise, wind, tilt and gust, then its reset seed, drawn
+        from ``rng`` when the episode begins (then its steps draw beta's)."""
+        for k in itertools.count():
+            if isinstance(train_dirs, CorridorPool):
+                path = train_dirs.draw(rng, weights)
+            else:
+                path = train_dirs[int(rng.integers(len(train_dirs)) if weights is None
+                                      else rng.choice(len(train_dirs), p=weights))]
+            env.pending_level = {
+                "id": path.name, "path": str(path),
+                "noise": float(rng.uniform(0, d.noise_max)) if d.noise_max > 0 else None,
+                "wind": float(rng.uniform(d.wind_min, d.wind_max)) if d.wind_max > 0 else None,
+                "tilt": float(rng.uniform(0, d.tilt_max)) if d.tilt_max > 0 else None}
+            if d.gust_max > 0:  # drawn last: a run without gusts draws as it always did
+                env.pending_level["gust"] = float(rng.uniform(d.gust_min, d.gust_max))
+            yield Start(k, seed=int(rng.integers(2**31)))
+
+    flown = fly_episodes(mix, env, starts(), step_budget=d.steps_per_round,
+                         record_observations=True)
+    finished = [e for e in flown if e.finished]
+    n = len(finished)
+    stats = {"beta": beta, "episodes": n,
+             "success_rate": sum(e.success for e in finished) / n if n else math.nan,
+             "collision_rate": sum(e.collision for e in finished) / n if n else math.nan,
+             "student_share": mix.student_steps / sum(e.length for e in flown)}
+    return stats, np.concatenate([e.observations for e in flown]), np.stack(mix.labels)
+
+
+class _ValEnv(PassageNavEnv):
+    """The validation env: episode k flies validation corridor k mod n (not a random one)."""
+
+    def _choose_level(self, options):
+        if (options or {}).get("level") is None:
+            self._next = getattr(self, "_next", -1) + 1
+            return self.levels[self._next % len(self.levels)]
+        return super()._choose_level(options)
+
+
+class Collector:
+    """A DAgger run's collection: its teacher, corridors and env (see the module docstring).
+
+    Args:
+        cfg: the run config.
+        folder: the run directory (the corridors are written under ``levels/``).
+
+    Attributes:
+        obs_shape: the collection env's observation shape (the student's input).
+        val_dirs: the validation corridors.
+    """
+
+    def __init__(self, cfg: Any, folder: RunFolder) -> None:
+        self.cfg = cfg
+        self.teacher = ScriptedTeacher(cfg.dagger.teacher)
+        self.train, self.val_dirs, self.weights = prepare_corridors(cfg, folder, self.teacher)
+        self.pool = self.train if isinstance(self.train, CorridorPool) else None
+        self.env_cfg = cfg.env.model_dump(mode="json")
+        first = (self.train[:1] if self.pool is None and self.train
+                 else self.val_dirs[:1])  # any corridor: reset draws
+        self.env = PassageNavEnv(level=[load_level(p) for p in first], config=self.env_cfg)
+        self.obs_shape = self.env.observation_space.shape
+
+    def round(self, round_number: int, student: Actor
+              ) -> tuple[dict[str, float], np.ndarray, np.ndarray]:
+        """Round ``round_number`` (1-based) flown with the deterministic ``student``:
+        :func:`collect_round`'s stats, observations and labels."""
+        return collect_round(self.env, student, self.teacher, self.train, self.cfg,
+                             round_number - 1, self.weights)
+
+    def validation_env(self) -> PassageNavEnv:
+        """The env of the loop's validations: episode k flies validation corridor k mod n."""
+        return _ValEnv(level=[load_level(p) for p in self.val_dirs], config=self.env_cfg)
+
+    def close(self) -> None:
+        """Close the collection env and the corridor pool (idempotent)."""
+        if self.env is not None:
+            self.env.close()
+            self.env = None
+        if self.pool is not None:
+            self.pool.close()
