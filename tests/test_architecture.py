@@ -6,8 +6,9 @@
 A module may import its own subpackage and any layer below its own; ``training`` and
 ``evaluation`` are peers and never import each other, and so are ``rl`` and ``teachers``,
 and ``studies`` and ``analysis``. ``algorithms`` (one subpackage per algorithm, each
-registered from the root package's import) sits on the training loop and below the studies. ``storage`` (the run folder and the run record) imports only
-``core``. Imports inside functions count too.
+registered from the root package's import) sits on the training loop and below the
+studies. ``storage`` (the run folder and the run record) imports only ``core``. Imports
+inside functions count too.
 """
 
 from __future__ import annotations

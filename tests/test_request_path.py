@@ -3,7 +3,7 @@ crosses at most 10 modules below the runner, and no module is entered more than 
 
 A tiny real ``train`` of ``--algo dagger`` (2 rounds of 100 steps, 3 training corridors checked
 by the teacher, 1 validation corridor) runs under ``sys.setprofile``. Every Python call below
-:func:`passnav.training.dagger_runner.train_dagger` whose function lives in a passnav module
+:func:`passnav.algorithms.dagger.runner.train_dagger` whose function lives in a passnav module
 other than its nearest passnav caller's is a *crossing*; a module is *entered* once per
 distinct crossing edge ``(caller module, caller function) -> callee function`` (so the count
 does not grow with the steps flown). Module-level code (imports) does not count. Three views:
@@ -13,25 +13,38 @@ does not grow with the steps flown). Module-level code (imports) does not count.
 * ``carried``: the modules entered with the run's config or request (a ``TrainConfig`` or
   ``RunRequest`` among the arguments).
 
-Measured on 2026-12-25 (after the run folder moved to ``passnav.storage``):
+Measured on 2026-12-25, after DAgger moved to ``passnav.algorithms.dagger`` (before it, in
+``passnav.training``: direct 14 modules, ``training.loop`` entered with 8 functions,
+``training.corridors`` 4 times in the lazy case; below 30 modules; carried 5):
 
 ==================  ======================================  ==================================
 view                eager corridors (the default)           lazy corridors (a CorridorPool)
 ==================  ======================================  ==================================
-below               30 modules; ``sim.drone`` 20 edges,     30 modules; the same, and
-                    ``storage.run_folder`` 13,              ``training.corridors`` 4 edges
-                    ``training.corridors`` 1
-direct              14 modules; ``training.loop`` 8         14 modules; ``training.loop`` 8,
-                    functions, ``rl.imitation`` 5,          ``training.corridors`` 4
-                    ``envs.rollout`` 4                      (prepare_corridors; the pool's
-                                                            draw, save, close)
-carried             5 modules, each entered once            the same
+below               32 modules; ``sim.drone`` 20 edges,     32 modules; the same, and
+                    ``storage.run_folder`` 12,              ``dagger.corridors`` 3 edges
+                    ``dagger.corridors`` 1                  (prepare_corridors; the pool's
+                                                            draw and close, from ``collect``)
+direct              5 modules, each with 2 functions or     the same
+                    fewer: ``dagger.collect`` (Collector,
+                    round), ``dagger.learner`` (Student,
+                    learn), ``dagger.checkpoint``
+                    (restore, save), ``training.loop``
+                    (TrainingLoop, run),
+                    ``training.registry`` (folder)
+carried             8 modules, each entered once            the same
 ==================  ======================================  ==================================
 
-The bar is not met in any view that counts the modules the runner reaches (14 > 10 direct;
-``training.loop`` entered 8 times), so the test holds today's numbers as a ceiling: a change
-may lower them, not raise them. The lazy pool's ``draw`` is the collection loop reaching into
-level writing and the teacher's check flights (``levels.writers``, ``teachers.flyable``).
+The bar holds in the ``direct`` view, eager and lazy: the runner enters 5 modules (at most
+10), none with more than 2 functions, and the test asserts it. It does not hold in the
+``below`` view: the call tree reaches 32 modules, because it counts the env and the
+simulator the collection flies (``sim.drone`` alone is entered by 20 edges), and the DAgger
+parts are modules of their own now (``collect``, ``learner``, ``checkpoint``: 30 before).
+So the test holds the other numbers as a ceiling: a change may lower them, not raise them.
+In the lazy case the collection still reaches level writing and the teacher's check flights
+(``levels.writers``, ``teachers.flyable``) through the pool's ``draw``: which corridors a
+round draws depends on how long its episodes are (the draws share one RNG stream with the
+per-step beta draws), so they cannot be written and checked before the round without
+changing the draws.
 """
 
 from __future__ import annotations
@@ -40,9 +53,9 @@ import sys
 from collections import defaultdict
 from dataclasses import dataclass, field
 
-import passnav.training.dagger_runner as runner
 import pytest
 
+import passnav.algorithms.dagger.runner as runner
 from passnav.training.config import TrainConfig, resolve_run
 from passnav.training.registry import RunRequest
 from passnav.training.train import train
@@ -50,7 +63,7 @@ from passnav.training.train import train
 pytestmark = pytest.mark.slow  # two profiled runs of ~6 s each
 
 RUNNER = runner.__name__
-CORRIDORS = "passnav.training.corridors"
+CORRIDORS = "passnav.algorithms.dagger.corridors"
 
 
 @dataclass
@@ -120,13 +133,15 @@ def tiny_dagger(lazy: bool) -> TrainConfig:
 
 
 #: Today's numbers (see the module docstring), a ceiling: (modules below, modules entered
-#: directly, most functions of one module the runner enters, entries of training/corridors.py
+#: directly, most functions of one module the runner enters, entries of the corridors module
 #: (all callers), modules the config or request is carried into).
-CEILING = {False: (30, 14, 8, 1, 5), True: (30, 14, 8, 4, 5)}
+CEILING = {False: (32, 5, 2, 1, 8), True: (32, 5, 2, 3, 8)}
+#: Issue 46's bar, in the direct view: modules the runner enters, functions entered per module.
+BAR_MODULES, BAR_ENTRIES = 10, 2
 
 
 @pytest.mark.parametrize("lazy", [False, True], ids=["eager", "lazy"])
-def test_the_dagger_request_path_crosses_no_more_modules_than_today(tmp_path, lazy):
+def test_the_dagger_runner_enters_at_most_10_modules_each_at_most_twice(tmp_path, lazy):
     seen = measure(tiny_dagger(lazy), tmp_path / "run")
     direct = seen.direct()
     most = max(direct, key=lambda m: len(direct[m]))
@@ -137,7 +152,9 @@ def test_the_dagger_request_path_crosses_no_more_modules_than_today(tmp_path, la
               f"{sorted(seen.below[CORRIDORS])}; carried {dict(seen.carried)}")
     assert all(n <= c for n, c in zip(numbers, CEILING[lazy], strict=True)), \
         f"{numbers} > ceiling {CEILING[lazy]}: {report}"
-    # the layers the runner's collection must reach, and the storage layer is entered
-    assert {"passnav.envs.rollout", "passnav.rl.imitation", "passnav.storage.run_folder",
-            CORRIDORS} <= set(direct), report
+    assert len(direct) <= BAR_MODULES, report
+    assert all(len(entries) <= BAR_ENTRIES for entries in direct.values()), report
+    # the layers the run must reach: the rollout layer, the learner, storage, the corridors
+    assert {"passnav.envs.rollout", "passnav.algorithms.dagger.learner",
+            "passnav.storage.run_folder", CORRIDORS} <= set(seen.below), report
     assert all(len(entries) == 1 for entries in seen.carried.values()), report
