@@ -1,11 +1,12 @@
 """The runner registry: one contract between :func:`passnav.training.train.train` and every
-training algorithm. The built-in runners register themselves in
-:mod:`passnav.training.runners`, which importing :mod:`passnav.training` runs; this module
-imports nothing else of passnav.training, so the config can check ``algo`` against it.
+training algorithm. PPO and the SB3 family register in :mod:`passnav.training.runners`, which
+importing :mod:`passnav.training` runs; DAgger registers from its own subpackage,
+:mod:`passnav.algorithms.dagger`, which ``import passnav`` imports. This module imports
+nothing else of passnav.training, so the config can check ``algo`` against it.
 
 A :class:`Runner` declares what its algorithm owns: its settings model (the run config's
 section of that name, e.g. ``ppo:``), the checks and dated conversions of a config that
-trains it, the curricula it takes, and its checkpoint format
+trains it, the curricula it takes, its whole-run presets, and its checkpoint format
 (:class:`passnav.rl.formats.CheckpointFormat`: the files it writes and how ``passnav eval``
 reads them back). ``TrainConfig`` is ``run:`` and the keys every algorithm
 shares, plus the chosen runner's section (:func:`runner_sections`).
@@ -16,7 +17,8 @@ one path for every algorithm. A runner owns its algorithm only and hands every u
 shared :class:`passnav.training.loop.TrainingLoop`, which writes the rest of the run
 directory (metrics.csv, checkpoints/{last,best,final} and last.json, training_curves.png).
 
-Adding an algorithm is one module and one :func:`register_runner` call; ``TrainConfig.algo``,
+Adding an algorithm is one subpackage (as :mod:`passnav.algorithms.dagger`) or one module,
+and one :func:`register_runner` call; ``TrainConfig.algo``,
 ``passnav train --algo``, sweeps and ``passnav eval`` accept every registered name
 (tests/test_runner_registry.py trains a dummy algorithm with its own settings through
 ``passnav train`` that way).
