@@ -1,11 +1,12 @@
 """The runner registry: one contract between :func:`passnav.training.train.train` and every
-training algorithm. The built-in runners register themselves in
-:mod:`passnav.training.runners`, which importing :mod:`passnav.training` runs; this module
-imports nothing else of passnav.training, so the config can check ``algo`` against it.
+training algorithm. PPO and the SB3 family register in :mod:`passnav.training.runners`, which
+importing :mod:`passnav.training` runs; DAgger registers from its own subpackage,
+:mod:`passnav.algorithms.dagger`, which ``import passnav`` imports. This module imports
+nothing else of passnav.training, so the config can check ``algo`` against it.
 
 A :class:`Runner` declares what its algorithm owns: its settings model (the run config's
 section of that name, e.g. ``ppo:``), the checks and dated conversions of a config that
-trains it, the curricula it takes, and its checkpoint format
+trains it, the curricula it takes, its whole-run presets, and its checkpoint format
 (:class:`passnav.rl.formats.CheckpointFormat`: the files it writes and how ``passnav eval``
 reads them back). ``TrainConfig`` is ``run:`` and the keys every algorithm
 shares, plus the chosen runner's section (:func:`runner_sections`).
@@ -16,7 +17,8 @@ one path for every algorithm. A runner owns its algorithm only and hands every u
 shared :class:`passnav.training.loop.TrainingLoop`, which writes the rest of the run
 directory (metrics.csv, checkpoints/{last,best,final} and last.json, training_curves.png).
 
-Adding an algorithm is one module and one :func:`register_runner` call; ``TrainConfig.algo``,
+Adding an algorithm is one subpackage (as :mod:`passnav.algorithms.dagger`) or one module,
+and one :func:`register_runner` call; ``TrainConfig.algo``,
 ``passnav train --algo``, sweeps and ``passnav eval`` accept every registered name
 (tests/test_runner_registry.py trains a dummy algorithm with its own settings through
 ``passnav train`` that way).
@@ -91,6 +93,8 @@ class Runner:
             runner's are applied to every config, so each one decides when it applies.
         update_work: ``update_work(config.yaml as a dict)``: samples updated per env step, for
             the reports (None: not counted).
+        presets: whole-run presets it brings (name -> a raw run config), added to
+            :data:`TRAIN_PRESETS` (``passnav train --preset NAME``).
     """
 
     train: Callable[[RunRequest], Any]  # -> passnav.training.run_dir.TrainResult
@@ -103,6 +107,7 @@ class Runner:
     check: Callable[[Any], None] | None = None
     migrations: tuple[Migration, ...] = ()
     update_work: Callable[[dict], float | None] | None = None
+    presets: Mapping[str, dict] = dataclasses.field(default_factory=dict)
 
     @property
     def last_checkpoint(self) -> str:
@@ -111,14 +116,19 @@ class Runner:
 
 
 RUNNERS: dict[str, Runner] = {}
+#: Every whole-run preset (name -> raw run config): the registered runners' own
+#: (:attr:`Runner.presets`) and those of :mod:`passnav.training.config`.
+TRAIN_PRESETS: dict[str, dict[str, Any]] = {}
 
 
 def register_runner(name: str, runner: Runner) -> None:
-    """Add (or replace) the runner of ``algo: name``."""
+    """Add (or replace) the runner of ``algo: name``, with its checkpoint format and presets:
+    the one call that makes an algorithm known to ``passnav train``, sweeps and ``eval``."""
     if not name.isidentifier():
         raise ValueError(f"runner name {name!r}: expected an identifier")
     register_format(runner.checkpoint)
     RUNNERS[name] = dataclasses.replace(runner, section=runner.section or name)
+    TRAIN_PRESETS.update(runner.presets)
 
 
 def runner_names() -> tuple[str, ...]:
