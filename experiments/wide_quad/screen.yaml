@@ -20,13 +20,11 @@ level_sets:
 #            bearings of 25 degrees or more 1 + 3k times as often (Level.bearings), which
 #            lifts the share of such transitions in the training corridors' draws from 0.15
 #            to 0.23 (base_s2024's 300 training corridors, passage-centre geometry)
-#   data3    three times the data: 300k env steps over 900 training corridors (60 rounds),
-#            validated every 15 rounds (the sphere's 0.945 against 0.89 at one seed, issue 38)
+#   (data3, three times the data, is experiments/wide_quad/screen_data3.yaml: its own sweep,
+#   one run at a time beside this one)
 rows:
   - {name: base, overrides: {}}
   - {name: bearing, overrides: {dagger.mixture: bearing}}
-  - {name: data3, overrides: {run.total_timesteps: 300000, dagger.train_levels: 900,
-                              dagger.val_every: 15}}
 eval:
   levels: []
   conditions:

@@ -228,8 +228,9 @@ class Level(StrictModel):
         between the flight axis (+x) and the line from the centre of wall i's exit face (its
         passage centre, at ``x + thickness / 2``) to wall i + 1's passage centre,
         ``atan(hypot(dy, dz) / dx)``. What a pilot centred in one passage must turn through
-        for the next (``passnav analyze bearings`` reads the same angle from the drone's
-        actual position); a one-wall corridor has none."""
+        for the next; a one-wall corridor has none. (``passnav analyze bearings`` reads its
+        transition's bearing from the drone's actual position at the exit, to the next
+        wall's entry face, so its angles run a little larger.)"""
         out = []
         for a, b in zip(self.walls, self.walls[1:]):
             dx = b.x - (a.x + a.thickness / 2)
