@@ -121,7 +121,8 @@ def dagger_round(steps: int, train_levels: int, val_levels: int, beta: float) ->
     k = 0 if beta >= 1 else round(math.log(beta) / math.log(cfg.dagger.beta_decay))
     try:
         with clock.span("collect_round"):
-            stats, obs, labels = dagger_runner.collect_round(env, policy, teacher, train, cfg, k)
+            got = dagger_runner.collect_round(env, policy, teacher, train, cfg, k)
+            stats, obs, labels = got.stats, got.obs, got.labels
         collect = {name: {"s": clock.s[name], "calls": clock.n[name]} for name in clock.s}
         clock2 = Clock()
         undo2 = [clock2.wrap(World, "render", "camera"), clock2.wrap(World, "fly", "body")]

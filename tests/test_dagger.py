@@ -180,7 +180,7 @@ def test_collection_is_dagger_not_behaviour_cloning(mirrored):
     dirs = sorted(p for p in mirrored.iterdir() if p.is_dir())
     for k in (0, 1):
         said.clear(), flown.clear()
-        stats, obs, labels = collect_round(env, policy, teacher, dirs, cfg, k)
+        stats, obs, labels, _ = collect_round(env, policy, teacher, dirs, cfg, k)
         beta = beta_at(cfg, k)
         assert stats["beta"] == beta and abs(stats["student_share"] - (1 - beta)) < 0.08
         assert np.array_equal(labels, np.stack(said))
@@ -400,3 +400,48 @@ def test_lazy_corridors_are_prepared_when_drawn_and_resume_the_same(tmp_path):
     a, b = (load_checkpoint(r.final_checkpoint)["model"] for r in (whole, resumed))
     assert all(torch.equal(a[k], b[k]) for k in a)
     assert json.loads((tmp_path / "split" / "teacher_check.json").read_text()) == check
+
+
+def test_each_state_gets_its_transitions_bearing_read_at_the_previous_exit():
+    """state_bearings: a state's bearing is its transition's, read where that transition
+    began (the start, then the first position beyond each slab's exit face), NaN once past
+    the last wall's exit; the same angle passnav analyze bearings reads."""
+    from passnav.algorithms.dagger.collect import state_bearings
+    from passnav.levels.generator import GeneratorConfig, layout
+    from passnav.levels.model import bearing_from
+
+    level = layout(GeneratorConfig(walls=2, spacing=(4.0, 4.0), max_lateral_shift=None,
+                                   seed=9), 0, name="two")
+    w1, w2 = level.walls
+    xs = np.arange(0.0, w2.x + 2.0, 0.2)
+    positions = np.stack([xs, np.full_like(xs, 0.3), np.full_like(xs, 1.9)], axis=1)
+    got = state_bearings(positions, level.walls, len(xs) - 1)
+    second = int(np.nonzero(xs >= w1.x + w1.thickness / 2)[0][0])
+    end = int(np.nonzero(xs >= w2.x + w2.thickness / 2)[0][0])
+    assert got[:second] == pytest.approx(bearing_from(positions[0], w1)[1])
+    assert got[second:end] == pytest.approx(bearing_from(positions[second], w2)[1])
+    assert np.isnan(got[end:]).all() and len(got) == len(xs) - 1
+    # a flight that never left wall 1's slab: every state in the first transition
+    short = state_bearings(positions[:second], level.walls, second - 1)
+    assert short == pytest.approx(np.full(second - 1, bearing_from(positions[0], w1)[1]))
+
+
+def test_the_focus_fit_steps_on_the_large_bearing_states_and_resumes_the_same(mirrored, whole,
+                                                                             tmp_path):
+    """dagger.focus_updates: each round's samples keep their bearings (round files too), the
+    fit takes focus_updates more steps on the states at or above focus_bearing (0 here: every
+    state before the last exit), and a resumed run ends with the same weights."""
+    focus = {**EVERY2, "dagger.focus_updates": 5, "dagger.focus_bearing": 0.0}
+    focused = train(dagger_config(mirrored, 800, **focus), tmp_path / "whole", progress=False)
+    rows = read_metrics(tmp_path / "whole" / "metrics.csv")
+    assert [int(float(r["focus_steps"])) for r in rows] == [5, 5]
+    with np.load(tmp_path / "whole" / "checkpoints" / "dataset" / "round_0001.npz") as r1:
+        b = r1["bearings"]
+        assert b.shape == (400,) and np.isfinite(b).mean() > 0.8 and np.nanmax(b) < 60
+    a, p = (load_checkpoint(r.final_checkpoint)["model"] for r in (focused, whole))
+    assert not all(torch.equal(a[k], p[k]) for k in a)  # the focus steps moved the actor
+    train(dagger_config(mirrored, 400, **focus), tmp_path / "split", progress=False)
+    resumed = train(dagger_config(mirrored, 800, **focus), tmp_path / "split", resume=True,
+                    progress=False)
+    c = load_checkpoint(resumed.final_checkpoint)["model"]
+    assert all(torch.equal(a[k], c[k]) for k in a)

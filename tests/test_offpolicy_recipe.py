@@ -242,10 +242,11 @@ def test_a_short_sac_run_trains_with_other_heads(tmp_path, heads):
     small = tmp_path / "small.yaml"
     small.write_text(f"offpolicy:\n  heads: {heads}\n  buffer_size: 2000\n"
                      "  learning_starts: 400\n  train_freq: 8\n  batch_size: 32\n")
-    r = passnav("train", "--algo", "sac", "--steps", "2000", "--levels", LEVEL,
+    # 100 gradient steps, as the learning-columns test (was 2000 env steps: 200, ~20 s more)
+    r = passnav("train", "--algo", "sac", "--steps", "1200", "--levels", LEVEL,
                 "--config", small, "--out", out, "--no-progress")
     assert r.returncode == 0, r.stderr
     last = list(csv.DictReader((out / "metrics.csv").open()))[-1]
-    assert int(last["global_step"]) == 2000
+    assert int(last["global_step"]) == 1200
     for key in ("value_loss", "q_mean", "entropy"):
         assert last[key] not in ("", "nan"), key

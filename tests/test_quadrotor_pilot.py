@@ -10,7 +10,7 @@ from __future__ import annotations
 import shutil
 
 import pytest
-from helpers import QUAD_1224_RECIPE, ROOT, recorded_run_config, reproduce_first_set
+from helpers import QUAD_1224_RECIPE, ROOT, recorded_run_config
 from typer.testing import CliRunner
 
 from passnav.cli import DEFAULT_POLICY, app
@@ -65,9 +65,7 @@ def test_the_shipped_quadrotor_pilot_is_the_recipe_of_its_day_of_the_picked_seed
     assert DEFAULT_POLICY.parent.name != folder.name  # today's body has its own pilot
 
 
-@pytest.mark.slow
-def test_the_shipped_quadrotor_pilot_flies_main_as_its_card_says():
-    folder = shipped_quad_pilot()
-    got = reproduce_first_set(folder.relative_to(ROOT) / "policy.pt",
-                              folder.relative_to(ROOT) / "eval_3x100.json", "levels/main")
-    assert got["success"] >= 0.99
+# The 2026-12-24 body's pilot is not re-flown against its card (a history pilot since the
+# faithful body became the default: one 100-episode quadrotor set cost ~25 s of the 10-minute
+# CI, as tests/test_committed_results.py says of the others); the default pilot is, in
+# tests/test_default_policy.py.

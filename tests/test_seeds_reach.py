@@ -58,7 +58,7 @@ def test_the_dagger_seed_changes_and_reproduces_its_collection(tmp_path):
         env = PassageNavEnv(level=mirrored, config=cfg.env.model_dump(mode="json"))
         torch.manual_seed(0)  # the same student for every seed: only the run seed differs
         policy = actor_critic_for(env.observation_space.shape, 0.0)
-        stats, obs, labels = collect_round(env, policy, ScriptedTeacher(), dirs, cfg, 1)
+        stats, obs, labels, _ = collect_round(env, policy, ScriptedTeacher(), dirs, cfg, 1)
         env.close()
         out.setdefault(seed, []).append(labels)
     assert np.array_equal(out[5][0], out[5][1])

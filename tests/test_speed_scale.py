@@ -176,14 +176,8 @@ def test_the_2026_12_24_k2_pilot_is_the_cli_recipe_of_its_day_and_the_picked_see
     assert (folder / "README.md").is_file()
 
 
-@pytest.mark.slow
-def test_the_2026_12_24_k2_pilot_flies_main_at_k_2_as_its_card_says():
-    from helpers import ROOT, reproduce_first_set
-
-    folder = next((ROOT / "policies").glob("dagger_quad1224_k2_s*"))
-    got = reproduce_first_set(folder.relative_to(ROOT) / "policy.pt",
-                              folder.relative_to(ROOT) / "eval_3x100.json", "levels/main")
-    assert got["success"] >= 0.99
+# (the 2026-12-24 body's K = 2 pilot, a history pilot, is not re-flown against its card: see
+# tests/test_quadrotor_pilot.py; the faithful body's K = 2 option is, below)
 
 
 def test_the_shipped_k2_pilot_is_the_default_recipe_at_k_2():

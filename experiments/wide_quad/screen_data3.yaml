@@ -30,7 +30,7 @@ eval:
     - {name: own_1x200, levels: ["{run}/levels/train"], sets: 1, episodes: 200, max_steps: auto}
 publish: docs/data/wide_quad/screen_data3
 report:
-  title: the wide pilot's screens on the quadrotor (2 seeds; training-stream corridors and the screening set, never levels/heldout*)
+  title: the wide pilot's screen on the quadrotor, arm data3 (never levels/heldout*)
   training: true
   tests:
     - {name: screen, eval: "screen_1x200:{sweep}/levels/screen_wide", label: "screening set\n1 x 200"}

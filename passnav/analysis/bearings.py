@@ -32,7 +32,7 @@ from passnav.core.files import atomic_write_bytes, table_csv, write_table
 from passnav.envs.rollout import Start, fly_episodes
 from passnav.evaluation.evaluate import check_policy_matches, env_overrides
 from passnav.evaluation.policies import PolicySpec, load_actor
-from passnav.levels.model import discover_levels
+from passnav.levels.model import bearing_from, discover_levels, transition_starts
 
 #: Bearing bins (degrees, [low, high)); the last is open.
 BINS = (0.0, 15.0, 25.0, 35.0, 45.0, math.inf)
@@ -48,25 +48,17 @@ def transitions(positions: np.ndarray, walls, passed: int) -> list[dict]:
     One dict per transition flown: wall index (1-based), the passage's opening (m), the
     distance from the reference point to the wall's entry face (m), bearings (deg), failed."""
     out = []
-    for i, w in enumerate(walls):
+    for i, start in enumerate(transition_starts(positions[:, 0], walls)):
         if i > passed:
             break  # never reached this wall's previous exit
-        if i == 0:
-            ref = positions[0]
-        else:
-            exit_x = walls[i - 1].x + walls[i - 1].thickness / 2
-            beyond = np.nonzero(positions[:, 0] >= exit_x)[0]
-            if not len(beyond):
-                break  # failed inside the previous slab: its own transition counts it
-            ref = positions[beyond[0]]
-        dx = max(w.x - w.thickness / 2 - ref[0], 1e-6)  # to the entry face
-        dy, dz = w.passage.y - ref[1], w.passage.z - ref[2]
+        w = walls[i]
+        dx, bearing, lateral, vertical = bearing_from(positions[start], w)
         out.append({"wall": i + 1, "walls": len(walls),
                     "opening_m": round(w.passage.opening(w.thickness), 3),
                     "from_exit_m": round(float(dx), 3),
-                    "bearing_deg": round(math.degrees(math.atan2(math.hypot(dy, dz), dx)), 2),
-                    "lateral_deg": round(math.degrees(math.atan2(dy, dx)), 2),
-                    "vertical_deg": round(math.degrees(math.atan2(dz, dx)), 2),
+                    "bearing_deg": round(bearing, 2),
+                    "lateral_deg": round(lateral, 2),
+                    "vertical_deg": round(vertical, 2),
                     "failed": i == passed})
     return out
 

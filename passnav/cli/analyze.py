@@ -48,18 +48,35 @@ def write_json(out: Path, data: dict) -> None:
     console.print(f"wrote {out}")
 
 
+def write_beside(out: Path, files: dict[str, bytes]) -> None:
+    """Each ``{suffix: bytes}`` of ``files`` as ``out`` with that suffix, atomically."""
+    from passnav.core.files import atomic_write_bytes
+
+    for suffix, data in files.items():
+        atomic_write_bytes(out.with_suffix(suffix), data)
+        console.print(f"wrote {out.with_suffix(suffix)}")
+
+
+# the options the per-episode analyses share (failures, corridors)
+POLICY = typer.Argument(..., metavar="POLICY", help="A checkpoint or policy file.")
+LEVELS = typer.Argument(..., metavar="LEVELS", help="A level set.")
+DRONE = typer.Option(None, metavar="BODY", help=BODY_HELP, show_default=False)
+WIND = typer.Option(0.0, help=WIND_HELP)
+GUST = typer.Option(0.0, metavar="M/S", help=GUST_HELP)
+MAX_STEPS = typer.Option(None, "--max-steps", metavar="N|auto",
+                         help="Episode step limit: N, or auto (as passnav eval's).")
+
+
 @analyze_app.command("failures", short_help="Where and how a pilot fails, per episode.")
 def failures(
-    policy: Path = typer.Argument(..., metavar="POLICY", help="A checkpoint or policy file."),
-    levels: str = typer.Argument(..., metavar="LEVELS", help="A level set."),
-    drone: Optional[str] = typer.Option(None, metavar="BODY", help=BODY_HELP,
-                                        show_default=False),
-    wind: float = typer.Option(0.0, help=WIND_HELP),
-    gust: float = typer.Option(0.0, metavar="M/S", help=GUST_HELP),
+    policy: Path = POLICY,
+    levels: str = LEVELS,
+    drone: Optional[str] = DRONE,
+    wind: float = WIND,
+    gust: float = GUST,
     teacher: bool = typer.Option(False, "--teacher", help="Fly the policy's recorded teacher "
                                  "(its dagger.teacher) instead, on the same episodes."),
-    max_steps: Optional[str] = typer.Option(None, "--max-steps", metavar="N|auto", help="Episode step limit: "
-                                            "N, or auto (as passnav eval's)."),
+    max_steps: Optional[str] = MAX_STEPS,
     episodes: int = typer.Option(300, min=1, metavar="N", help="Episodes (episode k: seed k)."),
     out: Optional[Path] = typer.Option(None, metavar="F.json",
                                        help="Write the failures and the summary as JSON, a "
@@ -75,7 +92,7 @@ def failures(
     Example: passnav analyze failures POLICY levels/heldout --gust 8 --max-steps auto
     """
     from passnav.analysis import failures as fa
-    from passnav.core.files import atomic_write_bytes, shown_path, table_csv
+    from passnav.core.files import shown_path, table_csv
 
     ensure_levels([levels])
     with progress_bar(f"{'teacher' if teacher else 'pilot'} on {levels}", episodes) as advance:
@@ -97,23 +114,18 @@ def failures(
                 "command": command_line()}
         write_json(out, {**meta, **got})
         who = "its teacher" if teacher else shown_path(policy)
-        for path, data in ((out.with_suffix(".csv"), table_csv(fa.rows(got))),
-                           (out.with_suffix(".png"), fa.plot(got, f"{who} on {levels}"))):
-            atomic_write_bytes(path, data)
-            console.print(f"wrote {path}")
+        write_beside(out, {".csv": table_csv(fa.rows(got)),
+                           ".png": fa.plot(got, f"{who} on {levels}")})
 
 
 @analyze_app.command("corridors", short_help="Success per corridor, and the wall it fails at.")
 def corridors(
-    policy: Path = typer.Argument(..., metavar="POLICY", help="A checkpoint or policy file."),
-    levels: str = typer.Argument(..., metavar="LEVELS", help="A level set."),
-    drone: Optional[str] = typer.Option(None, metavar="BODY", help=BODY_HELP,
-                                        show_default=False),
-    wind: float = typer.Option(0.0, help=WIND_HELP),
-    gust: float = typer.Option(0.0, metavar="M/S", help=GUST_HELP),
-    max_steps: Optional[str] = typer.Option(None, "--max-steps", metavar="N|auto",
-                                            help="Episode step limit: N, or auto (as "
-                                            "passnav eval's)."),
+    policy: Path = POLICY,
+    levels: str = LEVELS,
+    drone: Optional[str] = DRONE,
+    wind: float = WIND,
+    gust: float = GUST,
+    max_steps: Optional[str] = MAX_STEPS,
     episodes: int = typer.Option(200, min=1, metavar="N", help="Episodes (episode k: seed k)."),
     workers: int = typer.Option(1, min=1, metavar="N", help="Processes flying them."),
     out: Optional[Path] = typer.Option(None, metavar="F.json", help="Write the corridors as "
@@ -235,7 +247,7 @@ def student(
     Example: passnav analyze student runs/wide/runs/s2024 levels/heldout_wide
     """
     from passnav.analysis import student as st
-    from passnav.core.files import atomic_write_bytes, shown_path, table_csv
+    from passnav.core.files import shown_path, table_csv
     from passnav.levels.model import discover_levels
 
     ensure_levels([fresh])
@@ -261,10 +273,7 @@ def student(
                 "command": command_line()}
         write_json(out, {**meta, **result})
         title = f"{shown_path(run)}: the student against its teacher"
-        for path, data in ((out.with_suffix(".csv"), table_csv(st.table(result))),
-                           (out.with_suffix(".png"), st.plot(result, title))):
-            atomic_write_bytes(path, data)
-            console.print(f"wrote {path}")
+        write_beside(out, {".csv": table_csv(st.table(result)), ".png": st.plot(result, title)})
 
 
 @analyze_app.command("speed", short_help="The teacher's flyability at speed scale K.")

@@ -15,7 +15,7 @@ directory of level directories.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path, PurePosixPath
 from typing import Literal
 
@@ -240,6 +240,35 @@ class Level(StrictModel):
 
     def to_yaml(self) -> str:
         return dump_yaml(self.model_dump(mode="json"))
+
+
+def transition_starts(xs: Sequence[float], walls: Sequence[Wall]) -> list[int]:
+    """Where each passage transition of a flight begins. ``xs``: the drone's x at reset and
+    after every action, (T,). A transition is the flight from one slab's exit (the start, for
+    the first wall) through the next wall's passage; one index into ``xs`` per transition
+    reached, in wall order: 0 for the first wall, and for wall i > 0 the first position at
+    or beyond wall i - 1's exit face (``x + thickness / 2``). It stops at the first wall whose
+    previous exit the flight never reached."""
+    xs = list(xs)
+    out = [0] if walls and xs else []
+    for prev in walls[:-1]:
+        exit_x = prev.x + prev.thickness / 2
+        beyond = next((t for t, x in enumerate(xs) if x >= exit_x), None)
+        if beyond is None:
+            break
+        out.append(beyond)
+    return out
+
+
+def bearing_from(position: Sequence[float], wall: Wall) -> tuple[float, float, float, float]:
+    """From ``position`` (x, y, z) to ``wall``'s passage: the distance along x to its entry
+    face (m, at least 1e-6) and the bearings (deg) between the flight axis (+x) and the line
+    to the passage centre, ``atan(hypot(dy, dz) / dx)``, then its lateral and vertical parts:
+    ``(dx, bearing, lateral, vertical)``."""
+    dx = max(wall.x - wall.thickness / 2 - position[0], 1e-6)
+    dy, dz = wall.passage.y - position[1], wall.passage.z - position[2]
+    return (dx, math.degrees(math.atan2(math.hypot(dy, dz), dx)),
+            math.degrees(math.atan2(dy, dx)), math.degrees(math.atan2(dz, dx)))
 
 
 def level_file(path: str | Path) -> Path:

@@ -42,11 +42,13 @@ ROUND_FILE = "round_{:04d}.npz"
 
 
 def save_round(folder: str | Path, round_number: int, obs: np.ndarray,
-               labels: np.ndarray) -> Path:
-    """Write one round's samples, obs (B, C, H, W) uint8 and labels (B, 2), as
-    ``folder/round_NNNN.npz`` (1-based), atomically."""
+               labels: np.ndarray, bearings: np.ndarray | None = None) -> Path:
+    """Write one round's samples, obs (B, C, H, W) uint8 and labels (B, 2) (and, with
+    ``dagger.focus_updates``, each state's bearing (B,), deg), as ``folder/round_NNNN.npz``
+    (1-based), atomically."""
     buf = io.BytesIO()
-    np.savez(buf, obs=obs, labels=np.asarray(labels, np.float32))
+    extra = {} if bearings is None else {"bearings": np.asarray(bearings, np.float32)}
+    np.savez(buf, obs=obs, labels=np.asarray(labels, np.float32), **extra)
     path = Path(folder) / ROUND_FILE.format(round_number)
     atomic_write_bytes(path, buf.getbuffer())
     return path
@@ -72,7 +74,8 @@ def load_rounds(dataset: AggregateDataset, folder: str | Path, rounds: int,
         raise FileNotFoundError(f"{folder}: the samples of round(s) {missing} are missing")
     for k in range(first, rounds + 1):
         with np.load(files[k]) as data:
-            dataset.add(data["obs"], data["labels"])
+            dataset.add(data["obs"], data["labels"],
+                        data["bearings"] if "bearings" in data.files else None)
     return [p for k, p in sorted(files.items()) if k > rounds]
 
 

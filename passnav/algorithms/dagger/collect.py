@@ -12,17 +12,25 @@ episodes, so a resumed run collects the same samples as an uninterrupted one.
 
 from __future__ import annotations
 
+import bisect
 import itertools
 import math
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
 from passnav.algorithms.dagger.corridors import CorridorPool, prepare_corridors
 from passnav.envs.passage_nav import PassageNavEnv
-from passnav.envs.rollout import Actor, BetaMixture, Start, fly_episodes, privileged
-from passnav.levels.model import load_level
+from passnav.envs.rollout import (
+    Actor,
+    BetaMixture,
+    RolloutHook,
+    Start,
+    fly_episodes,
+    privileged,
+)
+from passnav.levels.model import bearing_from, load_level, transition_starts
 from passnav.rl.networks import ActorCritic, policy_actor
 from passnav.storage.run_folder import RunFolder
 from passnav.teachers.scripted import ScriptedTeacher
@@ -33,12 +41,54 @@ def beta_at(cfg: Any, round_index: int) -> float:
     return cfg.dagger.beta_start * cfg.dagger.beta_decay ** round_index
 
 
+class BearingTrack(RolloutHook):
+    """Each episode's corridor walls and the drone's positions (reset, then after every
+    action), for :func:`state_bearings`."""
+
+    def __init__(self) -> None:
+        self.episodes: list[tuple[list, list]] = []
+
+    def on_reset(self, env, obs, info) -> None:
+        self.episodes.append((env.level.walls, [info["position"]]))
+
+    def on_step(self, env, obs, reward, info) -> None:
+        self.episodes[-1][1].append(info["position"])
+
+
+def state_bearings(positions: np.ndarray, walls: list, states: int) -> np.ndarray:
+    """The bearing (deg) of the transition each of an episode's first ``states`` states is
+    in (:func:`passnav.levels.model.transition_starts`; read at the transition's start,
+    :func:`~passnav.levels.model.bearing_from`), NaN once past the last wall's exit face.
+    ``positions``: (T + 1, 3), the drone's centre at reset and after every action."""
+    positions = np.asarray(positions, float)
+    starts = transition_starts(positions[:, 0], walls)
+    angles = [bearing_from(positions[t], walls[i])[1] for i, t in enumerate(starts)]
+    last_exit = walls[-1].x + walls[-1].thickness / 2
+    beyond = np.nonzero(positions[:states, 0] >= last_exit)[0]
+    end = int(beyond[0]) if len(starts) == len(walls) and len(beyond) else states
+    out = np.full(states, np.nan)
+    for t in range(min(states, end)):
+        out[t] = angles[bisect.bisect_right(starts, t) - 1]
+    return out
+
+
+class Round(NamedTuple):
+    """One round's collection: its stats, the observations (steps, C, H, W) and the teacher's
+    labels (steps, 2) of every state, and (``bearings``, with ``dagger.focus_updates``) each
+    state's transition bearing, deg (steps,), else None."""
+
+    stats: dict[str, float]
+    obs: np.ndarray
+    labels: np.ndarray
+    bearings: np.ndarray | None
+
+
 def collect_round(env: PassageNavEnv, policy: ActorCritic | Actor, teacher: ScriptedTeacher,
                   train_dirs: list[Path] | CorridorPool, cfg: Any, round_index: int,
-                  weights: np.ndarray | None = None
-                  ) -> tuple[dict[str, float], np.ndarray, np.ndarray]:
+                  weights: np.ndarray | None = None) -> Round:
     """One round of collection (steps_per_round steps): its stats, the observations
-    (steps, C, H, W) and the teacher's labels (steps, 2) of every state, whoever flew it.
+    (steps, C, H, W) and the teacher's labels (steps, 2) of every state, whoever flew it,
+    and with ``dagger.focus_updates`` each state's bearing (:func:`state_bearings`).
     ``policy``: the student (an ActorCritic, or its deterministic actor already made);
     ``train_dirs``: the corridors, or a :class:`CorridorPool` that prepares them when drawn;
     ``weights``: their draw probabilities (:func:`corridor_weights`; None: uniform).
@@ -71,15 +121,22 @@ def collect_round(env: PassageNavEnv, policy: ActorCritic | Actor, teacher: Scri
                 env.pending_level["gust"] = float(rng.uniform(d.gust_min, d.gust_max))
             yield Start(k, seed=int(rng.integers(2**31)))
 
+    track = BearingTrack() if d.focus_updates else None
     flown = fly_episodes(mix, env, starts(), step_budget=d.steps_per_round,
-                         record_observations=True)
+                         record_observations=True, hooks=[track] if track else ())
     finished = [e for e in flown if e.finished]
     n = len(finished)
     stats = {"beta": beta, "episodes": n,
              "success_rate": sum(e.success for e in finished) / n if n else math.nan,
              "collision_rate": sum(e.collision for e in finished) / n if n else math.nan,
              "student_share": mix.student_steps / sum(e.length for e in flown)}
-    return stats, np.concatenate([e.observations for e in flown]), np.stack(mix.labels)
+    bearings = None
+    if track is not None:
+        bearings = np.concatenate([state_bearings(np.array(positions), walls, e.length)
+                                   for e, (walls, positions) in zip(flown, track.episodes,
+                                                                    strict=True)])
+    return Round(stats, np.concatenate([e.observations for e in flown]), np.stack(mix.labels),
+                 bearings)
 
 
 class _ValEnv(PassageNavEnv):
@@ -115,10 +172,9 @@ class Collector:
         self.env = PassageNavEnv(level=[load_level(p) for p in first], config=self.env_cfg)
         self.obs_shape = self.env.observation_space.shape
 
-    def round(self, round_number: int, student: Actor
-              ) -> tuple[dict[str, float], np.ndarray, np.ndarray]:
+    def round(self, round_number: int, student: Actor) -> Round:
         """Round ``round_number`` (1-based) flown with the deterministic ``student``:
-        :func:`collect_round`'s stats, observations and labels."""
+        :func:`collect_round`'s stats, observations, labels (and bearings)."""
         return collect_round(self.env, student, self.teacher, self.train, self.cfg,
                              round_number - 1, self.weights)
 

@@ -39,17 +39,23 @@ class AggregateDataset:
     Args:
         obs_shape: one observation's shape (C, H, W).
         max_mb: memory cap in MiB of observations and labels together; the capacity is
-            ``floor(max_mb * 2**20 / (prod(obs_shape) + 8))`` samples.
+            ``floor(max_mb * 2**20 / (prod(obs_shape) + 8))`` samples (``+ 12`` with
+            ``with_bearings``).
+        with_bearings: also hold each sample's transition bearing (deg, float32; NaN where
+            unknown), what ``dagger.focus_updates`` selects by.
     """
 
-    def __init__(self, obs_shape: tuple[int, ...], max_mb: float) -> None:
+    def __init__(self, obs_shape: tuple[int, ...], max_mb: float,
+                 with_bearings: bool = False) -> None:
         self.obs_shape = tuple(int(x) for x in obs_shape)
-        per_sample = int(np.prod(self.obs_shape)) + 4 * LABEL_DIM
+        self.with_bearings = with_bearings
+        per_sample = int(np.prod(self.obs_shape)) + 4 * LABEL_DIM + 4 * with_bearings
         self.capacity = int(max_mb * 2**20 // per_sample)
         if self.capacity < 1:
             raise ValueError(f"max_mb={max_mb} holds no sample of {per_sample} bytes")
         self._obs: np.ndarray | None = None  # allocated on first add, up to capacity rows
         self._labels = np.zeros((0, LABEL_DIM), np.float32)
+        self._bearings = np.zeros(0, np.float32)
         self.size = 0  # samples held
         self.head = 0  # next row to write
         self.seen = 0  # samples ever added
@@ -57,7 +63,8 @@ class AggregateDataset:
     @property
     def nbytes(self) -> int:
         """Bytes held by the arrays (what the cap bounds)."""
-        return (0 if self._obs is None else self._obs.nbytes) + self._labels.nbytes
+        return ((0 if self._obs is None else self._obs.nbytes) + self._labels.nbytes
+                + self._bearings.nbytes)
 
     def _grow(self, needed: int) -> None:
         rows = 0 if self._obs is None else len(self._obs)
@@ -66,20 +73,28 @@ class AggregateDataset:
         new = min(self.capacity, max(needed, 2 * rows, 1024))
         obs = np.zeros((new, *self.obs_shape), np.uint8)
         labels = np.zeros((new, LABEL_DIM), np.float32)
+        bearings = np.full(new if self.with_bearings else 0, np.nan, np.float32)
         if rows:
             obs[:rows], labels[:rows] = self._obs, self._labels
-        self._obs, self._labels = obs, labels
+            bearings[:len(self._bearings)] = self._bearings
+        self._obs, self._labels, self._bearings = obs, labels, bearings
 
-    def add(self, obs: np.ndarray, labels: np.ndarray) -> None:
-        """Append a batch: obs (B, C, H, W) uint8, labels (B, 2)."""
+    def add(self, obs: np.ndarray, labels: np.ndarray,
+            bearings: np.ndarray | None = None) -> None:
+        """Append a batch: obs (B, C, H, W) uint8, labels (B, 2) and (kept only
+        ``with_bearings``; None: unknown, NaN) bearings (B,)."""
         obs = np.asarray(obs)
         if obs.dtype != np.uint8 or obs.shape[1:] != self.obs_shape:
             raise ValueError(f"obs must be uint8 of shape (B, {self.obs_shape}), got "
                              f"{obs.dtype} {obs.shape}")
         labels = np.asarray(labels, np.float32).reshape(len(obs), LABEL_DIM)
-        for o, y in zip(obs, labels, strict=True):
+        angles = (np.full(len(obs), np.nan, np.float32) if bearings is None
+                  else np.asarray(bearings, np.float32).reshape(len(obs)))
+        for o, y, b in zip(obs, labels, angles, strict=True):
             self._grow(min(self.capacity, self.size + 1))
             self._obs[self.head], self._labels[self.head] = o, y
+            if self.with_bearings:
+                self._bearings[self.head] = b
             self.head = (self.head + 1) % self.capacity
             self.size = min(self.size + 1, self.capacity)
             self.seen += 1
@@ -89,6 +104,11 @@ class AggregateDataset:
         if self._obs is None:
             return np.zeros((0, *self.obs_shape), np.uint8), self._labels[:0]
         return self._obs[:self.size], self._labels[:self.size]
+
+    def bearings(self) -> np.ndarray:
+        """A view (size,) of the samples' bearings, deg (NaN: unknown), in the row order of
+        :meth:`arrays`; empty without ``with_bearings``."""
+        return self._bearings[:self.size] if self.with_bearings else self._bearings[:0]
 
     def save(self, path: str | Path) -> Path:
         """Write the samples and counters as one ``.npz``, atomically."""
@@ -161,20 +181,24 @@ def augment_batch(x: torch.Tensor, y: torch.Tensor, augment: tuple[str, ...],
 def fit_actor(policy: ActorCritic, optimizer: torch.optim.Optimizer, dataset: AggregateDataset,
               epochs: int, batch_size: int, generator: torch.Generator, kind: str = "mse",
               max_updates: int | None = None, device: str | torch.device = "cpu",
-              augment: tuple[str, ...] = (), precision: str = "fp32") -> dict[str, float]:
+              augment: tuple[str, ...] = (), precision: str = "fp32",
+              indices: np.ndarray | None = None) -> dict[str, float]:
     """Minibatch epochs over the dataset (shuffled with ``generator``, a CPU generator); the
     policy must already be on ``device``, where each minibatch is sent. ``augment``: see
     :func:`augment_batch` (each minibatch augmented afresh). ``precision``: the forward and
     loss in ``fp32`` or under bfloat16 autocast (``bf16``, :mod:`passnav.rl.precision`).
+    ``indices``: the epochs run over these rows of the dataset only (None: all).
     Returns the mean loss of the first and last epoch and the number of gradient steps."""
     obs, labels = dataset.arrays()
-    n = len(obs)
+    n = len(obs) if indices is None else len(indices)
     per_epoch = math.ceil(n / batch_size)
     budget = epochs * per_epoch if max_updates is None else min(epochs * per_epoch, max_updates)
     policy.train()
     done, first, last = 0, math.nan, math.nan
     while done < budget:
         order = torch.randperm(n, generator=generator).numpy()
+        if indices is not None:
+            order = np.asarray(indices)[order]
         losses = []
         for start in range(0, n, batch_size):
             if done >= budget:
@@ -222,20 +246,35 @@ class Student:
         self.policy = actor_critic_for(obs_shape, d.log_std_init).to(self.device)
         self.optimizer = torch.optim.Adam(actor_parameters(self.policy, d.loss == "nll"),
                                           lr=d.learning_rate)
-        self.dataset = AggregateDataset(obs_shape, d.max_dataset_mb)
+        self.dataset = AggregateDataset(obs_shape, d.max_dataset_mb,
+                                        with_bearings=d.focus_updates > 0)
         self.fit_gen = torch.Generator().manual_seed(cfg.run.seed)
         self.act = policy_actor(self.policy, self.device)
 
-    def learn(self, round_number: int, obs: np.ndarray, labels: np.ndarray) -> dict[str, Any]:
+    def learn(self, round_number: int, obs: np.ndarray, labels: np.ndarray,
+              bearings: np.ndarray | None = None) -> dict[str, Any]:
         """Round ``round_number`` (1-based)'s fit: its samples join the aggregate and are
         written (``round_NNNN.npz``, before the round's last.pt), then the actor is fitted on
-        the aggregate. The metrics columns of the fit: ``dataset_size``, the losses,
-        ``gradient_steps`` and ``fit_s``; the samples' bookkeeping counts as collection."""
+        the aggregate, and with ``dagger.focus_updates`` fitted on longer at the aggregate's
+        large-bearing states (``bearings`` (B,): each sample's, deg): up to focus_updates
+        steps, at most ``epochs`` passes over those states. The metrics columns of the fit:
+        ``dataset_size``, the losses, ``gradient_steps``, ``fit_s`` (and ``focus_steps``);
+        the samples' bookkeeping counts as collection."""
         d = self.cfg.dagger
-        self.dataset.add(obs, labels)
-        save_round(self.folder.rounds, round_number, obs, labels)
+        self.dataset.add(obs, labels, bearings)
+        save_round(self.folder.rounds, round_number, obs, labels,
+                   bearings if d.focus_updates else None)
         t0 = time.perf_counter()
         fit = fit_actor(self.policy, self.optimizer, self.dataset, d.epochs, d.batch_size,
                         self.fit_gen, d.loss, d.max_updates_per_round, self.device,
                         tuple(d.augment), self.cfg.run.precision)
+        if d.focus_updates:
+            with np.errstate(invalid="ignore"):  # NaN: no transition (past the last wall)
+                focus = np.nonzero(self.dataset.bearings() >= d.focus_bearing)[0]
+            steps = min(d.focus_updates, d.epochs * math.ceil(len(focus) / d.batch_size))
+            extra = (fit_actor(self.policy, self.optimizer, self.dataset, d.epochs,
+                               d.batch_size, self.fit_gen, d.loss, steps, self.device,
+                               tuple(d.augment), self.cfg.run.precision, indices=focus)
+                     if steps else {"gradient_steps": 0})
+            fit["focus_steps"] = extra["gradient_steps"]
         return {"dataset_size": self.dataset.size, **fit, "fit_s": time.perf_counter() - t0}

@@ -77,7 +77,9 @@ DAGGER_COLUMNS = (
 )
 """metrics.csv of a DAgger run: ``update`` is the round (1-based, rounds done),
 ``success_rate`` / ``collision_rate`` those of the round's (mixed) rollouts,
-``student_share`` the fraction of steps flown by the student, ``loss`` the last epoch's."""
+``student_share`` the fraction of steps flown by the student, ``loss`` the last epoch's; a
+run with ``dagger.focus_updates`` adds ``focus_steps`` (the round's steps on its large-bearing
+states)."""
 
 
 def train_dagger(request: RunRequest) -> TrainResult:
@@ -92,7 +94,9 @@ def train_dagger(request: RunRequest) -> TrainResult:
         done, state = checkpoint.restore(student, request)
         loop = TrainingLoop(request, lambda _, path: checkpoint.save(
                                 student, path, loop.update, loop.best.best),
-                            columns=DAGGER_COLUMNS, total=rounds * d.steps_per_round,
+                            columns=DAGGER_COLUMNS + (("focus_steps",) if d.focus_updates
+                                                      else ()),
+                            total=rounds * d.steps_per_round,
                             eval_env=collector.validation_env, eval_episodes=len(collector.val_dirs),
                             eval_every=d.val_every, label="dagger", state=state,
                             closing=(collector,))
@@ -103,14 +107,16 @@ def train_dagger(request: RunRequest) -> TrainResult:
     def one_round(k: int) -> tuple[dict, dict]:
         """Round ``k`` (1-based; k rounds done once it is): collect, then fit."""
         t0 = time.perf_counter()
-        stats, obs, labels = collector.round(k, student.act)
-        fit = student.learn(k, obs, labels)  # the samples written before the round's last.pt
+        stats, obs, labels, bearings = collector.round(k, student.act)
+        # the samples written before the round's last.pt
+        fit = student.learn(k, obs, labels, bearings)
         collect_s = time.perf_counter() - t0 - fit["fit_s"]
         sps = d.steps_per_round / max(collect_s, 1e-9)
         row = {"update": k, "global_step": k * d.steps_per_round, **stats,
                "dataset_size": fit["dataset_size"], "loss_first_epoch": fit["loss_first_epoch"],
                "loss": fit["loss"], "gradient_steps": fit["gradient_steps"],
-               "steps_per_s": sps, "collect_s": collect_s, "fit_s": fit["fit_s"]}
+               "steps_per_s": sps, "collect_s": collect_s, "fit_s": fit["fit_s"],
+               **({"focus_steps": fit["focus_steps"]} if d.focus_updates else {})}
         return row, {"sps": f"{sps:.0f}", "reward": f"loss {fit['loss']:.3f}",
                      "cur": f"round {k}/{rounds} beta {stats['beta']:.2f}"}
 

@@ -67,6 +67,16 @@ class DaggerConfig(StrictModel):
         "easiest); or bearing, toward the corridors with large turns: weight 1 + 3k, k its "
         "passage-to-passage bearings of 25 degrees or more (Level.bearings; "
         "passnav.algorithms.dagger.corridors.corridor_weights).")
+    focus_updates: int = Field(
+        0, ge=0, description="A longer fit at the large-bearing states only (0: off): after "
+        "each round's fit, up to this many more gradient steps on minibatches of the "
+        "aggregate's states whose transition's bearing is at least focus_bearing, at most "
+        "epochs passes over them (passnav.algorithms.dagger.learner.Student.learn). A state's "
+        "bearing is its transition's, read at the previous slab's exit as passnav analyze "
+        "bearings reads it; the metrics gain a focus_steps column.")
+    focus_bearing: float = Field(25.0, ge=0, le=90, description="The bearing, degrees, from "
+                                 "which a state counts as a large-bearing state "
+                                 "(focus_updates).")
     lazy_corridors: bool = Field(
         False, description="Write and check a training corridor when a round first draws it "
         "(passnav.algorithms.dagger.corridors), not all train_levels before round 1: a run pays only "
