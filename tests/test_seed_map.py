@@ -268,7 +268,7 @@ def _one_round(mirrored, seed: int, **dagger):
     env = _RecordingEnv(level=mirrored, config=cfg.env.model_dump(mode="json"))
     torch.manual_seed(0)  # the same student for every seed: only the run seed differs
     policy = actor_critic_for(env.observation_space.shape, 0.0)
-    _, _, labels = dagger_collect.collect_round(env, policy, ScriptedTeacher(), dirs, cfg, 1)
+    labels = dagger_collect.collect_round(env, policy, ScriptedTeacher(), dirs, cfg, 1).labels
     env.close()
     return env, labels
 
