@@ -191,7 +191,8 @@ def fit_parts(obs: np.ndarray, labels: np.ndarray, batch: int, calls: int, repea
 
 def ppo_parts(calls: int, repeats: int, rollout_steps: int) -> dict:
     """Table 1's PPO: a rollout's env and forward seconds, and a minibatch's parts (ms)."""
-    from passnav.rl.ppo import PPO, PPOConfig, make_vector_env
+    from passnav.algorithms.ppo.learner import PPO, make_vector_env
+    from passnav.algorithms.ppo.settings import PPOConfig
     from passnav.training.env_factory import default_env_factory
 
     cfg = resolve_run("paper", None, {"run.seed": 7, "run.torch_threads": 1})

@@ -40,9 +40,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 from train_throughput import env_steps_per_s, warmed_env  # noqa: E402
 
+from passnav.algorithms.ppo.learner import PPO, make_vector_env  # noqa: E402
+from passnav.algorithms.ppo.settings import PPOConfig  # noqa: E402
 from passnav.rl.networks import ActorCritic  # noqa: E402
 from passnav.rl.onnx_rollout import MeanAndValue, single_thread_session  # noqa: E402
-from passnav.rl.ppo import PPO, PPOConfig, make_vector_env, seed_everything  # noqa: E402
+from passnav.rl.seeding import seed_everything  # noqa: E402
 from passnav.training.config import TrainConfig  # noqa: E402
 from passnav.training.env_factory import default_env_factory  # noqa: E402
 

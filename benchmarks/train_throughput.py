@@ -33,8 +33,10 @@ import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from passnav.algorithms.ppo.learner import PPO, Callback, make_vector_env  # noqa: E402
+from passnav.algorithms.ppo.settings import PPOConfig  # noqa: E402
 from passnav.rl.networks import ActorCritic, count_parameters  # noqa: E402
-from passnav.rl.ppo import PPO, Callback, PPOConfig, make_vector_env, seed_everything  # noqa: E402
+from passnav.rl.seeding import seed_everything  # noqa: E402
 
 
 def env_factory(name: str):

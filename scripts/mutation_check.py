@@ -39,7 +39,7 @@ class Mutation:
 
 MUTATIONS = [
     Mutation(
-        "ppo: no ratio clipping", "passnav/rl/ppo.py",
+        "ppo: no ratio clipping", "passnav/algorithms/ppo/learner.py",
         "                pg_loss = torch.max(\n"
         "                    -mb_adv * ratio, -mb_adv * ratio.clamp(1 - clip_range, 1 + clip_range)\n"
         "                ).mean()\n",
@@ -212,7 +212,7 @@ SEED_MAP = [
     ("plr replay generator fixed", "passnav/curriculum/schedulers.py",
      "self.rng = np.random.default_rng(config.seed)", "self.rng = np.random.default_rng(0)",
      MAP + "test_the_run_seed_reaches_plrs_replay_draws"),
-    ("curricula at run seed 0", "passnav/training/ppo_runner.py",
+    ("curricula at run seed 0", "passnav/algorithms/ppo/runner.py",
      "make_scheduler(cfg.curriculum, seed)", "make_scheduler(cfg.curriculum, 0)",
      MAP + "test_the_run_seed_reaches_each_curriculums_levels[random]"),
     ("dagger rounds at run seed 0", "passnav/algorithms/dagger/collect.py",
@@ -258,12 +258,12 @@ SEED_MAP = [
     ("global RNGs at seed 0", "passnav/training/train.py",
      "    seed_everything(run.seed)\n", "    seed_everything(0)\n",
      MAP + "test_the_run_seed_draws_the_ppo_networks_initial_weights"),
-    ("ppo init fixed", "passnav/rl/ppo.py",
+    ("ppo init fixed", "passnav/algorithms/ppo/learner.py",
      "            policy = actor_critic_for(self.obs_shape, config.log_std_init,",
      "            torch.manual_seed(0)\n"
      "            policy = actor_critic_for(self.obs_shape, config.log_std_init,",
      MAP + "test_the_run_seed_draws_the_ppo_networks_initial_weights"),
-    ("ppo minibatch order fixed", "passnav/rl/ppo.py",
+    ("ppo minibatch order fixed", "passnav/algorithms/ppo/learner.py",
      "order = torch.randperm(size, device=self.device)",
      "order = torch.randperm(size, generator=torch.Generator().manual_seed(epoch))",
      MAP + "test_the_run_seed_orders_the_ppo_minibatches"),
@@ -271,9 +271,9 @@ SEED_MAP = [
      "        action = torch.normal(mean, std)\n",
      "        action = torch.normal(mean, std, generator=torch.Generator().manual_seed(0))\n",
      MAP + "test_the_run_seed_draws_the_ppo_exploration"),
-    ("ppo training envs unseeded", "passnav/rl/ppo.py",
-     "self.env.reset(seed=self.config.seed + self.update * self.n_envs)",
-     "self.env.reset(seed=self.update * self.n_envs)",
+    ("ppo training envs unseeded", "passnav/algorithms/ppo/learner.py",
+     "self.vec_env.reset(seed=self.config.seed + self.update * self.n_envs)",
+     "self.vec_env.reset(seed=self.update * self.n_envs)",
      MAP + "test_the_run_seed_seeds_the_ppo_training_episodes"),
     ("dagger gust draw fixed", "passnav/algorithms/dagger/collect.py",
      'env.pending_level["gust"] = float(rng.uniform(d.gust_min, d.gust_max))',

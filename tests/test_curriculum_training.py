@@ -11,13 +11,15 @@ import pytest
 from gymnasium.vector import AutoresetMode, SyncVectorEnv
 from helpers import LEVELS
 
+from passnav.algorithms.ppo.learner import PPO
+from passnav.algorithms.ppo.settings import PPOConfig
 from passnav.curriculum.config import CurriculumSettings, LadderConfig, PLRConfig, load_curriculum_file
 from passnav.curriculum.level_cache import LevelCache
 from passnav.curriculum.schedulers import LadderScheduler, PLRScheduler, UniformScheduler
 from passnav.curriculum.vec_feed import CurriculumVecEnv, _Finished
 from passnav.envs.passage_nav import PassageNavEnv
 from passnav.levels.generator import GeneratorConfig
-from passnav.rl.ppo import PPO, PPOConfig, seed_everything
+from passnav.rl.seeding import seed_everything
 from passnav.teachers import scripted_action
 from passnav.training.config import resolve_config
 from passnav.training.train import train

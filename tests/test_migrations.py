@@ -9,6 +9,7 @@ import pytest
 
 from passnav.algorithms.dagger import migrations as dm
 from passnav.algorithms.dagger.learner import AggregateDataset
+from passnav.algorithms.ppo import migrations as pm
 from passnav.core.errors import ConfigError, PassnavError
 from passnav.rl import migrations as m
 from passnav.storage.run_folder import RunFolder, RunState
@@ -53,12 +54,12 @@ def test_2026_12_17_renamed_presets_load_under_their_new_names():
 
 
 def test_2026_12_17_ppo_run_keys_move_to_run():
-    new = m.moved_to_run({"ppo": {"seed": 7, "n_steps": 64}, "run": {"device": "cpu"}})
+    new = pm.moved_to_run({"ppo": {"seed": 7, "n_steps": 64}, "run": {"device": "cpu"}})
     assert new == {"ppo": {"n_steps": 64}, "run": {"device": "cpu", "seed": 7}}
     assert m.canonical_key("ppo.total_timesteps") == "run.total_timesteps"
     assert m.canonical_key("ppo.n_steps") == "ppo.n_steps"
     with pytest.raises(ConfigError, match="give it once"):
-        m.moved_to_run({"ppo": {"seed": 7}, "run": {"seed": 8}})
+        pm.moved_to_run({"ppo": {"seed": 7}, "run": {"seed": 8}})
 
 
 def test_2026_12_17_val_columns_are_read_under_eval_names_too():
@@ -88,7 +89,7 @@ def test_2026_12_17_a_dagger_single_file_aggregate_is_replayed(tmp_path):
 
 
 def test_2026_12_24_a_runner_takes_what_it_read_from_ppo():
-    migrate = m.from_ppo("dagger", "dagger", log_std_init="log_std")
+    migrate = pm.from_ppo("dagger", "dagger", log_std_init="log_std")
     new = migrate({"algo": "dagger", "ppo": {"log_std_init": -1.0}})
     assert new["dagger"] == {"log_std": -1.0}
     sac = {"algo": "sac", "ppo": {"log_std_init": -1.0}}

@@ -12,11 +12,12 @@ import torch
 from helpers import LEVELS, ROOT
 
 import passnav  # noqa: F401  (registers the env id)
+from passnav.algorithms.ppo.learner import PPO, make_vector_env
+from passnav.algorithms.ppo.settings import PPOConfig
 from passnav.envs.passage_nav import PassageNavEnv
 from passnav.envs.registration import ENV_ID
 from passnav.rl.checkpoint import load_policy
 from passnav.rl.networks import ActorCritic, count_parameters, policy_actor
-from passnav.rl.ppo import PPO, PPOConfig, make_vector_env
 
 LEVEL = str(LEVELS / "main" / "level_000")
 ACTIONS = [(0.3, -0.2), (-0.5, 0.4), (1.0, 1.0), (-1.0, 0.0)]

@@ -12,9 +12,12 @@ import pytest
 import torch
 from rl_toy_env import make_toy_env
 
-from passnav.rl.checkpoint import load_policy, make_checkpoint, restore, write_checkpoint
+from passnav.algorithms.ppo.checkpoint import make_checkpoint, restore
+from passnav.algorithms.ppo.learner import PPO, RunningMeanStd, make_vector_env
+from passnav.algorithms.ppo.settings import PPOConfig
+from passnav.rl.checkpoint import load_policy, write_checkpoint
 from passnav.rl.networks import ActorCritic, count_parameters
-from passnav.rl.ppo import PPO, PPOConfig, RunningMeanStd, make_vector_env, seed_everything
+from passnav.rl.seeding import seed_everything
 
 
 def test_running_mean_std_matches_numpy_over_batches():
@@ -50,8 +53,8 @@ def test_rollout_rewards_are_scaled_and_episode_rewards_stay_raw():
     # the last step's rewards were divided by the final running std
     assert np.allclose(ratio.reshape(-1)[-2:].numpy(), std, rtol=1e-4)
     assert not np.allclose(ro_raw.rewards.numpy(), ro_scaled.rewards.numpy())
-    raw.env.close()
-    scaled.env.close()
+    raw.vec_env.close()
+    scaled.vec_env.close()
 
 
 def test_the_statistics_survive_a_checkpoint():
@@ -62,7 +65,7 @@ def test_the_statistics_survive_a_checkpoint():
     restore(b, ckpt)
     assert b.return_rms.state() == a.return_rms.state() and a.return_rms.count > 1
     for p in (a, b):
-        p.env.close()
+        p.vec_env.close()
 
 
 def test_a_separate_critic_keeps_value_gradients_out_of_the_actor_features(tmp_path):

@@ -10,10 +10,12 @@ import torch
 from rl_toy_env import make_toy_env
 
 from passnav.algorithms.dagger.learner import AggregateDataset, actor_parameters, fit_actor
+from passnav.algorithms.ppo.learner import PPO, make_vector_env
+from passnav.algorithms.ppo.settings import PPOConfig
 from passnav.core import errors
 from passnav.rl.networks import actor_critic_for
-from passnav.rl.ppo import PPO, PPOConfig, make_vector_env, seed_everything
 from passnav.rl.precision import autocast, check_precision, cpu_has_bf16
+from passnav.rl.seeding import seed_everything
 from passnav.training.config import ConfigError, resolve_run
 
 OBS = (1, 36, 108)

@@ -10,20 +10,20 @@ from gymnasium.vector import AutoresetMode, SyncVectorEnv
 from pydantic import ValidationError
 from rl_toy_env import ToyTargetEnv, make_toy_env
 
-from passnav.rl.episodes import episode_stats, evaluate_policy
-from passnav.rl.networks import policy_actor
-from passnav.rl.ppo import (
+from passnav.algorithms.ppo.learner import (
     PPO,
-    PRESETS,
     Callback,
-    PPOConfig,
     Rollout,
     TrainingDiverged,
     clip_range_at,
     compute_gae,
     make_vector_env,
-    seed_everything,
 )
+from passnav.algorithms.ppo.presets import HYPERPARAMETERS
+from passnav.algorithms.ppo.settings import PPOConfig
+from passnav.rl.episodes import episode_stats, evaluate_policy
+from passnav.rl.networks import policy_actor
+from passnav.rl.seeding import seed_everything
 
 TINY = dict(n_steps=64, batch_size=32, n_epochs=2, total_timesteps=128, torch_threads=1)
 
@@ -57,7 +57,7 @@ def test_clip_schedule():
 
 
 def test_paper_preset_is_table_1():
-    paper = PPOConfig(**PRESETS["paper"])
+    paper = PPOConfig(**HYPERPARAMETERS["paper"])
     assert (paper.seed, paper.learning_rate, paper.n_steps, paper.batch_size) == (
         2024,
         7e-5,
@@ -77,7 +77,7 @@ def test_paper_preset_is_table_1():
         1.0,
     )
     assert paper.total_timesteps == 100_000
-    assert PPOConfig(**PRESETS["fast"]).learning_rate == 3e-4
+    assert PPOConfig(**HYPERPARAMETERS["fast"]).learning_rate == 3e-4
 
 
 @pytest.mark.parametrize(
@@ -242,7 +242,7 @@ def test_optimize_clips_the_ratio_when_it_left_the_trust_region():
     assert stats["approx_kl"] == pytest.approx(float((log_ratio.exp() - 1 - log_ratio).mean()),
                                                rel=1e-5)
     assert all(torch.equal(a, b) for a, b in zip(before, ppo.policy.parameters()))
-    ppo.env.close()
+    ppo.vec_env.close()
 
 
 def test_optimize_keeps_the_pessimistic_unclipped_term():
@@ -260,4 +260,4 @@ def test_optimize_keeps_the_pessimistic_unclipped_term():
     assert stats["policy_loss"] == pytest.approx(float(expected), rel=1e-5)
     assert stats["clip_fraction"] == pytest.approx(float(((ratio - 1).abs() > eps).float().mean()))
     assert not all(torch.equal(a, b) for a, b in zip(before, ppo.policy.parameters()))
-    ppo.env.close()
+    ppo.vec_env.close()

@@ -11,6 +11,7 @@ import pytest
 import torch
 from typer.testing import CliRunner
 
+from passnav.algorithms.ppo.settings import PPOConfig
 from passnav.cli import app
 from passnav.core.files import read_yaml
 from passnav.curriculum.config import CurriculumSettings, PLRConfig
@@ -18,7 +19,6 @@ from passnav.envs.config import EnvConfig
 from passnav.evaluation.evaluate import EvalRequest, evaluate
 from passnav.evaluation.policies import PolicySpec
 from passnav.levels.generator import GeneratorConfig
-from passnav.rl.ppo_config import PPOConfig
 from passnav.training.config import ConfigError, TrainConfig, resolve_config
 from passnav.training.curves import read_metrics
 from passnav.training.periodic_eval import EVAL_SEED_OFFSET

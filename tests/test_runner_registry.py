@@ -147,8 +147,8 @@ def test_only_the_ppo_runner_and_its_config_read_the_ppo_section():
     conversions of its old layout) reads ``ppo:``
     (DAgger's log-std, the off-policy rows and every check of n_steps are their own)."""
     read = re.compile(r"""(cfg|config|self)\.ppo\b|\[["']ppo["']\]|get\(["']ppo["']""")
-    ppo = {"passnav/rl/ppo.py", "passnav/rl/ppo_config.py", "passnav/training/ppo_runner.py",
-           "passnav/rl/migrations.py"}  # (the dated conversions of what ppo: held before)
+    ppo = {f"passnav/algorithms/ppo/{name}.py" for name in  # (and its migrations, the dated
+           ("learner", "settings", "runner", "migrations")}  # conversions of what ppo: held)
     found = [f"{path.relative_to(ROOT)}:{n}: {line.strip()}"
              for path in sorted((ROOT / "passnav").rglob("*.py"))
              if str(path.relative_to(ROOT)) not in ppo

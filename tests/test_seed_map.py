@@ -21,7 +21,7 @@ from helpers import LEVELS, mirrored_set
 
 import passnav.algorithms.dagger.collect as dagger_collect
 import passnav.algorithms.dagger.learner as dagger_learner
-import passnav.rl.ppo as ppo_module
+import passnav.algorithms.ppo.learner as ppo_module
 from passnav.envs.passage_nav import PassageNavEnv
 from passnav.envs.registration import ENV_ID
 from passnav.levels.model import discover_all, load_level

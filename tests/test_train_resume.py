@@ -18,6 +18,7 @@ import torch
 import yaml
 from rl_toy_env import make_toy_env
 
+from passnav.algorithms.ppo.learner import TrainingDiverged
 from passnav.rl.checkpoint import (
     CheckpointError,
     load_checkpoint,
@@ -25,7 +26,6 @@ from passnav.rl.checkpoint import (
     rng_state,
     set_rng_state,
 )
-from passnav.rl.ppo import TrainingDiverged
 from passnav.training.config import ConfigError, TrainConfig, resolve_config, resolve_resume_config
 from passnav.training.run_dir import RunExistsError
 from passnav.training.train import train

@@ -29,9 +29,9 @@ from passnav.training.registry import runner_names
 RECOMMENDED_CURRICULUM = "random"
 CURRICULA = ("ladder", "plr", "random")
 #: ``--preset`` choices: passnav.training.config.TRAIN_PRESETS's names in its order, the
-#: config's own then the registered runners' (a test keeps them equal; the CLI module does not
-#: import torch to print its help).
-PRESETS = ("paper", "fast", "ppo_plr", "offpolicy_shared_cnn", "finetune", "dagger_pilot",
+#: registered runners' in the order they register (PPO's, SAC's, DAgger's; a test keeps them
+#: equal; the CLI module does not import torch to print its help).
+PRESETS = ("paper", "fast", "ppo_plr", "finetune", "offpolicy_shared_cnn", "dagger_pilot",
            "dagger_quad")
 #: Old preset names that still load (passnav.rl.migrations.PRESET_ALIASES), with a notice.
 OLD_PRESETS = ("pilot", "pilot_ppo")
@@ -156,7 +156,7 @@ def train_cmd(
             from passnav.rl.checkpoint import load_policy
 
             load_policy(cfg.run.init)  # a missing or foreign file fails here, in one line
-    from passnav.rl.ppo import TrainingDiverged
+    from passnav.algorithms.ppo.learner import TrainingDiverged
     from passnav.training.train import train
 
     try:

@@ -1,7 +1,8 @@
-"""Reinforcement learning: the paper's actor-critic, PPO, checkpoints.
+"""Reinforcement learning's shared pieces: the paper's actor-critic, checkpoints, checkpoint
+formats, the dated conversions; the algorithms themselves are :mod:`passnav.algorithms`.
 
-The names below are imported on first use (PEP 562), so ``passnav.rl.ppo_config`` and the
-other torch-free modules of this package load without torch.
+The names below are imported on first use (PEP 562), so the torch-free modules of this
+package load without torch.
 """
 
 from __future__ import annotations
@@ -9,10 +10,6 @@ from __future__ import annotations
 import importlib
 
 _HOMES = {
-    "PPO": "passnav.rl.ppo", "Callback": "passnav.rl.ppo",
-    "TrainingDiverged": "passnav.rl.ppo", "clip_range_at": "passnav.rl.ppo",
-    "compute_gae": "passnav.rl.ppo", "make_vector_env": "passnav.rl.ppo",
-    "PRESETS": "passnav.rl.ppo_config", "PPOConfig": "passnav.rl.ppo_config",
     "ActorCritic": "passnav.rl.networks", "count_parameters": "passnav.rl.networks",
     "CheckpointError": "passnav.core.errors", "load_checkpoint": "passnav.rl.checkpoint",
     "load_policy": "passnav.rl.checkpoint",

@@ -1,4 +1,6 @@
-"""Checkpoints: atomic writes, ``weights_only`` loads, full training state for resume.
+"""Checkpoints of an :class:`~passnav.rl.networks.ActorCritic` (PPO's and DAgger's): atomic
+writes, ``weights_only`` loads, full training state for resume (each trainer's own save and
+restore: :mod:`passnav.algorithms.ppo.checkpoint`, :mod:`passnav.algorithms.dagger.checkpoint`).
 
 A checkpoint is a dict of tensors and plain containers (so ``torch.load(...,
 weights_only=True)`` accepts it)::
@@ -20,7 +22,7 @@ from __future__ import annotations
 import io
 import random
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 import torch
@@ -28,9 +30,6 @@ import torch
 from passnav.core.errors import CheckpointError, PassnavError  # noqa: F401  (CheckpointError: its old home)
 from passnav.core.files import atomic_write_bytes
 from passnav.rl.networks import ActorCritic
-
-if TYPE_CHECKING:
-    from passnav.rl.ppo import PPO
 
 FORMAT = "passnav-ckpt-v1"
 REQUIRED_KEYS = ("model", "optimizer", "global_step", "update", "config", "rng", "meta")
@@ -75,12 +74,6 @@ def set_rng_state(state: dict[str, Any]) -> None:
     )
     py = state["python"]
     random.setstate((py["version"], tuple(int(x) for x in py["state"].tolist()), py["gauss_next"]))
-
-
-def make_checkpoint(ppo: PPO, config: dict, extra: dict | None = None) -> dict[str, Any]:
-    """The checkpoint dict for the PPO trainer's current state."""
-    return training_checkpoint(ppo.policy, ppo.optimizer, ppo.global_step, ppo.update, config,
-                               extra, ppo.return_rms.state())  # ppo.norm_return's statistics
 
 
 def training_checkpoint(policy: ActorCritic, optimizer: torch.optim.Optimizer,
@@ -159,22 +152,6 @@ def _reason(exc: Exception) -> str:
     lines = [line.strip() for line in str(exc).splitlines() if line.strip()]
     line = next((x for x in lines if "WeightsUnpickler error" in x), lines[0] if lines else "")
     return f"{type(exc).__name__}: {line}"[:160]
-
-
-def restore(ppo: PPO, checkpoint: dict[str, Any], path: str | Path = "checkpoint") -> None:
-    """Load model, optimizer, counters and RNG states into ``ppo`` (for resume)."""
-    if tuple(checkpoint["meta"]["obs_shape"]) != tuple(ppo.policy.obs_shape):
-        raise CheckpointError(
-            f"{path}: checkpoint is for observations {tuple(checkpoint['meta']['obs_shape'])}, "
-            f"the env gives {tuple(ppo.policy.obs_shape)}"
-        )
-    ppo.policy.load_state_dict(checkpoint["model"])
-    ppo.optimizer.load_state_dict(checkpoint["optimizer"])
-    ppo.global_step = int(checkpoint["global_step"])
-    ppo.update = int(checkpoint["update"])
-    if "return_rms" in checkpoint:  # absent in checkpoints written before norm_return
-        ppo.return_rms.load_state(checkpoint["return_rms"])
-    set_rng_state(checkpoint["rng"])
 
 
 def load_policy(path: str | Path, device: str | torch.device = "cpu") -> ActorCritic:

@@ -1,8 +1,8 @@
 """Every dated conversion of what an older passnav wrote, listed in one place, oldest first
-(an algorithm's own live in its subpackage, :mod:`passnav.algorithms.dagger.migrations`; the
-table names them too). Each says its date, what it converts and who calls it;
-``tests/test_migrations.py`` has a test of each. Nothing writes the old layouts any more:
-these only read them.
+(an algorithm's own live in its subpackage, :mod:`passnav.algorithms.dagger.migrations` and
+:mod:`passnav.algorithms.ppo.migrations`; the table names them too). Each says its date, what
+it converts and who calls it; ``tests/test_migrations.py`` has a test of each. Nothing writes
+the old layouts any more: these only read them.
 
 ========== ==================================================== ===========================
 date       converts                                             applied by
@@ -15,8 +15,10 @@ date       converts                                             applied by
            flies the 240 Hz Euler flight                        (``resolve_resume_config``)
 2026-12-17 presets ``pilot``, ``pilot_ppo`` -> ``dagger_pilot``,   :func:`renamed_preset`
            ``ppo_plr``                                          (``resolve_config``)
-2026-12-17 ``ppo.seed`` / ``total_timesteps`` / ``torch_threads``   :func:`moved_to_run` (a
-           / ``device`` -> ``run:``                              config),
+2026-12-17 ``ppo.seed`` / ``total_timesteps`` / ``torch_threads``   ``moved_to_run`` (a
+           / ``device`` -> ``run:``                              config; the PPO runner's,
+                                                                :mod:`passnav.algorithms.
+                                                                ppo.migrations`),
                                                                 :func:`canonical_key` (a
                                                                 dotted override)
 2026-12-17 metrics columns ``val_*`` -> ``eval_*``                 :func:`renamed_columns`
@@ -27,8 +29,10 @@ date       converts                                             applied by
                                                                 (``reload_aggregate``; in
                                                                 :mod:`passnav.algorithms.
                                                                 dagger.migrations`)
-2026-12-24 DAgger's and SAC/TD3/DDPG's ``ppo.KEY`` -> their own   :func:`from_ppo` (their
-           section                                              runners' migrations)
+2026-12-24 DAgger's and SAC/TD3/DDPG's ``ppo.KEY`` -> their own   ``from_ppo`` (their
+           section                                              runners' migrations; in
+                                                                :mod:`passnav.algorithms.
+                                                                ppo.migrations`)
 2026-12-24 top-level ``n_envs`` / ``init`` -> ``run:``                :func:`shared_to_run` (a
                                                                 config, ``TrainConfig``),
                                                                 :func:`canonical_key`
@@ -57,7 +61,6 @@ files it reads), so the run folder, the DAgger aggregate and the training config
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -92,22 +95,12 @@ def renamed_preset(name: str | None) -> str | None:
     return name
 
 
-def moved_to_run(data: Any, source: str = "config") -> Any:
-    """``ppo.seed``, ``ppo.total_timesteps``, ``ppo.torch_threads`` and ``ppo.device``
-    (configs written before 2026-12-17) move to ``run:``, with a notice; a key given in both
-    places must agree."""
-    from passnav.rl.ppo_config import RUN_KEYS
-
-    if not isinstance(data, dict) or not isinstance(data.get("ppo"), dict):
-        return data
-    moved = {k: data["ppo"][k] for k in RUN_KEYS if k in data["ppo"]}
-    if not moved:
-        return data
-    return _into_run({**data, "ppo": {k: v for k, v in data["ppo"].items()
-                                      if k not in RUN_KEYS}}, moved, "ppo.", source)
+#: The keys of the ``run:`` section (``passnav.training.config.RunSettings``) that lived in
+#: ``ppo:`` before 2026-12-17 (:func:`passnav.algorithms.ppo.migrations.moved_to_run`).
+RUN_KEYS = ("seed", "total_timesteps", "torch_threads", "device")
 
 
-def _into_run(data: dict, moved: dict, old: str, source: str) -> dict:
+def into_run(data: dict, moved: dict, old: str, source: str) -> dict:
     """``data`` with ``moved`` (spelled ``old + key`` before, and no longer in ``data``)
     in ``run:``, with a notice each; a key given in both places must agree."""
     run = dict(data.get("run") or {})
@@ -122,8 +115,6 @@ def _into_run(data: dict, moved: dict, old: str, source: str) -> dict:
 def canonical_key(dotted: str) -> str:
     """Where a dotted override key lives now: ``ppo.seed`` is ``run.seed`` (2026-12-17),
     ``n_envs`` is ``run.n_envs`` (2026-12-24), with a notice."""
-    from passnav.rl.ppo_config import RUN_KEYS
-
     section, _, leaf = dotted.partition(".")
     if (section == "ppo" and leaf in RUN_KEYS) or dotted in SHARED_RUN_KEYS:
         notice(f"{dotted} is now run.{leaf or section}")
@@ -169,30 +160,6 @@ def legacy_run_state(last: Path, update_file: Path, best_file: Path, suffix: str
 # ---------------------------------------------------------------------- 2026-12-24
 
 
-def from_ppo(algo: str, section: str, **keys: str) -> Callable[[Any, str], Any]:
-    """A dated conversion for the runner ``algo``, which read ``ppo.KEY`` before 2026-12-24
-    and reads ``section.keys[KEY]`` now: a config of ``algo`` that gives the old key and not
-    the new one takes the old key's value (with a notice unless it is PPO's default, which
-    is the new key's default too), so it trains as it did."""
-    from passnav.rl.ppo_config import PPOHyperparameters
-
-    def migrate(data: Any, source: str = "config") -> Any:
-        if not isinstance(data, dict) or data.get("algo") != algo \
-                or not isinstance(data.get("ppo"), dict) \
-                or not isinstance(data.get(section) or {}, dict):
-            return data
-        own = dict(data.get(section) or {})
-        for old, new in keys.items():
-            value = data["ppo"].get(old, PPOHyperparameters.model_fields[old].default)
-            if new not in own and value != PPOHyperparameters.model_fields[old].default:
-                own[new] = value
-                notice(f"{source}: {algo} read ppo.{old} before 2026-12-24; it is "
-                       f"{section}.{new} now ({value!r})")
-        return {**data, section: own} if own != (data.get(section) or {}) else data
-
-    return migrate
-
-
 #: The keys every algorithm shares that were top-level before 2026-12-24 and live in
 #: ``run:`` now (issue 37: a run config is ``run:`` plus the chosen runner's section).
 SHARED_RUN_KEYS = ("n_envs", "init")
@@ -204,5 +171,5 @@ def shared_to_run(data: Any, source: str = "config") -> Any:
     must agree."""
     if not isinstance(data, dict) or not any(k in data for k in SHARED_RUN_KEYS):
         return data
-    return _into_run({k: v for k, v in data.items() if k not in SHARED_RUN_KEYS},
+    return into_run({k: v for k, v in data.items() if k not in SHARED_RUN_KEYS},
                      {k: data[k] for k in SHARED_RUN_KEYS if k in data}, "", source)

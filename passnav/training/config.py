@@ -30,72 +30,29 @@ from pydantic import (
 from passnav.core.errors import CheckpointError, ConfigError, PassnavError
 from passnav.core.files import read_yaml
 from passnav.core.models import merge_nested
-from passnav.curriculum.config import CurriculumSettings, whole_space
+from passnav.curriculum.config import CurriculumSettings
 from passnav.envs.config import EnvConfig
-from passnav.rl.baselines import SHARED_CNN_SETTINGS
 from passnav.rl.migrations import (  # noqa: F401  (canonical_key: re-exported)
     canonical_key,
     recorded_env,
     renamed_preset,
     shared_to_run,
 )
-from passnav.rl.ppo_config import PRESETS, RUN_FIELDS
 from passnav.sim.bodies import BODIES
 from passnav.sim.bodies.base import DEFAULT_BODY
 from passnav.storage.run_folder import RunFolder
 from passnav.training.registry import RUNNERS, TRAIN_PRESETS, migrate_config, runner_sections
 
-#: What ``--init`` changes in PPO by default (the ``finetune`` preset, after
-#: experiments/dagger/finetune.yaml): a small action std around the student's mean, two
-#: updates of critic warm-up (a DAgger student's critic never learned), and an anchor to the
-#: student's mean that decays to 0 over 8 updates; 20k env steps.
-FINETUNE_PPO: dict[str, Any] = {
-    "log_std_init": -1.5, "critic_warmup_updates": 2, "anchor_coef": 1.0,
-    "anchor_decay_updates": 8}
-
-
-def ppo_preset(name: str, ppo: Mapping[str, Any] | None = None, **run: Any) -> dict[str, Any]:
-    """A run preset's ``ppo:`` and ``run:`` sections from :data:`passnav.rl.ppo_config.PRESETS`."""
-    merged = {**PRESETS[name], **(ppo or {})}
-    hyper = {k: v for k, v in merged.items() if k not in RUN_FIELDS}
-    return {"ppo": hyper, "run": {**{k: merged[k] for k in RUN_FIELDS if k in merged}, **run}}
-
-
 #: The sphere's env, pinned in the presets whose figures were made on it (the default body is
-#: the quadrotor since 2026-12-25: :data:`passnav.sim.bodies.base.DEFAULT_BODY`).
+#: the quadrotor since 2026-12-25: :data:`passnav.sim.bodies.base.DEFAULT_BODY`): every preset
+#: but ``dagger_quad``; ``--drone quadrotor`` trains any of them on the quadrotor.
 SPHERE = {"drone": {"model": "sphere"}}
-#: Whole-run presets, the base layer of :func:`resolve_config`: every registered runner's
-#: (:attr:`passnav.training.registry.Runner.presets`, e.g. the DAgger recipes ``dagger_pilot``
-#: and ``dagger_quad`` of :mod:`passnav.algorithms.dagger.presets`) beside those defined here
-#: (:data:`OWN_PRESETS`), one dict: :data:`passnav.training.registry.TRAIN_PRESETS`.
-#: Every preset but ``dagger_quad`` pins the sphere (:data:`SPHERE`): their figures were made
-#: on it; ``--drone quadrotor`` trains any of them on the quadrotor. Here:
-#:
-#: * ``paper`` and ``fast``: the PPO presets of :data:`passnav.rl.ppo_config.PRESETS`
-#:   (``paper`` is Table 1 exactly);
-#: * ``ppo_plr`` (was ``pilot_ppo``): the earlier recipe, PPO from pixels and reward alone: PLR over generated
-#:   5-wall corridors, the ``fast`` PPO settings, initial action std e^-1, reward x 1 and 200k
-#:   steps on 2 envs (docs/results.md, "A pilot for any corridor";
-#:   experiments/plr_reward1/config.yaml). ``passnav train --curriculum plr|ladder`` uses it.
-#: * ``offpolicy_shared_cnn``: the paper preset with the off-policy settings of the first
-#:   Table 2 rows (one CNN trained by the actor's loss, a gradient step of 64 per 16 env steps,
-#:   SAC's temperature from 1.0, TD3/DDPG noise 0.1), which did not learn; kept so that those
-#:   rows reproduce (``--algo sac --preset offpolicy_shared_cnn``).
-#: * ``finetune``: PPO from a student (``--init``).
-OWN_PRESETS: dict[str, dict[str, Any]] = {
-    "paper": {**ppo_preset("paper"), "env": SPHERE},
-    "fast": {**ppo_preset("fast"), "env": SPHERE},
-    "ppo_plr": {**ppo_preset("fast", {"log_std_init": -1.0}, total_timesteps=200_000, n_envs=2),
-                "env": {"reward": {"scale": 1.0}, **SPHERE}, "curriculum": {"kind": "plr"}},
-    "offpolicy_shared_cnn": {**ppo_preset("paper"), "offpolicy": dict(SHARED_CNN_SETTINGS),
-                             "env": SPHERE},
-    "finetune": {**ppo_preset("fast", FINETUNE_PPO, total_timesteps=20_000, torch_threads=1,
-                               n_envs=1),
-                 "eval_every_updates": 0,
-                 "env": {"obs_dtype": "uint8", "reward": {"scale": 1.0}, **SPHERE},
-                 "curriculum": {"kind": "random", "random": whole_space().model_dump(mode="json")}},
-}
-TRAIN_PRESETS.update(OWN_PRESETS)
+# Whole-run presets, the base layer of :func:`resolve_config`, are the registered runners'
+# (:attr:`passnav.training.registry.Runner.presets`), one dict:
+# :data:`passnav.training.registry.TRAIN_PRESETS`: PPO's ``paper``, ``fast``, ``ppo_plr`` and
+# ``finetune`` (:mod:`passnav.algorithms.ppo.presets`), the off-policy
+# ``offpolicy_shared_cnn`` (:mod:`passnav.algorithms.sb3.presets`) and the DAgger recipes
+# ``dagger_pilot`` and ``dagger_quad`` (:mod:`passnav.algorithms.dagger.presets`).
 #: The preset of ``passnav train --curriculum`` alone or ``--curriculum random`` (when no
 #: --preset is given): the default body's DAgger recipe; PPO_CURRICULUM_PRESET is that of
 #: ``--curriculum plr|ladder``, whose schedulers drive PPO.

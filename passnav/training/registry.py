@@ -1,7 +1,6 @@
 """The runner registry: one contract between :func:`passnav.training.train.train` and every
-training algorithm. PPO and the SB3 family register in :mod:`passnav.training.runners`, which
-importing :mod:`passnav.training` runs; DAgger registers from its own subpackage,
-:mod:`passnav.algorithms.dagger`, which ``import passnav`` imports. This module imports
+training algorithm. Each registers from its own subpackage of :mod:`passnav.algorithms` (PPO,
+the SB3 family, DAgger), which ``import passnav`` imports. This module imports
 nothing else of passnav.training, so the config can check ``algo`` against it.
 
 A :class:`Runner` declares what its algorithm owns: its settings model (the run config's
@@ -117,7 +116,7 @@ class Runner:
 
 RUNNERS: dict[str, Runner] = {}
 #: Every whole-run preset (name -> raw run config): the registered runners' own
-#: (:attr:`Runner.presets`) and those of :mod:`passnav.training.config`.
+#: (:attr:`Runner.presets`), in the order they register.
 TRAIN_PRESETS: dict[str, dict[str, Any]] = {}
 
 

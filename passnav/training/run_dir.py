@@ -14,11 +14,35 @@ from typing import Any
 
 from passnav.core.errors import PassnavError
 from passnav.curriculum.vec_feed import CURRICULUM_KEYS
-from passnav.rl.ppo import LOG_KEYS
 from passnav.storage.run_folder import RunFolder
 from passnav.training.config import TrainConfig
 from passnav.training.periodic_eval import EVAL_KEYS
 
+#: The training columns of metrics.csv: the keys of the row PPO's learner hands its callback
+#: after each update (:meth:`passnav.algorithms.ppo.learner.PPO.learn`); the off-policy
+#: runners write the same.
+LOG_KEYS = (
+    "update",
+    "global_step",
+    "episodes",
+    "ep_reward_mean",
+    "ep_length_mean",
+    "success_rate",
+    "collision_rate",
+    "policy_loss",
+    "value_loss",
+    "entropy",
+    "approx_kl",
+    "clip_fraction",
+    "explained_variance",
+    "clip_range",
+    "learning_rate",
+    "steps_per_s",
+    "rollout_s",
+    "optimize_s",
+    "anchor_weight",
+    "anchor_loss",
+)
 METRICS_COLUMNS = (*LOG_KEYS, *EVAL_KEYS, *CURRICULUM_KEYS)
 
 

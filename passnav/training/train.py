@@ -43,7 +43,7 @@ def train(
             is checkpointed and restored on resume like a built-in one's.
 
     Raises:
-        RunExistsError, CheckpointError, ConfigError, passnav.rl.ppo.TrainingDiverged
+        RunExistsError, CheckpointError, ConfigError, passnav.algorithms.ppo.learner.TrainingDiverged
         (the last good checkpoint stays as it was).
     """
     out_dir = Path(out_dir)

@@ -24,7 +24,7 @@ from __future__ import annotations
 from passnav.algorithms.dagger.migrations import moved_generator
 from passnav.algorithms.dagger.presets import PRESETS
 from passnav.algorithms.dagger.settings import DaggerConfig, check_dagger_run
-from passnav.rl.migrations import from_ppo
+from passnav.algorithms.ppo.migrations import from_ppo
 from passnav.training.registry import Runner, RunRequest, register_runner
 
 

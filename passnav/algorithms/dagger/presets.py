@@ -1,6 +1,6 @@
 """The DAgger recipes, registered as whole-run presets (:data:`PRESETS`, with the runner).
 Both pin the ``ppo:`` and ``run:`` sections of the paper preset (the recipe was first written
-on it; :func:`passnav.training.config.ppo_preset`), so their configs are what they were.
+on it; :func:`passnav.algorithms.ppo.presets.ppo_preset`), so their configs are what they were.
 
 * ``dagger_quad``: the shipped default pilot's recipe, what ``passnav train --curriculum``
   runs (since 2026-12-25): DAgger from the privileged scripted teacher (soft gain, closing
@@ -21,8 +21,9 @@ from __future__ import annotations
 
 from typing import Any
 
+from passnav.algorithms.ppo.presets import ppo_preset
 from passnav.curriculum.config import whole_space
-from passnav.training.config import SPHERE, ppo_preset
+from passnav.training.config import SPHERE
 
 #: The recipe's ``dagger:`` section (on the sphere; ``dagger_quad`` changes its wind).
 PILOT_DAGGER: dict[str, Any] = {

@@ -29,36 +29,11 @@ import torch
 from gymnasium.vector import AsyncVectorEnv, AutoresetMode, SyncVectorEnv, VectorEnv
 from torch import nn
 
+from passnav.algorithms.ppo.settings import PPOConfig
 from passnav.rl.augment import photometric
 from passnav.rl.episodes import Episode, episode_stats, final_flag
 from passnav.rl.networks import ActorCritic, actor_critic_for
-from passnav.rl.ppo_config import PAPER_PRESET, PRESETS, PPOConfig, PPOHyperparameters  # noqa: F401
 from passnav.rl.precision import autocast, check_precision
-from passnav.rl.seeding import seed_everything  # noqa: F401  (its old home; re-exported)
-
-# Keys of the dict passed to callbacks after each update (and written to metrics.csv).
-LOG_KEYS = (
-    "update",
-    "global_step",
-    "episodes",
-    "ep_reward_mean",
-    "ep_length_mean",
-    "success_rate",
-    "collision_rate",
-    "policy_loss",
-    "value_loss",
-    "entropy",
-    "approx_kl",
-    "clip_fraction",
-    "explained_variance",
-    "clip_range",
-    "learning_rate",
-    "steps_per_s",
-    "rollout_s",
-    "optimize_s",
-    "anchor_weight",
-    "anchor_loss",
-)
 
 
 class TrainingDiverged(RuntimeError):
@@ -193,7 +168,7 @@ class PPO:
         if vec_env.metadata.get("autoreset_mode") != AutoresetMode.SAME_STEP:
             raise ValueError(
                 "PPO needs a vector env with autoreset_mode=AutoresetMode.SAME_STEP "
-                "(use passnav.rl.ppo.make_vector_env)"
+                "(use passnav.algorithms.ppo.learner.make_vector_env)"
             )
         self.n_envs = vec_env.num_envs
         if config.n_steps % self.n_envs:
@@ -203,7 +178,7 @@ class PPO:
             )
         if config.torch_threads is not None:
             torch.set_num_threads(config.torch_threads)
-        self.env, self.config, self.device = vec_env, config, torch.device(device)
+        self.vec_env, self.config, self.device = vec_env, config, torch.device(device)
         check_precision(config.precision, self.device)
         self.steps_per_env = config.n_steps // self.n_envs
         self.obs_shape = tuple(vec_env.single_observation_space.shape)
@@ -261,7 +236,7 @@ class PPO:
 
     def _reset_envs(self) -> None:
         """Seed env i with seed + update * N + i: fresh starts and resumes never share seeds."""
-        obs, _ = self.env.reset(seed=self.config.seed + self.update * self.n_envs)
+        obs, _ = self.vec_env.reset(seed=self.config.seed + self.update * self.n_envs)
         self._next_obs = self._obs_tensor(obs)
         self._ep_return[:] = 0
         self._ep_length[:] = 0
@@ -307,7 +282,7 @@ class PPO:
                 action, log_prob = self.policy.draw(mean)
             ro.actions[t], ro.log_probs[t], ro.values[t] = action, log_prob, value
             env_action = np.clip(action.cpu().numpy(), self.action_low, self.action_high)
-            obs, reward, terminated, truncated, infos = self.env.step(env_action)
+            obs, reward, terminated, truncated, infos = self.vec_env.step(env_action)
             self._next_obs = self._obs_tensor(obs)
             rewards[t] = self._scale_reward(reward, terminated, truncated)
             terminated_all[t], truncated_all[t] = terminated, truncated

@@ -2,7 +2,7 @@
 
 ``train_ppo`` builds the vector env (wrapped in a
 :class:`~passnav.curriculum.vec_feed.CurriculumVecEnv` when a scheduler drives the levels),
-restores a checkpoint on resume and runs :meth:`passnav.rl.ppo.PPO.learn` with a callback
+restores a checkpoint on resume and runs :meth:`passnav.algorithms.ppo.learner.PPO.learn` with a callback
 that hands every update to the shared :class:`~passnav.training.loop.TrainingLoop`
 (evaluation, metrics, best / last / final, curves).
 
@@ -18,23 +18,15 @@ from functools import partial
 from pathlib import Path
 from typing import Any
 
-import torch
-
+from passnav.algorithms.ppo.checkpoint import init_from_policy, make_checkpoint, restore
+from passnav.algorithms.ppo.learner import PPO, Callback, make_vector_env
+from passnav.algorithms.ppo.settings import PPOConfig
 from passnav.curriculum.level_cache import LevelCache
 from passnav.curriculum.schedulers import describe, make_scheduler
 from passnav.curriculum.vec_feed import CurriculumVecEnv
-from passnav.rl.checkpoint import (
-    CheckpointError,
-    load_checkpoint,
-    load_policy,
-    make_checkpoint,
-    restore,
-    write_checkpoint,
-)
+from passnav.rl.checkpoint import load_checkpoint, write_checkpoint
 from passnav.rl.formats import PASSNAV_CHECKPOINT
 from passnav.rl.networks import policy_actor
-from passnav.rl.ppo import PPO, Callback, make_vector_env
-from passnav.rl.ppo_config import PPOConfig
 from passnav.storage.run_folder import LAST
 from passnav.training.env_factory import default_env_factory
 from passnav.training.loop import TrainingLoop
@@ -60,41 +52,6 @@ class PPORunCallback(Callback):
                   success=logs["success_rate"], reward=logs["ep_reward_mean"],
                   cur=describe(self.feed.scheduler) if self.feed is not None else "")
         return True
-
-
-def init_from_policy(ppo: PPO, path: str, fresh: bool = True):
-    """Fine-tuning: start ``ppo.policy`` from the weights of the policy file ``path``.
-
-    With ``fresh`` (a new run), every weight of the network (CNN, actor, critic) is copied
-    and ``log_std`` is set to ``ppo.config.log_std_init``; a run with ``separate_critic``
-    starts its critic's CNN from the student's CNN. Nothing else changes (the optimiser,
-    counters and env are the run's). On resume the checkpoint's weights stay.
-    Returns the loaded policy, frozen, as the anchor of ``ppo.config.anchor_coef``.
-
-    Raises:
-        CheckpointError: unreadable file, or a network of another shape.
-    """
-    student = load_policy(path, ppo.device)
-    if tuple(student.obs_shape) != tuple(ppo.policy.obs_shape):
-        raise CheckpointError(f"{path}: --init policy takes observations "
-                              f"{tuple(student.obs_shape)}, the env gives "
-                              f"{tuple(ppo.policy.obs_shape)}")
-    if fresh:
-        state = student.state_dict()
-        if ppo.policy.critic_features is not None and student.critic_features is None:
-            # a separate critic starts from the student's CNN (a DAgger student has one)
-            state.update({f"critic_features.{k}": v for k, v in
-                          student.features.state_dict().items()})
-        try:
-            ppo.policy.load_state_dict(state)
-        except RuntimeError as exc:
-            raise CheckpointError(f"{path}: --init weights do not fit the run's network: "
-                                  f"{str(exc).splitlines()[0]}") from None
-        with torch.no_grad():
-            ppo.policy.log_std.fill_(ppo.config.log_std_init)
-    for p in student.parameters():
-        p.requires_grad_(False)
-    return student.eval()
 
 
 def train_ppo(request: RunRequest) -> TrainResult:

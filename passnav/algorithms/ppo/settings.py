@@ -1,15 +1,17 @@
-"""PPO's configuration: the hyperparameters of the ``ppo:`` section, :class:`PPOConfig` (what
-:class:`passnav.rl.ppo.PPO` reads), the PPO presets, the PPO runner's checks of a run config
-(:func:`check_ppo_run`); what ``ppo:`` held before is converted by
-:mod:`passnav.rl.migrations`. No torch here: a config is read, validated and
-reported in an error before any network exists (``passnav train`` answers a bad option at
-once, not after importing torch)."""
+"""PPO's settings: the hyperparameters of the ``ppo:`` section, :class:`PPOConfig` (what
+:class:`passnav.algorithms.ppo.learner.PPO` reads), the PPO runner's checks of a run config
+(:func:`check_ppo_run`); its presets are :mod:`passnav.algorithms.ppo.presets`, and what
+``ppo:`` held before is converted by :mod:`passnav.algorithms.ppo.migrations`. No torch here:
+a config is read, validated and reported in an error before any network exists (``passnav
+train`` answers a bad option at once, not after importing torch)."""
 
 from __future__ import annotations
 
 from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from passnav.rl.migrations import RUN_KEYS
 
 
 class PPOHyperparameters(BaseModel):
@@ -112,19 +114,10 @@ class PPOConfig(PPOHyperparameters):
 
     @classmethod
     def from_run(cls, cfg: Any) -> PPOConfig:
-        """What :class:`passnav.rl.ppo.PPO` reads of a run config: its ``ppo:`` section with
+        """What :class:`passnav.algorithms.ppo.learner.PPO` reads of a run config: its ``ppo:`` section with
         ``run:``'s seed, budget and threads."""
         run = cfg.run.model_dump(include=set(RUN_FIELDS) - {"device"})
         return cls(**cfg.ppo.model_dump(), **run)
-
-
-PAPER_PRESET: dict = PPOConfig().model_dump()
-PRESETS: dict[str, dict] = {
-    # Table 1 of the paper, exactly.
-    "paper": PAPER_PRESET,
-    # NOT the paper: a larger step and 3x fewer epochs, so an update costs a third.
-    "fast": {**PAPER_PRESET, "learning_rate": 3e-4, "n_epochs": 10},
-}
 
 
 def update_work(config: dict) -> float | None:
@@ -141,9 +134,7 @@ def check_ppo_run(cfg: Any) -> None:
             f"ppo.n_steps ({cfg.ppo.n_steps}) must be divisible by run.n_envs ({cfg.run.n_envs})")
 
 
-#: The keys of the ``run:`` section (``passnav.training.config.RunSettings``), which lived in
-#: ``ppo:`` before 2026-12-17 (:func:`passnav.rl.migrations.moved_to_run`).
-RUN_KEYS = ("seed", "total_timesteps", "torch_threads", "device")
-#: What a PPO preset (a :class:`PPOConfig` dump) holds of ``run:``: the keys above and
-#: ``precision`` (added 2026-12-25, never in ``ppo:``).
+#: What a PPO preset (a :class:`PPOConfig` dump) holds of ``run:``: the keys that lived in
+#: ``ppo:`` before 2026-12-17 (:data:`passnav.rl.migrations.RUN_KEYS`) and ``precision``
+#: (added 2026-12-25, never in ``ppo:``).
 RUN_FIELDS = (*RUN_KEYS, "precision")
