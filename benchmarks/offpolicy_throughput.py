@@ -1,6 +1,6 @@
 """Off-policy trainer throughput at a stated update-to-data ratio, in one run.
 
-For each recipe (SAC, TD3, DDPG with ``passnav.rl.baselines.OffPolicyConfig`` settings, and
+For each recipe (SAC, TD3, DDPG with ``passnav.algorithms.sb3.settings.OffPolicyConfig`` settings, and
 SB3's stock SAC ``CnnPolicy`` with separate CNNs at the same ratio and batch for reference),
 on PassageNavEnv (3-frame gray stack, uint8 obs, one env, one torch thread, as a Table 2 run):
 
@@ -28,7 +28,8 @@ import time
 
 import torch
 
-from passnav.rl.baselines import OffPolicyConfig, build_model, policy_kwargs
+from passnav.algorithms.sb3.learner import build_model, policy_kwargs
+from passnav.algorithms.sb3.settings import OffPolicyConfig
 from passnav.training.config import TrainConfig
 from passnav.training.env_factory import default_env_factory
 

@@ -161,7 +161,7 @@ MUTATIONS += [
 #: Seeds that stop reaching what they seed (tests/test_seeds_reach.py).
 SEEDS = "tests/test_seeds_reach.py::"
 MUTATIONS += [
-    Mutation("seeds: sb3 unseeded", "passnav/rl/baselines.py",
+    Mutation("seeds: sb3 unseeded", "passnav/algorithms/sb3/learner.py",
              "        seed=seed, device=device,", "        seed=0, device=device,",
              (SEEDS + "test_the_offpolicy_seed_reaches_sb3",)),
     Mutation("seeds: corridors unseeded", "passnav/algorithms/dagger/corridors.py",
@@ -303,7 +303,7 @@ SEED_MAP = [
      "                ang = rng.uniform(0, 2 * np.pi)\n"
      "                mag = rng.uniform(0.3, 1.0) * peak\n",
      MAP + "test_the_reset_seed_draws_the_gusts"),
-    ("replay augmentation unseeded", "passnav/rl/baselines.py",
+    ("replay augmentation unseeded", "passnav/algorithms/sb3/learner.py",
      "augment_seed=seed + AUGMENT_SEED_OFFSET)", "augment_seed=AUGMENT_SEED_OFFSET)",
      MAP + "test_the_run_seed_seeds_the_replay_augmentation"),
     ("td3 exploration noise fixed", "passnav/rl/sb3_offpolicy.py",

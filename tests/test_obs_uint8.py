@@ -126,7 +126,7 @@ def test_float_trained_policy_acts_the_same_on_uint8_obs():
 
 
 def test_paper_features_maps_sb3_preprocessed_uint8_like_actor_critic():
-    from passnav.rl.baselines import policy_kwargs
+    from passnav.algorithms.sb3.learner import policy_kwargs
     from passnav.rl.sb3_features import PaperFeatures
 
     assert policy_kwargs()["features_extractor_kwargs"] == {"normalize_images": False}
@@ -166,7 +166,8 @@ def test_ppo_rollout_buffer_keeps_uint8_and_is_4x_smaller():
 def test_sac_one_update_on_uint8_obs(tmp_path):
     from stable_baselines3.common.vec_env import DummyVecEnv
 
-    from passnav.rl.baselines import OffPolicyConfig, build_model
+    from passnav.algorithms.sb3.learner import build_model
+    from passnav.algorithms.sb3.settings import OffPolicyConfig
 
     env = DummyVecEnv([partial(PassageNavEnv, LEVEL, obs_dtype="uint8", max_steps=10)])
     cfg = OffPolicyConfig(buffer_size=100, learning_starts=16, batch_size=8, train_freq=16)

@@ -11,8 +11,9 @@ import pytest
 import torch
 from helpers import LEVELS, passnav
 
+from passnav.algorithms.sb3.learner import build_model
+from passnav.algorithms.sb3.settings import SHARED_CNN_SETTINGS, OffPolicyConfig
 from passnav.rl.augment import random_shift
-from passnav.rl.baselines import SHARED_CNN_SETTINGS, OffPolicyConfig, build_model
 from passnav.training.config import resolve_config
 
 pytest.importorskip("stable_baselines3")
@@ -78,7 +79,7 @@ def test_with_the_critic_encoder_only_the_critic_trains_the_cnn(algo):
 def test_the_preact_penalty_adds_its_gradient_to_the_actor_loss_only():
     """lambda * mean(sum(u^2)) of the pre-tanh output: the actor's gradient with the penalty
     equals the plain loss's plus the penalty's own, computed by hand."""
-    from passnav.rl.baselines import set_preact_penalty
+    from passnav.algorithms.sb3.learner import set_preact_penalty
 
     obs = torch.as_tensor(np.stack([ImageEnv.observation_space.sample() for _ in range(8)]))
     grads = {}

@@ -63,14 +63,32 @@ def sb3_run_config(checkpoint: str | Path) -> RecordedConfig:
     return folder.recorded_config()
 
 
+def stable_baselines3():
+    """The ``stable_baselines3`` module, or a one-line error that says how to install it."""
+    try:
+        import stable_baselines3 as sb3
+    except ImportError:
+        raise PassnavError(
+            "the SAC/TD3/DDPG baselines need Stable-Baselines3: pip install 'passnav[baselines]'"
+        ) from None
+    return sb3
+
+
+def load_sb3_model(algo: str, path, env=None, device: str = "cpu"):
+    """Load an SB3 SAC / TD3 / DDPG model zip (SB3's loader unpickles parts of it: load only
+    trusted files; the classes it names are :mod:`passnav.rl.sb3_features`' and
+    :mod:`passnav.rl.sb3_offpolicy`'s)."""
+    sb3 = stable_baselines3()
+    classes = {"sac": sb3.SAC, "td3": sb3.TD3, "ddpg": sb3.DDPG}
+    return classes[algo].load(path, env=env, device=device)
+
+
 def _sb3_actor(path: str, precision: str):
     """Deterministic ``act`` of an SB3 SAC/TD3/DDPG checkpoint (stochastic: SB3's sampling)."""
-    from passnav.rl.baselines import load_model
-
     if precision != "float32":
         raise PassnavError(f"{path}: an SB3 checkpoint is evaluated in float32 only "
                            "(--precision float64 is for passnav policies)")
-    model = load_model(sb3_run_config(path).algo or "sac", path)
+    model = load_sb3_model(sb3_run_config(path).algo or "sac", path)
 
     def act(obs, gen):
         return model.predict(obs, deterministic=gen is None)[0]

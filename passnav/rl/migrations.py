@@ -53,7 +53,7 @@ Not here: the flights themselves (the sphere's of before 2026-12-15,
 ``passnav.sim.bodies.quadrotor.LEGACY_CONTROLLER``: data of the simulator, each body's
 ``recorded`` classmethod, which :func:`passnav.sim.drone.recorded_flight` applies and a
 checkpoint's config goes through too) and ``offpolicy.share_features_extractor`` (2026-12-17, a validator of
-:class:`passnav.rl.baselines.OffPolicySettings`, which knows the settings it implies).
+:class:`passnav.algorithms.sb3.settings.OffPolicyConfig`, which knows the settings it implies).
 
 Layer: ``rl`` (imports ``core``, ``sim`` and, inside functions, the ``rl`` modules whose
 files it reads), so the run folder, the DAgger aggregate and the training config all use it.

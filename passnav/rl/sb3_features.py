@@ -22,7 +22,7 @@ class PaperFeatures(BaseFeaturesExtractor):
     * uint8 space (``obs_dtype="uint8"``): SB3's ``preprocess_obs`` hands over floats, in
       [0, 1] (``x / 255``) when the policy's ``normalize_images`` is True (SB3's default), in
       [0, 255] when it is False. Set ``normalize_images`` here to the policy's value (as
-      :func:`passnav.rl.baselines.policy_kwargs` does): [0, 1] input becomes ``2 x - 1``,
+      :func:`passnav.algorithms.sb3.learner.policy_kwargs` does): [0, 1] input becomes ``2 x - 1``,
       [0, 255] input ``x / 127.5 - 1``, bit for bit ActorCritic's mapping of the uint8 obs.
       A uint8 tensor given directly is mapped by the CNN (:func:`~passnav.rl.networks.
       image_to_float`). With ``normalize_images`` True, input above 1 raises ``ValueError``

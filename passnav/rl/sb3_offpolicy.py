@@ -49,7 +49,7 @@ class DetachedTD3Actor(_DetachedFeatures, TD3Actor):
     """TD3/DDPG's actor on detached CNN features.
 
     ``preact_penalty`` (``OffPolicyConfig.actor_preact_penalty``, set by
-    :func:`passnav.rl.baselines.set_preact_penalty`) adds ``lambda * mean_batch(sum(u^2))``
+    :func:`passnav.algorithms.sb3.learner.set_preact_penalty`) adds ``lambda * mean_batch(sum(u^2))``
     of the pre-tanh output ``u`` to whatever loss is backpropagated through the actor (in TD3
     and DDPG only the actor's loss is): the gradient that a saturated tanh no longer passes
     on pulls it back into range (the pre-tanh regulariser of the original SAC code).

@@ -1,8 +1,8 @@
 """The training loop every runner shares: metrics rows, periodic evaluation, the best / last /
 final checkpoints, the curves, the progress bar and the run state that resume reads.
 
-An algorithm's runner (:mod:`passnav.algorithms.ppo.runner`, :mod:`.offpolicy_runner`,
-:mod:`passnav.algorithms.dagger.runner`,
+An algorithm's runner (:mod:`passnav.algorithms.ppo.runner`,
+:mod:`passnav.algorithms.sb3.runner`, :mod:`passnav.algorithms.dagger.runner`,
 or one of yours registered in :data:`passnav.training.registry.RUNNERS`) drives its own
 updates and hands each one to a :class:`TrainingLoop`::
 

@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from passnav.rl.episodes import Episode, episode_stats
-from passnav.rl.formats import SB3_CHECKPOINT
+from passnav.rl.formats import SB3_CHECKPOINT, load_sb3_model
 from passnav.storage.run_folder import LAST
 from passnav.training.env_factory import default_env_factory
 from passnav.training.loop import TrainingLoop
@@ -198,7 +198,7 @@ def policy_entropy(model, seed: int) -> float:
 def train_offpolicy(request: RunRequest) -> TrainResult:
     """Train ``cfg.algo`` (sac | td3 | ddpg) into ``request.out_dir``; ``request.state``:
     resume from ``last.zip`` and its replay buffer."""
-    from passnav.rl.baselines import build_model, load_model, set_preact_penalty
+    from passnav.algorithms.sb3.learner import build_model, set_preact_penalty
 
     cfg, folder = request.cfg, request.folder
     last = folder.checkpoint(LAST, SB3_CHECKPOINT.suffix)
@@ -207,7 +207,7 @@ def train_offpolicy(request: RunRequest) -> TrainResult:
     try:
         state = None
         if request.state is not None:
-            model = load_model(cfg.algo, last, env=env, device=cfg.run.device)
+            model = load_sb3_model(cfg.algo, last, env=env, device=cfg.run.device)
             model.load_replay_buffer(folder.replay_buffer)
             state = request.state.at(request.state.update, model.num_timesteps, last)
         else:

@@ -1,11 +1,12 @@
-"""Off-policy baselines of the paper's Table 2 (SAC, TD3, DDPG) through Stable-Baselines3.
+"""The settings of the off-policy baselines of the paper's Table 2 (SAC, TD3, DDPG) through
+Stable-Baselines3: the ``offpolicy:`` section (:class:`OffPolicyConfig`) and what it implies.
+No SB3 and no torch here (the models are built by :mod:`passnav.algorithms.sb3.learner`).
+``passnav train --algo sac|td3|ddpg`` trains them through :func:`passnav.training.train.train`,
+with the same env, levels, budget (``run.total_timesteps``), seed (``run.seed``) and run
+directory layout as PPO.
 
-Optional: ``pip install passnav[baselines]``; this module imports SB3 only when a baseline
-is built, and says how to install it otherwise. ``passnav train --algo sac|td3|ddpg``
-drives it through :func:`passnav.training.train.train`, with the same env, levels, budget
-(``run.total_timesteps``), seed (``run.seed``) and run directory layout as PPO.
-
-All three use :class:`PaperFeatures`, the paper's CNN (:func:`passnav.rl.networks.cnn_trunk`),
+All three use :class:`~passnav.rl.sb3_features.PaperFeatures`, the paper's CNN
+(:func:`passnav.rl.networks.cnn_trunk`),
 as the feature extractor, and by default the paper's 64-64 tanh heads for the actor and the
 critics (``OffPolicyConfig.heads``: SB3's or DrQ's instead, :data:`HEADS`).
 The image-specific settings (:class:`OffPolicyConfig`) are documented where they are
@@ -17,10 +18,9 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-import numpy as np
 from pydantic import Field, model_validator
 
-from passnav.core.errors import PassnavError, notice
+from passnav.core.errors import notice
 from passnav.core.models import StrictModel
 
 OffPolicyAlgo = Literal["sac", "td3", "ddpg"]
@@ -123,8 +123,9 @@ class OffPolicyConfig(StrictModel):
         "(DrQ: 4 px of 84). Small: the passage's place in the image is the steering signal.")
     heads: Heads = Field(
         "paper",
-        description="The actor's and critics' MLPs after the CNN (passnav.rl.baselines.HEADS). "
-        "'paper': 64-64 tanh on the 512 CNN features (Table 1's heads; every run before "
+        description="The actor's and critics' MLPs after the CNN "
+        "(passnav.algorithms.sb3.settings.HEADS). 'paper': 64-64 tanh on the 512 CNN features "
+        "(Table 1's heads; every run before "
         "2026-12-20, and a config without the key); 'sb3': SB3's defaults, 256-256 ReLU for "
         "SAC, 400-300 ReLU for TD3/DDPG; 'drq': a 50-d Linear + LayerNorm + tanh trunk after the "
         "CNN (trained with it by the encoder's loss), then 1024-1024 ReLU (DrQ, DrQ-v2).")
@@ -173,131 +174,3 @@ def update_work(config: dict) -> float:
     ``batch_size`` per ``train_freq`` env steps (SB3's defaults where a key is missing)."""
     off = {"batch_size": 256, "gradient_steps": 1, "train_freq": 1, **config["offpolicy"]}
     return off["batch_size"] * off["gradient_steps"] / off["train_freq"]
-
-
-def _sb3():
-    try:
-        import stable_baselines3 as sb3
-    except ImportError:
-        raise PassnavError(
-            "the SAC/TD3/DDPG baselines need Stable-Baselines3: pip install 'passnav[baselines]'"
-        ) from None
-    return sb3
-
-
-def paper_features_class():
-    """The SB3 ``BaseFeaturesExtractor`` wrapping the paper's CNN (features 512)."""
-    _sb3()
-    from passnav.rl.sb3_features import PaperFeatures
-
-    return PaperFeatures
-
-
-def policy_kwargs(encoder: Encoder = "critic", heads: Heads = "paper",
-                  algo: OffPolicyAlgo = "sac") -> dict[str, Any]:
-    """SB3 policy kwargs: paper CNN, the ``heads`` of ``algo`` (:data:`HEADS`; by default
-    the paper's 64-64 tanh), no image rescaling by SB3, and which loss trains the CNN
-    (``encoder``; "critic" takes a policy class of its own, see :func:`policy_class`).
-
-    A float32 obs is already in [-1, 1]; a uint8 one (``obs_dtype="uint8"``) reaches the
-    extractor as floats in [0, 255], which :class:`PaperFeatures` maps to ``x / 127.5 - 1``.
-    """
-    import torch
-
-    widths, activation, trunk = HEADS[heads][algo]
-    extractor_kwargs: dict[str, Any] = {"normalize_images": False}
-    if trunk is not None:
-        extractor_kwargs["trunk_dim"] = trunk
-    return {
-        "features_extractor_class": paper_features_class(),
-        "features_extractor_kwargs": extractor_kwargs,
-        "net_arch": list(widths),
-        "activation_fn": {"tanh": torch.nn.Tanh, "relu": torch.nn.ReLU}[activation],
-        "normalize_images": False,
-        "share_features_extractor": encoder == "actor",
-    }
-
-
-def policy_class(algo: OffPolicyAlgo, encoder: Encoder):
-    """SB3's "CnnPolicy", or ours where the critic owns the CNN."""
-    if encoder != "critic":
-        return "CnnPolicy"
-    _sb3()
-    from passnav.rl.sb3_offpolicy import CriticEncoderSACPolicy, CriticEncoderTD3Policy
-
-    return CriticEncoderSACPolicy if algo == "sac" else CriticEncoderTD3Policy
-
-
-def replay_buffer(cfg: OffPolicyConfig, frame_width: int, seed: int) -> tuple[Any, dict]:
-    """(replay_buffer_class, replay_buffer_kwargs) for ``cfg.n_step`` and ``cfg.augment``."""
-    from stable_baselines3.common.buffers import NStepReplayBuffer
-
-    from passnav.rl.sb3_offpolicy import AugmentedNStepReplayBuffer, AugmentedReplayBuffer
-
-    kwargs: dict[str, Any] = {}
-    if cfg.n_step > 1:
-        kwargs.update(n_steps=cfg.n_step, gamma=cfg.gamma)
-    if cfg.augment == "none":
-        return (NStepReplayBuffer if cfg.n_step > 1 else None), kwargs
-    kwargs.update(augment=cfg.augment, frame_width=frame_width, shift_pad=cfg.shift_pad,
-                  augment_seed=seed + AUGMENT_SEED_OFFSET)
-    return (AugmentedNStepReplayBuffer if cfg.n_step > 1 else AugmentedReplayBuffer), kwargs
-
-
-#: The replay augmentation's generator is seeded ``seed + AUGMENT_SEED_OFFSET`` (its own stream).
-AUGMENT_SEED_OFFSET = 7_919
-
-
-def build_model(algo: OffPolicyAlgo, env, cfg: OffPolicyConfig, seed: int, frame_width: int = 50,
-                device: str = "cpu"):
-    """A fresh SB3 SAC/TD3/DDPG model on a VecEnv ``env`` (``frame_width``: px of one frame of
-    the stacked observation, for the shift augmentation) on torch ``device``."""
-    sb3 = _sb3()
-    from stable_baselines3.common.noise import NormalActionNoise
-
-    from passnav.rl.sb3_offpolicy import DecayingNormalNoise
-
-    classes = {"sac": sb3.SAC, "td3": sb3.TD3, "ddpg": sb3.DDPG}
-    if algo not in classes:
-        raise PassnavError(f"algo: unknown off-policy algorithm {algo!r} (sac, td3, ddpg)")
-    kwargs: dict[str, Any] = {}
-    n = env.action_space.shape[0]
-    if algo in ("td3", "ddpg") and cfg.action_noise > 0:
-        if cfg.action_noise_final is None:
-            kwargs["action_noise"] = NormalActionNoise(np.zeros(n), cfg.action_noise * np.ones(n))
-        else:
-            kwargs["action_noise"] = DecayingNormalNoise(n, cfg.noise_std)
-    if algo == "sac":
-        kwargs["ent_coef"] = cfg.ent_coef_value()
-    buffer_class, buffer_kwargs = replay_buffer(cfg, frame_width, seed)
-    return classes[algo](
-        policy_class(algo, cfg.encoder), env, learning_rate=cfg.learning_rate,
-        buffer_size=cfg.buffer_size, learning_starts=cfg.learning_starts,
-        batch_size=cfg.batch_size, tau=cfg.tau, gamma=cfg.gamma, train_freq=cfg.train_freq,
-        gradient_steps=cfg.gradient_steps, replay_buffer_class=buffer_class,
-        replay_buffer_kwargs=buffer_kwargs or None,
-        policy_kwargs=policy_kwargs(cfg.encoder, cfg.heads, algo),
-        seed=seed, device=device, verbose=0, **kwargs,
-    )
-
-
-def set_preact_penalty(model, cfg: OffPolicyConfig) -> None:
-    """Give a TD3/DDPG model's actors the config's pre-tanh penalty (after a build or a load:
-    the value is a setting, not saved in the zip). SAC, or another encoder: must be 0."""
-    from passnav.rl.sb3_offpolicy import DetachedTD3Actor
-
-    if cfg.actor_preact_penalty == 0:
-        return
-    actor = getattr(model.policy, "actor", None)
-    if not isinstance(actor, DetachedTD3Actor):
-        raise PassnavError("offpolicy.actor_preact_penalty: needs td3 or ddpg with encoder "
-                           "'critic'")
-    for a in (model.policy.actor, model.policy.actor_target):
-        a.preact_penalty = cfg.actor_preact_penalty
-
-
-def load_model(algo: OffPolicyAlgo, path, env=None, device: str = "cpu"):
-    """Load an SB3 model zip (SB3's loader unpickles parts of it: load only trusted files)."""
-    sb3 = _sb3()
-    classes = {"sac": sb3.SAC, "td3": sb3.TD3, "ddpg": sb3.DDPG}
-    return classes[algo].load(path, env=env, device=device)
