@@ -16,7 +16,7 @@ import torch
 from passnav.core.errors import CheckpointError
 from passnav.rl.checkpoint import load_policy, set_rng_state, training_checkpoint
 
-if TYPE_CHECKING:  # the learner imports torch and the env stack; a checkpoint needs neither
+if TYPE_CHECKING:  # the learner imports gymnasium's vector envs; a checkpoint does not
     from passnav.algorithms.ppo.learner import PPO
 
 

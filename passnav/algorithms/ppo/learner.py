@@ -155,6 +155,7 @@ class PPO:
             assumed square, so stack = W_total // H).
         device: torch device.
 
+    ``vec_env`` is the vector env it steps (a rollout steps all N envs at once).
     State that a checkpoint restores: ``policy``, ``optimizer``, ``global_step``, ``update``.
     """
 
