@@ -12,11 +12,12 @@ import torch
 from helpers import LEVELS, ROOT
 
 import passnav  # noqa: F401  (registers the env id)
+from passnav.algorithms.ppo.learner import PPO, make_vector_env
+from passnav.algorithms.ppo.settings import PPOConfig
 from passnav.envs.passage_nav import PassageNavEnv
 from passnav.envs.registration import ENV_ID
 from passnav.rl.checkpoint import load_policy
 from passnav.rl.networks import ActorCritic, count_parameters, policy_actor
-from passnav.rl.ppo import PPO, PPOConfig, make_vector_env
 
 LEVEL = str(LEVELS / "main" / "level_000")
 ACTIONS = [(0.3, -0.2), (-0.5, 0.4), (1.0, 1.0), (-1.0, 0.0)]
@@ -125,7 +126,7 @@ def test_float_trained_policy_acts_the_same_on_uint8_obs():
 
 
 def test_paper_features_maps_sb3_preprocessed_uint8_like_actor_critic():
-    from passnav.rl.baselines import policy_kwargs
+    from passnav.algorithms.sb3.learner import policy_kwargs
     from passnav.rl.sb3_features import PaperFeatures
 
     assert policy_kwargs()["features_extractor_kwargs"] == {"normalize_images": False}
@@ -165,7 +166,8 @@ def test_ppo_rollout_buffer_keeps_uint8_and_is_4x_smaller():
 def test_sac_one_update_on_uint8_obs(tmp_path):
     from stable_baselines3.common.vec_env import DummyVecEnv
 
-    from passnav.rl.baselines import OffPolicyConfig, build_model
+    from passnav.algorithms.sb3.learner import build_model
+    from passnav.algorithms.sb3.settings import OffPolicyConfig
 
     env = DummyVecEnv([partial(PassageNavEnv, LEVEL, obs_dtype="uint8", max_steps=10)])
     cfg = OffPolicyConfig(buffer_size=100, learning_starts=16, batch_size=8, train_freq=16)
