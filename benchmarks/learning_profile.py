@@ -42,7 +42,7 @@ import torch
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from passnav.algorithms.dagger import collect as dagger_runner  # noqa: E402
+from passnav.algorithms.dagger import collect as dagger_collect  # noqa: E402
 from passnav.algorithms.dagger.corridors import corridors  # noqa: E402
 from passnav.algorithms.dagger.learner import actor_loss, actor_parameters  # noqa: E402
 from passnav.envs.passage_nav import PassageNavEnv  # noqa: E402
@@ -106,7 +106,7 @@ def dagger_round(steps: int, train_levels: int, val_levels: int, beta: float) ->
             clock.wrap(PassageNavEnv, "step", "env.step"),
             clock.wrap(PassageNavEnv, "reset", "env.reset"),
             clock.wrap(ScriptedTeacher, "__call__", "teacher label")]
-    real_actor = dagger_runner.policy_actor
+    real_actor = dagger_collect.policy_actor
 
     def timed_actor(*a, **k):
         act = real_actor(*a, **k)
@@ -116,17 +116,17 @@ def dagger_round(steps: int, train_levels: int, val_levels: int, beta: float) ->
                 return act(obs, gen)
         return timed
 
-    dagger_runner.policy_actor = timed_actor
+    dagger_collect.policy_actor = timed_actor
     # beta_at(round) = beta_start * decay^round: pick the round with the share asked for
     k = 0 if beta >= 1 else round(math.log(beta) / math.log(cfg.dagger.beta_decay))
     try:
         with clock.span("collect_round"):
-            got = dagger_runner.collect_round(env, policy, teacher, train, cfg, k)
+            got = dagger_collect.collect_round(env, policy, teacher, train, cfg, k)
             stats, obs, labels = got.stats, got.obs, got.labels
         collect = {name: {"s": clock.s[name], "calls": clock.n[name]} for name in clock.s}
         clock2 = Clock()
         undo2 = [clock2.wrap(World, "render", "camera"), clock2.wrap(World, "fly", "body")]
-        venv = dagger_runner._ValEnv(level=[load_level(p) for p in val], config=env_cfg)
+        venv = dagger_collect._ValEnv(level=[load_level(p) for p in val], config=env_cfg)
         act = real_actor(policy)
         with clock2.span("validation pass"):
             for _ in range(len(val)):
@@ -139,7 +139,7 @@ def dagger_round(steps: int, train_levels: int, val_levels: int, beta: float) ->
         for u in undo2:
             u()
     finally:
-        dagger_runner.policy_actor = real_actor
+        dagger_collect.policy_actor = real_actor
         for u in undo:
             u()
         env.close()

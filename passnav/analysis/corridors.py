@@ -10,20 +10,18 @@ groups them by corridor: episodes, success rate, ``failed_at_wall`` (``{"k": cou
 the first its passage's largest |shift| (lateral or vertical, m) from the previous passage and
 its passage-to-passage bearing (deg, :meth:`passnav.levels.model.Level.bearings`).
 
-:func:`write` writes F.json (the rows and the command), F.csv (a row per corridor) and F.png
-(success per corridor, worst first, and the failures per wall).
+:func:`plot` draws F.png beside the command's F.json (the rows and the command) and F.csv (a
+row per corridor): success per corridor, worst first, and the failures per wall.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from passnav.core.figures import figure_png
-from passnav.core.files import atomic_write_bytes, table_csv
 from passnav.evaluation.evaluate import EvalRequest, env_overrides, evaluate
 from passnav.evaluation.policies import PolicySpec
 from passnav.levels.model import discover_levels, load_level
@@ -80,14 +78,3 @@ def plot(rows: list[dict[str, Any]], title: str) -> bytes:
     fig.suptitle(title, fontsize=9)
     fig.tight_layout()
     return figure_png(fig, dpi=110)
-
-
-def write(out: Path, meta: dict[str, Any], rows: list[dict[str, Any]], title: str) -> list[Path]:
-    """F.json (``meta`` and the rows), F.csv and F.png beside it; the paths written."""
-    import json
-
-    paths = [out, out.with_suffix(".csv"), out.with_suffix(".png")]
-    atomic_write_bytes(paths[0], json.dumps({"meta": meta, "levels": rows}, indent=1).encode())
-    atomic_write_bytes(paths[1], table_csv(rows))
-    atomic_write_bytes(paths[2], plot(rows, title))
-    return paths

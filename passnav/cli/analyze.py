@@ -141,7 +141,7 @@ def corridors(
     --out runs/corridors.json
     """
     from passnav.analysis import corridors as co
-    from passnav.core.files import shown_path
+    from passnav.core.files import shown_path, table_csv
 
     ensure_levels([levels])
     with progress_bar(f"pilot on {levels}", episodes) as advance:
@@ -159,8 +159,9 @@ def corridors(
                 "wind": wind, "gust_speed": gust, "max_steps": max_steps,
                 "episodes": episodes, "seed": 0, "stochastic": False,
                 "command": command_line()}
-        for p in co.write(out, meta, rows, f"{shown_path(policy)} on {levels}"):
-            console.print(f"wrote {p}")
+        write_json(out, {"meta": meta, "levels": rows})
+        write_beside(out, {".csv": table_csv(rows),
+                           ".png": co.plot(rows, f"{shown_path(policy)} on {levels}")})
 
 
 def named_sets(items: list[str]) -> dict[str, str]:

@@ -12,7 +12,6 @@ episodes, so a resumed run collects the same samples as an uninterrupted one.
 
 from __future__ import annotations
 
-import bisect
 import itertools
 import math
 from pathlib import Path
@@ -67,8 +66,8 @@ def state_bearings(positions: np.ndarray, walls: list, states: int) -> np.ndarra
     beyond = np.nonzero(positions[:states, 0] >= last_exit)[0]
     end = int(beyond[0]) if len(starts) == len(walls) and len(beyond) else states
     out = np.full(states, np.nan)
-    for t in range(min(states, end)):
-        out[t] = angles[bisect.bisect_right(starts, t) - 1]
+    n = min(states, end)
+    out[:n] = np.asarray(angles)[np.searchsorted(starts, np.arange(n), side="right") - 1]
     return out
 
 

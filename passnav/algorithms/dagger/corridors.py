@@ -1,5 +1,6 @@
 """A DAgger run's corridors: generated from the training stream (or split from given levels),
-checked by the teacher, weighted by difficulty, and (lazily) prepared when first drawn.
+checked by the teacher, weighted (``dagger.mixture``: difficulty or bearing), and (lazily)
+prepared when first drawn.
 
 :func:`corridors` writes the training and validation corridors of ``curriculum.random``
 (``RUN/levels/train/``, ``RUN/levels/val/``) or splits the given levels (kind none);

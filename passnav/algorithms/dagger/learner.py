@@ -262,8 +262,7 @@ class Student:
         the samples' bookkeeping counts as collection."""
         d = self.cfg.dagger
         self.dataset.add(obs, labels, bearings)
-        save_round(self.folder.rounds, round_number, obs, labels,
-                   bearings if d.focus_updates else None)
+        save_round(self.folder.rounds, round_number, obs, labels, bearings)
         t0 = time.perf_counter()
         fit = fit_actor(self.policy, self.optimizer, self.dataset, d.epochs, d.batch_size,
                         self.fit_gen, d.loss, d.max_updates_per_round, self.device,

@@ -1,7 +1,7 @@
 """The DAgger runner's dated conversions of what an older passnav wrote (the dates and what
 each converts: the table of :mod:`passnav.rl.migrations`, which lists every one;
 ``tests/test_migrations.py`` tests each). :func:`moved_generator` and the shared
-:func:`passnav.rl.migrations.from_ppo` are the runner's config migrations
+:func:`passnav.algorithms.ppo.migrations.from_ppo` are the runner's config migrations
 (:attr:`passnav.training.registry.Runner.migrations`); :func:`legacy_dataset` is read by
 :func:`passnav.algorithms.dagger.checkpoint.reload_aggregate`."""
 
