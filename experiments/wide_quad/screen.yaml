@@ -17,9 +17,7 @@ level_sets:
            --corridor-shade, "0.4", "0.7", --no-map]
 # Arms (issue 49's list; one change each against base):
 #   bearing  dagger.mixture bearing: a round draws a corridor with k passage-to-passage
-#            bearings of 25 degrees or more 1 + 3k times as often (Level.bearings), which
-#            lifts the share of such transitions in the training corridors' draws from 0.15
-#            to 0.23 (base_s2024's 300 training corridors, passage-centre geometry)
+#            bearings of 25 degrees or more 1 + 3k times as often (Level.bearings)
 #   (data3, three times the data, is experiments/wide_quad/screen_data3.yaml: its own sweep,
 #   one run at a time beside this one)
 rows:
